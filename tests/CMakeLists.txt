@@ -1,0 +1,36 @@
+# famc_add_test(NAME SOURCES ... LIBS ... [LABELS ...]): one GoogleTest executable, registered with ctest.
+function(famc_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+# famc_unpack_sequence(NAME OUTVAR): unpack ../shared/data/NAME/NAME.tar.xz into the build tree at
+# configure time and return the folder in OUTVAR (empty when the shared data are absent).
+set(FAMC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared sequences")
+function(famc_unpack_sequence name outvar)
+  set(archive "${FAMC_SHARED_DATA}/${name}/${name}.tar.xz")
+  set(dest "${CMAKE_BINARY_DIR}/data/${name}")
+  if(NOT EXISTS "${archive}")
+    set(${outvar} "" PARENT_SCOPE)
+    return()
+  endif()
+  if(NOT EXISTS "${dest}/.unpacked")
+    file(MAKE_DIRECTORY "${dest}")
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xJf "${archive}" WORKING_DIRECTORY "${dest}"
+                    RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "famc: could not unpack ${archive}")
+    endif()
+    file(TOUCH "${dest}/.unpacked")
+  endif()
+  set(${outvar} "${dest}" PARENT_SCOPE)
+endfunction()
+
+foreach(dir cabac io enc codec)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
