@@ -46,7 +46,7 @@ Stream make_stream(double bypass_share) {
 }
 
 void set_rate(benchmark::State& state) {
-  state.counters["Mbins/s"] = benchmark::Counter(
+  state.counters["Mbins"] = benchmark::Counter(
       static_cast<double>(kBins) * static_cast<double>(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
 }
 

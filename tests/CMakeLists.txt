@@ -29,7 +29,7 @@ function(famc_unpack_sequence name outvar)
   set(${outvar} "${dest}" PARENT_SCOPE)
 endfunction()
 
-foreach(dir cabac io enc codec)
+foreach(dir cabac io enc codec famc)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -6,6 +6,9 @@ add_library(famc_common STATIC
   cabac_decoder.cpp
   cabac_encoder.cpp
   binarization.cpp
+  idct.cpp
+  skinning_prediction.cpp
+  stream_format.cpp
 )
 target_include_directories(famc_common PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
 target_compile_options(famc_common PRIVATE ${FAMC_NO_FLOAT_FLAGS})

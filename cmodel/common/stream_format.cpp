@@ -1,0 +1,113 @@
+#include "common/stream_format.h"
+
+namespace famc {
+namespace {
+
+void init_all(ContextModel* ctx, size_t n) {
+  for (size_t i = 0; i < n; ++i) ctx[i] = ContextModel::from_init(kEquiprobableInit);
+}
+
+void put_u16(uint16_t v, std::vector<uint8_t>& out) {
+  out.push_back(static_cast<uint8_t>(v));
+  out.push_back(static_cast<uint8_t>(v >> 8));
+}
+
+}  // namespace
+
+void ImeshContexts::init() {
+  init_all(&position_prefix[0][0], 6);
+  init_all(&triangle_prefix[0][0], 6);
+}
+
+void SkinningContexts::init() {
+  init_all(&partition_symbol, 1);
+  init_all(&partition_run, 1);
+  init_all(&neighbour_count, 1);
+  init_all(&neighbour_index, 1);
+  init_all(&eta, 1);
+  init_all(&weight, 1);
+}
+
+void DctContexts::init() {
+  init_all(&skip_flag, 1);
+  init_all(p_prefix, 2);
+  init_all(dimres_prefix, 2);
+  init_all(&coded_block_flag, 1);
+  init_all(significant_coeff_flag, profile::kMaxDctLength);
+  init_all(last_significant_coeff_flag, profile::kMaxDctLength);
+  init_all(abs_level_prefix, 2);
+}
+
+void write_u32le(uint32_t v, std::vector<uint8_t>& out) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+}
+
+bool read_u32le(ByteSource& src, uint32_t& value) {
+  value = 0;
+  for (int i = 0; i < 4; ++i) {
+    uint8_t b = 0;
+    if (!src.next_byte(b)) return false;
+    value |= uint32_t{b} << (8 * i);
+  }
+  return true;
+}
+
+void write_stream_header(const StreamHeader& h, std::vector<uint8_t>& out) {
+  out.insert(out.end(), kMagic, kMagic + 4);
+  out.push_back(h.version);
+  out.push_back(static_cast<uint8_t>(h.entropy_coder));
+  out.push_back(h.grid_bits);
+  out.push_back(h.weight_bits);
+  out.push_back(h.f_shift);
+  out.push_back(h.segment_frames);
+  put_u16(0, out);  // reserved_zero_16bits
+  write_u32le(h.num_vertices, out);
+  write_u32le(h.num_triangles, out);
+  write_u32le(h.num_p_frames, out);
+  for (uint32_t b : h.bbox_min_bits) write_u32le(b, out);
+  write_u32le(h.grid_step_bits, out);
+}
+
+Status read_stream_header(ByteSource& src, StreamHeader& h) {
+  uint8_t b[kStreamHeaderBytes];
+  for (uint32_t i = 0; i < kStreamHeaderBytes; ++i) {
+    if (!src.next_byte(b[i])) {
+      if (i < 4) return {StatusCode::truncated, "stream shorter than its magic number"};
+      return {StatusCode::truncated, "stream header truncated"};
+    }
+    if (i < 4 && b[i] != kMagic[i]) return {StatusCode::bad_magic, "not a famc stream (magic 'FAMC' missing)"};
+  }
+  auto u32 = [&](int at) {
+    return uint32_t{b[at]} | uint32_t{b[at + 1]} << 8 | uint32_t{b[at + 2]} << 16 | uint32_t{b[at + 3]} << 24;
+  };
+  h.version = b[4];
+  if (h.version != kBitstreamVersion) return {StatusCode::unsupported_version, "unknown bitstream version"};
+  if (b[5] != static_cast<uint8_t>(EntropyCoder::coder2) && b[5] != static_cast<uint8_t>(EntropyCoder::coder3))
+    return {StatusCode::unsupported_version, "entropy_coder is not coder2/coder3 (only these syntaxes are decoded)"};
+  h.entropy_coder = static_cast<EntropyCoder>(b[5]);
+  h.grid_bits = b[6];
+  h.weight_bits = b[7];
+  h.f_shift = b[8];
+  h.segment_frames = b[9];
+  if (b[10] != 0 || b[11] != 0) return {StatusCode::corrupt, "reserved header bits are not zero"};
+  h.num_vertices = u32(12);
+  h.num_triangles = u32(16);
+  h.num_p_frames = u32(20);
+  for (int a = 0; a < 3; ++a) h.bbox_min_bits[a] = u32(24 + 4 * a);
+  h.grid_step_bits = u32(36);
+
+  if (h.grid_bits < profile::kMinGridBits || h.grid_bits > profile::kMaxGridBits)
+    return {StatusCode::profile_violation, "grid_bits outside 4..16"};
+  if (h.weight_bits < profile::kMinWeightBits || h.weight_bits > profile::kMaxWeightBits)
+    return {StatusCode::profile_violation, "weight_bits outside 1..12"};
+  if (h.f_shift > profile::kMaxFShift) return {StatusCode::profile_violation, "f_shift above 5"};
+  if (h.segment_frames < 1 || h.segment_frames > profile::kMaxSegmentFrames)
+    return {StatusCode::profile_violation, "segment_frames outside 1..64"};
+  if (h.num_vertices < 1 || h.num_vertices > profile::kMaxVertices)
+    return {StatusCode::profile_violation, "num_vertices outside 1..2^20"};
+  if (h.num_triangles > profile::kMaxTriangles) return {StatusCode::profile_violation, "num_triangles above 2^21"};
+  if (h.num_p_frames > profile::kMaxFrames) return {StatusCode::profile_violation, "num_p_frames above 2^20"};
+  return Status::success();
+}
+
+}  // namespace famc

@@ -1,0 +1,8 @@
+# famc_dec: the golden decoder. Fixed point only: built with -mgeneral-regs-only (GCC, x86-64), so a
+# floating-point operation anywhere in it is a compile error.
+add_library(famc_dec STATIC
+  dct_array_decoder.cpp
+  decoder.cpp
+)
+target_link_libraries(famc_dec PUBLIC famc_common)
+target_compile_options(famc_dec PRIVATE ${FAMC_NO_FLOAT_FLAGS})

@@ -1,0 +1,101 @@
+#include "dec/dct_array_decoder.h"
+
+#include "common/binarization.h"
+#include "common/delta_prediction.h"
+
+namespace famc {
+
+DctArrayDecoder::DctArrayDecoder(int log2n, int f_shift, LevelCoding coding)
+    : log2n_(log2n), n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)),
+      coding_(coding), f_pred_(f_max_) {}
+
+void DctArrayDecoder::parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s) {
+  s.skip_flag = dec.decode_decision(ctx.skip_flag);
+  if (s.skip_flag) {
+    s.p = p_prev_;
+    s.f = f_pred_;
+    return;
+  }
+  const UegkParams ueg0{0, kSideInfoUcoff, false};
+  const int64_t p = decode_uegk(dec, {ctx.p_prefix, 2}, ueg0);
+  const uint32_t p_limit = rows_done_ < profile::kMaxDeltaOffset ? rows_done_ : profile::kMaxDeltaOffset;
+  if (p > p_limit) {
+    dec.fail(StatusCode::corrupt, "delta prediction offset p exceeds the rows above (or 32)");
+    return;
+  }
+  s.p = static_cast<uint32_t>(p);
+  s.f = f_pred_;
+  if (s.p == 0) return;
+  const int64_t dimres_abs = decode_uegk(dec, {ctx.dimres_prefix, 2}, ueg0);
+  if (dimres_abs > static_cast<int64_t>(f_max_)) {
+    dec.fail(StatusCode::corrupt, "dimRes out of range");
+    return;
+  }
+  if (dimres_abs != 0) {
+    const uint32_t mag = static_cast<uint32_t>(dimres_abs);
+    const DimResSign opt = dimres_sign_options(f_pred_, mag, f_shift_, f_max_);
+    bool negative;
+    if (opt.pos_admissible && opt.neg_admissible) {
+      negative = dec.decode_bypass();
+    } else if (opt.pos_admissible || opt.neg_admissible) {
+      negative = opt.neg_admissible;  // the sign is inferred
+    } else {
+      dec.fail(StatusCode::corrupt, "dimRes gives no admissible f");
+      return;
+    }
+    const uint32_t delta = mag << f_shift_;
+    s.f = negative ? f_pred_ - delta : f_pred_ + delta;
+  }
+  f_pred_ = s.f;
+}
+
+void DctArrayDecoder::parse_coefficients(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s) {
+  s.coded_block_flag = dec.decode_decision(ctx.coded_block_flag);
+  if (!s.coded_block_flag) return;
+  uint8_t significant[profile::kMaxDctLength];
+  uint32_t num_sig = 0;
+  uint32_t k = 0;
+  for (; k + 1 < n_; ++k) {
+    if (dec.decode_decision(ctx.significant_coeff_flag[k])) {
+      significant[num_sig++] = static_cast<uint8_t>(k);
+      if (dec.decode_decision(ctx.last_significant_coeff_flag[k])) break;
+    }
+  }
+  if (k + 1 == n_) significant[num_sig++] = static_cast<uint8_t>(n_ - 1);  // inferred (reached the end)
+  const UegkParams level_params{coding_.k, profile::kLevelPrefixLength, false};
+  const BinContexts prefix{ctx.abs_level_prefix, coding_.two_prefix_ctx ? 2u : 1u};
+  for (uint32_t i = num_sig; i-- > 0;) {  // levels in reverse scan order, as in H.264
+    const int64_t abs_minus1 = decode_uegk(dec, prefix, level_params);
+    if (abs_minus1 >= 2 * profile::kMaxAbsLevel) {
+      dec.fail(StatusCode::corrupt, "coefficient residual magnitude out of range");
+      return;
+    }
+    const int32_t mag = static_cast<int32_t>(abs_minus1 + 1);
+    s.residual[significant[i]] = dec.decode_bypass() ? -mag : mag;
+  }
+}
+
+void DctArrayDecoder::decode_row(CabacDecoder& dec, DctContexts& ctx, int32_t* levels, DctRowSyntax* syntax) {
+  DctRowSyntax local;
+  DctRowSyntax& s = syntax ? *syntax : local;
+  s = DctRowSyntax{};
+  parse_side_info(dec, ctx, s);
+  if (dec.ok()) parse_coefficients(dec, ctx, s);
+  p_prev_ = s.p;
+
+  int32_t* row = history_[rows_done_ % kHistory];
+  const int32_t* ref = s.p > 0 ? history_[(rows_done_ + kHistory - s.p) % kHistory] : nullptr;
+  for (uint32_t k = 0; k < n_; ++k) {
+    int32_t v = dec.ok() ? s.residual[k] : 0;
+    if (ref && k < s.f) v += ref[k];
+    if (v > profile::kMaxAbsLevel || v < -profile::kMaxAbsLevel) {
+      dec.fail(StatusCode::corrupt, "quantised level exceeds 17 bits after delta prediction");
+      v = 0;
+    }
+    row[k] = v;
+    levels[k] = v;
+  }
+  ++rows_done_;
+}
+
+}  // namespace famc

@@ -1,0 +1,128 @@
+#include "enc/dct_array_encoder.h"
+
+#include <cstdlib>
+
+#include "common/binarization.h"
+#include "common/delta_prediction.h"
+
+namespace famc {
+
+std::vector<RowPlan> plan_rows_sad(const std::vector<int32_t>& levels, uint32_t rows, int log2n, int f_shift,
+                                   uint32_t max_p) {
+  const uint32_t n = 1u << log2n;
+  const uint32_t f_max = delta_f_max(n, f_shift);
+  std::vector<RowPlan> plan(rows);
+  uint32_t p_prev = 0, f_pred = f_max;
+  for (uint32_t v = 0; v < rows; ++v) {
+    const int32_t* cur = &levels[size_t{v} * n];
+    // tail[k] = sum of |cur[j]| for j >= k: the cost of the coefficients no prediction covers.
+    int64_t tail[profile::kMaxDctLength + 1];
+    tail[n] = 0;
+    for (uint32_t k = n; k-- > 0;) tail[k] = tail[k + 1] + std::abs(cur[k]);
+
+    const uint32_t p_limit = v < max_p ? v : max_p;
+    auto cost_of = [&](uint32_t p, uint32_t f) {
+      if (p == 0) return tail[0];
+      const int32_t* ref = cur - size_t{p} * n;
+      int64_t c = tail[f];
+      for (uint32_t k = 0; k < f; ++k) c += std::abs(cur[k] - ref[k]);
+      return c;
+    };
+    uint32_t best_p = p_prev <= p_limit ? p_prev : 0;
+    uint32_t best_f = f_pred;
+    int64_t best = cost_of(best_p, best_f);
+    for (uint32_t p = 0; p <= p_limit; ++p) {
+      if (p == 0) {
+        const int64_t c = tail[0];
+        if (c < best) best = c, best_p = 0, best_f = f_pred;
+        continue;
+      }
+      // SAD for every f at once: prediction over the first f coefficients.
+      const int32_t* ref = cur - size_t{p} * n;
+      int64_t head = 0;  // sum over k < f of |cur - ref|
+      uint32_t k = 0;
+      for (uint32_t f = 1; f <= f_max; f += 1u << f_shift) {
+        for (; k < f; ++k) head += std::abs(cur[k] - ref[k]);
+        const int64_t c = head + tail[f];
+        if (c < best) best = c, best_p = p, best_f = f;
+      }
+    }
+    RowPlan& r = plan[v];
+    r.p = best_p;
+    r.f = best_p > 0 ? best_f : f_pred;
+    const int32_t* ref = best_p > 0 ? cur - size_t{best_p} * n : nullptr;
+    for (uint32_t k2 = 0; k2 < n; ++k2) r.residual[k2] = cur[k2] - (ref && k2 < r.f ? ref[k2] : 0);
+    p_prev = r.p;
+    if (r.p > 0) f_pred = r.f;
+  }
+  return plan;
+}
+
+LevelCoding choose_level_coding(const std::vector<RowPlan>& rows, int log2n) {
+  const uint32_t n = 1u << log2n;
+  LevelCoding best;
+  uint64_t best_cost = UINT64_MAX;
+  for (uint8_t k = profile::kMinLevelK; k <= profile::kMaxLevelK; ++k) {
+    for (bool two : {false, true}) {
+      ContextModel prefix[2] = {ContextModel::from_init(kEquiprobableInit),
+                                ContextModel::from_init(kEquiprobableInit)};
+      CabacRateEstimator est;
+      const UegkParams params{k, profile::kLevelPrefixLength, false};
+      for (const RowPlan& r : rows)
+        for (uint32_t i = n; i-- > 0;)
+          if (r.residual[i] != 0) encode_uegk(est, {prefix, two ? 2u : 1u}, params, std::abs(r.residual[i]) - 1);
+      if (est.cost() < best_cost) {
+        best_cost = est.cost();
+        best = {k, two};
+      }
+    }
+  }
+  return best;
+}
+
+DctRowWriter::DctRowWriter(int log2n, int f_shift)
+    : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), f_pred_(f_max_) {}
+
+void DctRowWriter::write(BinEncoder& enc, DctContexts& ctx, const LevelCoding& coding, const RowPlan& row) {
+  const bool skip = row.p == p_prev_ && (row.p == 0 || row.f == f_pred_);
+  enc.encode_decision(ctx.skip_flag, skip);
+  if (!skip) {
+    const UegkParams ueg0{0, kSideInfoUcoff, false};
+    encode_uegk(enc, {ctx.p_prefix, 2}, ueg0, row.p);
+    if (row.p > 0) {
+      const int64_t dimres = (int64_t{row.f} - int64_t{f_pred_}) / (int64_t{1} << f_shift_);
+      const uint32_t mag = static_cast<uint32_t>(dimres < 0 ? -dimres : dimres);
+      encode_uegk(enc, {ctx.dimres_prefix, 2}, ueg0, mag);
+      if (mag != 0) {
+        const DimResSign opt = dimres_sign_options(f_pred_, mag, f_shift_, f_max_);
+        if (opt.pos_admissible && opt.neg_admissible) enc.encode_bypass(dimres < 0);
+      }
+      f_pred_ = row.f;
+    }
+  }
+  p_prev_ = row.p;
+
+  uint32_t last = n_;
+  for (uint32_t k = 0; k < n_; ++k)
+    if (row.residual[k] != 0) last = k;
+  enc.encode_decision(ctx.coded_block_flag, last != n_);
+  if (last == n_) return;
+  for (uint32_t k = 0; k + 1 < n_; ++k) {
+    const bool sig = row.residual[k] != 0;
+    enc.encode_decision(ctx.significant_coeff_flag[k], sig);
+    if (sig) {
+      enc.encode_decision(ctx.last_significant_coeff_flag[k], k == last);
+      if (k == last) break;
+    }
+  }
+  const UegkParams level_params{coding.k, profile::kLevelPrefixLength, false};
+  const BinContexts prefix{ctx.abs_level_prefix, coding.two_prefix_ctx ? 2u : 1u};
+  for (uint32_t k = last + 1; k-- > 0;) {
+    const int32_t v = row.residual[k];
+    if (v == 0) continue;
+    encode_uegk(enc, prefix, level_params, std::abs(v) - 1);
+    enc.encode_bypass(v < 0);
+  }
+}
+
+}  // namespace famc

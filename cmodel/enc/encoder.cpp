@@ -1,0 +1,522 @@
+#include "enc/encoder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+
+#include "common/binarization.h"
+#include "common/cabac_encoder.h"
+#include "common/idct.h"
+#include "common/quantisation.h"
+#include "common/skinning_prediction.h"
+#include "enc/dct_array_encoder.h"
+#include "enc/dct_forward.h"
+#include "enc/segmentation.h"
+#include "enc/skinning.h"
+
+namespace famc {
+namespace {
+
+uint32_t float_bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+float bits_float(uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+void validate(const AnimatedMesh& mesh, const EncoderConfig& c) {
+  require(c.quant_bits >= 4 && c.quant_bits <= 16, "--bits must be in 4..16");
+  require(c.affine_bits >= 4 && c.affine_bits <= 16, "--affine-bits must be in 4..16");
+  require(c.clusters <= profile::kMaxClusters, "--clusters must be at most 64");
+  require(c.max_auto_clusters >= 1 && c.max_auto_clusters <= profile::kMaxClusters, "max_auto_clusters must be in 1..64");
+  require(c.segment_frames >= 1 && c.segment_frames <= profile::kMaxSegmentFrames, "--segment must be in 1..64");
+  require(c.grid_bits >= profile::kMinGridBits && c.grid_bits <= profile::kMaxGridBits, "--grid-bits must be in 4..16");
+  require(c.weight_bits >= profile::kMinWeightBits && c.weight_bits <= profile::kMaxWeightBits, "weight bits must be in 1..12");
+  require(c.f_shift >= 0 && c.f_shift <= profile::kMaxFShift, "f shift must be in 0..5");
+  require(c.max_p <= profile::kMaxDeltaOffset, "--max-p must be at most 32");
+  require(!mesh.frames.empty(), "the animation has no frames");
+  require(mesh.num_vertices >= 1 && mesh.num_vertices <= profile::kMaxVertices, "vertex count must be in 1..2^20");
+  require(mesh.triangles.size() <= profile::kMaxTriangles, "more than 2^21 triangles");
+  require(mesh.frames.size() - 1 <= profile::kMaxFrames, "more than 2^20 P frames");
+  for (const auto& t : mesh.triangles)
+    for (uint32_t i : t) require(i < mesh.num_vertices, "a triangle references a vertex that does not exist");
+  for (const auto& f : mesh.frames) {
+    require(f.size() == mesh.num_vertices, "a frame has a different vertex count");
+    for (const auto& p : f)
+      for (double x : p) require(std::isfinite(x), "non-finite coordinate");
+  }
+}
+
+// The grid: the sequence's bounding box, one step for all axes (isotropic), both as float32 so the
+// float mapping in the header is exactly the one used to quantise.
+struct Grid {
+  float min[3];
+  float step;
+};
+
+Grid make_grid(const AnimatedMesh& mesh, int grid_bits) {
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
+  for (const auto& f : mesh.frames)
+    for (const auto& p : f)
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  Grid g;
+  double extent = 0;
+  for (int a = 0; a < 3; ++a) {
+    g.min[a] = static_cast<float>(lo[a]);
+    if (g.min[a] > lo[a]) g.min[a] = std::nextafter(g.min[a], -std::numeric_limits<float>::infinity());
+    extent = std::max(extent, hi[a] - g.min[a]);
+  }
+  const double step = extent > 0 ? extent / ((1 << grid_bits) - 1) : 1.0;
+  g.step = static_cast<float>(step);
+  if (g.step < step) g.step = std::nextafter(g.step, std::numeric_limits<float>::infinity());
+  return g;
+}
+
+std::array<uint16_t, 3> to_grid(const Grid& g, const Position& p, int grid_bits) {
+  std::array<uint16_t, 3> q;
+  const double max = (1 << grid_bits) - 1;
+  for (int a = 0; a < 3; ++a) {
+    const double v = std::nearbyint((p[a] - double{g.min[a]}) / double{g.step});
+    q[a] = static_cast<uint16_t>(std::clamp(v, 0.0, max));
+  }
+  return q;
+}
+
+// Breadth-first order over the mesh edges from vertex 0 (each new component from its smallest
+// vertex): neighbouring vertices get nearby rows, which delta prediction can use.
+std::vector<uint32_t> breadth_first_order(uint32_t V, const std::vector<Triangle>& triangles) {
+  VertexAdjacency adj(V, triangles);
+  std::vector<uint32_t> order;
+  order.reserve(V);
+  std::vector<uint8_t> seen(V, 0);
+  std::queue<uint32_t> q;
+  for (uint32_t start = 0; start < V; ++start) {
+    if (seen[start]) continue;
+    seen[start] = 1;
+    q.push(start);
+    while (!q.empty()) {
+      const uint32_t v = q.front();
+      q.pop();
+      order.push_back(v);
+      for (uint32_t w : adj.neighbours(v))
+        if (!seen[w]) seen[w] = 1, q.push(w);
+    }
+  }
+  return order;
+}
+
+// The skinning model as the stream carries it: per cluster an adjacency list of at most 8 clusters,
+// per vertex eta and the weights of its cluster's neighbours.
+struct StreamSkinning {
+  uint32_t K = 1;
+  std::vector<uint32_t> cluster;                    // coded order
+  std::vector<std::array<int32_t, 3>> centres;
+  std::vector<std::vector<uint32_t>> neighbours;   // increasing
+  std::vector<uint8_t> eta;
+  std::vector<std::vector<uint32_t>> weights;      // per vertex, one per neighbour of its cluster
+};
+
+StreamSkinning build_stream_skinning(const Segmentation& seg, const std::vector<SkinnedVertex>& skin,
+                                     const std::vector<std::array<uint16_t, 3>>& x0, int weight_bits) {
+  StreamSkinning s;
+  const uint32_t V = static_cast<uint32_t>(seg.cluster_of_vertex.size());
+  s.K = seg.cluster_count;
+  s.cluster = seg.cluster_of_vertex;
+  s.centres.assign(s.K, {0, 0, 0});
+  std::vector<std::array<double, 3>> sum(s.K, {0, 0, 0});
+  std::vector<uint32_t> count(s.K, 0);
+  for (uint32_t v = 0; v < V; ++v) {
+    for (int a = 0; a < 3; ++a) sum[s.cluster[v]][a] += x0[v][a];
+    ++count[s.cluster[v]];
+  }
+  for (uint32_t k = 0; k < s.K; ++k)
+    for (int a = 0; a < 3; ++a)
+      s.centres[k][a] = count[k] ? static_cast<int32_t>(std::lround(sum[k][a] / count[k])) : 0;
+
+  // Neighbour lists: the clusters the eta = 1 vertices of k use, the 8 most used.
+  std::vector<std::map<uint32_t, uint32_t>> use(s.K);
+  for (uint32_t v = 0; v < V; ++v)
+    if (skin[v].eta)
+      for (const auto& w : skin[v].weights)
+        if (w.cluster != s.cluster[v] && w.weight > 0) ++use[s.cluster[v]][w.cluster];
+  s.neighbours.assign(s.K, {});
+  for (uint32_t k = 0; k < s.K; ++k) {
+    std::vector<std::pair<uint32_t, uint32_t>> ranked(use[k].begin(), use[k].end());
+    std::stable_sort(ranked.begin(), ranked.end(), [](auto& a, auto& b) { return a.second > b.second; });
+    if (ranked.size() > profile::kMaxClusterNeighbours) ranked.resize(profile::kMaxClusterNeighbours);
+    for (auto& r : ranked) s.neighbours[k].push_back(r.first);
+    std::sort(s.neighbours[k].begin(), s.neighbours[k].end());
+  }
+  s.eta.assign(V, 0);
+  s.weights.assign(V, {});
+  for (uint32_t v = 0; v < V; ++v) {
+    const auto& nb = s.neighbours[s.cluster[v]];
+    if (!skin[v].eta || nb.empty()) continue;
+    std::vector<uint32_t> w(nb.size(), 0);
+    uint32_t total = 0;
+    for (const auto& qw : skin[v].weights) {
+      auto it = std::find(nb.begin(), nb.end(), qw.cluster);
+      if (it == nb.end()) continue;  // own cluster, or a neighbour not listed: its weight stays with k(v)
+      w[static_cast<size_t>(it - nb.begin())] = qw.weight;
+      total += qw.weight;
+    }
+    if (total == 0 || total > (1u << weight_bits)) continue;
+    s.eta[v] = 1;
+    s.weights[v] = std::move(w);
+  }
+  return s;
+}
+
+void write_section(const std::vector<uint8_t>& payload, std::vector<uint8_t>& stream) {
+  write_u32le(static_cast<uint32_t>(payload.size()), stream);
+  stream.insert(stream.end(), payload.begin(), payload.end());
+}
+
+void encode_signed_uegk(BinEncoder& enc, ContextModel* prefix, unsigned k, int64_t v) {
+  encode_uegk(enc, {prefix, 2}, {k, 16, true}, v);
+}
+
+std::vector<uint8_t> write_imesh(const StreamHeader& h, const std::vector<uint32_t>& coded_to_original,
+                                 bool reordered, const std::vector<std::array<uint16_t, 3>>& x0,
+                                 const std::vector<Triangle>& triangles_coded, BinCounts& bins) {
+  std::vector<uint8_t> out;
+  CabacWriter w(out);
+  ImeshContexts ctx;
+  ctx.init();
+  w.encode_bypass(reordered);
+  if (reordered)
+    for (uint32_t o : coded_to_original) encode_fl(w, BinContexts::bypass(), o, index_bits(h.num_vertices));
+  int64_t prev[3] = {0, 0, 0};
+  for (const auto& p : x0)
+    for (int a = 0; a < 3; ++a) {
+      encode_signed_uegk(w, ctx.position_prefix[a], kPositionK, p[a] - prev[a]);
+      prev[a] = p[a];
+    }
+  int64_t prev_first = 0;
+  for (const auto& t : triangles_coded) {
+    encode_signed_uegk(w, ctx.triangle_prefix[0], kTriangleK, int64_t{t[0]} - prev_first);
+    encode_signed_uegk(w, ctx.triangle_prefix[1], kTriangleK, int64_t{t[1]} - t[0]);
+    encode_signed_uegk(w, ctx.triangle_prefix[2], kTriangleK, int64_t{t[2]} - t[0]);
+    prev_first = t[0];
+  }
+  w.encode_terminate(1);
+  bins.regular += w.bin_counts().regular;
+  bins.bypass += w.bin_counts().bypass;
+  return out;
+}
+
+std::vector<uint8_t> write_skinning(const StreamHeader& h, const StreamSkinning& s, BinCounts& bins) {
+  std::vector<uint8_t> out;
+  CabacWriter w(out);
+  SkinningContexts ctx;
+  ctx.init();
+  const uint32_t V = h.num_vertices;
+  encode_fl(w, BinContexts::bypass(), s.K - 1, 6);
+  const unsigned kbits = index_bits(s.K);
+  if (s.K > 1)
+    encode_symbol_runs(w, BinContexts::one(ctx.partition_symbol), BinContexts::one(ctx.partition_run),
+                       s.cluster.data(), V, kbits);
+  for (const auto& c : s.centres)
+    for (int a = 0; a < 3; ++a) encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(c[a]), h.grid_bits);
+  if (s.K > 1) {
+    for (const auto& nb : s.neighbours) {
+      encode_uegk(w, BinContexts::one(ctx.neighbour_count), {0, 8, false}, static_cast<int64_t>(nb.size()));
+      for (uint32_t j : nb) encode_fl(w, BinContexts::one(ctx.neighbour_index), j, kbits);
+    }
+  }
+  std::vector<uint32_t> all_weights;
+  for (uint32_t v = 0; v < V; ++v) {
+    if (s.neighbours[s.cluster[v]].empty()) continue;
+    w.encode_decision(ctx.eta, s.eta[v]);
+    if (s.eta[v]) all_weights.insert(all_weights.end(), s.weights[v].begin(), s.weights[v].end());
+  }
+  if (!all_weights.empty())
+    encode_bitplanes(w, BinContexts::one(ctx.weight), all_weights.data(), all_weights.size(),
+                     static_cast<unsigned>(h.weight_bits) + 1);
+  w.encode_terminate(1);
+  bins.regular += w.bin_counts().regular;
+  bins.bypass += w.bin_counts().bypass;
+  return out;
+}
+
+// Quantises rows of real-valued series: forward DCT (padded to N), one step for all rows
+// (step = ceil(max |X| / (2^bits - 1)), the reference's "bit depth" rule), levels by rounding.
+struct QuantisedArray {
+  uint32_t step = 1;
+  std::vector<int32_t> levels;  // rows * N
+};
+
+QuantisedArray quantise_rows(const std::vector<double>& series, uint32_t rows, uint32_t n, int log2n, int bits) {
+  const uint32_t len = 1u << log2n;
+  std::vector<double> coeffs(size_t{rows} * len);
+  double max_abs = 0;
+  for (uint32_t r = 0; r < rows; ++r) {
+    forward_dct(&series[size_t{r} * n], n, log2n, &coeffs[size_t{r} * len]);
+    for (uint32_t k = 0; k < len; ++k) max_abs = std::max(max_abs, std::fabs(coeffs[size_t{r} * len + k]));
+  }
+  QuantisedArray q;
+  const double step = std::ceil(max_abs / ((1 << bits) - 1));
+  q.step = static_cast<uint32_t>(std::clamp(step, 1.0, double{profile::kMaxStep}));
+  q.levels.resize(coeffs.size());
+  const double max_level = std::min<double>(profile::kMaxAbsLevel, double(profile::kMaxAbsCoefficient) / q.step);
+  for (size_t i = 0; i < coeffs.size(); ++i)
+    q.levels[i] = static_cast<int32_t>(std::clamp(std::nearbyint(coeffs[i] / q.step), -max_level, max_level));
+  return q;
+}
+
+// The decoder's reconstruction of a quantised row: dequantise, inverse DCT, clip (shared code).
+void reconstruct_row(const IdctBasis& basis, const int32_t* levels, uint32_t n, uint32_t step, int64_t limit,
+                     int64_t* out) {
+  int32_t coeffs[profile::kMaxDctLength];
+  dequantise_row(levels, 1u << basis.log2n, step, coeffs);  // cannot overflow: quantise_rows bounds levels
+  inverse_dct(basis, coeffs, n, limit, out);
+}
+
+void write_level_coding(BinEncoder& w, const LevelCoding& c) {
+  encode_fl(w, BinContexts::bypass(), c.k - 1u, 3);
+  w.encode_bypass(c.two_prefix_ctx);
+}
+
+}  // namespace
+
+std::array<double, 3> grid_to_float(const StreamHeader& h, const std::array<uint16_t, 3>& q) {
+  const double step = bits_float(h.grid_step_bits);
+  return {double{bits_float(h.bbox_min_bits[0])} + q[0] * step, double{bits_float(h.bbox_min_bits[1])} + q[1] * step,
+          double{bits_float(h.bbox_min_bits[2])} + q[2] * step};
+}
+
+EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg) {
+  validate(mesh, cfg);
+  auto progress = [&](double f, const char* stage) {
+    if (cfg.progress) cfg.progress(f, stage);
+  };
+  const uint32_t V = mesh.num_vertices;
+  const uint32_t F = static_cast<uint32_t>(mesh.frames.size() - 1);
+  EncodeResult res;
+  StreamHeader& h = res.header;
+  h.entropy_coder = EntropyCoder::coder2;
+  h.grid_bits = static_cast<uint8_t>(cfg.grid_bits);
+  h.weight_bits = static_cast<uint8_t>(cfg.weight_bits);
+  h.f_shift = static_cast<uint8_t>(cfg.f_shift);
+  h.segment_frames = static_cast<uint8_t>(cfg.segment_frames);
+  h.num_vertices = V;
+  h.num_triangles = static_cast<uint32_t>(mesh.triangles.size());
+  h.num_p_frames = F;
+  const Grid grid = make_grid(mesh, cfg.grid_bits);
+  for (int a = 0; a < 3; ++a) h.bbox_min_bits[a] = float_bits(grid.min[a]);
+  h.grid_step_bits = float_bits(grid.step);
+
+  // Everything below works in coded vertex order.
+  const std::vector<uint32_t> order =
+      cfg.reorder_vertices ? breadth_first_order(V, mesh.triangles) : [&] {
+        std::vector<uint32_t> id(V);
+        for (uint32_t v = 0; v < V; ++v) id[v] = v;
+        return id;
+      }();
+  std::vector<uint32_t> original_to_coded(V);
+  for (uint32_t c = 0; c < V; ++c) original_to_coded[order[c]] = c;
+  std::vector<Triangle> triangles(mesh.triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (int j = 0; j < 3; ++j) triangles[t][j] = original_to_coded[mesh.triangles[t][j]];
+
+  res.input_on_grid.assign(F + 1, std::vector<std::array<uint16_t, 3>>(V));
+  std::vector<std::vector<std::array<uint16_t, 3>>> target(F + 1, std::vector<std::array<uint16_t, 3>>(V));
+  FrameSequence frames(F + 1, std::vector<Point3>(V));
+  for (uint32_t f = 0; f <= F; ++f)
+    for (uint32_t c = 0; c < V; ++c) {
+      const auto q = to_grid(grid, mesh.frames[f][order[c]], cfg.grid_bits);
+      target[f][c] = q;
+      res.input_on_grid[f][order[c]] = q;
+      frames[f][c] = {double(q[0]), double(q[1]), double(q[2])};
+    }
+  const auto& x0 = target[0];
+
+  // Motion model: segmentation into K clusters with per-frame affines, then skinning weights.
+  progress(0.0, "segmentation");
+  Segmentation seg;
+  if (cfg.clusters > 0) {
+    seg = segment_motion(frames, triangles, std::min(cfg.clusters, V));
+  } else {
+    ClusterCountOptions opt;
+    opt.max_clusters = std::min(cfg.max_auto_clusters, V);
+    seg = choose_cluster_count(frames, triangles, opt).segmentation;
+  }
+  progress(0.3, "skinning");
+  std::vector<SkinnedVertex> skin;
+  if (seg.cluster_count > 1) {
+    skin = quantise_skinning(compute_skinning_weights(frames, triangles, seg), static_cast<uint32_t>(cfg.weight_bits));
+  } else {
+    skin.assign(V, SkinnedVertex{});
+  }
+  const StreamSkinning sk = build_stream_skinning(seg, skin, x0, cfg.weight_bits);
+  const uint32_t K = sk.K;
+  res.stats.clusters = K;
+  for (uint8_t e : sk.eta) res.stats.eta_vertices += e;
+
+  BinCounts bins;
+  write_stream_header(h, res.stream);
+  res.stats.header_bytes = res.stream.size();
+  const std::vector<uint8_t> imesh = write_imesh(h, order, cfg.reorder_vertices, x0, triangles, bins);
+  write_section(imesh, res.stream);
+  res.stats.imesh_bytes = 4 + imesh.size();
+  const std::vector<uint8_t> skin_bytes = write_skinning(h, sk, bins);
+  write_section(skin_bytes, res.stream);
+  res.stats.skinning_bytes = 4 + skin_bytes.size();
+
+  GridFrames recon_coded(F + 1, std::vector<std::array<uint16_t, 3>>(V));
+  recon_coded[0] = x0;
+
+  // Per vertex: its clusters (own first, then its cluster's neighbours) and weights, as the decoder
+  // assembles them.
+  std::vector<std::vector<uint32_t>> vclusters(V), vweights(V);
+  for (uint32_t v = 0; v < V; ++v) {
+    const uint32_t own = sk.cluster[v];
+    vclusters[v] = {own};
+    vweights[v] = {1u << cfg.weight_bits};
+    if (sk.eta[v]) {
+      for (size_t i = 0; i < sk.neighbours[own].size(); ++i) {
+        vclusters[v].push_back(sk.neighbours[own][i]);
+        vweights[v].push_back(sk.weights[v][i]);
+        vweights[v][0] -= sk.weights[v][i];
+      }
+    }
+  }
+
+  const uint32_t num_segments = h.num_segments();
+  for (uint32_t s = 0; s < num_segments; ++s) {
+    progress(0.35 + 0.65 * s / num_segments, "segments");
+    const uint32_t first = 1 + s * cfg.segment_frames;
+    const uint32_t n = std::min(cfg.segment_frames, F + 1 - first);
+    int log2n = 0;
+    while ((1u << log2n) < n) ++log2n;
+    const uint32_t len = 1u << log2n;
+    const IdctBasis basis(log2n);
+
+    // Affine motion rows (param * K + k): D = A - I in Q24 and b = b_lin + D c in Q12.
+    std::vector<double> motion_series(size_t{K} * 12 * n);
+    for (uint32_t k = 0; k < K; ++k) {
+      for (uint32_t t = 0; t < n; ++t) {
+        const Affine& A = seg.affines[k][first + t];
+        const Eigen::Matrix3d D = A.A - Eigen::Matrix3d::Identity();
+        const Eigen::Vector3d c(sk.centres[k][0], sk.centres[k][1], sk.centres[k][2]);
+        const Eigen::Vector3d b = A.b + D * c;
+        for (int i = 0; i < 9; ++i)
+          motion_series[(size_t{uint32_t(i)} * K + k) * n + t] =
+              std::clamp(D(i / 3, i % 3) * 16777216.0, -double(kMaxAbsD), double(kMaxAbsD));
+        for (int i = 0; i < 3; ++i)
+          motion_series[(size_t{uint32_t(9 + i)} * K + k) * n + t] =
+              std::clamp(b(i) * 4096.0, -double(kMaxAbsB), double(kMaxAbsB));
+      }
+    }
+    const std::vector<double> d_series(motion_series.begin(), motion_series.begin() + size_t{K} * 9 * n);
+    const std::vector<double> b_series(motion_series.begin() + size_t{K} * 9 * n, motion_series.end());
+    const QuantisedArray qd = quantise_rows(d_series, K * 9, n, log2n, cfg.affine_bits);
+    const QuantisedArray qb = quantise_rows(b_series, K * 3, n, log2n, cfg.affine_bits);
+    std::vector<int32_t> motion_levels(qd.levels);
+    motion_levels.insert(motion_levels.end(), qb.levels.begin(), qb.levels.end());
+
+    // The decoder's motion (closed loop).
+    std::vector<ClusterMotion> motion(size_t{n} * K);
+    int64_t samples[profile::kMaxDctLength];
+    for (uint32_t r = 0; r < K * 12; ++r) {
+      const uint32_t param = r / K, k = r % K;
+      const bool is_b = param >= 9;
+      reconstruct_row(basis, &motion_levels[size_t{r} * len], n, is_b ? qb.step : qd.step, is_b ? kMaxAbsB : kMaxAbsD,
+                      samples);
+      for (uint32_t t = 0; t < n; ++t) (is_b ? motion[size_t{t} * K + k].b[param - 9] : motion[size_t{t} * K + k].d[param]) = samples[t];
+    }
+
+    // Predictions (Q24) and residual targets (Q8) per vertex, axis and frame.
+    std::vector<int64_t> pred(size_t{V} * 3 * n);
+    std::vector<double> residual_series(size_t{V} * 3 * n);
+    for (uint32_t v = 0; v < V; ++v) {
+      const int32_t xv[3] = {x0[v][0], x0[v][1], x0[v][2]};
+      const uint32_t count = static_cast<uint32_t>(vclusters[v].size());
+      const int32_t* centres[1 + profile::kMaxClusterNeighbours];
+      const ClusterMotion* motions[1 + profile::kMaxClusterNeighbours];
+      for (uint32_t j = 0; j < count; ++j) centres[j] = sk.centres[vclusters[v][j]].data();
+      for (uint32_t t = 0; t < n; ++t) {
+        for (uint32_t j = 0; j < count; ++j) motions[j] = &motion[size_t{t} * K + vclusters[v][j]];
+        int64_t p[3];
+        skinned_predict_q24(xv, centres, motions, vweights[v].data(), count, cfg.weight_bits, p);
+        for (int a = 0; a < 3; ++a) {
+          pred[(size_t{v} * 3 + a) * n + t] = p[a];
+          residual_series[(size_t{v} * 3 + a) * n + t] = target[first + t][v][a] * 256.0 - double(p[a]) / 65536.0;
+        }
+      }
+    }
+    // One step for the three axes; rows in coded order v * 3 + axis.
+    const QuantisedArray qr = quantise_rows(residual_series, V * 3, n, log2n, cfg.quant_bits);
+    for (uint32_t v = 0; v < V; ++v) {
+      for (int a = 0; a < 3; ++a) {
+        const size_t row = size_t{v} * 3 + a;
+        reconstruct_row(basis, &qr.levels[row * len], n, qr.step, kMaxAbsResidualQ8, samples);
+        for (uint32_t t = 0; t < n; ++t)
+          recon_coded[first + t][v][a] =
+              static_cast<uint16_t>(reconstruct_coordinate(pred[row * n + t], samples[t], cfg.grid_bits));
+      }
+    }
+
+    // Delta prediction plans and level coding per array: motion, then x, y, z.
+    const std::vector<RowPlan> motion_plan = plan_rows_sad(motion_levels, K * 12, log2n, cfg.f_shift, cfg.max_p);
+    std::vector<RowPlan> axis_plan[3];
+    for (int a = 0; a < 3; ++a) {
+      std::vector<int32_t> axis_levels(size_t{V} * len);
+      for (uint32_t v = 0; v < V; ++v)
+        std::copy_n(&qr.levels[(size_t{v} * 3 + a) * len], len, &axis_levels[size_t{v} * len]);
+      axis_plan[a] = plan_rows_sad(axis_levels, V, log2n, cfg.f_shift, cfg.max_p);
+    }
+    const LevelCoding coding[4] = {choose_level_coding(motion_plan, log2n), choose_level_coding(axis_plan[0], log2n),
+                                   choose_level_coding(axis_plan[1], log2n), choose_level_coding(axis_plan[2], log2n)};
+
+    std::vector<uint8_t> payload;
+    CabacWriter w(payload);
+    encode_fl(w, BinContexts::bypass(), n - 1, 6);
+    encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(log2n), 3);
+    encode_fl(w, BinContexts::bypass(), qd.step, 24);
+    encode_fl(w, BinContexts::bypass(), qb.step, 24);
+    encode_fl(w, BinContexts::bypass(), qr.step, 24);
+    for (const LevelCoding& c : coding) write_level_coding(w, c);
+    DctContexts motion_ctx, residual_ctx;
+    motion_ctx.init();
+    residual_ctx.init();
+    DctRowWriter motion_writer(log2n, cfg.f_shift);
+    const uint64_t bits_before_motion = w.bits_written();
+    for (const RowPlan& r : motion_plan) motion_writer.write(w, motion_ctx, coding[0], r);
+    const uint64_t bits_after_motion = w.bits_written();
+    DctRowWriter axis_writer[3] = {{log2n, cfg.f_shift}, {log2n, cfg.f_shift}, {log2n, cfg.f_shift}};
+    for (uint32_t v = 0; v < V; ++v)
+      for (int a = 0; a < 3; ++a) axis_writer[a].write(w, residual_ctx, coding[1 + a], axis_plan[a][v]);
+    const uint64_t bits_after_residual = w.bits_written();
+    w.encode_terminate(1);
+    res.stats.motion_bits += bits_after_motion - bits_before_motion;
+    res.stats.residual_bits += bits_after_residual - bits_after_motion;
+    bins.regular += w.bin_counts().regular;
+    bins.bypass += w.bin_counts().bypass;
+    write_section(payload, res.stream);
+    res.stats.segment_bytes += 4 + payload.size();
+  }
+  progress(1.0, "done");
+  res.stats.regular_bins = bins.regular;
+  res.stats.bypass_bins = bins.bypass;
+
+  res.reconstruction.assign(F + 1, std::vector<std::array<uint16_t, 3>>(V));
+  for (uint32_t f = 0; f <= F; ++f)
+    for (uint32_t c = 0; c < V; ++c) res.reconstruction[f][order[c]] = recon_coded[f][c];
+  return res;
+}
+
+}  // namespace famc

@@ -1,0 +1,56 @@
+// The famc software encoder: an animated mesh in, a famc stream (docs/bitstream.md) out, with the
+// encoder's own reconstruction computed by the decoder's fixed-point code (closed loop).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/stream_format.h"
+#include "io/mesh.h"
+
+namespace famc {
+
+struct EncoderConfig {
+  int quant_bits = 8;          // Q, 4..16: residual levels use Q bits (step = max |coefficient| / (2^Q - 1))
+  int affine_bits = 12;        // the same for the affine motion parameters, 4..16
+  uint32_t clusters = 0;       // K, 1..64; 0: chosen by the encoder (segmentation.h, choose_cluster_count)
+  uint32_t max_auto_clusters = 32;
+  uint32_t segment_frames = 64;  // P frames per segment, 1..64
+  int grid_bits = 16;          // G, 4..16
+  int weight_bits = 8;         // Qw
+  int f_shift = 2;             // b
+  uint32_t max_p = 16;         // delta prediction search range, 0..32
+  bool reorder_vertices = false;  // code vertices in breadth-first order over the mesh (carried in the stream)
+  // Called with the fraction done (0..1) and a stage name, for a progress display.
+  std::function<void(double, const char*)> progress;
+};
+
+// Positions on the grid, frames[f][v], in the user's vertex order; frame 0 is the I mesh.
+using GridFrames = std::vector<std::vector<std::array<uint16_t, 3>>>;
+
+struct EncodeStats {
+  uint64_t header_bytes = 0, imesh_bytes = 0, skinning_bytes = 0, segment_bytes = 0;
+  uint64_t motion_bits = 0, residual_bits = 0;  // inside the segments
+  uint32_t clusters = 0, eta_vertices = 0;
+  uint64_t regular_bins = 0, bypass_bins = 0;
+};
+
+struct EncodeResult {
+  std::vector<uint8_t> stream;
+  StreamHeader header;
+  GridFrames reconstruction;  // what every conforming decoder outputs
+  GridFrames input_on_grid;   // the input quantised to the grid
+  EncodeStats stats;
+};
+
+// Throws std::invalid_argument for a configuration outside the profile or a mesh the stream cannot
+// hold (no frames, more than 2^20 vertices, non-finite coordinates), with a message saying which.
+EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& config);
+
+// The grid-to-float mapping the stream header carries: bbox_min[a] + q * grid_step, in float32.
+std::array<double, 3> grid_to_float(const StreamHeader& h, const std::array<uint16_t, 3>& q);
+
+}  // namespace famc

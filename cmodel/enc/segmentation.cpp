@@ -1,0 +1,663 @@
+#include "enc/segmentation.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace famc {
+
+VertexAdjacency::VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles) {
+  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  edges.reserve(triangles.size() * 6);
+  for (const Triangle& t : triangles) {
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t a = t[static_cast<size_t>(i)];
+      const uint32_t b = t[static_cast<size_t>((i + 1) % 3)];
+      assert(a < vertex_count && b < vertex_count);
+      if (a == b) continue;
+      edges.emplace_back(a, b);
+      edges.emplace_back(b, a);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  offsets_.assign(static_cast<size_t>(vertex_count) + 1, 0);
+  neighbours_.reserve(edges.size());
+  for (const auto& [a, b] : edges) {
+    ++offsets_[a + 1];
+    neighbours_.push_back(b);
+  }
+  for (size_t v = 0; v < vertex_count; ++v) offsets_[v + 1] += offsets_[v];
+}
+
+namespace {
+
+constexpr size_t kAffineCoefficients = 12;  // [A | b] row-major, as Affine::parameters()
+
+// Vertex trajectories in vertex-major order (all frames of a vertex are contiguous, which is the
+// access pattern of both the refit and the error evaluation), relative to the rest-pose centroid so
+// that the moments do not suffer from cancellation when the mesh lies far from the origin.
+class Trajectories {
+ public:
+  explicit Trajectories(const FrameSequence& frames)
+      : vertices_(static_cast<uint32_t>(frames[0].size())),
+        frames_(static_cast<uint32_t>(frames.size())) {
+    for (const Point3& p : frames[0]) origin_ += Eigen::Vector3d(p[0], p[1], p[2]);
+    if (vertices_ > 0) origin_ /= static_cast<double>(vertices_);
+    positions_.resize(static_cast<size_t>(vertices_) * frames_ * 3);
+    for (uint32_t f = 0; f < frames_; ++f) {
+      assert(frames[f].size() == vertices_);
+      for (uint32_t v = 0; v < vertices_; ++v) {
+        double* p = &positions_[(static_cast<size_t>(v) * frames_ + f) * 3];
+        for (size_t c = 0; c < 3; ++c) p[c] = frames[f][v][c] - origin_[static_cast<Eigen::Index>(c)];
+      }
+    }
+  }
+
+  uint32_t vertices() const { return vertices_; }
+  uint32_t frames() const { return frames_; }
+  const Eigen::Vector3d& origin() const { return origin_; }
+  // The 3 * frames() coordinates of vertex v, frame by frame; the first three are the rest position.
+  const double* trajectory(uint32_t v) const {
+    return &positions_[static_cast<size_t>(v) * frames_ * 3];
+  }
+  Eigen::Vector3d rest(uint32_t v) const { return Eigen::Vector3d(trajectory(v)); }
+
+ private:
+  uint32_t vertices_;
+  uint32_t frames_;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  std::vector<double> positions_;
+};
+
+// Per-cluster, per-frame affines (in the centred coordinates of Trajectories), flat:
+// coefficients[(k * frames + f) * 12 + i].
+struct ClusterMotion {
+  uint32_t frames = 0;
+  std::vector<double> coefficients;
+
+  const double* at(uint32_t k, uint32_t f) const {
+    return &coefficients[(static_cast<size_t>(k) * frames + f) * kAffineCoefficients];
+  }
+};
+
+std::vector<RestMoments> vertex_rest_moments(const Trajectories& traj) {
+  std::vector<RestMoments> moments(traj.vertices(), RestMoments::Zero());
+  for (uint32_t v = 0; v < traj.vertices(); ++v) accumulate_rest_moments(moments[v], traj.rest(v));
+  return moments;
+}
+
+// Fits the affines of `clusters` clusters, the vertices members[i] belonging to cluster
+// member_labels[i], and returns the total squared error of the fit, evaluated from the moments: for
+// one cluster and frame with P = [A | b]^T (4x3),
+//   sum_v |P^T x~_v - y_v|^2 = tr(P^T M P) - 2 tr(P^T N) + sum_v |y_v|^2.
+// The total only scales the coherence term, so its cancellation error does not matter.
+double fit_motion(const Trajectories& traj, const std::vector<RestMoments>& vertex_moments,
+                  const std::vector<uint32_t>& members, const std::vector<uint32_t>& member_labels,
+                  uint32_t clusters, double ridge, ClusterMotion& motion) {
+  const uint32_t nf = traj.frames();
+  std::vector<RestMoments> rest(clusters, RestMoments::Zero());
+  std::vector<CrossMoments> cross(static_cast<size_t>(clusters) * nf, CrossMoments::Zero());
+  std::vector<double> target_energy(clusters, 0.0);
+  for (size_t i = 0; i < members.size(); ++i) {
+    const uint32_t v = members[i];
+    const uint32_t k = member_labels[i];
+    rest[k] += vertex_moments[v];
+    const double* t = traj.trajectory(v);
+    const Eigen::Vector4d h(t[0], t[1], t[2], 1.0);
+    CrossMoments* c = &cross[static_cast<size_t>(k) * nf];
+    double energy = 0;
+    for (uint32_t f = 0; f < nf; ++f) {
+      const Eigen::Map<const Eigen::Vector3d> y(t + 3 * f);
+      c[f].noalias() += h * y.transpose();
+      energy += y.squaredNorm();
+    }
+    target_energy[k] += energy;
+  }
+  motion.frames = nf;
+  motion.coefficients.resize(static_cast<size_t>(clusters) * nf * kAffineCoefficients);
+  double total = 0;
+  for (uint32_t k = 0; k < clusters; ++k) {
+    const AffineSolver solver(rest[k], ridge);
+    double error = target_energy[k];
+    for (uint32_t f = 0; f < nf; ++f) {
+      const CrossMoments& n = cross[static_cast<size_t>(k) * nf + f];
+      const Affine a = solver.solve(n);
+      Eigen::Matrix<double, 4, 3> p;
+      p.topRows<3>() = a.A.transpose();
+      p.row(3) = a.b.transpose();
+      error += (p.transpose() * rest[k] * p).trace() - 2.0 * (p.transpose() * n).trace();
+      const std::array<double, 12> q = a.parameters();
+      std::copy(q.begin(), q.end(), &motion.coefficients[(static_cast<size_t>(k) * nf + f) * kAffineCoefficients]);
+    }
+    total += std::max(error, 0.0);
+  }
+  return total;
+}
+
+// Trajectory error of vertex v under the affines of cluster k. The summation stops early once the
+// partial sum exceeds `bound` (the result is then some value > bound): callers that only compare
+// against a bound skip most of the work for clearly worse candidates.
+double vertex_error(const Trajectories& traj, const ClusterMotion& motion, uint32_t v, uint32_t k,
+                    double bound = std::numeric_limits<double>::infinity()) {
+  const double* t = traj.trajectory(v);
+  const double x = t[0], y = t[1], z = t[2];
+  const double* a = motion.at(k, 0);
+  double error = 0;
+  for (uint32_t f = 0; f < traj.frames(); ++f, a += kAffineCoefficients) {
+    const double* p = t + 3 * f;
+    const double dx = a[0] * x + a[1] * y + a[2] * z + a[3] - p[0];
+    const double dy = a[4] * x + a[5] * y + a[6] * z + a[7] - p[1];
+    const double dz = a[8] * x + a[9] * y + a[10] * z + a[11] - p[2];
+    error += dx * dx + dy * dy + dz * dz;
+    if (error > bound) break;
+  }
+  return error;
+}
+
+// Two-means clustering of the rows of `features` (rows x dim, row-major), seeded by the farthest
+// pair heuristic: the row of largest norm, then the row farthest from it. Returns per-row labels
+// 0/1, or nothing when all rows coincide.
+std::vector<uint32_t> two_means(const std::vector<double>& features, size_t dim, uint32_t iterations) {
+  const size_t rows = features.size() / dim;
+  const auto row = [&](size_t i) { return &features[i * dim]; };
+  const auto distance = [&](const double* a, const double* b) {
+    double d = 0;
+    for (size_t j = 0; j < dim; ++j) d += (a[j] - b[j]) * (a[j] - b[j]);
+    return d;
+  };
+  const std::vector<double> zero(dim, 0.0);
+  size_t first = 0, second = 0;
+  double best = -1;
+  for (size_t i = 0; i < rows; ++i) {
+    const double d = distance(row(i), zero.data());
+    if (d > best) best = d, first = i;
+  }
+  best = 0;
+  for (size_t i = 0; i < rows; ++i) {
+    const double d = distance(row(i), row(first));
+    if (d > best) best = d, second = i;
+  }
+  if (!(best > 0)) return {};
+  std::vector<double> centres(row(first), row(first) + dim);
+  centres.insert(centres.end(), row(second), row(second) + dim);
+  std::vector<uint32_t> labels(rows, 0);
+  for (uint32_t it = 0; it <= iterations; ++it) {
+    bool changed = false;
+    std::array<size_t, 2> counts{};
+    for (size_t i = 0; i < rows; ++i) {
+      const uint32_t l = distance(row(i), &centres[dim]) < distance(row(i), centres.data()) ? 1 : 0;
+      changed |= l != labels[i];
+      labels[i] = l;
+      ++counts[l];
+    }
+    if ((it > 0 && !changed) || it == iterations) break;
+    std::fill(centres.begin(), centres.end(), 0.0);
+    for (size_t i = 0; i < rows; ++i) {
+      for (size_t j = 0; j < dim; ++j) centres[labels[i] * dim + j] += row(i)[j] / static_cast<double>(counts[labels[i]]);
+    }
+  }
+  return labels;
+}
+
+// What all stages of the segmentation of one sequence share.
+struct Problem {
+  Problem(const FrameSequence& frames, const std::vector<Triangle>& mesh, const SegmentationOptions& o)
+      : traj(frames),
+        adjacency(traj.vertices(), mesh),
+        triangles(mesh),
+        options(o),
+        vertex_moments(vertex_rest_moments(traj)),
+        all_vertices(traj.vertices()) {
+    std::iota(all_vertices.begin(), all_vertices.end(), 0u);
+  }
+
+  const Trajectories traj;
+  const VertexAdjacency adjacency;
+  const std::vector<Triangle>& triangles;
+  const SegmentationOptions& options;
+  const std::vector<RestMoments> vertex_moments;  // per-vertex homogeneous outer products
+  std::vector<uint32_t> all_vertices;             // 0..V-1
+};
+
+// State of the split-and-refine minimisation (see the header). Copyable, so that alternative
+// splits can be tried on copies.
+class Segmenter {
+ public:
+  explicit Segmenter(const Problem& problem)
+      : p_(&problem), labels_(problem.traj.vertices(), 0), counts_{problem.traj.vertices()} {}
+
+  uint32_t clusters() const { return static_cast<uint32_t>(counts_.size()); }
+  const std::vector<uint32_t>& labels() const { return labels_; }
+  // Refit/sweep iterations performed so far, including those of rejected split trials.
+  uint32_t iterations() const { return iterations_; }
+
+  // Alternates refits and coherent reassignment sweeps until no vertex moves or max_iterations is
+  // reached; a cluster that becomes empty is refilled by splitting the worst one (at most once per
+  // cluster and call, so the loop terminates). Returns the number of iterations.
+  void refine() {
+    uint32_t refills_left = clusters();
+    for (uint32_t it = 0; it < p_->options.max_iterations; ++it) {
+      ++iterations_;
+      const double total = fit_motion(p_->traj, p_->vertex_moments, p_->all_vertices, labels_, clusters(), p_->options.ridge, motion_);
+      // Boundary moves can cut a cluster in two; the pieces are reattached right away.
+      const uint32_t changes = sweep(p_->options.smoothness * total / p_->traj.vertices()) + make_clusters_connected();
+      bool refilled = false;
+      for (uint32_t k = 0; k < clusters() && refills_left > 0; ++k) {
+        if (counts_[k] != 0) continue;
+        --refills_left;
+        refilled |= split_worst_into(k);
+      }
+      if (changes == 0 && !refilled) break;
+    }
+  }
+
+  // Adds one cluster: each of the `split_candidates` worst-predicted clusters is split and the
+  // result refined, and the trial with the lowest error is kept. A split and refinement is a
+  // greedy step that may settle in a poor local minimum; a second candidate usually avoids it.
+  // Returns false when no cluster can be split.
+  bool add_cluster() {
+    const std::vector<double> error = cluster_errors();
+    uint32_t spent = 0;
+    std::vector<Segmenter> trials;
+    for (uint32_t k : worst_first(error)) {
+      if (trials.size() == p_->options.split_candidates) break;
+      if (counts_[k] < 2) continue;
+      Segmenter trial(*this);
+      trial.counts_.push_back(0);
+      if (!trial.split(k, clusters())) continue;
+      trial.refine();
+      spent += trial.iterations_ - iterations_;
+      trials.push_back(std::move(trial));
+    }
+    if (trials.empty()) return false;
+    size_t best = 0;
+    double best_error = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < trials.size(); ++i) {
+      const double e = trials[i].total_error();
+      if (e < best_error) best_error = e, best = i;
+    }
+    const uint32_t iterations = iterations_ + spent;
+    *this = std::move(trials[best]);
+    iterations_ = iterations;
+    return true;
+  }
+
+  // Exact total error of the current partition under freshly fitted affines.
+  double total_error() {
+    const std::vector<double> error = cluster_errors();
+    return std::accumulate(error.begin(), error.end(), 0.0);
+  }
+
+ private:
+  void move(uint32_t v, uint32_t k) {
+    --counts_[labels_[v]];
+    ++counts_[k];
+    labels_[v] = k;
+  }
+
+  // One in-order sweep of iterated conditional modes (see the header). Ties keep the current
+  // cluster, so a sweep never increases the energy and the iteration settles.
+  uint32_t sweep(double beta) {
+    uint32_t changes = 0;
+    std::vector<std::pair<uint32_t, uint32_t>> candidates;  // (cluster, neighbours in it)
+    for (uint32_t v = 0; v < p_->traj.vertices(); ++v) {
+      const uint32_t own = labels_[v];
+      const VertexAdjacency::Range ring = p_->adjacency.neighbours(v);
+      candidates.clear();
+      uint32_t own_neighbours = 0;
+      for (uint32_t u : ring) {
+        const uint32_t k = labels_[u];
+        if (k == own) {
+          ++own_neighbours;
+          continue;
+        }
+        auto it = std::find_if(candidates.begin(), candidates.end(),
+                               [k](const auto& c) { return c.first == k; });
+        if (it == candidates.end()) {
+          candidates.emplace_back(k, 1);
+        } else {
+          ++it->second;
+        }
+      }
+      if (candidates.empty()) continue;  // interior vertex: nothing to decide
+      uint32_t best = own;
+      double best_cost = vertex_error(p_->traj, motion_, v, own) + beta * (ring.size() - own_neighbours);
+      for (const auto& [k, n] : candidates) {
+        const double penalty = beta * (ring.size() - n);
+        if (penalty >= best_cost) continue;
+        const double cost = vertex_error(p_->traj, motion_, v, k, best_cost - penalty) + penalty;
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = k;
+        }
+      }
+      if (best != own) {
+        move(v, best);
+        ++changes;
+      }
+    }
+    return changes;
+  }
+
+  // Refits motion_ to the current labels and returns the exact error of every cluster.
+  std::vector<double> cluster_errors() {
+    fit_motion(p_->traj, p_->vertex_moments, p_->all_vertices, labels_, clusters(), p_->options.ridge, motion_);
+    std::vector<double> error(clusters(), 0.0);
+    for (uint32_t v = 0; v < p_->traj.vertices(); ++v) error[labels_[v]] += vertex_error(p_->traj, motion_, v, labels_[v]);
+    return error;
+  }
+
+  // Cluster ids by decreasing error (ties: lower id first).
+  static std::vector<uint32_t> worst_first(const std::vector<double>& error) {
+    std::vector<uint32_t> order(error.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return error[a] > error[b]; });
+    return order;
+  }
+
+  // Splits the cluster with the largest error (the next one if it cannot be split) so that part of
+  // it becomes cluster `target`, which must be empty. Returns whether a split happened.
+  bool split_worst_into(uint32_t target) {
+    const std::vector<double> error = cluster_errors();
+    for (uint32_t k : worst_first(error)) {
+      if (counts_[k] >= 2 && split(k, target)) return true;
+    }
+    return false;
+  }
+
+  // Splits cluster `source` in two, the second part going to cluster `target`, following the
+  // motion: the member worst predicted by the source affines seeds a small region (its nearest
+  // members along the mesh) with its own local affines, the member worst predicted by those seeds a
+  // second region, every member goes to the better of the two local models, and a few two-cluster
+  // Lloyd iterations sharpen the result. Local models are not biased by the compromise the single
+  // source affine makes between the sub-motions. When the source error is at rounding-noise level
+  // (the motion is already exact), the split is made by rest position instead, which keeps both
+  // parts compact. Precondition: motion_ fits the current labels.
+  bool split(uint32_t source, uint32_t target) {
+    const Trajectories& traj = p_->traj;
+    std::vector<uint32_t> members;
+    for (uint32_t v = 0; v < traj.vertices(); ++v) {
+      if (labels_[v] == source) members.push_back(v);
+    }
+    const size_t n = members.size();
+    std::vector<double> error(n), rest(3 * n);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < n; ++i) {
+      error[i] = vertex_error(traj, motion_, members[i], source);
+      std::copy_n(traj.trajectory(members[i]), 3, &rest[3 * i]);
+      mean += traj.rest(members[i]);
+    }
+    mean /= static_cast<double>(n);
+    double spread = 0;
+    for (uint32_t v : members) spread += (traj.rest(v) - mean).squaredNorm();
+    // Exactly fitted motion leaves rounding noise, far below 1e-10 of the cluster size per frame.
+    const double worst = *std::max_element(error.begin(), error.end());
+    const bool by_motion = worst > 1e-20 * traj.frames() * spread / static_cast<double>(n);
+    std::vector<uint32_t> part =
+        by_motion ? split_by_local_motion(members, error) : two_means(rest, 3, p_->options.split_iterations);
+    const auto splits = [](const std::vector<uint32_t>& labels) {
+      const size_t second = static_cast<size_t>(std::count(labels.begin(), labels.end(), 1u));
+      return second != 0 && second != labels.size();
+    };
+    if (!splits(part)) return false;
+    if (by_motion) {
+      ClusterMotion pair;
+      for (uint32_t it = 0; it < p_->options.split_iterations; ++it) {
+        fit_motion(traj, p_->vertex_moments, members, part, 2, p_->options.ridge, pair);
+        std::vector<uint32_t> next(n);
+        for (size_t i = 0; i < n; ++i) {
+          const double e0 = vertex_error(traj, pair, members[i], 0);
+          next[i] = vertex_error(traj, pair, members[i], 1, e0) < e0 ? 1 : 0;
+        }
+        if (next == part || !splits(next)) break;
+        part = std::move(next);
+      }
+    }
+    for (size_t i = 0; i < n; ++i) {
+      if (part[i] != part[0]) move(members[i], target);
+    }
+    make_clusters_connected();
+    return true;
+  }
+
+  // Two local motion models for split(): labels 0/1 of `members` (error: their source errors).
+  std::vector<uint32_t> split_by_local_motion(const std::vector<uint32_t>& members,
+                                              const std::vector<double>& error) const {
+    constexpr uint32_t kOutside = std::numeric_limits<uint32_t>::max();
+    std::vector<uint32_t> index(p_->traj.vertices(), kOutside);  // member index of each vertex
+    for (size_t i = 0; i < members.size(); ++i) index[members[i]] = static_cast<uint32_t>(i);
+    // Affines of the members nearest to members[seed] (breadth first on the mesh). A region is at
+    // most a quarter of the cluster, so that it stays local also in a small cluster.
+    const size_t region_size = std::clamp<size_t>(members.size() / 4, 1, p_->options.split_region);
+    const auto local_model = [&](size_t seed) {
+      std::vector<uint32_t> region{members[seed]};
+      std::vector<bool> taken(members.size(), false);
+      taken[seed] = true;
+      for (size_t head = 0; head < region.size() && region.size() < region_size; ++head) {
+        for (uint32_t u : p_->adjacency.neighbours(region[head])) {
+          const uint32_t j = index[u];
+          if (j == kOutside || taken[j] || region.size() >= region_size) continue;
+          taken[j] = true;
+          region.push_back(u);
+        }
+      }
+      ClusterMotion model;
+      fit_motion(p_->traj, p_->vertex_moments, region, std::vector<uint32_t>(region.size(), 0), 1,
+                 p_->options.ridge, model);
+      return model;
+    };
+    const auto argmax = [](const std::vector<double>& values) {
+      return static_cast<size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+    };
+    const ClusterMotion first = local_model(argmax(error));
+    std::vector<double> first_error(members.size());
+    for (size_t i = 0; i < members.size(); ++i) first_error[i] = vertex_error(p_->traj, first, members[i], 0);
+    const ClusterMotion second = local_model(argmax(first_error));
+    std::vector<uint32_t> part(members.size());
+    for (size_t i = 0; i < members.size(); ++i) {
+      part[i] = vertex_error(p_->traj, second, members[i], 0, first_error[i]) < first_error[i] ? 1 : 0;
+    }
+    return part;
+  }
+
+  // A split part may consist of distant regions that merely move alike, and boundary moves can cut
+  // a cluster in two; the coherent sweep cannot repair either (it only moves boundaries). So every
+  // cluster keeps its largest connected piece, and each other piece joins the adjacent cluster it
+  // shares the most mesh edges with (a piece without any, e.g. a separate mesh component, stays).
+  // Returns the number of vertices moved.
+  uint32_t make_clusters_connected() {
+    const uint32_t vertex_count = p_->traj.vertices();
+    std::vector<uint32_t> piece_of(vertex_count, std::numeric_limits<uint32_t>::max());
+    std::vector<std::vector<uint32_t>> pieces;
+    std::vector<uint32_t> largest(clusters(), std::numeric_limits<uint32_t>::max());
+    for (uint32_t start = 0; start < vertex_count; ++start) {
+      if (piece_of[start] != std::numeric_limits<uint32_t>::max()) continue;
+      const uint32_t id = static_cast<uint32_t>(pieces.size());
+      std::vector<uint32_t> piece{start};
+      piece_of[start] = id;
+      for (size_t head = 0; head < piece.size(); ++head) {
+        for (uint32_t u : p_->adjacency.neighbours(piece[head])) {
+          if (piece_of[u] == std::numeric_limits<uint32_t>::max() && labels_[u] == labels_[start]) {
+            piece_of[u] = id;
+            piece.push_back(u);
+          }
+        }
+      }
+      uint32_t& best = largest[labels_[start]];
+      if (best == std::numeric_limits<uint32_t>::max() || piece.size() > pieces[best].size()) best = id;
+      pieces.push_back(std::move(piece));
+    }
+    std::vector<uint32_t> shared(clusters(), 0);
+    uint32_t moved = 0;
+    for (uint32_t id = 0; id < pieces.size(); ++id) {
+      const uint32_t own = labels_[pieces[id][0]];
+      if (largest[own] == id) continue;
+      std::fill(shared.begin(), shared.end(), 0u);
+      for (uint32_t v : pieces[id]) {
+        for (uint32_t u : p_->adjacency.neighbours(v)) {
+          if (labels_[u] != own) ++shared[labels_[u]];
+        }
+      }
+      const uint32_t to = static_cast<uint32_t>(std::max_element(shared.begin(), shared.end()) - shared.begin());
+      if (shared[to] == 0) continue;
+      for (uint32_t v : pieces[id]) move(v, to);
+      moved += static_cast<uint32_t>(pieces[id].size());
+    }
+    return moved;
+  }
+
+  const Problem* p_;
+  std::vector<uint32_t> labels_;
+  std::vector<uint32_t> counts_;
+  ClusterMotion motion_;  // affines fitted to some recent state of labels_
+  uint32_t iterations_ = 0;
+};
+
+// Drops unused ids and renumbers the rest in order of first appearance; returns the new count.
+uint32_t renumber_by_first_appearance(std::vector<uint32_t>& labels, uint32_t clusters) {
+  constexpr uint32_t kUnset = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> map(clusters, kUnset);
+  uint32_t next = 0;
+  for (uint32_t& k : labels) {
+    if (map[k] == kUnset) map[k] = next++;
+    k = map[k];
+  }
+  return next;
+}
+
+// Converts centred-coordinate affines to affines of the original coordinates:
+// A (x - o) + b' + o = A x + (b' + o - A o).
+std::vector<std::vector<Affine>> to_affines(const ClusterMotion& motion, uint32_t clusters,
+                                            const Eigen::Vector3d& origin) {
+  std::vector<std::vector<Affine>> affines(clusters, std::vector<Affine>(motion.frames));
+  for (uint32_t k = 0; k < clusters; ++k) {
+    for (uint32_t f = 0; f < motion.frames; ++f) {
+      std::array<double, 12> p;
+      std::copy_n(motion.at(k, f), kAffineCoefficients, p.begin());
+      Affine& a = affines[k][f];
+      a = Affine::from_parameters(p);
+      a.b += origin - a.A * origin;
+    }
+  }
+  return affines;
+}
+
+// The final partition: renumbered, with refitted affines, its exact error and its adjacency.
+Segmentation finish(const Problem& problem, const Segmenter& segmenter) {
+  const Trajectories& traj = problem.traj;
+  Segmentation seg;
+  seg.iterations = segmenter.iterations();
+  seg.cluster_of_vertex = segmenter.labels();
+  seg.cluster_count = renumber_by_first_appearance(seg.cluster_of_vertex, segmenter.clusters());
+  ClusterMotion motion;
+  fit_motion(traj, problem.vertex_moments, problem.all_vertices, seg.cluster_of_vertex, seg.cluster_count,
+             problem.options.ridge, motion);
+  for (uint32_t v = 0; v < traj.vertices(); ++v) seg.error += vertex_error(traj, motion, v, seg.cluster_of_vertex[v]);
+  seg.affines = to_affines(motion, seg.cluster_count, traj.origin());
+  seg.adjacency = cluster_adjacency(seg.cluster_of_vertex, seg.cluster_count, problem.triangles);
+  return seg;
+}
+
+}  // namespace
+
+Segmentation segment_motion(const FrameSequence& frames, const std::vector<Triangle>& triangles,
+                            uint32_t cluster_count, const SegmentationOptions& options) {
+  assert(!frames.empty() && cluster_count >= 1);
+  if (frames[0].empty()) return {};
+  const Problem problem(frames, triangles, options);
+  Segmenter segmenter(problem);
+  segmenter.refine();
+  while (segmenter.clusters() < cluster_count && segmenter.add_cluster()) {
+  }
+  return finish(problem, segmenter);
+}
+
+std::vector<std::vector<Affine>> fit_cluster_affines(const FrameSequence& frames,
+                                                     const std::vector<uint32_t>& cluster_of_vertex,
+                                                     uint32_t cluster_count, double ridge) {
+  assert(!frames.empty() && cluster_of_vertex.size() == frames[0].size());
+  const Trajectories traj(frames);
+  ClusterMotion motion;
+  std::vector<uint32_t> all(traj.vertices());
+  std::iota(all.begin(), all.end(), 0u);
+  fit_motion(traj, vertex_rest_moments(traj), all, cluster_of_vertex, cluster_count, ridge, motion);
+  return to_affines(motion, cluster_count, traj.origin());
+}
+
+double affine_prediction_error(const FrameSequence& frames,
+                               const std::vector<uint32_t>& cluster_of_vertex,
+                               const std::vector<std::vector<Affine>>& affines) {
+  double error = 0;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    for (size_t v = 0; v < cluster_of_vertex.size(); ++v) {
+      const Point3& r = frames[0][v];
+      const Point3& t = frames[f][v];
+      const Eigen::Vector3d p = affines[cluster_of_vertex[v]][f].apply(Eigen::Vector3d(r[0], r[1], r[2]));
+      error += (p - Eigen::Vector3d(t[0], t[1], t[2])).squaredNorm();
+    }
+  }
+  return error;
+}
+
+std::vector<std::vector<uint32_t>> cluster_adjacency(const std::vector<uint32_t>& cluster_of_vertex,
+                                                     uint32_t cluster_count,
+                                                     const std::vector<Triangle>& triangles) {
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  for (const Triangle& t : triangles) {
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t a = cluster_of_vertex[t[static_cast<size_t>(i)]];
+      const uint32_t b = cluster_of_vertex[t[static_cast<size_t>((i + 1) % 3)]];
+      if (a == b) continue;
+      pairs.emplace_back(a, b);
+      pairs.emplace_back(b, a);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<std::vector<uint32_t>> adjacency(cluster_count);
+  for (const auto& [a, b] : pairs) {
+    assert(a < cluster_count && b < cluster_count);
+    adjacency[a].push_back(b);
+  }
+  return adjacency;
+}
+
+ClusterCountChoice choose_cluster_count(const FrameSequence& frames,
+                                        const std::vector<Triangle>& triangles,
+                                        const ClusterCountOptions& options) {
+  assert(options.max_clusters >= 1);
+  // 1, 2, 3, 4, 6, 8, 12, ...: powers of two and their 3/2 multiples, cut at max_clusters.
+  std::vector<uint32_t> counts{1};
+  for (uint32_t p = 2; p <= options.max_clusters; p *= 2) {
+    counts.push_back(p);
+    if (p + p / 2 <= options.max_clusters) counts.push_back(p + p / 2);
+    if (p > options.max_clusters / 2) break;
+  }
+  if (counts.back() != options.max_clusters) counts.push_back(options.max_clusters);
+
+  // segment_motion(K) is the state of the split-and-refine sequence after K - 1 splits, so one run
+  // visits every candidate count, and the chosen segmentation equals segment_motion(chosen K).
+  ClusterCountChoice choice;
+  if (frames[0].empty()) return choice;
+  const Problem problem(frames, triangles, options.segmentation);
+  Segmenter segmenter(problem);
+  segmenter.refine();
+  for (uint32_t k : counts) {
+    bool exhausted = false;
+    while (segmenter.clusters() < k && !exhausted) exhausted = !segmenter.add_cluster();
+    Segmentation seg = finish(problem, segmenter);
+    choice.trials.emplace_back(k, seg.error);
+    if (choice.trials.size() > 1) {
+      const double previous = choice.segmentation.error;
+      if (!(previous > 0) || previous - seg.error < options.min_relative_gain * previous) break;
+    }
+    choice.segmentation = std::move(seg);
+    if (exhausted) break;
+  }
+  return choice;
+}
+
+}  // namespace famc

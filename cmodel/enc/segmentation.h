@@ -1,0 +1,139 @@
+// Motion-based segmentation (FAMC step 1, encoder only, double precision).
+//
+// Partitions the vertices of an animated mesh into K clusters whose motion from the rest pose
+// (frame 0, the I mesh) to every frame is well described by one affine map per cluster and frame.
+//
+// Algorithm: split and refine (a bisecting Lloyd scheme with a spatial-coherence term).
+//  1. Start with one cluster holding every vertex.
+//  2. Refine: alternate, until no vertex changes cluster or `max_iterations` is reached,
+//     a. a refit of the per-frame affines of every cluster by regularised least squares
+//        (affine_fit.h), from per-vertex homogeneous outer products precomputed once, so that a
+//        refit costs O(V F);
+//     b. one in-order sweep of iterated conditional modes on the energy
+//          E(v, k) + beta * #{1-ring neighbours of v not in cluster k},
+//        where E(v, k) = sum_f |A_k(f) x0_v + b_k(f) - x_f,v|^2 is the trajectory error of vertex v
+//        under cluster k's affines and beta = smoothness * (mean per-vertex error of the current fit):
+//        the coherence term is scale free and vanishes when the motion is fitted exactly. A vertex
+//        may only move to the cluster of one of its 1-ring neighbours, so clusters grow and shrink
+//        along their boundaries and never scatter into islands;
+//     c. a cluster left empty is refilled by splitting the worst cluster (step 3).
+//  3. Split: the cluster with the largest error is cut in two by two-means clustering of its
+//     vertices' residual trajectories under its affines (at up to `feature_frames` evenly spaced
+//     frames, seeded by the farthest-pair heuristic), sharpened by a few two-cluster affine Lloyd
+//     iterations. The residuals separate exactly the sub-motions the single affine could not follow.
+//     Then refine again (step 2), until K clusters exist or no cluster can be split.
+//  4. Renumber the clusters 0..K'-1 in order of first appearance by increasing vertex index (long
+//     runs of small symbols for the (symbol, run) coding of the partition) and refit the affines.
+// Splitting the worst cluster avoids the poor local minima of a random k-way initialisation (the
+// error decreases steadily with K), needs no random numbers, and makes segment_motion(K) the
+// prefix of segment_motion(K + 1), which choose_cluster_count exploits. Everything is
+// single-threaded and uses no unordered containers, so the result is a pure function of the input
+// and the options.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "enc/affine_fit.h"
+
+namespace famc {
+
+using Triangle = std::array<uint32_t, 3>;
+// frames[f][v]: position of vertex v in frame f; frames[0] is the rest pose (I mesh).
+using FrameSequence = std::vector<std::vector<Point3>>;
+
+// Vertex 1-ring adjacency of a triangle mesh (compressed rows).
+class VertexAdjacency {
+ public:
+  struct Range {
+    const uint32_t* first;
+    const uint32_t* last;
+    const uint32_t* begin() const { return first; }
+    const uint32_t* end() const { return last; }
+    uint32_t size() const { return static_cast<uint32_t>(last - first); }
+  };
+
+  // Precondition: every triangle index is < vertex_count. Degenerate triangles contribute only the
+  // edges between distinct corners.
+  VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles);
+
+  uint32_t vertex_count() const { return static_cast<uint32_t>(offsets_.size() - 1); }
+  // The distinct neighbours of v (v excluded), in increasing order. Precondition: v < vertex_count().
+  Range neighbours(uint32_t v) const {
+    return {neighbours_.data() + offsets_[v], neighbours_.data() + offsets_[v + 1]};
+  }
+
+ private:
+  std::vector<uint32_t> offsets_;
+  std::vector<uint32_t> neighbours_;
+};
+
+struct SegmentationOptions {
+  uint32_t max_iterations = 50;  // cap on refit/sweep iterations per refinement
+  double smoothness = 0.5;       // weight of the spatial-coherence term, relative to the mean error
+  double ridge = kDefaultAffineRidge;  // relative ridge of the affine fits
+  uint32_t split_region = 32;     // vertices of the regions that seed a split (>= 1)
+  uint32_t split_iterations = 8;  // cap on the two-cluster Lloyd iterations of a split
+  uint32_t split_candidates = 2;  // clusters tried (worst first) when adding a cluster (>= 1)
+};
+
+struct Segmentation {
+  uint32_t cluster_count = 0;                 // K' <= requested K
+  std::vector<uint32_t> cluster_of_vertex;    // size V, ids 0..K'-1, first appearances increasing
+  std::vector<std::vector<Affine>> affines;   // affines[k][f] maps the rest pose to frame f (all f)
+  std::vector<std::vector<uint32_t>> adjacency;  // adjacency[k]: adjacent clusters, increasing
+  double error = 0;       // sum over frames and vertices of |A_k(v)(f) x0_v + b_k(v)(f) - x_f,v|^2
+  uint32_t iterations = 0;  // refit/sweep iterations performed in total
+};
+
+// Segments the vertices into at most `cluster_count` clusters (see the file comment).
+// Preconditions: frames is non-empty, every frame has the same vertex count V as frames[0], every
+// triangle index is < V, cluster_count >= 1. When cluster_count > V, at most V clusters are formed.
+Segmentation segment_motion(const FrameSequence& frames, const std::vector<Triangle>& triangles,
+                            uint32_t cluster_count, const SegmentationOptions& options = {});
+
+// Regularised least-squares affines of every cluster for every frame: result[k][f].
+// Preconditions: as segment_motion; every id in cluster_of_vertex is < cluster_count. An empty
+// cluster gets identity affines.
+std::vector<std::vector<Affine>> fit_cluster_affines(const FrameSequence& frames,
+                                                     const std::vector<uint32_t>& cluster_of_vertex,
+                                                     uint32_t cluster_count,
+                                                     double ridge = kDefaultAffineRidge);
+
+// Sum over frames and vertices of the squared error of the hard-assignment affine prediction.
+// Preconditions: affines[k] has frames.size() entries for every cluster id k used.
+double affine_prediction_error(const FrameSequence& frames,
+                               const std::vector<uint32_t>& cluster_of_vertex,
+                               const std::vector<std::vector<Affine>>& affines);
+
+// Clusters k != l are adjacent when a mesh edge joins a vertex of k and a vertex of l.
+// Returns result[k], the clusters adjacent to k in increasing order (a symmetric relation).
+std::vector<std::vector<uint32_t>> cluster_adjacency(const std::vector<uint32_t>& cluster_of_vertex,
+                                                     uint32_t cluster_count,
+                                                     const std::vector<Triangle>& triangles);
+
+struct ClusterCountOptions {
+  uint32_t max_clusters = 64;       // upper bound on K (the profile maximum is 64)
+  double min_relative_gain = 0.1;   // stop once one step reduces the error by less than this
+  SegmentationOptions segmentation;
+};
+
+struct ClusterCountChoice {
+  Segmentation segmentation;                    // the segmentation of the chosen count
+  std::vector<std::pair<uint32_t, double>> trials;  // (requested K, resulting error), in trial order
+};
+
+// Chooses the cluster count when the user does not set it. Rule: segment with K = 1, 2, 3, 4, 6, 8,
+// 12, 16, 24, 32, 48, 64, ... (each step grows K by a factor 4/3 or 3/2; the list is cut at
+// max_clusters, which is itself tried last if it is not in the list) and stop at the first step whose
+// relative error reduction (E_prev - E) / E_prev is below min_relative_gain, keeping the previous
+// count; a zero error also stops. Since each extra cluster costs 12 affine parameters per frame, a
+// step that hardly improves the prediction is not worth its side information.
+// Preconditions: as segment_motion; max_clusters >= 1.
+ClusterCountChoice choose_cluster_count(const FrameSequence& frames,
+                                        const std::vector<Triangle>& triangles,
+                                        const ClusterCountOptions& options = {});
+
+}  // namespace famc

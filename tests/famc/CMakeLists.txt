@@ -1,0 +1,31 @@
+# Codec tests: the encoder against the golden decoder on synthetic and real sequences, frozen streams,
+# and stream robustness (label robustness: also run under ASan/UBSan by scripts/test).
+famc_unpack_sequence(chicken chicken_dir)
+famc_unpack_sequence(cow cow_dir)
+famc_unpack_sequence(dance dance_dir)
+famc_unpack_sequence(horse-gallop gallop_dir)
+famc_unpack_sequence(horse-collapse collapse_dir)
+
+famc_add_test(test_codec
+  SOURCES test_codec_synthetic.cpp
+  LIBS famc_enc famc_dec
+  LABELS codec)
+
+# The folders of frame files inside the archives (empty when absent: the tests then skip).
+set(real_defs "")
+foreach(pair "CHICKEN;chicken_dir;chickenCrossing" "COW;cow_dir;pcow" "DANCE;dance_dir;pdance"
+             "GALLOP;gallop_dir;horse-gallop" "COLLAPSE;collapse_dir;horse-collapse")
+  list(GET pair 0 macro)
+  list(GET pair 1 var)
+  list(GET pair 2 sub)
+  if(${var})
+    list(APPEND real_defs "FAMC_${macro}_FRAMES=\"${${var}}/${sub}\"")
+  else()
+    list(APPEND real_defs "FAMC_${macro}_FRAMES=\"\"")
+  endif()
+endforeach()
+famc_add_test(test_codec_real
+  SOURCES test_codec_real.cpp
+  LIBS famc_enc famc_dec famc_io
+  LABELS codec)
+target_compile_definitions(test_codec_real PRIVATE ${real_defs})

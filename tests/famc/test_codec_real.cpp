@@ -1,0 +1,152 @@
+// The codec on the real sequences of ../shared/data: the golden decoder's output equals the
+// encoder's reconstruction exactly; the error falls as Q grows; skinning with K > 1 beats K = 1 at
+// matched error. Each test skips when its sequence is absent.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "famc/codec_util.h"
+#include "io/mesh_io.h"
+#include "io/metrics.h"
+
+namespace famc {
+namespace {
+
+const std::map<std::string, std::string>& sequence_folders() {
+  static const std::map<std::string, std::string> m = {
+      {"chicken", FAMC_CHICKEN_FRAMES}, {"cow", FAMC_COW_FRAMES},           {"dance", FAMC_DANCE_FRAMES},
+      {"horse-gallop", FAMC_GALLOP_FRAMES}, {"horse-collapse", FAMC_COLLAPSE_FRAMES}};
+  return m;
+}
+
+// Reads a sequence once per process (the tests share them).
+const AnimatedMesh* sequence(const std::string& name) {
+  static std::map<std::string, AnimatedMesh> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return &it->second;
+  const std::string& dir = sequence_folders().at(name);
+  if (dir.empty()) return nullptr;
+  return &cache.emplace(name, read_animation(dir)).first->second;
+}
+
+AnimatedMesh to_float(const AnimatedMesh& like, const EncodeResult& r) {
+  AnimatedMesh out = like;
+  for (size_t f = 0; f < out.frames.size(); ++f)
+    for (uint32_t v = 0; v < out.num_vertices; ++v) {
+      const auto p = grid_to_float(r.header, r.reconstruction[f][v]);
+      out.frames[f][v] = {p[0], p[1], p[2]};
+    }
+  return out;
+}
+
+struct Point {
+  double bpvf, rmse, kg;
+};
+
+Point measure(const AnimatedMesh& m, const EncodeResult& r) {
+  const AnimatedMesh d = to_float(m, r);
+  const uint32_t F = static_cast<uint32_t>(m.frames.size() - 1);
+  // Rate of the P frames: the segments' bytes (motion and residuals with their section headers).
+  return {bits_per_vertex_per_frame(8 * r.stats.segment_bytes, m.num_vertices, F), rmse(m, d), kg_error_percent(m, d)};
+}
+
+class RealSequence : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RealSequence, DecoderOutputEqualsEncoderReconstructionAtQ8AndQ12) {
+  const AnimatedMesh* m = sequence(GetParam());
+  if (!m) GTEST_SKIP() << GetParam() << " is not in ../shared/data";
+  for (int q : {8, 12}) {
+    EncoderConfig cfg;
+    cfg.quant_bits = q;
+    cfg.clusters = 16;
+    const auto t0 = std::chrono::steady_clock::now();
+    const EncodeResult r = encode_animation(*m, cfg);
+    const double enc_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    test::GridCollector g;
+    const auto t1 = std::chrono::steady_clock::now();
+    const Status st = test::decode_grid(r.stream, g);
+    const double dec_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    ASSERT_TRUE(st.ok()) << st.message;
+    const std::string diff = test::first_difference(r.reconstruction, g.frames);
+    ASSERT_TRUE(diff.empty()) << GetParam() << " Q" << q << ": " << diff;
+    const Point p = measure(*m, r);
+    std::printf("[ result   ] %s Q%d K%u: %.3f bpvf (P frames), %.3f bpvf (whole stream), KG %.4f %%, RMSE %.4g, "
+                "encode %.2f s, decode %.3f s\n",
+                GetParam().c_str(), q, r.stats.clusters, p.bpvf,
+                bits_per_vertex_per_frame(8 * r.stream.size(), m->num_vertices, static_cast<uint32_t>(m->frames.size())),
+                p.kg, p.rmse, enc_s, dec_s);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, RealSequence,
+                         ::testing::Values("chicken", "cow", "dance", "horse-gallop", "horse-collapse"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+TEST(RealSequenceRate, ErrorFallsAsQuantisationBitsGrow) {
+  for (const char* name : {"cow", "horse-gallop"}) {
+    const AnimatedMesh* m = sequence(name);
+    if (!m) GTEST_SKIP() << name << " is not in ../shared/data";
+    double last = INFINITY;
+    for (int q : {4, 8, 12}) {
+      EncoderConfig cfg;
+      cfg.quant_bits = q;
+      cfg.clusters = 8;
+      const Point p = measure(*m, encode_animation(*m, cfg));
+      std::printf("[ result   ] %s Q%d: RMSE %.5g, %.3f bpvf\n", name, q, p.rmse, p.bpvf);
+      EXPECT_LT(p.rmse, last) << name << " Q" << q;
+      last = p.rmse;
+    }
+  }
+}
+
+// Rate at a given RMSE on a curve of (bpvf, rmse) points, by linear interpolation of log(bpvf)
+// against log(rmse); NaN outside the curve.
+double rate_at(const std::vector<Point>& curve, double rmse_target) {
+  for (size_t i = 0; i + 1 < curve.size(); ++i) {
+    const Point &a = curve[i], &b = curve[i + 1];
+    const double lo = std::min(a.rmse, b.rmse), hi = std::max(a.rmse, b.rmse);
+    if (rmse_target < lo || rmse_target > hi) continue;
+    const double t = (std::log(rmse_target) - std::log(a.rmse)) / (std::log(b.rmse) - std::log(a.rmse));
+    return std::exp(std::log(a.bpvf) + t * (std::log(b.bpvf) - std::log(a.bpvf)));
+  }
+  return NAN;
+}
+
+TEST(RealSequenceRate, SkinningWithSeveralClustersBeatsOneClusterAtMatchedError) {
+  // chicken: the first 129 frames (two full segments), to keep the suite fast; horse-gallop: whole.
+  for (const char* name : {"chicken", "horse-gallop"}) {
+    const AnimatedMesh* full = sequence(name);
+    if (!full) GTEST_SKIP() << name << " is not in ../shared/data";
+    AnimatedMesh m = *full;
+    if (m.frames.size() > 129) m.frames.resize(129);
+    std::vector<Point> one, many;
+    for (int q : {6, 8, 10, 12}) {
+      EncoderConfig cfg;
+      cfg.quant_bits = q;
+      cfg.clusters = 1;
+      one.push_back(measure(m, encode_animation(m, cfg)));
+      cfg.clusters = 16;
+      many.push_back(measure(m, encode_animation(m, cfg)));
+    }
+    int compared = 0;
+    for (const Point& p : many) {
+      const double r1 = rate_at(one, p.rmse);
+      if (std::isnan(r1)) continue;
+      std::printf("[ result   ] %s at RMSE %.4g: K=16 %.3f bpvf, K=1 %.3f bpvf (%.1f %% fewer bits)\n", name, p.rmse,
+                  p.bpvf, r1, 100 * (1 - p.bpvf / r1));
+      EXPECT_LT(p.bpvf, r1) << name << " at RMSE " << p.rmse;
+      ++compared;
+    }
+    EXPECT_GE(compared, 2) << name << ": the two curves overlap in too few points to compare";
+  }
+}
+
+}  // namespace
+}  // namespace famc
