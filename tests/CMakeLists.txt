@@ -29,8 +29,35 @@ function(famc_unpack_sequence name outvar)
   set(${outvar} "${dest}" PARENT_SCOPE)
 endfunction()
 
+# famc_unpack_excerpt(OUTVAR): unpack the bundled excerpt data/chicken-excerpt (33 frames of chicken)
+# into the build tree, again whenever the archive changes; OUTVAR is its frame folder.
+function(famc_unpack_excerpt outvar)
+  set(archive "${PROJECT_SOURCE_DIR}/data/chicken-excerpt/chicken_1-33.tar.xz")
+  set(dest "${CMAKE_BINARY_DIR}/data/chicken-excerpt")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${archive}")
+  if("${archive}" IS_NEWER_THAN "${dest}/.unpacked")
+    file(REMOVE_RECURSE "${dest}")
+    file(MAKE_DIRECTORY "${dest}")
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xJf "${archive}" WORKING_DIRECTORY "${dest}" RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "famc: could not unpack ${archive}")
+    endif()
+    file(TOUCH "${dest}/.unpacked")
+  endif()
+  set(${outvar} "${dest}/chicken" PARENT_SCOPE)
+endfunction()
+
 foreach(dir cabac io enc codec famc)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The decoder is fixed point only: the flags famc_common and famc_dec are built with must reject a
+# floating-point operation (the test passes when the probe fails to compile).
+if(FAMC_NO_FLOAT_FLAGS)
+  add_test(NAME decoder_flags_reject_floating_point
+           COMMAND ${CMAKE_CXX_COMPILER} ${FAMC_NO_FLOAT_FLAGS} -O2 -c ${CMAKE_CURRENT_SOURCE_DIR}/no_float_probe.cpp
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/no_float_probe.o)
+  set_tests_properties(decoder_flags_reject_floating_point PROPERTIES WILL_FAIL TRUE LABELS codec)
+endif()

@@ -115,12 +115,8 @@ uint32_t decode_egk(CabacDecoder& dec, unsigned k) {
   }
   uint64_t suffix = 0;
   while (k--) suffix = (suffix << 1) | static_cast<uint64_t>(dec.decode_bypass());
-  const uint64_t value = base + suffix;
-  if (value > UINT32_MAX) {
-    dec.fail(StatusCode::corrupt, "Exp-Golomb value exceeds 32 bits");
-    return 0;
-  }
-  return static_cast<uint32_t>(value);
+  // base = 2^k - 2^k0 and suffix < 2^k with k <= 31 here: the value is below 2^32.
+  return static_cast<uint32_t>(base + suffix);
 }
 
 uint64_t cost_egk(uint32_t value, unsigned k) {
@@ -166,7 +162,7 @@ void encode_bitplanes(BinEncoder& enc, BinContexts ctxs, const uint32_t* values,
 void decode_bitplanes(CabacDecoder& dec, BinContexts ctxs, uint32_t* values, size_t n,
                       unsigned nplanes) {
   for (size_t i = 0; i < n; ++i) values[i] = 0;
-  for (unsigned plane = nplanes; plane-- > 0;) {
+  for (unsigned plane = nplanes; plane-- > 0 && dec.ok();) {  // stop early once the data ran out
     const unsigned bin_idx = nplanes - 1 - plane;
     for (size_t i = 0; i < n; ++i)
       values[i] |= static_cast<uint32_t>(decode_bin(dec, ctxs.at(bin_idx))) << plane;

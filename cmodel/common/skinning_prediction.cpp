@@ -18,7 +18,7 @@ void cluster_predict_q24(const int32_t x0[3], const int32_t centre[3], const Clu
 void skinned_predict_q24(const int32_t x0[3], const int32_t* const* centres,
                          const ClusterMotion* const* motions, const uint32_t* weights, uint32_t count,
                          int weight_bits, int64_t p[3]) {
-  int64_t acc[3] = {0, 0, 0};  // weights sum to 2^Qw <= 2^12 and |q| < 2^47: |acc| < 2^57
+  int64_t acc[3] = {0, 0, 0};  // weights sum to 2^Qw <= 2^12 and |q| < 2^45: |acc| < 2^57
   for (uint32_t j = 0; j < count; ++j) {
     if (weights[j] == 0) continue;
     int64_t q[3];

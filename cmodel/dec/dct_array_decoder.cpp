@@ -67,7 +67,7 @@ void DctArrayDecoder::parse_coefficients(CabacDecoder& dec, DctContexts& ctx, Dc
   for (uint32_t i = num_sig; i-- > 0;) {  // levels in reverse scan order, as in H.264
     const int64_t abs_minus1 = decode_uegk(dec, prefix, level_params);
     if (abs_minus1 >= 2 * profile::kMaxAbsLevel) {
-      dec.fail(StatusCode::corrupt, "coefficient residual magnitude out of range");
+      dec.fail(StatusCode::profile_violation, "coefficient residual magnitude out of range");
       return;
     }
     const int32_t mag = static_cast<int32_t>(abs_minus1 + 1);
@@ -89,7 +89,7 @@ void DctArrayDecoder::decode_row(CabacDecoder& dec, DctContexts& ctx, int32_t* l
     int32_t v = dec.ok() ? s.residual[k] : 0;
     if (ref && k < s.f) v += ref[k];
     if (v > profile::kMaxAbsLevel || v < -profile::kMaxAbsLevel) {
-      dec.fail(StatusCode::corrupt, "quantised level exceeds 17 bits after delta prediction");
+      dec.fail(StatusCode::profile_violation, "quantised level exceeds 17 bits after delta prediction");
       v = 0;
     }
     row[k] = v;

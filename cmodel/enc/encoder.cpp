@@ -181,6 +181,7 @@ StreamSkinning build_stream_skinning(const Segmentation& seg, const std::vector<
 }
 
 void write_section(const std::vector<uint8_t>& payload, std::vector<uint8_t>& stream) {
+  require(payload.size() <= UINT32_MAX, "a section exceeds 4 GiB: use shorter segments");
   write_u32le(static_cast<uint32_t>(payload.size()), stream);
   stream.insert(stream.end(), payload.begin(), payload.end());
 }

@@ -14,7 +14,7 @@
 namespace famc {
 
 struct EncoderConfig {
-  int quant_bits = 8;          // Q, 4..16: residual levels use Q bits (step = max |coefficient| / (2^Q - 1))
+  int quant_bits = 8;          // Q, 4..16: residual levels use Q bits (step = ceil(max |coefficient| / (2^Q - 1)))
   int affine_bits = 12;        // the same for the affine motion parameters, 4..16
   uint32_t clusters = 0;       // K, 1..64; 0: chosen by the encoder (segmentation.h, choose_cluster_count)
   uint32_t max_auto_clusters = 32;

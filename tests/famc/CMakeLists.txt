@@ -6,7 +6,7 @@ famc_unpack_sequence(dance dance_dir)
 famc_unpack_sequence(horse-gallop gallop_dir)
 famc_unpack_sequence(horse-collapse collapse_dir)
 
-famc_add_test(test_codec
+famc_add_test(test_codec_synthetic
   SOURCES test_codec_synthetic.cpp
   LIBS famc_enc famc_dec
   LABELS codec)
@@ -29,3 +29,16 @@ famc_add_test(test_codec_real
   LIBS famc_enc famc_dec famc_io
   LABELS codec)
 target_compile_definitions(test_codec_real PRIVATE ${real_defs})
+
+famc_add_test(test_stream_robustness
+  SOURCES test_stream_robustness.cpp
+  LIBS famc_enc famc_dec
+  LABELS robustness)
+
+famc_unpack_excerpt(excerpt_frames)
+famc_add_test(test_frozen
+  SOURCES test_frozen.cpp
+  LIBS famc_enc famc_dec famc_io
+  LABELS codec)
+target_compile_definitions(test_frozen PRIVATE FAMC_FROZEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/frozen"
+                                               FAMC_EXCERPT_FRAMES="${excerpt_frames}")

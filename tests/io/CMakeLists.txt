@@ -3,24 +3,7 @@
 famc_unpack_sequence(cow cow_dir)
 famc_unpack_sequence(chicken chicken_dir)
 
-# The bundled excerpt is unpacked into this build folder, again whenever the archive changes.
-set(excerpt_archive "${PROJECT_SOURCE_DIR}/data/chicken-excerpt/chicken_1-33.tar.xz")
-set(excerpt_dir "${CMAKE_CURRENT_BINARY_DIR}/chicken-excerpt")
-set(excerpt_frames "")
-if(EXISTS "${excerpt_archive}")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${excerpt_archive}")
-  if("${excerpt_archive}" IS_NEWER_THAN "${excerpt_dir}/.unpacked")
-    file(REMOVE_RECURSE "${excerpt_dir}")
-    file(MAKE_DIRECTORY "${excerpt_dir}")
-    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xJf "${excerpt_archive}"
-                    WORKING_DIRECTORY "${excerpt_dir}" RESULT_VARIABLE rc)
-    if(NOT rc EQUAL 0)
-      message(FATAL_ERROR "famc: could not unpack ${excerpt_archive}")
-    endif()
-    file(TOUCH "${excerpt_dir}/.unpacked")
-  endif()
-  set(excerpt_frames "${excerpt_dir}/chicken")
-endif()
+famc_unpack_excerpt(excerpt_frames)
 
 # The folders of frame files inside the archives (empty when absent: the tests then skip).
 set(cow_frames "")
