@@ -7,8 +7,9 @@
 
 namespace famc {
 
-// x has n_in <= 2^log2n samples; they are extended to 2^log2n by repeating the last one (the frames a
-// short segment pads; the decoder does not output them). Writes 2^log2n coefficients.
+// x has 1 <= n_in <= 2^log2n samples; they are extended to 2^log2n by the smoothest continuation (the
+// frames a short segment pads, which the decoder does not output; see dct_forward.cpp).
+// Writes 2^log2n coefficients.
 void forward_dct(const double* x, uint32_t n_in, int log2n, double* coeffs);
 
 }  // namespace famc

@@ -26,11 +26,6 @@ uint32_t float_bits(float f) {
   std::memcpy(&u, &f, 4);
   return u;
 }
-float bits_float(uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, 4);
-  return f;
-}
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
@@ -292,12 +287,6 @@ void write_level_coding(BinEncoder& w, const LevelCoding& c) {
 }
 
 }  // namespace
-
-std::array<double, 3> grid_to_float(const StreamHeader& h, const std::array<uint16_t, 3>& q) {
-  const double step = bits_float(h.grid_step_bits);
-  return {double{bits_float(h.bbox_min_bits[0])} + q[0] * step, double{bits_float(h.bbox_min_bits[1])} + q[1] * step,
-          double{bits_float(h.bbox_min_bits[2])} + q[2] * step};
-}
 
 EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg) {
   validate(mesh, cfg);

@@ -28,9 +28,6 @@ struct EncoderConfig {
   std::function<void(double, const char*)> progress;
 };
 
-// Positions on the grid, frames[f][v], in the user's vertex order; frame 0 is the I mesh.
-using GridFrames = std::vector<std::vector<std::array<uint16_t, 3>>>;
-
 struct EncodeStats {
   uint64_t header_bytes = 0, imesh_bytes = 0, skinning_bytes = 0, segment_bytes = 0;
   uint64_t motion_bits = 0, residual_bits = 0;  // inside the segments
@@ -49,8 +46,5 @@ struct EncodeResult {
 // Throws std::invalid_argument for a configuration outside the profile or a mesh the stream cannot
 // hold (no frames, more than 2^20 vertices, non-finite coordinates), with a message saying which.
 EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& config);
-
-// The grid-to-float mapping the stream header carries: bbox_min[a] + q * grid_step, in float32.
-std::array<double, 3> grid_to_float(const StreamHeader& h, const std::array<uint16_t, 3>& q);
 
 }  // namespace famc

@@ -24,4 +24,7 @@ struct AnimatedMesh {
   std::vector<std::vector<Position>> frames;  // frames[f][v]
 };
 
+// Positions on a codec's integer grid, frames[f][v]; frame 0 is the I mesh.
+using GridFrames = std::vector<std::vector<std::array<uint16_t, 3>>>;
+
 }  // namespace famc

@@ -8,7 +8,8 @@
 #include <cstdio>
 #include <map>
 
-#include "famc/codec_util.h"
+#include "codec/codec.h"
+#include "codec/codec_util.h"
 #include "io/mesh_io.h"
 #include "io/metrics.h"
 
@@ -32,22 +33,12 @@ const AnimatedMesh* sequence(const std::string& name) {
   return &cache.emplace(name, read_animation(dir)).first->second;
 }
 
-AnimatedMesh to_float(const AnimatedMesh& like, const EncodeResult& r) {
-  AnimatedMesh out = like;
-  for (size_t f = 0; f < out.frames.size(); ++f)
-    for (uint32_t v = 0; v < out.num_vertices; ++v) {
-      const auto p = grid_to_float(r.header, r.reconstruction[f][v]);
-      out.frames[f][v] = {p[0], p[1], p[2]};
-    }
-  return out;
-}
-
 struct Point {
   double bpvf, rmse, kg;
 };
 
 Point measure(const AnimatedMesh& m, const EncodeResult& r) {
-  const AnimatedMesh d = to_float(m, r);
+  const AnimatedMesh d = grid_frames_to_mesh(r.header, r.reconstruction, m.triangles);
   const uint32_t F = static_cast<uint32_t>(m.frames.size() - 1);
   // Rate of the P frames: the segments' bytes (motion and residuals with their section headers).
   return {bits_per_vertex_per_frame(8 * r.stats.segment_bytes, m.num_vertices, F), rmse(m, d), kg_error_percent(m, d)};

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "famc/codec_util.h"
-#include "famc/synthetic.h"
+#include "codec/codec_util.h"
+#include "codec/synthetic.h"
 #include "test_seed.h"
 
 namespace famc {

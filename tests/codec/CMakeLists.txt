@@ -1,5 +1,13 @@
-# Codec tests: the encoder against the golden decoder on synthetic and real sequences, frozen streams,
-# and stream robustness (label robustness: also run under ASan/UBSan by scripts/test).
+# test_cli: runs the built famc tool on a small synthetic animation (every subcommand, the exit codes,
+# no output left behind on error). test_codec: the codec library against the encoder.
+famc_add_test(test_cli SOURCES test_cli.cpp LIBS famc_io LABELS codec)
+target_compile_definitions(test_cli PRIVATE FAMC_CLI="$<TARGET_FILE:famc>")
+add_dependencies(test_cli famc)
+
+famc_add_test(test_codec SOURCES test_codec.cpp LIBS famc_codec famc_enc LABELS codec)
+
+# The encoder against the golden decoder on synthetic and real sequences, frozen streams, and stream
+# robustness (label robustness: also run under ASan/UBSan by scripts/test).
 famc_unpack_sequence(chicken chicken_dir)
 famc_unpack_sequence(cow cow_dir)
 famc_unpack_sequence(dance dance_dir)
@@ -26,7 +34,7 @@ foreach(pair "CHICKEN;chicken_dir;chickenCrossing" "COW;cow_dir;pcow" "DANCE;dan
 endforeach()
 famc_add_test(test_codec_real
   SOURCES test_codec_real.cpp
-  LIBS famc_enc famc_dec famc_io
+  LIBS famc_enc famc_codec
   LABELS codec)
 target_compile_definitions(test_codec_real PRIVATE ${real_defs})
 

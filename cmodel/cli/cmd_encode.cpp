@@ -1,0 +1,170 @@
+// `famc encode`: reads an animation, encodes it, writes the stream and reports its rate and the
+// reconstruction's distortion. With --check, decodes the written file with the golden decoder and
+// requires its output to equal the encoder's reconstruction bit for bit.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "codec/codec.h"
+#include "commands.h"
+#include "common/byte_source.h"
+#include "enc/encoder.h"
+#include "errors.h"
+#include "io/mesh_io.h"
+#include "io/metrics.h"
+#include "progress.h"
+#include "report.h"
+#include "stream_file.h"
+
+namespace famc::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct EncodeOptions {
+  std::string input, output, pc2;
+  EncoderConfig config;
+  bool check = false;
+};
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Grid positions as plain numbers, so that the metrics measure in grid steps.
+AnimatedMesh grid_units(const GridFrames& grid) {
+  AnimatedMesh mesh;
+  mesh.num_vertices = static_cast<uint32_t>(grid[0].size());
+  mesh.frames.resize(grid.size());
+  for (size_t f = 0; f < grid.size(); ++f)
+    for (const auto& q : grid[f])
+      mesh.frames[f].push_back({static_cast<double>(q[0]), static_cast<double>(q[1]), static_cast<double>(q[2])});
+  return mesh;
+}
+
+void print_rate(const StreamInfo& info) {
+  const uint32_t V = info.header.num_vertices, F = info.header.num_p_frames;
+  const uint64_t stream_bits = 8 * info.total_bytes;
+  std::printf("rate      %.4f bits per vertex per frame = %llu stream bits / (%u vertices * %u frames, "
+              "I mesh included)\n",
+              bits_per_vertex_per_frame(stream_bits, V, F + 1), static_cast<unsigned long long>(stream_bits), V, F + 1);
+  if (F == 0) {
+    std::printf("          no P frames\n");
+    return;
+  }
+  uint64_t segment_bits = 0;
+  for (uint32_t bytes : info.segment_bytes) segment_bits += 8 * (4 + uint64_t{bytes});
+  std::printf("          %.4f bits per vertex per frame = %llu segment bits (with their byte counts) / "
+              "(%u vertices * %u P frames)\n",
+              bits_per_vertex_per_frame(segment_bits, V, F), static_cast<unsigned long long>(segment_bits), V, F);
+}
+
+void print_summary(const EncodeOptions& o, const AnimatedMesh& mesh, const EncodeResult& r, const StreamInfo& info) {
+  const StreamHeader& h = r.header;
+  std::printf("input     %s: %u vertices, %zu triangles, %zu frames (I mesh + %u P frames)\n", o.input.c_str(),
+              mesh.num_vertices, mesh.triangles.size(), mesh.frames.size(), h.num_p_frames);
+  std::printf("coding    Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, max p %u, "
+              "%s\n",
+              o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
+              o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, o.config.max_p,
+              o.config.reorder_vertices ? "vertices reordered breadth first" : "vertices in input order");
+  std::printf("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
+  print_stream_parts(info);
+  std::printf("  in the segments: motion %llu bits, residuals %llu bits\n",
+              static_cast<unsigned long long>(r.stats.motion_bits),
+              static_cast<unsigned long long>(r.stats.residual_bits));
+  print_rate(info);
+  const AnimatedMesh decoded = grid_frames_to_mesh(h, r.reconstruction, mesh.triangles);
+  print_distortion("error     input units: ", mesh, decoded);
+  print_distortion("          grid units:  ", grid_units(r.input_on_grid), grid_units(r.reconstruction));
+}
+
+// Decodes the file just written and compares it with what the encoder reconstructed.
+int check_stream(const std::string& path, const EncodeResult& r, const AnimatedMesh& mesh) {
+  const DecodedAnimation decoded = decode_stream_file(path);
+  if (decoded.grid.size() != r.reconstruction.size()) {
+    std::printf("C model decoder: MISMATCH: %zu frames decoded, the encoder reconstructed %zu\n",
+                decoded.grid.size(), r.reconstruction.size());
+    return kExitCheckFailed;
+  }
+  for (size_t f = 0; f < decoded.grid.size(); ++f) {
+    for (size_t v = 0; v < decoded.grid[f].size(); ++v) {
+      const auto& d = decoded.grid[f][v];
+      const auto& e = r.reconstruction[f][v];
+      if (d != e) {
+        std::printf("C model decoder: MISMATCH at frame %zu, vertex %zu: decoded (%u %u %u), encoder (%u %u %u)\n", f,
+                    v, unsigned{d[0]}, unsigned{d[1]}, unsigned{d[2]}, unsigned{e[0]}, unsigned{e[1]}, unsigned{e[2]});
+        return kExitCheckFailed;
+      }
+    }
+  }
+  if (decoded.mesh.triangles != mesh.triangles) {
+    std::printf("C model decoder: MISMATCH: the decoded triangle list differs from the input's\n");
+    return kExitCheckFailed;
+  }
+  std::printf("C model decoder: bit-exact with the encoder's reconstruction (%llu vertex-frames)\n",
+              static_cast<unsigned long long>(uint64_t{r.header.num_vertices} * r.reconstruction.size()));
+  return kExitOk;
+}
+
+int run_encode(EncodeOptions& o) {
+  const Clock::time_point read_start = Clock::now();
+  const AnimatedMesh mesh = read_animation(o.input, o.pc2);
+  const double read_seconds = seconds_since(read_start);
+
+  ProgressBar bar;
+  o.config.progress = [&bar](double fraction, const char* stage) { bar.update(fraction, stage); };
+  const Clock::time_point encode_start = Clock::now();
+  const EncodeResult r = encode_animation(mesh, o.config);
+  const double encode_seconds = seconds_since(encode_start);
+  bar.finish();
+
+  // Parsing the stream's own byte counts makes the report say what `famc info` will say.
+  StreamInfo info;
+  MemoryByteSource src(r.stream.data(), r.stream.size());
+  const Status st = read_stream_info(src, info);
+  if (!st.ok()) throw StreamError(st);
+  write_stream_file(o.output, r.stream);
+
+  print_summary(o, mesh, r, info);
+  std::printf("time      read %.2f s, encode %.2f s\n", read_seconds, encode_seconds);
+  return o.check ? check_stream(o.output, r, mesh) : kExitOk;
+}
+
+}  // namespace
+
+void add_encode_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<EncodeOptions>();
+  CLI::App* cmd = app.add_subcommand("encode", "Encode an animated mesh into a famc stream");
+  cmd->add_option("input", o->input, "Folder of OBJ or OFF frames, or a base OBJ/OFF mesh (with --pc2)")
+      ->required();
+  cmd->add_option("-o,--output", o->output, "Stream file to write (replaced only when encoding succeeds)")
+      ->required();
+  cmd->add_option("--pc2", o->pc2, "PC2 point cache holding all the frames; the input mesh gives the triangles");
+  cmd->add_option("--bits", o->config.quant_bits, "Q: quantisation bits of the residuals")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 16));
+  cmd->add_option("--affine-bits", o->config.affine_bits, "Quantisation bits of the affine motion parameters")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 16));
+  cmd->add_option("--clusters", o->config.clusters, "K: motion clusters; 0 lets the encoder choose")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, profile::kMaxClusters));
+  cmd->add_option("--segment", o->config.segment_frames, "P frames per temporal segment")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, profile::kMaxSegmentFrames));
+  cmd->add_option("--grid-bits", o->config.grid_bits, "G: bits per coordinate of the quantisation grid")
+      ->capture_default_str()
+      ->check(CLI::Range(profile::kMinGridBits, profile::kMaxGridBits));
+  cmd->add_option("--max-p", o->config.max_p, "Delta prediction search range")
+      ->capture_default_str()
+      ->check(CLI::Range(0u, profile::kMaxDeltaOffset));
+  cmd->add_flag("--reorder", o->config.reorder_vertices, "Code the vertices in breadth-first order over the mesh");
+  cmd->add_flag("--check", o->check,
+                "Decode the written stream with the C model decoder; exit 1 unless it equals the encoder's "
+                "reconstruction bit for bit (the stream is kept, for inspection)");
+  cmd->callback([o, &exit_code] { exit_code = run_command([&] { return run_encode(*o); }); });
+}
+
+}  // namespace famc::cli
