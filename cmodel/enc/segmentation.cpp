@@ -89,52 +89,78 @@ std::vector<RestMoments> vertex_rest_moments(const Trajectories& traj) {
   return moments;
 }
 
-// Fits the affines of `clusters` clusters, the vertices members[i] belonging to cluster
-// member_labels[i], and returns the total squared error of the fit, evaluated from the moments: for
-// one cluster and frame with P = [A | b]^T (4x3),
-//   sum_v |P^T x~_v - y_v|^2 = tr(P^T M P) - 2 tr(P^T N) + sum_v |y_v|^2.
-// The total only scales the coherence term, so its cancellation error does not matter.
-double fit_motion(const Trajectories& traj, const std::vector<RestMoments>& vertex_moments,
-                  const std::vector<uint32_t>& members, const std::vector<uint32_t>& member_labels,
-                  uint32_t clusters, double ridge, ClusterMotion& motion) {
-  const uint32_t nf = traj.frames();
-  std::vector<RestMoments> rest(clusters, RestMoments::Zero());
-  std::vector<CrossMoments> cross(static_cast<size_t>(clusters) * nf, CrossMoments::Zero());
-  std::vector<double> target_energy(clusters, 0.0);
-  for (size_t i = 0; i < members.size(); ++i) {
-    const uint32_t v = members[i];
-    const uint32_t k = member_labels[i];
-    rest[k] += vertex_moments[v];
+// Least-squares moments of the vertex sets of several clusters, updatable vertex by vertex: moving
+// a vertex costs O(F) instead of the O(V F) of a refit from scratch.
+class ClusterMoments {
+ public:
+  ClusterMoments(uint32_t frames, uint32_t clusters) : frames_(frames) { resize(clusters); }
+
+  // Adds empty clusters up to `clusters`.
+  void resize(uint32_t clusters) {
+    rest_.resize(clusters, RestMoments::Zero());
+    cross_.resize(static_cast<size_t>(clusters) * frames_, CrossMoments::Zero());
+    energy_.resize(clusters, 0.0);
+  }
+
+  // Adds (sign = 1) or removes (sign = -1) vertex v, whose homogeneous outer product is `outer`, to
+  // or from cluster k.
+  void add(const Trajectories& traj, uint32_t v, const RestMoments& outer, uint32_t k, double sign) {
+    rest_[k] += sign * outer;
     const double* t = traj.trajectory(v);
-    const Eigen::Vector4d h(t[0], t[1], t[2], 1.0);
-    CrossMoments* c = &cross[static_cast<size_t>(k) * nf];
+    const Eigen::Vector4d h = sign * Eigen::Vector4d(t[0], t[1], t[2], 1.0);
+    CrossMoments* c = &cross_[static_cast<size_t>(k) * frames_];
     double energy = 0;
-    for (uint32_t f = 0; f < nf; ++f) {
+    for (uint32_t f = 0; f < frames_; ++f) {
       const Eigen::Map<const Eigen::Vector3d> y(t + 3 * f);
       c[f].noalias() += h * y.transpose();
       energy += y.squaredNorm();
     }
-    target_energy[k] += energy;
+    energy_[k] += sign * energy;
   }
-  motion.frames = nf;
-  motion.coefficients.resize(static_cast<size_t>(clusters) * nf * kAffineCoefficients);
-  double total = 0;
-  for (uint32_t k = 0; k < clusters; ++k) {
-    const AffineSolver solver(rest[k], ridge);
-    double error = target_energy[k];
-    for (uint32_t f = 0; f < nf; ++f) {
-      const CrossMoments& n = cross[static_cast<size_t>(k) * nf + f];
-      const Affine a = solver.solve(n);
-      Eigen::Matrix<double, 4, 3> p;
-      p.topRows<3>() = a.A.transpose();
-      p.row(3) = a.b.transpose();
-      error += (p.transpose() * rest[k] * p).trace() - 2.0 * (p.transpose() * n).trace();
-      const std::array<double, 12> q = a.parameters();
-      std::copy(q.begin(), q.end(), &motion.coefficients[(static_cast<size_t>(k) * nf + f) * kAffineCoefficients]);
+
+  // Solves the affines of every cluster and frame into `motion` and returns the squared error of
+  // each cluster, evaluated from the moments: for one cluster and frame with P = [A | b]^T (4x3),
+  //   sum_v |P^T x~_v - y_v|^2 = tr(P^T M P) - 2 tr(P^T N) + sum_v |y_v|^2.
+  // This cancels down to about eps * sum_v |y_v|^2: accurate enough to compare clusters and trials
+  // and to scale the coherence term, not for reporting near-zero errors.
+  std::vector<double> solve(double ridge, ClusterMotion& motion) const {
+    const uint32_t clusters = static_cast<uint32_t>(rest_.size());
+    motion.frames = frames_;
+    motion.coefficients.resize(static_cast<size_t>(clusters) * frames_ * kAffineCoefficients);
+    std::vector<double> error(clusters);
+    for (uint32_t k = 0; k < clusters; ++k) {
+      const AffineSolver solver(rest_[k], ridge);
+      double e = energy_[k];
+      for (uint32_t f = 0; f < frames_; ++f) {
+        const CrossMoments& n = cross_[static_cast<size_t>(k) * frames_ + f];
+        const Affine a = solver.solve(n);
+        Eigen::Matrix<double, 4, 3> p;
+        p.topRows<3>() = a.A.transpose();
+        p.row(3) = a.b.transpose();
+        e += (p.transpose() * rest_[k] * p).trace() - 2.0 * (p.transpose() * n).trace();
+        const std::array<double, 12> q = a.parameters();
+        std::copy(q.begin(), q.end(), &motion.coefficients[(static_cast<size_t>(k) * frames_ + f) * kAffineCoefficients]);
+      }
+      error[k] = std::max(e, 0.0);
     }
-    total += std::max(error, 0.0);
+    return error;
   }
-  return total;
+
+ private:
+  uint32_t frames_;
+  std::vector<RestMoments> rest_;      // per cluster
+  std::vector<CrossMoments> cross_;    // per cluster and frame
+  std::vector<double> energy_;         // per cluster: sum over frames and vertices of |y|^2
+};
+
+// Fits the affines of `clusters` clusters, the vertices members[i] belonging to cluster
+// member_labels[i].
+void fit_motion(const Trajectories& traj, const std::vector<RestMoments>& outer,
+                const std::vector<uint32_t>& members, const std::vector<uint32_t>& member_labels,
+                uint32_t clusters, double ridge, ClusterMotion& motion) {
+  ClusterMoments moments(traj.frames(), clusters);
+  for (size_t i = 0; i < members.size(); ++i) moments.add(traj, members[i], outer[members[i]], member_labels[i], 1.0);
+  moments.solve(ridge, motion);
 }
 
 // Trajectory error of vertex v under the affines of cluster k. The summation stops early once the
@@ -227,7 +253,12 @@ struct Problem {
 class Segmenter {
  public:
   explicit Segmenter(const Problem& problem)
-      : p_(&problem), labels_(problem.traj.vertices(), 0), counts_{problem.traj.vertices()} {}
+      : p_(&problem),
+        labels_(problem.traj.vertices(), 0),
+        counts_{problem.traj.vertices()},
+        moments_(problem.traj.frames(), 1) {
+    rebuild_moments();
+  }
 
   uint32_t clusters() const { return static_cast<uint32_t>(counts_.size()); }
   const std::vector<uint32_t>& labels() const { return labels_; }
@@ -236,14 +267,15 @@ class Segmenter {
 
   // Alternates refits and coherent reassignment sweeps until no vertex moves or max_iterations is
   // reached; a cluster that becomes empty is refilled by splitting the worst one (at most once per
-  // cluster and call, so the loop terminates). Returns the number of iterations.
+  // cluster and call, so the loop terminates).
   void refine() {
+    rebuild_moments();  // drops the rounding drift of the incremental updates
     uint32_t refills_left = clusters();
     for (uint32_t it = 0; it < p_->options.max_iterations; ++it) {
       ++iterations_;
-      const double total = fit_motion(p_->traj, p_->vertex_moments, p_->all_vertices, labels_, clusters(), p_->options.ridge, motion_);
-      // Boundary moves can cut a cluster in two; the pieces are reattached right away.
-      const uint32_t changes = sweep(p_->options.smoothness * total / p_->traj.vertices()) + make_clusters_connected();
+      const std::vector<double> error = solve();
+      const double total = std::accumulate(error.begin(), error.end(), 0.0);
+      const uint32_t changes = sweep(p_->options.smoothness * total / p_->traj.vertices());
       bool refilled = false;
       for (uint32_t k = 0; k < clusters() && refills_left > 0; ++k) {
         if (counts_[k] != 0) continue;
@@ -254,28 +286,37 @@ class Segmenter {
     }
   }
 
-  // Adds one cluster: each of the `split_candidates` worst-predicted clusters is split and the
-  // result refined, and the trial with the lowest error is kept. A split and refinement is a
-  // greedy step that may settle in a poor local minimum; a second candidate usually avoids it.
-  // Returns false when no cluster can be split.
+  // Adds one cluster. Each of the `split_candidates` worst-predicted clusters is split, in two
+  // variants: as split, and with both parts made connected (connect_pieces). Every trial is refined
+  // and the one with the lowest error is kept. A split followed by refinement is a greedy step that
+  // may settle in a poor local minimum, and which variant avoids it depends on the mesh: a part made
+  // of distant regions is right when they truly move alike (e.g. separate mesh components of one
+  // rigid piece), but a trap when they only happen to suit the same local model, since boundary
+  // moves cannot repair it. Returns false when no cluster can be split.
   bool add_cluster() {
-    const std::vector<double> error = cluster_errors();
+    const std::vector<double> error = solve();
+    const uint32_t target = clusters();
     uint32_t spent = 0;
+    uint32_t split_clusters = 0;
     std::vector<Segmenter> trials;
     for (uint32_t k : worst_first(error)) {
-      if (trials.size() == p_->options.split_candidates) break;
+      if (split_clusters == p_->options.split_candidates) break;
       if (counts_[k] < 2) continue;
-      Segmenter trial(*this);
-      trial.counts_.push_back(0);
-      if (!trial.split(k, clusters())) continue;
-      trial.refine();
-      spent += trial.iterations_ - iterations_;
-      trials.push_back(std::move(trial));
+      Segmenter as_split(*this);
+      as_split.add_empty_cluster();
+      if (!as_split.split(k, target)) continue;
+      ++split_clusters;
+      Segmenter connected(as_split);
+      const bool distinct = connected.connect_pieces(k, target) != 0;
+      trials.push_back(std::move(as_split));
+      if (distinct) trials.push_back(std::move(connected));
     }
     if (trials.empty()) return false;
     size_t best = 0;
     double best_error = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < trials.size(); ++i) {
+      trials[i].refine();
+      spent += trials[i].iterations_ - iterations_;
       const double e = trials[i].total_error();
       if (e < best_error) best_error = e, best = i;
     }
@@ -285,18 +326,33 @@ class Segmenter {
     return true;
   }
 
-  // Exact total error of the current partition under freshly fitted affines.
+  // Total error of the current partition under freshly fitted affines.
   double total_error() {
-    const std::vector<double> error = cluster_errors();
+    const std::vector<double> error = solve();
     return std::accumulate(error.begin(), error.end(), 0.0);
   }
 
  private:
   void move(uint32_t v, uint32_t k) {
+    moments_.add(p_->traj, v, p_->vertex_moments[v], labels_[v], -1.0);
+    moments_.add(p_->traj, v, p_->vertex_moments[v], k, 1.0);
     --counts_[labels_[v]];
     ++counts_[k];
     labels_[v] = k;
   }
+
+  void add_empty_cluster() {
+    counts_.push_back(0);
+    moments_.resize(clusters());
+  }
+
+  void rebuild_moments() {
+    moments_ = ClusterMoments(p_->traj.frames(), clusters());
+    for (uint32_t v = 0; v < p_->traj.vertices(); ++v) moments_.add(p_->traj, v, p_->vertex_moments[v], labels_[v], 1.0);
+  }
+
+  // Refits motion_ to the current labels and returns the error of every cluster.
+  std::vector<double> solve() { return moments_.solve(p_->options.ridge, motion_); }
 
   // One in-order sweep of iterated conditional modes (see the header). Ties keep the current
   // cluster, so a sweep never increases the energy and the iteration settles.
@@ -342,14 +398,6 @@ class Segmenter {
     return changes;
   }
 
-  // Refits motion_ to the current labels and returns the exact error of every cluster.
-  std::vector<double> cluster_errors() {
-    fit_motion(p_->traj, p_->vertex_moments, p_->all_vertices, labels_, clusters(), p_->options.ridge, motion_);
-    std::vector<double> error(clusters(), 0.0);
-    for (uint32_t v = 0; v < p_->traj.vertices(); ++v) error[labels_[v]] += vertex_error(p_->traj, motion_, v, labels_[v]);
-    return error;
-  }
-
   // Cluster ids by decreasing error (ties: lower id first).
   static std::vector<uint32_t> worst_first(const std::vector<double>& error) {
     std::vector<uint32_t> order(error.size());
@@ -361,7 +409,7 @@ class Segmenter {
   // Splits the cluster with the largest error (the next one if it cannot be split) so that part of
   // it becomes cluster `target`, which must be empty. Returns whether a split happened.
   bool split_worst_into(uint32_t target) {
-    const std::vector<double> error = cluster_errors();
+    const std::vector<double> error = solve();
     for (uint32_t k : worst_first(error)) {
       if (counts_[k] >= 2 && split(k, target)) return true;
     }
@@ -419,7 +467,6 @@ class Segmenter {
     for (size_t i = 0; i < n; ++i) {
       if (part[i] != part[0]) move(members[i], target);
     }
-    make_clusters_connected();
     return true;
   }
 
@@ -463,18 +510,16 @@ class Segmenter {
     return part;
   }
 
-  // A split part may consist of distant regions that merely move alike, and boundary moves can cut
-  // a cluster in two; the coherent sweep cannot repair either (it only moves boundaries). So every
-  // cluster keeps its largest connected piece, and each other piece joins the adjacent cluster it
-  // shares the most mesh edges with (a piece without any, e.g. a separate mesh component, stays).
-  // Returns the number of vertices moved.
-  uint32_t make_clusters_connected() {
+  // Makes clusters a and b connected: each keeps its largest connected piece, and every other
+  // piece joins the adjacent cluster it shares the most mesh edges with (a piece without any, e.g. a
+  // separate mesh component, stays). Returns the number of vertices moved.
+  uint32_t connect_pieces(uint32_t a, uint32_t b) {
     const uint32_t vertex_count = p_->traj.vertices();
     std::vector<uint32_t> piece_of(vertex_count, std::numeric_limits<uint32_t>::max());
     std::vector<std::vector<uint32_t>> pieces;
     std::vector<uint32_t> largest(clusters(), std::numeric_limits<uint32_t>::max());
     for (uint32_t start = 0; start < vertex_count; ++start) {
-      if (piece_of[start] != std::numeric_limits<uint32_t>::max()) continue;
+      if (piece_of[start] != std::numeric_limits<uint32_t>::max() || (labels_[start] != a && labels_[start] != b)) continue;
       const uint32_t id = static_cast<uint32_t>(pieces.size());
       std::vector<uint32_t> piece{start};
       piece_of[start] = id;
@@ -512,7 +557,8 @@ class Segmenter {
   const Problem* p_;
   std::vector<uint32_t> labels_;
   std::vector<uint32_t> counts_;
-  ClusterMotion motion_;  // affines fitted to some recent state of labels_
+  ClusterMoments moments_;  // of the current labels, updated by move()
+  ClusterMotion motion_;    // affines solved from moments_ at some recent state of the labels
   uint32_t iterations_ = 0;
 };
 

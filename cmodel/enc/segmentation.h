@@ -7,8 +7,8 @@
 //  1. Start with one cluster holding every vertex.
 //  2. Refine: alternate, until no vertex changes cluster or `max_iterations` is reached,
 //     a. a refit of the per-frame affines of every cluster by regularised least squares
-//        (affine_fit.h), from per-vertex homogeneous outer products precomputed once, so that a
-//        refit costs O(V F);
+//        (affine_fit.h) from per-cluster moments, which are built from per-vertex homogeneous outer
+//        products precomputed once and updated incrementally when a vertex moves (O(F) per move);
 //     b. one in-order sweep of iterated conditional modes on the energy
 //          E(v, k) + beta * #{1-ring neighbours of v not in cluster k},
 //        where E(v, k) = sum_f |A_k(f) x0_v + b_k(f) - x_f,v|^2 is the trajectory error of vertex v
@@ -16,15 +16,17 @@
 //        the coherence term is scale free and vanishes when the motion is fitted exactly. A vertex
 //        may only move to the cluster of one of its 1-ring neighbours, so clusters grow and shrink
 //        along their boundaries and never scatter into islands;
-//     c. a cluster left empty is refilled by splitting the worst cluster (step 3).
-//  3. Split: the cluster with the largest error is cut in two by two-means clustering of its
-//     vertices' residual trajectories under its affines (at up to `feature_frames` evenly spaced
-//     frames, seeded by the farthest-pair heuristic), sharpened by a few two-cluster affine Lloyd
-//     iterations. The residuals separate exactly the sub-motions the single affine could not follow.
-//     Then refine again (step 2), until K clusters exist or no cluster can be split.
+//     c. a cluster left empty is refilled by a split (step 3, without trials) of the worst cluster.
+//  3. Split: the member of a cluster worst predicted by its affines seeds a region of at most
+//     `split_region` nearby vertices with its own local affines; the member worst predicted by
+//     those seeds a second region; each member joins the better of the two local models, and a few
+//     two-cluster Lloyd iterations sharpen the cut. The `split_candidates` worst clusters are each
+//     split, once as is and once with both parts made connected over the mesh; every trial is
+//     refined (step 2) and the one with the lowest error is kept. Repeat until K clusters exist or
+//     no cluster can be split.
 //  4. Renumber the clusters 0..K'-1 in order of first appearance by increasing vertex index (long
 //     runs of small symbols for the (symbol, run) coding of the partition) and refit the affines.
-// Splitting the worst cluster avoids the poor local minima of a random k-way initialisation (the
+// Growing K one split at a time avoids the poor local minima of a random k-way initialisation (the
 // error decreases steadily with K), needs no random numbers, and makes segment_motion(K) the
 // prefix of segment_motion(K + 1), which choose_cluster_count exploits. Everything is
 // single-threaded and uses no unordered containers, so the result is a pure function of the input
@@ -90,7 +92,8 @@ struct Segmentation {
 
 // Segments the vertices into at most `cluster_count` clusters (see the file comment).
 // Preconditions: frames is non-empty, every frame has the same vertex count V as frames[0], every
-// triangle index is < V, cluster_count >= 1. When cluster_count > V, at most V clusters are formed.
+// triangle index is < V, cluster_count >= 1. Fewer clusters result when no cluster can be split
+// any further (e.g. when cluster_count > V).
 Segmentation segment_motion(const FrameSequence& frames, const std::vector<Triangle>& triangles,
                             uint32_t cluster_count, const SegmentationOptions& options = {});
 
@@ -130,7 +133,9 @@ struct ClusterCountChoice {
 // max_clusters, which is itself tried last if it is not in the list) and stop at the first step whose
 // relative error reduction (E_prev - E) / E_prev is below min_relative_gain, keeping the previous
 // count; a zero error also stops. Since each extra cluster costs 12 affine parameters per frame, a
-// step that hardly improves the prediction is not worth its side information.
+// step that hardly improves the prediction is not worth its side information. All counts are
+// visited in one split-and-refine run, so this costs about one segment_motion with the largest count
+// tried, and the returned segmentation equals segment_motion(frames, triangles, chosen K, options).
 // Preconditions: as segment_motion; max_clusters >= 1.
 ClusterCountChoice choose_cluster_count(const FrameSequence& frames,
                                         const std::vector<Triangle>& triangles,

@@ -117,12 +117,15 @@ TEST(RealSequenceRate, SkinningWithSeveralClustersBeatsOneClusterAtMatchedError)
     if (!full) GTEST_SKIP() << name << " is not in ../shared/data";
     AnimatedMesh m = *full;
     if (m.frames.size() > 129) m.frames.resize(129);
+    // At one Q the K = 1 error is far larger (its step follows its larger residuals), so its curve
+    // extends to finer Q to overlap the K = 16 curve.
     std::vector<Point> one, many;
-    for (int q : {6, 8, 10, 12}) {
+    for (int q : {6, 8, 10, 12, 14, 16}) {
       EncoderConfig cfg;
       cfg.quant_bits = q;
       cfg.clusters = 1;
       one.push_back(measure(m, encode_animation(m, cfg)));
+      if (q > 12) continue;
       cfg.clusters = 16;
       many.push_back(measure(m, encode_animation(m, cfg)));
     }

@@ -301,13 +301,13 @@ TEST(Skinning, SmoothBlendIsPredictedBetterThanHardAssignment) {
   for (size_t f = 0; f < m.frames.size(); ++f) {
     for (size_t v = 0; v < m.frames[f].size(); ++v) {
       const double x = m.frames[0][v][0];
-      const double s = std::clamp((x - 14.0) / 8.0, 0.0, 1.0);  // 0 left, 1 right of the zone
+      const double s = std::clamp((x - 16.0) / 4.0, 0.0, 1.0);  // 0 left, 1 right of the zone
       for (size_t c = 0; c < 3; ++c) {
         m.frames[f][v][c] = (1 - s) * left.frames[f][v][c] + s * m.frames[f][v][c];
       }
     }
   }
-  const Segmentation seg = segment_motion(m.frames, m.triangles, 4);
+  const Segmentation seg = segment_motion(m.frames, m.triangles, 2);
   const std::vector<VertexSkinning> skin = compute_skinning_weights(m.frames, m.triangles, seg);
   ASSERT_EQ(skin.size(), m.frames[0].size());
   for (size_t v = 0; v < skin.size(); ++v) {
@@ -481,10 +481,15 @@ TEST_F(Chicken, ChoosesAClusterCount) {
   ASSERT_GE(choice.trials.size(), 2u);
   EXPECT_GT(choice.segmentation.cluster_count, 1u);
   EXPECT_LE(choice.segmentation.cluster_count, 64u);
-  // The chosen segmentation is the last trial that still improved enough.
-  for (size_t i = 1; i + 1 < choice.trials.size(); ++i) {
-    EXPECT_LT(choice.trials[i].second, 0.9 * choice.trials[i - 1].second);
-  }
+  // Every accepted step improved by at least min_relative_gain; the chosen count is the last one.
+  const double keep = 1.0 - ClusterCountOptions{}.min_relative_gain;
+  const size_t accepted = choice.trials.size() - (choice.trials.back().second < keep * choice.trials[choice.trials.size() - 2].second ? 1 : 2);
+  for (size_t i = 1; i <= accepted; ++i) EXPECT_LT(choice.trials[i].second, keep * choice.trials[i - 1].second);
+  EXPECT_EQ(choice.segmentation.error, choice.trials[accepted].second);
+  // The chosen segmentation is exactly what segment_motion gives for that count.
+  const Segmentation direct = segment_motion(seq_->frames, seq_->triangles, choice.trials[accepted].first);
+  EXPECT_EQ(direct.cluster_of_vertex, choice.segmentation.cluster_of_vertex);
+  EXPECT_EQ(direct.error, choice.segmentation.error);
 }
 
 }  // namespace
