@@ -15,6 +15,7 @@
 #include "common/skinning_prediction.h"
 #include "enc/dct_array_encoder.h"
 #include "enc/dct_forward.h"
+#include "enc/section_writer.h"
 #include "enc/segmentation.h"
 #include "enc/skinning.h"
 
@@ -113,42 +114,31 @@ std::vector<uint32_t> breadth_first_order(uint32_t V, const std::vector<Triangle
   return order;
 }
 
-// The skinning model as the stream carries it: per cluster an adjacency list of at most 8 clusters,
-// per vertex eta and the weights of its cluster's neighbours.
-struct StreamSkinning {
-  uint32_t K = 1;
-  std::vector<uint32_t> cluster;                    // coded order
-  std::vector<std::array<int32_t, 3>> centres;
-  std::vector<std::vector<uint32_t>> neighbours;   // increasing
-  std::vector<uint8_t> eta;
-  std::vector<std::vector<uint32_t>> weights;      // per vertex, one per neighbour of its cluster
-};
-
-StreamSkinning build_stream_skinning(const Segmentation& seg, const std::vector<SkinnedVertex>& skin,
+SkinningSyntax build_stream_skinning(const Segmentation& seg, const std::vector<SkinnedVertex>& skin,
                                      const std::vector<std::array<uint16_t, 3>>& x0, int weight_bits) {
-  StreamSkinning s;
+  SkinningSyntax s;
   const uint32_t V = static_cast<uint32_t>(seg.cluster_of_vertex.size());
-  s.K = seg.cluster_count;
-  s.cluster = seg.cluster_of_vertex;
-  s.centres.assign(s.K, {0, 0, 0});
-  std::vector<std::array<double, 3>> sum(s.K, {0, 0, 0});
-  std::vector<uint32_t> count(s.K, 0);
+  s.num_clusters = seg.cluster_count;
+  s.cluster_of_vertex = seg.cluster_of_vertex;
+  s.centres.assign(s.num_clusters, {0, 0, 0});
+  std::vector<std::array<double, 3>> sum(s.num_clusters, {0, 0, 0});
+  std::vector<uint32_t> count(s.num_clusters, 0);
   for (uint32_t v = 0; v < V; ++v) {
-    for (int a = 0; a < 3; ++a) sum[s.cluster[v]][a] += x0[v][a];
-    ++count[s.cluster[v]];
+    for (int a = 0; a < 3; ++a) sum[s.cluster_of_vertex[v]][a] += x0[v][a];
+    ++count[s.cluster_of_vertex[v]];
   }
-  for (uint32_t k = 0; k < s.K; ++k)
+  for (uint32_t k = 0; k < s.num_clusters; ++k)
     for (int a = 0; a < 3; ++a)
       s.centres[k][a] = count[k] ? static_cast<int32_t>(std::lround(sum[k][a] / count[k])) : 0;
 
   // Neighbour lists: the clusters the eta = 1 vertices of k use, the 8 most used.
-  std::vector<std::map<uint32_t, uint32_t>> use(s.K);
+  std::vector<std::map<uint32_t, uint32_t>> use(s.num_clusters);
   for (uint32_t v = 0; v < V; ++v)
     if (skin[v].eta)
       for (const auto& w : skin[v].weights)
-        if (w.cluster != s.cluster[v] && w.weight > 0) ++use[s.cluster[v]][w.cluster];
-  s.neighbours.assign(s.K, {});
-  for (uint32_t k = 0; k < s.K; ++k) {
+        if (w.cluster != s.cluster_of_vertex[v] && w.weight > 0) ++use[s.cluster_of_vertex[v]][w.cluster];
+  s.neighbours.assign(s.num_clusters, {});
+  for (uint32_t k = 0; k < s.num_clusters; ++k) {
     std::vector<std::pair<uint32_t, uint32_t>> ranked(use[k].begin(), use[k].end());
     std::stable_sort(ranked.begin(), ranked.end(), [](auto& a, auto& b) { return a.second > b.second; });
     if (ranked.size() > profile::kMaxClusterNeighbours) ranked.resize(profile::kMaxClusterNeighbours);
@@ -158,7 +148,7 @@ StreamSkinning build_stream_skinning(const Segmentation& seg, const std::vector<
   s.eta.assign(V, 0);
   s.weights.assign(V, {});
   for (uint32_t v = 0; v < V; ++v) {
-    const auto& nb = s.neighbours[s.cluster[v]];
+    const auto& nb = s.neighbours[s.cluster_of_vertex[v]];
     if (!skin[v].eta || nb.empty()) continue;
     std::vector<uint32_t> w(nb.size(), 0);
     uint32_t total = 0;
@@ -173,79 +163,6 @@ StreamSkinning build_stream_skinning(const Segmentation& seg, const std::vector<
     s.weights[v] = std::move(w);
   }
   return s;
-}
-
-void write_section(const std::vector<uint8_t>& payload, std::vector<uint8_t>& stream) {
-  require(payload.size() <= UINT32_MAX, "a section exceeds 4 GiB: use shorter segments");
-  write_u32le(static_cast<uint32_t>(payload.size()), stream);
-  stream.insert(stream.end(), payload.begin(), payload.end());
-}
-
-void encode_signed_uegk(BinEncoder& enc, ContextModel* prefix, unsigned k, int64_t v) {
-  encode_uegk(enc, {prefix, 2}, {k, 16, true}, v);
-}
-
-std::vector<uint8_t> write_imesh(const StreamHeader& h, const std::vector<uint32_t>& coded_to_original,
-                                 bool reordered, const std::vector<std::array<uint16_t, 3>>& x0,
-                                 const std::vector<Triangle>& triangles_coded, BinCounts& bins) {
-  std::vector<uint8_t> out;
-  CabacWriter w(out);
-  ImeshContexts ctx;
-  ctx.init();
-  w.encode_bypass(reordered);
-  if (reordered)
-    for (uint32_t o : coded_to_original) encode_fl(w, BinContexts::bypass(), o, index_bits(h.num_vertices));
-  int64_t prev[3] = {0, 0, 0};
-  for (const auto& p : x0)
-    for (int a = 0; a < 3; ++a) {
-      encode_signed_uegk(w, ctx.position_prefix[a], kPositionK, p[a] - prev[a]);
-      prev[a] = p[a];
-    }
-  int64_t prev_first = 0;
-  for (const auto& t : triangles_coded) {
-    encode_signed_uegk(w, ctx.triangle_prefix[0], kTriangleK, int64_t{t[0]} - prev_first);
-    encode_signed_uegk(w, ctx.triangle_prefix[1], kTriangleK, int64_t{t[1]} - t[0]);
-    encode_signed_uegk(w, ctx.triangle_prefix[2], kTriangleK, int64_t{t[2]} - t[0]);
-    prev_first = t[0];
-  }
-  w.encode_terminate(1);
-  bins.regular += w.bin_counts().regular;
-  bins.bypass += w.bin_counts().bypass;
-  return out;
-}
-
-std::vector<uint8_t> write_skinning(const StreamHeader& h, const StreamSkinning& s, BinCounts& bins) {
-  std::vector<uint8_t> out;
-  CabacWriter w(out);
-  SkinningContexts ctx;
-  ctx.init();
-  const uint32_t V = h.num_vertices;
-  encode_fl(w, BinContexts::bypass(), s.K - 1, 6);
-  const unsigned kbits = index_bits(s.K);
-  if (s.K > 1)
-    encode_symbol_runs(w, BinContexts::one(ctx.partition_symbol), BinContexts::one(ctx.partition_run),
-                       s.cluster.data(), V, kbits);
-  for (const auto& c : s.centres)
-    for (int a = 0; a < 3; ++a) encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(c[a]), h.grid_bits);
-  if (s.K > 1) {
-    for (const auto& nb : s.neighbours) {
-      encode_uegk(w, BinContexts::one(ctx.neighbour_count), {0, 8, false}, static_cast<int64_t>(nb.size()));
-      for (uint32_t j : nb) encode_fl(w, BinContexts::one(ctx.neighbour_index), j, kbits);
-    }
-  }
-  std::vector<uint32_t> all_weights;
-  for (uint32_t v = 0; v < V; ++v) {
-    if (s.neighbours[s.cluster[v]].empty()) continue;
-    w.encode_decision(ctx.eta, s.eta[v]);
-    if (s.eta[v]) all_weights.insert(all_weights.end(), s.weights[v].begin(), s.weights[v].end());
-  }
-  if (!all_weights.empty())
-    encode_bitplanes(w, BinContexts::one(ctx.weight), all_weights.data(), all_weights.size(),
-                     static_cast<unsigned>(h.weight_bits) + 1);
-  w.encode_terminate(1);
-  bins.regular += w.bin_counts().regular;
-  bins.bypass += w.bin_counts().bypass;
-  return out;
 }
 
 // Quantises rows of real-valued series: forward DCT (padded to N), one step for all rows
@@ -279,11 +196,6 @@ void reconstruct_row(const IdctBasis& basis, const int32_t* levels, uint32_t n, 
   int32_t coeffs[profile::kMaxDctLength];
   dequantise_row(levels, 1u << basis.log2n, step, coeffs);  // cannot overflow: quantise_rows bounds levels
   inverse_dct(basis, coeffs, n, limit, out);
-}
-
-void write_level_coding(BinEncoder& w, const LevelCoding& c) {
-  encode_fl(w, BinContexts::bypass(), c.k - 1u, 3);
-  w.encode_bypass(c.two_prefix_ctx);
 }
 
 }  // namespace
@@ -351,19 +263,19 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
   } else {
     skin.assign(V, SkinnedVertex{});
   }
-  const StreamSkinning sk = build_stream_skinning(seg, skin, x0, cfg.weight_bits);
-  const uint32_t K = sk.K;
+  const SkinningSyntax sk = build_stream_skinning(seg, skin, x0, cfg.weight_bits);
+  const uint32_t K = sk.num_clusters;
   res.stats.clusters = K;
   for (uint8_t e : sk.eta) res.stats.eta_vertices += e;
 
-  BinCounts bins;
+  SectionBits bits;
   write_stream_header(h, res.stream);
   res.stats.header_bytes = res.stream.size();
-  const std::vector<uint8_t> imesh = write_imesh(h, order, cfg.reorder_vertices, x0, triangles, bins);
-  write_section(imesh, res.stream);
+  const std::vector<uint8_t> imesh = write_imesh_section(h, {cfg.reorder_vertices, order, x0, triangles}, bits);
+  append_section(imesh, res.stream);
   res.stats.imesh_bytes = 4 + imesh.size();
-  const std::vector<uint8_t> skin_bytes = write_skinning(h, sk, bins);
-  write_section(skin_bytes, res.stream);
+  const std::vector<uint8_t> skin_bytes = write_skinning_section(h, sk, bits);
+  append_section(skin_bytes, res.stream);
   res.stats.skinning_bytes = 4 + skin_bytes.size();
 
   GridFrames recon_coded(F + 1, std::vector<std::array<uint16_t, 3>>(V));
@@ -373,7 +285,7 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
   // assembles them.
   std::vector<std::vector<uint32_t>> vclusters(V), vweights(V);
   for (uint32_t v = 0; v < V; ++v) {
-    const uint32_t own = sk.cluster[v];
+    const uint32_t own = sk.cluster_of_vertex[v];
     vclusters[v] = {own};
     vweights[v] = {1u << cfg.weight_bits};
     if (sk.eta[v]) {
@@ -472,36 +384,22 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
     const LevelCoding coding[4] = {choose_level_coding(motion_plan, log2n), choose_level_coding(axis_plan[0], log2n),
                                    choose_level_coding(axis_plan[1], log2n), choose_level_coding(axis_plan[2], log2n)};
 
-    std::vector<uint8_t> payload;
-    CabacWriter w(payload);
-    encode_fl(w, BinContexts::bypass(), n - 1, 6);
-    encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(log2n), 3);
-    encode_fl(w, BinContexts::bypass(), qd.step, 24);
-    encode_fl(w, BinContexts::bypass(), qb.step, 24);
-    encode_fl(w, BinContexts::bypass(), qr.step, 24);
-    for (const LevelCoding& c : coding) write_level_coding(w, c);
-    DctContexts motion_ctx, residual_ctx;
-    motion_ctx.init();
-    residual_ctx.init();
-    DctRowWriter motion_writer(log2n, cfg.f_shift);
-    const uint64_t bits_before_motion = w.bits_written();
-    for (const RowPlan& r : motion_plan) motion_writer.write(w, motion_ctx, coding[0], r);
-    const uint64_t bits_after_motion = w.bits_written();
-    DctRowWriter axis_writer[3] = {{log2n, cfg.f_shift}, {log2n, cfg.f_shift}, {log2n, cfg.f_shift}};
-    for (uint32_t v = 0; v < V; ++v)
-      for (int a = 0; a < 3; ++a) axis_writer[a].write(w, residual_ctx, coding[1 + a], axis_plan[a][v]);
-    const uint64_t bits_after_residual = w.bits_written();
-    w.encode_terminate(1);
-    res.stats.motion_bits += bits_after_motion - bits_before_motion;
-    res.stats.residual_bits += bits_after_residual - bits_after_motion;
-    bins.regular += w.bin_counts().regular;
-    bins.bypass += w.bin_counts().bypass;
-    write_section(payload, res.stream);
+    SegmentSyntax syntax;
+    syntax.num_frames = n;
+    syntax.log2_dct_length = log2n;
+    syntax.step[0] = qd.step, syntax.step[1] = qb.step, syntax.step[2] = qr.step;
+    for (int i = 0; i < 4; ++i) syntax.coding[i] = coding[i];
+    syntax.motion_rows = motion_plan;
+    for (int a = 0; a < 3; ++a) syntax.axis_rows[a] = std::move(axis_plan[a]);
+    const std::vector<uint8_t> payload = write_segment_section(h, syntax, bits);
+    append_section(payload, res.stream);
     res.stats.segment_bytes += 4 + payload.size();
   }
   progress(1.0, "done");
-  res.stats.regular_bins = bins.regular;
-  res.stats.bypass_bins = bins.bypass;
+  res.stats.motion_bits = bits.motion_bits;
+  res.stats.residual_bits = bits.residual_bits;
+  res.stats.regular_bins = bits.bins.regular;
+  res.stats.bypass_bins = bits.bins.bypass;
 
   res.reconstruction.assign(F + 1, std::vector<std::array<uint16_t, 3>>(V));
   for (uint32_t f = 0; f <= F; ++f)
