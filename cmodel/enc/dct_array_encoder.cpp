@@ -1,11 +1,44 @@
 #include "enc/dct_array_encoder.h"
 
 #include <cstdlib>
+#include <utility>
 
 #include "common/binarization.h"
 #include "common/delta_prediction.h"
 
 namespace famc {
+
+namespace {
+
+// The residual of row `cur` predicted from `ref` (null for p = 0) over its first f coefficients.
+RowPlan make_row(const int32_t* cur, const int32_t* ref, uint32_t p, uint32_t f, uint32_t n) {
+  RowPlan r;
+  r.p = p;
+  r.f = f;
+  for (uint32_t k = 0; k < n; ++k) r.residual[k] = cur[k] - (ref && k < f ? ref[k] : 0);
+  return r;
+}
+
+// For prediction from `ref`: the admissible f with the smallest sum of absolute residuals, given
+// tail[k] = sum of |cur[j]| for j >= k. Ties go to the smaller f.
+std::pair<uint32_t, int64_t> best_f_by_sad(const int32_t* cur, const int32_t* ref, const int64_t* tail,
+                                           uint32_t f_max, int f_shift) {
+  int64_t head = 0;  // sum over k < f of |cur - ref|
+  uint32_t k = 0, best_f = 1;
+  int64_t best = INT64_MAX;
+  for (uint32_t f = 1; f <= f_max; f += 1u << f_shift) {
+    for (; k < f; ++k) head += std::abs(cur[k] - ref[k]);
+    if (head + tail[f] < best) best = head + tail[f], best_f = f;
+  }
+  return {best_f, best};
+}
+
+void suffix_abs_sums(const int32_t* cur, uint32_t n, int64_t* tail) {
+  tail[n] = 0;
+  for (uint32_t k = n; k-- > 0;) tail[k] = tail[k + 1] + std::abs(cur[k]);
+}
+
+}  // namespace
 
 std::vector<RowPlan> plan_rows_sad(const std::vector<int32_t>& levels, uint32_t rows, int log2n, int f_shift,
                                    uint32_t max_p) {
@@ -17,8 +50,7 @@ std::vector<RowPlan> plan_rows_sad(const std::vector<int32_t>& levels, uint32_t 
     const int32_t* cur = &levels[size_t{v} * n];
     // tail[k] = sum of |cur[j]| for j >= k: the cost of the coefficients no prediction covers.
     int64_t tail[profile::kMaxDctLength + 1];
-    tail[n] = 0;
-    for (uint32_t k = n; k-- > 0;) tail[k] = tail[k + 1] + std::abs(cur[k]);
+    suffix_abs_sums(cur, n, tail);
 
     const uint32_t p_limit = v < max_p ? v : max_p;
     auto cost_of = [&](uint32_t p, uint32_t f) {
@@ -31,31 +63,50 @@ std::vector<RowPlan> plan_rows_sad(const std::vector<int32_t>& levels, uint32_t 
     uint32_t best_p = p_prev <= p_limit ? p_prev : 0;
     uint32_t best_f = f_pred;
     int64_t best = cost_of(best_p, best_f);
-    for (uint32_t p = 0; p <= p_limit; ++p) {
-      if (p == 0) {
-        const int64_t c = tail[0];
-        if (c < best) best = c, best_p = 0, best_f = f_pred;
-        continue;
-      }
-      // SAD for every f at once: prediction over the first f coefficients.
-      const int32_t* ref = cur - size_t{p} * n;
-      int64_t head = 0;  // sum over k < f of |cur - ref|
-      uint32_t k = 0;
-      for (uint32_t f = 1; f <= f_max; f += 1u << f_shift) {
-        for (; k < f; ++k) head += std::abs(cur[k] - ref[k]);
-        const int64_t c = head + tail[f];
-        if (c < best) best = c, best_p = p, best_f = f;
-      }
+    if (tail[0] < best) best = tail[0], best_p = 0, best_f = f_pred;
+    for (uint32_t p = 1; p <= p_limit; ++p) {
+      const auto [f, c] = best_f_by_sad(cur, cur - size_t{p} * n, tail, f_max, f_shift);
+      if (c < best) best = c, best_p = p, best_f = f;
     }
     RowPlan& r = plan[v];
-    r.p = best_p;
-    r.f = best_p > 0 ? best_f : f_pred;
-    const int32_t* ref = best_p > 0 ? cur - size_t{best_p} * n : nullptr;
-    for (uint32_t k2 = 0; k2 < n; ++k2) r.residual[k2] = cur[k2] - (ref && k2 < r.f ? ref[k2] : 0);
+    r = make_row(cur, best_p > 0 ? cur - size_t{best_p} * n : nullptr, best_p, best_p > 0 ? best_f : f_pred, n);
     p_prev = r.p;
     if (r.p > 0) f_pred = r.f;
   }
   return plan;
+}
+
+RateRowPlanner::RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding)
+    : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), max_p_(max_p), coding_(coding),
+      writer_(log2n, f_shift) {}
+
+RowPlan RateRowPlanner::plan(const std::vector<int32_t>& levels, uint32_t row, DctContexts& ctx) {
+  const int32_t* cur = &levels[size_t{row} * n_];
+  int64_t tail[profile::kMaxDctLength + 1];
+  suffix_abs_sums(cur, n_, tail);
+  const uint32_t p_limit = row < max_p_ ? row : max_p_;
+  const uint32_t p_prev = writer_.p_prev(), f_pred = writer_.f_pred();
+
+  RowPlan best;
+  uint64_t best_cost = UINT64_MAX;
+  auto consider = [&](uint32_t p, uint32_t f) {
+    const RowPlan cand = make_row(cur, p > 0 ? cur - size_t{p} * n_ : nullptr, p, p > 0 ? f : f_pred, n_);
+    DctContexts trial_ctx = ctx;      // snapshot of the contexts ...
+    DctRowWriter trial = writer_;     // ... and of the side-information state
+    CabacRateEstimator est;
+    trial.write(est, trial_ctx, coding_, cand);
+    if (est.cost() < best_cost) best_cost = est.cost(), best = cand;
+  };
+  if (p_prev <= p_limit) consider(p_prev, f_pred);  // the skip candidate
+  consider(0, f_pred);
+  for (uint32_t p = 1; p <= p_limit; ++p) {
+    consider(p, f_pred);
+    const uint32_t f_sad = best_f_by_sad(cur, cur - size_t{p} * n_, tail, f_max_, f_shift_).first;
+    if (f_sad != f_pred) consider(p, f_sad);
+  }
+  CabacRateEstimator commit;  // code the chosen row: the contexts and the state move on
+  writer_.write(commit, ctx, coding_, best);
+  return best;
 }
 
 LevelCoding choose_level_coding(const std::vector<RowPlan>& rows, int log2n) {

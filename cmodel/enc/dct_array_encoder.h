@@ -34,6 +34,8 @@ class DctRowWriter {
  public:
   DctRowWriter(int log2n, int f_shift);
   void write(BinEncoder& enc, DctContexts& ctx, const LevelCoding& coding, const RowPlan& row);
+  uint32_t f_pred() const { return f_pred_; }
+  uint32_t p_prev() const { return p_prev_; }
 
  private:
   uint32_t n_;
@@ -41,6 +43,28 @@ class DctRowWriter {
   uint32_t f_max_;
   uint32_t p_prev_ = 0;
   uint32_t f_pred_;
+};
+
+// Paper sec. 6 (coder3): chooses (p, f) per row by the estimated bits of the whole row (side
+// information, coded_block_flag, significance map, levels, signs) under the current context states,
+// over a restricted candidate set: the skip candidate (previous row's p and f), p = 0, and for every
+// p in 1..min(row, max_p) two values of f: the predicted f_pred (dimRes = 0, the cheapest side
+// information) and the f with the smallest sum of absolute residuals for that p. The chosen row is
+// then "coded" into the estimator, so the contexts evolve exactly as the writer's will: rows must be
+// planned in the writer's order.
+class RateRowPlanner {
+ public:
+  RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding);
+  // Plans row `row` of `levels` (rows * 2^log2n, row-major) and updates `ctx` as writing it would.
+  RowPlan plan(const std::vector<int32_t>& levels, uint32_t row, DctContexts& ctx);
+
+ private:
+  uint32_t n_;
+  int f_shift_;
+  uint32_t f_max_;
+  uint32_t max_p_;
+  LevelCoding coding_;
+  DctRowWriter writer_;  // the side-information state the writer will have
 };
 
 }  // namespace famc

@@ -209,7 +209,7 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
   const uint32_t F = static_cast<uint32_t>(mesh.frames.size() - 1);
   EncodeResult res;
   StreamHeader& h = res.header;
-  h.entropy_coder = EntropyCoder::coder2;
+  h.entropy_coder = cfg.coder;
   h.grid_bits = static_cast<uint8_t>(cfg.grid_bits);
   h.weight_bits = static_cast<uint8_t>(cfg.weight_bits);
   h.f_shift = static_cast<uint8_t>(cfg.f_shift);
@@ -372,17 +372,31 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
       }
     }
 
-    // Delta prediction plans and level coding per array: motion, then x, y, z.
-    const std::vector<RowPlan> motion_plan = plan_rows_sad(motion_levels, K * 12, log2n, cfg.f_shift, cfg.max_p);
+    // Delta prediction plans and level coding per array: motion, then x, y, z. The level coding is
+    // chosen on the SAD plans; coder3 then replans every row by rate under that level coding.
+    std::vector<RowPlan> motion_plan = plan_rows_sad(motion_levels, K * 12, log2n, cfg.f_shift, cfg.max_p);
+    std::vector<int32_t> axis_levels[3];
     std::vector<RowPlan> axis_plan[3];
     for (int a = 0; a < 3; ++a) {
-      std::vector<int32_t> axis_levels(size_t{V} * len);
+      axis_levels[a].resize(size_t{V} * len);
       for (uint32_t v = 0; v < V; ++v)
-        std::copy_n(&qr.levels[(size_t{v} * 3 + a) * len], len, &axis_levels[size_t{v} * len]);
-      axis_plan[a] = plan_rows_sad(axis_levels, V, log2n, cfg.f_shift, cfg.max_p);
+        std::copy_n(&qr.levels[(size_t{v} * 3 + a) * len], len, &axis_levels[a][size_t{v} * len]);
+      axis_plan[a] = plan_rows_sad(axis_levels[a], V, log2n, cfg.f_shift, cfg.max_p);
     }
     const LevelCoding coding[4] = {choose_level_coding(motion_plan, log2n), choose_level_coding(axis_plan[0], log2n),
                                    choose_level_coding(axis_plan[1], log2n), choose_level_coding(axis_plan[2], log2n)};
+    if (cfg.coder == EntropyCoder::coder3) {
+      DctContexts motion_ctx, residual_ctx;  // the writer's contexts, evolving as it will code
+      motion_ctx.init();
+      residual_ctx.init();
+      RateRowPlanner motion_planner(log2n, cfg.f_shift, cfg.max_p, coding[0]);
+      for (uint32_t r = 0; r < K * 12; ++r) motion_plan[r] = motion_planner.plan(motion_levels, r, motion_ctx);
+      RateRowPlanner axis_planner[3] = {{log2n, cfg.f_shift, cfg.max_p, coding[1]},
+                                        {log2n, cfg.f_shift, cfg.max_p, coding[2]},
+                                        {log2n, cfg.f_shift, cfg.max_p, coding[3]}};
+      for (uint32_t v = 0; v < V; ++v)
+        for (int a = 0; a < 3; ++a) axis_plan[a][v] = axis_planner[a].plan(axis_levels[a], v, residual_ctx);
+    }
 
     SegmentSyntax syntax;
     syntax.num_frames = n;

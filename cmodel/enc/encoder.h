@@ -14,6 +14,9 @@
 namespace famc {
 
 struct EncoderConfig {
+  // coder2: delta-prediction parameters by the sum of absolute residuals (the original FAMC rule);
+  // coder3: by the estimated bits under the current contexts (paper sec. 6). Same syntax.
+  EntropyCoder coder = EntropyCoder::coder3;
   int quant_bits = 8;          // Q, 4..16: residual levels use Q bits (step = ceil(max |coefficient| / (2^Q - 1)))
   int affine_bits = 12;        // the same for the affine motion parameters, 4..16
   uint32_t clusters = 0;       // K, 1..64; 0: chosen by the encoder (segmentation.h, choose_cluster_count)

@@ -97,6 +97,30 @@ TEST(RealSequenceRate, ErrorFallsAsQuantisationBitsGrow) {
   }
 }
 
+TEST(RealSequenceRate, RateBasedPredictorSelectionSavesBitsAtIdenticalReconstruction) {
+  // coder3 (paper sec. 6) against coder2 (SAD rule): the same levels, so the same output, fewer bits.
+  for (const char* name : {"chicken", "horse-gallop"}) {
+    const AnimatedMesh* full = sequence(name);
+    if (!full) GTEST_SKIP() << name << " is not in ../shared/data";
+    AnimatedMesh m = *full;
+    if (m.frames.size() > 65) m.frames.resize(65);
+    EncoderConfig cfg;
+    cfg.clusters = 16;
+    cfg.coder = EntropyCoder::coder2;
+    const EncodeResult c2 = encode_animation(m, cfg);
+    cfg.coder = EntropyCoder::coder3;
+    const EncodeResult c3 = encode_animation(m, cfg);
+    EXPECT_EQ(c2.reconstruction, c3.reconstruction) << name;
+    test::GridCollector g;
+    ASSERT_TRUE(test::decode_grid(c3.stream, g).ok());
+    EXPECT_TRUE(test::first_difference(c3.reconstruction, g.frames).empty()) << name;
+    std::printf("[ result   ] %s, 64 P frames, Q8 K16: coder2 %lu segment bytes, coder3 %lu (%.2f %% fewer)\n", name,
+                (unsigned long)c2.stats.segment_bytes, (unsigned long)c3.stats.segment_bytes,
+                100.0 * (1.0 - double(c3.stats.segment_bytes) / double(c2.stats.segment_bytes)));
+    EXPECT_LT(c3.stats.segment_bytes, c2.stats.segment_bytes) << name;
+  }
+}
+
 // Rate at a given RMSE on a curve of (bpvf, rmse) points, by linear interpolation of log(bpvf)
 // against log(rmse); NaN outside the curve.
 double rate_at(const std::vector<Point>& curve, double rmse_target) {
