@@ -1,4 +1,86 @@
-# Benchmarks (Google Benchmark): not part of the test suite. Run with
+# Benchmarks: not part of the test suite (bench/README.md). Run with
 #   build/bench/bench_cabac
+#   build/bench/bench_codec
+#   build/bench/codec_scaling
 add_executable(bench_cabac bench_cabac.cpp)
 target_link_libraries(bench_cabac PRIVATE famc_common benchmark::benchmark)
+
+# Real sequences for bench_codec and codec_scaling: ../shared/data/NAME/NAME.tar.xz is unpacked at
+# configure time into ${CMAKE_BINARY_DIR}/bench-data/NAME; the frame folder inside the archive is
+# returned in OUTVAR (empty when the archive is absent, and the programs then skip that sequence).
+set(FAMC_BENCH_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder with the shared sequences used by the benchmarks")
+function(famc_bench_unpack name subdir outvar)
+  set(archive "${FAMC_BENCH_SHARED_DATA}/${name}/${name}.tar.xz")
+  set(dest "${CMAKE_BINARY_DIR}/bench-data/${name}")
+  if(NOT EXISTS "${archive}")
+    message(STATUS "famc bench: ${archive} absent, '${name}' will be skipped")
+    set(${outvar} "" PARENT_SCOPE)
+    return()
+  endif()
+  if(NOT EXISTS "${dest}/.unpacked")
+    file(MAKE_DIRECTORY "${dest}")
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xJf "${archive}" WORKING_DIRECTORY "${dest}"
+                    RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "famc bench: could not unpack ${archive}")
+    endif()
+    file(TOUCH "${dest}/.unpacked")
+  endif()
+  set(${outvar} "${dest}/${subdir}" PARENT_SCOPE)
+endfunction()
+
+famc_bench_unpack(chicken chickenCrossing FAMC_BENCH_CHICKEN_DIR)
+famc_bench_unpack(dance pdance FAMC_BENCH_DANCE_DIR)
+
+add_executable(bench_codec bench_codec.cpp)
+target_link_libraries(bench_codec PRIVATE famc_enc famc_dec famc_io famc_common benchmark::benchmark)
+target_compile_definitions(bench_codec PRIVATE FAMC_BENCH_CHICKEN_DIR="${FAMC_BENCH_CHICKEN_DIR}"
+                                               FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}")
+
+add_executable(codec_scaling codec_scaling.cpp)
+target_link_libraries(codec_scaling PRIVATE famc_enc famc_dec famc_io famc_common)
+target_compile_definitions(codec_scaling PRIVATE FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}")
+
+# rd_eval: rate-distortion of famc against each frame on its own with Draco and with meshoptimizer's
+# vertex codec + zstd, on all five shared sequences (plain program, prints Markdown tables; see
+# docs/results.md). Needs libdraco-dev, libmeshoptimizer-dev and libzstd-dev; without one of them the
+# target is skipped (nothing else depends on it).
+famc_bench_unpack(cow pcow FAMC_BENCH_COW_DIR)
+famc_bench_unpack(horse-gallop horse-gallop FAMC_BENCH_HORSE_GALLOP_DIR)
+famc_bench_unpack(horse-collapse horse-collapse FAMC_BENCH_HORSE_COLLAPSE_DIR)
+find_package(draco CONFIG QUIET)
+find_package(meshoptimizer CONFIG QUIET)
+find_package(zstd CONFIG QUIET)
+set(famc_rd_missing "")
+if(TARGET draco::draco)
+  set(famc_rd_draco draco::draco)
+elseif(TARGET draco::draco_static)
+  set(famc_rd_draco draco::draco_static)
+else()
+  list(APPEND famc_rd_missing libdraco-dev)
+endif()
+if(NOT TARGET meshoptimizer::meshoptimizer)
+  list(APPEND famc_rd_missing libmeshoptimizer-dev)
+endif()
+if(TARGET zstd::libzstd_shared)
+  set(famc_rd_zstd zstd::libzstd_shared)
+elseif(TARGET zstd::libzstd_static)
+  set(famc_rd_zstd zstd::libzstd_static)
+else()
+  pkg_check_modules(FAMC_RD_ZSTD QUIET IMPORTED_TARGET libzstd)
+  if(FAMC_RD_ZSTD_FOUND)
+    set(famc_rd_zstd PkgConfig::FAMC_RD_ZSTD)
+  else()
+    list(APPEND famc_rd_missing libzstd-dev)
+  endif()
+endif()
+if(famc_rd_missing)
+  list(JOIN famc_rd_missing ", " famc_rd_missing_text)
+  message(STATUS "famc: rd_eval is not built: missing ${famc_rd_missing_text} (Debian packages)")
+else()
+  add_executable(rd_eval rd_eval.cpp)
+  target_link_libraries(rd_eval PRIVATE famc_enc famc_codec famc_io famc_common CLI11::CLI11
+                                        ${famc_rd_draco} meshoptimizer::meshoptimizer ${famc_rd_zstd})
+  target_compile_definitions(rd_eval PRIVATE FAMC_RD_DATA_DIR="${CMAKE_BINARY_DIR}/bench-data")
+endif()

@@ -24,6 +24,7 @@ using Clock = std::chrono::steady_clock;
 
 struct EncodeOptions {
   std::string input, output, pc2;
+  double fps = 0.0;  // glTF input: 0 samples at the keyframe times
   EncoderConfig config;
   std::string coder = "coder3";
   bool check = false;
@@ -111,7 +112,7 @@ int check_stream(const std::string& path, const EncodeResult& r, const AnimatedM
 
 int run_encode(EncodeOptions& o) {
   const Clock::time_point read_start = Clock::now();
-  const AnimatedMesh mesh = read_animation(o.input, o.pc2);
+  const AnimatedMesh mesh = read_animation(o.input, o.pc2, o.fps);
   const double read_seconds = seconds_since(read_start);
 
   ProgressBar bar;
@@ -139,11 +140,18 @@ int run_encode(EncodeOptions& o) {
 void add_encode_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EncodeOptions>();
   CLI::App* cmd = app.add_subcommand("encode", "Encode an animated mesh into a famc stream");
-  cmd->add_option("input", o->input, "Folder of OBJ or OFF frames, or a base OBJ/OFF mesh (with --pc2)")
+  cmd->add_option("input", o->input,
+                  "Folder of OBJ or OFF frames, a base OBJ/OFF mesh (with --pc2), or a glTF/GLB file animated by "
+                  "morph targets")
       ->required();
   cmd->add_option("-o,--output", o->output, "Stream file to write (replaced only when encoding succeeds)")
       ->required();
   cmd->add_option("--pc2", o->pc2, "PC2 point cache holding all the frames; the input mesh gives the triangles");
+  cmd->add_option("--fps", o->fps,
+                  "glTF input: sample the morph-weight animation at this many frames per second (linear, step "
+                  "or cubic-spline interpolation as the file says); 0 takes one frame per keyframe")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--bits", o->config.quant_bits, "Q: quantisation bits of the residuals")
       ->capture_default_str()
       ->check(CLI::Range(4, 16));

@@ -1,5 +1,7 @@
 #include "io/mesh_io.h"
 
+#include "io/gltf_reader.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -601,7 +603,13 @@ void store_le_float(std::string& out, float value) {
 InputError::InputError(const std::string& path, std::size_t line, const std::string& what)
     : std::runtime_error(error_message(path, line, what)), path_(path), line_(line) {}
 
-AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path) {
+AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path, double fps) {
+  std::error_code gltf_ec;
+  if (is_gltf_path(path) && fs::is_regular_file(path, gltf_ec)) {
+    if (!pc2_path.empty()) throw InputError(path, 0, "a PC2 point cache cannot be combined with a glTF file");
+    return read_gltf_animation(path, fps);
+  }
+  if (fps != 0.0) throw InputError(path, 0, "a sampling rate (fps) applies only to glTF input");
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (status.type() == fs::file_type::not_found)
@@ -615,7 +623,7 @@ AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path
   }
 
   const std::optional<MeshFormat> format = format_of(path);
-  if (!format) throw InputError(path, 0, "unknown mesh file extension (expected .obj or .off)");
+  if (!format) throw InputError(path, 0, "unknown mesh file extension (expected .obj, .off, .gltf or .glb)");
   std::string contents;
   MeshFile base;
   read_mesh_file(path, *format, contents, base);

@@ -36,6 +36,10 @@ class InputError : public std::runtime_error {
 //   (sample 0 is the I mesh); the OBJ/OFF file only provides the connectivity, its vertex
 //   positions are not used, and its vertex count must equal the point count of the cache.
 // * path is an OBJ/OFF file, pc2_path empty: a one-frame animation.
+// * path is a glTF 2.0 file (".gltf" or ".glb", case-insensitive), pc2_path empty: the first mesh
+//   primitive with morph targets, animated by the channel driving its weights, sampled at the
+//   keyframe times (fps == 0) or at fps frames per second (io/gltf_reader.h says exactly how).
+//   fps must be 0 for every other kind of input.
 //
 // OBJ: "v x y z" (an optional per-vertex colour "v x y z r g b" is ignored) and "f" lines are read;
 // "f" entries may be "i", "i/t", "i//n" or "i/t/n"; a negative i counts back from the last vertex
@@ -58,7 +62,7 @@ class InputError : public std::runtime_error {
 // index that names no vertex, a mesh without vertices, a vertex count or face list that differs
 // from the first frame, a bad or truncated PC2 file, or pc2_path given together with a folder.
 // Never returns an empty or inconsistent mesh.
-AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path = "");
+AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path = "", double fps = 0.0);
 
 // The writers create the output folder if needed and overwrite existing files of the same name;
 // other files in the folder are left alone, so write into an empty folder when the result is to be

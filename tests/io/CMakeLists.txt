@@ -26,3 +26,8 @@ target_compile_definitions(test_io PRIVATE
   FAMC_COW_REST="${cow_rest}"
   FAMC_CHICKEN_FRAMES="${chicken_frames}"
   FAMC_CHICKEN_EXCERPT_FRAMES="${excerpt_frames}")
+
+# test_gltf: glTF morph-target input (tiny glTF files written by the test; the three.js horse from
+# ../shared/data/threejs-horse-morph when present). Its tests skip when famc is built without tinygltf.
+famc_add_test(test_gltf SOURCES test_gltf.cpp LIBS famc_io nlohmann_json::nlohmann_json LABELS io)
+target_compile_definitions(test_gltf PRIVATE FAMC_HORSE_GLB="${FAMC_SHARED_DATA}/threejs-horse-morph/Horse.glb")

@@ -1,0 +1,434 @@
+// glTF morph-target input (io/gltf_reader.h, through read_animation): a tiny glTF written here (JSON
+// with a base64 buffer: 3 vertices, 2 morph targets, 3 keyframes) against positions derived by hand,
+// for every interpolation, sparse targets and keyframe or fps sampling; one test per kind of bad
+// input; and the three.js horse (Horse.glb from ../shared/data, skipped when absent) against an
+// independent reading of its binary chunk.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/gltf_reader.h"
+#include "io/mesh_io.h"
+
+namespace fs = std::filesystem;
+
+namespace famc {
+namespace {
+
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device entropy;
+    path_ = fs::temp_directory_path() / ("famc_test_gltf_" + std::to_string(entropy()) + std::to_string(entropy()));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string base64(const std::vector<uint8_t>& data) {
+  static const char* const kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < data.size(); i += 3) {
+    const uint32_t b0 = data[i], b1 = i + 1 < data.size() ? data[i + 1] : 0, b2 = i + 2 < data.size() ? data[i + 2] : 0;
+    const uint32_t v = (b0 << 16) | (b1 << 8) | b2;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < data.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < data.size() ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+// Builds a glTF buffer piece by piece and records a buffer view for each piece.
+struct BufferBuilder {
+  std::vector<uint8_t> bytes;
+  nlohmann::json views = nlohmann::json::array();
+
+  int add_floats(const std::vector<float>& values) {
+    const std::size_t offset = bytes.size();
+    bytes.resize(offset + 4 * values.size());
+    std::memcpy(bytes.data() + offset, values.data(), 4 * values.size());
+    return add_view(offset);
+  }
+  template <typename T>
+  int add_ints(const std::vector<T>& values) {
+    const std::size_t offset = bytes.size();
+    bytes.resize(offset + sizeof(T) * values.size());
+    std::memcpy(bytes.data() + offset, values.data(), sizeof(T) * values.size());
+    return add_view(offset);
+  }
+  int add_view(std::size_t offset) {
+    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes.size() - offset}});
+    while (bytes.size() % 4 != 0) bytes.push_back(0);  // keep every view 4-byte aligned
+    return static_cast<int>(views.size()) - 1;
+  }
+};
+
+// The tiny animation: base v0 (0,0,0), v1 (1,0,0), v2 (0,1,0); target 0 moves v0 by (0,0,1) and v2 by
+// (1,0,0); target 1 moves v0 by (0,2,0) and v1 by (0,0,-1). Keyframes at t = 0, 1, 2 s with weights
+// (0,0), (1,0), (0.5,1).
+struct TinyOptions {
+  std::string interpolation = "LINEAR";
+  std::vector<float> output = {0, 0, 1, 0, 0.5f, 1};  // the sampler output (CUBICSPLINE: 3 per target per key)
+  std::vector<float> times = {0, 1, 2};
+  bool sparse_target1 = false;  // target 1 as a sparse accessor without a buffer view
+  bool with_targets = true;
+  bool with_animation = true;
+  uint16_t last_index = 2;
+};
+
+nlohmann::json tiny_gltf_json(const TinyOptions& o) {
+  BufferBuilder b;
+  nlohmann::json accessors = nlohmann::json::array();
+  auto vec3 = [&](int view, int count) {
+    accessors.push_back({{"bufferView", view}, {"componentType", 5126}, {"count", count}, {"type", "VEC3"}});
+    return static_cast<int>(accessors.size()) - 1;
+  };
+  const int pos = vec3(b.add_floats({0, 0, 0, 1, 0, 0, 0, 1, 0}), 3);
+  accessors[pos]["min"] = nlohmann::json::array({0, 0, 0});
+  accessors[pos]["max"] = nlohmann::json::array({1, 1, 0});
+  const int t0 = vec3(b.add_floats({0, 0, 1, 0, 0, 0, 1, 0, 0}), 3);
+  int t1;
+  if (o.sparse_target1) {
+    const int idx_view = b.add_ints<uint16_t>({0, 1});
+    const int val_view = b.add_floats({0, 2, 0, 0, 0, -1});
+    accessors.push_back({{"componentType", 5126},
+                         {"count", 3},
+                         {"type", "VEC3"},
+                         {"sparse", nlohmann::json::object(
+                                        {{"count", 2},
+                                         {"indices", {{"bufferView", idx_view}, {"componentType", 5123}}},
+                                         {"values", nlohmann::json::object({{"bufferView", val_view}})}})}});
+    t1 = static_cast<int>(accessors.size()) - 1;
+  } else {
+    t1 = vec3(b.add_floats({0, 2, 0, 0, 0, -1, 0, 0, 0}), 3);
+  }
+  accessors.push_back({{"bufferView", b.add_ints<uint16_t>({0, 1, o.last_index})},
+                       {"componentType", 5123},
+                       {"count", 3},
+                       {"type", "SCALAR"}});
+  const int indices = static_cast<int>(accessors.size()) - 1;
+  accessors.push_back({{"bufferView", b.add_floats(o.times)},
+                       {"componentType", 5126},
+                       {"count", o.times.size()},
+                       {"type", "SCALAR"},
+                       {"min", nlohmann::json::array({o.times.front()})},
+                       {"max", nlohmann::json::array({o.times.back()})}});
+  const int input = static_cast<int>(accessors.size()) - 1;
+  accessors.push_back(
+      {{"bufferView", b.add_floats(o.output)}, {"componentType", 5126}, {"count", o.output.size()}, {"type", "SCALAR"}});
+  const int output = static_cast<int>(accessors.size()) - 1;
+
+  using nlohmann::json;
+  json primitive = {{"attributes", {{"POSITION", pos}}}, {"indices", indices}, {"mode", 4}};
+  if (o.with_targets)
+    primitive["targets"] = json::array({json::object({{"POSITION", t0}}), json::object({{"POSITION", t1}})});
+  json gltf = json::object();
+  gltf["asset"] = json::object({{"version", "2.0"}});
+  gltf["scene"] = 0;
+  gltf["scenes"] = json::array({json::object({{"nodes", json::array({0})}})});
+  gltf["nodes"] = json::array({json::object({{"mesh", 0}})});
+  gltf["meshes"] = json::array({json::object({{"primitives", json::array({primitive})}})});
+  gltf["accessors"] = accessors;
+  gltf["bufferViews"] = b.views;
+  gltf["buffers"] = json::array({json::object(
+      {{"byteLength", b.bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(b.bytes)}})});
+  if (o.with_animation) {
+    json sampler = {{"input", input}, {"output", output}, {"interpolation", o.interpolation}};
+    json target = {{"node", 0}, {"path", "weights"}};
+    json channel = {{"sampler", 0}, {"target", target}};
+    gltf["animations"] = json::array(
+        {json::object({{"samplers", json::array({sampler})}, {"channels", json::array({channel})}})});
+  }
+  return gltf;
+}
+
+std::string write_tiny(const TempDir& dir, const TinyOptions& o, const std::string& name = "tiny.gltf") {
+  const std::string path = dir.file(name);
+  std::ofstream(path) << tiny_gltf_json(o).dump(1);
+  return path;
+}
+
+using Frame = std::vector<Position>;
+
+// Base + w0 * target 0 + w1 * target 1, by hand.
+Frame tiny_frame(double w0, double w1) {
+  return {{0, 2 * w1, w0}, {1, 0, -w1}, {w0, 1, 0}};
+}
+
+void expect_frames(const AnimatedMesh& mesh, const std::vector<Frame>& expected) {
+  ASSERT_EQ(mesh.frames.size(), expected.size());
+  for (std::size_t f = 0; f < expected.size(); ++f)
+    for (std::size_t v = 0; v < 3; ++v)
+      for (std::size_t c = 0; c < 3; ++c)
+        EXPECT_NEAR(mesh.frames[f][v][c], expected[f][v][c], 1e-12) << "frame " << f << " vertex " << v << " axis " << c;
+}
+
+#define SKIP_WITHOUT_GLTF() \
+  if (!gltf_input_supported()) GTEST_SKIP() << "famc built without tinygltf (libtinygltf-dev)"
+
+TEST(Gltf, Extensions) {
+  EXPECT_TRUE(is_gltf_path("a/b/Horse.glb"));
+  EXPECT_TRUE(is_gltf_path("x.GLTF"));
+  EXPECT_FALSE(is_gltf_path("x.obj"));
+  EXPECT_FALSE(is_gltf_path("dir.glb/frames"));
+}
+
+TEST(Gltf, TinyAtKeyframes) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  const AnimatedMesh mesh = read_animation(write_tiny(dir, {}));
+  EXPECT_EQ(mesh.num_vertices, 3u);
+  ASSERT_EQ(mesh.triangles.size(), 1u);
+  EXPECT_EQ(mesh.triangles[0], (Triangle{0, 1, 2}));
+  // Frame 1: (0,0,1), (1,0,0), (1,1,0); frame 2: (0,2,0.5), (1,0,-1), (0.5,1,0).
+  expect_frames(mesh, {tiny_frame(0, 0), tiny_frame(1, 0), tiny_frame(0.5, 1)});
+  EXPECT_EQ(mesh.frames[1][2], (Position{1, 1, 0}));
+  EXPECT_EQ(mesh.frames[2][0], (Position{0, 2, 0.5}));
+}
+
+TEST(Gltf, TinyLinearAtFps) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  // t = 0, 0.5, 1, 1.5, 2: at 1.5 the weights are halfway between (1,0) and (0.5,1).
+  const AnimatedMesh mesh = read_animation(write_tiny(dir, {}), "", 2.0);
+  expect_frames(mesh, {tiny_frame(0, 0), tiny_frame(0.5, 0), tiny_frame(1, 0), tiny_frame(0.75, 0.5),
+                       tiny_frame(0.5, 1)});
+  // 3 fps: t = 0, 1/3, ..., 2 (7 frames; the last sample lands on the last keyframe).
+  const AnimatedMesh mesh3 = read_gltf_animation(write_tiny(dir, {}), 3.0);
+  ASSERT_EQ(mesh3.frames.size(), 7u);
+  expect_frames(AnimatedMesh{3, {}, {mesh3.frames[1], mesh3.frames[6]}}, {tiny_frame(1.0 / 3, 0), tiny_frame(0.5, 1)});
+  // 0.8 fps: t = 0, 1.25 (the next sample, 2.5, is past the end).
+  const AnimatedMesh slow = read_gltf_animation(write_tiny(dir, {}), 0.8);
+  expect_frames(slow, {tiny_frame(0, 0), tiny_frame(0.875, 0.25)});
+}
+
+TEST(Gltf, TinyStep) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  TinyOptions o;
+  o.interpolation = "STEP";
+  expect_frames(read_animation(write_tiny(dir, o), "", 2.0),
+                {tiny_frame(0, 0), tiny_frame(0, 0), tiny_frame(1, 0), tiny_frame(1, 0), tiny_frame(0.5, 1)});
+}
+
+TEST(Gltf, TinyCubicSpline) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  TinyOptions o;
+  o.interpolation = "CUBICSPLINE";
+  // Per key: in-tangents (2 targets), values, out-tangents. Key 0 leaves target 0 with slope 2,
+  // key 1 enters target 0 with slope -4; everything else has zero slope.
+  o.output = {0, 0, 0, 0, 2, 0,    //
+              -4, 0, 1, 0, 0, 0,   //
+              0, 0, 0.5f, 1, 0, 0};
+  // At t = 0.5 (s = 0.5, interval 1): h00 = h01 = 0.5, h10 = 0.125, h11 = -0.125, so
+  // w0 = 0.5*0 + 0.125*2 + 0.5*1 + (-0.125)*(-4) = 1.25, w1 = 0. At t = 1.5: w0 = 0.75, w1 = 0.5.
+  expect_frames(read_animation(write_tiny(dir, o), "", 2.0),
+                {tiny_frame(0, 0), tiny_frame(1.25, 0), tiny_frame(1, 0), tiny_frame(0.75, 0.5), tiny_frame(0.5, 1)});
+  // At the keyframes, the values alone.
+  expect_frames(read_animation(write_tiny(dir, o)), {tiny_frame(0, 0), tiny_frame(1, 0), tiny_frame(0.5, 1)});
+}
+
+TEST(Gltf, SparseTarget) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  TinyOptions o;
+  o.sparse_target1 = true;
+  expect_frames(read_animation(write_tiny(dir, o)), {tiny_frame(0, 0), tiny_frame(1, 0), tiny_frame(0.5, 1)});
+}
+
+TEST(Gltf, TimesNeedNotStartAtZero) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  TinyOptions o;
+  o.times = {10, 11, 12};
+  expect_frames(read_animation(write_tiny(dir, o), "", 2.0), {tiny_frame(0, 0), tiny_frame(0.5, 0), tiny_frame(1, 0),
+                                                              tiny_frame(0.75, 0.5), tiny_frame(0.5, 1)});
+}
+
+// Runs fn, which must throw InputError naming `path` and containing `what`.
+template <typename Fn>
+void expect_input_error(Fn fn, const std::string& path, const std::string& what) {
+  try {
+    fn();
+    ADD_FAILURE() << "no InputError; expected one containing '" << what << "'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), path);
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(Gltf, BadInputs) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  auto bad = [&](TinyOptions o, const std::string& what, const std::string& name) {
+    const std::string path = write_tiny(dir, o, name);
+    expect_input_error([&] { read_animation(path); }, path, what);
+  };
+  TinyOptions o;
+  o.with_targets = false;
+  bad(o, "no mesh primitive has morph targets", "no_targets.gltf");
+  o = {};
+  o.with_animation = false;
+  bad(o, "no animation channel drives the morph weights", "no_animation.gltf");
+  o = {};
+  o.interpolation = "BEZIER";
+  bad(o, "unknown interpolation \"BEZIER\"", "interp.gltf");
+  o = {};
+  o.output = {0, 0, 1, 0, 0.5f};
+  bad(o, "5 output values for 3 keyframes and 2 morph targets (expected 6)", "weights.gltf");
+  o = {};
+  o.interpolation = "CUBICSPLINE";  // 6 values, but CUBICSPLINE needs 18
+  bad(o, "(expected 18)", "cubic_count.gltf");
+  o = {};
+  o.last_index = 3;
+  bad(o, "index 3 names no vertex", "index.gltf");
+  o = {};
+  o.times = {0, 1, 1};
+  bad(o, "keyframe times do not increase strictly", "times.gltf");
+
+  const std::string garbage = dir.file("garbage.glb");
+  std::ofstream(garbage) << "glTF not really";
+  expect_input_error([&] { read_animation(garbage); }, garbage, "not a readable glTF 2.0 binary");
+  const std::string json_garbage = dir.file("garbage.gltf");
+  std::ofstream(json_garbage) << "{ not json";
+  expect_input_error([&] { read_animation(json_garbage); }, json_garbage, "not a readable glTF 2.0 JSON");
+
+  const std::string good = write_tiny(dir, {}, "good.gltf");
+  expect_input_error([&] { read_animation(good, "frames.pc2"); }, good, "cannot be combined with a glTF file");
+  EXPECT_THROW(read_gltf_animation(good, -1.0), std::invalid_argument);
+  EXPECT_THROW(read_gltf_animation(good, std::nan("")), std::invalid_argument);
+  expect_input_error([&] { read_gltf_animation(good, 1e7); }, good, "more than");
+}
+
+TEST(Gltf, FpsOnlyForGltf) {
+  TempDir dir;
+  const std::string obj = dir.file("one.obj");
+  std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  expect_input_error([&] { read_animation(obj, "", 30.0); }, obj, "applies only to glTF input");
+  EXPECT_EQ(read_animation(obj).frames.size(), 1u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The three.js horse
+
+#ifndef FAMC_HORSE_GLB
+#define FAMC_HORSE_GLB ""
+#endif
+
+// An independent reading of Horse.glb: the GLB chunks by hand, the JSON with nlohmann, floats
+// tightly packed (as this file has them).
+struct HorseRef {
+  std::vector<float> base;                  // 3V
+  std::vector<std::vector<float>> targets;  // T x 3V
+  std::vector<float> times;
+  std::vector<float> weights;  // keys x T
+  std::size_t triangles = 0;
+};
+
+uint32_t le32(const std::string& s, std::size_t at) {
+  uint32_t v;
+  std::memcpy(&v, s.data() + at, 4);
+  return v;
+}
+
+HorseRef read_horse_by_hand(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (data.size() < 20 || data.compare(0, 4, "glTF") != 0) throw std::runtime_error("not a GLB");
+  const uint32_t json_len = le32(data, 12);
+  const nlohmann::json j = nlohmann::json::parse(data.substr(20, json_len));
+  const std::size_t bin = 20 + json_len + 8;  // past the BIN chunk's header
+  auto floats = [&](int accessor) {
+    const auto& a = j["accessors"][accessor];
+    const auto& view = j["bufferViews"][a["bufferView"].get<int>()];
+    const std::size_t n = a["count"].get<std::size_t>() * (a["type"] == "VEC3" ? 3 : 1);
+    const std::size_t packed = a["type"] == "VEC3" ? 12 : 4;
+    if (a["componentType"] != 5126 || view.value("byteStride", packed) != packed)
+      throw std::runtime_error("unexpected layout");
+    std::vector<float> out(n);
+    std::memcpy(out.data(), data.data() + bin + view.value("byteOffset", 0) + a.value("byteOffset", 0), 4 * n);
+    return out;
+  };
+  HorseRef ref;
+  const auto& prim = j["meshes"][0]["primitives"][0];
+  ref.base = floats(prim["attributes"]["POSITION"].get<int>());
+  for (const auto& t : prim["targets"]) ref.targets.push_back(floats(t["POSITION"].get<int>()));
+  const auto& sampler = j["animations"][0]["samplers"][0];
+  ref.times = floats(sampler["input"].get<int>());
+  ref.weights = floats(sampler["output"].get<int>());
+  ref.triangles = j["accessors"][prim["indices"].get<int>()]["count"].get<std::size_t>() / 3;
+  return ref;
+}
+
+TEST(Gltf, ThreeJsHorse) {
+  SKIP_WITHOUT_GLTF();
+  const std::string path = FAMC_HORSE_GLB;
+  if (path.empty() || !fs::exists(path)) GTEST_SKIP() << "Horse.glb absent (../shared/data/threejs-horse-morph)";
+  const HorseRef ref = read_horse_by_hand(path);
+  ASSERT_EQ(ref.base.size(), 3u * 796);
+  ASSERT_EQ(ref.targets.size(), 15u);
+  ASSERT_EQ(ref.times.size(), 16u);
+
+  const AnimatedMesh mesh = read_animation(path);
+  EXPECT_EQ(mesh.num_vertices, 796u);
+  EXPECT_EQ(mesh.triangles.size(), 984u);
+  EXPECT_EQ(mesh.triangles.size(), ref.triangles);
+  ASSERT_EQ(mesh.frames.size(), 16u);  // one frame per keyframe, t = 0 .. 1.5 s
+  const std::size_t T = ref.targets.size();
+  for (std::size_t f = 0; f < mesh.frames.size(); ++f) {
+    ASSERT_EQ(mesh.frames[f].size(), 796u);
+    for (std::size_t v = 0; v < 796; ++v) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        double expected = ref.base[3 * v + c];
+        for (std::size_t i = 0; i < T; ++i) expected += double{ref.weights[f * T + i]} * ref.targets[i][3 * v + c];
+        ASSERT_TRUE(std::isfinite(mesh.frames[f][v][c]));
+        ASSERT_NEAR(mesh.frames[f][v][c], expected, 1e-9) << "frame " << f << " vertex " << v;
+      }
+    }
+  }
+  // Frame 0 is the base mesh weighted by the first keyframe (which selects target 0, all zeros),
+  // and the loop closes: the last keyframe repeats the first.
+  for (std::size_t v = 0; v < 796; ++v)
+    for (std::size_t c = 0; c < 3; ++c) {
+      EXPECT_DOUBLE_EQ(mesh.frames[0][v][c], ref.base[3 * v + c]);
+      EXPECT_DOUBLE_EQ(mesh.frames[15][v][c], mesh.frames[0][v][c]);
+    }
+  // The poses differ from each other.
+  EXPECT_NE(mesh.frames[1], mesh.frames[0]);
+
+  // At 30 fps: 46 frames over 1.5 s; frame 3 (t = 0.1 s) is keyframe 1, frame 1 (t = 1/30 s) is a
+  // third of the way from keyframe 0 to keyframe 1.
+  const AnimatedMesh at30 = read_animation(path, "", 30.0);
+  ASSERT_EQ(at30.frames.size(), 46u);
+  EXPECT_EQ(at30.triangles, mesh.triangles);
+  for (std::size_t v = 0; v < 796; ++v)
+    for (std::size_t c = 0; c < 3; ++c) {
+      EXPECT_NEAR(at30.frames[3][v][c], mesh.frames[1][v][c], 1e-4);
+      const double third = mesh.frames[0][v][c] + (mesh.frames[1][v][c] - mesh.frames[0][v][c]) / 3.0;
+      EXPECT_NEAR(at30.frames[1][v][c], third, 1e-4);
+    }
+}
+
+}  // namespace
+}  // namespace famc
