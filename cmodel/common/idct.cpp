@@ -31,14 +31,21 @@ IdctBasis::IdctBasis(int log2n_in) : log2n(log2n_in), t{} {
 
 void inverse_dct(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit, int64_t* out) {
   const uint32_t len = 1u << basis.log2n;
-  int64_t acc[64] = {};  // |X| < 2^31, |T| <= 2^14, 64 terms: |acc| < 2^51
+  // T(k, N-1-n) = (-1)^k T(k, n) holds exactly for the ROM basis (the lookup is symmetric), so the
+  // even and odd frequencies are summed once for the first half of the outputs and combined for both
+  // halves: the same integer sums as the direct formula, with half the multiplications.
+  const uint32_t half = len > 1 ? len / 2 : 1;
+  int64_t even[32] = {}, odd[32] = {};  // |sums| < 2^51
   for (uint32_t k = 0; k < len; ++k) {
     if (coeffs[k] == 0) continue;
     const int64_t x = coeffs[k];
-    for (uint32_t n = 0; n < num_outputs; ++n) acc[n] += x * basis.t[k][n];
+    int64_t* acc = (k & 1) ? odd : even;
+    for (uint32_t n = 0; n < half; ++n) acc[n] += x * basis.t[k][n];
   }
   for (uint32_t n = 0; n < num_outputs; ++n) {
-    const int64_t y = (acc[n] + (int64_t{1} << 13)) >> 14;
+    const uint32_t m = n < half ? n : len - 1 - n;
+    const int64_t sum = len == 1 ? even[0] : n < half ? even[m] + odd[m] : even[m] - odd[m];
+    const int64_t y = (sum + (int64_t{1} << 13)) >> 14;
     out[n] = y > limit ? limit : y < -limit ? -limit : y;
   }
 }

@@ -15,7 +15,7 @@ famc_unpack_sequence(horse-gallop gallop_dir)
 famc_unpack_sequence(horse-collapse collapse_dir)
 
 famc_add_test(test_codec_synthetic
-  SOURCES test_codec_synthetic.cpp
+  SOURCES test_codec_synthetic.cpp test_idct.cpp
   LIBS famc_enc famc_dec
   LABELS codec)
 
