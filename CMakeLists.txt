@@ -51,6 +51,9 @@ endif()
 
 enable_testing()
 add_subdirectory(cmodel)
+if(SystemCLanguage_FOUND OR SYSTEMC_FOUND)  # the HLS model (hls/README.md) needs SystemC
+  add_subdirectory(hls)
+endif()
 if(FAMC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

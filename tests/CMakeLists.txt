@@ -47,7 +47,7 @@ function(famc_unpack_excerpt outvar)
   set(${outvar} "${dest}/chicken" PARENT_SCOPE)
 endfunction()
 
-foreach(dir cabac io enc codec)
+foreach(dir cabac io enc codec vectors hls)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

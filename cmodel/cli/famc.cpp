@@ -5,6 +5,9 @@
 //   famc info IN.famc                         header and bytes per part
 //   famc compare A B                          distortion of B against A
 //   famc cabac-roundtrip FILE                 check the CABAC engine on a file's bytes
+//   famc vectors --out DIR | --check DIR      generate or check the conformance suite
+//   famc trace IN.famc [--bins]               readable syntax trace
+//   famc verify --golden DIR --candidate X    first divergence of a decoder's output or dumps
 //
 // Exit codes (errors.h): 0 success; 1 a check failed or the compared animations differ in shape;
 // 2 bad usage or bad input (an input file's error is printed as the reader reports it, naming the
@@ -30,6 +33,9 @@ int main(int argc, char** argv) {
   add_decode_command(app, exit_code);
   add_info_command(app, exit_code);
   add_compare_command(app, exit_code);
+  add_vectors_command(app, exit_code);
+  add_trace_command(app, exit_code);
+  add_verify_command(app, exit_code);
 
   std::string roundtrip_path;
   auto* roundtrip = app.add_subcommand("cabac-roundtrip", "Code a file's bytes with CABAC and decode them again");

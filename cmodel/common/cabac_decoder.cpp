@@ -27,6 +27,7 @@ uint32_t CabacDecoder::read_bits(int n) {
 }
 
 int CabacDecoder::decode_decision(ContextModel& ctx) {
+  const ContextModel before = ctx;
   const uint32_t q = (range_ >> 6) & 3;
   const uint32_t lps = kRangeTabLps[ctx.pStateIdx][q];
   uint32_t range = range_ - lps;
@@ -49,6 +50,8 @@ int CabacDecoder::decode_decision(ContextModel& ctx) {
   }
   range_ = static_cast<uint16_t>(range);
   offset_ = static_cast<uint16_t>(offset);
+  if (observer_)
+    observer_->on_bin({CabacBinTrace::regular, &ctx, before, ctx, bin, range_, offset_, state().bit_position});
   return bin;
 }
 
@@ -60,6 +63,8 @@ int CabacDecoder::decode_bypass() {
     offset -= range_;
   }
   offset_ = static_cast<uint16_t>(offset);
+  if (observer_)
+    observer_->on_bin({CabacBinTrace::bypass, nullptr, {}, {}, bin, range_, offset_, state().bit_position});
   return bin;
 }
 
@@ -70,6 +75,8 @@ int CabacDecoder::decode_terminate() {
     // No renormalisation after the terminating bin (clause 9.3.3.2.2.3): the last bit the engine read
     // is the final "1" bit written by the encoder's flush.
     range_ = static_cast<uint16_t>(range);
+    if (observer_)
+      observer_->on_bin({CabacBinTrace::terminate, nullptr, {}, {}, 1, range_, offset_, state().bit_position});
     return 1;
   }
   if (range < 256) {
@@ -78,6 +85,8 @@ int CabacDecoder::decode_terminate() {
   }
   range_ = static_cast<uint16_t>(range);
   offset_ = static_cast<uint16_t>(offset);
+  if (observer_)
+    observer_->on_bin({CabacBinTrace::terminate, nullptr, {}, {}, 0, range_, offset_, state().bit_position});
   return 0;
 }
 

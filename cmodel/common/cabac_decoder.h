@@ -23,6 +23,25 @@ struct CabacDecoderState {
   uint64_t bit_position; // bits consumed from the start of the source
 };
 
+// Optional bin observer (traces and conformance dumps, cmodel/dec/decoder_observer.h): told about
+// every bin after it is decoded. Without one (the default) each bin costs one null-pointer test, and
+// an observer never changes what is decoded.
+struct CabacBinTrace {
+  enum Kind : uint8_t { regular = 0, bypass = 1, terminate = 2 };
+  Kind kind;
+  const ContextModel* ctx;    // the context of a regular bin, else nullptr
+  ContextModel before, after; // its state before and after the update (regular bins)
+  int bin;
+  uint16_t codIRange, codIOffset;  // after the bin (after renormalisation)
+  uint64_t bit_position;           // bits consumed after the bin
+};
+
+class CabacBinObserver {
+ public:
+  virtual ~CabacBinObserver() = default;
+  virtual void on_bin(const CabacBinTrace& bin) = 0;
+};
+
 class CabacDecoder {
  public:
   // Reads the first 9 bits (clause 9.3.1.2). Precondition: `source` outlives the decoder.
@@ -42,6 +61,7 @@ class CabacDecoder {
   void fail(StatusCode code, const char* message) {
     if (status_.ok()) status_ = Status{code, message};
   }
+  void set_bin_observer(CabacBinObserver* observer) { observer_ = observer; }
   CabacDecoderState state() const {
     return {range_, offset_, bytes_read_ * 8 - cache_bits_};
   }
@@ -56,6 +76,7 @@ class CabacDecoder {
   int cache_bits_ = 0;     // how many (0..31)
   uint64_t bytes_read_ = 0;
   Status status_;
+  CabacBinObserver* observer_ = nullptr;
 };
 
 }  // namespace famc

@@ -8,8 +8,12 @@
 #include "common/cabac_decoder.h"
 #include "common/profile.h"
 #include "common/stream_format.h"
+#include "dec/decoder_observer.h"
 
 namespace famc {
+namespace detail {
+class SectionTracer;
+}
 
 // The syntax elements of one row, as parsed (for traces and golden dumps).
 struct DctRowSyntax {
@@ -29,12 +33,20 @@ class DctArrayDecoder {
   // `levels[0..N-1]`. On a syntax error the decoder's status is set and the row is left zero.
   void decode_row(CabacDecoder& dec, DctContexts& ctx, int32_t* levels, DctRowSyntax* syntax = nullptr);
   uint32_t rows_done() const { return rows_done_; }
+  // Reports the row's syntax elements to `tracer` (nullptr: none) as elements of array `array_id`
+  // (DctArrayId).
+  void set_tracer(detail::SectionTracer* tracer, int32_t array_id) {
+    tracer_ = tracer;
+    array_id_ = array_id;
+  }
 
  private:
   static constexpr uint32_t kHistory = profile::kMaxDeltaOffset + 1;
 
   void parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s);
   void parse_coefficients(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s);
+  uint64_t mark() const;  // bit position for the tracer (0 without one)
+  void report(SyntaxId id, int32_t k, int64_t value, uint64_t mark) const;
 
   int log2n_;
   uint32_t n_;
@@ -45,6 +57,8 @@ class DctArrayDecoder {
   uint32_t f_pred_;
   uint32_t rows_done_ = 0;
   int32_t history_[kHistory][profile::kMaxDctLength] = {};  // levels of the last rows, ring buffer
+  detail::SectionTracer* tracer_ = nullptr;
+  int32_t array_id_ = 0;
 };
 
 }  // namespace famc

@@ -7,9 +7,42 @@
 #include "common/idct.h"
 #include "common/quantisation.h"
 #include "dec/dct_array_decoder.h"
+#include "dec/section_tracer.h"
 
 namespace famc {
+
+const char* syntax_name(SyntaxId id) {
+  switch (id) {
+#define FAMC_NAME(x) \
+  case SyntaxId::x: return #x;
+    FAMC_NAME(magic) FAMC_NAME(version) FAMC_NAME(entropy_coder) FAMC_NAME(grid_bits) FAMC_NAME(weight_bits)
+    FAMC_NAME(f_shift) FAMC_NAME(segment_frames) FAMC_NAME(reserved_zero_16bits) FAMC_NAME(num_vertices)
+    FAMC_NAME(num_triangles) FAMC_NAME(num_p_frames) FAMC_NAME(bbox_min_x) FAMC_NAME(bbox_min_y)
+    FAMC_NAME(bbox_min_z) FAMC_NAME(grid_step) FAMC_NAME(imesh_section_bytes) FAMC_NAME(skinning_section_bytes)
+    FAMC_NAME(segment_bytes) FAMC_NAME(vertex_order_present) FAMC_NAME(coded_to_original)
+    FAMC_NAME(position_delta) FAMC_NAME(corner0_delta) FAMC_NAME(corner1_delta) FAMC_NAME(corner2_delta)
+    FAMC_NAME(num_clusters_minus1) FAMC_NAME(partition_symbol) FAMC_NAME(partition_run_minus1)
+    FAMC_NAME(cluster_centre) FAMC_NAME(num_neighbours) FAMC_NAME(neighbour) FAMC_NAME(eta)
+    FAMC_NAME(neighbour_weight) FAMC_NAME(n_frames_minus1) FAMC_NAME(log2_dct_length) FAMC_NAME(step_d)
+    FAMC_NAME(step_b) FAMC_NAME(step_residual) FAMC_NAME(level_k_minus1) FAMC_NAME(level_two_prefix_ctx)
+    FAMC_NAME(skip_flag) FAMC_NAME(p) FAMC_NAME(abs_dim_res) FAMC_NAME(dim_res_sign)
+    FAMC_NAME(coded_block_flag) FAMC_NAME(significant_coeff_flag) FAMC_NAME(last_significant_coeff_flag)
+    FAMC_NAME(abs_level_minus1) FAMC_NAME(coeff_sign_flag) FAMC_NAME(end_of_section)
+#undef FAMC_NAME
+  }
+  return nullptr;
+}
+
 namespace {
+
+using detail::SectionTracer;
+
+// The tracer numbers contexts by their place in these structs: each must be a plain array of
+// ContextModels in the order of docs/bitstream.md's index columns.
+static_assert(sizeof(ContextModel) == 2, "ContextModel is (pStateIdx, valMPS)");
+static_assert(sizeof(ImeshContexts) == 12 * sizeof(ContextModel), "ImeshContexts: 12 contexts");
+static_assert(sizeof(SkinningContexts) == 6 * sizeof(ContextModel), "SkinningContexts: 6 contexts");
+static_assert(sizeof(DctContexts) == 136 * sizeof(ContextModel), "DctContexts: 136 contexts");
 
 // Serves at most `limit` bytes of the underlying source: one section.
 class SectionSource final : public ByteSource {
@@ -34,12 +67,25 @@ struct Section {
   explicit Section(ByteSource& src, uint32_t size) : bytes(src, size), cabac(bytes) {}
   SectionSource bytes;
   CabacDecoder cabac;
+  std::unique_ptr<SectionTracer> tracer;  // only with an observer
+};
+
+// Where the decoder is, for the observer.
+struct TraceContext {
+  DecoderObserver* observer;
+  SectionKind section;
+  uint32_t segment;
 };
 
 // Ends a section: the terminating bin, zero alignment bits, and every byte of it consumed.
 Status close_section(Section& s, const char* what_truncated) {
   CabacDecoder& dec = s.cabac;
-  if (dec.ok() && dec.decode_terminate() != 1) dec.fail(StatusCode::corrupt, "section does not end where its terminating bin should be");
+  if (dec.ok()) {
+    const uint64_t mark = s.tracer ? s.tracer->mark() : 0;
+    const int end = dec.decode_terminate();
+    if (s.tracer) s.tracer->element(SyntaxId::end_of_section, -1, -1, -1, end, mark);
+    if (end != 1) dec.fail(StatusCode::corrupt, "section does not end where its terminating bin should be");
+  }
   if (dec.ok()) dec.finish_segment();
   if (dec.ok() && s.bytes.position() != s.bytes.limit())
     dec.fail(StatusCode::corrupt, "section byte count does not match its coded data");
@@ -47,10 +93,23 @@ Status close_section(Section& s, const char* what_truncated) {
   return dec.status();
 }
 
-Status open_section(ByteSource& src, std::unique_ptr<Section>& s, const char* what) {
+Status open_section(ByteSource& src, std::unique_ptr<Section>& s, const char* what, const TraceContext& tc) {
+  const uint64_t count_offset = src.position();
   uint32_t size = 0;
   if (!read_u32le(src, size)) return {StatusCode::truncated, what};
+  if (tc.observer) {
+    const SyntaxId id = tc.section == SectionKind::imesh      ? SyntaxId::imesh_section_bytes
+                        : tc.section == SectionKind::skinning ? SyntaxId::skinning_section_bytes
+                                                              : SyntaxId::segment_bytes;
+    const int32_t i0 = tc.section == SectionKind::segment ? static_cast<int32_t>(tc.segment) : -1;
+    tc.observer->on_section({tc.section, tc.segment, count_offset + 4, size});
+    tc.observer->on_syntax({tc.section, tc.segment, id, {i0, -1, -1}, size, count_offset * 8});
+  }
   s = std::make_unique<Section>(src, size);
+  if (tc.observer) {
+    s->tracer = std::make_unique<SectionTracer>(*tc.observer, tc.section, tc.segment, count_offset + 4);
+    s->tracer->attach(s->cabac);
+  }
   return s->cabac.status().code == StatusCode::truncated ? Status{StatusCode::truncated, what} : s->cabac.status();
 }
 
@@ -58,21 +117,28 @@ int64_t decode_signed_uegk(CabacDecoder& dec, ContextModel* prefix, unsigned k) 
   return decode_uegk(dec, {prefix, 2}, {k, 16, true});
 }
 
-Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out) {
+Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, DecoderObserver* obs) {
   std::unique_ptr<Section> s;
-  Status st = open_section(src, s, "I mesh section truncated");
+  Status st = open_section(src, s, "I mesh section truncated", {obs, SectionKind::imesh, 0});
   if (!st.ok()) return st;
   CabacDecoder& dec = s->cabac;
   ImeshContexts ctx;
   ctx.init();
+  SectionTracer* tr = s->tracer.get();
+  if (tr) tr->add_context_set(&ctx, 12, kImeshCtxBase);
   const uint32_t V = h.num_vertices;
 
   out.coded_to_original.resize(V);
-  if (dec.decode_bypass()) {
+  uint64_t mark = tr ? tr->mark() : 0;
+  const int order_present = dec.decode_bypass();
+  if (tr) tr->element(SyntaxId::vertex_order_present, -1, -1, -1, order_present, mark);
+  if (order_present) {
     std::vector<uint8_t> seen(V, 0);
     const unsigned bits = index_bits(V);
     for (uint32_t c = 0; c < V && dec.ok(); ++c) {
+      if (tr) mark = tr->mark();
       const uint32_t o = decode_fl(dec, BinContexts::bypass(), bits);
+      if (tr) tr->element(SyntaxId::coded_to_original, static_cast<int32_t>(c), -1, -1, o, mark);
       if (o >= V || seen[o]) {
         dec.fail(StatusCode::corrupt, "vertex order is not a permutation");
         break;
@@ -89,7 +155,10 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out) {
   int64_t prev[3] = {0, 0, 0};
   for (uint32_t c = 0; c < V && dec.ok(); ++c) {
     for (int a = 0; a < 3; ++a) {
-      const int64_t v = prev[a] + decode_signed_uegk(dec, ctx.position_prefix[a], kPositionK);
+      if (tr) mark = tr->mark();
+      const int64_t delta = decode_signed_uegk(dec, ctx.position_prefix[a], kPositionK);
+      if (tr) tr->element(SyntaxId::position_delta, static_cast<int32_t>(c), a, -1, delta, mark);
+      const int64_t v = prev[a] + delta;
       if (v < 0 || v > grid_max) {
         dec.fail(StatusCode::corrupt, "I mesh position outside the grid");
         break;
@@ -102,10 +171,18 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out) {
   out.triangles.assign(h.num_triangles, {0, 0, 0});
   int64_t prev_first = 0;
   for (uint32_t t = 0; t < h.num_triangles && dec.ok(); ++t) {
+    int64_t delta[3];
+    for (int j = 0; j < 3; ++j) {
+      if (tr) mark = tr->mark();
+      delta[j] = decode_signed_uegk(dec, ctx.triangle_prefix[j], kTriangleK);
+      if (tr)
+        tr->element(j == 0 ? SyntaxId::corner0_delta : j == 1 ? SyntaxId::corner1_delta : SyntaxId::corner2_delta,
+                    static_cast<int32_t>(t), -1, -1, delta[j], mark);
+    }
     int64_t idx[3];
-    idx[0] = prev_first + decode_signed_uegk(dec, ctx.triangle_prefix[0], kTriangleK);
-    idx[1] = idx[0] + decode_signed_uegk(dec, ctx.triangle_prefix[1], kTriangleK);
-    idx[2] = idx[0] + decode_signed_uegk(dec, ctx.triangle_prefix[2], kTriangleK);
+    idx[0] = prev_first + delta[0];
+    idx[1] = idx[0] + delta[1];
+    idx[2] = idx[0] + delta[2];
     for (int j = 0; j < 3; ++j) {
       if (idx[j] < 0 || idx[j] >= V) {
         dec.fail(StatusCode::corrupt, "triangle references a vertex that does not exist");
@@ -118,40 +195,79 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out) {
   return close_section(*s, "I mesh section truncated");
 }
 
-Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& out) {
+// The partition: decode_symbol_runs (common/binarization.h), with each (symbol, run) pair reported.
+void decode_partition(CabacDecoder& dec, SkinningContexts& ctx, uint32_t* symbols, uint32_t n, unsigned symbol_bits,
+                      uint32_t max_symbol, SectionTracer& tr) {
+  uint32_t i = 0;
+  for (int32_t pair = 0; i < n && dec.ok(); ++pair) {
+    uint64_t mark = tr.mark();
+    const uint32_t sym = decode_fl(dec, BinContexts::one(ctx.partition_symbol), symbol_bits);
+    tr.element(SyntaxId::partition_symbol, pair, -1, -1, sym, mark);
+    mark = tr.mark();
+    const int64_t run_minus1 = decode_uegk(dec, BinContexts::one(ctx.partition_run), kRunUegParams);
+    tr.element(SyntaxId::partition_run_minus1, pair, -1, -1, run_minus1, mark);
+    if (sym > max_symbol) {
+      dec.fail(StatusCode::corrupt, "(symbol, run): symbol out of range");
+      break;
+    }
+    if (static_cast<uint64_t>(run_minus1) >= n - i) {
+      dec.fail(StatusCode::corrupt, "(symbol, run): run passes the end of the vector");
+      break;
+    }
+    for (int64_t r = 0; r <= run_minus1; ++r) symbols[i++] = sym;
+  }
+  for (; i < n; ++i) symbols[i] = 0;
+}
+
+Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& out, DecoderObserver* obs) {
   std::unique_ptr<Section> s;
-  Status st = open_section(src, s, "skinning section truncated");
+  Status st = open_section(src, s, "skinning section truncated", {obs, SectionKind::skinning, 0});
   if (!st.ok()) return st;
   CabacDecoder& dec = s->cabac;
   SkinningContexts ctx;
   ctx.init();
+  SectionTracer* tr = s->tracer.get();
+  if (tr) tr->add_context_set(&ctx, 6, kSkinningCtxBase);
   const uint32_t V = h.num_vertices;
 
+  uint64_t mark = tr ? tr->mark() : 0;
   const uint32_t K = decode_fl(dec, BinContexts::bypass(), 6) + 1;
+  if (tr) tr->element(SyntaxId::num_clusters_minus1, -1, -1, -1, K - 1, mark);
   out.num_clusters = K;
   const unsigned kbits = index_bits(K);
   std::vector<uint32_t> part(V, 0);
-  if (K > 1)
-    decode_symbol_runs(dec, BinContexts::one(ctx.partition_symbol), BinContexts::one(ctx.partition_run),
-                       part.data(), V, kbits, K - 1);
+  if (K > 1) {
+    if (tr)
+      decode_partition(dec, ctx, part.data(), V, kbits, K - 1, *tr);
+    else
+      decode_symbol_runs(dec, BinContexts::one(ctx.partition_symbol), BinContexts::one(ctx.partition_run),
+                         part.data(), V, kbits, K - 1);
+  }
   out.cluster_of_vertex.assign(part.begin(), part.end());
 
   out.centres.assign(K, {0, 0, 0});
   for (uint32_t k = 0; k < K && dec.ok(); ++k)
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < 3; ++a) {
+      if (tr) mark = tr->mark();
       out.centres[k][a] = static_cast<int32_t>(decode_fl(dec, BinContexts::bypass(), h.grid_bits));
+      if (tr) tr->element(SyntaxId::cluster_centre, static_cast<int32_t>(k), a, -1, out.centres[k][a], mark);
+    }
 
   out.neighbours.assign(K, {});
   if (K > 1) {
     for (uint32_t k = 0; k < K && dec.ok(); ++k) {
+      if (tr) mark = tr->mark();
       const int64_t n = decode_uegk(dec, BinContexts::one(ctx.neighbour_count), {0, 8, false});
+      if (tr) tr->element(SyntaxId::num_neighbours, static_cast<int32_t>(k), -1, -1, n, mark);
       if (n > static_cast<int64_t>(profile::kMaxClusterNeighbours) || n >= static_cast<int64_t>(K)) {
         dec.fail(StatusCode::corrupt, "too many adjacent clusters");
         break;
       }
       int64_t last = -1;
       for (int64_t i = 0; i < n; ++i) {
+        if (tr) mark = tr->mark();
         const uint32_t j = decode_fl(dec, BinContexts::one(ctx.neighbour_index), kbits);
+        if (tr) tr->element(SyntaxId::neighbour, static_cast<int32_t>(k), static_cast<int32_t>(i), -1, j, mark);
         if (j >= K || j == k || static_cast<int64_t>(j) <= last) {
           dec.fail(StatusCode::corrupt, "adjacent cluster list not increasing, out of range or self");
           break;
@@ -167,10 +283,13 @@ Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& o
   uint64_t num_weights = 0;
   for (uint32_t v = 0; v < V && dec.ok(); ++v) {
     if (out.neighbours[part[v]].empty()) continue;
+    if (tr) mark = tr->mark();
     out.eta[v] = static_cast<uint8_t>(dec.decode_decision(ctx.eta));
+    if (tr) tr->element(SyntaxId::eta, static_cast<int32_t>(v), -1, -1, out.eta[v], mark);
     if (out.eta[v]) num_weights += out.neighbours[part[v]].size();
   }
   std::vector<uint32_t> weights(num_weights, 0);
+  if (tr) mark = tr->mark();  // the weights are one bit-plane coded list: every one is reported at its start
   if (dec.ok() && num_weights > 0)
     decode_bitplanes(dec, BinContexts::one(ctx.weight), weights.data(), weights.size(),
                      static_cast<unsigned>(h.weight_bits) + 1);
@@ -181,6 +300,7 @@ Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& o
     uint32_t sum = 0;
     for (size_t i = 0; i < out.neighbours[part[v]].size(); ++i, ++w) {
       out.neighbour_weights[v].push_back(static_cast<uint16_t>(weights[w]));
+      if (tr) tr->element(SyntaxId::neighbour_weight, static_cast<int32_t>(v), static_cast<int32_t>(i), -1, weights[w], mark);
       sum += weights[w];
     }
     if (sum > total) dec.fail(StatusCode::corrupt, "skinning weights of a vertex sum above 2^Qw");
@@ -190,31 +310,46 @@ Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& o
 
 class SegmentDecoder {
  public:
-  SegmentDecoder(const StreamHeader& h, const ImeshOutput& im, const SkinningOutput& sk)
-      : h_(h), im_(im), sk_(sk) {}
+  SegmentDecoder(const StreamHeader& h, const ImeshOutput& im, const SkinningOutput& sk, DecoderObserver* obs)
+      : h_(h), im_(im), sk_(sk), obs_(obs) {}
 
   Status decode(ByteSource& src, uint32_t index, SegmentOutput& out) {
     std::unique_ptr<Section> s;
-    Status st = open_section(src, s, "segment truncated");
+    Status st = open_section(src, s, "segment truncated", {obs_, SectionKind::segment, index});
     if (!st.ok()) return st;
     CabacDecoder& dec = s->cabac;
+    SectionTracer* tr = s->tracer.get();
+    uint64_t mark = tr ? tr->mark() : 0;
+    auto element = [&](SyntaxId id, int32_t i0, int64_t value) {
+      if (tr) {
+        tr->element(id, i0, -1, -1, value, mark);
+        mark = tr->mark();
+      }
+    };
     const uint32_t V = h_.num_vertices, K = sk_.num_clusters;
     const uint32_t first = 1 + index * h_.segment_frames;
     const uint32_t expected = h_.num_p_frames - (first - 1) < h_.segment_frames ? h_.num_p_frames - (first - 1)
                                                                                  : h_.segment_frames;
     const uint32_t n = decode_fl(dec, BinContexts::bypass(), 6) + 1;
+    element(SyntaxId::n_frames_minus1, -1, n - 1);
     const int log2n = static_cast<int>(decode_fl(dec, BinContexts::bypass(), 3));
+    element(SyntaxId::log2_dct_length, -1, log2n);
     if (dec.ok() && (n != expected || log2n > profile::kMaxLog2DctLength || (1u << log2n) < n))
       dec.fail(StatusCode::corrupt, "segment frame count or DCT length inconsistent with the header");
     uint32_t step[3];
-    for (uint32_t& q : step) {
+    for (int i = 0; i < 3; ++i) {
+      uint32_t& q = step[i];
       q = decode_fl(dec, BinContexts::bypass(), 24);
+      element(i == 0 ? SyntaxId::step_d : i == 1 ? SyntaxId::step_b : SyntaxId::step_residual, -1, q);
       if (dec.ok() && q == 0) dec.fail(StatusCode::corrupt, "dequantisation step of zero");
     }
     LevelCoding coding[4];
-    for (LevelCoding& c : coding) {
+    for (int i = 0; i < 4; ++i) {
+      LevelCoding& c = coding[i];
       c.k = static_cast<uint8_t>(decode_fl(dec, BinContexts::bypass(), 3) + 1);
+      element(SyntaxId::level_k_minus1, i, c.k - 1);
       c.two_prefix_ctx = dec.decode_bypass();
+      element(SyntaxId::level_two_prefix_ctx, i, c.two_prefix_ctx);
     }
     if (!dec.ok()) return close_section(*s, "segment truncated");
 
@@ -228,17 +363,31 @@ class SegmentDecoder {
     // Affine motion: K * 12 rows, row = param * K + cluster; D rows use step[0], b rows step[1].
     DctContexts motion_ctx;
     motion_ctx.init();
+    DctContexts residual_ctx;
+    residual_ctx.init();
+    if (tr) {
+      tr->add_context_set(&motion_ctx, 136, kMotionCtxBase);
+      tr->add_context_set(&residual_ctx, 136, kResidualCtxBase);
+    }
     motion_.assign(size_t{n} * K, ClusterMotion{});
     DctArrayDecoder motion_array(log2n, h_.f_shift, coding[0]);
+    motion_array.set_tracer(tr, kArrayMotion);
     int32_t levels[profile::kMaxDctLength];
     int32_t coeffs[profile::kMaxDctLength];
     int64_t samples[profile::kMaxDctLength];
+    DctRowSyntax row_syntax;
+    DctRowSyntax* syntax = tr ? &row_syntax : nullptr;
     for (int param = 0; param < profile::kAffineParams && dec.ok(); ++param) {
       const bool is_b = param >= 9;
       for (uint32_t k = 0; k < K && dec.ok(); ++k) {
-        motion_array.decode_row(dec, motion_ctx, levels);
-        if (!dequantise(dec, levels, len, step[is_b ? 1 : 0], coeffs)) break;
+        const uint32_t row = motion_array.rows_done();
+        motion_array.decode_row(dec, motion_ctx, levels, syntax);
+        if (!dequantise(dec, levels, len, step[is_b ? 1 : 0], coeffs)) {
+          if (tr) report_row(index, kArrayMotion, row, row_syntax, len, n, levels, nullptr, nullptr);
+          break;
+        }
         inverse_dct(basis, coeffs, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
+        if (tr) report_row(index, kArrayMotion, row, row_syntax, len, n, levels, coeffs, samples);
         for (uint32_t t = 0; t < n; ++t) {
           ClusterMotion& m = motion_[size_t{t} * K + k];
           (is_b ? m.b[param - 9] : m.d[param]) = samples[t];
@@ -247,21 +396,24 @@ class SegmentDecoder {
     }
 
     // Residuals: per coded vertex, rows x, y, z; then the skinned prediction and the reconstruction.
-    DctContexts residual_ctx;
-    residual_ctx.init();
     DctArrayDecoder axis_array[3] = {{log2n, h_.f_shift, coding[1]},
                                      {log2n, h_.f_shift, coding[2]},
                                      {log2n, h_.f_shift, coding[3]}};
+    for (int a = 0; a < 3; ++a) axis_array[a].set_tracer(tr, kArrayRx + a);
     out.positions.assign(size_t{n} * V, {0, 0, 0});
     int64_t residual[3][profile::kMaxDctLength];
     for (uint32_t v = 0; v < V && dec.ok(); ++v) {
       for (int a = 0; a < 3 && dec.ok(); ++a) {
-        axis_array[a].decode_row(dec, residual_ctx, levels);
-        if (!dequantise(dec, levels, len, step[2], coeffs)) break;
+        axis_array[a].decode_row(dec, residual_ctx, levels, syntax);
+        if (!dequantise(dec, levels, len, step[2], coeffs)) {
+          if (tr) report_row(index, kArrayRx + a, v, row_syntax, len, n, levels, nullptr, nullptr);
+          break;
+        }
         inverse_dct(basis, coeffs, n, kMaxAbsResidualQ8, residual[a]);
+        if (tr) report_row(index, kArrayRx + a, v, row_syntax, len, n, levels, coeffs, residual[a]);
       }
       if (!dec.ok()) break;
-      reconstruct_vertex(v, n, residual, out);
+      reconstruct_vertex(v, n, residual, out, first);
     }
     return close_section(*s, "segment truncated");
   }
@@ -273,8 +425,13 @@ class SegmentDecoder {
     return false;
   }
 
+  void report_row(uint32_t segment, int32_t array, uint32_t row, const DctRowSyntax& syn, uint32_t len, uint32_t n,
+                  const int32_t* levels, const int32_t* coeffs, const int64_t* samples) {
+    obs_->on_row({segment, array, row, syn.p, syn.f, len, n, levels, coeffs, samples});
+  }
+
   void reconstruct_vertex(uint32_t v, uint32_t n, const int64_t (*residual)[profile::kMaxDctLength],
-                          SegmentOutput& out) {
+                          SegmentOutput& out, uint32_t first) {
     const uint32_t V = h_.num_vertices, K = sk_.num_clusters;
     const uint32_t own = sk_.cluster_of_vertex[v];
     const int32_t x0[3] = {im_.positions[v][0], im_.positions[v][1], im_.positions[v][2]};
@@ -303,31 +460,63 @@ class SegmentDecoder {
       for (int a = 0; a < 3; ++a)
         out.positions[size_t{t} * V + v][a] =
             static_cast<uint16_t>(reconstruct_coordinate(p[a], residual[a][t], h_.grid_bits));
+      if (obs_) {
+        const auto& pos = out.positions[size_t{t} * V + v];
+        obs_->on_vertex({out.index, v, first + t, {p[0], p[1], p[2]},
+                         {residual[0][t], residual[1][t], residual[2][t]}, {pos[0], pos[1], pos[2]}});
+      }
     }
   }
 
   const StreamHeader& h_;
   const ImeshOutput& im_;
   const SkinningOutput& sk_;
+  DecoderObserver* obs_;
   std::vector<ClusterMotion> motion_;  // [t][cluster] for the current segment
 };
 
 }  // namespace
 
-Status decode_stream(ByteSource& src, DecoderSink& sink) {
+// The header's fields as syntax elements (raw bytes: the bit position is 8 x the byte offset).
+void report_header(DecoderObserver& obs, const StreamHeader& h, uint64_t start) {
+  const uint64_t b = start * 8;
+  auto e = [&](SyntaxId id, uint32_t offset, int64_t value) {
+    obs.on_syntax({SectionKind::header, 0, id, {-1, -1, -1}, value, b + 8 * offset});
+  };
+  obs.on_section({SectionKind::header, 0, start, kStreamHeaderBytes});
+  e(SyntaxId::magic, 0, 0x434d4146);  // 'F' 'A' 'M' 'C' read as u32le
+  e(SyntaxId::version, 4, h.version);
+  e(SyntaxId::entropy_coder, 5, static_cast<int64_t>(h.entropy_coder));
+  e(SyntaxId::grid_bits, 6, h.grid_bits);
+  e(SyntaxId::weight_bits, 7, h.weight_bits);
+  e(SyntaxId::f_shift, 8, h.f_shift);
+  e(SyntaxId::segment_frames, 9, h.segment_frames);
+  e(SyntaxId::reserved_zero_16bits, 10, 0);
+  e(SyntaxId::num_vertices, 12, h.num_vertices);
+  e(SyntaxId::num_triangles, 16, h.num_triangles);
+  e(SyntaxId::num_p_frames, 20, h.num_p_frames);
+  e(SyntaxId::bbox_min_x, 24, h.bbox_min_bits[0]);
+  e(SyntaxId::bbox_min_y, 28, h.bbox_min_bits[1]);
+  e(SyntaxId::bbox_min_z, 32, h.bbox_min_bits[2]);
+  e(SyntaxId::grid_step, 36, h.grid_step_bits);
+}
+
+Status decode_stream(ByteSource& src, DecoderSink& sink, DecoderObserver* observer) {
   StreamHeader h;
+  const uint64_t start = src.position();
   Status st = read_stream_header(src, h);
   if (!st.ok()) return st;
+  if (observer) report_header(*observer, h, start);
   sink.on_header(h);
   ImeshOutput im;
-  st = decode_imesh(src, h, im);
+  st = decode_imesh(src, h, im, observer);
   if (!st.ok()) return st;
   sink.on_imesh(im);
   SkinningOutput sk;
-  st = decode_skinning(src, h, sk);
+  st = decode_skinning(src, h, sk, observer);
   if (!st.ok()) return st;
   sink.on_skinning(sk);
-  SegmentDecoder seg(h, im, sk);
+  SegmentDecoder seg(h, im, sk, observer);
   SegmentOutput out;
   for (uint32_t i = 0; i < h.num_segments(); ++i) {
     st = seg.decode(src, i, out);

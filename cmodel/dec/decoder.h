@@ -19,6 +19,7 @@
 #include "common/skinning_prediction.h"
 #include "common/status.h"
 #include "common/stream_format.h"
+#include "dec/decoder_observer.h"
 
 namespace famc {
 
@@ -58,6 +59,8 @@ class DecoderSink {
 };
 
 // Decodes a whole stream. The sink's data references are valid only during each call.
-Status decode_stream(ByteSource& src, DecoderSink& sink);
+// `observer` (optional, dec/decoder_observer.h) is told every syntax element, bin, DCT row and
+// reconstructed vertex as it is decoded; it does not change the result.
+Status decode_stream(ByteSource& src, DecoderSink& sink, DecoderObserver* observer = nullptr);
 
 }  // namespace famc

@@ -1,0 +1,116 @@
+// Observation hooks of the golden decoder, for traces and conformance dumps (docs/conformance.md).
+//
+// decode_stream(src, sink, observer) calls the observer, in decoding order, with every syntax element
+// (after it is decoded), every bin (regular, bypass, terminating, with the engine registers), every
+// DCT row (levels after inverse delta prediction, dequantised coefficients, inverse DCT output) and
+// every vertex and frame (Q24 prediction and reconstructed position). Without an observer (nullptr)
+// each hook is one null-pointer test; an observer never changes what is decoded.
+//
+// Fixed point only, like the rest of the decoder: this header is compiled into famc_dec.
+#pragma once
+
+#include <cstdint>
+
+namespace famc {
+
+enum class SectionKind : uint8_t { header = 0, imesh = 1, skinning = 2, segment = 3 };
+
+// Syntax elements, numbered for the hex dumps (docs/conformance.md lists the same table). The names
+// are those of docs/bitstream.md.
+enum class SyntaxId : uint8_t {
+  // stream header and the section byte counts (raw bytes)
+  magic = 0, version, entropy_coder, grid_bits, weight_bits, f_shift, segment_frames, reserved_zero_16bits,
+  num_vertices, num_triangles, num_p_frames, bbox_min_x, bbox_min_y, bbox_min_z, grid_step,
+  imesh_section_bytes, skinning_section_bytes, segment_bytes,
+  // I mesh section
+  vertex_order_present = 20, coded_to_original, position_delta, corner0_delta, corner1_delta, corner2_delta,
+  // skinning section
+  num_clusters_minus1 = 30, partition_symbol, partition_run_minus1, cluster_centre, num_neighbours, neighbour,
+  eta, neighbour_weight,
+  // segment header
+  n_frames_minus1 = 40, log2_dct_length, step_d, step_b, step_residual, level_k_minus1, level_two_prefix_ctx,
+  // DCT row
+  skip_flag = 50, p, abs_dim_res, dim_res_sign, coded_block_flag, significant_coeff_flag,
+  last_significant_coeff_flag, abs_level_minus1, coeff_sign_flag,
+  // every section
+  end_of_section = 60,
+};
+constexpr int kNumSyntaxIds = 61;
+
+// Name of an element as in docs/bitstream.md; nullptr for an unused id.
+const char* syntax_name(SyntaxId id);
+
+// Arrays of the DCT stage: the motion array M and the residual arrays R[0..2] (x, y, z).
+enum DctArrayId : int32_t { kArrayMotion = 0, kArrayRx = 1, kArrayRy = 2, kArrayRz = 3 };
+
+struct SyntaxEvent {
+  SectionKind section;
+  uint32_t segment;   // segment index s (section == segment), else 0
+  SyntaxId id;
+  // The element's subscripts, -1 where it has fewer (docs/conformance.md, "Syntax trace"): e.g.
+  // position_delta[c][a] = {c, a, -1}; a DCT row element = {array (DctArrayId), row r, coefficient k}.
+  int32_t idx[3];
+  int64_t value;
+  uint64_t bit_position;  // stream bits the engine had consumed before the element's first bin
+};
+
+enum class BinKind : uint8_t { regular = 0, bypass = 1, terminate = 2 };
+
+// Global numbering of the contexts: the index columns of docs/bitstream.md's context tables, the
+// sets laid end to end in stream order.
+constexpr int kImeshCtxBase = 0;        // ImeshContexts 0..11
+constexpr int kSkinningCtxBase = 12;    // SkinningContexts 0..5      -> 12..17
+constexpr int kMotionCtxBase = 18;      // MotionCtx (DctContexts) 0..135  -> 18..153
+constexpr int kResidualCtxBase = 154;   // ResidualCtx (DctContexts) 0..135 -> 154..289
+constexpr int kNumGlobalContexts = 290;
+
+struct BinEvent {
+  SectionKind section;
+  uint32_t segment;
+  BinKind kind;
+  int16_t ctx;                 // global context index, -1 for bypass and terminating bins
+  uint8_t state_before, mps_before, state_after, mps_after;  // regular bins only (else 0)
+  uint8_t bin;
+  uint16_t range, offset;      // codIRange, codIOffset after the bin (after renormalisation)
+  uint64_t bit_position;       // stream bits consumed after the bin
+};
+
+struct RowEvent {
+  uint32_t segment;
+  int32_t array;               // DctArrayId
+  uint32_t row;                // r
+  uint32_t p, f;               // delta prediction of the row (f meaningful when p > 0)
+  uint32_t length;             // N
+  uint32_t outputs;            // n (inverse DCT outputs computed)
+  const int32_t* levels;       // N quantised levels after inverse delta prediction
+  const int32_t* coeffs;       // N dequantised coefficients; nullptr when dequantisation failed
+  const int64_t* samples;      // n inverse DCT outputs (clipped); nullptr when dequantisation failed
+};
+
+struct VertexEvent {
+  uint32_t segment;
+  uint32_t vertex;             // coded order
+  uint32_t frame;              // absolute frame number (1 .. F)
+  int64_t prediction[3];       // skinned prediction, Q24 grid units
+  int64_t residual[3];         // r_a(t), Q8 grid units
+  uint16_t position[3];        // reconstructed grid position
+};
+
+struct SectionEvent {
+  SectionKind section;
+  uint32_t segment;
+  uint64_t byte_offset;        // stream offset of the section's first payload byte
+  uint32_t bytes;              // its byte count
+};
+
+class DecoderObserver {
+ public:
+  virtual ~DecoderObserver() = default;
+  virtual void on_section(const SectionEvent&) {}  // before the section's first bin
+  virtual void on_syntax(const SyntaxEvent&) {}
+  virtual void on_bin(const BinEvent&) {}
+  virtual void on_row(const RowEvent&) {}
+  virtual void on_vertex(const VertexEvent&) {}
+};
+
+}  // namespace famc

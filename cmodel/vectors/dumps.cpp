@@ -1,0 +1,307 @@
+#include "vectors/dumps.h"
+
+#include <cinttypes>
+#include <cstdarg>
+#include <cstdio>
+
+namespace famc::vectors {
+namespace {
+
+void appendf(std::string& s, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+void appendf(std::string& s, const char* fmt, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  if (n > 0) s.append(buf, static_cast<size_t>(n) < sizeof buf ? static_cast<size_t>(n) : sizeof buf - 1);
+}
+
+// One word of `bits` bits (two's complement), as bits/4 hex digits (rounded up), lower case.
+void append_hex(std::string& s, uint64_t value, int bits) {
+  const int digits = (bits + 3) / 4;
+  const uint64_t mask = bits >= 64 ? ~uint64_t{0} : (uint64_t{1} << bits) - 1;
+  appendf(s, "%0*" PRIx64 "\n", digits, value & mask);
+}
+
+// A wider word (up to 128 bits) given as high and low 64-bit halves.
+void append_hex128(std::string& s, uint64_t hi, uint64_t lo, int bits) {
+  const int hi_digits = (bits - 64 + 3) / 4;
+  appendf(s, "%0*" PRIx64 "%016" PRIx64 "\n", hi_digits, hi, lo);
+}
+
+class DumpObserver final : public DecoderObserver {
+ public:
+  explicit DumpObserver(DecodeDump& d) : d_(d) {
+    for (Stage st : kStages) {
+      std::string& t = txt(st);
+      std::string& h = hex(st);
+      appendf(h, "// famc %s dump v1: one %d-bit word per line (docs/conformance.md)\n", stage_name(st),
+              stage_hex_bits(st));
+      switch (st) {
+        case Stage::syntax: t += "# famc syntax trace v1: bit_position section element value\n"; break;
+        case Stage::bins:
+          t += "# famc bin trace v1: bit_position kind ctx pStateIdx(before>after) valMPS(before>after) bin codIRange codIOffset\n";
+          break;
+        case Stage::levels: t += "# famc levels v1: segment array row p f : N levels after inverse delta prediction\n"; break;
+        case Stage::coeffs: t += "# famc coeffs v1: segment array row : N dequantised coefficients\n"; break;
+        case Stage::idct: t += "# famc idct v1: segment array row : n inverse DCT outputs (clipped)\n"; break;
+        case Stage::pred: t += "# famc pred v1: segment vertex frame : skinned prediction x y z (Q24 grid units)\n"; break;
+        case Stage::recon: t += "# famc recon v1: segment vertex frame : reconstructed grid position x y z\n"; break;
+      }
+    }
+  }
+
+  void on_syntax(const SyntaxEvent& e) override {
+    ++d_.num_elements;
+    collect(e);
+    appendf(txt(Stage::syntax), "%" PRIu64 " %s %s %" PRId64 "\n", e.bit_position,
+            section_label(e.section, e.segment).c_str(), element_label(e).c_str(), e.value);
+    // {id[71:64], bit_position[63:32], value[31:0]}
+    append_hex128(hex(Stage::syntax), static_cast<uint64_t>(e.id),
+                  (e.bit_position & 0xffffffffu) << 32 | (static_cast<uint64_t>(e.value) & 0xffffffffu), 72);
+  }
+
+  void on_bin(const BinEvent& b) override {
+    ++d_.num_bins;
+    std::string& t = txt(Stage::bins);
+    if (b.kind == BinKind::regular) {
+      appendf(t, "%" PRIu64 " D %d %u>%u %u>%u %u %u %u\n", b.bit_position, b.ctx, b.state_before, b.state_after,
+              b.mps_before, b.mps_after, b.bin, b.range, b.offset);
+      if (b.ctx >= 0 && b.ctx < kNumGlobalContexts) (b.bin ? d_.contexts.ones : d_.contexts.zeros)[static_cast<size_t>(b.ctx)]++;
+    } else {
+      appendf(t, "%" PRIu64 " %c - - - %u %u %u\n", b.bit_position, b.kind == BinKind::bypass ? 'B' : 'T', b.bin,
+              b.range, b.offset);
+    }
+    // {kind[47:46], ctx[45:37], pStateIdx_before[36:31], valMPS_before[30], pStateIdx_after[29:24],
+    //  valMPS_after[23], bin[22], codIRange[21:13], codIOffset[12:4], 0[3:0]}
+    const uint64_t ctx = b.ctx < 0 ? 0x1ff : static_cast<uint64_t>(b.ctx);
+    const uint64_t word = uint64_t{static_cast<uint8_t>(b.kind)} << 46 | ctx << 37 |
+                          uint64_t{b.state_before} << 31 | uint64_t{b.mps_before} << 30 |
+                          uint64_t{b.state_after} << 24 | uint64_t{b.mps_after} << 23 | uint64_t{b.bin} << 22 |
+                          uint64_t{b.range & 0x1ffu} << 13 | uint64_t{b.offset & 0x1ffu} << 4;
+    append_hex(hex(Stage::bins), word, 48);
+  }
+
+  void on_row(const RowEvent& r) override {
+    ++d_.num_rows;
+    const char* arr = array_label(r.array);
+    std::string& lt = txt(Stage::levels);
+    appendf(lt, "s%u %s %u p=%u f=%u :", r.segment, arr, r.row, r.p, r.p > 0 ? r.f : 0);
+    for (uint32_t k = 0; k < r.length; ++k) {
+      appendf(lt, " %d", r.levels[k]);
+      append_hex(hex(Stage::levels), static_cast<uint64_t>(int64_t{r.levels[k]}), 20);
+    }
+    lt += '\n';
+    d_.row_levels.emplace_back(r.levels, r.levels + r.length);
+    if (!r.coeffs) return;
+    std::string& ct = txt(Stage::coeffs);
+    appendf(ct, "s%u %s %u :", r.segment, arr, r.row);
+    for (uint32_t k = 0; k < r.length; ++k) {
+      appendf(ct, " %d", r.coeffs[k]);
+      append_hex(hex(Stage::coeffs), static_cast<uint64_t>(int64_t{r.coeffs[k]}), 32);
+    }
+    ct += '\n';
+    std::string& it = txt(Stage::idct);
+    appendf(it, "s%u %s %u :", r.segment, arr, r.row);
+    for (uint32_t t = 0; t < r.outputs; ++t) {
+      appendf(it, " %" PRId64, r.samples[t]);
+      append_hex(hex(Stage::idct), static_cast<uint64_t>(r.samples[t]), 32);
+    }
+    it += '\n';
+  }
+
+  void on_vertex(const VertexEvent& v) override {
+    appendf(txt(Stage::pred), "s%u v%u t%u : %" PRId64 " %" PRId64 " %" PRId64 "\n", v.segment, v.vertex, v.frame,
+            v.prediction[0], v.prediction[1], v.prediction[2]);
+    appendf(txt(Stage::recon), "s%u v%u t%u : %u %u %u\n", v.segment, v.vertex, v.frame, v.position[0], v.position[1],
+            v.position[2]);
+    for (int a = 0; a < 3; ++a) {
+      append_hex(hex(Stage::pred), static_cast<uint64_t>(v.prediction[a]), 48);
+      append_hex(hex(Stage::recon), v.position[a], 16);
+    }
+  }
+
+  void collect(const SyntaxEvent& e) {
+    SyntaxStats& st = d_.stats;
+    const int id = static_cast<int>(e.id);
+    if (st.count[id]++ == 0 || e.value > st.max[id]) st.max[id] = e.value;
+    if (sign_pending_) {
+      (e.id == SyntaxId::dim_res_sign ? st.dim_res_sign_coded : st.dim_res_sign_inferred)++;
+      sign_pending_ = false;
+    }
+    switch (e.id) {
+      case SyntaxId::log2_dct_length: n_ = 1u << e.value, st.dct_lengths |= uint64_t{1} << e.value; break;
+      case SyntaxId::level_k_minus1: k_ = static_cast<uint32_t>(e.value); break;
+      case SyntaxId::level_two_prefix_ctx: st.codings |= 1u << (k_ + 8 * static_cast<uint32_t>(e.value)); break;
+      case SyntaxId::skip_flag: (e.value ? st.skip_rows : st.explicit_rows)++; break;
+      case SyntaxId::abs_dim_res: sign_pending_ = e.value != 0; break;
+      case SyntaxId::coded_block_flag:
+        (e.value ? st.coded_rows : st.empty_rows)++;
+        last_pending_ = e.value != 0;
+        break;
+      case SyntaxId::last_significant_coeff_flag:
+        if (e.value) st.last_positions |= uint64_t{1} << e.idx[2], last_pending_ = false;
+        break;
+      case SyntaxId::abs_level_minus1:
+        if (last_pending_) st.last_positions |= uint64_t{1} << (n_ - 1), last_pending_ = false;
+        break;
+      default: break;
+    }
+  }
+
+  void finish() {
+    for (Stage st : kStages) {
+      d_.files[std::string(stage_name(st)) + ".txt"] = std::move(txt(st));
+      d_.files[std::string(stage_name(st)) + ".hex"] = std::move(hex(st));
+    }
+  }
+
+ private:
+  std::string& txt(Stage s) { return text_[static_cast<int>(s)]; }
+  std::string& hex(Stage s) { return hexs_[static_cast<int>(s)]; }
+
+  DecodeDump& d_;
+  std::string text_[7], hexs_[7];
+  bool sign_pending_ = false, last_pending_ = false;
+  uint32_t n_ = 1, k_ = 0;
+};
+
+// Collects the output: frames 0..F in coded vertex order.
+class OutputSink final : public DecoderSink {
+ public:
+  OutputSink(std::vector<uint8_t>& out, StreamHeader& h, std::vector<uint32_t>* order = nullptr)
+      : out_(out), h_(h), order_(order) {}
+  void on_header(const StreamHeader& h) override { h_ = h; }
+  void on_imesh(const ImeshOutput& im) override {
+    if (order_) *order_ = im.coded_to_original;
+    for (const auto& p : im.positions) put(p);
+  }
+  void on_segment(const SegmentOutput& s) override {
+    for (const auto& p : s.positions) put(p);
+  }
+
+ private:
+  void put(const std::array<uint16_t, 3>& p) {
+    for (uint16_t x : p) out_.push_back(static_cast<uint8_t>(x)), out_.push_back(static_cast<uint8_t>(x >> 8));
+  }
+  std::vector<uint8_t>& out_;
+  StreamHeader& h_;
+  std::vector<uint32_t>* order_;
+};
+
+const char* const kImeshCtxNames[12] = {
+    "position_prefix[0][0]", "position_prefix[0][1]", "position_prefix[1][0]", "position_prefix[1][1]",
+    "position_prefix[2][0]", "position_prefix[2][1]", "triangle_prefix[0][0]", "triangle_prefix[0][1]",
+    "triangle_prefix[1][0]", "triangle_prefix[1][1]", "triangle_prefix[2][0]", "triangle_prefix[2][1]"};
+const char* const kSkinningCtxNames[6] = {"partition_symbol", "partition_run", "neighbour_count",
+                                          "neighbour_index",  "eta",           "weight"};
+
+std::string dct_context_name(int i) {
+  char buf[64];
+  if (i == 0) return "skip_flag";
+  if (i <= 2) return std::snprintf(buf, sizeof buf, "p_prefix[%d]", i - 1), buf;
+  if (i <= 4) return std::snprintf(buf, sizeof buf, "dimres_prefix[%d]", i - 3), buf;
+  if (i == 5) return "coded_block_flag";
+  if (i <= 69) return std::snprintf(buf, sizeof buf, "significant_coeff_flag[%d]", i - 6), buf;
+  if (i <= 133) return std::snprintf(buf, sizeof buf, "last_significant_coeff_flag[%d]", i - 70), buf;
+  return std::snprintf(buf, sizeof buf, "abs_level_prefix[%d]", i - 134), buf;
+}
+
+}  // namespace
+
+const char* stage_name(Stage s) {
+  switch (s) {
+    case Stage::syntax: return "syntax";
+    case Stage::bins: return "bins";
+    case Stage::levels: return "levels";
+    case Stage::coeffs: return "coeffs";
+    case Stage::idct: return "idct";
+    case Stage::pred: return "pred";
+    case Stage::recon: return "recon";
+  }
+  return "?";
+}
+
+int stage_hex_bits(Stage s) {
+  switch (s) {
+    case Stage::syntax: return 72;
+    case Stage::bins: return 48;
+    case Stage::levels: return 20;
+    case Stage::coeffs: return 32;
+    case Stage::idct: return 32;
+    case Stage::pred: return 48;
+    case Stage::recon: return 16;
+  }
+  return 0;
+}
+
+void ContextCoverage::add(const ContextCoverage& o) {
+  for (size_t i = 0; i < zeros.size(); ++i) zeros[i] += o.zeros[i], ones[i] += o.ones[i];
+}
+
+std::string context_name(int g) {
+  if (g < kSkinningCtxBase) return std::string("imesh.") + kImeshCtxNames[g - kImeshCtxBase];
+  if (g < kMotionCtxBase) return std::string("skinning.") + kSkinningCtxNames[g - kSkinningCtxBase];
+  if (g < kResidualCtxBase) return "motion." + dct_context_name(g - kMotionCtxBase);
+  return "residual." + dct_context_name(g - kResidualCtxBase);
+}
+
+bool context_reachable(int g) {
+  if (g < kMotionCtxBase) return true;
+  const int i = (g - kMotionCtxBase) % 136;
+  return i != 6 + 63 && i != 70 + 63;
+}
+
+const char* array_label(int32_t array) {
+  static const char* const names[4] = {"M", "Rx", "Ry", "Rz"};
+  return array >= 0 && array < 4 ? names[array] : "?";
+}
+
+std::string section_label(SectionKind s, uint32_t segment) {
+  switch (s) {
+    case SectionKind::header: return "header";
+    case SectionKind::imesh: return "imesh";
+    case SectionKind::skinning: return "skinning";
+    case SectionKind::segment: return "seg" + std::to_string(segment);
+  }
+  return "?";
+}
+
+std::string element_label(const SyntaxEvent& e) {
+  std::string s = syntax_name(e.id);
+  const bool row_element = e.id >= SyntaxId::skip_flag && e.id <= SyntaxId::coeff_sign_flag;
+  for (int i = 0; i < 3; ++i) {
+    if (e.idx[i] < 0) continue;
+    s += '[';
+    s += row_element && i == 0 ? array_label(e.idx[0]) : std::to_string(e.idx[i]);
+    s += ']';
+  }
+  return s;
+}
+
+Status decode_output(const std::vector<uint8_t>& stream, std::vector<uint8_t>& output, StreamHeader* header) {
+  output.clear();
+  StreamHeader h;
+  OutputSink sink(output, h);
+  MemoryByteSource src(stream.data(), stream.size());
+  const Status st = decode_stream(src, sink);
+  if (header) *header = h;
+  return st;
+}
+
+DecodeDump decode_with_dumps(const std::vector<uint8_t>& stream, bool with_dumps) {
+  DecodeDump d;
+  if (!with_dumps) {
+    d.status = decode_output(stream, d.output, &d.header);
+    return d;
+  }
+  DumpObserver obs(d);
+  OutputSink sink(d.output, d.header, &d.coded_to_original);
+  MemoryByteSource src(stream.data(), stream.size());
+  d.status = decode_stream(src, sink, &obs);
+  obs.finish();
+  return d;
+}
+
+}  // namespace famc::vectors

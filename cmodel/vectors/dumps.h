@@ -1,0 +1,74 @@
+// Golden dumps of the decoder's stages (docs/conformance.md, "Dump files"): a DecoderObserver that
+// writes every syntax element, bin, DCT row and reconstructed vertex as text and as $readmemh hex,
+// and the decoded output as bytes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+#include "dec/decoder.h"
+#include "dec/decoder_observer.h"
+
+namespace famc::vectors {
+
+// The dump stages, in decoding-pipeline order. File names: <stage>.txt and <stage>.hex.
+enum class Stage { syntax, bins, levels, coeffs, idct, pred, recon };
+constexpr Stage kStages[] = {Stage::syntax, Stage::bins,  Stage::levels, Stage::coeffs,
+                             Stage::idct,   Stage::pred, Stage::recon};
+const char* stage_name(Stage s);
+// Width in bits of one word of <stage>.hex (one word per line, two's complement where signed).
+int stage_hex_bits(Stage s);
+
+// How often each context (global numbering, dec/decoder_observer.h) was coded with bin 0 and bin 1.
+struct ContextCoverage {
+  std::array<uint64_t, kNumGlobalContexts> zeros{}, ones{};
+  void add(const ContextCoverage& o);
+};
+
+// The name of a global context index: "imesh.position_prefix[1][0]", "motion.significant_coeff_flag[5]", ...
+std::string context_name(int global_index);
+// True for the contexts that some stream can code (significant/last flags of k = 63 never are).
+bool context_reachable(int global_index);
+
+// What a stream exercises, from its syntax elements (for the manifest).
+struct SyntaxStats {
+  uint64_t count[kNumSyntaxIds] = {};
+  int64_t max[kNumSyntaxIds] = {};
+  uint64_t dim_res_sign_coded = 0, dim_res_sign_inferred = 0;
+  uint64_t last_positions = 0;   // bit k: a row whose last significant coefficient is k
+  uint32_t codings = 0;          // bit (k - 1) + 8 * two_prefix_ctx: level codings used
+  uint64_t dct_lengths = 0;      // bit log2 N
+  uint64_t skip_rows = 0, explicit_rows = 0, empty_rows = 0, coded_rows = 0;
+};
+
+struct DecodeDump {
+  Status status;
+  StreamHeader header;
+  std::vector<uint8_t> output;                 // frames 0..F, coded vertex, x y z, u16 little-endian
+  std::vector<uint32_t> coded_to_original;     // from the I mesh section
+  std::map<std::string, std::string> files;    // file name -> contents (syntax.txt, syntax.hex, ...)
+  ContextCoverage contexts;
+  SyntaxStats stats;
+  uint64_t num_bins = 0, num_elements = 0, num_rows = 0;
+  // Levels of every row after inverse delta prediction, in decoding order (for generator checks).
+  std::vector<std::vector<int32_t>> row_levels;
+};
+
+// Decodes `stream` with the golden decoder and the dump observer. With `with_dumps` false only the
+// output (and the status) is produced, without an observer.
+DecodeDump decode_with_dumps(const std::vector<uint8_t>& stream, bool with_dumps = true);
+
+// The output bytes of a decode without any observer (the plain golden decoder).
+Status decode_output(const std::vector<uint8_t>& stream, std::vector<uint8_t>& output, StreamHeader* header = nullptr);
+
+// Text form of a syntax element's name with its subscripts, e.g. "position_delta[3][1]",
+// "significant_coeff_flag[Rx][5][2]".
+std::string element_label(const SyntaxEvent& e);
+std::string section_label(SectionKind s, uint32_t segment);
+const char* array_label(int32_t array);  // "M", "Rx", "Ry", "Rz"
+
+}  // namespace famc::vectors

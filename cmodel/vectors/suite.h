@@ -1,0 +1,56 @@
+// The conformance suite (docs/conformance.md): generation (`famc vectors`), and the check that the
+// golden decoder reproduces every committed vector.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "vectors/dumps.h"
+
+namespace famc::vectors {
+
+struct SuiteOptions {
+  std::string out_dir;       // the suite is written here (vectors/)
+  std::string sources_dir;   // cut sources to read (default: <out_dir>/sources); copied into <out_dir>/sources
+  std::string data_dir;      // if set: cut the sources anew from the unpacked sequences in this folder
+  std::string only;          // if set: only the vectors whose name contains this
+  std::function<void(const std::string&)> log;
+};
+
+struct SuiteSummary {
+  uint32_t vectors = 0, error_vectors = 0;
+  uint64_t total_bytes = 0;  // every file written (sources and manifest included)
+  ContextCoverage contexts;
+};
+
+// Generates the suite; throws std::runtime_error on any failure (a vector the golden decoder does
+// not decode, or decodes differently from what the generator intended).
+SuiteSummary generate_suite(const SuiteOptions& options);
+
+struct CheckResult {
+  uint32_t vectors = 0, failures = 0;
+  std::vector<std::string> messages;  // one per failure
+  ContextCoverage contexts;
+};
+
+// Decodes every vector of the manifest in `dir` with the golden decoder and compares the output with
+// output.bin and its md5; with `dumps` also decodes with the observer and compares every dump file
+// byte for byte (and the output of the two decodes).
+CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log = {});
+
+// A table of the contexts: how often each was coded with 0 and with 1; the unreachable ones marked.
+std::string context_coverage_report(const ContextCoverage& c, bool only_missing);
+// Number of reachable contexts coded with both bin values, and the number of reachable contexts.
+std::pair<int, int> context_coverage_count(const ContextCoverage& c);
+
+// Files and folders as the suite writes them.
+std::vector<uint8_t> read_file_bytes(const std::string& path);
+void write_file_bytes(const std::string& path, const void* data, size_t size);
+inline void write_file_bytes(const std::string& path, const std::string& s) { write_file_bytes(path, s.data(), s.size()); }
+inline void write_file_bytes(const std::string& path, const std::vector<uint8_t>& v) {
+  write_file_bytes(path, v.data(), v.size());
+}
+
+}  // namespace famc::vectors

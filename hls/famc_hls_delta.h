@@ -1,0 +1,219 @@
+// Process 2 of the famc HLS decoder: inverse delta prediction (docs/bitstream.md, "Inverse delta
+// prediction"; docs/fixed_point.md, "Delta prediction").
+//
+// Per DCT row it collects the parser's TK_ROW (array, p, f, number of coefficients) and the sparse
+// TK_COEF residuals, then produces the row's N quantised levels, one per iteration:
+//   level[k] = residual[k] + ((p > 0 && k < f) ? level_{r-p}[k] : 0),  |level| <= 2^17 - 1
+// from a history of the last 33 rows of each of the four arrays (motion, x, y, z), and sends them as
+// TK_LROW + N x TK_LEVEL. Every other token is forwarded unchanged.
+//
+// A level beyond 17 bits is profile_violation: the process emits TK_END with it and discards its input
+// up to the parser's TK_END (which ends the stream on this link).
+#pragma once
+
+#include "famc_hls_limits.h"
+#include "famc_hls_probe.h"
+#include "famc_hls_tokens.h"
+#include "famc_hls_types.h"
+
+namespace famc_hls {
+inline namespace FAMC_HLS_NS {
+
+#ifndef __SYNTHESIS__
+struct DeltaStats {
+  uint64_t steps = 0, stall_in = 0, stall_out = 0, rows = 0, levels = 0, adds = 0, tokens = 0;
+};
+#endif
+
+class DeltaPredictor {
+ public:
+  enum State : uint8_t { D_IDLE, D_COEF, D_LROW, D_LEVEL, D_DRAIN };
+
+  void reset() {
+    st = D_IDLE;
+    pend = false;
+    pend_is_end = false;
+    finished = false;
+#ifndef __SYNTHESIS__
+    probe_segments = 0;
+#endif
+  }
+
+  template <class In, class Out>
+  bool step(In& in, Out& out) {
+#pragma HLS ARRAY_PARTITION variable = hist dim = 1 complete
+    if (finished) return false;
+#ifndef __SYNTHESIS__
+    ++stats.steps;
+#endif
+    if (pend) {
+      if (out.full()) {
+#ifndef __SYNTHESIS__
+        ++stats.stall_out;
+#endif
+        return false;
+      }
+      write_pending(out);
+      return true;
+    }
+    switch (static_cast<unsigned>(st)) {
+      case D_IDLE:
+      case D_COEF:
+      case D_DRAIN: {
+        if (in.empty()) {
+#ifndef __SYNTHESIS__
+          ++stats.stall_in;
+#endif
+          return false;
+        }
+        const Token tk = in.read();
+        const unsigned kind = static_cast<unsigned>(tk.kind);
+        if (st == D_DRAIN) {  // after an own error: swallow everything up to the upstream TK_END
+          if (kind == TK_END) finished = true;
+          break;
+        }
+        if (kind == TK_END) {  // upstream ended the stream (possibly inside a row)
+          forward(tk);
+          break;
+        }
+        if (st == D_COEF && kind == TK_COEF) {
+          const unsigned pos = static_cast<unsigned>(tk.a);
+          res[pos] = static_cast<int64_t>(tk.v0);
+          mask = to_u64(mask) | (uint64_t{1} << pos);
+          cnt = cnt - 1;
+          if (cnt == 0) st = D_LROW;
+          break;
+        }
+        if (kind == TK_ROW) {
+          arr = tk.a;
+          p = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
+          f = static_cast<uint64_t>(static_cast<int64_t>(tk.v1));
+          cnt = static_cast<uint64_t>(static_cast<int64_t>(tk.v2));
+          mask = 0;
+          st = cnt == 0 ? D_LROW : D_COEF;
+          break;
+        }
+        if (kind == TK_SEG_HDR) {
+#ifndef __SYNTHESIS__
+          ++probe_segments;
+#endif
+          N = uint64_t{1} << static_cast<unsigned>(tk.a);
+        seg_reset:
+          for (unsigned a = 0; a < 4; ++a) {
+#pragma HLS UNROLL
+            wr[a] = 0;
+            rows[a] = 0;
+          }
+        }
+        forward(tk);
+        break;
+      }
+      case D_LROW: {
+        const unsigned a = static_cast<unsigned>(arr);
+        emit(TK_LROW, a, to_u64(rows[a]), 0);
+        const unsigned w = static_cast<unsigned>(wr[a]);
+        const unsigned pp = static_cast<unsigned>(p);
+        ref = w >= pp ? w - pp : w + kHistoryRows - pp;  // row r - p in the ring of 33
+        kk = 0;
+        st = D_LEVEL;
+#ifndef __SYNTHESIS__
+        ++stats.rows;
+#endif
+        break;
+      }
+      case D_LEVEL: {  // one level per iteration
+#pragma HLS DEPENDENCE variable = hist inter false
+        const unsigned a = static_cast<unsigned>(arr);
+        const unsigned k = static_cast<unsigned>(kk);
+        const int_t<19> r = ((to_u64(mask) >> k) & 1) ? static_cast<int64_t>(res[k]) : 0;
+        const bool predicted = p > 0 && k < static_cast<unsigned>(f);
+        const int_t<18> ref_level = predicted ? static_cast<int64_t>(hist[a][to_u64(ref)][k]) : 0;
+        const int_t<20> level_w = static_cast<int64_t>(r) + static_cast<int64_t>(ref_level);
+        const int64_t level = static_cast<int64_t>(level_w);
+#ifndef __SYNTHESIS__
+        ++stats.levels;
+        if (predicted) ++stats.adds;
+#endif
+        if (level > kMaxAbsLevel || level < -kMaxAbsLevel) {
+          emit(TK_END, kProfileViolation, 0, kMsgLevelDelta, kSrcDelta);
+          st = D_DRAIN;
+          break;
+        }
+        hist[a][to_u64(wr[a])][k] = level;
+        emit(TK_LEVEL, k, 0, level);
+        kk = kk + 1;
+        if (kk == N) {
+#ifndef __SYNTHESIS__
+          if (probe) {
+            int64_t lv[kMaxDct];
+            for (unsigned i = 0; i < static_cast<unsigned>(N); ++i) lv[i] = static_cast<int64_t>(hist[a][to_u64(wr[a])][i]);
+            probe->on_levels(probe_segments - 1, a, static_cast<unsigned>(rows[a]), static_cast<unsigned>(p), static_cast<unsigned>(f),
+                             static_cast<unsigned>(N), lv);
+          }
+#endif
+          wr[a] = wr[a] == kHistoryRows - 1 ? 0 : to_u64(wr[a]) + 1;
+          rows[a] = rows[a] + 1;
+          st = D_IDLE;
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    if (pend && !out.full()) write_pending(out);
+    return true;
+  }
+
+  bool finished = false;
+#ifndef __SYNTHESIS__
+  DeltaStats stats;
+  Probe* probe = nullptr;
+  unsigned probe_segments = 0;  // segment headers seen in this stream
+#endif
+
+ private:
+  static constexpr int64_t kMaxAbsLevel = (1 << 17) - 1;
+
+  void emit(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1 = 0) {
+    pend_tok.kind = kind;
+    pend_tok.a = a;
+    pend_tok.idx = idx;
+    pend_tok.v0 = v0;
+    pend_tok.v1 = v1;
+    pend_tok.v2 = 0;
+    pend_tok.v3 = 0;
+    pend = true;
+    pend_is_end = false;  // an own error: this process ends when the upstream TK_END has been drained
+  }
+  void forward(const Token& tk) {
+    pend_tok = tk;
+    pend = true;
+    pend_is_end = static_cast<unsigned>(tk.kind) == TK_END;
+  }
+  template <class Out>
+  void write_pending(Out& out) {
+    out.write(pend_tok);
+    pend = false;
+#ifndef __SYNTHESIS__
+    ++stats.tokens;
+#endif
+    if (pend_is_end) finished = true;
+  }
+
+  uint_t<3> st;
+  bool pend, pend_is_end;
+  Token pend_tok;
+  uint_t<7> N;
+  uint_t<2> arr;
+  uint_t<6> p;
+  uint_t<7> f, cnt, kk;
+  uint_t<64> mask;
+  uint_t<6> ref;
+  uint_t<6> wr[4];                                    // ring position of the next row, per array
+  uint_t<kVertexCountBits> rows[4];                   // rows of each array in this segment
+  int_t<19> res[kMaxDct];                             // residuals of the current row (valid where mask)
+  int_t<18> hist[4][kHistoryRows][kMaxDct];           // levels of the last 33 rows, per array
+};
+
+}  // namespace FAMC_HLS_NS
+}  // namespace famc_hls

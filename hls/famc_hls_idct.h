@@ -1,0 +1,279 @@
+// Process 3 of the famc HLS decoder: dequantisation and the integer inverse DCT
+// (docs/fixed_point.md, "Dequantisation" and "Inverse DCT").
+//
+// Per row (TK_LROW + N x TK_LEVEL from the delta prediction):
+//   X[k] = level[k] * step   (step_d for motion params 0..8, step_b for 9..11, step_res for residuals)
+//   |X[k]| > 2^31 - 1 is profile_violation, checked for the whole row once it is received;
+//   y[t] = clip((sum_k X[k] T(k, t) + 2^13) >> 14, +-L),  t < n,
+// T from the 65-word cosine ROM by the quarter-wave rule, L = 2^26 (D), 2^30 (b), 2^25 (residual).
+// The sum is computed kIdctLanes coefficients per iteration (kIdctLanes multipliers), so an output
+// takes ceil(N / kIdctLanes) iterations. Motion rows go out as TK_MSAMPLE (param, cluster, t),
+// residual rows as TK_RSAMPLE (axis, vertex, t). Every other token is forwarded unchanged.
+#pragma once
+
+#include "famc_hls_limits.h"
+#include "famc_hls_probe.h"
+#include "famc_hls_tables.h"
+#include "famc_hls_tokens.h"
+#include "famc_hls_types.h"
+
+namespace famc_hls {
+inline namespace FAMC_HLS_NS {
+
+#ifndef __SYNTHESIS__
+struct IdctStats {
+  uint64_t steps = 0, stall_in = 0, stall_out = 0, rows = 0, dequant_mults = 0, idct_macs = 0,
+           idct_macs_nonzero = 0, samples = 0, tokens = 0;
+};
+#endif
+
+// Basis T(k, t) of a length-2^log2n inverse DCT, Q14 (16-bit signed).
+inline int64_t idct_basis(unsigned log2n, unsigned k, unsigned t) {
+  if (k == 0) return kCos[32];
+  const unsigned a = (((2 * t + 1) * k) << (6 - log2n)) & 255;
+  if (a <= 64) return kCos[a];
+  if (a <= 128) return -static_cast<int64_t>(kCos[128 - a]);
+  if (a <= 192) return -static_cast<int64_t>(kCos[a - 128]);
+  return kCos[256 - a];
+}
+
+class DequantIdct {
+ public:
+  enum State : uint8_t { Q_IDLE, Q_LEVEL, Q_IDCT, Q_DRAIN };
+
+  void reset() {
+    st = Q_IDLE;
+    pend = false;
+    pend_is_end = false;
+    finished = false;
+#ifndef __SYNTHESIS__
+    probe_segments = 0;
+#endif
+  }
+
+  template <class In, class Out>
+  bool step(In& in, Out& out) {
+#pragma HLS ARRAY_PARTITION variable = X cyclic factor = 8
+    if (finished) return false;
+#ifndef __SYNTHESIS__
+    ++stats.steps;
+#endif
+    if (pend) {
+      if (out.full()) {
+#ifndef __SYNTHESIS__
+        ++stats.stall_out;
+#endif
+        return false;
+      }
+      write_pending(out);
+      return true;
+    }
+    switch (static_cast<unsigned>(st)) {
+      case Q_IDLE:
+      case Q_LEVEL:
+      case Q_DRAIN: {
+        if (in.empty()) {
+#ifndef __SYNTHESIS__
+          ++stats.stall_in;
+#endif
+          return false;
+        }
+        const Token tk = in.read();
+        const unsigned kind = static_cast<unsigned>(tk.kind);
+        if (st == Q_DRAIN) {
+          if (kind == TK_END) finished = true;
+          break;
+        }
+        if (kind == TK_END) {
+          forward(tk);
+          break;
+        }
+        if (st == Q_LEVEL && kind == TK_LEVEL) {
+          const unsigned k = static_cast<unsigned>(tk.a);
+          const int_t<42> prodw = static_cast<int64_t>(tk.v0) * static_cast<int64_t>(to_u64(step_row));
+          const int64_t prod = static_cast<int64_t>(prodw);
+#ifndef __SYNTHESIS__
+          ++stats.dequant_mults;
+#endif
+          if (prod > kMaxAbsCoef || prod < -kMaxAbsCoef) ovf = true;
+          X[k] = ovf ? 0 : prod;
+          if (k + 1 == static_cast<unsigned>(N)) {
+            if (ovf) {
+              emit_end(kProfileViolation, kMsgCoefficient);
+              st = Q_DRAIN;
+            } else {
+              t = 0;
+              kb = 0;
+              acc = 0;
+              st = Q_IDCT;
+            }
+          }
+          break;
+        }
+        if (kind == TK_LROW) {
+          arr = tk.a;
+#ifndef __SYNTHESIS__
+          probe_row = static_cast<unsigned>(to_u64(tk.idx));
+#endif
+          if (arr == 0) {
+            step_row = param < 9 ? step_q[0] : step_q[1];
+            limit = param < 9 ? (int64_t{1} << 26) : (int64_t{1} << 30);
+          } else {
+            step_row = step_q[2];
+            limit = int64_t{1} << 25;
+            vtx = to_u64(tk.idx);
+          }
+          ovf = false;
+          st = Q_LEVEL;
+#ifndef __SYNTHESIS__
+          ++stats.rows;
+#endif
+          break;
+        }
+        if (kind == TK_SKIN_K) K = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
+        if (kind == TK_SEG_HDR) {
+#ifndef __SYNTHESIS__
+          ++probe_segments;
+#endif
+          log2N = tk.a;
+          N = uint64_t{1} << static_cast<unsigned>(tk.a);
+          n = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
+          step_q[0] = static_cast<uint64_t>(static_cast<int64_t>(tk.v1));
+          step_q[1] = static_cast<uint64_t>(static_cast<int64_t>(tk.v2));
+          step_q[2] = static_cast<uint64_t>(static_cast<int64_t>(tk.v3));
+          param = 0;
+          clus = 0;
+        }
+        forward(tk);
+        break;
+      }
+      case Q_IDCT: {  // kIdctLanes multiply-accumulates per iteration
+        const unsigned L = static_cast<unsigned>(log2N);
+        const unsigned tt = static_cast<unsigned>(t);
+        const unsigned base = static_cast<unsigned>(kb) * kIdctLanes;
+        int_t<52> sum = acc;
+      idct_lanes:
+        for (unsigned l = 0; l < kIdctLanes; ++l) {
+#pragma HLS UNROLL
+          const unsigned k = base + l;
+          if (k < static_cast<unsigned>(N)) {
+            const int_t<16> T = idct_basis(L, k, tt);
+            const int_t<46> prod = static_cast<int64_t>(X[k]) * static_cast<int64_t>(T);  // 32 x 16 bits
+            sum = static_cast<int64_t>(sum) + static_cast<int64_t>(prod);
+#ifndef __SYNTHESIS__
+            ++stats.idct_macs;
+            if (X[k] != 0) ++stats.idct_macs_nonzero;
+#endif
+          }
+        }
+        acc = sum;
+        kb = kb + 1;
+        if (to_u64(kb) * kIdctLanes < to_u64(N)) break;
+        // output t complete
+        const int_t<38> yw = (static_cast<int64_t>(sum) + (int64_t{1} << 13)) >> 14;  // arithmetic shift: floor
+        const int64_t y = static_cast<int64_t>(yw);
+        const int64_t lim = static_cast<int64_t>(limit);
+        const int64_t v = y > lim ? lim : y < -lim ? -lim : y;
+#ifndef __SYNTHESIS__
+        probe_samples[tt] = v;
+#endif
+        if (arr == 0)
+          emit(TK_MSAMPLE, static_cast<unsigned>(param), to_u64(clus), tt, v);
+        else
+          emit(TK_RSAMPLE, static_cast<unsigned>(arr) - 1, to_u64(vtx), tt, v);
+#ifndef __SYNTHESIS__
+        ++stats.samples;
+#endif
+        acc = 0;
+        kb = 0;
+        t = t + 1;
+        if (t == n) {
+#ifndef __SYNTHESIS__
+          if (probe) {
+            int64_t cf[kMaxDct];
+            for (unsigned i = 0; i < static_cast<unsigned>(N); ++i) cf[i] = static_cast<int64_t>(X[i]);
+            probe->on_idct(probe_segments - 1, static_cast<unsigned>(arr), probe_row, static_cast<unsigned>(N), static_cast<unsigned>(n),
+                           cf, probe_samples);
+          }
+#endif
+          if (arr == 0) {
+            clus = clus + 1;
+            if (clus == K) {
+              clus = 0;
+              param = param + 1;
+            }
+          }
+          st = Q_IDLE;
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    if (pend && !out.full()) write_pending(out);
+    return true;
+  }
+
+  bool finished = false;
+#ifndef __SYNTHESIS__
+  IdctStats stats;
+  Probe* probe = nullptr;
+  unsigned probe_segments = 0;  // segment headers seen in this stream
+#endif
+
+ private:
+  static constexpr int64_t kMaxAbsCoef = (int64_t{1} << 31) - 1;
+
+  void emit(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1) {
+    pend_tok.kind = kind;
+    pend_tok.a = a;
+    pend_tok.idx = idx;
+    pend_tok.v0 = v0;
+    pend_tok.v1 = v1;
+    pend_tok.v2 = 0;
+    pend_tok.v3 = 0;
+    pend = true;
+    pend_is_end = false;
+  }
+  void emit_end(unsigned code, unsigned msg) {
+    emit(TK_END, 0, 0, msg, kSrcIdct);
+    pend_tok.a = code;
+  }
+  void forward(const Token& tk) {
+    pend_tok = tk;
+    pend = true;
+    pend_is_end = static_cast<unsigned>(tk.kind) == TK_END;
+  }
+  template <class Out>
+  void write_pending(Out& out) {
+    out.write(pend_tok);
+    pend = false;
+#ifndef __SYNTHESIS__
+    ++stats.tokens;
+#endif
+    if (pend_is_end) finished = true;
+  }
+
+  uint_t<2> st;
+  bool pend, pend_is_end, ovf;
+  Token pend_tok;
+  uint_t<kClusterCountBits> K;
+  uint_t<3> log2N;
+  uint_t<7> N, n, t;
+  uint_t<4> kb;
+  uint_t<24> step_q[3], step_row;
+  int_t<32> limit;
+  uint_t<2> arr;
+  uint_t<4> param;
+  uint_t<kClusterCountBits> clus;
+  uint_t<kVertexBits> vtx;
+  int_t<32> X[kMaxDct];
+  int_t<52> acc;
+#ifndef __SYNTHESIS__
+  unsigned probe_row = 0;
+  int64_t probe_samples[kMaxDct] = {};
+#endif
+};
+
+}  // namespace FAMC_HLS_NS
+}  // namespace famc_hls

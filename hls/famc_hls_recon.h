@@ -1,0 +1,315 @@
+// Process 4 of the famc HLS decoder: weighted affine (skinned) prediction and reconstruction
+// (docs/fixed_point.md, "Prediction" and "Reconstruction"), and the output stream.
+//
+// Holds the stream-level data it needs in on-chip arrays (I-mesh positions x0, cluster, eta and own
+// weight per vertex, the neighbour weights, centres and neighbour lists per cluster) and the current
+// segment's motion D_k(t), b_k(t). For each coded vertex, once its three residual rows have arrived, it
+// computes for t < n, one (frame, cluster pair) per iteration:
+//   q_j  = x0 * 2^24 + D_j(t) (x0 - c_j) + b_j(t) * 2^12                       (Q24, 46-bit)
+//   acc += w_j * q_j                                                          (58-bit)
+// and after the vertex's last pair
+//   p    = (acc + 2^(Qw-1)) >> Qw,   pos = clip((p + r(t) * 2^16 + 2^23) >> 24, 0, 2^G - 1)
+// and writes OUT_POS (frame, vertex, x y z). Frame 0 (x0), the vertex order and the triangles are
+// written as they arrive. TK_END becomes OUT_END and the status output.
+#pragma once
+
+#include "famc_hls_limits.h"
+#include "famc_hls_probe.h"
+#include "famc_hls_tokens.h"
+#include "famc_hls_types.h"
+
+namespace famc_hls {
+inline namespace FAMC_HLS_NS {
+
+#ifndef __SYNTHESIS__
+struct ReconStats {
+  uint64_t steps = 0, stall_in = 0, stall_out = 0, pair_steps = 0, macs = 0, positions = 0, tokens = 0;
+};
+#endif
+
+class Reconstructor {
+ public:
+  enum State : uint8_t { R_IDLE, R_RECON };
+
+  void reset() {
+    st = R_IDLE;
+    pend = false;
+    pend_is_end = false;
+    finished = false;
+#ifndef __SYNTHESIS__
+    probe_segments = 0;
+#endif
+    status.code = kOk;
+    status.msg = kMsgOk;
+    status.source = kSrcParser;
+  }
+
+  template <class In, class Out>
+  bool step(In& in, Out& out) {
+#pragma HLS ARRAY_PARTITION variable = motD dim = 1 complete
+#pragma HLS ARRAY_PARTITION variable = motB dim = 1 complete
+#pragma HLS ARRAY_PARTITION variable = x0 dim = 2 complete
+#pragma HLS ARRAY_PARTITION variable = centre dim = 2 complete
+    if (finished) return false;
+#ifndef __SYNTHESIS__
+    ++stats.steps;
+#endif
+    if (pend) {
+      if (out.full()) {
+#ifndef __SYNTHESIS__
+        ++stats.stall_out;
+#endif
+        return false;
+      }
+      write_pending(out);
+      return true;
+    }
+    if (st == R_IDLE) {
+      if (in.empty()) {
+#ifndef __SYNTHESIS__
+        ++stats.stall_in;
+#endif
+        return false;
+      }
+      consume(in.read());
+    } else {
+      recon_pair();
+    }
+    if (pend && !out.full()) write_pending(out);
+    return true;
+  }
+
+  bool finished = false;
+  StatusOut status;  // valid once finished
+#ifndef __SYNTHESIS__
+  ReconStats stats;
+  Probe* probe = nullptr;
+  unsigned probe_segments = 0;  // segment headers seen in this stream
+#endif
+
+ private:
+  void emit(unsigned kind, uint64_t frame, uint64_t idx, uint64_t v0, uint64_t v1 = 0, uint64_t v2 = 0) {
+    pend_tok.kind = kind;
+    pend_tok.frame = frame;
+    pend_tok.idx = idx;
+    pend_tok.v0 = v0;
+    pend_tok.v1 = v1;
+    pend_tok.v2 = v2;
+    pend = true;
+    pend_is_end = kind == OUT_END;
+  }
+  template <class Out>
+  void write_pending(Out& out) {
+    out.write(pend_tok);
+    pend = false;
+#ifndef __SYNTHESIS__
+    ++stats.tokens;
+#endif
+    if (pend_is_end) finished = true;
+  }
+  static uint64_t u(const int_t<32>& v) { return static_cast<uint64_t>(static_cast<int64_t>(v)); }
+
+  void consume(const Token& tk) {
+    const uint64_t idx = to_u64(tk.idx);
+    const unsigned a = static_cast<unsigned>(tk.a);
+    switch (static_cast<unsigned>(tk.kind)) {
+      case TK_STREAM_HDR:
+        G = a;
+        V = idx;
+        Qw = u(tk.v0);
+        emit(OUT_HDR, u(tk.v2), idx, u(tk.v3), a);
+        break;
+      case TK_ORDER: emit(OUT_ORDER, 0, 0, u(tk.v0)); break;
+      case TK_PERM: emit(OUT_PERM, 0, idx, u(tk.v0)); break;
+      case TK_TRI: emit(OUT_TRI, 0, idx, u(tk.v0), u(tk.v1), u(tk.v2)); break;
+      case TK_X0:
+        x0[idx][0] = u(tk.v0);
+        x0[idx][1] = u(tk.v1);
+        x0[idx][2] = u(tk.v2);
+        emit(OUT_POS, 0, idx, u(tk.v0), u(tk.v1), u(tk.v2));
+        break;
+      case TK_SKIN_K:
+        K = u(tk.v0);
+        wcount = 0;
+        break;
+      case TK_CENTRE:
+        centre[idx][0] = u(tk.v0);
+        centre[idx][1] = u(tk.v1);
+        centre[idx][2] = u(tk.v2);
+        break;
+      case TK_NB_COUNT: nnb[idx] = u(tk.v0); break;
+      case TK_NB: nb[idx][a] = u(tk.v0); break;
+      case TK_WEIGHT:
+        wl[to_u64(wcount)] = u(tk.v0);
+        wcount = wcount + 1;
+        break;
+      case TK_VTX_SKIN:
+        cl[idx] = a;
+        eta[idx] = tk.v0 != 0;
+        ownw[idx] = u(tk.v1);
+        break;
+      case TK_SEG_HDR:
+#ifndef __SYNTHESIS__
+        ++probe_segments;
+#endif
+        first = idx;
+        n = u(tk.v0);
+        woff = 0;
+        break;
+      case TK_MSAMPLE: {
+        const uint64_t m = static_cast<uint64_t>(u(tk.v0)) * kMaxClusters + idx;  // [t][k]
+        if (a < 9)
+          motD[a][m] = static_cast<int64_t>(tk.v1);
+        else
+          motB[a - 9][m] = static_cast<int64_t>(tk.v1);
+        break;
+      }
+      case TK_RSAMPLE: {
+        const uint64_t tt = u(tk.v0);
+        res[a][tt] = static_cast<int64_t>(tk.v1);
+        if (a == 2 && tt + 1 == to_u64(n)) {  // the vertex's three rows are complete
+          vtx = idx;
+          t = 0;
+          j = 0;
+          const uint64_t own = to_u64(cl[idx]);
+          npairs = 1 + (eta[idx] ? to_u64(nnb[own]) : 0);
+        recon_acc_clear:
+          for (unsigned i = 0; i < 3; ++i) {
+#pragma HLS UNROLL
+            acc[i] = 0;
+          }
+          st = R_RECON;
+        }
+        break;
+      }
+      case TK_END:
+        status.code = a;
+        status.msg = u(tk.v0);
+        status.source = u(tk.v1);
+        emit(OUT_END, 0, 0, a, u(tk.v0), u(tk.v1));
+        break;
+      default:
+        break;
+    }
+  }
+
+  // One (frame t, cluster pair j) of the current vertex.
+  void recon_pair() {
+    const uint64_t v = to_u64(vtx);
+    const uint64_t own = to_u64(cl[v]);
+    const unsigned jj = static_cast<unsigned>(j);
+    uint64_t cj, w;
+    if (jj == 0) {
+      cj = own;
+      w = to_u64(ownw[v]);
+    } else {
+      cj = to_u64(nb[own][jj - 1]);
+      w = to_u64(wl[to_u64(woff) + jj - 1]);
+    }
+    const uint64_t tt = to_u64(t);
+    const uint64_t m = tt * kMaxClusters + cj;
+#ifndef __SYNTHESIS__
+    ++stats.pair_steps;
+#endif
+    if (w != 0) {
+      // Widths of docs/fixed_point.md ("Prediction"): every intermediate held in its exact width.
+      int_t<17> dd[3];
+    recon_offset:
+      for (unsigned i = 0; i < 3; ++i) {
+#pragma HLS UNROLL
+        dd[i] = static_cast<int64_t>(to_u64(x0[v][i])) - static_cast<int64_t>(to_u64(centre[cj][i]));
+      }
+    recon_axes:
+      for (unsigned i = 0; i < 3; ++i) {
+#pragma HLS UNROLL
+        const int_t<41> xq = static_cast<int64_t>(to_u64(x0[v][i])) * (int64_t{1} << 24);  // x0 * 2^24
+        int_t<43> prod[3];                                                                  // D[i][a] * d[a]
+      recon_products:
+        for (unsigned a = 0; a < 3; ++a) {
+#pragma HLS UNROLL
+          prod[a] = static_cast<int64_t>(motD[3 * i + a][m]) * static_cast<int64_t>(dd[a]);
+        }
+        const int_t<45> dsum = static_cast<int64_t>(prod[0]) + static_cast<int64_t>(prod[1]) + static_cast<int64_t>(prod[2]);
+        const int_t<44> bq = static_cast<int64_t>(motB[i][m]) * (int64_t{1} << 12);  // b * 2^12
+        const int_t<46> q = static_cast<int64_t>(xq) + static_cast<int64_t>(dsum) + static_cast<int64_t>(bq);
+        const int_t<58> wq = static_cast<int64_t>(w) * static_cast<int64_t>(q);
+        acc[i] = static_cast<int64_t>(acc[i]) + static_cast<int64_t>(wq);
+      }
+#ifndef __SYNTHESIS__
+      stats.macs += 12;
+#endif
+    }
+    if (jj + 1 < static_cast<unsigned>(npairs)) {
+      j = jj + 1;
+      return;
+    }
+    // all pairs of frame t: skinned prediction and reconstruction
+    const unsigned qw = static_cast<unsigned>(Qw);
+    const int64_t gmax = (int64_t{1} << static_cast<unsigned>(G)) - 1;
+    uint64_t out_pos[3];
+#ifndef __SYNTHESIS__
+    int64_t probe_pred[3], probe_res[3];
+#endif
+  recon_out:
+    for (unsigned i = 0; i < 3; ++i) {
+#pragma HLS UNROLL
+      const int_t<46> pr = (static_cast<int64_t>(acc[i]) + (int64_t{1} << (qw - 1))) >> qw;  // skinned prediction
+      const int_t<43> rq = static_cast<int64_t>(res[i][tt]) * (int64_t{1} << 16);            // r * 2^16
+      const int_t<46> sum = static_cast<int64_t>(pr) + static_cast<int64_t>(rq) + (int64_t{1} << 23);
+      const int_t<22> s = static_cast<int64_t>(sum) >> 24;
+      const int64_t sv = static_cast<int64_t>(s);
+      out_pos[i] = static_cast<uint64_t>(sv < 0 ? 0 : sv > gmax ? gmax : sv);
+      acc[i] = 0;
+#ifndef __SYNTHESIS__
+      probe_pred[i] = static_cast<int64_t>(pr);
+      probe_res[i] = static_cast<int64_t>(res[i][tt]);
+#endif
+    }
+#ifndef __SYNTHESIS__
+    if (probe) {
+      const uint16_t pp[3] = {static_cast<uint16_t>(out_pos[0]), static_cast<uint16_t>(out_pos[1]),
+                              static_cast<uint16_t>(out_pos[2])};
+      probe->on_vertex(probe_segments - 1, static_cast<unsigned>(v), static_cast<unsigned>(to_u64(first) + tt), probe_pred, probe_res, pp);
+    }
+#endif
+    emit(OUT_POS, to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]);
+#ifndef __SYNTHESIS__
+    ++stats.positions;
+#endif
+    j = 0;
+    t = t + 1;
+    if (t == n) {
+      woff = to_u64(woff) + to_u64(npairs) - 1;
+      st = R_IDLE;
+    }
+  }
+
+  uint_t<1> st;
+  bool pend, pend_is_end;
+  OutToken pend_tok;
+  uint_t<5> G;
+  uint_t<4> Qw;
+  uint_t<kVertexCountBits> V;
+  uint_t<kClusterCountBits> K;
+  uint_t<kFrameBits> first;
+  uint_t<7> n, t;
+  uint_t<4> j, npairs;
+  uint_t<kVertexBits> vtx;
+  uint_t<kWeightCountBits> wcount, woff;
+  int_t<58> acc[3];
+
+  uint_t<16> x0[kMaxVertices][3];
+  uint_t<kClusterBits> cl[kMaxVertices];
+  bool eta[kMaxVertices];
+  uint_t<13> ownw[kMaxVertices];
+  uint_t<13> wl[kMaxWeights];
+  uint_t<16> centre[kMaxClusters][3];
+  uint_t<4> nnb[kMaxClusters];
+  uint_t<kClusterBits> nb[kMaxClusters][kMaxNeighbours];
+  int_t<28> motD[9][kMaxSegmentFrames * kMaxClusters];  // D_k(t), Q24, [param][t * 64 + k]
+  int_t<32> motB[3][kMaxSegmentFrames * kMaxClusters];  // b_k(t), Q12
+  int_t<27> res[3][kMaxSegmentFrames];                  // residual of the current vertex, Q8
+};
+
+}  // namespace FAMC_HLS_NS
+}  // namespace famc_hls

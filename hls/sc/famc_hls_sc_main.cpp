@@ -1,0 +1,196 @@
+// famc_hls_sc: the SystemC simulation of the famc HLS decoder and its testbench.
+//
+//   famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] IN1.famc OUT1.hlsdump [IN2.famc OUT2.hlsdump ...]
+//
+// --stages also writes the stage dumps of each stream in the text format of the conformance vectors,
+// OUTi.hlsdump.<stage>.txt for the stages bins, levels, coeffs, idct, pred, recon (probes attached
+// to the four SC_MODULEs' processes, stream by stream).
+//
+// A clocked source thread feeds the streams one after the other into the decoder's byte FIFO (each
+// followed by its end-of-stream marker); a clocked sink thread collects the output words of each stream
+// and writes them as a dump (tb/famc_hls_output.h), then stops the simulation after the last one. A
+// watchdog stops it if no output word appears for --max-cycles cycles (default 50 000 000): a hang is
+// reported as an error, never waited out. Exit code: 0 when every stream was simulated to its end word
+// (whatever its status), 1 on a hang, 2 on a usage or file error.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <systemc>
+#include <vector>
+
+#include "famc_hls_output.h"
+#include "famc_hls_sc.h"
+#include "famc_hls_stage_dump.h"
+
+using namespace famc_hls;
+
+namespace {
+
+struct Job {
+  std::string in, out;
+  std::vector<uint8_t> bytes;
+  std::unique_ptr<StageDumper> stages;
+};
+
+class Testbench : public sc_core::sc_module {
+ public:
+  sc_core::sc_in<bool> clk;
+  sc_core::sc_fifo_out<InByte> to_dut;
+  sc_core::sc_fifo_in<OutToken> from_dut;
+  sc_core::sc_in<sc_dt::sc_uint<16>> status;
+  sc_core::sc_in<bool> status_valid;
+
+  SC_HAS_PROCESS(Testbench);
+  Testbench(sc_core::sc_module_name nm, std::vector<Job>& jobs, uint64_t max_idle)
+      : sc_core::sc_module(nm), jobs_(jobs), max_idle_(max_idle) {
+    SC_CTHREAD(source, clk.pos());
+    SC_CTHREAD(sink, clk.pos());
+  }
+
+  bool hang = false;
+  bool all_done = false;
+
+ private:
+  void source() {
+    for (const Job& j : jobs_) {
+      size_t i = 0;
+      bool eos = false;
+      while (!eos) {
+        if (to_dut.num_free() > 0) {
+          InByte b;
+          if (i < j.bytes.size()) {
+            b.data = j.bytes[i++];
+            b.eos = false;
+          } else {
+            b.data = 0;
+            b.eos = true;
+            eos = true;
+          }
+          to_dut.write(b);
+        }
+        wait();
+      }
+    }
+    for (;;) wait();
+  }
+
+  void sink() {
+    uint64_t cycle = 0, last_progress = 0, stream_start = 0;
+    for (size_t s = 0; s < jobs_.size(); ++s) {
+      Decoded d;
+      Collector c(d);
+      bool end = false;
+      while (!end) {
+        wait();
+        ++cycle;
+        if (from_dut.num_available() > 0) {
+          const OutToken t = from_dut.read();
+          c.on_token(t);
+          last_progress = cycle;
+          end = static_cast<unsigned>(t.kind) == OUT_END;
+        } else if (cycle - last_progress > max_idle_) {
+          std::fprintf(stderr, "famc_hls_sc: %s: no output for %llu cycles: hang\n", jobs_[s].in.c_str(),
+                       static_cast<unsigned long long>(max_idle_));
+          hang = true;
+          sc_core::sc_stop();
+          for (;;) wait();
+        }
+      }
+      d.cycles = cycle - stream_start;
+      stream_start = cycle;
+      std::printf("famc_hls_sc: %s: %s (%s, from %s), %llu cycles\n", jobs_[s].in.c_str(), status_name(d.code),
+                  message_text(d.msg), source_name(d.source), static_cast<unsigned long long>(d.cycles));
+      if (!d.protocol_error.empty()) std::printf("famc_hls_sc: %s: output protocol: %s\n", jobs_[s].in.c_str(), d.protocol_error.c_str());
+      if (!write_dump(jobs_[s].out, d)) std::fprintf(stderr, "famc_hls_sc: cannot write %s\n", jobs_[s].out.c_str());
+      if (jobs_[s].stages && !jobs_[s].stages->write(jobs_[s].out + "."))
+        std::fprintf(stderr, "famc_hls_sc: cannot write the stage dumps of %s\n", jobs_[s].out.c_str());
+    }
+    all_done = true;
+    sc_core::sc_stop();
+    for (;;) wait();
+  }
+
+  std::vector<Job>& jobs_;
+  uint64_t max_idle_;
+};
+
+}  // namespace
+
+int sc_main(int argc, char* argv[]) {
+  sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
+  bool minimal = false, stages = false;
+  uint64_t max_idle = 50000000;
+  std::vector<Job> jobs;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--minimal-depths") {
+      minimal = true;
+    } else if (a == "--stages") {
+      stages = true;
+    } else if (a == "--max-cycles" && i + 1 < argc) {
+      max_idle = std::strtoull(argv[++i], nullptr, 10);
+    } else if (a == "--help" || a == "-h") {
+      std::printf("usage: famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] IN.famc OUT.hlsdump [...]\n");
+      return 0;
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.empty() || files.size() % 2 != 0) {
+    std::fprintf(stderr, "famc_hls_sc: give pairs IN.famc OUT.hlsdump (--help)\n");
+    return 2;
+  }
+  for (size_t i = 0; i < files.size(); i += 2) {
+    std::ifstream f(files[i], std::ios::binary);
+    if (!f) {
+      std::fprintf(stderr, "famc_hls_sc: cannot read %s\n", files[i].c_str());
+      return 2;
+    }
+    Job j;
+    j.in = files[i];
+    j.out = files[i + 1];
+    j.bytes.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    if (stages) j.stages = std::make_unique<StageDumper>();
+    jobs.push_back(std::move(j));
+  }
+
+  sc_core::sc_clock clk("clk", 10, sc_core::SC_NS);  // 100 MHz
+  sc_core::sc_fifo<InByte> in_fifo("in_fifo", minimal ? 1 : kDepthBytes);
+  sc_core::sc_fifo<OutToken> out_fifo("out_fifo", minimal ? 1 : kDepthOut);
+  sc_core::sc_signal<sc_dt::sc_uint<16>> status("status");
+  sc_core::sc_signal<bool> status_valid("status_valid");
+  auto dut = std::make_unique<FamcHlsDecoder>("famc_hls_decoder", minimal);
+  auto tb = std::make_unique<Testbench>("testbench", jobs, max_idle);
+  std::vector<Probe*> probes;
+  for (const Job& j : jobs) probes.push_back(j.stages.get());
+  if (stages) {
+    dut->parser.probes = &probes;
+    dut->delta.probes = &probes;
+    dut->idct.probes = &probes;
+    dut->recon.probes = &probes;
+  }
+  dut->clk(clk);
+  dut->in(in_fifo);
+  dut->out(out_fifo);
+  dut->status(status);
+  dut->status_valid(status_valid);
+  tb->clk(clk);
+  tb->to_dut(in_fifo);
+  tb->from_dut(out_fifo);
+  tb->status(status);
+  tb->status_valid(status_valid);
+
+  sc_core::sc_start();
+  std::printf("famc_hls_sc: %zu stream(s), %s, simulated %s; busy cycles parser %llu delta %llu idct %llu recon %llu\n",
+              jobs.size(), minimal ? "minimal FIFO depths" : "standard FIFO depths",
+              sc_core::sc_time_stamp().to_string().c_str(), static_cast<unsigned long long>(dut->parser.busy_cycles),
+              static_cast<unsigned long long>(dut->delta.busy_cycles),
+              static_cast<unsigned long long>(dut->idct.busy_cycles),
+              static_cast<unsigned long long>(dut->recon.busy_cycles));
+  if (tb->hang) return 1;
+  return tb->all_done ? 0 : 1;
+}

@@ -1,0 +1,163 @@
+#include "famc_hls_output.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace famc_hls {
+inline namespace FAMC_HLS_NS {
+
+std::vector<uint8_t> Decoded::position_bytes() const {
+  std::vector<uint8_t> out;
+  out.reserve(pos.size() * 2);
+  for (uint16_t x : pos) {
+    out.push_back(static_cast<uint8_t>(x));
+    out.push_back(static_cast<uint8_t>(x >> 8));
+  }
+  return out;
+}
+
+void peek_header(const uint8_t* data, size_t size, uint32_t& V, uint32_t& T, uint32_t& F) {
+  auto u32 = [&](size_t at) {
+    return size < at + 4 ? 0u
+                         : uint32_t{data[at]} | uint32_t{data[at + 1]} << 8 | uint32_t{data[at + 2]} << 16 |
+                               uint32_t{data[at + 3]} << 24;
+  };
+  V = u32(12);
+  T = u32(16);
+  F = u32(20);
+}
+
+void Collector::size_for(uint32_t V, uint32_t T, uint32_t F) {
+  d_.perm.resize(V);
+  d_.tri.resize(T);
+  d_.pos.resize(size_t{F + 1} * V * 3);
+}
+
+void Collector::preallocate(uint32_t V, uint32_t T, uint32_t F) {
+  if (V > kMaxVertices || T > kMaxTriangles || F > v1::kMaxFrames) return;  // rejected by the decoder anyway
+  if (uint64_t{F + 1} * V * 3 > (uint64_t{1} << 28)) return;
+  size_for(V, T, F);
+}
+
+void Collector::on_token(const OutToken& t) {
+  const uint64_t idx = static_cast<uint64_t>(t.idx), frame = static_cast<uint64_t>(t.frame);
+  const uint32_t v0 = static_cast<uint32_t>(t.v0), v1 = static_cast<uint32_t>(t.v1), v2 = static_cast<uint32_t>(t.v2);
+  auto protocol = [&](const char* what) {
+    if (!d_.protocol_error.empty()) return;
+    std::ostringstream o;
+    o << what << " (word " << t << ")";
+    d_.protocol_error = o.str();
+  };
+  switch (static_cast<unsigned>(t.kind)) {
+    case OUT_HDR:
+      d_.have_header = true;
+      d_.V = static_cast<uint32_t>(idx);
+      d_.F = static_cast<uint32_t>(frame);
+      d_.T = v0;
+      d_.G = v1;
+      if (d_.perm.size() != d_.V || d_.tri.size() != d_.T || d_.pos.size() != size_t{d_.F + 1} * d_.V * 3)
+        size_for(d_.V, d_.T, d_.F);
+      break;
+    case OUT_ORDER:
+      d_.vop = v0;
+      if (!v0)
+        for (uint32_t c = 0; c < d_.V; ++c) d_.perm[c] = c;
+      break;
+    case OUT_PERM:
+      if (idx >= d_.V) return protocol("vertex order index out of range");
+      d_.perm[idx] = v0;
+      ++d_.perm_words;
+      break;
+    case OUT_TRI:
+      if (idx >= d_.T) return protocol("triangle index out of range");
+      d_.tri[idx] = {v0, v1, v2};
+      ++d_.tri_words;
+      break;
+    case OUT_POS: {
+      if (idx >= d_.V || frame > d_.F) return protocol("position out of range");
+      uint16_t* p = &d_.pos[(frame * d_.V + idx) * 3];
+      p[0] = static_cast<uint16_t>(v0);
+      p[1] = static_cast<uint16_t>(v1);
+      p[2] = static_cast<uint16_t>(v2);
+      ++d_.pos_words;
+      break;
+    }
+    case OUT_END:
+      d_.code = v0;
+      d_.msg = v1;
+      d_.source = v2;
+      break;
+    default:
+      protocol("unknown output word");
+      break;
+  }
+}
+
+namespace {
+void put32(std::FILE* f, uint32_t v) {
+  uint8_t b[4] = {static_cast<uint8_t>(v), static_cast<uint8_t>(v >> 8), static_cast<uint8_t>(v >> 16),
+                  static_cast<uint8_t>(v >> 24)};
+  std::fwrite(b, 1, 4, f);
+}
+bool get32(std::FILE* f, uint32_t& v) {
+  uint8_t b[4];
+  if (std::fread(b, 1, 4, f) != 4) return false;
+  v = uint32_t{b[0]} | uint32_t{b[1]} << 8 | uint32_t{b[2]} << 16 | uint32_t{b[3]} << 24;
+  return true;
+}
+}  // namespace
+
+bool write_dump(const std::string& path, const Decoded& d) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  std::fwrite("FHLS", 1, 4, f);
+  for (uint32_t v : {d.code, d.msg, d.source, d.V, d.T, d.F, d.G, d.vop}) put32(f, v);
+  put32(f, static_cast<uint32_t>(d.cycles));
+  put32(f, static_cast<uint32_t>(d.cycles >> 32));
+  put32(f, static_cast<uint32_t>(d.pos_words));
+  const bool sized = d.perm.size() == d.V && d.tri.size() == d.T && d.pos.size() == size_t{d.F + 1} * d.V * 3;
+  if (sized) {
+    for (uint32_t v : d.perm) put32(f, v);
+    for (const auto& t : d.tri)
+      for (uint32_t v : t) put32(f, v);
+    const std::vector<uint8_t> b = d.position_bytes();
+    std::fwrite(b.data(), 1, b.size(), f);
+  }
+  return std::fclose(f) == 0;
+}
+
+bool read_dump(const std::string& path, Decoded& d) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  char magic[4];
+  bool ok = std::fread(magic, 1, 4, f) == 4 && std::string(magic, 4) == "FHLS";
+  uint32_t lo = 0, hi = 0;
+  ok = ok && get32(f, d.code) && get32(f, d.msg) && get32(f, d.source) && get32(f, d.V) && get32(f, d.T) &&
+       get32(f, d.F) && get32(f, d.G) && get32(f, d.vop) && get32(f, lo) && get32(f, hi);
+  uint32_t words = 0;
+  ok = ok && get32(f, words);
+  d.pos_words = words;
+  d.cycles = uint64_t{hi} << 32 | lo;
+  if (ok && d.V > 0 && d.V <= kMaxVertices && d.T <= kMaxTriangles && d.F <= v1::kMaxFrames) {
+    std::vector<uint32_t> perm(d.V);
+    std::vector<std::array<uint32_t, 3>> tri(d.T);
+    std::vector<uint8_t> pos(size_t{d.F + 1} * d.V * 6);
+    bool body = true;
+    for (uint32_t& v : perm) body = body && get32(f, v);
+    for (auto& t : tri)
+      for (uint32_t& v : t) body = body && get32(f, v);
+    body = body && std::fread(pos.data(), 1, pos.size(), f) == pos.size();
+    if (body) {
+      d.have_header = true;
+      d.perm = std::move(perm);
+      d.tri = std::move(tri);
+      d.pos.resize(pos.size() / 2);
+      for (size_t i = 0; i < d.pos.size(); ++i) d.pos[i] = static_cast<uint16_t>(pos[2 * i] | pos[2 * i + 1] << 8);
+    }
+  }
+  std::fclose(f);
+  return ok;
+}
+
+}  // namespace FAMC_HLS_NS
+}  // namespace famc_hls

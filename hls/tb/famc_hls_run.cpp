@@ -1,0 +1,132 @@
+// famc_hls_run: decodes famc streams with the plain C++ model of the HLS decoder (cycle by cycle) and
+// prints the status, the cycle count and the per-process counters; --dump writes the decoded output
+// (one stream), --table prints one markdown row of operation counts per stream (docs/hls.md).
+//
+//   famc_hls_run [--depths standard|minimal|deep] [--dump OUT.hlsdump] STREAM.famc
+//   famc_hls_run --table [--depths ...] STREAM.famc [STREAM.famc ...]
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "famc_hls_output.h"
+
+using namespace famc_hls;
+
+namespace {
+
+using ull = unsigned long long;
+
+std::string short_name(const std::string& path) {
+  // vectors/<name>/stream.famc -> <name>; dir/<name>.famc -> <name>
+  std::string p = path;
+  const std::string tail = "/stream.famc";
+  if (p.size() > tail.size() && p.compare(p.size() - tail.size(), tail.size(), tail) == 0) p.resize(p.size() - tail.size());
+  const size_t slash = p.find_last_of('/');
+  if (slash != std::string::npos) p = p.substr(slash + 1);
+  if (p.size() > 5 && p.compare(p.size() - 5, 5, ".famc") == 0) p.resize(p.size() - 5);
+  return p;
+}
+
+uint64_t busy(uint64_t steps, uint64_t stall_in, uint64_t stall_out) { return steps - stall_in - stall_out; }
+
+void print_report(const std::string& in, const DecodeReport& r, Depths depths) {
+  std::printf("%s: %s (%s, from %s), %llu cycles, types %s, FIFO depths %s\n", in.c_str(),
+              status_name(static_cast<unsigned>(r.status.code)), message_text(static_cast<unsigned>(r.status.msg)),
+              source_name(static_cast<unsigned>(r.status.source)), static_cast<ull>(r.cycles), kTypeBuild,
+              depths_name(depths));
+  std::printf("  parser: %llu regular + %llu bypass + %llu terminate bins, %llu bytes, %llu tokens, busy %llu\n",
+              (ull)r.parser.bins_regular, (ull)r.parser.bins_bypass, (ull)r.parser.bins_terminate,
+              (ull)r.parser.bytes, (ull)r.parser.tokens,
+              (ull)busy(r.parser.steps, r.parser.stall_in, r.parser.stall_out));
+  std::printf("  delta: %llu rows, %llu levels, %llu predicted adds, busy %llu\n", (ull)r.delta.rows,
+              (ull)r.delta.levels, (ull)r.delta.adds, (ull)busy(r.delta.steps, r.delta.stall_in, r.delta.stall_out));
+  std::printf("  idct: %llu rows, %llu dequant mults, %llu MACs (%llu non-zero), %llu samples, busy %llu\n",
+              (ull)r.idct.rows, (ull)r.idct.dequant_mults, (ull)r.idct.idct_macs, (ull)r.idct.idct_macs_nonzero,
+              (ull)r.idct.samples, (ull)busy(r.idct.steps, r.idct.stall_in, r.idct.stall_out));
+  std::printf("  recon: %llu pair steps, %llu MACs, %llu positions, busy %llu\n", (ull)r.recon.pair_steps,
+              (ull)r.recon.macs, (ull)r.recon.positions, (ull)busy(r.recon.steps, r.recon.stall_in, r.recon.stall_out));
+  std::printf("  FIFO peaks: in %d/%d parse %d/%d levels %d/%d samples %d/%d out %d/%d\n", r.fifo_in.peak,
+              r.fifo_in.depth, r.fifo_parse.peak, r.fifo_parse.depth, r.fifo_levels.peak, r.fifo_levels.depth,
+              r.fifo_samples.peak, r.fifo_samples.depth, r.fifo_out.peak, r.fifo_out.depth);
+}
+
+void print_table_header() {
+  std::printf("| stream | V | F | status | cycles | parser: bins (regular + bypass + term) | parser busy | "
+              "delta: levels / adds | IDCT: dequant mults / MACs | recon: MACs | busy delta / IDCT / recon | "
+              "FIFO peak parse / levels / samples / out |\n");
+  std::printf("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---|\n");
+}
+
+void print_table_row(const std::string& name, uint32_t V, uint32_t F, const DecodeReport& r) {
+  const ParserStats& p = r.parser;
+  std::printf("| %s | %u | %u | %s | %llu | %llu (%llu + %llu + %llu) | %llu | %llu / %llu | %llu / %llu | %llu | "
+              "%llu / %llu / %llu | %d / %d / %d / %d |\n",
+              name.c_str(), V, F, status_name(static_cast<unsigned>(r.status.code)), (ull)r.cycles,
+              (ull)(p.bins_regular + p.bins_bypass + p.bins_terminate), (ull)p.bins_regular, (ull)p.bins_bypass,
+              (ull)p.bins_terminate, (ull)busy(p.steps, p.stall_in, p.stall_out), (ull)r.delta.levels,
+              (ull)r.delta.adds, (ull)r.idct.dequant_mults, (ull)r.idct.idct_macs, (ull)r.recon.macs,
+              (ull)busy(r.delta.steps, r.delta.stall_in, r.delta.stall_out),
+              (ull)busy(r.idct.steps, r.idct.stall_in, r.idct.stall_out),
+              (ull)busy(r.recon.steps, r.recon.stall_in, r.recon.stall_out), r.fifo_parse.peak, r.fifo_levels.peak,
+              r.fifo_samples.peak, r.fifo_out.peak);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> inputs;
+  std::string dump;
+  bool table = false;
+  Depths depths = Depths::standard;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--dump" && i + 1 < argc) {
+      dump = argv[++i];
+    } else if (a == "--table") {
+      table = true;
+    } else if (a == "--depths" && i + 1 < argc) {
+      const std::string d = argv[++i];
+      depths = d == "minimal" ? Depths::minimal : d == "deep" ? Depths::deep : Depths::standard;
+    } else if (a == "--help" || a == "-h") {
+      std::printf("usage: famc_hls_run [--depths standard|minimal|deep] [--dump OUT] STREAM.famc\n"
+                  "       famc_hls_run --table [--depths ...] STREAM.famc...\n");
+      return 0;
+    } else {
+      inputs.push_back(a);
+    }
+  }
+  if (inputs.empty() || (!dump.empty() && inputs.size() != 1)) {
+    std::fprintf(stderr, "famc_hls_run: give one stream (or several with --table) (--help)\n");
+    return 2;
+  }
+  auto dec = std::make_unique<Decoder>();
+  if (table) print_table_header();
+  bool all_ok = true;
+  for (const std::string& in : inputs) {
+    std::ifstream f(in, std::ios::binary);
+    if (!f) {
+      std::fprintf(stderr, "famc_hls_run: cannot read %s\n", in.c_str());
+      return 2;
+    }
+    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+    Decoded out;
+    Collector sink(out);
+    const DecodeReport r = dec->decode(bytes.data(), bytes.size(), sink, depths);
+    out.cycles = r.cycles;
+    all_ok = all_ok && r.ok();
+    if (table) {
+      print_table_row(short_name(in), out.V, out.F, r);
+    } else {
+      print_report(in, r, depths);
+    }
+    if (!dump.empty() && !write_dump(dump, out)) {
+      std::fprintf(stderr, "famc_hls_run: cannot write %s\n", dump.c_str());
+      return 2;
+    }
+  }
+  return all_ok ? 0 : 1;
+}

@@ -1,0 +1,182 @@
+// The SystemC model of the famc HLS decoder (famc_hls_sc: SC_MODULEs with clocked threads and
+// sc_fifo channels) against the golden C model: the frozen streams, the synthetic streams and damaged
+// streams are simulated back to back in one simulation (which also exercises the restart of every
+// process between streams), once with the standard FIFO depths and once with every FIFO of depth 1;
+// each dump is compared with the C model field by field (status, header, vertex order, triangles,
+// every position). Then every conformance vector (vectors/manifest.json, when present) is simulated
+// with the stage probes attached to the SC_MODULEs' processes: output md5 and the stage dumps bins,
+// levels, coeffs, idct, pred, recon compared line by line with the golden files.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "common/stream_format.h"
+#include "famc_hls_stage_dump.h"
+#include "hls_test_util.h"
+#include "md5.h"
+#include "nlohmann/json.hpp"
+
+using namespace famc_hls_test;
+
+namespace {
+
+struct Case {
+  std::string name;
+  std::vector<uint8_t> bytes;
+  uint32_t expected_code;  // what the HLS decoder must report (the C model's unless noted)
+  bool compare_output;     // the C model's output must be reproduced
+  std::string md5;         // frozen streams: the published md5 of the output
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> v;
+  for (const FrozenStream& f : frozen_streams(FAMC_FROZEN_DIR)) v.push_back({f.name, f.bytes, 0, true, f.output_md5});
+  for (const SyntheticCase& c : synthetic_cases()) v.push_back({c.name, encode(c), 0, true, ""});
+  const std::vector<uint8_t> small = robustness_stream();
+  auto damaged = [&](const std::string& name, std::vector<uint8_t> b) {
+    const Reference r = decode_reference(b, false);
+    v.push_back({name, b, static_cast<uint32_t>(r.status.code), true, ""});
+  };
+  damaged("truncated_half", std::vector<uint8_t>(small.begin(), small.begin() + static_cast<std::ptrdiff_t>(small.size() / 2)));
+  damaged("truncated_last_byte", std::vector<uint8_t>(small.begin(), small.end() - 1));
+  std::vector<uint8_t> t = small;
+  t.push_back(0);
+  damaged("trailing_byte", t);
+  for (size_t bit : {size_t{400}, size_t{2000}, small.size() * 8 - 20}) {
+    std::vector<uint8_t> f = small;
+    f[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+    damaged("bit_flip_" + std::to_string(bit), f);
+  }
+  std::vector<uint8_t> coder1 = small;
+  coder1[5] = 1;
+  v.push_back({"coder1_rejected", coder1, famc_hls::kUnsupportedVersion, false, ""});
+  famc::StreamHeader h;
+  h.num_vertices = famc_hls::kMaxVertices + 1;
+  std::vector<uint8_t> big;
+  famc::write_stream_header(h, big);
+  v.push_back({"above_hardware_profile", big, famc_hls::kHwLimit, false, ""});
+  damaged("empty", {});
+  return v;
+}
+
+void simulate(const std::vector<Case>& cs, bool minimal) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(FAMC_HLS_WORK_DIR) / (minimal ? "minimal" : "standard");
+  fs::create_directories(dir);
+  std::string cmd = std::string(FAMC_HLS_SC) + (minimal ? " --minimal-depths" : "");
+  for (const Case& c : cs) {
+    const fs::path in = dir / (c.name + ".famc"), out = dir / (c.name + ".hlsdump");
+    std::ofstream(in, std::ios::binary).write(reinterpret_cast<const char*>(c.bytes.data()),
+                                              static_cast<std::streamsize>(c.bytes.size()));
+    fs::remove(out);
+    cmd += " " + in.string() + " " + out.string();
+  }
+  cmd += " > " + (dir / "famc_hls_sc.log").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_EQ(rc, 0) << "famc_hls_sc failed; see " << (dir / "famc_hls_sc.log").string();
+  for (const Case& c : cs) {
+    Decoded d;
+    ASSERT_TRUE(famc_hls::read_dump((dir / (c.name + ".hlsdump")).string(), d)) << c.name << ": no dump";
+    EXPECT_EQ(d.code, c.expected_code) << c.name << ": " << famc_hls::status_name(d.code) << " ("
+                                       << famc_hls::message_text(d.msg) << ")";
+    if (c.compare_output) {
+      const Reference ref = decode_reference(c.bytes, false);
+      EXPECT_EQ(first_divergence(ref.out, d), "") << c.name;
+    }
+    if (!c.md5.empty()) {
+      EXPECT_EQ(famc::test::md5_hex(d.position_bytes()), c.md5) << c.name;
+    }
+    std::printf("[ systemc  ] %-34s %-8s %-20s %9llu cycles\n", c.name.c_str(), minimal ? "minimal" : "standard",
+                famc_hls::status_name(d.code), static_cast<unsigned long long>(d.cycles));
+  }
+}
+
+}  // namespace
+
+TEST(HlsSystemC, EveryStreamSimulatesBitExactlyWithStandardFifos) { simulate(cases(), false); }
+
+TEST(HlsSystemC, EveryStreamSimulatesBitExactlyWithFifosOfDepthOne) { simulate(cases(), true); }
+
+TEST(HlsSystemC, EveryVectorReproducesItsOutputAndStageDumps) {
+  namespace fs = std::filesystem;
+  const std::string dir = FAMC_VECTORS_DIR;
+  std::ifstream mf(dir + "/manifest.json");
+  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
+  const nlohmann::json m = nlohmann::json::parse(mf);
+  const fs::path work = fs::path(FAMC_HLS_WORK_DIR) / "vectors";
+  fs::create_directories(work);
+  std::vector<std::string> names;
+  std::string cmd = std::string(FAMC_HLS_SC) + " --stages";
+  for (const auto& v : m.at("vectors")) {
+    const int coder = v.at("header").at("entropy_coder");
+    if (coder != 2 && coder != 3) continue;  // decoded by the C model only
+    names.push_back(v.at("name"));
+    const fs::path out = work / (names.back() + ".hlsdump");
+    fs::remove(out);
+    cmd += " " + dir + "/" + names.back() + "/stream.famc " + out.string();
+  }
+  cmd += " > " + (work / "famc_hls_sc.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "famc_hls_sc failed; see " << (work / "famc_hls_sc.log").string();
+  size_t stage_files = 0;
+  for (const auto& v : m.at("vectors")) {
+    const std::string name = v.at("name");
+    if (std::find(names.begin(), names.end(), name) == names.end()) continue;
+    const std::string dump = (work / (name + ".hlsdump")).string();
+    Decoded d;
+    ASSERT_TRUE(famc_hls::read_dump(dump, d)) << name;
+    EXPECT_EQ(d.code, 0u) << name << ": " << famc_hls::status_name(d.code) << " (" << famc_hls::message_text(d.msg) << ")";
+    EXPECT_EQ(famc::test::md5_hex(d.position_bytes()), v.at("output_md5").get<std::string>()) << name;
+    for (int st = 0; st < famc_hls::kNumDumpStages; ++st) {
+      const std::string stage = famc_hls::dump_stage_name(static_cast<famc_hls::DumpStage>(st));
+      const std::vector<uint8_t> got = read_file(dump + "." + stage + ".txt");
+      const std::vector<uint8_t> want = read_file(dir + "/" + name + "/" + stage + ".txt");
+      EXPECT_EQ(famc_hls::first_line_difference(std::string(got.begin(), got.end()), std::string(want.begin(), want.end())), "")
+          << name << "/" << stage << ".txt";
+      ++stage_files;
+    }
+  }
+  std::printf("[ result   ] %zu vectors simulated in SystemC: output md5 and %zu stage dumps identical to the golden files\n",
+              names.size(), stage_files);
+}
+
+TEST(HlsSystemC, EveryErrorVectorEndsWithItsError) {
+  namespace fs = std::filesystem;
+  const std::string dir = FAMC_VECTORS_DIR;
+  std::ifstream mf(dir + "/manifest.json");
+  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
+  const nlohmann::json m = nlohmann::json::parse(mf);
+  if (!m.contains("error_vectors")) GTEST_SKIP() << "the suite has no error vectors";
+  const fs::path work = fs::path(FAMC_HLS_WORK_DIR) / "error_vectors";
+  fs::create_directories(work);
+  std::string cmd = std::string(FAMC_HLS_SC);
+  for (const auto& v : m.at("error_vectors")) {
+    const fs::path out = work / (v.at("name").get<std::string>() + ".hlsdump");
+    fs::remove(out);
+    cmd += " " + dir + "/" + v.at("folder").get<std::string>() + "/stream.famc " + out.string();
+  }
+  cmd += " > " + (work / "famc_hls_sc.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "famc_hls_sc failed; see " << (work / "famc_hls_sc.log").string();
+  size_t n = 0, adjusted = 0;
+  for (const auto& v : m.at("error_vectors")) {
+    const std::string name = v.at("name");
+    Decoded d;
+    ASSERT_TRUE(famc_hls::read_dump((work / (name + ".hlsdump")).string(), d)) << name;
+    const std::vector<uint8_t> stream = read_file(dir + "/" + v.at("folder").get<std::string>() + "/stream.famc");
+    const Reference ref = decode_reference(stream, false);
+    const uint32_t want = expected_code(stream, ref);  // the C model's, unless this decoder's limits differ
+    if (want != ref.out.code) {
+      EXPECT_EQ(d.code, want) << name;
+      ++adjusted;
+    } else {
+      EXPECT_EQ(std::string(famc_hls::status_name(d.code)), v.at("expected_error").get<std::string>()) << name;
+      EXPECT_EQ(std::string(famc_hls::message_text(d.msg)), v.at("check").get<std::string>()) << name;
+    }
+    ++n;
+  }
+  std::printf("[ result   ] %zu error vectors simulated back to back in SystemC: each ends with its error code and "
+              "message (%zu above this decoder's limits: hw_limit / unsupported_version)\n", n, adjusted);
+}
