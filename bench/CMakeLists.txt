@@ -84,3 +84,12 @@ else()
                                         ${famc_rd_draco} meshoptimizer::meshoptimizer ${famc_rd_zstd})
   target_compile_definitions(rd_eval PRIVATE FAMC_RD_DATA_DIR="${CMAKE_BINARY_DIR}/bench-data")
 endif()
+
+# table1: the paper's Table 1 on the shared sequences (savings of coder1/2/3 against nary at identical
+# reconstruction, averaged over Q = 4..14). Run: cmake --build build --target run_table1
+add_executable(table1 table1.cpp)
+target_link_libraries(table1 PRIVATE famc_enc famc_codec)
+add_custom_target(run_table1
+  COMMAND table1 chicken=${FAMC_BENCH_CHICKEN_DIR} cow=${FAMC_BENCH_COW_DIR} dance=${FAMC_BENCH_DANCE_DIR}
+          horse-gallop=${FAMC_BENCH_HORSE_GALLOP_DIR} horse-collapse=${FAMC_BENCH_HORSE_COLLAPSE_DIR}
+  DEPENDS table1 USES_TERMINAL)

@@ -562,7 +562,10 @@ class Parser {
     }
     switch (i) {
       case 4: if (b != 1) fail(kUnsupportedVersion, kMsgVersion); break;
-      case 5: if (b != 2 && b != 3) fail(kUnsupportedVersion, kMsgCoder); break;
+      case 5:
+        if (b > 3) fail(kUnsupportedVersion, kMsgCoder);
+        if (b < 2) fail(kUnsupportedVersion, kMsgHwCoder);  // nary and coder1: C model only
+        break;
       case 10: case 11: if (b != 0) fail(kCorrupt, kMsgReserved); break;
       default: break;
     }

@@ -50,6 +50,7 @@ enum Msg : uint8_t {
   kMsgFrames,
   kMsgHwVertices,
   kMsgHwTriangles,
+  kMsgHwCoder,
   kMsgImeshTruncated,
   kMsgSkinningTruncated,
   kMsgSegmentTruncated,

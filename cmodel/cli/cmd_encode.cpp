@@ -66,9 +66,9 @@ void print_summary(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
   const StreamHeader& h = r.header;
   std::printf("input     %s: %u vertices, %zu triangles, %zu frames (I mesh + %u P frames)\n", o.input.c_str(),
               mesh.num_vertices, mesh.triangles.size(), mesh.frames.size(), h.num_p_frames);
-  std::printf("coding    coder%d, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
+  std::printf("coding    %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
               "max p %u, %s\n",
-              static_cast<int>(h.entropy_coder), o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
+              o.coder.c_str(), o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
               o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, o.config.max_p,
               o.config.reorder_vertices ? "vertices reordered breadth first" : "vertices in input order");
   std::printf("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
@@ -118,7 +118,10 @@ int run_encode(EncodeOptions& o) {
   ProgressBar bar;
   o.config.progress = [&bar](double fraction, const char* stage) { bar.update(fraction, stage); };
   const Clock::time_point encode_start = Clock::now();
-  o.config.coder = o.coder == "coder2" ? EntropyCoder::coder2 : EntropyCoder::coder3;
+  o.config.coder = o.coder == "nary"     ? EntropyCoder::nary
+                   : o.coder == "coder1" ? EntropyCoder::coder1
+                   : o.coder == "coder2" ? EntropyCoder::coder2
+                                         : EntropyCoder::coder3;
   const EncodeResult r = encode_animation(mesh, o.config);
   const double encode_seconds = seconds_since(encode_start);
   bar.finish();
@@ -172,9 +175,11 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0u, profile::kMaxDeltaOffset));
   cmd->add_flag("--reorder", o->config.reorder_vertices, "Code the vertices in breadth-first order over the mesh");
   cmd->add_option("--coder", o->coder,
-                  "Delta-prediction choice: coder2 (sum of absolute residuals) or coder3 (estimated bits, "
-                  "paper sec. 6); the same syntax, the same decoded output")
-      ->check(CLI::IsMember({"coder2", "coder3"}))
+                  "Entropy-coding configuration (paper sec. 7), all decoding to the same positions: coder3 (sec. 6: "
+                  "delta prediction chosen by estimated bits), coder2 (sec. 5, by sum of absolute residuals), "
+                  "coder1 (sec. 4) or nary (the N-ary arithmetic coder baseline); nary and coder1 are decoded by the "
+                  "C model only")
+      ->check(CLI::IsMember({"nary", "coder1", "coder2", "coder3"}))
       ->capture_default_str();
   cmd->add_flag("--check", o->check,
                 "Decode the written stream with the C model decoder; exit 1 unless it equals the encoder's "

@@ -9,6 +9,7 @@ add_library(famc_common STATIC
   idct.cpp
   skinning_prediction.cpp
   stream_format.cpp
+  range_coder.cpp
 )
 target_include_directories(famc_common PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
 target_compile_options(famc_common PRIVATE ${FAMC_NO_FLOAT_FLAGS})

@@ -7,6 +7,8 @@
 
 #include <cstdint>
 
+#include "common/profile.h"
+
 namespace famc {
 
 // The largest admissible f for a row of n coefficients: 1 + (((n - 1) >> b) << b).
@@ -22,5 +24,34 @@ constexpr DimResSign dimres_sign_options(uint32_t f_pred, uint32_t dimres_abs, i
   const uint64_t delta = uint64_t{dimres_abs} << b;
   return {f_pred + delta <= f_max, delta < f_pred};
 }
+
+// Inverse delta prediction over one array: keeps the levels of the last 33 rows (p <= 32), a ring
+// buffer of 33 x 64 levels, and adds rows in order.
+class DeltaHistory {
+ public:
+  // Precondition: n <= 64.
+  explicit DeltaHistory(uint32_t n) : n_(n) {}
+  uint32_t rows() const { return rows_; }
+  // Adds the next row from its residual and (p, f), writing its levels. Preconditions: p <= min(rows(),
+  // 32), f <= n. Returns false when a level exceeds the profile's 17 bits (that level is stored as 0).
+  bool add_row(const int32_t* residual, uint32_t p, uint32_t f, int32_t* levels) {
+    int32_t* row = history_[rows_ % kHistory];
+    const int32_t* ref = p > 0 ? history_[(rows_ + kHistory - p) % kHistory] : nullptr;
+    bool ok = true;
+    for (uint32_t k = 0; k < n_; ++k) {
+      int32_t v = residual[k] + (ref && k < f ? ref[k] : 0);
+      if (v > profile::kMaxAbsLevel || v < -profile::kMaxAbsLevel) ok = false, v = 0;
+      row[k] = levels[k] = v;
+    }
+    ++rows_;
+    return ok;
+  }
+
+ private:
+  static constexpr uint32_t kHistory = profile::kMaxDeltaOffset + 1;
+  uint32_t n_;
+  uint32_t rows_ = 0;
+  int32_t history_[kHistory][profile::kMaxDctLength] = {};
+};
 
 }  // namespace famc

@@ -38,6 +38,13 @@ void DctContexts::init() {
   init_all(abs_level_prefix, 2);
 }
 
+void Coder1Contexts::init() {
+  init_all(&p_prefix, 1);
+  init_all(&f_prefix, 1);
+  init_all(&significant, 1);
+  init_all(&magnitude, 1);
+}
+
 void write_u32le(uint32_t v, std::vector<uint8_t>& out) {
   for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
 }
@@ -82,8 +89,8 @@ Status read_stream_header(ByteSource& src, StreamHeader& h) {
   };
   h.version = b[4];
   if (h.version != kBitstreamVersion) return {StatusCode::unsupported_version, "unknown bitstream version"};
-  if (b[5] != static_cast<uint8_t>(EntropyCoder::coder2) && b[5] != static_cast<uint8_t>(EntropyCoder::coder3))
-    return {StatusCode::unsupported_version, "entropy_coder is not coder2/coder3 (only these syntaxes are decoded)"};
+  if (b[5] > static_cast<uint8_t>(EntropyCoder::coder3))
+    return {StatusCode::unsupported_version, "entropy_coder is not nary, coder1, coder2 or coder3"};
   h.entropy_coder = static_cast<EntropyCoder>(b[5]);
   h.grid_bits = b[6];
   h.weight_bits = b[7];

@@ -13,6 +13,7 @@
 #include "common/byte_source.h"
 #include "common/context_model.h"
 #include "common/profile.h"
+#include "common/range_coder.h"
 #include "common/status.h"
 
 namespace famc {
@@ -21,9 +22,12 @@ constexpr uint8_t kMagic[4] = {'F', 'A', 'M', 'C'};
 constexpr uint8_t kBitstreamVersion = 1;
 constexpr uint32_t kStreamHeaderBytes = 40;
 
-// entropy_coder: which syntax the sections use. coder2 and coder3 share the syntax (they differ in
-// the encoder's choices only).
-enum class EntropyCoder : uint8_t { coder2 = 2, coder3 = 3 };
+// entropy_coder: how the segments are coded (paper sec. 7). coder2 and coder3 share the syntax of
+// sec. 5 (they differ in the encoder's choices only); coder1 is the first CABAC design of sec. 4;
+// nary codes the segments with the N-ary arithmetic coder (common/range_coder.h), the original FAMC's
+// baseline. The I mesh and skinning sections are the same in all four. nary and coder1 are decoded by
+// the C model only.
+enum class EntropyCoder : uint8_t { nary = 0, coder1 = 1, coder2 = 2, coder3 = 3 };
 
 struct StreamHeader {
   uint8_t version = kBitstreamVersion;
@@ -89,6 +93,23 @@ struct DctContexts {
   ContextModel last_significant_coeff_flag[profile::kMaxDctLength];
   ContextModel abs_level_prefix[2];
   void init();
+};
+
+// The DCT stage of coder1 (paper sec. 4.3): p and f - 1 in UEG0, a one-context significance map,
+// magnitudes as bit planes on one context.
+struct Coder1Contexts {
+  ContextModel p_prefix;
+  ContextModel f_prefix;
+  ContextModel significant;
+  ContextModel magnitude;
+  void init();
+};
+
+// The models of the nary segments, one set for the motion array and one for the residual arrays.
+struct NaryModels {
+  AdaptiveSymbolModel p;
+  AdaptiveSymbolModel f_minus1;
+  AdaptiveSymbolModel coefficient;
 };
 
 // UEGk parameters of the fixed-parameter syntax elements.

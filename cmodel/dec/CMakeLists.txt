@@ -3,6 +3,9 @@
 add_library(famc_dec STATIC
   dct_array_decoder.cpp
   decoder.cpp
+  coder1_row_source.cpp
+  coder2_row_source.cpp
+  nary_row_source.cpp
 )
 target_link_libraries(famc_dec PUBLIC famc_common)
 target_compile_options(famc_dec PRIVATE ${FAMC_NO_FLOAT_FLAGS})

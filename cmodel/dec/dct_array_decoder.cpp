@@ -9,12 +9,12 @@ namespace famc {
 uint64_t DctArrayDecoder::mark() const { return tracer_ ? tracer_->mark() : 0; }
 
 void DctArrayDecoder::report(SyntaxId id, int32_t k, int64_t value, uint64_t mark) const {
-  if (tracer_) tracer_->element(id, array_id_, static_cast<int32_t>(rows_done_), k, value, mark);
+  if (tracer_) tracer_->element(id, array_id_, static_cast<int32_t>(history_.rows()), k, value, mark);
 }
 
 DctArrayDecoder::DctArrayDecoder(int log2n, int f_shift, LevelCoding coding)
     : log2n_(log2n), n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)),
-      coding_(coding), f_pred_(f_max_) {}
+      coding_(coding), f_pred_(f_max_), history_(1u << log2n) {}
 
 void DctArrayDecoder::parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s) {
   uint64_t m = mark();
@@ -29,7 +29,7 @@ void DctArrayDecoder::parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRo
   m = mark();
   const int64_t p = decode_uegk(dec, {ctx.p_prefix, 2}, ueg0);
   report(SyntaxId::p, -1, p, m);
-  const uint32_t p_limit = rows_done_ < profile::kMaxDeltaOffset ? rows_done_ : profile::kMaxDeltaOffset;
+  const uint32_t p_limit = history_.rows() < profile::kMaxDeltaOffset ? history_.rows() : profile::kMaxDeltaOffset;
   if (p > p_limit) {
     dec.fail(StatusCode::corrupt, "delta prediction offset p exceeds the rows above (or 32)");
     return;
@@ -110,20 +110,10 @@ void DctArrayDecoder::decode_row(CabacDecoder& dec, DctContexts& ctx, int32_t* l
   parse_side_info(dec, ctx, s);
   if (dec.ok()) parse_coefficients(dec, ctx, s);
   p_prev_ = s.p;
-
-  int32_t* row = history_[rows_done_ % kHistory];
-  const int32_t* ref = s.p > 0 ? history_[(rows_done_ + kHistory - s.p) % kHistory] : nullptr;
-  for (uint32_t k = 0; k < n_; ++k) {
-    int32_t v = dec.ok() ? s.residual[k] : 0;
-    if (ref && k < s.f) v += ref[k];
-    if (v > profile::kMaxAbsLevel || v < -profile::kMaxAbsLevel) {
-      dec.fail(StatusCode::profile_violation, "quantised level exceeds 17 bits after delta prediction");
-      v = 0;
-    }
-    row[k] = v;
-    levels[k] = v;
-  }
-  ++rows_done_;
+  if (!dec.ok())
+    for (uint32_t k = 0; k < n_; ++k) s.residual[k] = 0;
+  if (!history_.add_row(s.residual, s.p, s.f, levels))
+    dec.fail(StatusCode::profile_violation, "quantised level exceeds 17 bits after delta prediction");
 }
 
 }  // namespace famc

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "common/cabac_decoder.h"
+#include "common/delta_prediction.h"
 #include "common/profile.h"
 #include "common/stream_format.h"
 #include "dec/decoder_observer.h"
@@ -32,7 +33,7 @@ class DctArrayDecoder {
   // Parses row `rows_done()` and writes its quantised levels (after inverse delta prediction) to
   // `levels[0..N-1]`. On a syntax error the decoder's status is set and the row is left zero.
   void decode_row(CabacDecoder& dec, DctContexts& ctx, int32_t* levels, DctRowSyntax* syntax = nullptr);
-  uint32_t rows_done() const { return rows_done_; }
+  uint32_t rows_done() const { return history_.rows(); }
   // Reports the row's syntax elements to `tracer` (nullptr: none) as elements of array `array_id`
   // (DctArrayId).
   void set_tracer(detail::SectionTracer* tracer, int32_t array_id) {
@@ -41,8 +42,6 @@ class DctArrayDecoder {
   }
 
  private:
-  static constexpr uint32_t kHistory = profile::kMaxDeltaOffset + 1;
-
   void parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s);
   void parse_coefficients(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s);
   uint64_t mark() const;  // bit position for the tracer (0 without one)
@@ -55,8 +54,7 @@ class DctArrayDecoder {
   LevelCoding coding_;
   uint32_t p_prev_ = 0;
   uint32_t f_pred_;
-  uint32_t rows_done_ = 0;
-  int32_t history_[kHistory][profile::kMaxDctLength] = {};  // levels of the last rows, ring buffer
+  DeltaHistory history_;  // levels of the last 33 rows
   detail::SectionTracer* tracer_ = nullptr;
   int32_t array_id_ = 0;
 };

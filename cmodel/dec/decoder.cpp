@@ -6,7 +6,11 @@
 #include "common/cabac_decoder.h"
 #include "common/idct.h"
 #include "common/quantisation.h"
+#include "common/range_coder.h"
+#include "dec/coder1_row_source.h"
+#include "dec/coder2_row_source.h"
 #include "dec/dct_array_decoder.h"
+#include "dec/nary_row_source.h"
 #include "dec/section_tracer.h"
 
 namespace famc {
@@ -314,44 +318,47 @@ class SegmentDecoder {
       : h_(h), im_(im), sk_(sk), obs_(obs) {}
 
   Status decode(ByteSource& src, uint32_t index, SegmentOutput& out) {
+    if (h_.entropy_coder == EntropyCoder::nary) return decode_nary(src, index, out);
     std::unique_ptr<Section> s;
     Status st = open_section(src, s, "segment truncated", {obs_, SectionKind::segment, index});
     if (!st.ok()) return st;
-    CabacDecoder& dec = s->cabac;
-    SectionTracer* tr = s->tracer.get();
-    uint64_t mark = tr ? tr->mark() : 0;
-    auto element = [&](SyntaxId id, int32_t i0, int64_t value) {
-      if (tr) {
-        tr->element(id, i0, -1, -1, value, mark);
-        mark = tr->mark();
-      }
-    };
+    if (h_.entropy_coder == EntropyCoder::coder1) {
+      Coder1RowSource rows(s->cabac, sk_.num_clusters * profile::kAffineParams, h_.num_vertices);
+      decode_rows(rows, index, out);
+    } else {
+      Coder2RowSource rows(s->cabac, h_.f_shift, s->tracer.get());
+      decode_rows(rows, index, out);
+    }
+    return close_section(*s, "segment truncated");
+  }
+
+ private:
+  // The nary segment: the N-ary coder on exactly the section's bytes (no CABAC framing).
+  Status decode_nary(ByteSource& src, uint32_t index, SegmentOutput& out) {
+    uint32_t size = 0;
+    if (!read_u32le(src, size)) return {StatusCode::truncated, "segment truncated"};
+    SectionSource bytes(src, size);
+    RangeDecoder range(bytes);
+    NaryRowSource rows(range);
+    decode_rows(rows, index, out);
+    if (rows.ok() && bytes.position() != size)
+      rows.fail(StatusCode::corrupt, "section byte count does not match its coded data");
+    if (rows.status().code == StatusCode::truncated) return {StatusCode::truncated, "segment truncated"};
+    return rows.status();
+  }
+
+  // Everything after the entropy decoding, the same for every configuration.
+  void decode_rows(SegmentRowSource& rows, uint32_t index, SegmentOutput& out) {
     const uint32_t V = h_.num_vertices, K = sk_.num_clusters;
     const uint32_t first = 1 + index * h_.segment_frames;
     const uint32_t expected = h_.num_p_frames - (first - 1) < h_.segment_frames ? h_.num_p_frames - (first - 1)
                                                                                  : h_.segment_frames;
-    const uint32_t n = decode_fl(dec, BinContexts::bypass(), 6) + 1;
-    element(SyntaxId::n_frames_minus1, -1, n - 1);
-    const int log2n = static_cast<int>(decode_fl(dec, BinContexts::bypass(), 3));
-    element(SyntaxId::log2_dct_length, -1, log2n);
-    if (dec.ok() && (n != expected || log2n > profile::kMaxLog2DctLength || (1u << log2n) < n))
-      dec.fail(StatusCode::corrupt, "segment frame count or DCT length inconsistent with the header");
-    uint32_t step[3];
-    for (int i = 0; i < 3; ++i) {
-      uint32_t& q = step[i];
-      q = decode_fl(dec, BinContexts::bypass(), 24);
-      element(i == 0 ? SyntaxId::step_d : i == 1 ? SyntaxId::step_b : SyntaxId::step_residual, -1, q);
-      if (dec.ok() && q == 0) dec.fail(StatusCode::corrupt, "dequantisation step of zero");
-    }
-    LevelCoding coding[4];
-    for (int i = 0; i < 4; ++i) {
-      LevelCoding& c = coding[i];
-      c.k = static_cast<uint8_t>(decode_fl(dec, BinContexts::bypass(), 3) + 1);
-      element(SyntaxId::level_k_minus1, i, c.k - 1);
-      c.two_prefix_ctx = dec.decode_bypass();
-      element(SyntaxId::level_two_prefix_ctx, i, c.two_prefix_ctx);
-    }
-    if (!dec.ok()) return close_section(*s, "segment truncated");
+    SegmentHeaderFields fields;
+    rows.read_header(fields, expected);
+    if (!rows.ok()) return;
+    const uint32_t n = fields.num_frames;
+    const int log2n = fields.log2_dct_length;
+    const uint32_t* step = fields.step;
 
     out.index = index;
     out.first_frame = first;
@@ -361,33 +368,22 @@ class SegmentDecoder {
     const IdctBasis basis(log2n);
 
     // Affine motion: K * 12 rows, row = param * K + cluster; D rows use step[0], b rows step[1].
-    DctContexts motion_ctx;
-    motion_ctx.init();
-    DctContexts residual_ctx;
-    residual_ctx.init();
-    if (tr) {
-      tr->add_context_set(&motion_ctx, 136, kMotionCtxBase);
-      tr->add_context_set(&residual_ctx, 136, kResidualCtxBase);
-    }
     motion_.assign(size_t{n} * K, ClusterMotion{});
-    DctArrayDecoder motion_array(log2n, h_.f_shift, coding[0]);
-    motion_array.set_tracer(tr, kArrayMotion);
     int32_t levels[profile::kMaxDctLength];
     int32_t coeffs[profile::kMaxDctLength];
     int64_t samples[profile::kMaxDctLength];
-    DctRowSyntax row_syntax;
-    DctRowSyntax* syntax = tr ? &row_syntax : nullptr;
-    for (int param = 0; param < profile::kAffineParams && dec.ok(); ++param) {
+    RowSideInfo info;
+    for (int param = 0; param < profile::kAffineParams && rows.ok(); ++param) {
       const bool is_b = param >= 9;
-      for (uint32_t k = 0; k < K && dec.ok(); ++k) {
-        const uint32_t row = motion_array.rows_done();
-        motion_array.decode_row(dec, motion_ctx, levels, syntax);
-        if (!dequantise(dec, levels, len, step[is_b ? 1 : 0], coeffs)) {
-          if (tr) report_row(index, kArrayMotion, row, row_syntax, len, n, levels, nullptr, nullptr);
+      for (uint32_t k = 0; k < K && rows.ok(); ++k) {
+        const uint32_t row = static_cast<uint32_t>(param) * K + k;
+        rows.next_row(kArrayMotion, levels, info);
+        if (!dequantise(rows, levels, len, step[is_b ? 1 : 0], coeffs)) {
+          if (obs_) report_row(index, kArrayMotion, row, info, len, n, levels, nullptr, nullptr);
           break;
         }
         inverse_dct(basis, coeffs, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
-        if (tr) report_row(index, kArrayMotion, row, row_syntax, len, n, levels, coeffs, samples);
+        if (obs_) report_row(index, kArrayMotion, row, info, len, n, levels, coeffs, samples);
         for (uint32_t t = 0; t < n; ++t) {
           ClusterMotion& m = motion_[size_t{t} * K + k];
           (is_b ? m.b[param - 9] : m.d[param]) = samples[t];
@@ -396,38 +392,32 @@ class SegmentDecoder {
     }
 
     // Residuals: per coded vertex, rows x, y, z; then the skinned prediction and the reconstruction.
-    DctArrayDecoder axis_array[3] = {{log2n, h_.f_shift, coding[1]},
-                                     {log2n, h_.f_shift, coding[2]},
-                                     {log2n, h_.f_shift, coding[3]}};
-    for (int a = 0; a < 3; ++a) axis_array[a].set_tracer(tr, kArrayRx + a);
     out.positions.assign(size_t{n} * V, {0, 0, 0});
     int64_t residual[3][profile::kMaxDctLength];
-    for (uint32_t v = 0; v < V && dec.ok(); ++v) {
-      for (int a = 0; a < 3 && dec.ok(); ++a) {
-        axis_array[a].decode_row(dec, residual_ctx, levels, syntax);
-        if (!dequantise(dec, levels, len, step[2], coeffs)) {
-          if (tr) report_row(index, kArrayRx + a, v, row_syntax, len, n, levels, nullptr, nullptr);
+    for (uint32_t v = 0; v < V && rows.ok(); ++v) {
+      for (int a = 0; a < 3 && rows.ok(); ++a) {
+        rows.next_row(kArrayRx + a, levels, info);
+        if (!dequantise(rows, levels, len, step[2], coeffs)) {
+          if (obs_) report_row(index, kArrayRx + a, v, info, len, n, levels, nullptr, nullptr);
           break;
         }
         inverse_dct(basis, coeffs, n, kMaxAbsResidualQ8, residual[a]);
-        if (tr) report_row(index, kArrayRx + a, v, row_syntax, len, n, levels, coeffs, residual[a]);
+        if (obs_) report_row(index, kArrayRx + a, v, info, len, n, levels, coeffs, residual[a]);
       }
-      if (!dec.ok()) break;
+      if (!rows.ok()) break;
       reconstruct_vertex(v, n, residual, out, first);
     }
-    return close_section(*s, "segment truncated");
   }
 
- private:
-  static bool dequantise(CabacDecoder& dec, const int32_t* levels, uint32_t len, uint32_t step, int32_t* coeffs) {
+  static bool dequantise(SegmentRowSource& rows, const int32_t* levels, uint32_t len, uint32_t step, int32_t* coeffs) {
     if (dequantise_row(levels, len, step, coeffs)) return true;
-    dec.fail(StatusCode::profile_violation, "dequantised coefficient exceeds 32 bits");
+    rows.fail(StatusCode::profile_violation, "dequantised coefficient exceeds 32 bits");
     return false;
   }
 
-  void report_row(uint32_t segment, int32_t array, uint32_t row, const DctRowSyntax& syn, uint32_t len, uint32_t n,
+  void report_row(uint32_t segment, int32_t array, uint32_t row, const RowSideInfo& info, uint32_t len, uint32_t n,
                   const int32_t* levels, const int32_t* coeffs, const int64_t* samples) {
-    obs_->on_row({segment, array, row, syn.p, syn.f, len, n, levels, coeffs, samples});
+    obs_->on_row({segment, array, row, info.p, info.f, len, n, levels, coeffs, samples});
   }
 
   void reconstruct_vertex(uint32_t v, uint32_t n, const int64_t (*residual)[profile::kMaxDctLength],

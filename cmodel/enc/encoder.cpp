@@ -373,18 +373,24 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
     }
 
     // Delta prediction plans and level coding per array: motion, then x, y, z. The level coding is
-    // chosen on the SAD plans; coder3 then replans every row by rate under that level coding.
-    std::vector<RowPlan> motion_plan = plan_rows_sad(motion_levels, K * 12, log2n, cfg.f_shift, cfg.max_p);
+    // chosen on the SAD plans; coder3 then replans every row by rate under that level coding. coder1
+    // and nary (the paper's first design and baseline) choose by SAD over unquantised f.
+    const bool cabac_sec5 = cfg.coder == EntropyCoder::coder2 || cfg.coder == EntropyCoder::coder3;
+    const int plan_f_shift = cabac_sec5 ? cfg.f_shift : 0;
+    std::vector<RowPlan> motion_plan = plan_rows_sad(motion_levels, K * 12, log2n, plan_f_shift, cfg.max_p);
     std::vector<int32_t> axis_levels[3];
     std::vector<RowPlan> axis_plan[3];
     for (int a = 0; a < 3; ++a) {
       axis_levels[a].resize(size_t{V} * len);
       for (uint32_t v = 0; v < V; ++v)
         std::copy_n(&qr.levels[(size_t{v} * 3 + a) * len], len, &axis_levels[a][size_t{v} * len]);
-      axis_plan[a] = plan_rows_sad(axis_levels[a], V, log2n, cfg.f_shift, cfg.max_p);
+      axis_plan[a] = plan_rows_sad(axis_levels[a], V, log2n, plan_f_shift, cfg.max_p);
     }
-    const LevelCoding coding[4] = {choose_level_coding(motion_plan, log2n), choose_level_coding(axis_plan[0], log2n),
-                                   choose_level_coding(axis_plan[1], log2n), choose_level_coding(axis_plan[2], log2n)};
+    LevelCoding coding[4];
+    if (cabac_sec5) {
+      coding[0] = choose_level_coding(motion_plan, log2n);
+      for (int a = 0; a < 3; ++a) coding[1 + a] = choose_level_coding(axis_plan[a], log2n);
+    }
     if (cfg.coder == EntropyCoder::coder3) {
       DctContexts motion_ctx, residual_ctx;  // the writer's contexts, evolving as it will code
       motion_ctx.init();
@@ -403,6 +409,8 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
     syntax.log2_dct_length = log2n;
     syntax.step[0] = qd.step, syntax.step[1] = qb.step, syntax.step[2] = qr.step;
     for (int i = 0; i < 4; ++i) syntax.coding[i] = coding[i];
+    syntax.magnitude_planes[0] = magnitude_planes(motion_plan, len);
+    for (int a = 0; a < 3; ++a) syntax.magnitude_planes[1 + a] = magnitude_planes(axis_plan[a], len);
     syntax.motion_rows = motion_plan;
     for (int a = 0; a < 3; ++a) syntax.axis_rows[a] = std::move(axis_plan[a]);
     const std::vector<uint8_t> payload = write_segment_section(h, syntax, bits);

@@ -14,8 +14,10 @@
 namespace famc {
 
 struct EncoderConfig {
-  // coder2: delta-prediction parameters by the sum of absolute residuals (the original FAMC rule);
-  // coder3: by the estimated bits under the current contexts (paper sec. 6). Same syntax.
+  // The entropy-coding configuration (paper sec. 7); all four decode to the same positions:
+  // nary: the N-ary arithmetic coder baseline; coder1: the CABAC design of sec. 4; coder2: sec. 5,
+  // delta-prediction parameters by the sum of absolute residuals (the original FAMC rule);
+  // coder3: coder2's syntax with the parameters chosen by estimated bits (sec. 6).
   EntropyCoder coder = EntropyCoder::coder3;
   int quant_bits = 8;          // Q, 4..16: residual levels use Q bits (step = ceil(max |coefficient| / (2^Q - 1)))
   int affine_bits = 12;        // the same for the affine motion parameters, 4..16

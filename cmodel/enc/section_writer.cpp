@@ -1,8 +1,11 @@
 #include "enc/section_writer.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "common/binarization.h"
+#include "common/range_coder.h"
 
 namespace famc {
 namespace {
@@ -84,12 +87,114 @@ std::vector<uint8_t> write_skinning_section(const StreamHeader& h, const Skinnin
   return out;
 }
 
+namespace {
+
+// Rows in stream order: the K * 12 motion rows, `motion_done()`, then x, y, z of each coded vertex;
+// `row(array, plan)` with array 0 = motion, 1..3 = x, y, z.
+template <class RowFn, class DoneFn>
+void for_each_row(const StreamHeader& h, const SegmentSyntax& s, RowFn&& row, DoneFn&& motion_done) {
+  for (const RowPlan& r : s.motion_rows) row(0, r);
+  motion_done();
+  for (uint32_t v = 0; v < h.num_vertices; ++v)
+    for (int a = 0; a < 3; ++a) row(1 + a, s.axis_rows[a][v]);
+}
+
+// coder1 (paper sec. 4.3): the side information and significance flags row by row, then per array
+// the magnitudes |r| - 1 of all its significant coefficients as bit planes, plane by plane over the
+// whole array (one context: the planes are processed in turn, so it adapts to each), then the signs.
+void write_coder1_rows(CabacWriter& w, const StreamHeader& h, const SegmentSyntax& s, SectionBits& bits) {
+  Coder1Contexts ctx[2];  // motion, residual
+  ctx[0].init();
+  ctx[1].init();
+  const uint32_t n = 1u << s.log2_dct_length;
+  const UegkParams ueg0{0, kSideInfoUcoff, false};
+  std::vector<uint32_t> magnitudes[4];
+  std::vector<uint8_t> negative[4];
+  uint64_t motion_end = 0;
+  const uint64_t start = w.bits_written();
+  for_each_row(
+      h, s,
+      [&](int array, const RowPlan& r) {
+        Coder1Contexts& c = ctx[array == 0 ? 0 : 1];
+        encode_uegk(w, BinContexts::one(c.p_prefix), ueg0, r.p);
+        if (r.p > 0) encode_uegk(w, BinContexts::one(c.f_prefix), ueg0, r.f - 1);
+        for (uint32_t k = 0; k < n; ++k) {
+          w.encode_decision(c.significant, r.residual[k] != 0);
+          if (r.residual[k] != 0) {
+            magnitudes[array].push_back(static_cast<uint32_t>(std::abs(r.residual[k]) - 1));
+            negative[array].push_back(r.residual[k] < 0);
+          }
+        }
+      },
+      [&] { motion_end = w.bits_written(); });
+  const uint64_t maps_end = w.bits_written();
+  uint64_t motion_magnitude_bits = 0;
+  for (int a = 0; a < 4; ++a) {
+    const uint64_t before = w.bits_written();
+    encode_bitplanes(w, BinContexts::one(ctx[a == 0 ? 0 : 1].magnitude), magnitudes[a].data(), magnitudes[a].size(),
+                     s.magnitude_planes[a]);
+    for (uint8_t neg : negative[a]) w.encode_bypass(neg);
+    if (a == 0) motion_magnitude_bits = w.bits_written() - before;
+  }
+  bits.motion_bits += motion_end - start + motion_magnitude_bits;
+  bits.residual_bits += (maps_end - motion_end) + (w.bits_written() - maps_end - motion_magnitude_bits);
+}
+
+std::vector<uint8_t> write_segment_nary(const StreamHeader& h, const SegmentSyntax& s, SectionBits& bits) {
+  std::vector<uint8_t> out;
+  RangeEncoder rc(out);
+  rc.encode_bits(s.num_frames - 1, 6);
+  rc.encode_bits(static_cast<uint32_t>(s.log2_dct_length), 3);
+  for (uint32_t step : s.step) {
+    rc.encode_bits(step >> 16, 8);
+    rc.encode_bits(step & 0xFFFF, 16);
+  }
+  const uint32_t n = 1u << s.log2_dct_length;
+  NaryModels models[2];  // motion, residual
+  uint64_t motion_bytes = 0;
+  const uint64_t start = rc.bytes_written();
+  for_each_row(
+      h, s,
+      [&](int array, const RowPlan& r) {
+        NaryModels& m = models[array == 0 ? 0 : 1];
+        m.p.encode(rc, static_cast<int32_t>(r.p));
+        if (r.p > 0) m.f_minus1.encode(rc, static_cast<int32_t>(r.f - 1));
+        for (uint32_t k = 0; k < n; ++k) m.coefficient.encode(rc, r.residual[k]);
+      },
+      [&] { motion_bytes = rc.bytes_written() - start; });
+  const uint64_t end = rc.bytes_written() - start;
+  rc.finish();
+  bits.motion_bits += 8 * motion_bytes;
+  bits.residual_bits += 8 * (end - motion_bytes);
+  return out;
+}
+
+}  // namespace
+
+uint8_t magnitude_planes(const std::vector<RowPlan>& rows, uint32_t n) {
+  uint32_t max = 0;
+  for (const RowPlan& r : rows)
+    for (uint32_t k = 0; k < n; ++k)
+      if (r.residual[k] != 0) max = std::max(max, static_cast<uint32_t>(std::abs(r.residual[k]) - 1));
+  uint8_t planes = 0;
+  while (planes < 32 && (uint64_t{1} << planes) <= max) ++planes;
+  return planes;
+}
+
 std::vector<uint8_t> write_segment_section(const StreamHeader& h, const SegmentSyntax& s, SectionBits& bits) {
+  if (h.entropy_coder == EntropyCoder::nary) return write_segment_nary(h, s, bits);
   std::vector<uint8_t> out;
   CabacWriter w(out);
   encode_fl(w, BinContexts::bypass(), s.num_frames - 1, 6);
   encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(s.log2_dct_length), 3);
   for (uint32_t step : s.step) encode_fl(w, BinContexts::bypass(), step, 24);
+  if (h.entropy_coder == EntropyCoder::coder1) {
+    for (uint8_t planes : s.magnitude_planes) encode_fl(w, BinContexts::bypass(), planes, 5);
+    write_coder1_rows(w, h, s, bits);
+    w.encode_terminate(1);
+    add_bins(bits, w);
+    return out;
+  }
   for (const LevelCoding& c : s.coding) {
     encode_fl(w, BinContexts::bypass(), c.k - 1u, 3);
     w.encode_bypass(c.two_prefix_ctx);

@@ -36,7 +36,8 @@ struct SegmentSyntax {
   uint32_t num_frames = 1;
   int log2_dct_length = 0;
   uint32_t step[3] = {1, 1, 1};  // D rows, b rows, residual rows
-  LevelCoding coding[4];         // motion, x, y, z
+  LevelCoding coding[4];         // motion, x, y, z (coder2/coder3)
+  uint8_t magnitude_planes[4] = {0, 0, 0, 0};  // coder1: bit planes of |level| - 1 per array
   std::vector<RowPlan> motion_rows;    // K * 12, row = param * K + cluster
   std::vector<RowPlan> axis_rows[3];   // V each, coded order
 };
@@ -48,7 +49,12 @@ struct SectionBits {
 
 std::vector<uint8_t> write_imesh_section(const StreamHeader& h, const ImeshSyntax& s, SectionBits& bits);
 std::vector<uint8_t> write_skinning_section(const StreamHeader& h, const SkinningSyntax& s, SectionBits& bits);
+// In the syntax of h.entropy_coder: coder2/coder3 (CABAC, sec. 5), coder1 (CABAC, sec. 4) or nary.
+// For coder1 and nary, f is not quantised (h.f_shift does not apply) and there is no skip flag.
 std::vector<uint8_t> write_segment_section(const StreamHeader& h, const SegmentSyntax& s, SectionBits& bits);
+
+// The number of bit planes coder1 needs for the magnitudes of an array's residuals.
+uint8_t magnitude_planes(const std::vector<RowPlan>& rows, uint32_t n);
 
 // Appends a section: its 32-bit little-endian byte count, then the bytes.
 void append_section(const std::vector<uint8_t>& payload, std::vector<uint8_t>& stream);

@@ -43,6 +43,26 @@ TEST(CodecSynthetic, DecoderEqualsEncoderReconstructionAcrossParameters) {
   }
 }
 
+TEST(CodecSynthetic, TheFourConfigurationsDecodeToTheSamePositions) {
+  // nary, coder1, coder2 and coder3 code the same levels: identical output, each decoded exactly.
+  const AnimatedMesh m = test::synthetic_animation(11, 7, 30, test::test_seed());
+  for (uint32_t seg : {8u, 29u}) {
+    GridFrames first;
+    for (EntropyCoder coder : {EntropyCoder::nary, EntropyCoder::coder1, EntropyCoder::coder2, EntropyCoder::coder3}) {
+      EncoderConfig cfg;
+      cfg.coder = coder;
+      cfg.clusters = 3;
+      cfg.segment_frames = seg;
+      const std::string what = "coder " + std::to_string(static_cast<int>(coder)) + " seg " + std::to_string(seg);
+      expect_round_trip(m, cfg, what);
+      const EncodeResult r = encode_animation(m, cfg);
+      EXPECT_EQ(r.header.entropy_coder, coder) << what;
+      if (first.empty()) first = r.reconstruction;
+      EXPECT_EQ(r.reconstruction, first) << what;
+    }
+  }
+}
+
 TEST(CodecSynthetic, SingleFrameSingleVertexAndStaticSequences) {
   EncoderConfig cfg;
   cfg.clusters = 1;

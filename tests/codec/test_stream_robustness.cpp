@@ -12,8 +12,9 @@
 namespace famc {
 namespace {
 
-std::vector<uint8_t> small_stream() {
+std::vector<uint8_t> small_stream(EntropyCoder coder = EntropyCoder::coder3) {
   EncoderConfig cfg;
+  cfg.coder = coder;
   cfg.clusters = 3;
   cfg.segment_frames = 4;  // 13 P frames: three full segments and a short one
   cfg.quant_bits = 8;
@@ -31,6 +32,25 @@ TEST(StreamRobustness, EveryTruncatedPrefixIsRejected) {
     const Status st = test::decode_grid(prefix, g);
     ASSERT_FALSE(st.ok()) << "a prefix of " << len << " of " << stream.size() << " bytes decoded";
     ASSERT_NE(st.message, nullptr);
+  }
+}
+
+TEST(StreamRobustness, NaryAndCoder1PrefixesAndBitFlipsEndCleanly) {
+  for (EntropyCoder coder : {EntropyCoder::nary, EntropyCoder::coder1}) {
+    const std::vector<uint8_t> stream = small_stream(coder);
+    test::GridCollector whole;
+    ASSERT_TRUE(test::decode_grid(stream, whole).ok()) << int(coder);
+    for (size_t len = 0; len < stream.size(); ++len) {
+      const std::vector<uint8_t> prefix(stream.begin(), stream.begin() + static_cast<std::ptrdiff_t>(len));
+      test::GridCollector g;
+      ASSERT_FALSE(test::decode_grid(prefix, g).ok()) << "coder " << int(coder) << ", prefix of " << len << " bytes";
+    }
+    for (size_t bit = 0; bit < stream.size() * 8; bit += 3) {
+      std::vector<uint8_t> s = stream;
+      s[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+      test::GridCollector g;
+      test::decode_grid(s, g);  // any status; under ASan no invalid access
+    }
   }
 }
 

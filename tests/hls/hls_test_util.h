@@ -238,8 +238,8 @@ inline HlsRun decode_hls(const std::vector<uint8_t>& stream, famc_hls::Depths de
 inline uint32_t expected_code(const std::vector<uint8_t>& s, const Reference& ref) {
   famc::MemoryByteSource src(s.data(), s.size());
   famc::StreamHeader h;
-  if (s.size() >= 6 && s[0] == 'F' && s[1] == 'A' && s[2] == 'M' && s[3] == 'C' && s[4] == 1 && s[5] != 2 && s[5] != 3)
-    return famc_hls::kUnsupportedVersion;
+  if (s.size() >= 6 && s[0] == 'F' && s[1] == 'A' && s[2] == 'M' && s[3] == 'C' && s[4] == 1 && s[5] < 2)
+    return famc_hls::kUnsupportedVersion;  // nary and coder1: the C model decodes them, this decoder does not
   if (famc::read_stream_header(src, h).ok() &&
       (h.num_vertices > famc_hls::kMaxVertices || h.num_triangles > famc_hls::kMaxTriangles))
     return famc_hls::kHwLimit;

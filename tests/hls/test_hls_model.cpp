@@ -214,7 +214,8 @@ TEST(HLS_SUITE(Header), OnlyCoder2AndCoder3AreDecoded) {
     s[5] = coder;
     const HlsRun r = decode_hls(s);
     EXPECT_EQ(r.out.code, famc_hls::kUnsupportedVersion) << int(coder);
-    EXPECT_EQ(r.out.msg, famc_hls::kMsgCoder) << int(coder);
+    // nary and coder1 exist (the C model decodes them) but not in hardware; 4 and up do not exist.
+    EXPECT_EQ(r.out.msg, coder < 2 ? famc_hls::kMsgHwCoder : famc_hls::kMsgCoder) << int(coder);
   }
 }
 

@@ -1,0 +1,79 @@
+#include "dec/coder1_row_source.h"
+
+#include "common/binarization.h"
+
+namespace famc {
+
+namespace {
+// |residual| <= 2^18 - 2, so |r| - 1 needs at most 18 bit planes.
+constexpr uint8_t kMaxMagnitudePlanes = 18;
+}  // namespace
+
+void Coder1RowSource::parse_row(int array, Coder1Contexts& ctx) {
+  const UegkParams ueg0{0, kSideInfoUcoff, false};
+  const uint32_t row = static_cast<uint32_t>(rows_[array].size());
+  Row r{0, 0, 0};
+  const int64_t p = decode_uegk(dec_, BinContexts::one(ctx.p_prefix), ueg0);
+  if (dec_.ok() && p > (row < profile::kMaxDeltaOffset ? row : profile::kMaxDeltaOffset))
+    dec_.fail(StatusCode::corrupt, "coder1: delta prediction offset p exceeds the rows above (or 32)");
+  if (dec_.ok() && p > 0) {
+    const int64_t f_minus1 = decode_uegk(dec_, BinContexts::one(ctx.f_prefix), ueg0);
+    if (dec_.ok() && f_minus1 >= n_) dec_.fail(StatusCode::corrupt, "coder1: f - 1 beyond the row");
+    r.p = static_cast<uint8_t>(p);
+    r.f = static_cast<uint8_t>(f_minus1 + 1);
+  }
+  for (uint32_t k = 0; k < n_ && dec_.ok(); ++k)
+    if (dec_.decode_decision(ctx.significant)) r.significant |= uint64_t{1} << k;
+  rows_[array].push_back(r);
+}
+
+void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_frames) {
+  f.num_frames = decode_fl(dec_, BinContexts::bypass(), 6) + 1;
+  f.log2_dct_length = static_cast<int>(decode_fl(dec_, BinContexts::bypass(), 3));
+  check_frames(f.num_frames, f.log2_dct_length, expected_frames);
+  for (uint32_t& q : f.step) {
+    q = decode_fl(dec_, BinContexts::bypass(), 24);
+    check_step(q);
+  }
+  uint8_t planes[4];
+  for (uint8_t& p : planes) {
+    p = static_cast<uint8_t>(decode_fl(dec_, BinContexts::bypass(), 5));
+    if (dec_.ok() && p > kMaxMagnitudePlanes) dec_.fail(StatusCode::profile_violation, "coder1: more than 18 magnitude planes");
+  }
+  if (!dec_.ok()) return;
+  n_ = 1u << f.log2_dct_length;
+  for (DeltaHistory& h : history_) h = DeltaHistory(n_);
+  Coder1Contexts ctx[2];  // motion, residual
+  ctx[0].init();
+  ctx[1].init();
+  for (uint32_t r = 0; r < motion_rows_ && dec_.ok(); ++r) parse_row(0, ctx[0]);
+  for (uint32_t v = 0; v < vertices_ && dec_.ok(); ++v)
+    for (int a = 1; a <= 3 && dec_.ok(); ++a) parse_row(a, ctx[1]);
+  for (int a = 0; a < 4 && dec_.ok(); ++a) {
+    size_t count = 0;
+    for (const Row& r : rows_[a]) count += static_cast<size_t>(__builtin_popcountll(r.significant));
+    magnitudes_[a].assign(count, 0);
+    decode_bitplanes(dec_, BinContexts::one(ctx[a == 0 ? 0 : 1].magnitude), magnitudes_[a].data(), count, planes[a]);
+    negative_[a].assign(count, 0);
+    for (size_t i = 0; i < count && dec_.ok(); ++i) negative_[a][i] = static_cast<uint8_t>(dec_.decode_bypass());
+  }
+}
+
+void Coder1RowSource::next_row(int array, int32_t* levels, RowSideInfo& info) {
+  int32_t residual[profile::kMaxDctLength] = {};
+  Row r{0, 0, 0};
+  if (dec_.ok() && next_row_[array] < rows_[array].size()) {
+    r = rows_[array][next_row_[array]++];
+    for (uint32_t k = 0; k < n_; ++k) {
+      if (!((r.significant >> k) & 1)) continue;
+      const size_t i = next_value_[array]++;
+      const int32_t mag = static_cast<int32_t>(magnitudes_[array][i]) + 1;
+      residual[k] = negative_[array][i] ? -mag : mag;
+    }
+  }
+  info = {r.p, r.f};
+  if (!history_[array].add_row(residual, r.p, r.f, levels))
+    dec_.fail(StatusCode::profile_violation, "quantised level exceeds 17 bits after delta prediction");
+}
+
+}  // namespace famc

@@ -1,0 +1,45 @@
+// The segment syntax of coder1 (paper sec. 4.3; docs/bitstream.md, "coder1 segments"): per row p and
+// f - 1 in UEG0 on one context each and a significance flag per coefficient on one context; then per
+// array the magnitudes |r| - 1 of all its significant coefficients as bit planes, plane by plane over
+// the whole array, on one context; then their signs in bypass.
+// The magnitudes follow all the rows, so this source parses the whole segment in read_header and
+// hands the rows out afterwards: memory grows with the segment (software only, as nary).
+#pragma once
+
+#include <vector>
+
+#include "common/cabac_decoder.h"
+#include "common/delta_prediction.h"
+#include "common/stream_format.h"
+#include "dec/segment_row_source.h"
+
+namespace famc {
+
+class Coder1RowSource final : public SegmentRowSource {
+ public:
+  // motion_rows = K * 12, vertices = V.
+  Coder1RowSource(CabacDecoder& dec, uint32_t motion_rows, uint32_t vertices)
+      : dec_(dec), motion_rows_(motion_rows), vertices_(vertices) {}
+  void read_header(SegmentHeaderFields& fields, uint32_t expected_frames) override;
+  void next_row(int array, int32_t* levels, RowSideInfo& info) override;
+  Status status() const override { return dec_.status(); }
+  void fail(StatusCode code, const char* message) override { dec_.fail(code, message); }
+
+ private:
+  struct Row {
+    uint8_t p, f;
+    uint64_t significant;  // bit k: coefficient k is non-zero
+  };
+  void parse_row(int array, Coder1Contexts& ctx);
+
+  CabacDecoder& dec_;
+  uint32_t motion_rows_, vertices_;
+  uint32_t n_ = 1;
+  std::vector<Row> rows_[4];
+  std::vector<uint32_t> magnitudes_[4];
+  std::vector<uint8_t> negative_[4];
+  size_t next_row_[4] = {}, next_value_[4] = {};
+  DeltaHistory history_[4] = {DeltaHistory(1), DeltaHistory(1), DeltaHistory(1), DeltaHistory(1)};
+};
+
+}  // namespace famc
