@@ -3,6 +3,7 @@
 #   fuzz_decoder      the golden C model decoder (decode_stream) on arbitrary bytes
 #   fuzz_stream_info  the container walk (read_stream_info) and the header parser
 #   fuzz_mesh_reader  the OBJ, OFF, PC2 and glTF readers (the first byte picks the format)
+#   fuzz_hls_differential  the HLS model against the C model: same status, same positions
 foreach(target fuzz_decoder fuzz_stream_info fuzz_mesh_reader)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -10,3 +11,8 @@ endforeach()
 target_link_libraries(fuzz_decoder PRIVATE famc_dec)
 target_link_libraries(fuzz_stream_info PRIVATE famc_codec)
 target_link_libraries(fuzz_mesh_reader PRIVATE famc_io)
+if(TARGET famc_hls_fast)
+  add_executable(fuzz_hls_differential fuzz_hls_differential.cpp)
+  target_link_options(fuzz_hls_differential PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_hls_differential PRIVATE famc_hls_fast famc_dec)
+endif()

@@ -560,15 +560,11 @@ class Parser {
       if (b != kMagicBytes[i]) fail(kBadMagic, kMsgBadMagic);
       return;
     }
-    switch (i) {
-      case 4: if (b != 1) fail(kUnsupportedVersion, kMsgVersion); break;
-      case 5:
-        if (b > 3) fail(kUnsupportedVersion, kMsgCoder);
-        if (b < 2) fail(kUnsupportedVersion, kMsgHwCoder);  // nary and coder1: C model only
-        break;
-      case 10: case 11: if (b != 0) fail(kCorrupt, kMsgReserved); break;
-      default: break;
-    }
+    // Like the C model, only the magic is checked as it arrives; the other fields once all 40 bytes are
+    // in (header_checks), so that a truncated header is reported as truncated.
+    if (i == 4) raw_version = b;
+    if (i == 5) raw_coder = b;
+    if (i == 10 || i == 11) raw_reserved = raw_reserved | b;
     if (i == 6) raw_g = b;
     if (i == 7) raw_qw = b;
     if (i == 8) raw_b = b;
@@ -577,7 +573,11 @@ class Parser {
     if (i >= 16 && i < 20) T32 = to_u64(T32) | (uint64_t{b} << (8 * (i - 16)));
     if (i >= 20 && i < 24) F32 = to_u64(F32) | (uint64_t{b} << (8 * (i - 20)));
   }
-  void header_checks() {  // docs/bitstream.md: G, Qw, b, S, V, T, F, then the hardware profile
+  void header_checks() {  // docs/bitstream.md: version, coder, reserved, G, Qw, b, S, V, T, F, the hardware profile
+    if (raw_version != 1) return fail(kUnsupportedVersion, kMsgVersion);
+    if (raw_coder > 3) return fail(kUnsupportedVersion, kMsgCoder);
+    if (raw_coder < 2) return fail(kUnsupportedVersion, kMsgHwCoder);  // nary and coder1: C model only
+    if (raw_reserved != 0) return fail(kCorrupt, kMsgReserved);
     if (raw_g < v1::kMinGridBits || raw_g > v1::kMaxGridBits) return fail(kProfileViolation, kMsgGridBits);
     if (raw_qw < v1::kMinWeightBits || raw_qw > v1::kMaxWeightBits) return fail(kProfileViolation, kMsgWeightBits);
     if (raw_b > v1::kMaxFShift) return fail(kProfileViolation, kMsgFShift);
@@ -596,7 +596,7 @@ class Parser {
     F = to_u64(F32);
     vbits = index_bits(to_u64(V));
   }
-  uint_t<8> raw_g, raw_qw, raw_b, raw_s;
+  uint_t<8> raw_version, raw_coder, raw_reserved, raw_g, raw_qw, raw_b, raw_s;
 
   // ---- DCT rows ----------------------------------------------------------------------------------
   void start_row() {
@@ -682,6 +682,7 @@ class Parser {
           V32 = 0;
           T32 = 0;
           F32 = 0;
+          raw_reserved = 0;
           frames_done = 0;
         }
         header_byte(static_cast<unsigned>(hdr_i), b);
