@@ -135,7 +135,7 @@ DctRowWriter::DctRowWriter(int log2n, int f_shift)
     : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), f_pred_(f_max_) {}
 
 void DctRowWriter::write(BinEncoder& enc, DctContexts& ctx, const LevelCoding& coding, const RowPlan& row) {
-  const bool skip = row.p == p_prev_ && (row.p == 0 || row.f == f_pred_);
+  const bool skip = row.p == p_prev_ && (row.p == 0 || row.f == f_pred_) && !row.explicit_skip;
   enc.encode_decision(ctx.skip_flag, skip);
   if (!skip) {
     const UegkParams ueg0{0, kSideInfoUcoff, false};

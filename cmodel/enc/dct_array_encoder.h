@@ -15,6 +15,9 @@ namespace famc {
 struct RowPlan {
   uint32_t p = 0;
   uint32_t f = 1;
+  // Code the row with skip_flag = 0 even when it repeats the skip candidate (legal syntax the encoder
+  // never writes; the conformance stress generator does).
+  bool explicit_skip = false;
   int32_t residual[profile::kMaxDctLength] = {};
 };
 

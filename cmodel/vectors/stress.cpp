@@ -194,90 +194,6 @@ uint32_t choose_step(Rng& rng, Spec::Steps mode) {
   return 1 + rng.below(1u << (1 + rng.below(16)));
 }
 
-// The row syntax of DctRowWriter (enc/dct_array_encoder.h), with the choice of coding a row that
-// repeats the skip candidate explicitly (skip_flag = 0, then p and abs_dim_res = 0).
-class ExplicitRowWriter {
- public:
-  ExplicitRowWriter(int log2n, int f_shift)
-      : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), f_pred_(f_max_) {}
-
-  void write(BinEncoder& enc, DctContexts& ctx, const LevelCoding& coding, const RowPlan& row, bool explicit_skip) {
-    const bool skip = row.p == p_prev_ && (row.p == 0 || row.f == f_pred_) && !explicit_skip;
-    enc.encode_decision(ctx.skip_flag, skip);
-    if (!skip) {
-      const UegkParams ueg0{0, kSideInfoUcoff, false};
-      encode_uegk(enc, {ctx.p_prefix, 2}, ueg0, row.p);
-      if (row.p > 0) {
-        const int64_t dimres = (int64_t{row.f} - int64_t{f_pred_}) / (int64_t{1} << f_shift_);
-        const uint32_t mag = static_cast<uint32_t>(dimres < 0 ? -dimres : dimres);
-        encode_uegk(enc, {ctx.dimres_prefix, 2}, ueg0, mag);
-        if (mag != 0) {
-          const DimResSign opt = dimres_sign_options(f_pred_, mag, f_shift_, f_max_);
-          if (opt.pos_admissible && opt.neg_admissible) enc.encode_bypass(dimres < 0);
-        }
-        f_pred_ = row.f;
-      }
-    }
-    p_prev_ = row.p;
-    uint32_t last = n_;
-    for (uint32_t k = 0; k < n_; ++k)
-      if (row.residual[k] != 0) last = k;
-    enc.encode_decision(ctx.coded_block_flag, last != n_);
-    if (last == n_) return;
-    for (uint32_t k = 0; k + 1 < n_; ++k) {
-      const bool sig = row.residual[k] != 0;
-      enc.encode_decision(ctx.significant_coeff_flag[k], sig);
-      if (sig) {
-        enc.encode_decision(ctx.last_significant_coeff_flag[k], k == last);
-        if (k == last) break;
-      }
-    }
-    const UegkParams level_params{coding.k, profile::kLevelPrefixLength, false};
-    const BinContexts prefix{ctx.abs_level_prefix, coding.two_prefix_ctx ? 2u : 1u};
-    for (uint32_t k = last + 1; k-- > 0;) {
-      const int32_t v = row.residual[k];
-      if (v == 0) continue;
-      encode_uegk(enc, prefix, level_params, std::abs(v) - 1);
-      enc.encode_bypass(v < 0);
-    }
-  }
-
- private:
-  uint32_t n_;
-  int f_shift_;
-  uint32_t f_max_;
-  uint32_t p_prev_ = 0, f_pred_;
-};
-
-// write_segment_section with the explicit-skip choice per row (same order: motion rows, then x, y, z
-// of each vertex).
-std::vector<uint8_t> write_segment_explicit(const StreamHeader& h, const SegmentSyntax& s,
-                                            const std::vector<uint8_t>& motion_explicit,
-                                            const std::vector<uint8_t>* axis_explicit) {
-  std::vector<uint8_t> out;
-  CabacWriter w(out);
-  encode_fl(w, BinContexts::bypass(), s.num_frames - 1, 6);
-  encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(s.log2_dct_length), 3);
-  for (uint32_t step : s.step) encode_fl(w, BinContexts::bypass(), step, 24);
-  for (const LevelCoding& c : s.coding) {
-    encode_fl(w, BinContexts::bypass(), c.k - 1u, 3);
-    w.encode_bypass(c.two_prefix_ctx);
-  }
-  DctContexts motion_ctx, residual_ctx;
-  motion_ctx.init();
-  residual_ctx.init();
-  ExplicitRowWriter motion(s.log2_dct_length, h.f_shift);
-  for (size_t r = 0; r < s.motion_rows.size(); ++r)
-    motion.write(w, motion_ctx, s.coding[0], s.motion_rows[r], motion_explicit[r] != 0);
-  ExplicitRowWriter axis[3] = {{s.log2_dct_length, h.f_shift}, {s.log2_dct_length, h.f_shift},
-                               {s.log2_dct_length, h.f_shift}};
-  for (uint32_t v = 0; v < h.num_vertices; ++v)
-    for (int a = 0; a < 3; ++a)
-      axis[a].write(w, residual_ctx, s.coding[1 + a], s.axis_rows[a][v], axis_explicit[a][v] != 0);
-  w.encode_terminate(1);
-  return out;
-}
-
 // write_skinning_section with the partition given as (symbol, run) pairs, which may repeat a symbol.
 std::vector<uint8_t> write_skinning_pairs(const StreamHeader& h, const SkinningSyntax& s,
                                           const std::vector<std::pair<uint32_t, uint32_t>>& pairs) {
@@ -480,13 +396,11 @@ StressVector generate_stress_vector(const StressSpec& spec) {
     uint32_t motion_last = 0, residual_last = 0;
     ArrayGenerator motion(rng, seg.log2_dct_length, spec.f_shift, spec.motion_rows, &motion_last);
     seg.motion_rows.resize(size_t{K} * profile::kAffineParams);
-    std::vector<uint8_t> motion_explicit(seg.motion_rows.size(), 0), axis_explicit[3];
-    for (auto& e : axis_explicit) e.assign(V, 0);
     for (uint32_t r = 0; r < seg.motion_rows.size(); ++r) {
       const uint32_t param = r / K;
       bool ex = false;
       seg.motion_rows[r] = motion.row(level_bound(seg.step[param >= 9 ? 1 : 0]), levels, spec.noncanonical ? &ex : nullptr);
-      motion_explicit[r] = ex;
+      seg.motion_rows[r].explicit_skip = ex;
       out.row_levels.push_back(levels);
     }
     ArrayGenerator axis[3] = {{rng, seg.log2_dct_length, spec.f_shift, spec.rows, &residual_last},
@@ -497,15 +411,11 @@ StressVector generate_stress_vector(const StressSpec& spec) {
       for (int a = 0; a < 3; ++a) {
         bool ex = false;
         seg.axis_rows[a][v] = axis[a].row(level_bound(seg.step[2]), levels, spec.noncanonical ? &ex : nullptr);
-        axis_explicit[a][v] = ex;
+        seg.axis_rows[a][v].explicit_skip = ex;
         out.row_levels.push_back(levels);
       }
-    if (spec.noncanonical) {
-      append_section(write_segment_explicit(h, seg, motion_explicit, axis_explicit), stream);
-      add_feature(feat, "explicit_rows_repeating_the_skip_candidate");
-    } else {
-      append_section(write_segment_section(h, seg, bits), stream);
-    }
+    append_section(write_segment_section(h, seg, bits), stream);
+    if (spec.noncanonical) add_feature(feat, "explicit_rows_repeating_the_skip_candidate");
   }
   out.stream = std::move(stream);
   return out;
