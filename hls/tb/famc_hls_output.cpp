@@ -55,8 +55,10 @@ void Collector::on_token(const OutToken& t) {
       d_.F = static_cast<uint32_t>(frame);
       d_.T = v0;
       d_.G = v1;
-      if (d_.perm.size() != d_.V || d_.tri.size() != d_.T || d_.pos.size() != size_t{d_.F + 1} * d_.V * 3)
-        size_for(d_.V, d_.T, d_.F);
+      // Unless preallocate() sized them, the buffers grow with the words that arrive: a 41-byte stream
+      // may declare 2^20 frames, and sizing the positions from the header would take gigabytes for a
+      // stream that ends in the I mesh.
+      if (d_.perm.size() != d_.V) d_.perm.assign(d_.V, 0);
       break;
     case OUT_ORDER:
       d_.vop = v0;
@@ -70,11 +72,13 @@ void Collector::on_token(const OutToken& t) {
       break;
     case OUT_TRI:
       if (idx >= d_.T) return protocol("triangle index out of range");
+      if (idx >= d_.tri.size()) d_.tri.resize(idx + 1);
       d_.tri[idx] = {v0, v1, v2};
       ++d_.tri_words;
       break;
     case OUT_POS: {
       if (idx >= d_.V || frame > d_.F) return protocol("position out of range");
+      if ((frame + 1) * d_.V * 3 > d_.pos.size()) d_.pos.resize((frame + 1) * d_.V * 3);  // frame by frame
       uint16_t* p = &d_.pos[(frame * d_.V + idx) * 3];
       p[0] = static_cast<uint16_t>(v0);
       p[1] = static_cast<uint16_t>(v1);

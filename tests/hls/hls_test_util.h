@@ -50,7 +50,7 @@ class ReferenceSink final : public famc::DecoderSink, public famc::DecoderObserv
     d.V = h.num_vertices, d.T = h.num_triangles, d.F = h.num_p_frames, d.G = h.grid_bits;
     d.perm.assign(d.V, 0);
     d.tri.assign(d.T, {0, 0, 0});
-    d.pos.assign(size_t{d.F + 1} * d.V * 3, 0);
+    d.pos.assign(size_t{d.V} * 3, 0);  // frame 0; segments append theirs (the header may declare 2^20 frames)
   }
   void on_imesh(const famc::ImeshOutput& im) override {
     Decoded& d = r_.out;
@@ -61,6 +61,7 @@ class ReferenceSink final : public famc::DecoderSink, public famc::DecoderObserv
   }
   void on_segment(const famc::SegmentOutput& s) override {
     Decoded& d = r_.out;
+    d.pos.resize(size_t{s.first_frame + s.num_frames} * d.V * 3);
     for (uint32_t t = 0; t < s.num_frames; ++t)
       for (uint32_t v = 0; v < d.V; ++v)
         for (int a = 0; a < 3; ++a)

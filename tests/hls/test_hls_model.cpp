@@ -359,6 +359,22 @@ TEST(HLS_SUITE(Robustness), ByteCorruptionInEverySectionEndsLikeTheCModel) {
               static_cast<unsigned long long>(tally.max_cycles));
 }
 
+TEST(HLS_SUITE(Robustness), AHugeDeclaredStreamThatEndsEarlyCostsWhatItHolds) {
+  // fuzz_hls_differential's first finding: 41 bytes declaring V = 2815, T = 11 and 262656 P frames, cut
+  // in the I mesh. The testbench's collector sized all (F + 1) x V positions (4.4 GB) from the header;
+  // it now grows with the words that arrive.
+  const std::vector<uint8_t> s = {0x46, 0x41, 0x4d, 0x43, 0x01, 0x03, 0x04, 0x03, 0x02, 0x04, 0x00, 0x00, 0xff, 0x0a, 0x00, 0x00, 0x00, 0x0b, 0x00, 0x00, 0x00, 0x02, 0x04, 0x00, 0x00, 0x0a, 0x00, 0x00, 0x00, 0x0b, 0x00, 0x00, 0x00, 0xfb, 0x3d, 0x0c, 0x41, 0x67, 0x56, 0x7d, 0x09};
+  uint32_t V, T, F;
+  famc_hls::peek_header(s.data(), s.size(), V, T, F);
+  ASSERT_EQ(F, 262656u);
+  RobustnessTally tally;
+  check_corrupted(s, budget_for(0), tally, "41-byte stream");
+  const HlsRun run = decode_hls(s);
+  EXPECT_EQ(run.out.code, static_cast<uint32_t>(famc::StatusCode::truncated));
+  EXPECT_LE(run.out.pos.capacity() * sizeof(uint16_t) + run.out.tri.capacity() * 12 + run.out.perm.capacity() * 4,
+            size_t{1} << 20) << "output buffers sized from the header, not from the words received";
+}
+
 TEST(HLS_SUITE(Top), TheSynthesisTopDecodesInHlsCSimulationOrder) {
   // famc_hls_decode_top runs its four processes one after the other (HLS C simulation of a DATAFLOW
   // region), so its FIFOs must hold a whole stream: the small synthetic streams fit in 8192 words.
