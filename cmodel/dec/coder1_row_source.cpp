@@ -1,6 +1,7 @@
 #include "dec/coder1_row_source.h"
 
 #include "common/binarization.h"
+#include "dec/section_tracer.h"
 
 namespace famc {
 
@@ -9,36 +10,54 @@ namespace {
 constexpr uint8_t kMaxMagnitudePlanes = 18;
 }  // namespace
 
+void Coder1RowSource::element(SyntaxId id, int32_t i0, int32_t i1, int32_t i2, int64_t value) {
+  if (!tracer_) return;
+  tracer_->element(id, i0, i1, i2, value, mark_);
+  mark_ = tracer_->mark();
+}
+
 void Coder1RowSource::parse_row(int array, Coder1Contexts& ctx) {
   const UegkParams ueg0{0, kSideInfoUcoff, false};
   const uint32_t row = static_cast<uint32_t>(rows_[array].size());
   Row r{0, 0, 0};
   const int64_t p = decode_uegk(dec_, BinContexts::one(ctx.p_prefix), ueg0);
+  element(SyntaxId::p, array, static_cast<int32_t>(row), -1, p);
   if (dec_.ok() && p > (row < profile::kMaxDeltaOffset ? row : profile::kMaxDeltaOffset))
     dec_.fail(StatusCode::corrupt, "coder1: delta prediction offset p exceeds the rows above (or 32)");
   if (dec_.ok() && p > 0) {
     const int64_t f_minus1 = decode_uegk(dec_, BinContexts::one(ctx.f_prefix), ueg0);
+    element(SyntaxId::f_minus1, array, static_cast<int32_t>(row), -1, f_minus1);
     if (dec_.ok() && f_minus1 >= n_) dec_.fail(StatusCode::corrupt, "coder1: f - 1 beyond the row");
     r.p = static_cast<uint8_t>(p);
     r.f = static_cast<uint8_t>(f_minus1 + 1);
   }
-  for (uint32_t k = 0; k < n_ && dec_.ok(); ++k)
-    if (dec_.decode_decision(ctx.significant)) r.significant |= uint64_t{1} << k;
+  for (uint32_t k = 0; k < n_ && dec_.ok(); ++k) {
+    const int significant = dec_.decode_decision(ctx.significant);
+    element(SyntaxId::significant_coeff_flag, array, static_cast<int32_t>(row), static_cast<int32_t>(k), significant);
+    if (significant) r.significant |= uint64_t{1} << k;
+  }
   rows_[array].push_back(r);
 }
 
 void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_frames) {
+  if (tracer_) mark_ = tracer_->mark();
   f.num_frames = decode_fl(dec_, BinContexts::bypass(), 6) + 1;
+  element(SyntaxId::n_frames_minus1, -1, -1, -1, f.num_frames - 1);
   f.log2_dct_length = static_cast<int>(decode_fl(dec_, BinContexts::bypass(), 3));
+  element(SyntaxId::log2_dct_length, -1, -1, -1, f.log2_dct_length);
   check_frames(f.num_frames, f.log2_dct_length, expected_frames);
-  for (uint32_t& q : f.step) {
-    q = decode_fl(dec_, BinContexts::bypass(), 24);
-    check_step(q);
+  static constexpr SyntaxId kStepIds[3] = {SyntaxId::step_d, SyntaxId::step_b, SyntaxId::step_residual};
+  for (int i = 0; i < 3; ++i) {
+    f.step[i] = decode_fl(dec_, BinContexts::bypass(), 24);
+    element(kStepIds[i], -1, -1, -1, f.step[i]);
+    check_step(f.step[i]);
   }
   uint8_t planes[4];
-  for (uint8_t& p : planes) {
-    p = static_cast<uint8_t>(decode_fl(dec_, BinContexts::bypass(), 5));
-    if (dec_.ok() && p > kMaxMagnitudePlanes) dec_.fail(StatusCode::profile_violation, "coder1: more than 18 magnitude planes");
+  for (int a = 0; a < 4; ++a) {
+    planes[a] = static_cast<uint8_t>(decode_fl(dec_, BinContexts::bypass(), 5));
+    element(SyntaxId::magnitude_planes, a, -1, -1, planes[a]);
+    if (dec_.ok() && planes[a] > kMaxMagnitudePlanes)
+      dec_.fail(StatusCode::profile_violation, "coder1: more than 18 magnitude planes");
   }
   if (!dec_.ok()) return;
   n_ = 1u << f.log2_dct_length;
@@ -46,6 +65,10 @@ void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_fram
   Coder1Contexts ctx[2];  // motion, residual
   ctx[0].init();
   ctx[1].init();
+  if (tracer_) {
+    tracer_->add_context_set(&ctx[0], 4, kCoder1MotionCtxBase);
+    tracer_->add_context_set(&ctx[1], 4, kCoder1ResidualCtxBase);
+  }
   for (uint32_t r = 0; r < motion_rows_ && dec_.ok(); ++r) parse_row(0, ctx[0]);
   for (uint32_t v = 0; v < vertices_ && dec_.ok(); ++v)
     for (int a = 1; a <= 3 && dec_.ok(); ++a) parse_row(a, ctx[1]);
@@ -54,8 +77,16 @@ void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_fram
     for (const Row& r : rows_[a]) count += static_cast<size_t>(__builtin_popcountll(r.significant));
     magnitudes_[a].assign(count, 0);
     decode_bitplanes(dec_, BinContexts::one(ctx[a == 0 ? 0 : 1].magnitude), magnitudes_[a].data(), count, planes[a]);
+    if (tracer_ && dec_.ok())
+      for_each_significant(a, [&](size_t i, int32_t r, int32_t k) {
+        element(SyntaxId::abs_level_minus1, a, r, k, magnitudes_[a][i]);
+      });
     negative_[a].assign(count, 0);
-    for (size_t i = 0; i < count && dec_.ok(); ++i) negative_[a][i] = static_cast<uint8_t>(dec_.decode_bypass());
+    for_each_significant(a, [&](size_t i, int32_t r, int32_t k) {
+      if (!dec_.ok()) return;
+      negative_[a][i] = static_cast<uint8_t>(dec_.decode_bypass());
+      element(SyntaxId::coeff_sign_flag, a, r, k, negative_[a][i]);
+    });
   }
 }
 

@@ -3,7 +3,8 @@
 // array the magnitudes |r| - 1 of all its significant coefficients as bit planes, plane by plane over
 // the whole array, on one context; then their signs in bypass.
 // The magnitudes follow all the rows, so this source parses the whole segment in read_header and
-// hands the rows out afterwards: memory grows with the segment (software only, as nary).
+// hands the rows out afterwards: memory grows with the segment (software only, as nary). Reports its
+// syntax elements to a tracer if given; an array's magnitudes and signs once its bit planes are decoded.
 #pragma once
 
 #include <vector>
@@ -11,15 +12,19 @@
 #include "common/cabac_decoder.h"
 #include "common/delta_prediction.h"
 #include "common/stream_format.h"
+#include "dec/decoder_observer.h"
 #include "dec/segment_row_source.h"
 
 namespace famc {
+namespace detail {
+class SectionTracer;
+}
 
 class Coder1RowSource final : public SegmentRowSource {
  public:
   // motion_rows = K * 12, vertices = V.
-  Coder1RowSource(CabacDecoder& dec, uint32_t motion_rows, uint32_t vertices)
-      : dec_(dec), motion_rows_(motion_rows), vertices_(vertices) {}
+  Coder1RowSource(CabacDecoder& dec, uint32_t motion_rows, uint32_t vertices, detail::SectionTracer* tracer)
+      : dec_(dec), motion_rows_(motion_rows), vertices_(vertices), tracer_(tracer) {}
   void read_header(SegmentHeaderFields& fields, uint32_t expected_frames) override;
   void next_row(int array, int32_t* levels, RowSideInfo& info) override;
   Status status() const override { return dec_.status(); }
@@ -31,9 +36,20 @@ class Coder1RowSource final : public SegmentRowSource {
     uint64_t significant;  // bit k: coefficient k is non-zero
   };
   void parse_row(int array, Coder1Contexts& ctx);
+  void element(SyntaxId id, int32_t i0, int32_t i1, int32_t i2, int64_t value);
+  // fn(i, row, k) for the i-th significant coefficient of array a, in stream order.
+  template <class Fn>
+  void for_each_significant(int a, Fn fn) const {
+    size_t i = 0;
+    for (size_t r = 0; r < rows_[a].size(); ++r)
+      for (uint32_t k = 0; k < n_; ++k)
+        if ((rows_[a][r].significant >> k) & 1) fn(i++, static_cast<int32_t>(r), static_cast<int32_t>(k));
+  }
 
   CabacDecoder& dec_;
   uint32_t motion_rows_, vertices_;
+  detail::SectionTracer* tracer_;
+  uint64_t mark_ = 0;  // bit position before the next element's first bin (with a tracer)
   uint32_t n_ = 1;
   std::vector<Row> rows_[4];
   std::vector<uint32_t> magnitudes_[4];

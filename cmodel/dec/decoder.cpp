@@ -29,6 +29,7 @@ const char* syntax_name(SyntaxId id) {
     FAMC_NAME(cluster_centre) FAMC_NAME(num_neighbours) FAMC_NAME(neighbour) FAMC_NAME(eta)
     FAMC_NAME(neighbour_weight) FAMC_NAME(n_frames_minus1) FAMC_NAME(log2_dct_length) FAMC_NAME(step_d)
     FAMC_NAME(step_b) FAMC_NAME(step_residual) FAMC_NAME(level_k_minus1) FAMC_NAME(level_two_prefix_ctx)
+    FAMC_NAME(magnitude_planes) FAMC_NAME(f_minus1)
     FAMC_NAME(skip_flag) FAMC_NAME(p) FAMC_NAME(abs_dim_res) FAMC_NAME(dim_res_sign)
     FAMC_NAME(coded_block_flag) FAMC_NAME(significant_coeff_flag) FAMC_NAME(last_significant_coeff_flag)
     FAMC_NAME(abs_level_minus1) FAMC_NAME(coeff_sign_flag) FAMC_NAME(end_of_section)
@@ -47,6 +48,7 @@ static_assert(sizeof(ContextModel) == 2, "ContextModel is (pStateIdx, valMPS)");
 static_assert(sizeof(ImeshContexts) == 12 * sizeof(ContextModel), "ImeshContexts: 12 contexts");
 static_assert(sizeof(SkinningContexts) == 6 * sizeof(ContextModel), "SkinningContexts: 6 contexts");
 static_assert(sizeof(DctContexts) == 136 * sizeof(ContextModel), "DctContexts: 136 contexts");
+static_assert(sizeof(Coder1Contexts) == 4 * sizeof(ContextModel), "Coder1Contexts: 4 contexts");
 
 // Serves at most `limit` bytes of the underlying source: one section.
 class SectionSource final : public ByteSource {
@@ -97,18 +99,22 @@ Status close_section(Section& s, const char* what_truncated) {
   return dec.status();
 }
 
+// Tells the observer about a section whose byte count, `size`, was read at `count_offset`.
+void announce_section(const TraceContext& tc, uint64_t count_offset, uint32_t size) {
+  if (!tc.observer) return;
+  const SyntaxId id = tc.section == SectionKind::imesh      ? SyntaxId::imesh_section_bytes
+                      : tc.section == SectionKind::skinning ? SyntaxId::skinning_section_bytes
+                                                            : SyntaxId::segment_bytes;
+  const int32_t i0 = tc.section == SectionKind::segment ? static_cast<int32_t>(tc.segment) : -1;
+  tc.observer->on_section({tc.section, tc.segment, count_offset + 4, size});
+  tc.observer->on_syntax({tc.section, tc.segment, id, {i0, -1, -1}, size, count_offset * 8});
+}
+
 Status open_section(ByteSource& src, std::unique_ptr<Section>& s, const char* what, const TraceContext& tc) {
   const uint64_t count_offset = src.position();
   uint32_t size = 0;
   if (!read_u32le(src, size)) return {StatusCode::truncated, what};
-  if (tc.observer) {
-    const SyntaxId id = tc.section == SectionKind::imesh      ? SyntaxId::imesh_section_bytes
-                        : tc.section == SectionKind::skinning ? SyntaxId::skinning_section_bytes
-                                                              : SyntaxId::segment_bytes;
-    const int32_t i0 = tc.section == SectionKind::segment ? static_cast<int32_t>(tc.segment) : -1;
-    tc.observer->on_section({tc.section, tc.segment, count_offset + 4, size});
-    tc.observer->on_syntax({tc.section, tc.segment, id, {i0, -1, -1}, size, count_offset * 8});
-  }
+  announce_section(tc, count_offset, size);
   s = std::make_unique<Section>(src, size);
   if (tc.observer) {
     s->tracer = std::make_unique<SectionTracer>(*tc.observer, tc.section, tc.segment, count_offset + 4);
@@ -323,7 +329,7 @@ class SegmentDecoder {
     Status st = open_section(src, s, "segment truncated", {obs_, SectionKind::segment, index});
     if (!st.ok()) return st;
     if (h_.entropy_coder == EntropyCoder::coder1) {
-      Coder1RowSource rows(s->cabac, sk_.num_clusters * profile::kAffineParams, h_.num_vertices);
+      Coder1RowSource rows(s->cabac, sk_.num_clusters * profile::kAffineParams, h_.num_vertices, s->tracer.get());
       decode_rows(rows, index, out);
     } else {
       Coder2RowSource rows(s->cabac, h_.f_shift, s->tracer.get());
@@ -333,10 +339,13 @@ class SegmentDecoder {
   }
 
  private:
-  // The nary segment: the N-ary coder on exactly the section's bytes (no CABAC framing).
+  // The nary segment: the N-ary coder on exactly the section's bytes (no CABAC framing). The observer
+  // sees the section and its rows, not its symbols (the range coder has no bins).
   Status decode_nary(ByteSource& src, uint32_t index, SegmentOutput& out) {
+    const uint64_t count_offset = src.position();
     uint32_t size = 0;
     if (!read_u32le(src, size)) return {StatusCode::truncated, "segment truncated"};
+    announce_section({obs_, SectionKind::segment, index}, count_offset, size);
     SectionSource bytes(src, size);
     RangeDecoder range(bytes);
     NaryRowSource rows(range);

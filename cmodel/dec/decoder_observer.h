@@ -29,9 +29,11 @@ enum class SyntaxId : uint8_t {
   eta, neighbour_weight,
   // segment header
   n_frames_minus1 = 40, log2_dct_length, step_d, step_b, step_residual, level_k_minus1, level_two_prefix_ctx,
+  magnitude_planes,  // coder1 only
   // DCT row
   skip_flag = 50, p, abs_dim_res, dim_res_sign, coded_block_flag, significant_coeff_flag,
   last_significant_coeff_flag, abs_level_minus1, coeff_sign_flag,
+  f_minus1,  // coder1 only
   // every section
   end_of_section = 60,
 };
@@ -62,7 +64,12 @@ constexpr int kImeshCtxBase = 0;        // ImeshContexts 0..11
 constexpr int kSkinningCtxBase = 12;    // SkinningContexts 0..5      -> 12..17
 constexpr int kMotionCtxBase = 18;      // MotionCtx (DctContexts) 0..135  -> 18..153
 constexpr int kResidualCtxBase = 154;   // ResidualCtx (DctContexts) 0..135 -> 154..289
-constexpr int kNumGlobalContexts = 290;
+constexpr int kNumGlobalContexts = 290;  // the coder2 / coder3 syntax: what the conformance suite covers
+// coder1 segments (software only, docs/bitstream.md "Segments of coder1 and nary"): Coder1Contexts
+// {p_prefix, f_prefix, significant, magnitude} of the motion rows, then of the residual rows.
+constexpr int kCoder1MotionCtxBase = 290;    // 290..293
+constexpr int kCoder1ResidualCtxBase = 294;  // 294..297
+constexpr int kNumTracedContexts = 298;
 
 struct BinEvent {
   SectionKind section;

@@ -241,6 +241,10 @@ void ContextCoverage::add(const ContextCoverage& o) {
 }
 
 std::string context_name(int g) {
+  static const char* const kCoder1CtxNames[4] = {"p_prefix", "f_prefix", "significant", "magnitude"};
+  if (g < 0 || g >= kNumTracedContexts) return "?";
+  if (g >= kCoder1ResidualCtxBase) return std::string("coder1.residual.") + kCoder1CtxNames[g - kCoder1ResidualCtxBase];
+  if (g >= kCoder1MotionCtxBase) return std::string("coder1.motion.") + kCoder1CtxNames[g - kCoder1MotionCtxBase];
   if (g < kSkinningCtxBase) return std::string("imesh.") + kImeshCtxNames[g - kImeshCtxBase];
   if (g < kMotionCtxBase) return std::string("skinning.") + kSkinningCtxNames[g - kSkinningCtxBase];
   if (g < kResidualCtxBase) return "motion." + dct_context_name(g - kMotionCtxBase);
@@ -270,7 +274,7 @@ std::string section_label(SectionKind s, uint32_t segment) {
 
 std::string element_label(const SyntaxEvent& e) {
   std::string s = syntax_name(e.id);
-  const bool row_element = e.id >= SyntaxId::skip_flag && e.id <= SyntaxId::coeff_sign_flag;
+  const bool row_element = e.id >= SyntaxId::skip_flag && e.id <= SyntaxId::f_minus1;
   for (int i = 0; i < 3; ++i) {
     if (e.idx[i] < 0) continue;
     s += '[';

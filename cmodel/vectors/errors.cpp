@@ -34,13 +34,18 @@ class SiteObserver final : public DecoderObserver {
   void on_section(const SectionEvent& e) override { section = e.section, element = -1, array = -1; }
   void on_syntax(const SyntaxEvent& e) override {
     element = static_cast<int>(e.id);
-    const bool row = e.id >= SyntaxId::skip_flag && e.id <= SyntaxId::coeff_sign_flag;
+    const bool row = e.id >= SyntaxId::skip_flag && e.id <= SyntaxId::f_minus1;
     array = row ? e.idx[0] : -1;
+    if (e.id == SyntaxId::entropy_coder) coder = e.value;
   }
-  // The section, and for a row element whether it is a motion or a residual row (the two reach the
+  // The section (a segment of the software-only configurations, whose syntax differs, by its
+  // configuration), and for a row element whether it is a motion or a residual row (the two reach the
   // dequantisation check on different paths).
   std::string site() const {
-    std::string s = section == SectionKind::segment ? std::string("segment") : section_label(section, 0);
+    std::string s = section != SectionKind::segment ? section_label(section, 0)
+                    : coder == static_cast<int64_t>(EntropyCoder::nary)   ? std::string("nary_segment")
+                    : coder == static_cast<int64_t>(EntropyCoder::coder1) ? std::string("coder1_segment")
+                                                                          : std::string("segment");
     if (array >= 0) s += array == kArrayMotion ? "_motion_row" : "_residual_row";
     return s;
   }
@@ -50,6 +55,7 @@ class SiteObserver final : public DecoderObserver {
   }
   SectionKind section = SectionKind::header;
   int element = -1, array = -1;
+  int64_t coder = -1;
 };
 
 class NullSink final : public DecoderSink {};
