@@ -13,5 +13,6 @@ void add_compare_command(CLI::App& app, int& exit_code);
 void add_vectors_command(CLI::App& app, int& exit_code);
 void add_trace_command(CLI::App& app, int& exit_code);
 void add_verify_command(CLI::App& app, int& exit_code);
+void add_efficiency_command(CLI::App& app, int& exit_code);
 
 }  // namespace famc::cli

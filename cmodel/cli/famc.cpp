@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   add_compare_command(app, exit_code);
   add_vectors_command(app, exit_code);
   add_trace_command(app, exit_code);
+  add_efficiency_command(app, exit_code);
   add_verify_command(app, exit_code);
 
   std::string roundtrip_path;

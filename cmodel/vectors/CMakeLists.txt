@@ -1,10 +1,12 @@
 # famc_vectors: the conformance suite: the stress syntax generator, the real-content cuts, the golden
 # stage dumps (through the decoder's observer hooks), the suite generator and checker, the readable
-# syntax trace and the first-divergence comparison (famc vectors / trace / verify; docs/conformance.md).
+# syntax trace, the first-divergence comparison (famc vectors / trace / verify; docs/conformance.md) and
+# the entropy coder's efficiency per syntax part (famc efficiency; docs/results.md).
 # Not part of the golden decoder: it may use floating point (it drives the encoder).
 add_library(famc_vectors STATIC
   content.cpp
   dumps.cpp
+  efficiency.cpp
   errors.cpp
   stress.cpp
   suite.cpp

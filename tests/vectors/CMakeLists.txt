@@ -23,3 +23,13 @@ target_compile_definitions(test_vectors PRIVATE
   FAMC_DATA_READY=${vectors_data_ready}
   FAMC_CLI="$<TARGET_FILE:famc>")
 add_dependencies(test_vectors famc)
+
+# The entropy coder's efficiency per syntax part (vectors/efficiency.h, famc efficiency).
+famc_add_test(test_efficiency
+  SOURCES test_efficiency.cpp
+  LIBS famc_vectors famc_codec
+  LABELS vectors)
+target_compile_definitions(test_efficiency PRIVATE
+  FAMC_EXCERPT_FRAMES="${vectors_excerpt_frames}"
+  FAMC_CLI="$<TARGET_FILE:famc>")
+add_dependencies(test_efficiency famc)
