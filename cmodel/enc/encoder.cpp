@@ -48,10 +48,21 @@ void validate(const AnimatedMesh& mesh, const EncoderConfig& c) {
   require(mesh.frames.size() - 1 <= profile::kMaxFrames, "more than 2^20 P frames");
   for (const auto& t : mesh.triangles)
     for (uint32_t i : t) require(i < mesh.num_vertices, "a triangle references a vertex that does not exist");
-  for (const auto& f : mesh.frames) {
-    require(f.size() == mesh.num_vertices, "a frame has a different vertex count");
-    for (const auto& p : f)
-      for (double x : p) require(std::isfinite(x), "non-finite coordinate");
+  for (size_t f = 0; f < mesh.frames.size(); ++f) {
+    require(mesh.frames[f].size() == mesh.num_vertices, "a frame has a different vertex count");
+    for (size_t v = 0; v < mesh.frames[f].size(); ++v)
+      for (double x : mesh.frames[f][v]) {
+        // Positions are doubles, but the header's grid origin and step are float32 (make_grid): a
+        // magnitude above FLT_MAX gave an infinite origin (x < -FLT_MAX) or step (extent above
+        // (2^G - 1) * FLT_MAX), so that every decoded coordinate was NaN, and the double-to-float
+        // conversion of such a value is undefined behaviour. Within +-FLT_MAX the origin and the
+        // step are always finite (step <= 2 * FLT_MAX / 15).
+        if (std::fabs(x) <= std::numeric_limits<float>::max()) continue;  // false for NaN
+        const std::string where = " (frame " + std::to_string(f) + ", vertex " + std::to_string(v) + ")";
+        require(std::isfinite(x), "non-finite coordinate" + where);
+        require(false, "coordinate beyond the float32 range (magnitude above FLT_MAX, 3.4e38)" + where +
+                           ": the stream header's grid origin and step are float32");
+      }
   }
 }
 

@@ -49,7 +49,8 @@ struct EncodeResult {
 };
 
 // Throws std::invalid_argument for a configuration outside the profile or a mesh the stream cannot
-// hold (no frames, more than 2^20 vertices, non-finite coordinates), with a message saying which.
+// hold (no frames, more than 2^20 vertices, non-finite coordinates, coordinates of magnitude above
+// FLT_MAX, which the float32 grid mapping of the header cannot hold), with a message saying which.
 EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& config);
 
 }  // namespace famc

@@ -43,6 +43,14 @@ famc_add_test(test_stream_robustness
   LIBS famc_enc famc_dec
   LABELS robustness)
 
+# Degenerate and malformed encoder input (one vertex, no faces, duplicate vertices, zero-area faces,
+# zero bounding box, huge/tiny/non-finite coordinates, bad indices and vertex counts): a valid
+# stream that decodes within the quantisation bound, or std::invalid_argument naming the problem.
+famc_add_test(test_degenerate
+  SOURCES test_degenerate.cpp
+  LIBS famc_enc famc_codec
+  LABELS codec)
+
 famc_unpack_excerpt(excerpt_frames)
 famc_add_test(test_frozen
   SOURCES test_frozen.cpp
