@@ -12,7 +12,7 @@ foreach(variant scdt stdint)
   endif()
   famc_add_test(test_hls_model_${variant}
     SOURCES test_hls_model.cpp
-    LIBS ${lib} famc_enc famc_dec
+    LIBS ${lib} famc_enc famc_dec famc_vectors
     LABELS hls)
   target_compile_definitions(test_hls_model_${variant} PRIVATE FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen"
                                                                FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors")

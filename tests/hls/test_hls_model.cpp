@@ -13,6 +13,8 @@
 //    model's error code within a bounded number of cycles;
 //  - every conformance vector (vectors/manifest.json, when present): output md5 and bytes, and the
 //    stage dumps bins, levels, coeffs, idct, pred, recon line by line;
+//  - differential: the stress generator's streams with fresh seeds and random mutations of them and of
+//    every conformance vector end with the C model's status and output;
 //  - the synthesis top (DATAFLOW, processes run one after the other as in HLS C simulation).
 #include <gtest/gtest.h>
 
@@ -31,6 +33,7 @@
 #include "nlohmann/json.hpp"
 #include "md5.h"
 #include "test_seed.h"
+#include "vectors/stress.h"
 
 // ---- heap allocation counter (the whole test binary) ------------------------------------------------
 namespace {
@@ -357,6 +360,94 @@ TEST(HLS_SUITE(Robustness), ByteCorruptionInEverySectionEndsLikeTheCModel) {
     }
   std::printf("[ result   ] %zu byte replacements: %zu rejected, at most %llu cycles\n", tally.cases, tally.rejected,
               static_cast<unsigned long long>(tally.max_cycles));
+}
+
+// Differential testing: streams the encoder never writes (the stress generator's legal extremes with
+// fresh seeds) and damaged conformance vectors, decoded by both models; any disagreement in status or
+// output stops the test at the first one, named field by field.
+namespace {
+std::vector<uint8_t> mutate(std::vector<uint8_t> s, std::mt19937_64& rng, std::string& what) {
+  const size_t at = s.empty() ? 0 : rng() % s.size();
+  switch (rng() % 5) {
+    case 0:
+      what = "truncate to " + std::to_string(at);
+      s.resize(at);
+      break;
+    case 1:
+      what = "xor byte " + std::to_string(at);
+      if (!s.empty()) s[at] ^= static_cast<uint8_t>(1 + rng() % 255);
+      break;
+    case 2:
+      what = "insert a byte at " + std::to_string(at);
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(at), static_cast<uint8_t>(rng()));
+      break;
+    case 3:
+      what = "delete byte " + std::to_string(at);
+      if (!s.empty()) s.erase(s.begin() + static_cast<std::ptrdiff_t>(at));
+      break;
+    default: {
+      const size_t n = 1 + rng() % 16;
+      what = "randomise " + std::to_string(n) + " bytes from " + std::to_string(at);
+      for (size_t i = at; i < at + n && i < s.size(); ++i) s[i] = static_cast<uint8_t>(rng());
+      break;
+    }
+  }
+  return s;
+}
+}  // namespace
+
+TEST(HLS_SUITE(Differential), FreshStressStreamsAndTheirMutationsEndLikeTheCModel) {
+  const uint64_t seed = famc::test::test_seed();
+  std::mt19937_64 rng(seed);
+  RobustnessTally valid, damaged;
+  for (famc::vectors::StressSpec spec : famc::vectors::stress_suite()) {
+    spec.seed = rng();
+    spec.entropy_coder = static_cast<uint8_t>(2 + rng() % 2);
+    const std::vector<uint8_t> s = famc::vectors::generate_stress_vector(spec).stream;
+    const std::string what = spec.name + " with seed " + std::to_string(spec.seed) + " " + famc::test::seed_note(seed);
+    const HlsRun intact = decode_hls(s);
+    const uint64_t budget = budget_for(intact.report.cycles);
+    check_corrupted(s, budget, valid, what);
+    if (HasFatalFailure()) return;
+    for (int m = 0; m < 40; ++m) {
+      std::string how;
+      const std::vector<uint8_t> c = mutate(s, rng, how);
+      check_corrupted(c, budget, damaged, what + ", " + how);
+      if (HasFatalFailure()) return;
+    }
+  }
+  EXPECT_EQ(valid.rejected, 0u) << "a stress stream the C model or the HLS model rejects";
+  std::printf("[ result   ] %zu fresh stress streams and %zu mutations (%zu rejected): 0 disagreements, at most %llu "
+              "cycles\n",
+              valid.cases, damaged.cases, damaged.rejected, static_cast<unsigned long long>(damaged.max_cycles));
+}
+
+TEST(HLS_SUITE(Differential), MutatedConformanceVectorsEndLikeTheCModel) {
+  const std::string dir = FAMC_VECTORS_DIR;
+  std::ifstream mf(dir + "/manifest.json");
+  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
+  const nlohmann::json m = nlohmann::json::parse(mf);
+  const uint64_t seed = famc::test::test_seed();
+  std::mt19937_64 rng(seed);
+  RobustnessTally tally;
+  size_t streams = 0;
+  for (const auto& v : m["vectors"]) {
+    const std::string name = v["name"].get<std::string>();
+    const std::vector<uint8_t> s = read_file(dir + "/" + name + "/stream.famc");
+    ASSERT_FALSE(s.empty()) << name;
+    ++streams;
+    const HlsRun intact = decode_hls(s);
+    const uint64_t budget = budget_for(intact.report.cycles);
+    for (int i = 0; i < 40; ++i) {
+      std::string how;
+      const std::vector<uint8_t> c = mutate(s, rng, how);
+      check_corrupted(c, budget, tally, name + ", " + how + " " + famc::test::seed_note(seed));
+      if (HasFatalFailure()) return;
+    }
+  }
+  EXPECT_GT(streams, 20u);
+  std::printf("[ result   ] %zu mutations of %zu vectors (%zu rejected): 0 disagreements, at most %llu cycles\n",
+              tally.cases, streams, tally.rejected, static_cast<unsigned long long>(tally.max_cycles));
 }
 
 TEST(HLS_SUITE(Robustness), AHugeDeclaredStreamThatEndsEarlyCostsWhatItHolds) {
