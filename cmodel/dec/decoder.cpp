@@ -137,8 +137,12 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
   SectionTracer* tr = s->tracer.get();
   if (tr) tr->add_context_set(&ctx, 12, kImeshCtxBase);
   const uint32_t V = h.num_vertices;
+  // The arrays grow with the elements decoded (push_back), not from V and T: a short stream that
+  // declares 2^20 vertices and 2^21 triangles costs what it holds, not 34 MiB before its data ends.
+  out.coded_to_original.clear();
+  out.positions.clear();
+  out.triangles.clear();
 
-  out.coded_to_original.resize(V);
   uint64_t mark = tr ? tr->mark() : 0;
   const int order_present = dec.decode_bypass();
   if (tr) tr->element(SyntaxId::vertex_order_present, -1, -1, -1, order_present, mark);
@@ -154,16 +158,14 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
         break;
       }
       seen[o] = 1;
-      out.coded_to_original[c] = o;
+      out.coded_to_original.push_back(o);
     }
-  } else {
-    for (uint32_t c = 0; c < V; ++c) out.coded_to_original[c] = c;
   }
 
-  out.positions.assign(V, {0, 0, 0});
   const int64_t grid_max = (int64_t{1} << h.grid_bits) - 1;
   int64_t prev[3] = {0, 0, 0};
   for (uint32_t c = 0; c < V && dec.ok(); ++c) {
+    std::array<uint16_t, 3> position = {0, 0, 0};
     for (int a = 0; a < 3; ++a) {
       if (tr) mark = tr->mark();
       const int64_t delta = decode_signed_uegk(dec, ctx.position_prefix[a], kPositionK);
@@ -173,12 +175,12 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
         dec.fail(StatusCode::corrupt, "I mesh position outside the grid");
         break;
       }
-      out.positions[c][a] = static_cast<uint16_t>(v);
+      position[a] = static_cast<uint16_t>(v);
       prev[a] = v;
     }
+    out.positions.push_back(position);
   }
 
-  out.triangles.assign(h.num_triangles, {0, 0, 0});
   int64_t prev_first = 0;
   for (uint32_t t = 0; t < h.num_triangles && dec.ok(); ++t) {
     int64_t delta[3];
@@ -193,16 +195,21 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
     idx[0] = prev_first + delta[0];
     idx[1] = idx[0] + delta[1];
     idx[2] = idx[0] + delta[2];
+    std::array<uint32_t, 3> triangle = {0, 0, 0};
     for (int j = 0; j < 3; ++j) {
       if (idx[j] < 0 || idx[j] >= V) {
         dec.fail(StatusCode::corrupt, "triangle references a vertex that does not exist");
         break;
       }
-      out.triangles[t][j] = static_cast<uint32_t>(idx[j]);
+      triangle[j] = static_cast<uint32_t>(idx[j]);
     }
+    out.triangles.push_back(triangle);
     prev_first = idx[0];
   }
-  return close_section(*s, "I mesh section truncated");
+  st = close_section(*s, "I mesh section truncated");
+  if (st.ok() && !order_present)
+    for (uint32_t c = 0; c < V; ++c) out.coded_to_original.push_back(c);
+  return st;
 }
 
 // The partition: decode_symbol_runs (common/binarization.h), with each (symbol, run) pair reported.

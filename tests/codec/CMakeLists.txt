@@ -58,3 +58,6 @@ famc_add_test(test_frozen
   LABELS codec)
 target_compile_definitions(test_frozen PRIVATE FAMC_FROZEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/frozen"
                                                FAMC_EXCERPT_FRAMES="${excerpt_frames}")
+
+# The golden decoder's memory under an address-space cap (docs/bitstream.md, "Decoder memory").
+famc_add_test(test_memory_cap SOURCES test_memory_cap.cpp LIBS famc_vectors famc_dec LABELS codec)
