@@ -93,3 +93,12 @@ add_custom_target(run_table1
   COMMAND table1 chicken=${FAMC_BENCH_CHICKEN_DIR} cow=${FAMC_BENCH_COW_DIR} dance=${FAMC_BENCH_DANCE_DIR}
           horse-gallop=${FAMC_BENCH_HORSE_GALLOP_DIR} horse-collapse=${FAMC_BENCH_HORSE_COLLAPSE_DIR}
   DEPENDS table1 USES_TERMINAL)
+
+# coder_efficiency: the M coder's coded bits against the ideal adaptive code length per syntax part,
+# for coder3 streams of the shared sequences (docs/results.md). Run: cmake --build build --target run_coder_efficiency
+add_executable(coder_efficiency coder_efficiency.cpp)
+target_link_libraries(coder_efficiency PRIVATE famc_vectors famc_enc famc_io)
+add_custom_target(run_coder_efficiency
+  COMMAND coder_efficiency chicken=${FAMC_BENCH_CHICKEN_DIR} cow=${FAMC_BENCH_COW_DIR} dance=${FAMC_BENCH_DANCE_DIR}
+          horse-gallop=${FAMC_BENCH_HORSE_GALLOP_DIR} horse-collapse=${FAMC_BENCH_HORSE_COLLAPSE_DIR}
+  DEPENDS coder_efficiency USES_TERMINAL)

@@ -152,6 +152,14 @@ PartTally EfficiencyReport::total() const {
   return t;
 }
 
+EfficiencyReport& EfficiencyReport::operator+=(const EfficiencyReport& o) {
+  for (int p = 0; p < kNumEfficiencyParts; ++p) parts[p] += o.parts[p];
+  streams += o.streams, stream_bits += o.stream_bits, raw_bits += o.raw_bits;
+  cabac_sections += o.cabac_sections, section_bits += o.section_bits;
+  framing_bits += o.framing_bits;
+  return *this;
+}
+
 Status measure_coder_efficiency(const std::vector<uint8_t>& stream, EfficiencyReport& report) {
   {
     MemoryByteSource src(stream.data(), stream.size());
@@ -173,10 +181,7 @@ Status measure_coder_efficiency(const std::vector<uint8_t>& stream, EfficiencyRe
   r.stream_bits = uint64_t{stream.size()} * 8;
   r.raw_bits = r.stream_bits - r.section_bits;
   r.framing_bits = static_cast<double>(r.section_bits) - obs.coded_bins();
-  for (int p = 0; p < kNumEfficiencyParts; ++p) report.parts[p] += r.parts[p];
-  report.streams += r.streams, report.stream_bits += r.stream_bits, report.raw_bits += r.raw_bits;
-  report.cabac_sections += r.cabac_sections, report.section_bits += r.section_bits;
-  report.framing_bits += r.framing_bits;
+  report += r;
   return st;
 }
 

@@ -64,6 +64,7 @@ struct EfficiencyReport {
   uint64_t section_bits = 0;    // CABAC section payloads
   double framing_bits = 0;      // section_bits minus the coded bits of all bins
   PartTally total() const;      // all parts
+  EfficiencyReport& operator+=(const EfficiencyReport& o);
 };
 
 // Decodes `stream` with the golden decoder and adds its tallies to `report` (so that several streams
