@@ -46,10 +46,11 @@ famc_add_test(test_stream_robustness
 # Degenerate and malformed encoder input (one vertex, no faces, duplicate vertices, zero-area faces,
 # zero bounding box, huge/tiny/non-finite coordinates, bad indices and vertex counts): a valid
 # stream that decodes within the quantisation bound, or std::invalid_argument naming the problem.
+# Label robustness: also run under ASan/UBSan by scripts/test.
 famc_add_test(test_degenerate
   SOURCES test_degenerate.cpp
   LIBS famc_enc famc_codec
-  LABELS codec)
+  LABELS robustness)
 
 famc_unpack_excerpt(excerpt_frames)
 famc_add_test(test_frozen
