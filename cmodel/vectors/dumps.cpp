@@ -5,17 +5,23 @@
 #include <cstdio>
 
 namespace famc::vectors {
-namespace {
 
-void appendf(std::string& s, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
 void appendf(std::string& s, const char* fmt, ...) {
-  char buf[512];
-  va_list ap;
+  va_list ap, again;
   va_start(ap, fmt);
-  const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_copy(again, ap);
+  const int n = std::vsnprintf(nullptr, 0, fmt, ap);
   va_end(ap);
-  if (n > 0) s.append(buf, static_cast<size_t>(n) < sizeof buf ? static_cast<size_t>(n) : sizeof buf - 1);
+  if (n > 0) {
+    const size_t at = s.size();
+    s.resize(at + static_cast<size_t>(n) + 1);
+    std::vsnprintf(&s[at], static_cast<size_t>(n) + 1, fmt, again);
+    s.resize(at + static_cast<size_t>(n));
+  }
+  va_end(again);
 }
+
+namespace {
 
 // One word of `bits` bits (two's complement), as bits/4 hex digits (rounded up), lower case.
 void append_hex(std::string& s, uint64_t value, int bits) {

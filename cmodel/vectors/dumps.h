@@ -15,6 +15,9 @@
 
 namespace famc::vectors {
 
+// printf into the end of `s` (the text dumps, the trace and the efficiency report).
+void appendf(std::string& s, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+
 // The dump stages, in decoding-pipeline order. File names: <stage>.txt and <stage>.hex.
 enum class Stage { syntax, bins, levels, coeffs, idct, pred, recon };
 constexpr Stage kStages[] = {Stage::syntax, Stage::bins,  Stage::levels, Stage::coeffs,

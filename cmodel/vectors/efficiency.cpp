@@ -2,12 +2,12 @@
 
 #include <cinttypes>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 
 #include "common/byte_source.h"
 #include "common/stream_format.h"
 #include "dec/decoder.h"
+#include "vectors/dumps.h"
 
 namespace famc::vectors {
 namespace {
@@ -114,16 +114,6 @@ class EfficiencyObserver final : public DecoderObserver {
   double coded_bins_ = 0;
   uint64_t unattributed_ = 0;
 };
-
-void appendf(std::string& s, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
-void appendf(std::string& s, const char* fmt, ...) {
-  char buf[512];
-  va_list ap;
-  va_start(ap, fmt);
-  const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
-  if (n > 0) s.append(buf, static_cast<size_t>(n) < sizeof buf ? static_cast<size_t>(n) : sizeof buf - 1);
-}
 
 double ratio(double a, double b) { return b > 0 ? a / b : 0; }
 

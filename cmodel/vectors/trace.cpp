@@ -1,7 +1,6 @@
 #include "vectors/trace.h"
 
 #include <cinttypes>
-#include <cstdarg>
 #include <cstdio>
 
 #include "dec/decoder.h"
@@ -9,16 +8,6 @@
 
 namespace famc::vectors {
 namespace {
-
-void appendf(std::string& s, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
-void appendf(std::string& s, const char* fmt, ...) {
-  char buf[1024];
-  va_list ap;
-  va_start(ap, fmt);
-  const int n = std::vsnprintf(buf, sizeof buf, fmt, ap);
-  va_end(ap);
-  if (n > 0) s.append(buf, static_cast<size_t>(n) < sizeof buf ? static_cast<size_t>(n) : sizeof buf - 1);
-}
 
 class TraceObserver final : public DecoderObserver {
  public:
