@@ -50,6 +50,7 @@ if(NOT SystemCLanguage_FOUND)
 endif()
 
 enable_testing()
+include(${PROJECT_SOURCE_DIR}/cmake/FamcSharedData.cmake)
 add_subdirectory(cmodel)
 if(SystemCLanguage_FOUND OR SYSTEMC_FOUND)  # the HLS model (hls/README.md) needs SystemC
   add_subdirectory(hls)

@@ -5,29 +5,17 @@
 add_executable(bench_cabac bench_cabac.cpp)
 target_link_libraries(bench_cabac PRIVATE famc_common benchmark::benchmark)
 
-# Real sequences for bench_codec and codec_scaling: ../shared/data/NAME/NAME.tar.xz is unpacked at
-# configure time into ${CMAKE_BINARY_DIR}/bench-data/NAME; the frame folder inside the archive is
-# returned in OUTVAR (empty when the archive is absent, and the programs then skip that sequence).
-set(FAMC_BENCH_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Folder with the shared sequences used by the benchmarks")
+# Real sequences: famc_bench_unpack(NAME SUBDIR OUTVAR) returns the frame folder SUBDIR inside the
+# sequence unpacked by famc_unpack_sequence (cmake/FamcSharedData.cmake, ${CMAKE_BINARY_DIR}/data/NAME),
+# empty when the archive is absent (the programs then skip that sequence).
 function(famc_bench_unpack name subdir outvar)
-  set(archive "${FAMC_BENCH_SHARED_DATA}/${name}/${name}.tar.xz")
-  set(dest "${CMAKE_BINARY_DIR}/bench-data/${name}")
-  if(NOT EXISTS "${archive}")
-    message(STATUS "famc bench: ${archive} absent, '${name}' will be skipped")
+  famc_unpack_sequence(${name} dir)
+  if(dir)
+    set(${outvar} "${dir}/${subdir}" PARENT_SCOPE)
+  else()
+    message(STATUS "famc bench: the archive of '${name}' is absent, it will be skipped")
     set(${outvar} "" PARENT_SCOPE)
-    return()
   endif()
-  if(NOT EXISTS "${dest}/.unpacked")
-    file(MAKE_DIRECTORY "${dest}")
-    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xJf "${archive}" WORKING_DIRECTORY "${dest}"
-                    RESULT_VARIABLE rc)
-    if(NOT rc EQUAL 0)
-      message(FATAL_ERROR "famc bench: could not unpack ${archive}")
-    endif()
-    file(TOUCH "${dest}/.unpacked")
-  endif()
-  set(${outvar} "${dest}/${subdir}" PARENT_SCOPE)
 endfunction()
 
 famc_bench_unpack(chicken chickenCrossing FAMC_BENCH_CHICKEN_DIR)
@@ -82,7 +70,7 @@ else()
   add_executable(rd_eval rd_eval.cpp)
   target_link_libraries(rd_eval PRIVATE famc_enc famc_codec famc_io famc_common CLI11::CLI11
                                         ${famc_rd_draco} meshoptimizer::meshoptimizer ${famc_rd_zstd})
-  target_compile_definitions(rd_eval PRIVATE FAMC_RD_DATA_DIR="${CMAKE_BINARY_DIR}/bench-data")
+  target_compile_definitions(rd_eval PRIVATE FAMC_RD_DATA_DIR="${CMAKE_BINARY_DIR}/data")
 endif()
 
 # table1: the paper's Table 1 on the shared sequences (savings of coder1/2/3 against nary at identical

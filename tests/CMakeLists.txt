@@ -7,28 +7,6 @@ function(famc_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-# famc_unpack_sequence(NAME OUTVAR): unpack ../shared/data/NAME/NAME.tar.xz into the build tree at
-# configure time and return the folder in OUTVAR (empty when the shared data are absent).
-set(FAMC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared sequences")
-function(famc_unpack_sequence name outvar)
-  set(archive "${FAMC_SHARED_DATA}/${name}/${name}.tar.xz")
-  set(dest "${CMAKE_BINARY_DIR}/data/${name}")
-  if(NOT EXISTS "${archive}")
-    set(${outvar} "" PARENT_SCOPE)
-    return()
-  endif()
-  if(NOT EXISTS "${dest}/.unpacked")
-    file(MAKE_DIRECTORY "${dest}")
-    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xJf "${archive}" WORKING_DIRECTORY "${dest}"
-                    RESULT_VARIABLE rc)
-    if(NOT rc EQUAL 0)
-      message(FATAL_ERROR "famc: could not unpack ${archive}")
-    endif()
-    file(TOUCH "${dest}/.unpacked")
-  endif()
-  set(${outvar} "${dest}" PARENT_SCOPE)
-endfunction()
-
 # famc_unpack_excerpt(OUTVAR): unpack the bundled excerpt data/chicken-excerpt (33 frames of chicken)
 # into the build tree, again whenever the archive changes; OUTVAR is its frame folder.
 function(famc_unpack_excerpt outvar)
