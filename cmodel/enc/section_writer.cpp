@@ -62,9 +62,15 @@ std::vector<uint8_t> write_skinning_section(const StreamHeader& h, const Skinnin
   const uint32_t V = h.num_vertices, K = s.num_clusters;
   encode_fl(w, BinContexts::bypass(), K - 1, 6);
   const unsigned kbits = index_bits(K);
-  if (K > 1)
+  if (K > 1 && !s.explicit_partition.empty()) {
+    for (const auto& [sym, run] : s.explicit_partition) {
+      encode_fl(w, BinContexts::one(ctx.partition_symbol), sym, kbits);
+      encode_uegk(w, BinContexts::one(ctx.partition_run), kRunUegParams, int64_t{run} - 1);
+    }
+  } else if (K > 1) {
     encode_symbol_runs(w, BinContexts::one(ctx.partition_symbol), BinContexts::one(ctx.partition_run),
                        s.cluster_of_vertex.data(), V, kbits);
+  }
   for (const auto& c : s.centres)
     for (int a = 0; a < 3; ++a) encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(c[a]), h.grid_bits);
   if (K > 1) {

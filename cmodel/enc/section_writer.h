@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "common/cabac_encoder.h"
@@ -30,6 +31,10 @@ struct SkinningSyntax {
   std::vector<std::vector<uint32_t>> neighbours;  // per cluster, increasing, at most 8
   std::vector<uint8_t> eta;                       // per vertex (0 where its cluster has no neighbours)
   std::vector<std::vector<uint32_t>> weights;     // per vertex with eta = 1: one per neighbour of its cluster
+  // Non-empty: the partition is coded as these (symbol, run) pairs, which may repeat a symbol in
+  // consecutive pairs (legal, never written by the encoder: the conformance suite's stress vectors);
+  // empty: the canonical pairs of cluster_of_vertex. Used only when num_clusters > 1.
+  std::vector<std::pair<uint32_t, uint32_t>> explicit_partition;
 };
 
 struct SegmentSyntax {

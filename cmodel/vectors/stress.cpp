@@ -194,39 +194,6 @@ uint32_t choose_step(Rng& rng, Spec::Steps mode) {
   return 1 + rng.below(1u << (1 + rng.below(16)));
 }
 
-// write_skinning_section with the partition given as (symbol, run) pairs, which may repeat a symbol.
-std::vector<uint8_t> write_skinning_pairs(const StreamHeader& h, const SkinningSyntax& s,
-                                          const std::vector<std::pair<uint32_t, uint32_t>>& pairs) {
-  std::vector<uint8_t> out;
-  CabacWriter w(out);
-  SkinningContexts ctx;
-  ctx.init();
-  const uint32_t V = h.num_vertices, K = s.num_clusters;
-  encode_fl(w, BinContexts::bypass(), K - 1, 6);
-  const unsigned kbits = index_bits(K);
-  for (const auto& [sym, run] : pairs) {
-    encode_fl(w, BinContexts::one(ctx.partition_symbol), sym, kbits);
-    encode_uegk(w, BinContexts::one(ctx.partition_run), kRunUegParams, int64_t{run} - 1);
-  }
-  for (const auto& c : s.centres)
-    for (int a = 0; a < 3; ++a) encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(c[a]), h.grid_bits);
-  for (const auto& nb : s.neighbours) {
-    encode_uegk(w, BinContexts::one(ctx.neighbour_count), {0, 8, false}, static_cast<int64_t>(nb.size()));
-    for (uint32_t j : nb) encode_fl(w, BinContexts::one(ctx.neighbour_index), j, kbits);
-  }
-  std::vector<uint32_t> all_weights;
-  for (uint32_t v = 0; v < V; ++v) {
-    if (s.neighbours[s.cluster_of_vertex[v]].empty()) continue;
-    w.encode_decision(ctx.eta, s.eta[v]);
-    if (s.eta[v]) all_weights.insert(all_weights.end(), s.weights[v].begin(), s.weights[v].end());
-  }
-  if (!all_weights.empty())
-    encode_bitplanes(w, BinContexts::one(ctx.weight), all_weights.data(), all_weights.size(),
-                     static_cast<unsigned>(h.weight_bits) + 1);
-  w.encode_terminate(1);
-  return out;
-}
-
 void add_feature(std::vector<std::string>& f, const std::string& s) {
   if (std::find(f.begin(), f.end(), s) == f.end()) f.push_back(s);
 }
@@ -367,8 +334,8 @@ StressVector generate_stress_vector(const StressSpec& spec) {
   write_stream_header(h, stream);
   SectionBits bits;
   append_section(write_imesh_section(h, im, bits), stream);
-  append_section(spec.noncanonical && K > 1 ? write_skinning_pairs(h, sk, pairs) : write_skinning_section(h, sk, bits),
-                 stream);
+  if (spec.noncanonical) sk.explicit_partition = pairs;
+  append_section(write_skinning_section(h, sk, bits), stream);
 
   // segments
   const uint32_t S = spec.segment_frames, F = spec.p_frames;
