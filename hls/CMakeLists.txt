@@ -19,13 +19,16 @@ set(FAMC_HLS_WARNINGS -Wno-conversion -Wno-unknown-pragmas -Wno-unused-label)
 
 set(FAMC_HLS_SOURCES famc_hls_support.cpp famc_hls_decoder.cpp tb/famc_hls_output.cpp tb/famc_hls_stage_dump.cpp)
 
+# The testbench sources take the md5 of the output from cmodel/vectors/md5.h (header only).
 add_library(famc_hls STATIC ${FAMC_HLS_SOURCES})
-target_include_directories(famc_hls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tb)
+target_include_directories(famc_hls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tb
+                                    PRIVATE ${PROJECT_SOURCE_DIR}/cmodel)
 target_link_libraries(famc_hls PUBLIC ${FAMC_SYSTEMC_TARGET} Threads::Threads)
 target_compile_options(famc_hls PUBLIC ${FAMC_HLS_WARNINGS})
 
 add_library(famc_hls_fast STATIC ${FAMC_HLS_SOURCES})
-target_include_directories(famc_hls_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tb)
+target_include_directories(famc_hls_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tb
+                                         PRIVATE ${PROJECT_SOURCE_DIR}/cmodel)
 target_compile_definitions(famc_hls_fast PUBLIC FAMC_HLS_STDINT)
 target_compile_options(famc_hls_fast PUBLIC ${FAMC_HLS_WARNINGS})
 # No floating point in the model: the <cstdint> build of the processes (famc_hls_decoder.cpp
@@ -39,7 +42,7 @@ target_link_libraries(famc_hls_run PRIVATE famc_hls)
 add_executable(famc_hls_sc sc/famc_hls_sc_main.cpp famc_hls_support.cpp tb/famc_hls_output.cpp tb/famc_hls_stage_dump.cpp
                            famc_hls_decoder.cpp)
 target_include_directories(famc_hls_sc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tb
-                                               ${CMAKE_CURRENT_SOURCE_DIR}/sc)
+                                               ${CMAKE_CURRENT_SOURCE_DIR}/sc ${PROJECT_SOURCE_DIR}/cmodel)
 target_compile_definitions(famc_hls_sc PRIVATE FAMC_HLS_SYSTEMC_MODEL)
 target_compile_options(famc_hls_sc PRIVATE ${FAMC_HLS_WARNINGS})
 target_link_libraries(famc_hls_sc PRIVATE ${FAMC_SYSTEMC_TARGET} Threads::Threads)

@@ -1,6 +1,8 @@
 // `famc decode`: decodes a stream with the golden decoder and writes the animation as a folder of OBJ
 // or OFF frames or as a PC2 point cache. The whole stream is decoded before anything is written, so a
-// stream that does not decode leaves no output behind.
+// stream that does not decode leaves no output behind. --md5 prints the fingerprint of the decoded
+// positions in the conformance suite's layout, to compare with another decoder's (famc_hls_run, an RTL
+// testbench).
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -12,12 +14,16 @@
 #include "errors.h"
 #include "io/mesh_io.h"
 #include "stream_file.h"
+#include "vectors/dumps.h"
+#include "vectors/md5.h"
+#include "vectors/suite.h"
 
 namespace famc::cli {
 namespace {
 
 struct DecodeOptions {
   std::string input, output, format;
+  bool md5 = false;
 };
 
 bool ends_with_pc2(std::string path) {
@@ -32,6 +38,19 @@ int run_decode(const DecodeOptions& o) {
 
   std::printf("decoded   %s: %u vertices, %zu triangles, %zu frames in %.2f s\n", o.input.c_str(),
               decoded.mesh.num_vertices, decoded.mesh.triangles.size(), decoded.mesh.frames.size(), seconds);
+  if (o.md5) {
+    // The layout of vectors/*/output.bin (coded vertex order): decoded again, from memory.
+    std::vector<uint8_t> stream, output;
+    try {
+      stream = vectors::read_file_bytes(o.input);
+    } catch (const std::runtime_error& e) {
+      throw IoError(e.what());
+    }
+    const Status st = vectors::decode_output(stream, output);
+    if (!st.ok()) throw StreamError(st);
+    std::printf("md5       %s (positions, frame-major, coded vertex order, u16 little-endian)\n",
+                vectors::md5_hex(output.data(), output.size()).c_str());
+  }
 
   const std::string format = !o.format.empty() ? o.format : ends_with_pc2(o.output) ? "pc2" : "obj";
   if (format == "pc2") {
@@ -55,6 +74,9 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", o->output, "Output folder (obj, off: 1.obj .. N.obj) or .pc2 file")->required();
   cmd->add_option("--format", o->format, "obj, off or pc2; default: pc2 when the output ends in .pc2, else obj")
       ->check(CLI::IsMember({"obj", "off", "pc2"}));
+  cmd->add_flag("--md5", o->md5,
+                "Also print the md5 of the decoded positions as the conformance suite's output.md5 takes it "
+                "(frame-major, coded vertex order, u16 little-endian)");
   cmd->callback([o, &exit_code] { exit_code = run_command([&] { return run_decode(*o); }); });
 }
 

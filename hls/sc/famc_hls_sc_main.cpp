@@ -103,6 +103,7 @@ class Testbench : public sc_core::sc_module {
       stream_start = cycle;
       std::printf("famc_hls_sc: %s: %s (%s, from %s), %llu cycles\n", jobs_[s].in.c_str(), status_name(d.code),
                   message_text(d.msg), source_name(d.source), static_cast<unsigned long long>(d.cycles));
+      if (d.code == 0) std::printf("famc_hls_sc: %s: output md5 %s\n", jobs_[s].in.c_str(), d.position_md5().c_str());
       if (!d.protocol_error.empty()) std::printf("famc_hls_sc: %s: output protocol: %s\n", jobs_[s].in.c_str(), d.protocol_error.c_str());
       if (!write_dump(jobs_[s].out, d)) std::fprintf(stderr, "famc_hls_sc: cannot write %s\n", jobs_[s].out.c_str());
       if (jobs_[s].stages && !jobs_[s].stages->write(jobs_[s].out + "."))

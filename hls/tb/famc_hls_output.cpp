@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "vectors/md5.h"
+
 namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
@@ -14,6 +16,11 @@ std::vector<uint8_t> Decoded::position_bytes() const {
     out.push_back(static_cast<uint8_t>(x >> 8));
   }
   return out;
+}
+
+std::string Decoded::position_md5() const {
+  const std::vector<uint8_t> b = position_bytes();
+  return famc::vectors::md5_hex(b.data(), b.size());
 }
 
 void peek_header(const uint8_t* data, size_t size, uint32_t& V, uint32_t& T, uint32_t& F) {

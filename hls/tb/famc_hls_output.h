@@ -32,6 +32,8 @@ struct Decoded {
 
   // The positions as the md5 of tests/codec/frozen/md5.txt is taken: u16 little-endian.
   std::vector<uint8_t> position_bytes() const;
+  // Their md5 (hex): the conformance suite's output.md5, `famc decode --md5`.
+  std::string position_md5() const;
 };
 
 // An OutputSink that fills a Decoded. preallocate() sizes the buffers from a stream's header fields

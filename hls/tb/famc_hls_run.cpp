@@ -122,6 +122,8 @@ int main(int argc, char** argv) {
       print_table_row(short_name(in), out.V, out.F, r);
     } else {
       print_report(in, r, depths);
+      if (r.ok()) std::printf("  output md5 %s (positions, frame-major, coded vertex order, u16 little-endian)\n",
+                              out.position_md5().c_str());
     }
     if (!dump.empty() && !write_dump(dump, out)) {
       std::fprintf(stderr, "famc_hls_run: cannot write %s\n", dump.c_str());
