@@ -1,7 +1,8 @@
 # test_cli: runs the built famc tool on a small synthetic animation (every subcommand, the exit codes,
 # no output left behind on error). test_codec: the codec library against the encoder.
 famc_add_test(test_cli SOURCES test_cli.cpp LIBS famc_io LABELS codec)
-target_compile_definitions(test_cli PRIVATE FAMC_CLI="$<TARGET_FILE:famc>")
+target_compile_definitions(test_cli PRIVATE FAMC_CLI="$<TARGET_FILE:famc>"
+                                           FAMC_FROZEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/frozen")
 add_dependencies(test_cli famc)
 
 famc_add_test(test_codec SOURCES test_codec.cpp LIBS famc_codec famc_enc LABELS codec)

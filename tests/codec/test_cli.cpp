@@ -115,6 +115,19 @@ TEST_F(Cli, DecodesToEveryFormat) {
   EXPECT_TRUE(contains(out_, "KG error")) << out_;
 }
 
+TEST_F(Cli, DecodePrintsTheFrozenStreamsOutputMd5) {
+  // The md5 recorded with the frozen streams when they were frozen (tests/codec/frozen/md5.txt).
+  std::ifstream list(FAMC_FROZEN_DIR "/md5.txt");
+  std::string name, output_md5, stream_md5;
+  int checked = 0;
+  while (list >> name >> output_md5 >> stream_md5 && checked < 3) {
+    ASSERT_EQ(famc("decode '" FAMC_FROZEN_DIR "/" + name + ".famc' -o out --md5"), 0) << err_;
+    EXPECT_NE(out_.find("md5       " + output_md5 + " "), std::string::npos) << name << "\n" << out_;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
 TEST_F(Cli, CompareFailsOnDifferentShapesOrTooLargeError) {
   EXPECT_EQ(famc("compare in base/1.obj"), 1) << out_ << err_;
   EXPECT_TRUE(contains(out_, "shapes differ")) << out_;
