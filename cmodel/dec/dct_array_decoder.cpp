@@ -13,7 +13,7 @@ void DctArrayDecoder::report(SyntaxId id, int32_t k, int64_t value, uint64_t mar
 }
 
 DctArrayDecoder::DctArrayDecoder(int log2n, int f_shift, LevelCoding coding)
-    : log2n_(log2n), n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)),
+    : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)),
       coding_(coding), f_pred_(f_max_), history_(1u << log2n) {}
 
 void DctArrayDecoder::parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRowSyntax& s) {

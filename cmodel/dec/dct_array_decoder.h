@@ -47,7 +47,6 @@ class DctArrayDecoder {
   uint64_t mark() const;  // bit position for the tracer (0 without one)
   void report(SyntaxId id, int32_t k, int64_t value, uint64_t mark) const;
 
-  int log2n_;
   uint32_t n_;
   int f_shift_;
   uint32_t f_max_;
