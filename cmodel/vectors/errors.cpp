@@ -80,6 +80,25 @@ StreamHeader small_header(uint32_t V, uint32_t T, uint32_t F, uint8_t S = 4) {
   return h;
 }
 
+std::vector<uint8_t> header(const StreamHeader& h) {
+  std::vector<uint8_t> s;
+  write_stream_header(h, s);
+  return s;
+}
+
+// The header, I mesh and skinning section of a stream of one vertex at (10, 10, 10) and one cluster:
+// what the crafted segment cases start from.
+std::vector<uint8_t> one_vertex_prefix(const StreamHeader& h, SectionBits& bits) {
+  std::vector<uint8_t> s = header(h);
+  ImeshSyntax im;
+  im.positions = {{10, 10, 10}};
+  append_section(write_imesh_section(h, im, bits), s);
+  SkinningSyntax sk;
+  sk.cluster_of_vertex = {0}, sk.centres = {{10, 10, 10}}, sk.neighbours = {{}}, sk.eta = {0}, sk.weights = {{}};
+  append_section(write_skinning_section(h, sk, bits), s);
+  return s;
+}
+
 // One section written bin by bin: `body` codes the payload into the writer, then end_of_section.
 template <class Body>
 void raw_section(std::vector<uint8_t>& stream, Body&& body) {
@@ -110,11 +129,6 @@ struct Crafted {
 
 std::vector<Crafted> crafted_streams() {
   std::vector<Crafted> v;
-  auto header = [](const StreamHeader& h) {
-    std::vector<uint8_t> s;
-    write_stream_header(h, s);
-    return s;
-  };
   {  // a repeated entry in the vertex order
     std::vector<uint8_t> s = header(small_header(3, 0, 0));
     raw_section(s, [](BinEncoder& w) {
@@ -212,14 +226,8 @@ std::vector<Crafted> crafted_streams() {
   segment_case("DCT length 2 for a segment of 4 frames", 4, 4, 1);
   {  // a residual coefficient beyond 32 bits: level 128 at step 2^24 - 1 is fine, 129 is not
     const StreamHeader h = small_header(1, 0, 1, 1);
-    std::vector<uint8_t> s = header(h);
     SectionBits bits;
-    ImeshSyntax im;
-    im.positions = {{10, 10, 10}};
-    append_section(write_imesh_section(h, im, bits), s);
-    SkinningSyntax sk;
-    sk.cluster_of_vertex = {0}, sk.centres = {{10, 10, 10}}, sk.neighbours = {{}}, sk.eta = {0}, sk.weights = {{}};
-    append_section(write_skinning_section(h, sk, bits), s);
+    std::vector<uint8_t> s = one_vertex_prefix(h, bits);
     SegmentSyntax seg;
     seg.step[2] = profile::kMaxStep;
     seg.motion_rows.resize(12);
@@ -290,14 +298,8 @@ std::vector<Crafted> crafted_streams() {
   // levels beyond 17 bits after delta prediction, and coefficients beyond 32 bits, of both signs
   for (int sign : {1, -1}) {
     const StreamHeader h = small_header(1, 0, 1, 1);
-    std::vector<uint8_t> s = header(h);
     SectionBits bits;
-    ImeshSyntax im;
-    im.positions = {{10, 10, 10}};
-    append_section(write_imesh_section(h, im, bits), s);
-    SkinningSyntax sk;
-    sk.cluster_of_vertex = {0}, sk.centres = {{10, 10, 10}}, sk.neighbours = {{}}, sk.eta = {0}, sk.weights = {{}};
-    append_section(write_skinning_section(h, sk, bits), s);
+    std::vector<uint8_t> s = one_vertex_prefix(h, bits);
     SegmentSyntax seg;
     seg.motion_rows.resize(12);
     for (auto& a : seg.axis_rows) a.resize(1);
