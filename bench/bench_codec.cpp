@@ -27,6 +27,7 @@
 #include "dec/decoder.h"
 #include "enc/encoder.h"
 #include "io/mesh_io.h"
+#include "touch_sink.h"
 
 #ifndef FAMC_BENCH_CHICKEN_DIR
 #define FAMC_BENCH_CHICKEN_DIR ""
@@ -101,19 +102,7 @@ const Encoded* encoded_of(const std::string& seq, int q, std::string& why) {
   return (cache[key] = std::move(e)).get();
 }
 
-// Touches every decoded coordinate once (xor), nothing else.
-class TouchSink final : public DecoderSink {
- public:
-  void on_imesh(const ImeshOutput& im) override {
-    for (const auto& p : im.positions) acc ^= static_cast<uint32_t>(p[0] ^ p[1] ^ p[2]);
-  }
-  void on_segment(const SegmentOutput& s) override {
-    for (const auto& p : s.positions) acc ^= static_cast<uint32_t>(p[0] ^ p[1] ^ p[2]);
-    ++segments;
-  }
-  uint32_t acc = 0;
-  uint32_t segments = 0;
-};
+using bench::TouchSink;
 
 void set_counters(benchmark::State& state, const Encoded& e) {
   const double it = static_cast<double>(state.iterations());

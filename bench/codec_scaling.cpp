@@ -51,6 +51,7 @@
 #include "dec/decoder.h"
 #include "enc/encoder.h"
 #include "io/mesh_io.h"
+#include "touch_sink.h"
 
 #ifndef FAMC_BENCH_DANCE_DIR
 #define FAMC_BENCH_DANCE_DIR ""
@@ -193,16 +194,7 @@ uint32_t xor_of(const GridFrames& g) {
   return acc;
 }
 
-class TouchSink final : public DecoderSink {
- public:
-  void on_imesh(const ImeshOutput& im) override {
-    for (const auto& p : im.positions) acc ^= static_cast<uint32_t>(p[0] ^ p[1] ^ p[2]);
-  }
-  void on_segment(const SegmentOutput& s) override {
-    for (const auto& p : s.positions) acc ^= static_cast<uint32_t>(p[0] ^ p[1] ^ p[2]);
-  }
-  uint32_t acc = 0;
-};
+using bench::TouchSink;
 
 bool g_have_clear_refs = true;
 

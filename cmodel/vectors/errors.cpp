@@ -1,6 +1,7 @@
 #include "vectors/errors.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <map>
 
@@ -109,6 +110,15 @@ void raw_section(std::vector<uint8_t>& stream, Body&& body) {
   append_section(payload, stream);
 }
 
+// An I mesh payload of two vertices (position deltas 1) and one triangle with the corner deltas d.
+void two_vertices_one_triangle(BinEncoder& w, const std::array<int64_t, 3>& d) {
+  ImeshContexts c;
+  c.init();
+  w.encode_bypass(0);
+  for (int i = 0; i < 6; ++i) encode_uegk(w, {c.position_prefix[i % 3], 2}, {kPositionK, 16, true}, 1);
+  for (int j = 0; j < 3; ++j) encode_uegk(w, {c.triangle_prefix[j], 2}, {kTriangleK, 16, true}, d[j]);
+}
+
 void imesh_positions(BinEncoder& w, uint32_t V) {
   ImeshContexts c;
   c.init();
@@ -150,13 +160,7 @@ std::vector<Crafted> crafted_streams() {
   {  // a triangle index below 0
     std::vector<uint8_t> s = header(small_header(2, 1, 0));
     raw_section(s, [](BinEncoder& w) {
-      ImeshContexts c;
-      c.init();
-      w.encode_bypass(0);
-      for (int i = 0; i < 6; ++i) encode_uegk(w, {c.position_prefix[i % 3], 2}, {kPositionK, 16, true}, 1);
-      encode_uegk(w, {c.triangle_prefix[0], 2}, {kTriangleK, 16, true}, -1);
-      encode_uegk(w, {c.triangle_prefix[1], 2}, {kTriangleK, 16, true}, 0);
-      encode_uegk(w, {c.triangle_prefix[2], 2}, {kTriangleK, 16, true}, 0);
+      two_vertices_one_triangle(w, {-1, 0, 0});
     });
     v.push_back({"first triangle corner -1", s});
   }
@@ -247,13 +251,7 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({"first position 2^G", s});
     std::vector<uint8_t> t = header(small_header(2, 1, 0));
     raw_section(t, [](BinEncoder& w) {
-      ImeshContexts c;
-      c.init();
-      w.encode_bypass(0);
-      for (int i = 0; i < 6; ++i) encode_uegk(w, {c.position_prefix[i % 3], 2}, {kPositionK, 16, true}, 1);
-      encode_uegk(w, {c.triangle_prefix[0], 2}, {kTriangleK, 16, true}, 0);
-      encode_uegk(w, {c.triangle_prefix[1], 2}, {kTriangleK, 16, true}, 2);
-      encode_uegk(w, {c.triangle_prefix[2], 2}, {kTriangleK, 16, true}, 0);
+      two_vertices_one_triangle(w, {0, 2, 0});
     });
     v.push_back({"second triangle corner V", t});
   }
