@@ -34,7 +34,7 @@ const uint8_t kTransIdxMps[kNumCabacStates] = {
     45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 62, 63,
 };
 
-// Generated as described in cabac_tables.h; tests/cabac/test_tables.cpp recomputes every entry.
+// Generated as described in cabac_tables.h; tests/common/test_tables.cpp recomputes every entry.
 const uint32_t kCostLps[kNumCabacStates] = {
     32768,  35232,  37696,  40159,  42623,  45087,  47551,  50015,  52479,  54942,  57406,
     59870,  62334,  64798,  67262,  69725,  72189,  74653,  77117,  79581,  82044,  84508,

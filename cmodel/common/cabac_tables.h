@@ -1,7 +1,7 @@
 // Tables of the H.264/AVC binary arithmetic coder (the "M coder") used by every famc tier.
 // Source: ITU-T Rec. H.264 (and ISO/IEC 14496-10), clause 9.3.3.2.1.1, Table 9-44 (rangeTabLPS) and
 // Table 9-45 (transIdxLPS, transIdxMPS). Every entry was checked against the standard's tables
-// (cross-checked with an independent public transcription; tests/cabac/test_tables.cpp re-derives the
+// (cross-checked with an independent public transcription; tests/common/test_tables.cpp re-derives the
 // properties the standard's design implies).
 #pragma once
 

@@ -12,7 +12,7 @@
 #include "codec/codec.h"
 #include "codec/file_byte_source.h"
 #include "enc/encoder.h"
-#include "codec/synthetic.h"
+#include "synthetic.h"
 #include "test_seed.h"
 
 namespace fs = std::filesystem;

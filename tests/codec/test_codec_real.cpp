@@ -9,7 +9,7 @@
 #include <map>
 
 #include "codec/codec.h"
-#include "codec/codec_util.h"
+#include "codec_util.h"
 #include "io/mesh_io.h"
 #include "io/metrics.h"
 

@@ -2,8 +2,8 @@
 // reconstruction exactly over every parameter extreme, random access per segment, bad encoder input.
 #include <gtest/gtest.h>
 
-#include "codec/codec_util.h"
-#include "codec/synthetic.h"
+#include "codec_util.h"
+#include "synthetic.h"
 #include "test_seed.h"
 
 namespace famc {

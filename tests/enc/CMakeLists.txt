@@ -3,3 +3,12 @@ famc_unpack_sequence(chicken CHICKEN_DIR)
 famc_add_test(test_motion SOURCES test_motion.cpp LIBS famc_motion LABELS enc)
 # Empty when the shared data are absent: the real-data tests then skip.
 target_compile_definitions(test_motion PRIVATE FAMC_CHICKEN_DIR="${CHICKEN_DIR}")
+
+# Degenerate and malformed encoder input (one vertex, no faces, duplicate vertices, zero-area faces,
+# zero bounding box, huge/tiny/non-finite coordinates, bad indices and vertex counts): a valid
+# stream that decodes within the quantisation bound, or std::invalid_argument naming the problem.
+# Label robustness: also run under ASan/UBSan by scripts/test.
+famc_add_test(test_degenerate
+  SOURCES test_degenerate.cpp
+  LIBS famc_enc famc_codec
+  LABELS robustness)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "codec/synthetic.h"
+#include "synthetic.h"
 #include "common/stream_format.h"
 #include "dec/decoder.h"
 #include "enc/encoder.h"
@@ -355,7 +355,7 @@ inline std::vector<uint8_t> encode(const SyntheticCase& c) {
   return famc::encode_animation(famc::test::synthetic_animation(c.nx, c.ny, c.frames), c.cfg).stream;
 }
 
-// The small stream of the robustness tests (tests/codec/test_stream_robustness.cpp uses the same one).
+// The small stream of the robustness tests (tests/dec/test_stream_robustness.cpp uses the same one).
 inline std::vector<uint8_t> robustness_stream() {
   famc::EncoderConfig cfg;
   cfg.clusters = 3;

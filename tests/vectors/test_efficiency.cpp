@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "codec/synthetic.h"
+#include "synthetic.h"
 #include "common/byte_source.h"
 #include "common/cabac_tables.h"
 #include "dec/decoder.h"

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "codec/codec_util.h"
+#include "codec_util.h"
 #include "dec/decoder.h"
 #include "md5.h"
 #include "vectors/content.h"

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "codec/codec_util.h"
-#include "codec/synthetic.h"
+#include "codec_util.h"
+#include "synthetic.h"
 #include "test_seed.h"
 
 namespace famc {

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "codec/codec_util.h"
+#include "codec_util.h"
 #include "io/mesh_io.h"
 #include "md5.h"
 

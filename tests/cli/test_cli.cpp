@@ -11,7 +11,7 @@
 #include <string>
 
 #include "io/mesh_io.h"
-#include "codec/synthetic.h"
+#include "synthetic.h"
 
 namespace fs = std::filesystem;
 

@@ -6,8 +6,8 @@
 #include <random>
 #include <sstream>
 
-#include "cabac/bin_script.h"
-#include "cabac/reference_cabac.h"
+#include "common/bin_script.h"
+#include "common/reference_cabac.h"
 #include "common/cabac_decoder.h"
 #include "common/cabac_encoder.h"
 #include "test_seed.h"

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "cabac/bin_script.h"
+#include "common/bin_script.h"
 #include "common/binarization.h"
 #include "test_seed.h"
 

@@ -27,8 +27,8 @@
 #include <vector>
 
 #include "codec/codec.h"
-#include "codec/codec_util.h"
-#include "codec/synthetic.h"
+#include "codec_util.h"
+#include "synthetic.h"
 #include "test_seed.h"
 
 namespace famc {
