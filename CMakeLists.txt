@@ -51,6 +51,7 @@ endif()
 
 enable_testing()
 include(${PROJECT_SOURCE_DIR}/cmake/FamcSharedData.cmake)
+add_subdirectory(spec)
 add_subdirectory(cmodel)
 if(SystemCLanguage_FOUND OR SYSTEMC_FOUND)  # the HLS model (hls/README.md) needs SystemC
   add_subdirectory(hls)

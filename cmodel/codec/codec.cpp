@@ -48,30 +48,30 @@ class AnimationSink final : public DecoderSink {
 };
 
 // Reads a section's byte count and skips that many bytes.
-Status skip_section(ByteSource& src, uint32_t& bytes, const char* truncated) {
-  if (!read_u32le(src, bytes)) return {StatusCode::truncated, truncated};
+Status skip_section(ByteSource& src, uint32_t& bytes, ErrorId truncated) {
+  if (!read_u32le(src, bytes)) return Status::of(truncated);
   uint8_t byte;
   for (uint32_t i = 0; i < bytes; ++i)
-    if (!src.next_byte(byte)) return {StatusCode::truncated, truncated};
+    if (!src.next_byte(byte)) return Status::of(truncated);
   return Status::success();
 }
 
 Status walk_sections(ByteSource& src, StreamInfo& info) {
   Status st = read_stream_header(src, info.header);
   if (!st.ok()) return st;
-  st = skip_section(src, info.imesh_bytes, "I mesh section truncated");
+  st = skip_section(src, info.imesh_bytes, ErrorId::imesh_truncated);
   if (!st.ok()) return st;
-  st = skip_section(src, info.skinning_bytes, "skinning section truncated");
+  st = skip_section(src, info.skinning_bytes, ErrorId::skinning_truncated);
   if (!st.ok()) return st;
   // Grows with the segments present, not with the count the header declares.
   for (uint32_t s = 0; s < info.header.num_segments(); ++s) {
     uint32_t bytes = 0;
-    st = skip_section(src, bytes, "segment truncated");
+    st = skip_section(src, bytes, ErrorId::segment_truncated);
     if (!st.ok()) return st;
     info.segment_bytes.push_back(bytes);
   }
   uint8_t extra;
-  if (src.next_byte(extra)) return {StatusCode::corrupt, "bytes after the last segment"};
+  if (src.next_byte(extra)) return Status::of(ErrorId::trailing_bytes);
   return Status::success();
 }
 

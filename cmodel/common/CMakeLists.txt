@@ -12,4 +12,5 @@ add_library(famc_common STATIC
   range_coder.cpp
 )
 target_include_directories(famc_common PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
+target_link_libraries(famc_common PUBLIC famc_spec)
 target_compile_options(famc_common PRIVATE ${FAMC_NO_FLOAT_FLAGS})

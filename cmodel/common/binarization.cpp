@@ -64,7 +64,7 @@ uint32_t decode_unary(CabacDecoder& dec, BinContexts ctxs, uint32_t max_value) {
   uint32_t value = 0;
   while (decode_bin(dec, ctxs.at(value))) {
     if (value == max_value) {
-      dec.fail(StatusCode::corrupt, "unary bin string longer than its maximum");
+      dec.fail(ErrorId::unary_length);
       return value;
     }
     ++value;
@@ -109,7 +109,7 @@ uint32_t decode_egk(CabacDecoder& dec, unsigned k) {
   while (dec.decode_bypass()) {
     base += uint64_t{1} << k;
     if (++k >= 32) {
-      dec.fail(StatusCode::corrupt, "Exp-Golomb prefix too long");
+      dec.fail(ErrorId::eg_prefix);
       return 0;
     }
   }
@@ -138,7 +138,7 @@ int64_t decode_uegk(CabacDecoder& dec, BinContexts prefix, const UegkParams& p) 
   uint64_t mag = decode_tu(dec, prefix, p.ucoff);
   if (mag == p.ucoff) mag += decode_egk(dec, p.k);
   if (mag >= (uint64_t{1} << 31)) {
-    dec.fail(StatusCode::corrupt, "UEGk magnitude exceeds 31 bits");
+    dec.fail(ErrorId::ueg_magnitude);
     return 0;
   }
   const int64_t value = static_cast<int64_t>(mag);
@@ -194,11 +194,11 @@ void decode_symbol_runs(CabacDecoder& dec, BinContexts symbol, BinContexts run, 
     const uint32_t s = decode_fl(dec, symbol, symbol_bits);
     const int64_t run_minus1 = decode_uegk(dec, run, kRunUegParams);
     if (s > max_symbol) {
-      dec.fail(StatusCode::corrupt, "(symbol, run): symbol out of range");
+      dec.fail(ErrorId::partition_symbol);
       break;
     }
     if (static_cast<uint64_t>(run_minus1) >= n - i) {
-      dec.fail(StatusCode::corrupt, "(symbol, run): run passes the end of the vector");
+      dec.fail(ErrorId::partition_run);
       break;
     }
     for (int64_t r = 0; r <= run_minus1; ++r) symbols[i++] = s;

@@ -86,7 +86,11 @@ uint64_t cost_bitplanes(BinContexts ctxs, const uint32_t* values, size_t n, unsi
 // UEG0 (uCoff 14) on `run` contexts.
 // Preconditions: n >= 1, symbol_bits <= 32, every symbol < 2^symbol_bits.
 // decode_symbol_runs fails (corrupt) when a symbol exceeds max_symbol or a run passes n.
-constexpr UegkParams kRunUegParams{0, 14, false};
+constexpr UegkParams kRunUegParams{syntax_spec(SyntaxId::partition_run_minus1).k,
+                                   syntax_spec(SyntaxId::partition_run_minus1).ucoff, false};
+// num_neighbours: UEG0, uCoff 8 (spec/syntax.def).
+constexpr UegkParams kNeighbourCountParams{syntax_spec(SyntaxId::num_neighbours).k,
+                                           syntax_spec(SyntaxId::num_neighbours).ucoff, false};
 void encode_symbol_runs(BinEncoder& enc, BinContexts symbol, BinContexts run, const uint32_t* symbols,
                         size_t n, unsigned symbol_bits);
 void decode_symbol_runs(CabacDecoder& dec, BinContexts symbol, BinContexts run, uint32_t* symbols,

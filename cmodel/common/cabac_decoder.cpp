@@ -6,14 +6,14 @@ namespace famc {
 
 CabacDecoder::CabacDecoder(ByteSource& source) : source_(source) {
   offset_ = static_cast<uint16_t>(read_bits(9));
-  if (ok() && offset_ >= 510) fail(StatusCode::corrupt, "CABAC: initial codIOffset 510 or 511");
+  if (ok() && offset_ >= 510) fail(ErrorId::init_offset);
 }
 
 uint32_t CabacDecoder::read_bits(int n) {
   while (cache_bits_ < n) {
     uint8_t byte = 0;
     if (!source_.next_byte(byte)) {
-      fail(StatusCode::truncated, "CABAC: data ended inside a coded segment");
+      fail(ErrorId::cabac_data_ended);
       byte = 0;  // zero bits from here on; the status tells the caller
     }
     ++bytes_read_;
@@ -92,7 +92,7 @@ int CabacDecoder::decode_terminate() {
 
 void CabacDecoder::finish_segment() {
   if (cache_bits_ > 0 && read_bits(cache_bits_) != 0)
-    fail(StatusCode::corrupt, "CABAC: non-zero alignment bits after the terminating bin");
+    fail(ErrorId::alignment);
 }
 
 }  // namespace famc

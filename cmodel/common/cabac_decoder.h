@@ -58,8 +58,8 @@ class CabacDecoder {
   bool ok() const { return status_.ok(); }
   Status status() const { return status_; }
   // Records a syntax-level error found by a caller (the first error wins).
-  void fail(StatusCode code, const char* message) {
-    if (status_.ok()) status_ = Status{code, message};
+  void fail(ErrorId error) {
+    if (status_.ok()) status_ = Status::of(error);
   }
   void set_bin_observer(CabacBinObserver* observer) { observer_ = observer; }
   CabacDecoderState state() const {

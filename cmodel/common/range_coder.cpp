@@ -35,14 +35,14 @@ void RangeEncoder::finish() {
 
 // --- Range decoder. --------------------------------------------------------------------------------
 RangeDecoder::RangeDecoder(ByteSource& src) : src_(src) {
-  if (next() != 0) fail(StatusCode::corrupt, "N-ary coder: first byte is not 0");
+  if (next() != 0) fail(ErrorId::nary_first_byte);
   for (int i = 0; i < 4; ++i) code_ = (code_ << 8) | next();
 }
 
 uint8_t RangeDecoder::next() {
   uint8_t b = 0;
   if (!src_.next_byte(b)) {
-    fail(StatusCode::truncated, "N-ary coder: data ended inside a coded segment");
+    fail(ErrorId::nary_data_ended);
     return 0;
   }
   return b;
@@ -161,7 +161,7 @@ int32_t AdaptiveSymbolModel::decode(RangeDecoder& dec, uint32_t max_symbols) {
   int len = 0;
   while (dec.decode_bits(1)) {
     if (++len > 31 || !dec.ok()) {
-      dec.fail(StatusCode::corrupt, "N-ary coder: escaped value too long");
+      dec.fail(ErrorId::nary_escape_length);
       return 0;
     }
   }
@@ -173,16 +173,16 @@ int32_t AdaptiveSymbolModel::decode(RangeDecoder& dec, uint32_t max_symbols) {
   }
   const uint64_t z = u - 1;
   if (z >= (uint64_t{1} << 31)) {
-    dec.fail(StatusCode::corrupt, "N-ary coder: escaped value out of range");
+    dec.fail(ErrorId::nary_escape_range);
     return 0;
   }
   const int32_t value = unzigzag(static_cast<uint32_t>(z));
   if (index_.count(value)) {
-    dec.fail(StatusCode::corrupt, "N-ary coder: escape of a value already in the model");
+    dec.fail(ErrorId::nary_escape_known);
     return 0;
   }
   if (values_.size() >= max_symbols) {
-    dec.fail(StatusCode::profile_violation, "N-ary coder: alphabet larger than the profile allows");
+    dec.fail(ErrorId::nary_alphabet);
     return 0;
   }
   append(value);

@@ -49,8 +49,8 @@ class RangeDecoder {
   uint32_t decode_bits(int nbits);
   bool ok() const { return status_.ok(); }
   Status status() const { return status_; }
-  void fail(StatusCode code, const char* message) {
-    if (status_.ok()) status_ = Status{code, message};
+  void fail(ErrorId error) {
+    if (status_.ok()) status_ = Status::of(error);
   }
 
  private:

@@ -79,24 +79,24 @@ Status read_stream_header(ByteSource& src, StreamHeader& h) {
   uint8_t b[kStreamHeaderBytes];
   for (uint32_t i = 0; i < kStreamHeaderBytes; ++i) {
     if (!src.next_byte(b[i])) {
-      if (i < 4) return {StatusCode::truncated, "stream shorter than its magic number"};
-      return {StatusCode::truncated, "stream header truncated"};
+      if (i < 4) return Status::of(ErrorId::short_magic);
+      return Status::of(ErrorId::header_truncated);
     }
-    if (i < 4 && b[i] != kMagic[i]) return {StatusCode::bad_magic, "not a famc stream (magic 'FAMC' missing)"};
+    if (i < 4 && b[i] != kMagic[i]) return Status::of(ErrorId::bad_magic);
   }
   auto u32 = [&](int at) {
     return uint32_t{b[at]} | uint32_t{b[at + 1]} << 8 | uint32_t{b[at + 2]} << 16 | uint32_t{b[at + 3]} << 24;
   };
   h.version = b[4];
-  if (h.version != kBitstreamVersion) return {StatusCode::unsupported_version, "unknown bitstream version"};
+  if (h.version != kBitstreamVersion) return Status::of(ErrorId::version);
   if (b[5] > static_cast<uint8_t>(EntropyCoder::coder3))
-    return {StatusCode::unsupported_version, "entropy_coder is not nary, coder1, coder2 or coder3"};
+    return Status::of(ErrorId::entropy_coder);
   h.entropy_coder = static_cast<EntropyCoder>(b[5]);
   h.grid_bits = b[6];
   h.weight_bits = b[7];
   h.f_shift = b[8];
   h.segment_frames = b[9];
-  if (b[10] != 0 || b[11] != 0) return {StatusCode::corrupt, "reserved header bits are not zero"};
+  if (b[10] != 0 || b[11] != 0) return Status::of(ErrorId::reserved_bits);
   h.num_vertices = u32(12);
   h.num_triangles = u32(16);
   h.num_p_frames = u32(20);
@@ -104,16 +104,16 @@ Status read_stream_header(ByteSource& src, StreamHeader& h) {
   h.grid_step_bits = u32(36);
 
   if (h.grid_bits < profile::kMinGridBits || h.grid_bits > profile::kMaxGridBits)
-    return {StatusCode::profile_violation, "grid_bits outside 4..16"};
+    return Status::of(ErrorId::grid_bits);
   if (h.weight_bits < profile::kMinWeightBits || h.weight_bits > profile::kMaxWeightBits)
-    return {StatusCode::profile_violation, "weight_bits outside 1..12"};
-  if (h.f_shift > profile::kMaxFShift) return {StatusCode::profile_violation, "f_shift above 5"};
+    return Status::of(ErrorId::weight_bits);
+  if (h.f_shift > profile::kMaxFShift) return Status::of(ErrorId::f_shift);
   if (h.segment_frames < 1 || h.segment_frames > profile::kMaxSegmentFrames)
-    return {StatusCode::profile_violation, "segment_frames outside 1..64"};
+    return Status::of(ErrorId::segment_frames);
   if (h.num_vertices < 1 || h.num_vertices > profile::kMaxVertices)
-    return {StatusCode::profile_violation, "num_vertices outside 1..2^20"};
-  if (h.num_triangles > profile::kMaxTriangles) return {StatusCode::profile_violation, "num_triangles above 2^21"};
-  if (h.num_p_frames > profile::kMaxFrames) return {StatusCode::profile_violation, "num_p_frames above 2^20"};
+    return Status::of(ErrorId::num_vertices);
+  if (h.num_triangles > profile::kMaxTriangles) return Status::of(ErrorId::num_triangles);
+  if (h.num_p_frames > profile::kMaxFrames) return Status::of(ErrorId::num_p_frames);
   return Status::success();
 }
 

@@ -7,6 +7,7 @@
 // to any temporal segment given the header, the I mesh and the skinning section.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -112,9 +113,32 @@ struct NaryModels {
   AdaptiveSymbolModel coefficient;
 };
 
-// UEGk parameters of the fixed-parameter syntax elements.
-constexpr unsigned kPositionK = 3, kTriangleK = 1;
-constexpr unsigned kSideInfoUcoff = 16;  // p and |dimRes|: UEG0, uCoff 16, two prefix contexts
+// The context structs above hold their contexts in the order of spec/contexts.def.
+#define FAMC_CTX(layout, name, index, rows, cols, used_by)                                         \
+  static_assert(offsetof(ContextLayout_##layout, name) == (index) * sizeof(ContextModel) &&          \
+                    sizeof(ContextLayout_##layout::name) == (rows) * (cols) * sizeof(ContextModel), \
+                "context " #layout "." #name " differs from spec/contexts.def");
+using ContextLayout_imesh = ImeshContexts;
+using ContextLayout_skinning = SkinningContexts;
+using ContextLayout_dct = DctContexts;
+using ContextLayout_coder1 = Coder1Contexts;
+#include "spec/contexts.def"
+#undef FAMC_CTX
+static_assert(sizeof(ImeshContexts) == ctx::imesh_count * sizeof(ContextModel) &&
+                  sizeof(SkinningContexts) == ctx::skinning_count * sizeof(ContextModel) &&
+                  sizeof(DctContexts) == ctx::motion_count * sizeof(ContextModel) &&
+                  sizeof(Coder1Contexts) == ctx::coder1_motion_count * sizeof(ContextModel),
+              "context sets differ from spec/contexts.def");
+
+// UEGk parameters of the fixed-parameter syntax elements (spec/syntax.def).
+constexpr unsigned kPositionK = syntax_spec(SyntaxId::position_delta).k;
+constexpr unsigned kTriangleK = syntax_spec(SyntaxId::corner0_delta).k;
+constexpr unsigned kSideInfoUcoff = syntax_spec(SyntaxId::p).ucoff;  // p and |dimRes|: UEG0, two prefix contexts
+static_assert(syntax_spec(SyntaxId::position_delta).ucoff == 16 && syntax_spec(SyntaxId::corner0_delta).ucoff == 16,
+              "the I mesh deltas are sUEGk with uCoff 16 (decode_signed_uegk)");
+static_assert(syntax_spec(SyntaxId::abs_dim_res).ucoff == kSideInfoUcoff &&
+                  syntax_spec(SyntaxId::abs_level_minus1).ucoff == profile::kLevelPrefixLength,
+              "binarization parameters differ from spec/syntax.def");
 
 // Per-array coding parameters (paper sec. 5.3: 4 bits per array).
 struct LevelCoding {

@@ -23,11 +23,11 @@ void Coder1RowSource::parse_row(int array, Coder1Contexts& ctx) {
   const int64_t p = decode_uegk(dec_, BinContexts::one(ctx.p_prefix), ueg0);
   element(SyntaxId::p, array, static_cast<int32_t>(row), -1, p);
   if (dec_.ok() && p > (row < profile::kMaxDeltaOffset ? row : profile::kMaxDeltaOffset))
-    dec_.fail(StatusCode::corrupt, "coder1: delta prediction offset p exceeds the rows above (or 32)");
+    dec_.fail(ErrorId::coder1_delta_offset);
   if (dec_.ok() && p > 0) {
     const int64_t f_minus1 = decode_uegk(dec_, BinContexts::one(ctx.f_prefix), ueg0);
     element(SyntaxId::f_minus1, array, static_cast<int32_t>(row), -1, f_minus1);
-    if (dec_.ok() && f_minus1 >= n_) dec_.fail(StatusCode::corrupt, "coder1: f - 1 beyond the row");
+    if (dec_.ok() && f_minus1 >= n_) dec_.fail(ErrorId::coder1_f_range);
     r.p = static_cast<uint8_t>(p);
     r.f = static_cast<uint8_t>(f_minus1 + 1);
   }
@@ -57,7 +57,7 @@ void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_fram
     planes[a] = static_cast<uint8_t>(decode_fl(dec_, BinContexts::bypass(), 5));
     element(SyntaxId::magnitude_planes, a, -1, -1, planes[a]);
     if (dec_.ok() && planes[a] > kMaxMagnitudePlanes)
-      dec_.fail(StatusCode::profile_violation, "coder1: more than 18 magnitude planes");
+      dec_.fail(ErrorId::coder1_planes);
   }
   if (!dec_.ok()) return;
   n_ = 1u << f.log2_dct_length;
@@ -104,7 +104,7 @@ void Coder1RowSource::next_row(int array, int32_t* levels, RowSideInfo& info) {
   }
   info = {r.p, r.f};
   if (!history_[array].add_row(residual, r.p, r.f, levels))
-    dec_.fail(StatusCode::profile_violation, "quantised level exceeds 17 bits after delta prediction");
+    dec_.fail(ErrorId::level_delta);
 }
 
 }  // namespace famc

@@ -28,7 +28,7 @@ class Coder1RowSource final : public SegmentRowSource {
   void read_header(SegmentHeaderFields& fields, uint32_t expected_frames) override;
   void next_row(int array, int32_t* levels, RowSideInfo& info) override;
   Status status() const override { return dec_.status(); }
-  void fail(StatusCode code, const char* message) override { dec_.fail(code, message); }
+  void fail(ErrorId error) override { dec_.fail(error); }
 
  private:
   struct Row {

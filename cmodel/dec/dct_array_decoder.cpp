@@ -31,7 +31,7 @@ void DctArrayDecoder::parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRo
   report(SyntaxId::p, -1, p, m);
   const uint32_t p_limit = history_.rows() < profile::kMaxDeltaOffset ? history_.rows() : profile::kMaxDeltaOffset;
   if (p > p_limit) {
-    dec.fail(StatusCode::corrupt, "delta prediction offset p exceeds the rows above (or 32)");
+    dec.fail(ErrorId::delta_offset);
     return;
   }
   s.p = static_cast<uint32_t>(p);
@@ -41,7 +41,7 @@ void DctArrayDecoder::parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRo
   const int64_t dimres_abs = decode_uegk(dec, {ctx.dimres_prefix, 2}, ueg0);
   report(SyntaxId::abs_dim_res, -1, dimres_abs, m);
   if (dimres_abs > static_cast<int64_t>(f_max_)) {
-    dec.fail(StatusCode::corrupt, "dimRes out of range");
+    dec.fail(ErrorId::dimres_range);
     return;
   }
   if (dimres_abs != 0) {
@@ -55,7 +55,7 @@ void DctArrayDecoder::parse_side_info(CabacDecoder& dec, DctContexts& ctx, DctRo
     } else if (opt.pos_admissible || opt.neg_admissible) {
       negative = opt.neg_admissible;  // the sign is inferred
     } else {
-      dec.fail(StatusCode::corrupt, "dimRes gives no admissible f");
+      dec.fail(ErrorId::dimres_sign);
       return;
     }
     const uint32_t delta = mag << f_shift_;
@@ -92,7 +92,7 @@ void DctArrayDecoder::parse_coefficients(CabacDecoder& dec, DctContexts& ctx, Dc
     const int64_t abs_minus1 = decode_uegk(dec, prefix, level_params);
     report(SyntaxId::abs_level_minus1, significant[i], abs_minus1, m);
     if (abs_minus1 >= 2 * profile::kMaxAbsLevel) {
-      dec.fail(StatusCode::profile_violation, "coefficient residual magnitude out of range");
+      dec.fail(ErrorId::level_residual);
       return;
     }
     const int32_t mag = static_cast<int32_t>(abs_minus1 + 1);
@@ -113,7 +113,7 @@ void DctArrayDecoder::decode_row(CabacDecoder& dec, DctContexts& ctx, int32_t* l
   if (!dec.ok())
     for (uint32_t k = 0; k < n_; ++k) s.residual[k] = 0;
   if (!history_.add_row(s.residual, s.p, s.f, levels))
-    dec.fail(StatusCode::profile_violation, "quantised level exceeds 17 bits after delta prediction");
+    dec.fail(ErrorId::level_delta);
 }
 
 }  // namespace famc

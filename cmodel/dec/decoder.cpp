@@ -15,29 +15,6 @@
 
 namespace famc {
 
-const char* syntax_name(SyntaxId id) {
-  switch (id) {
-#define FAMC_NAME(x) \
-  case SyntaxId::x: return #x;
-    FAMC_NAME(magic) FAMC_NAME(version) FAMC_NAME(entropy_coder) FAMC_NAME(grid_bits) FAMC_NAME(weight_bits)
-    FAMC_NAME(f_shift) FAMC_NAME(segment_frames) FAMC_NAME(reserved_zero_16bits) FAMC_NAME(num_vertices)
-    FAMC_NAME(num_triangles) FAMC_NAME(num_p_frames) FAMC_NAME(bbox_min_x) FAMC_NAME(bbox_min_y)
-    FAMC_NAME(bbox_min_z) FAMC_NAME(grid_step) FAMC_NAME(imesh_section_bytes) FAMC_NAME(skinning_section_bytes)
-    FAMC_NAME(segment_bytes) FAMC_NAME(vertex_order_present) FAMC_NAME(coded_to_original)
-    FAMC_NAME(position_delta) FAMC_NAME(corner0_delta) FAMC_NAME(corner1_delta) FAMC_NAME(corner2_delta)
-    FAMC_NAME(num_clusters_minus1) FAMC_NAME(partition_symbol) FAMC_NAME(partition_run_minus1)
-    FAMC_NAME(cluster_centre) FAMC_NAME(num_neighbours) FAMC_NAME(neighbour) FAMC_NAME(eta)
-    FAMC_NAME(neighbour_weight) FAMC_NAME(n_frames_minus1) FAMC_NAME(log2_dct_length) FAMC_NAME(step_d)
-    FAMC_NAME(step_b) FAMC_NAME(step_residual) FAMC_NAME(level_k_minus1) FAMC_NAME(level_two_prefix_ctx)
-    FAMC_NAME(magnitude_planes) FAMC_NAME(f_minus1)
-    FAMC_NAME(skip_flag) FAMC_NAME(p) FAMC_NAME(abs_dim_res) FAMC_NAME(dim_res_sign)
-    FAMC_NAME(coded_block_flag) FAMC_NAME(significant_coeff_flag) FAMC_NAME(last_significant_coeff_flag)
-    FAMC_NAME(abs_level_minus1) FAMC_NAME(coeff_sign_flag) FAMC_NAME(end_of_section)
-#undef FAMC_NAME
-  }
-  return nullptr;
-}
-
 namespace {
 
 using detail::SectionTracer;
@@ -84,18 +61,18 @@ struct TraceContext {
 };
 
 // Ends a section: the terminating bin, zero alignment bits, and every byte of it consumed.
-Status close_section(Section& s, const char* what_truncated) {
+Status close_section(Section& s, ErrorId what_truncated) {
   CabacDecoder& dec = s.cabac;
   if (dec.ok()) {
     const uint64_t mark = s.tracer ? s.tracer->mark() : 0;
     const int end = dec.decode_terminate();
     if (s.tracer) s.tracer->element(SyntaxId::end_of_section, -1, -1, -1, end, mark);
-    if (end != 1) dec.fail(StatusCode::corrupt, "section does not end where its terminating bin should be");
+    if (end != 1) dec.fail(ErrorId::terminate);
   }
   if (dec.ok()) dec.finish_segment();
   if (dec.ok() && s.bytes.position() != s.bytes.limit())
-    dec.fail(StatusCode::corrupt, "section byte count does not match its coded data");
-  if (dec.status().code == StatusCode::truncated) return {StatusCode::truncated, what_truncated};
+    dec.fail(ErrorId::byte_count);
+  if (dec.status().code == StatusCode::truncated) return Status::of(what_truncated);
   return dec.status();
 }
 
@@ -110,17 +87,17 @@ void announce_section(const TraceContext& tc, uint64_t count_offset, uint32_t si
   tc.observer->on_syntax({tc.section, tc.segment, id, {i0, -1, -1}, size, count_offset * 8});
 }
 
-Status open_section(ByteSource& src, std::unique_ptr<Section>& s, const char* what, const TraceContext& tc) {
+Status open_section(ByteSource& src, std::unique_ptr<Section>& s, ErrorId what, const TraceContext& tc) {
   const uint64_t count_offset = src.position();
   uint32_t size = 0;
-  if (!read_u32le(src, size)) return {StatusCode::truncated, what};
+  if (!read_u32le(src, size)) return Status::of(what);
   announce_section(tc, count_offset, size);
   s = std::make_unique<Section>(src, size);
   if (tc.observer) {
     s->tracer = std::make_unique<SectionTracer>(*tc.observer, tc.section, tc.segment, count_offset + 4);
     s->tracer->attach(s->cabac);
   }
-  return s->cabac.status().code == StatusCode::truncated ? Status{StatusCode::truncated, what} : s->cabac.status();
+  return s->cabac.status().code == StatusCode::truncated ? Status::of(what) : s->cabac.status();
 }
 
 int64_t decode_signed_uegk(CabacDecoder& dec, ContextModel* prefix, unsigned k) {
@@ -129,7 +106,7 @@ int64_t decode_signed_uegk(CabacDecoder& dec, ContextModel* prefix, unsigned k) 
 
 Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, DecoderObserver* obs) {
   std::unique_ptr<Section> s;
-  Status st = open_section(src, s, "I mesh section truncated", {obs, SectionKind::imesh, 0});
+  Status st = open_section(src, s, ErrorId::imesh_truncated, {obs, SectionKind::imesh, 0});
   if (!st.ok()) return st;
   CabacDecoder& dec = s->cabac;
   ImeshContexts ctx;
@@ -154,7 +131,7 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
       const uint32_t o = decode_fl(dec, BinContexts::bypass(), bits);
       if (tr) tr->element(SyntaxId::coded_to_original, static_cast<int32_t>(c), -1, -1, o, mark);
       if (o >= V || seen[o]) {
-        dec.fail(StatusCode::corrupt, "vertex order is not a permutation");
+        dec.fail(ErrorId::vertex_order);
         break;
       }
       seen[o] = 1;
@@ -172,7 +149,7 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
       if (tr) tr->element(SyntaxId::position_delta, static_cast<int32_t>(c), a, -1, delta, mark);
       const int64_t v = prev[a] + delta;
       if (v < 0 || v > grid_max) {
-        dec.fail(StatusCode::corrupt, "I mesh position outside the grid");
+        dec.fail(ErrorId::position_range);
         break;
       }
       position[a] = static_cast<uint16_t>(v);
@@ -198,7 +175,7 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
     std::array<uint32_t, 3> triangle = {0, 0, 0};
     for (int j = 0; j < 3; ++j) {
       if (idx[j] < 0 || idx[j] >= V) {
-        dec.fail(StatusCode::corrupt, "triangle references a vertex that does not exist");
+        dec.fail(ErrorId::triangle_index);
         break;
       }
       triangle[j] = static_cast<uint32_t>(idx[j]);
@@ -206,7 +183,7 @@ Status decode_imesh(ByteSource& src, const StreamHeader& h, ImeshOutput& out, De
     out.triangles.push_back(triangle);
     prev_first = idx[0];
   }
-  st = close_section(*s, "I mesh section truncated");
+  st = close_section(*s, ErrorId::imesh_truncated);
   if (st.ok() && !order_present)
     for (uint32_t c = 0; c < V; ++c) out.coded_to_original.push_back(c);
   return st;
@@ -224,11 +201,11 @@ void decode_partition(CabacDecoder& dec, SkinningContexts& ctx, uint32_t* symbol
     const int64_t run_minus1 = decode_uegk(dec, BinContexts::one(ctx.partition_run), kRunUegParams);
     tr.element(SyntaxId::partition_run_minus1, pair, -1, -1, run_minus1, mark);
     if (sym > max_symbol) {
-      dec.fail(StatusCode::corrupt, "(symbol, run): symbol out of range");
+      dec.fail(ErrorId::partition_symbol);
       break;
     }
     if (static_cast<uint64_t>(run_minus1) >= n - i) {
-      dec.fail(StatusCode::corrupt, "(symbol, run): run passes the end of the vector");
+      dec.fail(ErrorId::partition_run);
       break;
     }
     for (int64_t r = 0; r <= run_minus1; ++r) symbols[i++] = sym;
@@ -238,7 +215,7 @@ void decode_partition(CabacDecoder& dec, SkinningContexts& ctx, uint32_t* symbol
 
 Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& out, DecoderObserver* obs) {
   std::unique_ptr<Section> s;
-  Status st = open_section(src, s, "skinning section truncated", {obs, SectionKind::skinning, 0});
+  Status st = open_section(src, s, ErrorId::skinning_truncated, {obs, SectionKind::skinning, 0});
   if (!st.ok()) return st;
   CabacDecoder& dec = s->cabac;
   SkinningContexts ctx;
@@ -274,10 +251,10 @@ Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& o
   if (K > 1) {
     for (uint32_t k = 0; k < K && dec.ok(); ++k) {
       if (tr) mark = tr->mark();
-      const int64_t n = decode_uegk(dec, BinContexts::one(ctx.neighbour_count), {0, 8, false});
+      const int64_t n = decode_uegk(dec, BinContexts::one(ctx.neighbour_count), kNeighbourCountParams);
       if (tr) tr->element(SyntaxId::num_neighbours, static_cast<int32_t>(k), -1, -1, n, mark);
       if (n > static_cast<int64_t>(profile::kMaxClusterNeighbours) || n >= static_cast<int64_t>(K)) {
-        dec.fail(StatusCode::corrupt, "too many adjacent clusters");
+        dec.fail(ErrorId::num_neighbours);
         break;
       }
       int64_t last = -1;
@@ -286,7 +263,7 @@ Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& o
         const uint32_t j = decode_fl(dec, BinContexts::one(ctx.neighbour_index), kbits);
         if (tr) tr->element(SyntaxId::neighbour, static_cast<int32_t>(k), static_cast<int32_t>(i), -1, j, mark);
         if (j >= K || j == k || static_cast<int64_t>(j) <= last) {
-          dec.fail(StatusCode::corrupt, "adjacent cluster list not increasing, out of range or self");
+          dec.fail(ErrorId::neighbour_index);
           break;
         }
         out.neighbours[k].push_back(static_cast<uint8_t>(j));
@@ -320,9 +297,9 @@ Status decode_skinning(ByteSource& src, const StreamHeader& h, SkinningOutput& o
       if (tr) tr->element(SyntaxId::neighbour_weight, static_cast<int32_t>(v), static_cast<int32_t>(i), -1, weights[w], mark);
       sum += weights[w];
     }
-    if (sum > total) dec.fail(StatusCode::corrupt, "skinning weights of a vertex sum above 2^Qw");
+    if (sum > total) dec.fail(ErrorId::weight_sum);
   }
-  return close_section(*s, "skinning section truncated");
+  return close_section(*s, ErrorId::skinning_truncated);
 }
 
 class SegmentDecoder {
@@ -333,7 +310,7 @@ class SegmentDecoder {
   Status decode(ByteSource& src, uint32_t index, SegmentOutput& out) {
     if (h_.entropy_coder == EntropyCoder::nary) return decode_nary(src, index, out);
     std::unique_ptr<Section> s;
-    Status st = open_section(src, s, "segment truncated", {obs_, SectionKind::segment, index});
+    Status st = open_section(src, s, ErrorId::segment_truncated, {obs_, SectionKind::segment, index});
     if (!st.ok()) return st;
     if (h_.entropy_coder == EntropyCoder::coder1) {
       Coder1RowSource rows(s->cabac, sk_.num_clusters * profile::kAffineParams, h_.num_vertices, s->tracer.get());
@@ -342,7 +319,7 @@ class SegmentDecoder {
       Coder2RowSource rows(s->cabac, h_.f_shift, s->tracer.get());
       decode_rows(rows, index, out);
     }
-    return close_section(*s, "segment truncated");
+    return close_section(*s, ErrorId::segment_truncated);
   }
 
  private:
@@ -351,15 +328,15 @@ class SegmentDecoder {
   Status decode_nary(ByteSource& src, uint32_t index, SegmentOutput& out) {
     const uint64_t count_offset = src.position();
     uint32_t size = 0;
-    if (!read_u32le(src, size)) return {StatusCode::truncated, "segment truncated"};
+    if (!read_u32le(src, size)) return Status::of(ErrorId::segment_truncated);
     announce_section({obs_, SectionKind::segment, index}, count_offset, size);
     SectionSource bytes(src, size);
     RangeDecoder range(bytes);
     NaryRowSource rows(range);
     decode_rows(rows, index, out);
     if (rows.ok() && bytes.position() != size)
-      rows.fail(StatusCode::corrupt, "section byte count does not match its coded data");
-    if (rows.status().code == StatusCode::truncated) return {StatusCode::truncated, "segment truncated"};
+      rows.fail(ErrorId::byte_count);
+    if (rows.status().code == StatusCode::truncated) return Status::of(ErrorId::segment_truncated);
     return rows.status();
   }
 
@@ -427,7 +404,7 @@ class SegmentDecoder {
 
   static bool dequantise(SegmentRowSource& rows, const int32_t* levels, uint32_t len, uint32_t step, int32_t* coeffs) {
     if (dequantise_row(levels, len, step, coeffs)) return true;
-    rows.fail(StatusCode::profile_violation, "dequantised coefficient exceeds 32 bits");
+    rows.fail(ErrorId::coefficient);
     return false;
   }
 
@@ -530,7 +507,7 @@ Status decode_stream(ByteSource& src, DecoderSink& sink, DecoderObserver* observ
     sink.on_segment(out);
   }
   uint8_t extra;
-  if (src.next_byte(extra)) return {StatusCode::corrupt, "bytes after the last segment"};
+  if (src.next_byte(extra)) return Status::of(ErrorId::trailing_bytes);
   return Status::success();
 }
 

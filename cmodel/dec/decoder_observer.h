@@ -11,36 +11,13 @@
 
 #include <cstdint>
 
+#include "common/status.h"
+
 namespace famc {
 
 enum class SectionKind : uint8_t { header = 0, imesh = 1, skinning = 2, segment = 3 };
 
-// Syntax elements, numbered for the hex dumps (docs/conformance.md lists the same table). The names
-// are those of docs/bitstream.md.
-enum class SyntaxId : uint8_t {
-  // stream header and the section byte counts (raw bytes)
-  magic = 0, version, entropy_coder, grid_bits, weight_bits, f_shift, segment_frames, reserved_zero_16bits,
-  num_vertices, num_triangles, num_p_frames, bbox_min_x, bbox_min_y, bbox_min_z, grid_step,
-  imesh_section_bytes, skinning_section_bytes, segment_bytes,
-  // I mesh section
-  vertex_order_present = 20, coded_to_original, position_delta, corner0_delta, corner1_delta, corner2_delta,
-  // skinning section
-  num_clusters_minus1 = 30, partition_symbol, partition_run_minus1, cluster_centre, num_neighbours, neighbour,
-  eta, neighbour_weight,
-  // segment header
-  n_frames_minus1 = 40, log2_dct_length, step_d, step_b, step_residual, level_k_minus1, level_two_prefix_ctx,
-  magnitude_planes,  // coder1 only
-  // DCT row
-  skip_flag = 50, p, abs_dim_res, dim_res_sign, coded_block_flag, significant_coeff_flag,
-  last_significant_coeff_flag, abs_level_minus1, coeff_sign_flag,
-  f_minus1,  // coder1 only
-  // every section
-  end_of_section = 60,
-};
-constexpr int kNumSyntaxIds = 61;
-
-// Name of an element as in docs/bitstream.md; nullptr for an unused id.
-const char* syntax_name(SyntaxId id);
+// Syntax elements (SyntaxId, their names: spec/syntax.def, through common/status.h).
 
 // Arrays of the DCT stage: the motion array M and the residual arrays R[0..2] (x, y, z).
 enum DctArrayId : int32_t { kArrayMotion = 0, kArrayRx = 1, kArrayRy = 2, kArrayRz = 3 };
@@ -59,17 +36,17 @@ struct SyntaxEvent {
 enum class BinKind : uint8_t { regular = 0, bypass = 1, terminate = 2 };
 
 // Global numbering of the contexts: the index columns of docs/bitstream.md's context tables, the
-// sets laid end to end in stream order.
-constexpr int kImeshCtxBase = 0;        // ImeshContexts 0..11
-constexpr int kSkinningCtxBase = 12;    // SkinningContexts 0..5      -> 12..17
-constexpr int kMotionCtxBase = 18;      // MotionCtx (DctContexts) 0..135  -> 18..153
-constexpr int kResidualCtxBase = 154;   // ResidualCtx (DctContexts) 0..135 -> 154..289
-constexpr int kNumGlobalContexts = 290;  // the coder2 / coder3 syntax: what the conformance suite covers
-// coder1 segments (software only, docs/bitstream.md "Segments of coder1 and nary"): Coder1Contexts
-// {p_prefix, f_prefix, significant, magnitude} of the motion rows, then of the residual rows.
-constexpr int kCoder1MotionCtxBase = 290;    // 290..293
-constexpr int kCoder1ResidualCtxBase = 294;  // 294..297
-constexpr int kNumTracedContexts = 298;
+// sets laid end to end in stream order (spec/contexts.def).
+constexpr int kImeshCtxBase = context_base(ContextSetId::imesh);
+constexpr int kSkinningCtxBase = context_base(ContextSetId::skinning);
+constexpr int kMotionCtxBase = context_base(ContextSetId::motion);
+constexpr int kResidualCtxBase = context_base(ContextSetId::residual);
+// The coder2 / coder3 syntax: what the conformance suite covers.
+constexpr int kNumGlobalContexts = kResidualCtxBase + ctx::residual_count;
+// coder1 segments (software only, docs/bitstream.md "Segments of coder1 and nary").
+constexpr int kCoder1MotionCtxBase = context_base(ContextSetId::coder1_motion);
+constexpr int kCoder1ResidualCtxBase = context_base(ContextSetId::coder1_residual);
+constexpr int kNumTracedContexts = kCoder1ResidualCtxBase + ctx::coder1_residual_count;
 
 struct BinEvent {
   SectionKind section;

@@ -24,17 +24,17 @@ void NaryRowSource::next_row(int array, int32_t* levels, RowSideInfo& info) {
   const int32_t p = m.p.decode(dec_, profile::kMaxDeltaOffset + 1);
   uint32_t f = 0;
   if (dec_.ok() && (p < 0 || static_cast<uint32_t>(p) > p_limit))
-    dec_.fail(StatusCode::corrupt, "nary: delta prediction offset p out of range");
+    dec_.fail(ErrorId::nary_delta_offset);
   if (dec_.ok() && p > 0) {
     const int32_t f_minus1 = m.f_minus1.decode(dec_, profile::kMaxDctLength);
     if (dec_.ok() && (f_minus1 < 0 || static_cast<uint32_t>(f_minus1) >= n_))
-      dec_.fail(StatusCode::corrupt, "nary: f - 1 beyond the row");
+      dec_.fail(ErrorId::nary_f_range);
     f = static_cast<uint32_t>(f_minus1 + 1);
   }
   for (uint32_t k = 0; k < n_ && dec_.ok(); ++k) {
     const int32_t r = m.coefficient.decode(dec_);
     if (r > 2 * profile::kMaxAbsLevel || r < -2 * profile::kMaxAbsLevel)
-      dec_.fail(StatusCode::profile_violation, "nary: coefficient residual magnitude out of range");
+      dec_.fail(ErrorId::nary_level_residual);
     else
       residual[k] = r;
   }
@@ -46,7 +46,7 @@ void NaryRowSource::next_row(int array, int32_t* levels, RowSideInfo& info) {
   }
   info = {static_cast<uint32_t>(p), f};
   if (!hist.add_row(residual, static_cast<uint32_t>(p), f, levels))
-    dec_.fail(StatusCode::profile_violation, "quantised level exceeds 17 bits after delta prediction");
+    dec_.fail(ErrorId::level_delta);
 }
 
 }  // namespace famc

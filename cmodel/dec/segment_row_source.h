@@ -33,16 +33,16 @@ class SegmentRowSource {
   // Precondition: read_header was called. On an error the status is set and the row is zero.
   virtual void next_row(int array, int32_t* levels, RowSideInfo& info) = 0;
   virtual Status status() const = 0;
-  virtual void fail(StatusCode code, const char* message) = 0;  // the first error wins
+  virtual void fail(ErrorId error) = 0;  // the first error wins
   bool ok() const { return status().ok(); }
 
  protected:
   void check_frames(uint32_t n, int log2n, uint32_t expected) {
     if (ok() && (n != expected || log2n > profile::kMaxLog2DctLength || (1u << log2n) < n))
-      fail(StatusCode::corrupt, "segment frame count or DCT length inconsistent with the header");
+      fail(ErrorId::segment_frame_count);
   }
   void check_step(uint32_t step) {
-    if (ok() && step == 0) fail(StatusCode::corrupt, "dequantisation step of zero");
+    if (ok() && step == 0) fail(ErrorId::step_zero);
   }
 };
 

@@ -75,7 +75,7 @@ std::vector<uint8_t> write_skinning_section(const StreamHeader& h, const Skinnin
     for (int a = 0; a < 3; ++a) encode_fl(w, BinContexts::bypass(), static_cast<uint32_t>(c[a]), h.grid_bits);
   if (K > 1) {
     for (const auto& nb : s.neighbours) {
-      encode_uegk(w, BinContexts::one(ctx.neighbour_count), {0, 8, false}, static_cast<int64_t>(nb.size()));
+      encode_uegk(w, BinContexts::one(ctx.neighbour_count), kNeighbourCountParams, static_cast<int64_t>(nb.size()));
       for (uint32_t j : nb) encode_fl(w, BinContexts::one(ctx.neighbour_index), j, kbits);
     }
   }

@@ -196,24 +196,6 @@ class OutputSink final : public DecoderSink {
   std::vector<uint32_t>* order_;
 };
 
-const char* const kImeshCtxNames[12] = {
-    "position_prefix[0][0]", "position_prefix[0][1]", "position_prefix[1][0]", "position_prefix[1][1]",
-    "position_prefix[2][0]", "position_prefix[2][1]", "triangle_prefix[0][0]", "triangle_prefix[0][1]",
-    "triangle_prefix[1][0]", "triangle_prefix[1][1]", "triangle_prefix[2][0]", "triangle_prefix[2][1]"};
-const char* const kSkinningCtxNames[6] = {"partition_symbol", "partition_run", "neighbour_count",
-                                          "neighbour_index",  "eta",           "weight"};
-
-std::string dct_context_name(int i) {
-  char buf[64];
-  if (i == 0) return "skip_flag";
-  if (i <= 2) return std::snprintf(buf, sizeof buf, "p_prefix[%d]", i - 1), buf;
-  if (i <= 4) return std::snprintf(buf, sizeof buf, "dimres_prefix[%d]", i - 3), buf;
-  if (i == 5) return "coded_block_flag";
-  if (i <= 69) return std::snprintf(buf, sizeof buf, "significant_coeff_flag[%d]", i - 6), buf;
-  if (i <= 133) return std::snprintf(buf, sizeof buf, "last_significant_coeff_flag[%d]", i - 70), buf;
-  return std::snprintf(buf, sizeof buf, "abs_level_prefix[%d]", i - 134), buf;
-}
-
 }  // namespace
 
 const char* stage_name(Stage s) {
@@ -244,17 +226,6 @@ int stage_hex_bits(Stage s) {
 
 void ContextCoverage::add(const ContextCoverage& o) {
   for (size_t i = 0; i < zeros.size(); ++i) zeros[i] += o.zeros[i], ones[i] += o.ones[i];
-}
-
-std::string context_name(int g) {
-  static const char* const kCoder1CtxNames[4] = {"p_prefix", "f_prefix", "significant", "magnitude"};
-  if (g < 0 || g >= kNumTracedContexts) return "?";
-  if (g >= kCoder1ResidualCtxBase) return std::string("coder1.residual.") + kCoder1CtxNames[g - kCoder1ResidualCtxBase];
-  if (g >= kCoder1MotionCtxBase) return std::string("coder1.motion.") + kCoder1CtxNames[g - kCoder1MotionCtxBase];
-  if (g < kSkinningCtxBase) return std::string("imesh.") + kImeshCtxNames[g - kImeshCtxBase];
-  if (g < kMotionCtxBase) return std::string("skinning.") + kSkinningCtxNames[g - kSkinningCtxBase];
-  if (g < kResidualCtxBase) return "motion." + dct_context_name(g - kMotionCtxBase);
-  return "residual." + dct_context_name(g - kResidualCtxBase);
 }
 
 bool context_reachable(int g) {

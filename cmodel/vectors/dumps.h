@@ -32,8 +32,6 @@ struct ContextCoverage {
   void add(const ContextCoverage& o);
 };
 
-// The name of a global context index: "imesh.position_prefix[1][0]", "motion.significant_coeff_flag[5]", ...
-std::string context_name(int global_index);
 // True for the contexts that some stream can code (significant/last flags of k = 63 never are).
 bool context_reachable(int global_index);
 

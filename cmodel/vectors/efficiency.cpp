@@ -157,7 +157,7 @@ Status measure_coder_efficiency(const std::vector<uint8_t>& stream, EfficiencyRe
     const Status st = read_stream_header(src, h);
     if (!st.ok()) return st;
     if (h.entropy_coder == EntropyCoder::nary)
-      return {StatusCode::unsupported_version, "efficiency: a nary stream has no CABAC bins"};
+      return Status::of(ErrorId::efficiency_nary);
   }
   EfficiencyReport r;
   EfficiencyObserver obs(r);
@@ -166,7 +166,7 @@ Status measure_coder_efficiency(const std::vector<uint8_t>& stream, EfficiencyRe
   const Status st = decode_stream(src, sink, &obs);
   if (!st.ok()) return st;
   if (obs.unattributed() != 0)  // would mean the decoder's observer hooks broke their contract
-    return {StatusCode::corrupt, "efficiency: bins without a syntax element"};
+    return Status::of(ErrorId::efficiency_orphan_bins);
   r.streams = 1;
   r.stream_bits = uint64_t{stream.size()} * 8;
   r.raw_bits = r.stream_bits - r.section_bits;

@@ -204,14 +204,14 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({what, s});
   };
   skinning_case("9 neighbours with K = 12", 12, [](BinEncoder& w, SkinningContexts& c) {
-    encode_uegk(w, BinContexts::one(c.neighbour_count), {0, 8, false}, 9);
+    encode_uegk(w, BinContexts::one(c.neighbour_count), kNeighbourCountParams, 9);
   });
   skinning_case("a cluster listing itself", 3, [](BinEncoder& w, SkinningContexts& c) {
-    encode_uegk(w, BinContexts::one(c.neighbour_count), {0, 8, false}, 1);
+    encode_uegk(w, BinContexts::one(c.neighbour_count), kNeighbourCountParams, 1);
     encode_fl(w, BinContexts::one(c.neighbour_index), 0, 2);
   });
   skinning_case("neighbours not increasing", 3, [](BinEncoder& w, SkinningContexts& c) {
-    encode_uegk(w, BinContexts::one(c.neighbour_count), {0, 8, false}, 2);
+    encode_uegk(w, BinContexts::one(c.neighbour_count), kNeighbourCountParams, 2);
     encode_fl(w, BinContexts::one(c.neighbour_index), 2, 2);
     encode_fl(w, BinContexts::one(c.neighbour_index), 1, 2);
   });
@@ -256,7 +256,7 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({"second triangle corner V", t});
   }
   skinning_case("a neighbour index K", 3, [](BinEncoder& w, SkinningContexts& c) {
-    encode_uegk(w, BinContexts::one(c.neighbour_count), {0, 8, false}, 1);
+    encode_uegk(w, BinContexts::one(c.neighbour_count), kNeighbourCountParams, 1);
     encode_fl(w, BinContexts::one(c.neighbour_index), 3, 2);
   });
   segment_case("2 frames in a segment of 1", 1, 2, 1);
@@ -282,9 +282,9 @@ std::vector<Crafted> crafted_streams() {
     const uint32_t zeros[8] = {};
     encode_symbol_runs(w, BinContexts::one(c.partition_symbol), BinContexts::one(c.partition_run), zeros, 8, 1);
     for (int i = 0; i < 6; ++i) encode_fl(w, BinContexts::bypass(), 10, 8);
-    encode_uegk(w, BinContexts::one(c.neighbour_count), {0, 8, false}, 1);
+    encode_uegk(w, BinContexts::one(c.neighbour_count), kNeighbourCountParams, 1);
     encode_fl(w, BinContexts::one(c.neighbour_index), 1, 1);
-    encode_uegk(w, BinContexts::one(c.neighbour_count), {0, 8, false}, 0);
+    encode_uegk(w, BinContexts::one(c.neighbour_count), kNeighbourCountParams, 0);
     for (int i = 0; i < 8; ++i) w.encode_decision(c.eta, 1);
     const uint32_t weights[8] = {1000, 2000, 3000, 4000, 4096, 1, 2, 3};
     encode_bitplanes(w, BinContexts::one(c.weight), weights, 8, 13);

@@ -1,0 +1,24 @@
+# spec/: the tables of the specification that every tier uses (spec/README.md). famc_spec holds the
+# names and texts; the numbers are header-only (famc_spec.h).
+add_library(famc_spec STATIC famc_spec_text.cpp)
+target_include_directories(famc_spec PUBLIC ${PROJECT_SOURCE_DIR})
+
+# The files generated from the tables are committed (the RTL's package is read by Verilator and yosys
+# straight from rtl_sim/, the docs by people); famc_spec_files rewrites them, and the test below fails
+# when a committed copy differs from what the tables give.
+add_executable(famc_spec_gen famc_spec_gen.cpp)
+target_link_libraries(famc_spec_gen PRIVATE famc_spec)
+set(famc_spec_sv ${PROJECT_SOURCE_DIR}/rtl_sim/famc_spec_pkg.sv)
+set(famc_spec_markdown ${PROJECT_SOURCE_DIR}/docs/spec_tables.md)
+set(spec_regen_commands "")
+foreach(kind sv markdown)
+  set(file ${famc_spec_${kind}})
+  get_filename_component(name ${file} NAME)
+  list(APPEND spec_regen_commands COMMAND famc_spec_gen --${kind} ${file})
+  add_test(NAME spec_generated_file_current.${name}
+           COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:famc_spec_gen> -DFLAG=--${kind} -DCOMMITTED=${file}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
+  set_tests_properties(spec_generated_file_current.${name} PROPERTIES LABELS spec)
+endforeach()
+add_custom_target(famc_spec_files ${spec_regen_commands}
+                  COMMENT "famc: regenerating rtl_sim/famc_spec_pkg.sv and docs/spec_tables.md from spec/*.def")
