@@ -2,8 +2,6 @@
 #   build/bench/bench_cabac
 #   build/bench/bench_codec
 #   build/bench/codec_scaling
-add_executable(bench_cabac bench_cabac.cpp)
-target_link_libraries(bench_cabac PRIVATE famc_common benchmark::benchmark)
 
 # Real sequences: famc_bench_unpack(NAME SUBDIR OUTVAR) returns the frame folder SUBDIR inside the
 # sequence unpacked by famc_unpack_sequence (cmake/FamcSharedData.cmake, ${CMAKE_BINARY_DIR}/data/NAME),
@@ -20,6 +18,12 @@ endfunction()
 
 famc_bench_unpack(chicken chickenCrossing FAMC_BENCH_CHICKEN_DIR)
 famc_bench_unpack(dance pdance FAMC_BENCH_DANCE_DIR)
+
+# bench_cabac replays the bins of the shared sequences, so it links the encoder and the decoder too.
+add_executable(bench_cabac bench_cabac.cpp)
+target_link_libraries(bench_cabac PRIVATE famc_enc famc_dec famc_io famc_common benchmark::benchmark)
+target_compile_definitions(bench_cabac PRIVATE FAMC_BENCH_CHICKEN_DIR="${FAMC_BENCH_CHICKEN_DIR}"
+                                               FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}")
 
 add_executable(bench_codec bench_codec.cpp)
 target_link_libraries(bench_codec PRIVATE famc_enc famc_dec famc_io famc_common benchmark::benchmark)

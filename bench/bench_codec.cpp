@@ -11,100 +11,25 @@
 //   BM_Encode/<seq>/Q<q>: one encode_animation of the whole sequence (Iterations(1): it is slow),
 //     with the same counters over encode time.
 //
-// The sequence folders come from compile definitions (bench/CMakeLists.txt unpacks them at configure
-// time) and can be overridden on the command line with --chicken=DIR and --dance=DIR; a sequence whose
-// folder is absent or empty is skipped with SkipWithError.
+// The sequences: bench/shared_sequences.h (--chicken=DIR, --dance=DIR); a sequence whose folder is
+// absent or empty is skipped with SkipWithError.
 #include <benchmark/benchmark.h>
 
-#include <cstring>
-#include <filesystem>
-#include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/byte_source.h"
 #include "dec/decoder.h"
-#include "enc/encoder.h"
-#include "io/mesh_io.h"
+#include "shared_sequences.h"
 #include "touch_sink.h"
-
-#ifndef FAMC_BENCH_CHICKEN_DIR
-#define FAMC_BENCH_CHICKEN_DIR ""
-#endif
-#ifndef FAMC_BENCH_DANCE_DIR
-#define FAMC_BENCH_DANCE_DIR ""
-#endif
 
 namespace famc {
 namespace {
 
-constexpr uint32_t kClusters = 16;
-
-std::map<std::string, std::string>& folders() {
-  static std::map<std::string, std::string> f = {{"chicken", FAMC_BENCH_CHICKEN_DIR},
-                                                 {"dance", FAMC_BENCH_DANCE_DIR}};
-  return f;
-}
-
-// The mesh of a sequence, read once (nullptr when its folder is absent).
-const AnimatedMesh* mesh_of(const std::string& seq, std::string& why) {
-  static std::map<std::string, std::unique_ptr<AnimatedMesh>> cache;
-  static std::map<std::string, std::string> reasons;
-  auto it = cache.find(seq);
-  if (it != cache.end()) {
-    if (!it->second) why = reasons[seq];
-    return it->second.get();
-  }
-  const std::string& dir = folders()[seq];
-  std::unique_ptr<AnimatedMesh> m;
-  std::error_code ec;
-  if (!dir.empty() && std::filesystem::is_directory(dir, ec)) {
-    try {
-      m = std::make_unique<AnimatedMesh>(read_animation(dir));
-    } catch (const std::exception& e) {
-      why = std::string("cannot read '") + dir + "': " + e.what();
-    }
-  } else {
-    why = "data for '" + seq + "' absent (folder '" + dir + "')";
-  }
-  if (!m) reasons[seq] = why;
-  return (cache[seq] = std::move(m)).get();
-}
-
-EncoderConfig config_for(int q) {
-  EncoderConfig c;
-  c.quant_bits = q;
-  c.clusters = kClusters;
-  return c;
-}
-
-struct Encoded {
-  std::vector<uint8_t> stream;
-  EncodeStats stats;
-  uint32_t vertices = 0, frames = 0;  // frames including the I mesh
-};
-
-// The stream of (seq, q), encoded once and cached (the reconstruction is dropped).
-const Encoded* encoded_of(const std::string& seq, int q, std::string& why) {
-  static std::map<std::pair<std::string, int>, std::unique_ptr<Encoded>> cache;
-  auto key = std::make_pair(seq, q);
-  auto it = cache.find(key);
-  if (it != cache.end()) return it->second.get();
-  const AnimatedMesh* m = mesh_of(seq, why);
-  if (!m) return nullptr;
-  auto e = std::make_unique<Encoded>();
-  EncodeResult r = encode_animation(*m, config_for(q));
-  e->stream = std::move(r.stream);
-  e->stats = r.stats;
-  e->vertices = m->num_vertices;
-  e->frames = static_cast<uint32_t>(m->frames.size());
-  return (cache[key] = std::move(e)).get();
-}
-
+using bench::EncodedSequence;
 using bench::TouchSink;
 
-void set_counters(benchmark::State& state, const Encoded& e) {
+void set_counters(benchmark::State& state, const EncodedSequence& e) {
   const double it = static_cast<double>(state.iterations());
   const double vf = double(e.vertices) * e.frames;
   const double bins = double(e.stats.regular_bins + e.stats.bypass_bins);
@@ -117,7 +42,7 @@ void set_counters(benchmark::State& state, const Encoded& e) {
 
 void BM_Decode(benchmark::State& state, const std::string& seq, int q) {
   std::string why;
-  const Encoded* e = encoded_of(seq, q, why);
+  const EncodedSequence* e = bench::encoded_sequence(seq, q, why);
   if (!e) {
     state.SkipWithError(why.c_str());
     for (auto _ : state) {}
@@ -138,14 +63,14 @@ void BM_Decode(benchmark::State& state, const std::string& seq, int q) {
 
 void BM_Encode(benchmark::State& state, const std::string& seq, int q) {
   std::string why;
-  const AnimatedMesh* m = mesh_of(seq, why);
+  const AnimatedMesh* m = bench::sequence_mesh(seq, why);
   if (!m) {
     state.SkipWithError(why.c_str());
     for (auto _ : state) {}
     return;
   }
-  const EncoderConfig cfg = config_for(q);
-  Encoded e;
+  const EncoderConfig cfg = bench::sequence_config(q);
+  EncodedSequence e;
   for (auto _ : state) {
     EncodeResult r = encode_animation(*m, cfg);
     benchmark::DoNotOptimize(r.stream.data());
@@ -164,18 +89,7 @@ void BM_Encode(benchmark::State& state, const std::string& seq, int q) {
 
 int main(int argc, char** argv) {
   // Our own flags first (--chicken=DIR, --dance=DIR); the rest goes to Google Benchmark.
-  std::vector<char*> rest;
-  for (int i = 0; i < argc; ++i) {
-    bool ours = false;
-    for (auto& [name, dir] : famc::folders()) {
-      const std::string flag = "--" + name + "=";
-      if (i > 0 && std::strncmp(argv[i], flag.c_str(), flag.size()) == 0) {
-        dir = argv[i] + flag.size();
-        ours = true;
-      }
-    }
-    if (!ours) rest.push_back(argv[i]);
-  }
+  std::vector<char*> rest = famc::bench::take_sequence_flags(argc, argv);
   int rest_argc = static_cast<int>(rest.size());
   rest.push_back(nullptr);
 

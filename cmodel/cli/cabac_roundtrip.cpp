@@ -36,8 +36,7 @@ int cabac_roundtrip(const std::string& path) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  MemoryByteSource source(coded.data(), coded.size());
-  CabacDecoder decoder(source);
+  CabacDecoder decoder(coded.data(), coded.size());
   ContextModel tree[256];
   for (auto& c : tree) c = ContextModel::from_init(kEquiprobableInit);
   std::vector<uint8_t> decoded(input.size());
@@ -50,7 +49,7 @@ int cabac_roundtrip(const std::string& path) {
   decoder.finish_segment();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const bool exact = decoder.ok() && end == 1 && decoded == input && source.position() == coded.size();
+  const bool exact = decoder.ok() && end == 1 && decoded == input && decoder.consumed_bytes() == coded.size();
   std::printf("input      %s: %zu bytes\n", path.c_str(), input.size());
   std::printf("CABAC      %zu bytes, %.3f bits per byte (order-0 model, 255 contexts)\n", coded.size(),
               input.empty() ? 0.0 : 8.0 * static_cast<double>(coded.size()) / static_cast<double>(input.size()));

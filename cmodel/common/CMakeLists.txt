@@ -4,6 +4,7 @@
 add_library(famc_common STATIC
   cabac_tables.cpp
   cabac_decoder.cpp
+  cabac_decoder_ref.cpp
   cabac_encoder.cpp
   binarization.cpp
   idct.cpp

@@ -10,10 +10,6 @@ void encode_bin(BinEncoder& enc, ContextModel* ctx, int bin) {
     enc.encode_bypass(bin);
 }
 
-int decode_bin(CabacDecoder& dec, ContextModel* ctx) {
-  return ctx ? dec.decode_decision(*ctx) : dec.decode_bypass();
-}
-
 // Runs `encode(estimator, contexts)` on private copies of the contexts and returns the Q15 cost.
 template <class Encode>
 uint64_t cost_on_copies(BinContexts ctxs, Encode&& encode) {
@@ -44,12 +40,6 @@ void encode_fl(BinEncoder& enc, BinContexts ctxs, uint32_t value, unsigned nbits
   for (unsigned i = 0; i < nbits; ++i) encode_bin(enc, ctxs.at(i), (value >> i) & 1);
 }
 
-uint32_t decode_fl(CabacDecoder& dec, BinContexts ctxs, unsigned nbits) {
-  uint32_t value = 0;
-  for (unsigned i = 0; i < nbits; ++i) value |= static_cast<uint32_t>(decode_bin(dec, ctxs.at(i))) << i;
-  return value;
-}
-
 uint64_t cost_fl(BinContexts ctxs, uint32_t value, unsigned nbits) {
   return cost_on_copies(ctxs, [&](BinEncoder& e, BinContexts c) { encode_fl(e, c, value, nbits); });
 }
@@ -60,18 +50,6 @@ void encode_unary(BinEncoder& enc, BinContexts ctxs, uint32_t value) {
   encode_bin(enc, ctxs.at(value), 0);
 }
 
-uint32_t decode_unary(CabacDecoder& dec, BinContexts ctxs, uint32_t max_value) {
-  uint32_t value = 0;
-  while (decode_bin(dec, ctxs.at(value))) {
-    if (value == max_value) {
-      dec.fail(ErrorId::unary_length);
-      return value;
-    }
-    ++value;
-  }
-  return value;
-}
-
 uint64_t cost_unary(BinContexts ctxs, uint32_t value) {
   return cost_on_copies(ctxs, [&](BinEncoder& e, BinContexts c) { encode_unary(e, c, value); });
 }
@@ -79,12 +57,6 @@ uint64_t cost_unary(BinContexts ctxs, uint32_t value) {
 void encode_tu(BinEncoder& enc, BinContexts ctxs, uint32_t value, uint32_t cmax) {
   for (uint32_t i = 0; i < value; ++i) encode_bin(enc, ctxs.at(i), 1);
   if (value < cmax) encode_bin(enc, ctxs.at(value), 0);
-}
-
-uint32_t decode_tu(CabacDecoder& dec, BinContexts ctxs, uint32_t cmax) {
-  uint32_t value = 0;
-  while (value < cmax && decode_bin(dec, ctxs.at(value))) ++value;
-  return value;
 }
 
 uint64_t cost_tu(BinContexts ctxs, uint32_t value, uint32_t cmax) {
@@ -104,21 +76,6 @@ void encode_egk(BinEncoder& enc, uint32_t value, unsigned k) {
   while (k--) enc.encode_bypass(static_cast<int>((v >> k) & 1));
 }
 
-uint32_t decode_egk(CabacDecoder& dec, unsigned k) {
-  uint64_t base = 0;  // sum of 2^j over the prefix ones
-  while (dec.decode_bypass()) {
-    base += uint64_t{1} << k;
-    if (++k >= 32) {
-      dec.fail(ErrorId::eg_prefix);
-      return 0;
-    }
-  }
-  uint64_t suffix = 0;
-  while (k--) suffix = (suffix << 1) | static_cast<uint64_t>(dec.decode_bypass());
-  // base = 2^k - 2^k0 and suffix < 2^k with k <= 31 here: the value is below 2^32.
-  return static_cast<uint32_t>(base + suffix);
-}
-
 uint64_t cost_egk(uint32_t value, unsigned k) {
   CabacRateEstimator est;
   encode_egk(est, value, k);
@@ -134,18 +91,6 @@ void encode_uegk(BinEncoder& enc, BinContexts prefix, const UegkParams& p, int64
   if (p.is_signed && mag != 0) enc.encode_bypass(value < 0);
 }
 
-int64_t decode_uegk(CabacDecoder& dec, BinContexts prefix, const UegkParams& p) {
-  uint64_t mag = decode_tu(dec, prefix, p.ucoff);
-  if (mag == p.ucoff) mag += decode_egk(dec, p.k);
-  if (mag >= (uint64_t{1} << 31)) {
-    dec.fail(ErrorId::ueg_magnitude);
-    return 0;
-  }
-  const int64_t value = static_cast<int64_t>(mag);
-  if (p.is_signed && mag != 0 && dec.decode_bypass()) return -value;
-  return value;
-}
-
 uint64_t cost_uegk(BinContexts prefix, const UegkParams& p, int64_t value) {
   return cost_on_copies(prefix, [&](BinEncoder& e, BinContexts c) { encode_uegk(e, c, p, value); });
 }
@@ -156,16 +101,6 @@ void encode_bitplanes(BinEncoder& enc, BinContexts ctxs, const uint32_t* values,
   for (unsigned plane = nplanes; plane-- > 0;) {
     const unsigned bin_idx = nplanes - 1 - plane;  // 0 for the MSB plane
     for (size_t i = 0; i < n; ++i) encode_bin(enc, ctxs.at(bin_idx), (values[i] >> plane) & 1);
-  }
-}
-
-void decode_bitplanes(CabacDecoder& dec, BinContexts ctxs, uint32_t* values, size_t n,
-                      unsigned nplanes) {
-  for (size_t i = 0; i < n; ++i) values[i] = 0;
-  for (unsigned plane = nplanes; plane-- > 0 && dec.ok();) {  // stop early once the data ran out
-    const unsigned bin_idx = nplanes - 1 - plane;
-    for (size_t i = 0; i < n; ++i)
-      values[i] |= static_cast<uint32_t>(decode_bin(dec, ctxs.at(bin_idx))) << plane;
   }
 }
 
@@ -185,25 +120,6 @@ void encode_symbol_runs(BinEncoder& enc, BinContexts symbol, BinContexts run, co
     encode_uegk(enc, run, kRunUegParams, static_cast<int64_t>(j - i - 1));
     i = j;
   }
-}
-
-void decode_symbol_runs(CabacDecoder& dec, BinContexts symbol, BinContexts run, uint32_t* symbols,
-                        size_t n, unsigned symbol_bits, uint32_t max_symbol) {
-  size_t i = 0;
-  while (i < n && dec.ok()) {
-    const uint32_t s = decode_fl(dec, symbol, symbol_bits);
-    const int64_t run_minus1 = decode_uegk(dec, run, kRunUegParams);
-    if (s > max_symbol) {
-      dec.fail(ErrorId::partition_symbol);
-      break;
-    }
-    if (static_cast<uint64_t>(run_minus1) >= n - i) {
-      dec.fail(ErrorId::partition_run);
-      break;
-    }
-    for (int64_t r = 0; r <= run_minus1; ++r) symbols[i++] = s;
-  }
-  for (; i < n; ++i) symbols[i] = 0;  // defined contents after an error
 }
 
 uint64_t cost_symbol_runs(BinContexts symbol, BinContexts run, const uint32_t* symbols, size_t n,

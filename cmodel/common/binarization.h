@@ -2,9 +2,14 @@
 // fixed-length (FL), unary (U), truncated unary (TU), k-th order Exp-Golomb (EGk), concatenated
 // unary / k-th order Exp-Golomb (UEGk), bit planes MSB to LSB, and (symbol, run) pairs.
 //
-// Each comes as encode (into a BinEncoder: the real writer or the rate estimator), decode (from a
-// CabacDecoder) and cost (Q15 bits under a copy of the contexts: the contexts are not changed).
-// Bin strings are listed in docs/cabac.md.
+// Each comes as encode (into a BinEncoder: the real writer or the rate estimator), decode and cost
+// (Q15 bits under a copy of the contexts: the contexts are not changed). Bin strings are listed in
+// docs/cabac.md.
+//
+// The decoders are templates on the bin decoder `Bins`, anything with decode_decision(ContextModel&),
+// decode_bypass(), ok() and fail(ErrorId): the golden decoder's engine (CabacDecoder), the same engine
+// with every bin reported (dec/trace.h), or the reference engine (CabacDecoderRef). They are defined
+// here, inline, so that the engine's registers stay in machine registers across a bin string.
 //
 // Context selection: a BinContexts names `count` contexts; bin i of the string uses
 // ctx[min(i, count - 1)], and count == 0 means every bin is a bypass bin.
@@ -18,6 +23,7 @@
 
 #include "common/cabac_decoder.h"
 #include "common/cabac_encoder.h"
+#include "common/status.h"
 
 namespace famc {
 
@@ -38,25 +44,29 @@ constexpr unsigned kMaxCostContexts = 16;
 // --- FL: `nbits` bins, bin i = bit i of the value (LSB first, H.264 clause 9.3.2.5). ---------------
 // Preconditions: nbits <= 32, value < 2^nbits.
 void encode_fl(BinEncoder& enc, BinContexts ctxs, uint32_t value, unsigned nbits);
-uint32_t decode_fl(CabacDecoder& dec, BinContexts ctxs, unsigned nbits);
+template <class Bins>
+uint32_t decode_fl(Bins& dec, BinContexts ctxs, unsigned nbits);
 uint64_t cost_fl(BinContexts ctxs, uint32_t value, unsigned nbits);
 
 // --- U: value ones then a zero (clause 9.3.2.2). ---------------------------------------------------
 // decode_unary fails (corrupt) after more than max_value ones.
 void encode_unary(BinEncoder& enc, BinContexts ctxs, uint32_t value);
-uint32_t decode_unary(CabacDecoder& dec, BinContexts ctxs, uint32_t max_value);
+template <class Bins>
+uint32_t decode_unary(Bins& dec, BinContexts ctxs, uint32_t max_value);
 uint64_t cost_unary(BinContexts ctxs, uint32_t value);
 
 // --- TU with cMax: unary, without the terminating zero when value == cMax. Precondition: value <= cMax.
 void encode_tu(BinEncoder& enc, BinContexts ctxs, uint32_t value, uint32_t cmax);
-uint32_t decode_tu(CabacDecoder& dec, BinContexts ctxs, uint32_t cmax);
+template <class Bins>
+uint32_t decode_tu(Bins& dec, BinContexts ctxs, uint32_t cmax);
 uint64_t cost_tu(BinContexts ctxs, uint32_t value, uint32_t cmax);
 
 // --- EGk (clause 9.3.2.3 suffix), all bins bypass. ---------------------------------------------------
 // Preconditions: k <= 31; value + 2^k (value's EGk code) fits in 32 bits, i.e. value <= 2^32 - 2^k - 1.
 // decode_egk fails (corrupt) when the prefix would exceed 32 bits.
 void encode_egk(BinEncoder& enc, uint32_t value, unsigned k);
-uint32_t decode_egk(CabacDecoder& dec, unsigned k);
+template <class Bins>
+uint32_t decode_egk(Bins& dec, unsigned k);
 uint64_t cost_egk(uint32_t value, unsigned k);
 
 // --- UEGk (clause 9.3.2.3): TU prefix of min(|v|, uCoff) with cMax = uCoff on the prefix contexts
@@ -70,15 +80,16 @@ struct UegkParams {
 };
 // Preconditions: |value| < 2^31; unsigned: value >= 0.
 void encode_uegk(BinEncoder& enc, BinContexts prefix, const UegkParams& p, int64_t value);
-int64_t decode_uegk(CabacDecoder& dec, BinContexts prefix, const UegkParams& p);
+template <class Bins>
+int64_t decode_uegk(Bins& dec, BinContexts prefix, const UegkParams& p);
 uint64_t cost_uegk(BinContexts prefix, const UegkParams& p, int64_t value);
 
 // --- Bit planes: n values of nplanes bits, plane by plane from the MSB (plane nplanes-1) to the LSB,
 // values in order within a plane. Preconditions: nplanes <= 32, every value < 2^nplanes.
 void encode_bitplanes(BinEncoder& enc, BinContexts ctxs, const uint32_t* values, size_t n,
                       unsigned nplanes);
-void decode_bitplanes(CabacDecoder& dec, BinContexts ctxs, uint32_t* values, size_t n,
-                      unsigned nplanes);
+template <class Bins>
+void decode_bitplanes(Bins& dec, BinContexts ctxs, uint32_t* values, size_t n, unsigned nplanes);
 uint64_t cost_bitplanes(BinContexts ctxs, const uint32_t* values, size_t n, unsigned nplanes);
 
 // --- (symbol, run) pairs (paper sec. 4.1): the vector is cut into maximal runs of equal symbols;
@@ -93,9 +104,114 @@ constexpr UegkParams kNeighbourCountParams{syntax_spec(SyntaxId::num_neighbours)
                                            syntax_spec(SyntaxId::num_neighbours).ucoff, false};
 void encode_symbol_runs(BinEncoder& enc, BinContexts symbol, BinContexts run, const uint32_t* symbols,
                         size_t n, unsigned symbol_bits);
-void decode_symbol_runs(CabacDecoder& dec, BinContexts symbol, BinContexts run, uint32_t* symbols,
-                        size_t n, unsigned symbol_bits, uint32_t max_symbol);
+// `report` is told each pair as it is decoded (the golden decoder's trace: partition_symbol[i] and
+// partition_run_minus1[i]): report.mark() is called before each element and
+// report.element(id, i, value, mark) after it; NoElementReport reports nothing.
+struct NoElementReport {
+  uint64_t mark() const { return 0; }
+  void element(SyntaxId, int32_t, int64_t, uint64_t) const {}
+};
+template <class Bins, class Report = NoElementReport>
+void decode_symbol_runs(Bins& dec, BinContexts symbol, BinContexts run, uint32_t* symbols, size_t n,
+                        unsigned symbol_bits, uint32_t max_symbol, const Report& report = {});
 uint64_t cost_symbol_runs(BinContexts symbol, BinContexts run, const uint32_t* symbols, size_t n,
                           unsigned symbol_bits);
+
+// --- Decoder definitions ---------------------------------------------------------------------------
+
+template <class Bins>
+inline int decode_bin(Bins& dec, ContextModel* ctx) {
+  return ctx ? dec.decode_decision(*ctx) : dec.decode_bypass();
+}
+
+template <class Bins>
+uint32_t decode_fl(Bins& dec, BinContexts ctxs, unsigned nbits) {
+  uint32_t value = 0;
+  for (unsigned i = 0; i < nbits; ++i) value |= static_cast<uint32_t>(decode_bin(dec, ctxs.at(i))) << i;
+  return value;
+}
+
+template <class Bins>
+uint32_t decode_unary(Bins& dec, BinContexts ctxs, uint32_t max_value) {
+  uint32_t value = 0;
+  while (decode_bin(dec, ctxs.at(value))) {
+    if (value == max_value) {
+      dec.fail(ErrorId::unary_length);
+      return value;
+    }
+    ++value;
+  }
+  return value;
+}
+
+template <class Bins>
+uint32_t decode_tu(Bins& dec, BinContexts ctxs, uint32_t cmax) {
+  uint32_t value = 0;
+  while (value < cmax && decode_bin(dec, ctxs.at(value))) ++value;
+  return value;
+}
+
+template <class Bins>
+uint32_t decode_egk(Bins& dec, unsigned k) {
+  uint64_t base = 0;  // sum of 2^j over the prefix ones
+  while (dec.decode_bypass()) {
+    base += uint64_t{1} << k;
+    if (++k >= 32) {
+      dec.fail(ErrorId::eg_prefix);
+      return 0;
+    }
+  }
+  uint64_t suffix = 0;
+  while (k--) suffix = (suffix << 1) | static_cast<uint64_t>(dec.decode_bypass());
+  // base = 2^k - 2^k0 and suffix < 2^k with k <= 31 here: the value is below 2^32.
+  return static_cast<uint32_t>(base + suffix);
+}
+
+template <class Bins>
+int64_t decode_uegk(Bins& dec, BinContexts prefix, const UegkParams& p) {
+  uint64_t mag = decode_tu(dec, prefix, p.ucoff);
+  if (mag == p.ucoff) mag += decode_egk(dec, p.k);
+  if (mag >= (uint64_t{1} << 31)) {
+    dec.fail(ErrorId::ueg_magnitude);
+    return 0;
+  }
+  const int64_t value = static_cast<int64_t>(mag);
+  if (p.is_signed && mag != 0 && dec.decode_bypass()) return -value;
+  return value;
+}
+
+template <class Bins>
+void decode_bitplanes(Bins& dec, BinContexts ctxs, uint32_t* values, size_t n, unsigned nplanes) {
+  for (size_t i = 0; i < n; ++i) values[i] = 0;
+  for (unsigned plane = nplanes; plane-- > 0 && dec.ok();) {  // stop early once the data ran out
+    const unsigned bin_idx = nplanes - 1 - plane;
+    for (size_t i = 0; i < n; ++i)
+      values[i] |= static_cast<uint32_t>(decode_bin(dec, ctxs.at(bin_idx))) << plane;
+  }
+}
+
+template <class Bins, class Report>
+void decode_symbol_runs(Bins& dec, BinContexts symbol, BinContexts run, uint32_t* symbols, size_t n,
+                        unsigned symbol_bits, uint32_t max_symbol, const Report& report) {
+  size_t i = 0;
+  for (int32_t pair = 0; i < n && dec.ok(); ++pair) {
+    uint64_t mark = report.mark();
+    const uint32_t s = decode_fl(dec, symbol, symbol_bits);
+    report.element(SyntaxId::partition_symbol, pair, s, mark);
+    mark = report.mark();
+    const int64_t run_minus1 = decode_uegk(dec, run, kRunUegParams);
+    report.element(SyntaxId::partition_run_minus1, pair, run_minus1, mark);
+    if (s > max_symbol) {
+      dec.fail(ErrorId::partition_symbol);
+      break;
+    }
+    if (static_cast<uint64_t>(run_minus1) >= n - i) {
+      dec.fail(ErrorId::partition_run);
+      break;
+    }
+    for (int64_t r = 0; r <= run_minus1; ++r) symbols[i++] = s;
+  }
+  for (; i < n; ++i) symbols[i] = 0;  // defined contents after an error
+}
 
 }  // namespace famc

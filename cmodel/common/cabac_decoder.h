@@ -1,52 +1,58 @@
-// The CABAC arithmetic decoding engine (ITU-T H.264 clause 9.3.1.2 initialisation, 9.3.3.2 decoding:
-// DecodeDecision, DecodeBypass, DecodeTerminate, RenormD), with a 9-bit codIRange and 9-bit codIOffset.
+// The CABAC arithmetic decoding engine of the golden decoder (ITU-T H.264 clause 9.3.1.2
+// initialisation, 9.3.3.2 decoding: DecodeDecision, DecodeBypass, DecodeTerminate, RenormD), with a
+// 9-bit codIRange and 9-bit codIOffset. The literal engine it is checked against, bin by bin, is
+// common/cabac_decoder_ref.h.
 //
-// Input arrives through a ByteSource, one byte when the engine first needs one of its bits; the engine
-// never reads ahead, so after a terminating bin it has consumed exactly the bytes of its segment.
-// Reading past the end of the data is an error, not undefined behaviour: the engine records
-// StatusCode::truncated (sticky), supplies zero bits from then on, and every later call stays bounded.
-// Callers test ok() at syntax-element boundaries.
+// It decodes one CABAC segment held in memory. The bits of codIOffset and the next unread bits of
+// the segment share one 64-bit window, refilled six bytes at a time, so a bin costs a table lookup,
+// a compare and two shifts; the decision is branch free. It reads ahead only inside the segment's
+// bytes and counts the bits it has consumed, so consumed_bytes() is the specification's count
+// (every byte of which the engine has used at least one bit: docs/bitstream.md, "CABAC segment
+// framing") whatever it has prefetched.
+//
+// Needing a bit past the end of the data is an error, not undefined behaviour: the engine supplies
+// zero bits from there on and status() is StatusCode::truncated from the first bin that used one
+// (sticky); every later call stays bounded. Callers test ok() at syntax-element boundaries.
+//
+// The decode functions are inline so that a syntax decoder that copies the engine into a local
+// variable keeps its registers in machine registers across a row of bins.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
-#include "common/byte_source.h"
+#include "common/cabac_tables.h"
 #include "common/context_model.h"
 #include "common/status.h"
 
 namespace famc {
 
+namespace detail {
+// The tables of cabac_tables.h arranged for the decoder, per pStateIdx: the four LPS sub-ranges
+// rangeTabLPS[s][0..3] in bytes 0..3 of lps[s] and the renormalisation shift after each (the
+// standard's RenormD loop count) in bytes 4..7, so that one load and two shifts by the same amount
+// give both; transIdxMPS[s] in byte 0 of next[s] and transIdxLPS[s] in byte 1.
+struct CabacDecodeTable {
+  uint64_t lps[kNumCabacStates];
+  uint16_t next[kNumCabacStates];
+};
+const CabacDecodeTable& cabac_decode_table();  // built on first use
+}  // namespace detail
+
 // The engine registers, as a hardware implementation would expose them for verification.
 struct CabacDecoderState {
   uint16_t codIRange;    // 9 bits, 256..510 between bins
   uint16_t codIOffset;   // 9 bits, < codIRange between bins
-  uint64_t bit_position; // bits consumed from the start of the source
-};
-
-// Optional bin observer (traces and conformance dumps, cmodel/dec/decoder_observer.h): told about
-// every bin after it is decoded. Without one (the default) each bin costs one null-pointer test, and
-// an observer never changes what is decoded.
-struct CabacBinTrace {
-  enum Kind : uint8_t { regular = 0, bypass = 1, terminate = 2 };
-  Kind kind;
-  const ContextModel* ctx;    // the context of a regular bin, else nullptr
-  ContextModel before, after; // its state before and after the update (regular bins)
-  int bin;
-  uint16_t codIRange, codIOffset;  // after the bin (after renormalisation)
-  uint64_t bit_position;           // bits consumed after the bin
-};
-
-class CabacBinObserver {
- public:
-  virtual ~CabacBinObserver() = default;
-  virtual void on_bin(const CabacBinTrace& bin) = 0;
+  uint64_t bit_position; // bits consumed from the start of the segment
 };
 
 class CabacDecoder {
  public:
-  // Reads the first 9 bits (clause 9.3.1.2). Precondition: `source` outlives the decoder.
-  // A first codIOffset of 510 or 511 is a corrupt stream (the standard forbids it).
-  explicit CabacDecoder(ByteSource& source);
+  // Starts on the `size` bytes at `data` (clause 9.3.1.2: codIRange = 510, codIOffset = the first
+  // 9 bits). `size` may be smaller than the segment's byte count when the data ends early: the engine
+  // then reports truncated where it needs the first missing bit. Precondition: the bytes stay valid
+  // and unchanged while the engine is used. A first codIOffset of 510 or 511 is corrupt.
+  CabacDecoder(const uint8_t* data, size_t size);
 
   int decode_decision(ContextModel& ctx);  // regular bin
   int decode_bypass();                     // equiprobable bin
@@ -55,28 +61,122 @@ class CabacDecoder {
   // be zero (byte alignment of a famc CABAC segment).
   void finish_segment();
 
-  bool ok() const { return status_.ok(); }
-  Status status() const { return status_; }
-  // Records a syntax-level error found by a caller (the first error wins).
+  bool ok() const { return status_.ok() && !past_end(); }
+  Status status() const { return status_.ok() && past_end() ? Status::of(ErrorId::cabac_data_ended) : status_; }
+  // Records a syntax-level error found by a caller (the first error wins, truncation included).
   void fail(ErrorId error) {
-    if (status_.ok()) status_ = Status::of(error);
+    if (ok()) status_ = Status::of(error);
   }
-  void set_bin_observer(CabacBinObserver* observer) { observer_ = observer; }
+  uint64_t bit_position() const { return 8 * uint64_t{pos_} - static_cast<uint64_t>(bits_); }
+  // Bytes of which at least one bit was consumed (after finish_segment: the whole segment).
+  uint64_t consumed_bytes() const { return (bit_position() + 7) / 8; }
   CabacDecoderState state() const {
-    return {range_, offset_, bytes_read_ * 8 - cache_bits_};
+    return {static_cast<uint16_t>(range_), static_cast<uint16_t>(value_ >> kOffsetShift), bit_position()};
   }
 
  private:
-  uint32_t read_bits(int n);  // n <= 24
+  // codIOffset is bits 62..54 of value_; below it the next bits_ unconsumed bits of the segment. Bit
+  // 63 stays 0, so that the sign of a difference of two window values is the decision.
+  static constexpr int kOffsetShift = 54;
 
-  ByteSource& source_;
-  uint16_t range_ = 510;
-  uint16_t offset_ = 0;
-  uint32_t cache_ = 0;     // not yet consumed bits, right-aligned
-  int cache_bits_ = 0;     // how many (0..31)
-  uint64_t bytes_read_ = 0;
+  // Bits consumed beyond the available data (they were supplied as zeros).
+  bool past_end() const { return bit_position() > 8 * uint64_t{size_}; }
+  // Called when a renormalisation consumed more bits than the window held (bits_ < 0), or before a
+  // bypass bin needs the next bit (bits_ == 0): loads the missing bits and the following ones, up to
+  // 39..46 bits below codIOffset.
+  void refill();
+
+  const detail::CabacDecodeTable* table_;
+  const uint8_t* data_;
+  size_t size_;
+  size_t pos_ = 0;       // bytes loaded into the window; past size_ counts zero bytes supplied
+  uint64_t value_ = 0;
+  int bits_ = -9;        // the 9 bits of the first codIOffset are consumed but not loaded yet
+  uint32_t range_ = 510;
   Status status_;
-  CabacBinObserver* observer_ = nullptr;
 };
+
+
+inline CabacDecoder::CabacDecoder(const uint8_t* data, size_t size)
+    : table_(&detail::cabac_decode_table()), data_(data), size_(size) {
+  refill();
+  if (ok() && (value_ >> kOffsetShift) >= 510) fail(ErrorId::init_offset);
+}
+
+inline void CabacDecoder::refill() {
+  if (pos_ + 8 <= size_) {
+    // Six whole bytes (of an eight-byte big-endian load), most significant first; their first bit
+    // lands right below the bits_ valid ones (bits_ is -9..0 here, so nothing reaches bit 63).
+    const uint8_t* p = data_ + pos_;
+    const uint64_t w = uint64_t{p[0]} << 56 | uint64_t{p[1]} << 48 | uint64_t{p[2]} << 40 | uint64_t{p[3]} << 32 |
+                       uint64_t{p[4]} << 24 | uint64_t{p[5]} << 16 | uint64_t{p[6]} << 8 | uint64_t{p[7]};
+    value_ |= (w >> 16) << (6 - bits_);
+    pos_ += 6;
+    bits_ += 48;
+    return;
+  }
+  while (bits_ <= 38) {  // the segment's last bytes, then zeros
+    const uint64_t byte = pos_ < size_ ? data_[pos_] : 0;
+    ++pos_;
+    value_ |= byte << (46 - bits_);
+    bits_ += 8;
+  }
+}
+
+inline int CabacDecoder::decode_decision(ContextModel& ctx) {
+  const uint32_t state = ctx.pStateIdx;
+  const uint32_t mps = ctx.valMPS;
+  // rangeTabLPS[state][(codIRange >> 6) & 3] and its renormalisation shift: the row is loaded before
+  // codIRange is known, so only shifts depend on it.
+  const uint64_t row = table_->lps[state];
+  const uint32_t quarter = (range_ >> 3) & 24;
+  const uint32_t lps = static_cast<uint32_t>(row >> quarter) & 255;
+  const uint32_t lps_shift = static_cast<uint32_t>(row >> (quarter + 32)) & 255;
+  const uint32_t mps_range = range_ - lps;
+  const uint64_t scaled = uint64_t{mps_range} << kOffsetShift;
+  // All ones on the MPS path (codIOffset < codIRange - codIRangeLPS), zero on the LPS path: the
+  // outcome of a bin is unpredictable, so the paths are selected with this mask, not a branch.
+  const uint64_t mps_mask = static_cast<uint64_t>(static_cast<int64_t>(value_ - scaled) >> 63);
+  const uint32_t m = static_cast<uint32_t>(mps_mask);
+  const uint32_t is_lps = ~m & 1;
+  value_ -= scaled & ~mps_mask;
+  // After an MPS codIRange >= 128 needs at most one doubling.
+  const uint32_t mps_shift = (mps_range >> 8) ^ 1;
+  const uint32_t shift = lps_shift ^ ((lps_shift ^ mps_shift) & m);
+  const uint32_t range = lps ^ ((lps ^ mps_range) & m);
+  ctx.pStateIdx = static_cast<uint8_t>(table_->next[state] >> (~m & 8));
+  ctx.valMPS = static_cast<uint8_t>(mps ^ (is_lps & (state == 0)));
+  range_ = range << shift;
+  value_ <<= shift;
+  bits_ -= static_cast<int>(shift);
+  if (bits_ < 0) refill();
+  return static_cast<int>(mps ^ is_lps);
+}
+
+inline int CabacDecoder::decode_bypass() {
+  // (codIOffset << 1) | bit is the window read one bit lower: compare it with codIRange there. The
+  // bit must be in the window.
+  if (bits_ == 0) refill();
+  const uint64_t scaled = uint64_t{range_} << (kOffsetShift - 1);
+  const bool bin = value_ >= scaled;
+  value_ -= bin ? scaled : 0;
+  value_ <<= 1;
+  --bits_;
+  return bin;
+}
+
+inline int CabacDecoder::decode_terminate() {
+  range_ -= 2;
+  const uint64_t scaled = uint64_t{range_} << kOffsetShift;
+  // No renormalisation after a terminating bin of 1 (clause 9.3.3.2.2.3): the last bit the engine
+  // used is the final "1" bit written by the encoder's flush.
+  if (value_ >= scaled) return 1;
+  if (range_ < 256) {
+    range_ <<= 1;
+    value_ <<= 1;
+    if (--bits_ < 0) refill();
+  }
+  return 0;
+}
 
 }  // namespace famc

@@ -1,7 +1,7 @@
 #include "dec/coder1_row_source.h"
 
 #include "common/binarization.h"
-#include "dec/section_tracer.h"
+#include "dec/trace.h"
 
 namespace famc {
 
@@ -10,13 +10,14 @@ namespace {
 constexpr uint8_t kMaxMagnitudePlanes = 18;
 }  // namespace
 
-void Coder1RowSource::element(SyntaxId id, int32_t i0, int32_t i1, int32_t i2, int64_t value) {
-  if (!tracer_) return;
-  tracer_->element(id, i0, i1, i2, value, mark_);
-  mark_ = tracer_->mark();
+template <class S>
+void Coder1RowSource<S>::element(SyntaxId id, int32_t i0, int32_t i1, int32_t i2, int64_t value) {
+  section_.element(id, i0, i1, i2, value, mark_);
+  mark_ = section_.mark();
 }
 
-void Coder1RowSource::parse_row(int array, Coder1Contexts& ctx) {
+template <class S>
+void Coder1RowSource<S>::parse_row(int array, Coder1Contexts& ctx) {
   const UegkParams ueg0{0, kSideInfoUcoff, false};
   const uint32_t row = static_cast<uint32_t>(rows_[array].size());
   Row r{0, 0, 0};
@@ -39,18 +40,19 @@ void Coder1RowSource::parse_row(int array, Coder1Contexts& ctx) {
   rows_[array].push_back(r);
 }
 
-void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_frames) {
-  if (tracer_) mark_ = tracer_->mark();
+template <class S>
+void Coder1RowSource<S>::read_header(SegmentHeaderFields& f, uint32_t expected_frames) {
+  mark_ = section_.mark();
   f.num_frames = decode_fl(dec_, BinContexts::bypass(), 6) + 1;
   element(SyntaxId::n_frames_minus1, -1, -1, -1, f.num_frames - 1);
   f.log2_dct_length = static_cast<int>(decode_fl(dec_, BinContexts::bypass(), 3));
   element(SyntaxId::log2_dct_length, -1, -1, -1, f.log2_dct_length);
-  check_frames(f.num_frames, f.log2_dct_length, expected_frames);
+  check_segment_frames(dec_, f.num_frames, f.log2_dct_length, expected_frames);
   static constexpr SyntaxId kStepIds[3] = {SyntaxId::step_d, SyntaxId::step_b, SyntaxId::step_residual};
   for (int i = 0; i < 3; ++i) {
     f.step[i] = decode_fl(dec_, BinContexts::bypass(), 24);
     element(kStepIds[i], -1, -1, -1, f.step[i]);
-    check_step(f.step[i]);
+    check_segment_step(dec_, f.step[i]);
   }
   uint8_t planes[4];
   for (int a = 0; a < 4; ++a) {
@@ -65,10 +67,8 @@ void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_fram
   Coder1Contexts ctx[2];  // motion, residual
   ctx[0].init();
   ctx[1].init();
-  if (tracer_) {
-    tracer_->add_context_set(&ctx[0], 4, kCoder1MotionCtxBase);
-    tracer_->add_context_set(&ctx[1], 4, kCoder1ResidualCtxBase);
-  }
+  section_.add_context_set(&ctx[0], 4, kCoder1MotionCtxBase);
+  section_.add_context_set(&ctx[1], 4, kCoder1ResidualCtxBase);
   for (uint32_t r = 0; r < motion_rows_ && dec_.ok(); ++r) parse_row(0, ctx[0]);
   for (uint32_t v = 0; v < vertices_ && dec_.ok(); ++v)
     for (int a = 1; a <= 3 && dec_.ok(); ++a) parse_row(a, ctx[1]);
@@ -77,7 +77,7 @@ void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_fram
     for (const Row& r : rows_[a]) count += static_cast<size_t>(__builtin_popcountll(r.significant));
     magnitudes_[a].assign(count, 0);
     decode_bitplanes(dec_, BinContexts::one(ctx[a == 0 ? 0 : 1].magnitude), magnitudes_[a].data(), count, planes[a]);
-    if (tracer_ && dec_.ok())
+    if (dec_.ok())
       for_each_significant(a, [&](size_t i, int32_t r, int32_t k) {
         element(SyntaxId::abs_level_minus1, a, r, k, magnitudes_[a][i]);
       });
@@ -90,7 +90,8 @@ void Coder1RowSource::read_header(SegmentHeaderFields& f, uint32_t expected_fram
   }
 }
 
-void Coder1RowSource::next_row(int array, int32_t* levels, RowSideInfo& info) {
+template <class S>
+void Coder1RowSource<S>::next_row(int array, int32_t* levels, RowSideInfo& info) {
   int32_t residual[profile::kMaxDctLength] = {};
   Row r{0, 0, 0};
   if (dec_.ok() && next_row_[array] < rows_[array].size()) {
@@ -106,5 +107,8 @@ void Coder1RowSource::next_row(int array, int32_t* levels, RowSideInfo& info) {
   if (!history_[array].add_row(residual, r.p, r.f, levels))
     dec_.fail(ErrorId::level_delta);
 }
+
+template class Coder1RowSource<detail::NoTrace::Section>;
+template class Coder1RowSource<detail::Trace::Section>;
 
 }  // namespace famc

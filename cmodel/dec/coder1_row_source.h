@@ -3,32 +3,30 @@
 // array the magnitudes |r| - 1 of all its significant coefficients as bit planes, plane by plane over
 // the whole array, on one context; then their signs in bypass.
 // The magnitudes follow all the rows, so this source parses the whole segment in read_header and
-// hands the rows out afterwards: memory grows with the segment (software only, as nary). Reports its
-// syntax elements to a tracer if given; an array's magnitudes and signs once its bit planes are decoded.
+// hands the rows out afterwards: memory grows with the segment (software only, as nary). A row source
+// (dec/segment_row_source.h) on a section of dec/trace.h, which reports its syntax elements; an array's
+// magnitudes and signs once its bit planes are decoded.
 #pragma once
 
 #include <vector>
 
-#include "common/cabac_decoder.h"
 #include "common/delta_prediction.h"
 #include "common/stream_format.h"
-#include "dec/decoder_observer.h"
 #include "dec/segment_row_source.h"
 
 namespace famc {
-namespace detail {
-class SectionTracer;
-}
 
-class Coder1RowSource final : public SegmentRowSource {
+template <class S>
+class Coder1RowSource {
  public:
   // motion_rows = K * 12, vertices = V.
-  Coder1RowSource(CabacDecoder& dec, uint32_t motion_rows, uint32_t vertices, detail::SectionTracer* tracer)
-      : dec_(dec), motion_rows_(motion_rows), vertices_(vertices), tracer_(tracer) {}
-  void read_header(SegmentHeaderFields& fields, uint32_t expected_frames) override;
-  void next_row(int array, int32_t* levels, RowSideInfo& info) override;
-  Status status() const override { return dec_.status(); }
-  void fail(ErrorId error) override { dec_.fail(error); }
+  Coder1RowSource(S& section, uint32_t motion_rows, uint32_t vertices)
+      : section_(section), dec_(section.bins()), motion_rows_(motion_rows), vertices_(vertices) {}
+  void read_header(SegmentHeaderFields& fields, uint32_t expected_frames);
+  void next_row(int array, int32_t* levels, RowSideInfo& info);
+  bool ok() const { return dec_.ok(); }
+  Status status() const { return dec_.status(); }
+  void fail(ErrorId error) { dec_.fail(error); }
 
  private:
   struct Row {
@@ -46,10 +44,10 @@ class Coder1RowSource final : public SegmentRowSource {
         if ((rows_[a][r].significant >> k) & 1) fn(i++, static_cast<int32_t>(r), static_cast<int32_t>(k));
   }
 
-  CabacDecoder& dec_;
+  S& section_;
+  typename S::Bins& dec_;
   uint32_t motion_rows_, vertices_;
-  detail::SectionTracer* tracer_;
-  uint64_t mark_ = 0;  // bit position before the next element's first bin (with a tracer)
+  uint64_t mark_ = 0;  // bit position before the next element's first bin
   uint32_t n_ = 1;
   std::vector<Row> rows_[4];
   std::vector<uint32_t> magnitudes_[4];

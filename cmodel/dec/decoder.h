@@ -1,13 +1,14 @@
 // The famc golden decoder (C model): fixed point only, streaming, bounded memory.
 //
-// It reads a stream through a ByteSource, byte by byte, and hands its output to a DecoderSink
-// section by section: the header, the I mesh, then each temporal segment's reconstructed positions.
+// It reads a stream through a ByteSource, one section at a time (its byte count, then its bytes), and
+// hands its output to a DecoderSink section by section: the header, the I mesh, then each temporal segment's reconstructed positions.
 // Everything is in coded vertex order; the I mesh section carries the permutation back to the user's
 // order (ImeshOutput::coded_to_original).
 //
 // Memory: O(V + T + K * 12 * 64 + V * 64 * 3) words, sized from the validated header (docs/bitstream.md,
-// "Decoder memory"); it does not grow with the number of segments.
-// Errors: decode() returns the first error (code and message); it never throws, never reads out of
+// "Decoder memory"), and the bytes of the section being decoded; it does not grow with the number of
+// segments.
+// Errors: decode_stream() returns the first error (code and message); it never throws, never reads out of
 // bounds and always terminates, for any input bytes.
 #pragma once
 
@@ -60,7 +61,48 @@ class DecoderSink {
 
 // Decodes a whole stream. The sink's data references are valid only during each call.
 // `observer` (optional, dec/decoder_observer.h) is told every syntax element, bin, DCT row and
-// reconstructed vertex as it is decoded; it does not change the result.
+// reconstructed vertex as it is decoded; it does not change the result, nor which code runs (the
+// plain and the observed decode are one template, dec/trace.h).
 Status decode_stream(ByteSource& src, DecoderSink& sink, DecoderObserver* observer = nullptr);
+
+// --- The same decode in its parts, for a decoder that decodes the segments on several threads
+// (codec/parallel_decode.h). decode_stream is decode_stream_start, then per segment read_section and
+// SegmentDecoder::decode, then check_stream_end.
+
+// One section as read from the stream: its 32-bit byte count and the bytes that follow it.
+struct SectionBytes {
+  uint64_t count_offset = 0;   // stream offset of the byte count
+  uint32_t declared = 0;       // the byte count
+  std::vector<uint8_t> data;   // the bytes present: `declared` of them unless the data ends early
+};
+// Reads a section's byte count and its bytes, stopping at the end of the data; returns false when the
+// data ends inside the byte count. Memory: the bytes present, whatever the count declares.
+bool read_section(ByteSource& src, SectionBytes& section);
+
+// What the segments are decoded from: the stream header and the I mesh and skinning sections.
+struct StreamStart {
+  StreamHeader header;
+  ImeshOutput imesh;
+  SkinningOutput skinning;
+};
+// Decodes the header, the I mesh and the skinning section, telling the sink about each.
+Status decode_stream_start(ByteSource& src, DecoderSink& sink, StreamStart& start, DecoderObserver* observer = nullptr);
+
+// Decodes segments. Segments are independent (docs/bitstream.md, "Random access"): decoders of
+// different segments may run at the same time on one StreamStart, which they only read.
+class SegmentDecoder {
+ public:
+  // Precondition: `start` outlives the decoder and is not changed while it is used.
+  explicit SegmentDecoder(const StreamStart& start) : start_(start) {}
+  // Decodes segment `index` (< header.num_segments()) from its section into `out`.
+  Status decode(const SectionBytes& section, uint32_t index, SegmentOutput& out, DecoderObserver* observer = nullptr);
+
+ private:
+  const StreamStart& start_;
+  std::vector<ClusterMotion> motion_;  // [t][cluster] of the current segment
+};
+
+// After the last segment: no byte may follow (corrupt).
+Status check_stream_end(ByteSource& src);
 
 }  // namespace famc

@@ -3,8 +3,9 @@
 // decode_stream(src, sink, observer) calls the observer, in decoding order, with every syntax element
 // (after it is decoded), every bin (regular, bypass, terminating, with the engine registers), every
 // DCT row (levels after inverse delta prediction, dequantised coefficients, inverse DCT output) and
-// every vertex and frame (Q24 prediction and reconstructed position). Without an observer (nullptr)
-// each hook is one null-pointer test; an observer never changes what is decoded.
+// every vertex and frame (Q24 prediction and reconstructed position). The observed and the plain
+// decode are the same code (one template, dec/trace.h): without an observer every hook is an empty
+// inline function, and an observer never changes what is decoded or which code decodes it.
 //
 // Fixed point only, like the rest of the decoder: this header is compiled into famc_dec.
 #pragma once

@@ -5,11 +5,11 @@ namespace famc {
 void NaryRowSource::read_header(SegmentHeaderFields& f, uint32_t expected_frames) {
   f.num_frames = dec_.decode_bits(6) + 1;
   f.log2_dct_length = static_cast<int>(dec_.decode_bits(3));
-  check_frames(f.num_frames, f.log2_dct_length, expected_frames);
+  check_segment_frames(dec_, f.num_frames, f.log2_dct_length, expected_frames);
   for (uint32_t& q : f.step) {
     const uint32_t high = dec_.decode_bits(8);
     q = (high << 16) | dec_.decode_bits(16);
-    check_step(q);
+    check_segment_step(dec_, q);
   }
   n_ = f.log2_dct_length <= profile::kMaxLog2DctLength ? 1u << f.log2_dct_length : 1;
   for (DeltaHistory& h : history_) h = DeltaHistory(n_);

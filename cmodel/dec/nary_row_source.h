@@ -11,13 +11,15 @@
 
 namespace famc {
 
-class NaryRowSource final : public SegmentRowSource {
+// A row source (dec/segment_row_source.h).
+class NaryRowSource {
  public:
   explicit NaryRowSource(RangeDecoder& dec) : dec_(dec) {}
-  void read_header(SegmentHeaderFields& fields, uint32_t expected_frames) override;
-  void next_row(int array, int32_t* levels, RowSideInfo& info) override;
-  Status status() const override { return dec_.status(); }
-  void fail(ErrorId error) override { dec_.fail(error); }
+  void read_header(SegmentHeaderFields& fields, uint32_t expected_frames);
+  void next_row(int array, int32_t* levels, RowSideInfo& info);
+  bool ok() const { return dec_.ok(); }
+  Status status() const { return dec_.status(); }
+  void fail(ErrorId error) { dec_.fail(error); }
 
  private:
   RangeDecoder& dec_;

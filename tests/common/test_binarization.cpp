@@ -85,8 +85,7 @@ void round_trip(const std::vector<int64_t>& values, Enc&& enc_fn, Dec&& dec_fn, 
     for (int64_t v : values) enc_fn(w, ectx, v);
     w.encode_terminate(1);
   }
-  MemoryByteSource src(data.data(), data.size());
-  CabacDecoder dec(src);
+  CabacDecoder dec(data.data(), data.size());
   for (size_t i = 0; i < values.size(); ++i) {
     const int64_t got = dec_fn(dec, dctx);
     ASSERT_EQ(got, values[i]) << what << ": value " << i;
@@ -182,8 +181,7 @@ TEST(Binarization, BitPlanesAndSymbolRunsRoundTrip) {
         encode_bitplanes(w, BinContexts::one(ec), vals.data(), n, nplanes);
         w.encode_terminate(1);
       }
-      MemoryByteSource src(data.data(), data.size());
-      CabacDecoder dec(src);
+      CabacDecoder dec(data.data(), data.size());
       std::vector<uint32_t> got(n);
       decode_bitplanes(dec, BinContexts::one(dc), got.data(), n, nplanes);
       EXPECT_EQ(dec.decode_terminate(), 1);
@@ -207,8 +205,7 @@ TEST(Binarization, BitPlanesAndSymbolRunsRoundTrip) {
         encode_symbol_runs(w, {&ec[0], 1}, {&ec[1], 1}, sym.data(), n, bits);
         w.encode_terminate(1);
       }
-      MemoryByteSource src(data.data(), data.size());
-      CabacDecoder dec(src);
+      CabacDecoder dec(data.data(), data.size());
       std::vector<uint32_t> got(n);
       decode_symbol_runs(dec, {&dc[0], 1}, {&dc[1], 1}, got.data(), n, bits, (1u << bits) - 1);
       EXPECT_EQ(dec.decode_terminate(), 1);
@@ -229,8 +226,7 @@ TEST(Binarization, SymbolRunDecoderRejectsRunsPastTheEndAndLargeSymbols) {
   }
   for (auto [n, max_symbol] : {std::pair<size_t, uint32_t>{4, 3}, {6, 1}}) {
     ContextModel dc[2] = {ContextModel::from_init(64), ContextModel::from_init(64)};
-    MemoryByteSource src(data.data(), data.size());
-    CabacDecoder dec(src);
+    CabacDecoder dec(data.data(), data.size());
     uint32_t got[6];
     decode_symbol_runs(dec, {&dc[0], 1}, {&dc[1], 1}, got, n, 2, max_symbol);
     EXPECT_EQ(dec.status().code, StatusCode::corrupt) << "n " << n;

@@ -27,8 +27,7 @@ TEST(CabacRobustness, EveryTruncatedPrefixIsReportedAsTruncated) {
     }
   }
   for (size_t len = 0; len <= data.size(); ++len) {
-    MemoryByteSource src(data.data(), len);
-    CabacDecoder dec(src);
+    CabacDecoder dec(data.data(), len);
     ContextModel ctx[test::kScriptContexts];
     for (auto& c : ctx) c = ContextModel::from_init(kEquiprobableInit);
     for (const auto& b : script) {
@@ -51,8 +50,7 @@ TEST(CabacRobustness, RandomBytesThroughEveryBinarizationEndCleanly) {
   for (int trial = 0; trial < 2000; ++trial) {
     std::vector<uint8_t> data(rng() % 64);
     for (auto& b : data) b = static_cast<uint8_t>(rng());
-    MemoryByteSource src(data.data(), data.size());
-    CabacDecoder dec(src);
+    CabacDecoder dec(data.data(), data.size());
     ContextModel ctx[4] = {};
     uint32_t buf[64];
     for (int step = 0; step < 200 && dec.ok(); ++step) {
