@@ -29,24 +29,95 @@ IdctBasis::IdctBasis(int log2n_in) : log2n(log2n_in), t{} {
     for (uint32_t n = 0; n < len; ++n) t[k][n] = idct_basis(log2n, k, n);
 }
 
-void inverse_dct(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit, int64_t* out) {
-  const uint32_t len = 1u << basis.log2n;
-  // T(k, N-1-n) = (-1)^k T(k, n) holds exactly for the ROM basis (the lookup is symmetric), so the
-  // even and odd frequencies are summed once for the first half of the outputs and combined for both
-  // halves: the same integer sums as the direct formula, with half the multiplications.
-  const uint32_t half = len > 1 ? len / 2 : 1;
-  int64_t even[32] = {}, odd[32] = {};  // |sums| < 2^51
-  for (uint32_t k = 0; k < len; ++k) {
-    if (coeffs[k] == 0) continue;
-    const int64_t x = coeffs[k];
-    int64_t* acc = (k & 1) ? odd : even;
-    for (uint32_t n = 0; n < half; ++n) acc[n] += x * basis.t[k][n];
+namespace {
+
+// The odd frequencies of the length-M transform (M = N >> s) of x[0], x[2^s], x[2 * 2^s], ...: for
+// n < M/2, odd[n] = sum over odd j < M of x[j * 2^s] * T_M(j, n), with T_M(j, n) = T_N(j * 2^s, n).
+void odd_sums(const IdctBasis& b, const int32_t* x, int s, uint32_t half, int64_t* odd) {
+  for (uint32_t n = 0; n < half; ++n) odd[n] = 0;
+  for (uint32_t j = 1; j < 2 * half; j += 2) {
+    const int64_t v = x[j << s];
+    if (v == 0) continue;
+    const int32_t* t = b.t[j << s];
+    for (uint32_t n = 0; n < half; ++n) odd[n] += v * t[n];
   }
+}
+
+// acc[n], n < M = N >> s, of the length-M transform of x[0], x[2^s], ...: its even half is the
+// length-M/2 transform of the even ones, recursively.
+void full_sums(const IdctBasis& b, const int32_t* x, int s, int64_t* acc) {
+  const uint32_t m = (1u << b.log2n) >> s;
+  if (m == 1) {
+    acc[0] = int64_t{x[0]} * b.t[0][0];
+    return;
+  }
+  const uint32_t half = m / 2;
+  int64_t even[32], odd[32];
+  full_sums(b, x, s + 1, even);
+  odd_sums(b, x, s, half, odd);
+  for (uint32_t n = 0; n < half; ++n) {
+    acc[n] = even[n] + odd[n];
+    acc[m - 1 - n] = even[n] - odd[n];
+  }
+}
+
+int64_t round_and_clip(int64_t acc, int64_t limit) {
+  const int64_t y = (acc + (int64_t{1} << 13)) >> 14;
+  return y > limit ? limit : y < -limit ? -limit : y;
+}
+
+}  // namespace
+
+void idct_sums(const IdctBasis& basis, const int32_t* coeffs, IdctSums& sums) {
+  if (basis.log2n == 0) {
+    sums.even[0] = int64_t{coeffs[0]} * basis.t[0][0];
+    sums.odd[0] = 0;
+    return;
+  }
+  full_sums(basis, coeffs, 1, sums.even);
+  odd_sums(basis, coeffs, 0, (1u << basis.log2n) / 2, sums.odd);
+}
+
+void idct_add(const IdctBasis& basis, const int64_t* delta, IdctSums& sums) {
+  const uint32_t len = 1u << basis.log2n;
+  const uint32_t half = len > 1 ? len / 2 : 1;
+  for (uint32_t k = 0; k < len; ++k) {
+    if (delta[k] == 0) continue;
+    const int64_t v = delta[k];
+    const int32_t* t = basis.t[k];
+    int64_t* acc = (k & 1) ? sums.odd : sums.even;
+    for (uint32_t n = 0; n < half; ++n) acc[n] += v * t[n];
+  }
+}
+
+void idct_outputs(const IdctSums& sums, int log2n, uint32_t num_outputs, int64_t limit, int64_t* out) {
+  const uint32_t len = 1u << log2n;
+  if (len == 1) {
+    if (num_outputs) out[0] = round_and_clip(sums.even[0], limit);
+    return;
+  }
+  const uint32_t half = len / 2;
+  const uint32_t first = num_outputs < half ? num_outputs : half;
+  for (uint32_t n = 0; n < first; ++n) out[n] = round_and_clip(sums.even[n] + sums.odd[n], limit);
+  for (uint32_t n = half; n < num_outputs; ++n) {
+    const uint32_t m = len - 1 - n;
+    out[n] = round_and_clip(sums.even[m] - sums.odd[m], limit);
+  }
+}
+
+void inverse_dct(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit, int64_t* out) {
+  IdctSums sums;
+  idct_sums(basis, coeffs, sums);
+  idct_outputs(sums, basis.log2n, num_outputs, limit, out);
+}
+
+void inverse_dct_matrix(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit,
+                        int64_t* out) {
+  const uint32_t len = 1u << basis.log2n;
   for (uint32_t n = 0; n < num_outputs; ++n) {
-    const uint32_t m = n < half ? n : len - 1 - n;
-    const int64_t sum = len == 1 ? even[0] : n < half ? even[m] + odd[m] : even[m] - odd[m];
-    const int64_t y = (sum + (int64_t{1} << 13)) >> 14;
-    out[n] = y > limit ? limit : y < -limit ? -limit : y;
+    int64_t acc = 0;
+    for (uint32_t k = 0; k < len; ++k) acc += int64_t{coeffs[k]} * basis.t[k][n];
+    out[n] = round_and_clip(acc, limit);
   }
 }
 

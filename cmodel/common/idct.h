@@ -7,6 +7,15 @@
 //   of the quadrant;
 //   y[n] = (sum_k X[k] * T(k, n) + (1 << 13)) >> 14     (64-bit accumulator, arithmetic shift)
 //   then clipped to [-limit, limit].
+// inverse_dct_matrix is that definition written out; the other functions compute the same integers
+// faster (tests/common/test_idct.cpp checks them against it):
+//   - even/odd halves: T(k, N-1-n) = (-1)^k T(k, n) exactly, so the sums of the even and of the odd
+//     frequencies are formed for n < N/2 only and combined for both halves; and the even half is
+//     itself the length-N/2 transform of the even coefficients (T_N(2j, n) = T_{N/2}(j, n)), so it is
+//     evaluated the same way, recursively. Zero coefficients cost nothing.
+//   - incremental: the sums are linear in X, so a row that differs from an earlier row in a few
+//     coefficients is that row's sums plus the transform of the differences (the golden decoder does
+//     this for delta-predicted rows).
 // The matching forward transform (encoder, enc/dct_forward.h) is X[k] = (2/N) c_k sum_n x[n] cos(...),
 // c_0 = 1/sqrt(2), c_k = 1: an orthogonal basis where every coefficient carries the same energy.
 #pragma once
@@ -32,10 +41,29 @@ struct IdctBasis {
   int32_t t[64][64];  // [k][n]
 };
 
-// y[n] for n < num_outputs from coefficients X[0..2^log2n - 1]; |X| < 2^31 gives |sum| < 2^51.
-// Only the first num_outputs samples are produced (a short last segment drops the padded frames).
-// Zero coefficients are skipped, which does not change the result.
-// Preconditions: num_outputs <= 2^basis.log2n, limit >= 0.
+// The exact sums of one row, acc[n] = sum_k X[k] * T(k, n), as even/odd halves: for n < N/2,
+// even[n] = sum over even k and odd[n] over odd k, so acc[n] = even[n] + odd[n] and
+// acc[N-1-n] = even[n] - odd[n]; for N = 1, even[0] = acc[0] and odd[0] = 0.
+// |X| < 2^31 gives |acc| < 2^51.
+struct IdctSums {
+  int64_t even[32];
+  int64_t odd[32];
+};
+
+// The sums of coeffs[0..N-1] (N = 2^basis.log2n), by the recursive even/odd evaluation.
+void idct_sums(const IdctBasis& basis, const int32_t* coeffs, IdctSums& sums);
+// Adds the sums of `delta[0..N-1]` to `sums` (the sums of X + delta from those of X).
+// Preconditions: |delta| < 2^32 and the entries of the result stay within the profile
+// (|X + delta| < 2^31), so that no sum leaves 2^53.
+void idct_add(const IdctBasis& basis, const int64_t* delta, IdctSums& sums);
+// y[n] = clip((acc[n] + (1 << 13)) >> 14, -limit, limit) for n < num_outputs (a short last segment
+// drops the padded frames). Preconditions: num_outputs <= 2^log2n, limit >= 0.
+void idct_outputs(const IdctSums& sums, int log2n, uint32_t num_outputs, int64_t limit, int64_t* out);
+
+// The three steps for one row: idct_sums, then idct_outputs.
 void inverse_dct(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit, int64_t* out);
+// The definition written out, one sum of N products per output: the reference of the tests.
+void inverse_dct_matrix(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit,
+                        int64_t* out);
 
 }  // namespace famc

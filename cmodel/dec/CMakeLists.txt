@@ -6,6 +6,7 @@ add_library(famc_dec STATIC
   coder1_row_source.cpp
   coder2_row_source.cpp
   nary_row_source.cpp
+  row_transform.cpp
 )
 target_link_libraries(famc_dec PUBLIC famc_common)
 target_compile_options(famc_dec PRIVATE ${FAMC_NO_FLOAT_FLAGS})

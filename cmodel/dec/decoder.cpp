@@ -8,6 +8,7 @@
 #include "dec/coder1_row_source.h"
 #include "dec/coder2_row_source.h"
 #include "dec/nary_row_source.h"
+#include "dec/row_transform.h"
 #include "dec/trace.h"
 
 namespace famc {
@@ -247,6 +248,8 @@ class SegmentReconstruction {
     out.log2_dct_length = log2n;
     const uint32_t len = 1u << log2n;
     const IdctBasis basis(log2n);
+    RowTransform motion_transform(basis);
+    RowTransform residual_transform[3] = {RowTransform(basis), RowTransform(basis), RowTransform(basis)};
 
     // Affine motion: K * 12 rows, row = param * K + cluster; D rows use step[0], b rows step[1].
     motion_.assign(size_t{n} * K, ClusterMotion{});
@@ -263,7 +266,7 @@ class SegmentReconstruction {
           trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, nullptr, nullptr});
           break;
         }
-        inverse_dct(basis, coeffs, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
+        motion_transform.transform(coeffs, info.p, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
         trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, coeffs, samples});
         for (uint32_t t = 0; t < n; ++t) {
           ClusterMotion& m = motion_[size_t{t} * K + k];
@@ -282,7 +285,7 @@ class SegmentReconstruction {
           trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, nullptr, nullptr});
           break;
         }
-        inverse_dct(basis, coeffs, n, kMaxAbsResidualQ8, residual[a]);
+        residual_transform[a].transform(coeffs, info.p, n, kMaxAbsResidualQ8, residual[a]);
         trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, coeffs, residual[a]});
       }
       if (!rows.ok()) break;
