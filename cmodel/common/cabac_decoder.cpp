@@ -10,9 +10,16 @@ const detail::CabacDecodeTable& detail::cabac_decode_table() {
         const uint32_t lps = kRangeTabLps[s][q];
         uint32_t shift = 0;
         while ((lps << shift) < 256) ++shift;
-        t.lps[s] |= uint64_t{lps} << (8 * q) | uint64_t{shift} << (32 + 8 * q);
+        t.lps[s] |= uint64_t{lps | shift << 8} << (16 * q);
       }
-      t.next[s] = static_cast<uint16_t>(kTransIdxMps[s] | kTransIdxLps[s] << 8);
+      for (int mps = 0; mps < 2; ++mps) {
+        ContextModel c{static_cast<uint8_t>(s), static_cast<uint8_t>(mps)};
+        update_context(c, mps);  // an MPS
+        t.next[s][mps][0] = c;
+        c = {static_cast<uint8_t>(s), static_cast<uint8_t>(mps)};
+        update_context(c, 1 - mps);  // an LPS
+        t.next[s][mps][1] = c;
+      }
     }
     return t;
   }();

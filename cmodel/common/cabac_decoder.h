@@ -25,16 +25,26 @@
 #include "common/context_model.h"
 #include "common/status.h"
 
+// A syntax decoder that holds the engine in a local variable (the DCT row decoder) is compiled with
+// every call in it inlined (GCC and Clang: flatten), so that no call takes the local's address and the
+// engine's registers stay in machine registers across its bins. Other compilers inline as they see
+// fit; the result is the same.
+#if defined(__GNUC__)
+#define FAMC_INLINE_CALLS __attribute__((flatten))
+#else
+#define FAMC_INLINE_CALLS
+#endif
+
 namespace famc {
 
 namespace detail {
-// The tables of cabac_tables.h arranged for the decoder, per pStateIdx: the four LPS sub-ranges
-// rangeTabLPS[s][0..3] in bytes 0..3 of lps[s] and the renormalisation shift after each (the
-// standard's RenormD loop count) in bytes 4..7, so that one load and two shifts by the same amount
-// give both; transIdxMPS[s] in byte 0 of next[s] and transIdxLPS[s] in byte 1.
+// The tables of cabac_tables.h arranged for the decoder, per pStateIdx s: in bits 16q..16q+15 of
+// lps[s], rangeTabLPS[s][q] (low byte) and the renormalisation shift after it (the standard's RenormD
+// loop count), so that one load and one shift give both; and next[s][valMPS][bin is the LPS], the
+// context after the bin (transIdxMPS / transIdxLPS and the MPS switch of pStateIdx 0).
 struct CabacDecodeTable {
   uint64_t lps[kNumCabacStates];
-  uint16_t next[kNumCabacStates];
+  ContextModel next[kNumCabacStates][2][2];
 };
 const CabacDecodeTable& cabac_decode_table();  // built on first use
 }  // namespace detail
@@ -127,11 +137,10 @@ inline int CabacDecoder::decode_decision(ContextModel& ctx) {
   const uint32_t state = ctx.pStateIdx;
   const uint32_t mps = ctx.valMPS;
   // rangeTabLPS[state][(codIRange >> 6) & 3] and its renormalisation shift: the row is loaded before
-  // codIRange is known, so only shifts depend on it.
-  const uint64_t row = table_->lps[state];
-  const uint32_t quarter = (range_ >> 3) & 24;
-  const uint32_t lps = static_cast<uint32_t>(row >> quarter) & 255;
-  const uint32_t lps_shift = static_cast<uint32_t>(row >> (quarter + 32)) & 255;
+  // codIRange is known, so only one shift depends on it.
+  const uint32_t entry = static_cast<uint32_t>(table_->lps[state] >> ((range_ >> 2) & 48));
+  const uint32_t lps = entry & 255;
+  const uint32_t lps_shift = (entry >> 8) & 7;
   const uint32_t mps_range = range_ - lps;
   const uint64_t scaled = uint64_t{mps_range} << kOffsetShift;
   // All ones on the MPS path (codIOffset < codIRange - codIRangeLPS), zero on the LPS path: the
@@ -144,8 +153,7 @@ inline int CabacDecoder::decode_decision(ContextModel& ctx) {
   const uint32_t mps_shift = (mps_range >> 8) ^ 1;
   const uint32_t shift = lps_shift ^ ((lps_shift ^ mps_shift) & m);
   const uint32_t range = lps ^ ((lps ^ mps_range) & m);
-  ctx.pStateIdx = static_cast<uint8_t>(table_->next[state] >> (~m & 8));
-  ctx.valMPS = static_cast<uint8_t>(mps ^ (is_lps & (state == 0)));
+  ctx = table_->next[state][mps][is_lps];
   range_ = range << shift;
   value_ <<= shift;
   bits_ -= static_cast<int>(shift);

@@ -84,7 +84,7 @@ void DctArrayDecoder::parse_coefficients(S& s, typename S::Bins& dec, DctContext
 }
 
 template <class S>
-void DctArrayDecoder::decode_row(S& s, DctContexts& ctx, int32_t* levels, RowSideInfo& info) {
+FAMC_INLINE_CALLS void DctArrayDecoder::decode_row(S& s, DctContexts& ctx, int32_t* levels, RowSideInfo& info) {
   // The engine in a local variable for the row: its registers stay in machine registers (the context
   // stores through ctx could otherwise alias them).
   typename S::Bins dec = s.bins();
