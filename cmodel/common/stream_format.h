@@ -48,6 +48,13 @@ struct StreamHeader {
   uint32_t num_segments() const {
     return (num_p_frames + segment_frames - 1) / segment_frames;
   }
+  // Segment s (< num_segments()) holds the P frames first .. first + n - 1 with first = 1 + s S and
+  // n = min(S, F - s S) (docs/bitstream.md, "Stream structure").
+  uint32_t segment_first_frame(uint32_t s) const { return 1 + s * segment_frames; }
+  uint32_t segment_num_frames(uint32_t s) const {
+    const uint32_t left = num_p_frames - s * segment_frames;
+    return left < segment_frames ? left : segment_frames;
+  }
 };
 
 // Serialises the header (kStreamHeaderBytes bytes, little-endian).

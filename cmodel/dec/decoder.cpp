@@ -226,17 +226,16 @@ Status decode_skinning(const SectionBytes& b, const StreamHeader& h, SkinningOut
 template <class T>
 class SegmentReconstruction {
  public:
-  SegmentReconstruction(const StreamStart& start, std::vector<ClusterMotion>& motion, T& trace)
-      : h_(start.header), im_(start.imesh), sk_(start.skinning), motion_(motion), trace_(trace) {}
+  SegmentReconstruction(const StreamStart& start, SegmentDecoder::Buffers& buffers, T& trace)
+      : h_(start.header), im_(start.imesh), sk_(start.skinning), motion_(buffers.motion), affine_(buffers.affine),
+        trace_(trace) {}
 
   template <class R>
   void decode_rows(R& rows, uint32_t index, SegmentOutput& out) {
     const uint32_t V = h_.num_vertices, K = sk_.num_clusters;
-    const uint32_t first = 1 + index * h_.segment_frames;
-    const uint32_t expected = h_.num_p_frames - (first - 1) < h_.segment_frames ? h_.num_p_frames - (first - 1)
-                                                                                 : h_.segment_frames;
+    const uint32_t first = h_.segment_first_frame(index);
     SegmentHeaderFields fields;
-    rows.read_header(fields, expected);
+    rows.read_header(fields, h_.segment_num_frames(index));
     if (!rows.ok()) return;
     const uint32_t n = fields.num_frames;
     const int log2n = fields.log2_dct_length;
@@ -268,12 +267,11 @@ class SegmentReconstruction {
         }
         motion_transform.transform(coeffs, info.p, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
         trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, coeffs, samples});
-        for (uint32_t t = 0; t < n; ++t) {
-          ClusterMotion& m = motion_[size_t{t} * K + k];
-          (is_b ? m.b[param - 9] : m.d[param]) = samples[t];
-        }
+        set_motion_row(row, K, samples, n, motion_.data());
       }
     }
+    affine_.resize(motion_.size());
+    for (size_t i = 0; i < motion_.size(); ++i) affine_[i] = cluster_affine(motion_[i], sk_.centres[i % K].data());
 
     // Residuals: per coded vertex, rows x, y, z; then the skinned prediction and the reconstruction.
     out.positions.assign(size_t{n} * V, {0, 0, 0});
@@ -306,28 +304,10 @@ class SegmentReconstruction {
     const uint32_t V = h_.num_vertices, K = sk_.num_clusters;
     const uint32_t own = sk_.cluster_of_vertex[v];
     const int32_t x0[3] = {im_.positions[v][0], im_.positions[v][1], im_.positions[v][2]};
-    // Clusters and weights of this vertex: its own cluster first, then the neighbours of it.
-    uint32_t clusters[1 + profile::kMaxClusterNeighbours];
-    uint32_t weights[1 + profile::kMaxClusterNeighbours];
-    uint32_t count = 1;
-    clusters[0] = own;
-    weights[0] = 1u << h_.weight_bits;
-    if (sk_.eta[v]) {
-      const auto& nb = sk_.neighbours[own];
-      for (size_t i = 0; i < nb.size(); ++i) {
-        clusters[count] = nb[i];
-        weights[count] = sk_.neighbour_weights[v][i];
-        weights[0] -= weights[count];
-        ++count;
-      }
-    }
-    const int32_t* centres[1 + profile::kMaxClusterNeighbours];
-    for (uint32_t j = 0; j < count; ++j) centres[j] = sk_.centres[clusters[j]].data();
-    const ClusterMotion* motions[1 + profile::kMaxClusterNeighbours];
+    const VertexSkin skin = vertex_skin(own, sk_.eta[v], sk_.neighbours[own], sk_.neighbour_weights[v], h_.weight_bits);
     for (uint32_t t = 0; t < n; ++t) {
-      for (uint32_t j = 0; j < count; ++j) motions[j] = &motion_[size_t{t} * K + clusters[j]];
       int64_t p[3];
-      skinned_predict_q24(x0, centres, motions, weights, count, h_.weight_bits, p);
+      skinned_predict_q24(x0, skin, &affine_[size_t{t} * K], h_.weight_bits, p);
       std::array<uint16_t, 3>& pos = out.positions[size_t{t} * V + v];
       for (int a = 0; a < 3; ++a)
         pos[a] = static_cast<uint16_t>(reconstruct_coordinate(p[a], residual[a][t], h_.grid_bits));
@@ -340,14 +320,15 @@ class SegmentReconstruction {
   const ImeshOutput& im_;
   const SkinningOutput& sk_;
   std::vector<ClusterMotion>& motion_;
+  std::vector<ClusterAffine>& affine_;
   T& trace_;
 };
 
 template <class T>
-Status decode_segment(const StreamStart& start, std::vector<ClusterMotion>& motion, const SectionBytes& b,
+Status decode_segment(const StreamStart& start, SegmentDecoder::Buffers& buffers, const SectionBytes& b,
                       uint32_t index, SegmentOutput& out, T& trace) {
   const StreamHeader& h = start.header;
-  SegmentReconstruction<T> recon(start, motion, trace);
+  SegmentReconstruction<T> recon(start, buffers, trace);
   announce_section(trace, SectionKind::segment, index, b);
   if (h.entropy_coder == EntropyCoder::nary) {
     // The N-ary coder on exactly the section's bytes (no CABAC framing). The observer sees the
@@ -440,10 +421,10 @@ Status decode_stream_start(ByteSource& src, DecoderSink& sink, StreamStart& star
 Status SegmentDecoder::decode(const SectionBytes& section, uint32_t index, SegmentOutput& out, DecoderObserver* observer) {
   if (observer) {
     Trace trace{*observer};
-    return decode_segment(start_, motion_, section, index, out, trace);
+    return decode_segment(start_, buffers_, section, index, out, trace);
   }
   NoTrace trace;
-  return decode_segment(start_, motion_, section, index, out, trace);
+  return decode_segment(start_, buffers_, section, index, out, trace);
 }
 
 Status check_stream_end(ByteSource& src) {

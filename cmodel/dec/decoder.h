@@ -97,9 +97,15 @@ class SegmentDecoder {
   // Decodes segment `index` (< header.num_segments()) from its section into `out`.
   Status decode(const SectionBytes& section, uint32_t index, SegmentOutput& out, DecoderObserver* observer = nullptr);
 
+  // The motion of the current segment, [t * K + cluster], as decoded and as the prediction uses it.
+  struct Buffers {
+    std::vector<ClusterMotion> motion;
+    std::vector<ClusterAffine> affine;
+  };
+
  private:
   const StreamStart& start_;
-  std::vector<ClusterMotion> motion_;  // [t][cluster] of the current segment
+  Buffers buffers_;
 };
 
 // After the last segment: no byte may follow (corrupt).

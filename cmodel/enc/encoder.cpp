@@ -292,27 +292,18 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
   GridFrames recon_coded(F + 1, std::vector<std::array<uint16_t, 3>>(V));
   recon_coded[0] = x0;
 
-  // Per vertex: its clusters (own first, then its cluster's neighbours) and weights, as the decoder
-  // assembles them.
-  std::vector<std::vector<uint32_t>> vclusters(V), vweights(V);
+  // Per vertex: its clusters and weights, as the decoder assembles them.
+  std::vector<VertexSkin> skins(V);
   for (uint32_t v = 0; v < V; ++v) {
     const uint32_t own = sk.cluster_of_vertex[v];
-    vclusters[v] = {own};
-    vweights[v] = {1u << cfg.weight_bits};
-    if (sk.eta[v]) {
-      for (size_t i = 0; i < sk.neighbours[own].size(); ++i) {
-        vclusters[v].push_back(sk.neighbours[own][i]);
-        vweights[v].push_back(sk.weights[v][i]);
-        vweights[v][0] -= sk.weights[v][i];
-      }
-    }
+    skins[v] = vertex_skin(own, sk.eta[v], sk.neighbours[own], sk.weights[v], cfg.weight_bits);
   }
 
   const uint32_t num_segments = h.num_segments();
   for (uint32_t s = 0; s < num_segments; ++s) {
     progress(0.35 + 0.65 * s / num_segments, "segments");
-    const uint32_t first = 1 + s * cfg.segment_frames;
-    const uint32_t n = std::min(cfg.segment_frames, F + 1 - first);
+    const uint32_t first = h.segment_first_frame(s);
+    const uint32_t n = h.segment_num_frames(s);
     int log2n = 0;
     while ((1u << log2n) < n) ++log2n;
     const uint32_t len = 1u << log2n;
@@ -328,10 +319,10 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
         const Eigen::Vector3d b = A.b + D * c;
         for (int i = 0; i < 9; ++i)
           motion_series[(size_t{uint32_t(i)} * K + k) * n + t] =
-              std::clamp(D(i / 3, i % 3) * 16777216.0, -double(kMaxAbsD), double(kMaxAbsD));
+              std::clamp(D(i / 3, i % 3) * double(kOneQ24), -double(kMaxAbsD), double(kMaxAbsD));
         for (int i = 0; i < 3; ++i)
           motion_series[(size_t{uint32_t(9 + i)} * K + k) * n + t] =
-              std::clamp(b(i) * 4096.0, -double(kMaxAbsB), double(kMaxAbsB));
+              std::clamp(b(i) * double(kOneQ12), -double(kMaxAbsB), double(kMaxAbsB));
       }
     }
     const std::vector<double> d_series(motion_series.begin(), motion_series.begin() + size_t{K} * 9 * n);
@@ -345,29 +336,27 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
     std::vector<ClusterMotion> motion(size_t{n} * K);
     int64_t samples[profile::kMaxDctLength];
     for (uint32_t r = 0; r < K * 12; ++r) {
-      const uint32_t param = r / K, k = r % K;
+      const uint32_t param = r / K;
       const bool is_b = param >= 9;
       reconstruct_row(basis, &motion_levels[size_t{r} * len], n, is_b ? qb.step : qd.step, is_b ? kMaxAbsB : kMaxAbsD,
                       samples);
-      for (uint32_t t = 0; t < n; ++t) (is_b ? motion[size_t{t} * K + k].b[param - 9] : motion[size_t{t} * K + k].d[param]) = samples[t];
+      set_motion_row(r, K, samples, n, motion.data());
     }
+    std::vector<ClusterAffine> affine(motion.size());
+    for (size_t i = 0; i < motion.size(); ++i) affine[i] = cluster_affine(motion[i], sk.centres[i % K].data());
 
     // Predictions (Q24) and residual targets (Q8) per vertex, axis and frame.
     std::vector<int64_t> pred(size_t{V} * 3 * n);
     std::vector<double> residual_series(size_t{V} * 3 * n);
     for (uint32_t v = 0; v < V; ++v) {
       const int32_t xv[3] = {x0[v][0], x0[v][1], x0[v][2]};
-      const uint32_t count = static_cast<uint32_t>(vclusters[v].size());
-      const int32_t* centres[1 + profile::kMaxClusterNeighbours];
-      const ClusterMotion* motions[1 + profile::kMaxClusterNeighbours];
-      for (uint32_t j = 0; j < count; ++j) centres[j] = sk.centres[vclusters[v][j]].data();
       for (uint32_t t = 0; t < n; ++t) {
-        for (uint32_t j = 0; j < count; ++j) motions[j] = &motion[size_t{t} * K + vclusters[v][j]];
         int64_t p[3];
-        skinned_predict_q24(xv, centres, motions, vweights[v].data(), count, cfg.weight_bits, p);
+        skinned_predict_q24(xv, skins[v], &affine[size_t{t} * K], cfg.weight_bits, p);
         for (int a = 0; a < 3; ++a) {
           pred[(size_t{v} * 3 + a) * n + t] = p[a];
-          residual_series[(size_t{v} * 3 + a) * n + t] = target[first + t][v][a] * 256.0 - double(p[a]) / 65536.0;
+          residual_series[(size_t{v} * 3 + a) * n + t] =
+              target[first + t][v][a] * double(kOneQ8) - double(p[a]) / double(kOneQ24 / kOneQ8);
         }
       }
     }
