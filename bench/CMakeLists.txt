@@ -26,7 +26,7 @@ target_compile_definitions(bench_cabac PRIVATE FAMC_BENCH_CHICKEN_DIR="${FAMC_BE
                                                FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}")
 
 add_executable(bench_codec bench_codec.cpp)
-target_link_libraries(bench_codec PRIVATE famc_enc famc_dec famc_io famc_common benchmark::benchmark)
+target_link_libraries(bench_codec PRIVATE famc_codec famc_enc famc_dec famc_io famc_common benchmark::benchmark)
 target_compile_definitions(bench_codec PRIVATE FAMC_BENCH_CHICKEN_DIR="${FAMC_BENCH_CHICKEN_DIR}"
                                                FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}")
 

@@ -1,9 +1,12 @@
 // Whole-codec throughput on real sequences (chicken, dance) at Q = 8 and 12, K = 16 clusters, the other
 // EncoderConfig fields at their defaults.
 //
-//   BM_Decode/<seq>/Q<q>: decode_stream of the whole stream from memory (MemoryByteSource, no file I/O)
-//     into a sink that only touches the output (xor of every decoded coordinate). The stream is encoded
-//     once, outside the timed loop, and cached. Counters:
+//   decode/<seq>_Q<q>/threads:T: the whole stream decoded from memory (MemoryByteSource, no file I/O)
+//     into a sink that only touches the output (xor of every decoded coordinate): with decode_stream
+//     (T = 1, the baseline) and with decode_stream_parallel on T = 2 threads (and on every core when
+//     there are more), interleaved in one process; the ratio to T = 1 is printed at the end
+//     (bench/ratio_report.h). Wall time and the process's CPU time; the rates are per wall second.
+//     The stream is encoded once, outside the timed loop, and cached. Counters:
 //       vframes  vertex-frames decoded per second: V * (F + 1) per iteration (the I mesh counted)
 //       Mbins    CABAC bins per second, in millions: EncodeResult::stats.regular_bins + bypass_bins
 //                (all sections: I mesh, skinning, segments) per iteration
@@ -18,8 +21,10 @@
 #include <string>
 #include <vector>
 
+#include "codec/parallel_decode.h"
 #include "common/byte_source.h"
 #include "dec/decoder.h"
+#include "ratio_report.h"
 #include "shared_sequences.h"
 #include "touch_sink.h"
 
@@ -40,7 +45,8 @@ void set_counters(benchmark::State& state, const EncodedSequence& e) {
   state.counters["bpvf"] = benchmark::Counter(8.0 * double(e.stream.size()) / vf);
 }
 
-void BM_Decode(benchmark::State& state, const std::string& seq, int q) {
+// threads 1: decode_stream on this thread; more: decode_stream_parallel (the CPU time is the process's).
+void BM_Decode(benchmark::State& state, const std::string& seq, int q, unsigned threads) {
   std::string why;
   const EncodedSequence* e = bench::encoded_sequence(seq, q, why);
   if (!e) {
@@ -51,7 +57,7 @@ void BM_Decode(benchmark::State& state, const std::string& seq, int q) {
   for (auto _ : state) {
     MemoryByteSource src(e->stream.data(), e->stream.size());
     TouchSink sink;
-    const Status st = decode_stream(src, sink);
+    const Status st = threads == 1 ? decode_stream(src, sink) : decode_stream_parallel(src, sink, threads);
     benchmark::DoNotOptimize(sink.acc);
     if (!st.ok()) {
       state.SkipWithError(st.message);
@@ -88,29 +94,28 @@ void BM_Encode(benchmark::State& state, const std::string& seq, int q) {
 }  // namespace famc
 
 int main(int argc, char** argv) {
-  // Our own flags first (--chicken=DIR, --dance=DIR); the rest goes to Google Benchmark.
-  std::vector<char*> rest = famc::bench::take_sequence_flags(argc, argv);
-  int rest_argc = static_cast<int>(rest.size());
-  rest.push_back(nullptr);
-
+  using namespace famc;
+  const std::vector<char*> args = bench::take_sequence_flags(argc, argv);
+  // One thread (the baseline), two, and every core when there are more.
+  std::vector<unsigned> thread_counts = {1, 2};
+  if (default_decode_threads() > 2) thread_counts.push_back(default_decode_threads());
+  for (const char* seq : {"chicken", "dance"})
+    for (int q : {8, 12})
+      for (unsigned threads : thread_counts) {
+        const std::string name = "decode/" + std::string(seq) + "_Q" + std::to_string(q) + "/threads:" + std::to_string(threads);
+        benchmark::RegisterBenchmark(name.c_str(), BM_Decode, std::string(seq), q, threads)
+            ->Unit(benchmark::kMillisecond)
+            ->MinTime(0.5)
+            ->MeasureProcessCPUTime()
+            ->UseRealTime();
+      }
   for (const char* seq : {"chicken", "dance"})
     for (int q : {8, 12}) {
       const std::string suffix = std::string(seq) + "/Q" + std::to_string(q);
-      benchmark::RegisterBenchmark(("BM_Decode/" + suffix).c_str(), famc::BM_Decode, std::string(seq), q)
+      benchmark::RegisterBenchmark(("BM_Encode/" + suffix).c_str(), BM_Encode, std::string(seq), q)
           ->Unit(benchmark::kMillisecond)
-          ->MinTime(2.0);
+          ->Iterations(1)
+          ->Repetitions(1);
     }
-  for (const char* seq : {"chicken", "dance"})
-    for (int q : {8, 12}) {
-      const std::string suffix = std::string(seq) + "/Q" + std::to_string(q);
-      benchmark::RegisterBenchmark(("BM_Encode/" + suffix).c_str(), famc::BM_Encode, std::string(seq), q)
-          ->Unit(benchmark::kMillisecond)
-          ->Iterations(1);
-    }
-
-  benchmark::Initialize(&rest_argc, rest.data());
-  if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return bench::run_with_ratios(args, "threads:1");
 }

@@ -59,7 +59,7 @@ class RatioReporter final : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs)
       if (!r.error_occurred && r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        medians_[r.run_name.str()] = {r.GetAdjustedRealTime(), r.GetAdjustedCPUTime(), r.time_unit};
+        medians_[r.run_name.function_name] = {r.GetAdjustedRealTime(), r.GetAdjustedCPUTime(), r.time_unit};
   }
 
   // The ratio table: for every GROUP/VARIANT with a GROUP/BASELINE, the medians and baseline / variant

@@ -24,6 +24,7 @@ namespace {
 struct DecodeOptions {
   std::string input, output, format;
   bool md5 = false;
+  unsigned threads = 0;  // 0: every core
 };
 
 bool ends_with_pc2(std::string path) {
@@ -33,7 +34,7 @@ bool ends_with_pc2(std::string path) {
 
 int run_decode(const DecodeOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  const DecodedAnimation decoded = decode_stream_file(o.input);
+  const DecodedAnimation decoded = decode_stream_file(o.input, o.threads);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::printf("decoded   %s: %u vertices, %zu triangles, %zu frames in %.2f s\n", o.input.c_str(),
@@ -74,6 +75,7 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", o->output, "Output folder (obj, off: 1.obj .. N.obj) or .pc2 file")->required();
   cmd->add_option("--format", o->format, "obj, off or pc2; default: pc2 when the output ends in .pc2, else obj")
       ->check(CLI::IsMember({"obj", "off", "pc2"}));
+  cmd->add_option("--threads", o->threads, "Decode the segments on N threads (default: 0, every core)");
   cmd->add_flag("--md5", o->md5,
                 "Also print the md5 of the decoded positions as the conformance suite's output.md5 takes it "
                 "(frame-major, coded vertex order, u16 little-endian)");

@@ -43,11 +43,11 @@ bool is_stream_file(const std::string& path) {
   return true;
 }
 
-DecodedAnimation decode_stream_file(const std::string& path) {
+DecodedAnimation decode_stream_file(const std::string& path, unsigned threads) {
   FileByteSource src(path);
   throw_if_unreadable(src);
   DecodedAnimation decoded;
-  const Status st = decode_animation(src, decoded);
+  const Status st = decode_animation(src, decoded, threads);
   throw_if_unreadable(src);
   if (!st.ok()) throw StreamError(st);
   return decoded;

@@ -17,9 +17,10 @@ void write_stream_file(const std::string& path, const std::vector<uint8_t>& byte
 // True when `path` is a readable file that starts with the famc magic number.
 bool is_stream_file(const std::string& path);
 
-// Decodes the stream in file `path` with the golden decoder. Throws IoError when the file cannot be
-// opened or read, StreamError when its contents do not decode.
-DecodedAnimation decode_stream_file(const std::string& path);
+// Decodes the stream in file `path` with the golden decoder, its segments on `threads` threads
+// (decode_animation). Throws IoError when the file cannot be opened or read, StreamError when its
+// contents do not decode.
+DecodedAnimation decode_stream_file(const std::string& path, unsigned threads = 1);
 
 // Walks the sections of the stream in file `path` (read_stream_info). Returns the decoder status;
 // throws IoError when the file cannot be opened or read.

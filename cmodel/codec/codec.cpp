@@ -3,6 +3,7 @@
 #include <cstring>
 #include <utility>
 
+#include "codec/parallel_decode.h"
 #include "dec/decoder.h"
 
 namespace famc {
@@ -96,10 +97,10 @@ AnimatedMesh grid_frames_to_mesh(const StreamHeader& h, const GridFrames& grid, 
   return mesh;
 }
 
-Status decode_animation(ByteSource& src, DecodedAnimation& out) {
+Status decode_animation(ByteSource& src, DecodedAnimation& out, unsigned threads) {
   out = DecodedAnimation{};
   AnimationSink sink(out);
-  const Status st = decode_stream(src, sink);
+  const Status st = decode_stream_parallel(src, sink, threads);
   if (!st.ok()) {
     out = DecodedAnimation{};
     return st;

@@ -31,9 +31,10 @@ std::array<double, 3> grid_position_to_float(const StreamHeader& h, const std::a
 // Maps every frame of `grid` to floats; the result has `triangles` as its connectivity.
 AnimatedMesh grid_frames_to_mesh(const StreamHeader& h, const GridFrames& grid, std::vector<Triangle> triangles);
 
-// Decodes a whole stream with decode_stream. On failure returns the decoder's status and leaves `out`
-// empty. Memory grows with the frames actually decoded, not with the sizes the header declares.
-Status decode_animation(ByteSource& src, DecodedAnimation& out);
+// Decodes a whole stream with decode_stream_parallel on `threads` threads (codec/parallel_decode.h;
+// 1: decode_stream, 0: every core). On failure returns the decoder's status and leaves `out` empty.
+// Memory grows with the frames actually decoded, not with the sizes the header declares.
+Status decode_animation(ByteSource& src, DecodedAnimation& out, unsigned threads = 1);
 
 // A stream's layout as its byte counts describe it.
 struct StreamInfo {

@@ -1,5 +1,9 @@
 # cmodel/codec: the codec library against the encoder, on synthetic and real sequences.
 famc_add_test(test_codec SOURCES test_codec.cpp LIBS famc_codec famc_enc LABELS codec)
+# The segment-parallel decode against decode_stream on the suite, the frozen streams and damage.
+famc_add_test(test_parallel_decode SOURCES test_parallel_decode.cpp LIBS famc_codec famc_vectors LABELS codec)
+target_compile_definitions(test_parallel_decode PRIVATE FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
+                                                        FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen")
 
 famc_unpack_sequence(chicken chicken_dir)
 famc_unpack_sequence(cow cow_dir)

@@ -1,0 +1,118 @@
+#include "codec/parallel_decode.h"
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace famc {
+namespace {
+
+// One segment in flight: its section as read, then its output and status once decoded.
+struct Job {
+  uint32_t index = 0;
+  bool read = false;  // false: the data ended inside the section's byte count
+  SectionBytes bytes;
+  SegmentOutput out;
+  Status status;
+  bool done = false;
+};
+
+// Worker threads decoding submitted jobs, each with its own SegmentDecoder on the shared stream start.
+class SegmentPool {
+ public:
+  SegmentPool(const StreamStart& start, unsigned threads) {
+    for (unsigned i = 0; i < threads; ++i) workers_.emplace_back([this, &start] { run(start); });
+  }
+  // Jobs not started are dropped (the decode has ended); jobs being decoded are finished first.
+  ~SegmentPool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+      queue_.clear();
+    }
+    work_.notify_all();
+    for (std::thread& t : workers_) t.join();
+  }
+  void submit(Job& job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      queue_.push_back(&job);
+    }
+    work_.notify_one();
+  }
+  void wait(const Job& job) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [&] { return job.done; });
+  }
+
+ private:
+  void run(const StreamStart& start) {
+    SegmentDecoder decoder(start);
+    for (;;) {
+      Job* job;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        work_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+        if (queue_.empty()) return;
+        job = queue_.front();
+        queue_.pop_front();
+      }
+      job->status = decoder.decode(job->bytes, job->index, job->out);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        job->done = true;
+      }
+      done_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable work_, done_;
+  std::deque<Job*> queue_;
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace
+
+unsigned default_decode_threads() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n > 0 ? n : 1;
+}
+
+Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads) {
+  if (threads == 0) threads = default_decode_threads();
+  if (threads == 1) return decode_stream(src, sink);
+  StreamStart start;
+  const Status st = decode_stream_start(src, sink, start);
+  if (!st.ok()) return st;
+  const uint32_t segments = start.header.num_segments();
+  // Declared before the pool, so that a job outlives the worker decoding it.
+  std::deque<Job> window;
+  SegmentPool pool(start, threads < segments ? threads : segments);
+  uint32_t next = 0;
+  bool readable = true;
+  while (!window.empty() || (next < segments && readable)) {
+    // Up to `threads` segments in flight: read the next sections while the workers decode.
+    while (window.size() < threads && next < segments && readable) {
+      Job& job = window.emplace_back();
+      job.index = next++;
+      job.read = read_section(src, job.bytes);
+      if (job.read)
+        pool.submit(job);
+      else
+        readable = false;
+    }
+    Job& oldest = window.front();
+    if (!oldest.read) return Status::of(ErrorId::segment_truncated);
+    pool.wait(oldest);
+    if (!oldest.status.ok()) return oldest.status;
+    sink.on_segment(oldest.out);
+    window.pop_front();
+  }
+  return check_stream_end(src);
+}
+
+}  // namespace famc

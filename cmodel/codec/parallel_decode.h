@@ -1,0 +1,28 @@
+// Segment-parallel decoding with the golden decoder. Segments are independent (docs/bitstream.md,
+// "Random access"): the stream start (header, I mesh, skinning) is decoded first, then the segments on
+// a pool of worker threads, each with its own SegmentDecoder, while the calling thread reads the next
+// sections and hands the decoded segments to the sink in stream order.
+//
+// The sink sees exactly what decode_stream gives it: the same calls in the same order, on the calling
+// thread, and the same status (a failing segment ends the decode after the segments before it were
+// delivered; bytes after the last segment are checked once all segments decoded).
+//
+// Memory: the stream start and at most `threads` segments in flight, each its section's bytes, its
+// output (6 n V bytes) and its decoder's state: threads x one segment, whatever the number of
+// segments (docs/results.md measures it).
+#pragma once
+
+#include "common/byte_source.h"
+#include "common/status.h"
+#include "dec/decoder.h"
+
+namespace famc {
+
+// Every core the machine reports (std::thread::hardware_concurrency), at least 1.
+unsigned default_decode_threads();
+
+// Decodes a whole stream with `threads` worker threads (0: default_decode_threads(); 1: decode_stream
+// on the calling thread).
+Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads);
+
+}  // namespace famc
