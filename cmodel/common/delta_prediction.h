@@ -36,13 +36,15 @@ class DeltaHistory {
   // 32), f <= n. Returns false when a level exceeds the profile's 17 bits (that level is stored as 0).
   bool add_row(const int32_t* residual, uint32_t p, uint32_t f, int32_t* levels) {
     int32_t* row = history_[rows_ % kHistory];
-    const int32_t* ref = p > 0 ? history_[(rows_ + kHistory - p) % kHistory] : nullptr;
+    const int32_t* ref = history_[(rows_ + kHistory - p) % kHistory];
+    const uint32_t predicted = p == 0 ? 0 : f < n_ ? f : n_;  // levels k < f are predicted from row r - p
     bool ok = true;
-    for (uint32_t k = 0; k < n_; ++k) {
-      int32_t v = residual[k] + (ref && k < f ? ref[k] : 0);
+    auto store = [&](uint32_t k, int32_t v) {
       if (v > profile::kMaxAbsLevel || v < -profile::kMaxAbsLevel) ok = false, v = 0;
       row[k] = levels[k] = v;
-    }
+    };
+    for (uint32_t k = 0; k < predicted; ++k) store(k, residual[k] + ref[k]);
+    for (uint32_t k = predicted; k < n_; ++k) store(k, residual[k]);
     ++rows_;
     return ok;
   }

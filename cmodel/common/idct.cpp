@@ -90,6 +90,13 @@ void idct_add(const IdctBasis& basis, const int64_t* delta, IdctSums& sums) {
   }
 }
 
+uint32_t idct_cost(int log2n, uint32_t k) {
+  if (k == 0) return 1;
+  uint32_t m = 1u << log2n;  // k = odd * 2^s is an odd frequency of the length-(N >> s) stage
+  for (; (k & 1) == 0; k >>= 1) m >>= 1;
+  return m / 2;
+}
+
 void idct_outputs(const IdctSums& sums, int log2n, uint32_t num_outputs, int64_t limit, int64_t* out) {
   const uint32_t len = 1u << log2n;
   if (len == 1) {

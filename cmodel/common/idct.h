@@ -52,10 +52,14 @@ struct IdctSums {
 
 // The sums of coeffs[0..N-1] (N = 2^basis.log2n), by the recursive even/odd evaluation.
 void idct_sums(const IdctBasis& basis, const int32_t* coeffs, IdctSums& sums);
-// Adds the sums of `delta[0..N-1]` to `sums` (the sums of X + delta from those of X).
-// Preconditions: |delta| < 2^32 and the entries of the result stay within the profile
-// (|X + delta| < 2^31), so that no sum leaves 2^53.
+// Adds the sums of `delta[0..N-1]` to `sums` (the sums of X + delta from those of X): N/2
+// multiplications per non-zero difference. Preconditions: |delta| < 2^32 and the entries of the
+// result stay within the profile (|X + delta| < 2^31), so that no sum leaves 2^53.
 void idct_add(const IdctBasis& basis, const int64_t* delta, IdctSums& sums);
+// The multiplications a non-zero coefficient k costs in idct_sums: N/2 for odd k, N/4 for
+// k = 2 (mod 4), ... (k is an odd frequency of the length-(N >> s) stage), 1 for k = 0; besides them
+// idct_sums makes about N additions.
+uint32_t idct_cost(int log2n, uint32_t k);
 // y[n] = clip((acc[n] + (1 << 13)) >> 14, -limit, limit) for n < num_outputs (a short last segment
 // drops the padded frames). Preconditions: num_outputs <= 2^log2n, limit >= 0.
 void idct_outputs(const IdctSums& sums, int log2n, uint32_t num_outputs, int64_t limit, int64_t* out);

@@ -9,14 +9,16 @@
 
 namespace famc {
 
-// Writes len coefficients; returns false (leaving the rest unspecified) when one overflows.
+// Writes len coefficients; returns false (the coefficients that overflow are then unspecified) when
+// one overflows.
 inline bool dequantise_row(const int32_t* levels, uint32_t len, uint32_t step, int32_t* coeffs) {
+  bool overflow = false;
   for (uint32_t k = 0; k < len; ++k) {
     const int64_t c = int64_t{levels[k]} * step;
-    if (c > profile::kMaxAbsCoefficient || c < -profile::kMaxAbsCoefficient) return false;
+    overflow |= static_cast<uint64_t>(c + profile::kMaxAbsCoefficient) > 2 * static_cast<uint64_t>(profile::kMaxAbsCoefficient);
     coeffs[k] = static_cast<int32_t>(c);
   }
-  return true;
+  return !overflow;
 }
 
 }  // namespace famc

@@ -3,7 +3,6 @@
 #include "common/binarization.h"
 #include "common/cabac_decoder.h"
 #include "common/idct.h"
-#include "common/quantisation.h"
 #include "common/range_coder.h"
 #include "dec/coder1_row_source.h"
 #include "dec/coder2_row_source.h"
@@ -253,7 +252,6 @@ class SegmentReconstruction {
     // Affine motion: K * 12 rows, row = param * K + cluster; D rows use step[0], b rows step[1].
     motion_.assign(size_t{n} * K, ClusterMotion{});
     int32_t levels[profile::kMaxDctLength];
-    int32_t coeffs[profile::kMaxDctLength];
     int64_t samples[profile::kMaxDctLength];
     RowSideInfo info;
     for (int param = 0; param < profile::kAffineParams && rows.ok(); ++param) {
@@ -261,11 +259,13 @@ class SegmentReconstruction {
       for (uint32_t k = 0; k < K && rows.ok(); ++k) {
         const uint32_t row = static_cast<uint32_t>(param) * K + k;
         rows.next_row(kArrayMotion, levels, info);
-        if (!dequantise(rows, levels, len, step[is_b ? 1 : 0], coeffs)) {
+        const int32_t* coeffs = motion_transform.dequantise(levels, step[is_b ? 1 : 0]);
+        if (!coeffs) {
+          rows.fail(ErrorId::coefficient);
           trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, nullptr, nullptr});
           break;
         }
-        motion_transform.transform(coeffs, info.p, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
+        motion_transform.transform(info.p, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
         trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, coeffs, samples});
         set_motion_row(row, K, samples, n, motion_.data());
       }
@@ -279,11 +279,13 @@ class SegmentReconstruction {
     for (uint32_t v = 0; v < V && rows.ok(); ++v) {
       for (int a = 0; a < 3 && rows.ok(); ++a) {
         rows.next_row(kArrayRx + a, levels, info);
-        if (!dequantise(rows, levels, len, step[2], coeffs)) {
+        const int32_t* coeffs = residual_transform[a].dequantise(levels, step[2]);
+        if (!coeffs) {
+          rows.fail(ErrorId::coefficient);
           trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, nullptr, nullptr});
           break;
         }
-        residual_transform[a].transform(coeffs, info.p, n, kMaxAbsResidualQ8, residual[a]);
+        residual_transform[a].transform(info.p, n, kMaxAbsResidualQ8, residual[a]);
         trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, coeffs, residual[a]});
       }
       if (!rows.ok()) break;
@@ -292,13 +294,6 @@ class SegmentReconstruction {
   }
 
  private:
-  template <class R>
-  static bool dequantise(R& rows, const int32_t* levels, uint32_t len, uint32_t step, int32_t* coeffs) {
-    if (dequantise_row(levels, len, step, coeffs)) return true;
-    rows.fail(ErrorId::coefficient);
-    return false;
-  }
-
   void reconstruct_vertex(uint32_t v, uint32_t n, const int64_t (*residual)[profile::kMaxDctLength],
                           SegmentOutput& out, uint32_t first) {
     const uint32_t V = h_.num_vertices, K = sk_.num_clusters;

@@ -71,6 +71,22 @@ TEST(Idct, MatrixFormEqualsTheDefinitionAndTheEvenOddEvaluationEqualsTheMatrixFo
   }
 }
 
+// idct_cost counts the multiplications of idct_sums: N/2 for odd k, halving for each factor 2 of k.
+TEST(Idct, CostOfACoefficientIsItsMultiplications) {
+  EXPECT_EQ(idct_cost(6, 0), 1u);
+  EXPECT_EQ(idct_cost(6, 1), 32u);
+  EXPECT_EQ(idct_cost(6, 63), 32u);
+  EXPECT_EQ(idct_cost(6, 2), 16u);
+  EXPECT_EQ(idct_cost(6, 12), 8u);
+  EXPECT_EQ(idct_cost(6, 32), 1u);
+  EXPECT_EQ(idct_cost(3, 4), 1u);
+  EXPECT_EQ(idct_cost(1, 1), 1u);
+  // A dense row: N/2 per odd coefficient at every stage, 1 for k = 0 and for k = N/2.
+  uint32_t dense = 0;
+  for (uint32_t k = 0; k < 64; ++k) dense += idct_cost(6, k);
+  EXPECT_EQ(dense, 32u * 32 + 16 * 16 + 8 * 8 + 4 * 4 + 2 * 2 + 1 * 1 + 1);
+}
+
 // A chain of rows, each the previous one changed in a few coefficients (as delta prediction gives
 // them): the incremental sums equal the sums from scratch and the matrix form's outputs at every row.
 TEST(Idct, IncrementalSumsEqualTheSumsFromScratch) {
