@@ -14,7 +14,7 @@ target_compile_definitions(test_frozen PRIVATE FAMC_FROZEN_DIR="${PROJECT_SOURCE
                                                FAMC_EXCERPT_FRAMES="${excerpt_frames}")
 
 # The golden decoder's memory under an address-space cap (docs/bitstream.md, "Decoder memory").
-famc_add_test(test_memory_cap SOURCES test_memory_cap.cpp LIBS famc_vectors famc_dec LABELS codec)
+famc_add_test(test_memory_cap SOURCES test_memory_cap.cpp LIBS famc_vectors famc_codec famc_dec LABELS codec)
 
 # One decoding path (issue 11): the golden decoder's sources built a second time with every function
 # instrumented (-finstrument-functions; GCC and Clang), so that test_one_path counts the functions the

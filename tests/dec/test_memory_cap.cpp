@@ -8,10 +8,13 @@
 //  - streams at the profile limits that end early (a header declaring 2^20 vertices, 2^21 triangles,
 //    2^20 frames; a 41-byte stream declaring 2^18 frames) cost what they hold, a few MiB;
 //  - a valid stream of 2^17 vertices stays within the bound including one segment's output;
-//  - a valid stream of 2^16 P frames needs no more than one of 64: nothing grows with F.
+//  - a valid stream of 2^16 P frames needs no more than one of 64: nothing grows with F;
+//  - the segment-parallel decode (codec/parallel_decode.h) holds at most one segment per thread: its
+//    peak grows by about one segment per thread, and not with the number of segments.
 //
 // Not under AddressSanitizer (its shadow memory is reserved address space).
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,8 +26,10 @@
 #include <fstream>
 #include <new>
 #include <string>
+#include <system_error>
 #include <vector>
 
+#include "codec/parallel_decode.h"
 #include "common/byte_source.h"
 #include "common/stream_format.h"
 #include "dec/decoder.h"
@@ -71,11 +76,14 @@ uint64_t proc_status_bytes(const char* field) {
 }
 
 // The child: a fresh process image (so that no freed heap of the test is reused), which reads the
-// stream, caps its address space at its current size plus `budget`, decodes, prints the growth of
-// its peak resident size and exits with the status code (or kOutOfMemory).
-int capped_decode_main(const char* path, uint64_t budget) {
+// stream, caps its address space at its current size plus `budget`, decodes (with decode_stream, or
+// with decode_stream_parallel on `threads` threads), prints the growth of its peak resident size and
+// exits with the status code (or kOutOfMemory). One malloc arena for every thread: glibc would reserve
+// 64 MiB of address space for each thread's own.
+int capped_decode_main(const char* path, uint64_t budget, unsigned threads) {
   std::ifstream in(path, std::ios::binary);
   const std::vector<uint8_t> stream{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  mallopt(M_ARENA_MAX, 1);
   const uint64_t rss_before = proc_status_bytes("VmRSS");
   const uint64_t cap = proc_status_bytes("VmSize") + budget;
   const rlimit lim{cap, cap};
@@ -84,8 +92,10 @@ int capped_decode_main(const char* path, uint64_t budget) {
   try {
     MemoryByteSource src(stream.data(), stream.size());
     DecoderSink sink;
-    code = static_cast<int>(decode_stream(src, sink).code);
+    code = static_cast<int>((threads ? decode_stream_parallel(src, sink, threads) : decode_stream(src, sink)).code);
   } catch (const std::bad_alloc&) {
+    code = kOutOfMemory;
+  } catch (const std::system_error&) {  // a thread could not be created within the cap
     code = kOutOfMemory;
   }
   std::printf("%llu\n", static_cast<unsigned long long>((proc_status_bytes("VmHWM") - rss_before) / 1024));
@@ -98,7 +108,7 @@ struct CappedRun {
   uint64_t peak_kib = 0;    // growth of the peak resident size during the decode
 };
 
-CappedRun decode_capped(const std::vector<uint8_t>& stream, uint64_t budget) {
+CappedRun decode_capped(const std::vector<uint8_t>& stream, uint64_t budget, unsigned threads = 0) {
   CappedRun r;
   const std::string path = testing::TempDir() + "famc_memory_cap_" + std::to_string(getpid()) + ".famc";
   {
@@ -106,7 +116,7 @@ CappedRun decode_capped(const std::vector<uint8_t>& stream, uint64_t budget) {
     out.write(reinterpret_cast<const char*>(stream.data()), static_cast<std::streamsize>(stream.size()));
   }
   const std::string cmd = "/proc/" + std::to_string(getpid()) + "/exe --capped-decode " + path + " " +
-                          std::to_string(budget);
+                          std::to_string(budget) + " " + std::to_string(threads);
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   unsigned long long kib = 0;
@@ -134,8 +144,9 @@ StreamHeader parse(const std::vector<uint8_t>& s) {
 }
 
 // Decodes under the cap; `want` ok: must decode, else must fail with some error (not out of memory).
-CappedRun expect_within(const char* what, const std::vector<uint8_t>& s, uint64_t budget, bool want_ok) {
-  const CappedRun r = decode_capped(s, budget);
+CappedRun expect_within(const char* what, const std::vector<uint8_t>& s, uint64_t budget, bool want_ok,
+                        unsigned threads = 0) {
+  const CappedRun r = decode_capped(s, budget, threads);
   EXPECT_TRUE(r.exited) << what << ": the decoder crashed";
   EXPECT_NE(r.exit_code, kOutOfMemory) << what << ": an allocation beyond " << budget / kMiB << " MiB";
   if (want_ok) {
@@ -218,12 +229,46 @@ TEST_F(DecoderMemory, NothingGrowsWithTheNumberOfFrames) {
   EXPECT_LE(b.peak_kib, a.peak_kib + 1024) << "peak RSS grows with F";
 }
 
+// Each worker thread reserves a stack (8 MiB of address space, a few pages resident) besides its segment.
+constexpr uint64_t kThreadStack = 8 * kMiB;
+
+TEST_F(DecoderMemory, TheSegmentParallelDecodeHoldsOneSegmentPerThread) {
+  vectors::StressSpec spec;
+  spec.vertices = 1u << 14, spec.triangles = 0, spec.segment_frames = 16, spec.clusters = 4;
+  spec.rows = vectors::StressSpec::Rows::small, spec.motion_rows = vectors::StressSpec::Rows::small;
+  spec.p_frames = 16 * 8;  // 8 segments
+  const std::vector<uint8_t> s = vectors::generate_stress_vector(spec).stream;
+  const StreamHeader h = parse(s);
+  // A segment in flight: its output and state (segment_bound) and its bytes (at most the stream).
+  const uint64_t per_segment = segment_bound(h) + s.size();
+  std::vector<CappedRun> runs;
+  for (unsigned threads : {0u, 1u, 2u, 4u}) {
+    const unsigned held = threads ? threads : 1;
+    const std::string what = "V = 2^14, 8 segments of 16 frames, " +
+                             (threads ? std::to_string(threads) + " thread(s)" : std::string("decode_stream"));
+    runs.push_back(expect_within(what.c_str(), s, stream_wide_bound(h) + held * (per_segment + kThreadStack) + kSlack,
+                                 true, threads));
+  }
+  // The peak grows by at most one segment per further thread (decode_stream is the baseline).
+  for (size_t i = 1; i < runs.size(); ++i) {
+    const unsigned threads = i == 1 ? 1 : i == 2 ? 2 : 4;
+    EXPECT_LE(runs[i].peak_kib * 1024, runs[0].peak_kib * 1024 + threads * per_segment + kMiB) << threads << " threads";
+  }
+  // ... and not with the number of segments.
+  spec.p_frames = 16 * 32;
+  const std::vector<uint8_t> longer = vectors::generate_stress_vector(spec).stream;
+  const CappedRun many = expect_within("V = 2^14, 32 segments of 16 frames, 2 threads", longer,
+                                       stream_wide_bound(h) + 2 * (per_segment + kThreadStack) + kSlack, true, 2);
+  EXPECT_LE(many.peak_kib, runs[2].peak_kib + 1024) << "peak RSS grows with the number of segments";
+}
+
 }  // namespace
 }  // namespace famc
 
 int main(int argc, char** argv) {
-  if (argc == 4 && std::strcmp(argv[1], "--capped-decode") == 0)
-    return famc::capped_decode_main(argv[2], std::strtoull(argv[3], nullptr, 10));
+  if (argc == 5 && std::strcmp(argv[1], "--capped-decode") == 0)
+    return famc::capped_decode_main(argv[2], std::strtoull(argv[3], nullptr, 10),
+                                    static_cast<unsigned>(std::strtoul(argv[4], nullptr, 10)));
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
