@@ -100,7 +100,7 @@ uint32_t idct_cost(int log2n, uint32_t k) {
 void idct_outputs(const IdctSums& sums, int log2n, uint32_t num_outputs, int64_t limit, int64_t* out) {
   const uint32_t len = 1u << log2n;
   if (len == 1) {
-    if (num_outputs) out[0] = round_and_clip(sums.even[0], limit);
+    out[0] = round_and_clip(sums.even[0], limit);
     return;
   }
   const uint32_t half = len / 2;

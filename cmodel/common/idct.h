@@ -61,10 +61,10 @@ void idct_add(const IdctBasis& basis, const int64_t* delta, IdctSums& sums);
 // idct_sums makes about N additions.
 uint32_t idct_cost(int log2n, uint32_t k);
 // y[n] = clip((acc[n] + (1 << 13)) >> 14, -limit, limit) for n < num_outputs (a short last segment
-// drops the padded frames). Preconditions: num_outputs <= 2^log2n, limit >= 0.
+// drops the padded frames). Preconditions: 1 <= num_outputs <= 2^log2n, limit >= 0.
 void idct_outputs(const IdctSums& sums, int log2n, uint32_t num_outputs, int64_t limit, int64_t* out);
 
-// The three steps for one row: idct_sums, then idct_outputs.
+// Both steps for one row: idct_sums, then idct_outputs.
 void inverse_dct(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit, int64_t* out);
 // The definition written out, one sum of N products per output: the reference of the tests.
 void inverse_dct_matrix(const IdctBasis& basis, const int32_t* coeffs, uint32_t num_outputs, int64_t limit,

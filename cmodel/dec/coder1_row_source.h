@@ -25,7 +25,6 @@ class Coder1RowSource {
   void read_header(SegmentHeaderFields& fields, uint32_t expected_frames);
   void next_row(int array, int32_t* levels, RowSideInfo& info);
   bool ok() const { return dec_.ok(); }
-  Status status() const { return dec_.status(); }
   void fail(ErrorId error) { dec_.fail(error); }
 
  private:

@@ -21,7 +21,6 @@ class Coder2RowSource {
     arrays_[array]->decode_row(section_, ctx_[array == 0 ? 0 : 1], levels, info);
   }
   bool ok() const { return section_.bins().ok(); }
-  Status status() const { return section_.bins().status(); }
   void fail(ErrorId error) { section_.bins().fail(error); }
 
  private:

@@ -319,32 +319,33 @@ class SegmentReconstruction {
   T& trace_;
 };
 
+// A nary segment: the N-ary coder on exactly the section's bytes (no CABAC framing). The observer sees
+// the section and its rows, not its symbols (the range coder has no bins).
+template <class T>
+Status decode_nary_segment(SegmentReconstruction<T>& recon, const SectionBytes& b, uint32_t index, SegmentOutput& out) {
+  MemoryByteSource bytes(b.data.data(), b.data.size());
+  RangeDecoder range(bytes);
+  NaryRowSource rows(range);
+  recon.decode_rows(rows, index, out);
+  if (rows.ok() && bytes.position() != b.declared) rows.fail(ErrorId::byte_count);
+  return section_status(rows.status(), ErrorId::segment_truncated);
+}
+
 template <class T>
 Status decode_segment(const StreamStart& start, SegmentDecoder::Buffers& buffers, const SectionBytes& b,
                       uint32_t index, SegmentOutput& out, T& trace) {
   const StreamHeader& h = start.header;
   SegmentReconstruction<T> recon(start, buffers, trace);
   announce_section(trace, SectionKind::segment, index, b);
-  if (h.entropy_coder == EntropyCoder::nary) {
-    // The N-ary coder on exactly the section's bytes (no CABAC framing). The observer sees the
-    // section and its rows, not its symbols (the range coder has no bins).
-    MemoryByteSource bytes(b.data.data(), b.data.size());
-    RangeDecoder range(bytes);
-    NaryRowSource rows(range);
-    recon.decode_rows(rows, index, out);
-    if (rows.ok() && bytes.position() != b.declared) rows.fail(ErrorId::byte_count);
-    return section_status(rows.status(), ErrorId::segment_truncated);
-  }
+  if (h.entropy_coder == EntropyCoder::nary) return decode_nary_segment(recon, b, index, out);
   CabacDecoder engine(b.data.data(), b.data.size());
   typename T::Section s(trace, SectionKind::segment, index, b.count_offset + 4, engine);
   if (!engine.ok()) return section_status(engine.status(), ErrorId::segment_truncated);
-  if (h.entropy_coder == EntropyCoder::coder1) {
-    Coder1RowSource<typename T::Section> rows(s, start.skinning.num_clusters * profile::kAffineParams, h.num_vertices);
-    recon.decode_rows(rows, index, out);
-  } else {
-    Coder2RowSource<typename T::Section> rows(s, h.f_shift);
-    recon.decode_rows(rows, index, out);
-  }
+  auto decode_rows = [&](auto&& rows) { recon.decode_rows(rows, index, out); };
+  if (h.entropy_coder == EntropyCoder::coder1)
+    decode_rows(Coder1RowSource<typename T::Section>(s, start.skinning.num_clusters * profile::kAffineParams, h.num_vertices));
+  else
+    decode_rows(Coder2RowSource<typename T::Section>(s, h.f_shift));
   return close_section(s, engine, b, ErrorId::segment_truncated);
 }
 

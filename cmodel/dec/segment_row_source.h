@@ -9,7 +9,7 @@
 //     that the first error is the same whatever comes after. expected_frames: min(S, frames left).
 //   void next_row(int array, int32_t* levels, RowSideInfo& info);
 //     Precondition: read_header was called. On an error the status is set and the row is zero.
-//   bool ok() const; Status status() const; void fail(ErrorId error);  // the first error wins
+//   bool ok() const; void fail(ErrorId error);  // the first error wins
 //
 // and the segment decoder (dec/decoder.cpp) is a template on it: no virtual call per row.
 #pragma once
