@@ -1,11 +1,13 @@
 // The golden decoder on arbitrary bytes: it must return a status for every input, never crash, read
-// out of bounds or hang. Each input is decoded twice, the second time with an observer (the hooks of
+// out of bounds or hang. Each input is decoded three times: plainly, with an observer (the hooks of
 // famc trace, the stage dumps and famc efficiency), which must change nothing and must report every
-// regular bin with a context of the global numbering and every element with a name. Seed corpus: the
+// regular bin with a context of the global numbering and every element with a name, and with the
+// segment-parallel decode on 2 threads, which must give the same status and output. Seed corpus: the
 // conformance vectors and the frozen streams.
 #include <cstddef>
 #include <cstdint>
 
+#include "codec/parallel_decode.h"
 #include "dec/decoder.h"
 #include "dec/decoder_observer.h"
 
@@ -48,5 +50,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   CheckingObserver observer;
   const famc::Status st2 = famc::decode_stream(again, observed, &observer);
   if (st2.code != st.code || observed.checksum != sink.checksum) __builtin_trap();
+
+  famc::MemoryByteSource third(data, size);
+  Sink parallel;
+  const famc::Status st3 = famc::decode_stream_parallel(third, parallel, 2);
+  if (st3.code != st.code || st3.error != st.error || parallel.checksum != sink.checksum) __builtin_trap();
   return 0;
 }

@@ -41,18 +41,45 @@ Status section_status(Status st, ErrorId what_truncated) {
   return st.code == StatusCode::truncated ? Status::of(what_truncated) : st;
 }
 
-// Ends a section: the terminating bin, zero alignment bits, and every byte of it consumed.
-template <class S>
-Status close_section(S& s, const CabacDecoder& engine, const SectionBytes& b, ErrorId what_truncated) {
-  typename S::Bins& dec = s.bins();
-  if (dec.ok()) {
-    const int end = detail::element(s, SyntaxId::end_of_section, -1, -1, -1, [&] { return dec.decode_terminate(); });
-    if (end != 1) dec.fail(ErrorId::terminate);
+// A CABAC section being decoded: the engine on its bytes and the trace policy's hooks for it, and the
+// errors it reports as the stream does (running out of data is the section's own `truncated` error).
+template <class T>
+class OpenSection {
+ public:
+  // Announces the section to the observer (before its first bin) and starts the engine.
+  OpenSection(const SectionBytes& b, T& trace, SectionKind kind, uint32_t segment, ErrorId what_truncated)
+      : bytes_(b), engine_(b.data.data(), b.data.size()), hooks_(trace, kind, segment, b.count_offset + 4, engine_),
+        what_truncated_(what_truncated) {
+    announce_section(trace, kind, segment, b);
   }
-  if (dec.ok()) dec.finish_segment();
-  if (dec.ok() && engine.consumed_bytes() != b.declared) dec.fail(ErrorId::byte_count);
-  return section_status(dec.status(), what_truncated);
-}
+  typename T::Section& hooks() { return hooks_; }
+  typename T::Section::Bins& bins() { return hooks_.bins(); }
+  // An element with subscripts [i0][i1] decoded by `decode` (detail::element).
+  template <class Decode>
+  auto element(SyntaxId id, int32_t i0, int32_t i1, Decode&& decode) {
+    return detail::element(hooks_, id, i0, i1, -1, decode);
+  }
+  // False when the first 9 bits are missing or corrupt; status() then says why.
+  bool started() const { return engine_.ok(); }
+  Status status() const { return section_status(engine_.status(), what_truncated_); }
+  // Ends the section: the terminating bin, zero alignment bits, and every byte of it consumed.
+  Status close() {
+    typename T::Section::Bins& dec = hooks_.bins();
+    if (dec.ok()) {
+      const int end = detail::element(hooks_, SyntaxId::end_of_section, -1, -1, -1, [&] { return dec.decode_terminate(); });
+      if (end != 1) dec.fail(ErrorId::terminate);
+    }
+    if (dec.ok()) dec.finish_segment();
+    if (dec.ok() && engine_.consumed_bytes() != bytes_.declared) dec.fail(ErrorId::byte_count);
+    return status();
+  }
+
+ private:
+  const SectionBytes& bytes_;
+  CabacDecoder engine_;
+  typename T::Section hooks_;
+  ErrorId what_truncated_;
+};
 
 template <class Bins>
 int64_t decode_signed_uegk(Bins& dec, ContextModel* prefix, unsigned k) {
@@ -61,15 +88,12 @@ int64_t decode_signed_uegk(Bins& dec, ContextModel* prefix, unsigned k) {
 
 template <class T>
 Status decode_imesh(const SectionBytes& b, const StreamHeader& h, ImeshOutput& out, T& trace) {
-  announce_section(trace, SectionKind::imesh, 0, b);
-  CabacDecoder engine(b.data.data(), b.data.size());
-  typename T::Section s(trace, SectionKind::imesh, 0, b.count_offset + 4, engine);
-  if (!engine.ok()) return section_status(engine.status(), ErrorId::imesh_truncated);
-  typename T::Section::Bins& dec = s.bins();
-  auto element = [&](SyntaxId id, int32_t i0, int32_t i1, auto decode) { return detail::element(s, id, i0, i1, -1, decode); };
+  OpenSection<T> section(b, trace, SectionKind::imesh, 0, ErrorId::imesh_truncated);
+  if (!section.started()) return section.status();
+  typename T::Section::Bins& dec = section.bins();
   ImeshContexts ctx;
   ctx.init();
-  s.add_context_set(&ctx, 12, kImeshCtxBase);
+  section.hooks().add_context_set(&ctx, 12, kImeshCtxBase);
   const uint32_t V = h.num_vertices;
   // The arrays grow with the elements decoded (push_back), not from V and T: a short stream that
   // declares 2^20 vertices and 2^21 triangles costs what it holds, not 34 MiB before its data ends.
@@ -77,12 +101,12 @@ Status decode_imesh(const SectionBytes& b, const StreamHeader& h, ImeshOutput& o
   out.positions.clear();
   out.triangles.clear();
 
-  const int order_present = element(SyntaxId::vertex_order_present, -1, -1, [&] { return dec.decode_bypass(); });
+  const int order_present = section.element(SyntaxId::vertex_order_present, -1, -1, [&] { return dec.decode_bypass(); });
   if (order_present) {
     std::vector<uint8_t> seen(V, 0);
     const unsigned bits = index_bits(V);
     for (uint32_t c = 0; c < V && dec.ok(); ++c) {
-      const uint32_t o = element(SyntaxId::coded_to_original, static_cast<int32_t>(c), -1,
+      const uint32_t o = section.element(SyntaxId::coded_to_original, static_cast<int32_t>(c), -1,
                                  [&] { return decode_fl(dec, BinContexts::bypass(), bits); });
       if (o >= V || seen[o]) {
         dec.fail(ErrorId::vertex_order);
@@ -98,7 +122,7 @@ Status decode_imesh(const SectionBytes& b, const StreamHeader& h, ImeshOutput& o
   for (uint32_t c = 0; c < V && dec.ok(); ++c) {
     std::array<uint16_t, 3> position = {0, 0, 0};
     for (int a = 0; a < 3; ++a) {
-      const int64_t delta = element(SyntaxId::position_delta, static_cast<int32_t>(c), a,
+      const int64_t delta = section.element(SyntaxId::position_delta, static_cast<int32_t>(c), a,
                                     [&] { return decode_signed_uegk(dec, ctx.position_prefix[a], kPositionK); });
       const int64_t v = prev[a] + delta;
       if (v < 0 || v > grid_max) {
@@ -116,7 +140,7 @@ Status decode_imesh(const SectionBytes& b, const StreamHeader& h, ImeshOutput& o
   for (uint32_t t = 0; t < h.num_triangles && dec.ok(); ++t) {
     int64_t delta[3];
     for (int j = 0; j < 3; ++j)
-      delta[j] = element(kCornerIds[j], static_cast<int32_t>(t), -1,
+      delta[j] = section.element(kCornerIds[j], static_cast<int32_t>(t), -1,
                          [&] { return decode_signed_uegk(dec, ctx.triangle_prefix[j], kTriangleK); });
     int64_t idx[3];
     idx[0] = prev_first + delta[0];
@@ -133,7 +157,7 @@ Status decode_imesh(const SectionBytes& b, const StreamHeader& h, ImeshOutput& o
     out.triangles.push_back(triangle);
     prev_first = idx[0];
   }
-  const Status st = close_section(s, engine, b, ErrorId::imesh_truncated);
+  const Status st = section.close();
   if (st.ok() && !order_present)
     for (uint32_t c = 0; c < V; ++c) out.coded_to_original.push_back(c);
   return st;
@@ -141,37 +165,34 @@ Status decode_imesh(const SectionBytes& b, const StreamHeader& h, ImeshOutput& o
 
 template <class T>
 Status decode_skinning(const SectionBytes& b, const StreamHeader& h, SkinningOutput& out, T& trace) {
-  announce_section(trace, SectionKind::skinning, 0, b);
-  CabacDecoder engine(b.data.data(), b.data.size());
-  typename T::Section s(trace, SectionKind::skinning, 0, b.count_offset + 4, engine);
-  if (!engine.ok()) return section_status(engine.status(), ErrorId::skinning_truncated);
-  typename T::Section::Bins& dec = s.bins();
-  auto element = [&](SyntaxId id, int32_t i0, int32_t i1, auto decode) { return detail::element(s, id, i0, i1, -1, decode); };
+  OpenSection<T> section(b, trace, SectionKind::skinning, 0, ErrorId::skinning_truncated);
+  if (!section.started()) return section.status();
+  typename T::Section::Bins& dec = section.bins();
   SkinningContexts ctx;
   ctx.init();
-  s.add_context_set(&ctx, 6, kSkinningCtxBase);
+  section.hooks().add_context_set(&ctx, 6, kSkinningCtxBase);
   const uint32_t V = h.num_vertices;
 
   const uint32_t K =
-      element(SyntaxId::num_clusters_minus1, -1, -1, [&] { return decode_fl(dec, BinContexts::bypass(), 6); }) + 1;
+      section.element(SyntaxId::num_clusters_minus1, -1, -1, [&] { return decode_fl(dec, BinContexts::bypass(), 6); }) + 1;
   out.num_clusters = K;
   const unsigned kbits = index_bits(K);
   std::vector<uint32_t> part(V, 0);
   if (K > 1)  // the partition: (symbol, run) pairs, each pair's elements reported
     decode_symbol_runs(dec, BinContexts::one(ctx.partition_symbol), BinContexts::one(ctx.partition_run), part.data(),
-                       V, kbits, K - 1, s);
+                       V, kbits, K - 1, section.hooks());
   out.cluster_of_vertex.assign(part.begin(), part.end());
 
   out.centres.assign(K, {0, 0, 0});
   for (uint32_t k = 0; k < K && dec.ok(); ++k)
     for (int a = 0; a < 3; ++a)
-      out.centres[k][a] = static_cast<int32_t>(element(SyntaxId::cluster_centre, static_cast<int32_t>(k), a,
+      out.centres[k][a] = static_cast<int32_t>(section.element(SyntaxId::cluster_centre, static_cast<int32_t>(k), a,
                                                        [&] { return decode_fl(dec, BinContexts::bypass(), h.grid_bits); }));
 
   out.neighbours.assign(K, {});
   if (K > 1) {
     for (uint32_t k = 0; k < K && dec.ok(); ++k) {
-      const int64_t n = element(SyntaxId::num_neighbours, static_cast<int32_t>(k), -1, [&] {
+      const int64_t n = section.element(SyntaxId::num_neighbours, static_cast<int32_t>(k), -1, [&] {
         return decode_uegk(dec, BinContexts::one(ctx.neighbour_count), kNeighbourCountParams);
       });
       if (n > static_cast<int64_t>(profile::kMaxClusterNeighbours) || n >= static_cast<int64_t>(K)) {
@@ -180,7 +201,7 @@ Status decode_skinning(const SectionBytes& b, const StreamHeader& h, SkinningOut
       }
       int64_t last = -1;
       for (int64_t i = 0; i < n; ++i) {
-        const uint32_t j = element(SyntaxId::neighbour, static_cast<int32_t>(k), static_cast<int32_t>(i),
+        const uint32_t j = section.element(SyntaxId::neighbour, static_cast<int32_t>(k), static_cast<int32_t>(i),
                                    [&] { return decode_fl(dec, BinContexts::one(ctx.neighbour_index), kbits); });
         if (j >= K || j == k || static_cast<int64_t>(j) <= last) {
           dec.fail(ErrorId::neighbour_index);
@@ -198,11 +219,11 @@ Status decode_skinning(const SectionBytes& b, const StreamHeader& h, SkinningOut
   for (uint32_t v = 0; v < V && dec.ok(); ++v) {
     if (out.neighbours[part[v]].empty()) continue;
     out.eta[v] = static_cast<uint8_t>(
-        element(SyntaxId::eta, static_cast<int32_t>(v), -1, [&] { return dec.decode_decision(ctx.eta); }));
+        section.element(SyntaxId::eta, static_cast<int32_t>(v), -1, [&] { return dec.decode_decision(ctx.eta); }));
     if (out.eta[v]) num_weights += out.neighbours[part[v]].size();
   }
   std::vector<uint32_t> weights(num_weights, 0);
-  const uint64_t mark = s.mark();  // the weights are one bit-plane coded list: every one is reported at its start
+  const uint64_t mark = section.hooks().mark();  // the weights are one bit-plane coded list: every one is reported at its start
   if (dec.ok() && num_weights > 0)
     decode_bitplanes(dec, BinContexts::one(ctx.weight), weights.data(), weights.size(),
                      static_cast<unsigned>(h.weight_bits) + 1);
@@ -213,12 +234,12 @@ Status decode_skinning(const SectionBytes& b, const StreamHeader& h, SkinningOut
     uint32_t sum = 0;
     for (size_t i = 0; i < out.neighbours[part[v]].size(); ++i, ++w) {
       out.neighbour_weights[v].push_back(static_cast<uint16_t>(weights[w]));
-      s.element(SyntaxId::neighbour_weight, static_cast<int32_t>(v), static_cast<int32_t>(i), -1, weights[w], mark);
+      section.hooks().element(SyntaxId::neighbour_weight, static_cast<int32_t>(v), static_cast<int32_t>(i), -1, weights[w], mark);
       sum += weights[w];
     }
     if (sum > total) dec.fail(ErrorId::weight_sum);
   }
-  return close_section(s, engine, b, ErrorId::skinning_truncated);
+  return section.close();
 }
 
 // A segment: everything after the entropy decoding is the same for every entropy_coder.
@@ -322,7 +343,9 @@ class SegmentReconstruction {
 // A nary segment: the N-ary coder on exactly the section's bytes (no CABAC framing). The observer sees
 // the section and its rows, not its symbols (the range coder has no bins).
 template <class T>
-Status decode_nary_segment(SegmentReconstruction<T>& recon, const SectionBytes& b, uint32_t index, SegmentOutput& out) {
+Status decode_nary_segment(SegmentReconstruction<T>& recon, T& trace, const SectionBytes& b, uint32_t index,
+                           SegmentOutput& out) {
+  announce_section(trace, SectionKind::segment, index, b);
   MemoryByteSource bytes(b.data.data(), b.data.size());
   RangeDecoder range(bytes);
   NaryRowSource rows(range);
@@ -336,17 +359,16 @@ Status decode_segment(const StreamStart& start, SegmentDecoder::Buffers& buffers
                       uint32_t index, SegmentOutput& out, T& trace) {
   const StreamHeader& h = start.header;
   SegmentReconstruction<T> recon(start, buffers, trace);
-  announce_section(trace, SectionKind::segment, index, b);
-  if (h.entropy_coder == EntropyCoder::nary) return decode_nary_segment(recon, b, index, out);
-  CabacDecoder engine(b.data.data(), b.data.size());
-  typename T::Section s(trace, SectionKind::segment, index, b.count_offset + 4, engine);
-  if (!engine.ok()) return section_status(engine.status(), ErrorId::segment_truncated);
+  if (h.entropy_coder == EntropyCoder::nary) return decode_nary_segment(recon, trace, b, index, out);
+  OpenSection<T> section(b, trace, SectionKind::segment, index, ErrorId::segment_truncated);
+  if (!section.started()) return section.status();
   auto decode_rows = [&](auto&& rows) { recon.decode_rows(rows, index, out); };
+  using S = typename T::Section;
   if (h.entropy_coder == EntropyCoder::coder1)
-    decode_rows(Coder1RowSource<typename T::Section>(s, start.skinning.num_clusters * profile::kAffineParams, h.num_vertices));
+    decode_rows(Coder1RowSource<S>(section.hooks(), start.skinning.num_clusters * profile::kAffineParams, h.num_vertices));
   else
-    decode_rows(Coder2RowSource<typename T::Section>(s, h.f_shift));
-  return close_section(s, engine, b, ErrorId::segment_truncated);
+    decode_rows(Coder2RowSource<S>(section.hooks(), h.f_shift));
+  return section.close();
 }
 
 // The header's fields as syntax elements (raw bytes: the bit position is 8 x the byte offset).

@@ -13,6 +13,7 @@
 
 #include "codec/parallel_decode.h"
 #include "dec/decoder.h"
+#include "suite_streams.h"
 #include "md5.h"
 #include "test_seed.h"
 #include "vectors/stress.h"
@@ -85,18 +86,8 @@ std::string compare(const std::vector<uint8_t>& stream, unsigned threads) {
   return o.str();
 }
 
-std::vector<fs::path> suite_streams() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(FAMC_VECTORS_DIR))
-    if (e.is_regular_file() && e.path().filename() == "stream.famc") out.push_back(e.path());
-  for (const auto& e : fs::directory_iterator(FAMC_FROZEN_DIR))
-    if (e.path().extension() == ".famc") out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 TEST(ParallelDecode, EveryVectorAndFrozenStreamDecodesAsWithDecodeStream) {
-  const std::vector<fs::path> streams = suite_streams();
+  const std::vector<fs::path> streams = test::suite_streams(FAMC_VECTORS_DIR, FAMC_FROZEN_DIR);
   ASSERT_GT(streams.size(), 140u) << "the suite's 46 valid and 105 error vectors and the frozen streams";
   size_t multi_segment = 0, failing = 0;
   for (const fs::path& p : streams) {

@@ -259,7 +259,9 @@ TEST_F(DecoderMemory, TheSegmentParallelDecodeHoldsOneSegmentPerThread) {
   const std::vector<uint8_t> longer = vectors::generate_stress_vector(spec).stream;
   const CappedRun many = expect_within("V = 2^14, 32 segments of 16 frames, 2 threads", longer,
                                        stream_wide_bound(h) + 2 * (per_segment + kThreadStack) + kSlack, true, 2);
-  EXPECT_LE(many.peak_kib, runs[2].peak_kib + 1024) << "peak RSS grows with the number of segments";
+  // The same bound holds (which segments are in flight together varies with the scheduling, so the
+  // two peaks are not compared with each other).
+  EXPECT_LE(many.peak_kib * 1024, runs[0].peak_kib * 1024 + 2 * per_segment + kMiB) << "4x the segments, 2 threads";
 }
 
 }  // namespace

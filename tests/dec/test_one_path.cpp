@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "dec/decoder.h"
+#include "suite_streams.h"
 
 namespace {
 std::unordered_map<void*, uint64_t>* g_counts = nullptr;  // calls per function, while a decode is counted
@@ -176,23 +177,13 @@ std::string call_difference(const Counted& plain, const Counted& traced) {
   return "";
 }
 
-std::vector<fs::path> suite_streams() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::recursive_directory_iterator(FAMC_VECTORS_DIR))
-    if (e.is_regular_file() && e.path().filename() == "stream.famc") out.push_back(e.path());
-  for (const auto& e : fs::directory_iterator(FAMC_FROZEN_DIR))
-    if (e.path().extension() == ".famc") out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 std::vector<uint8_t> read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 TEST(OneDecodingPath, ThePlainAndTheObservedDecodeCallTheSameFunctionsAndGiveTheSameOutput) {
-  const std::vector<fs::path> streams = suite_streams();
+  const std::vector<fs::path> streams = test::suite_streams(FAMC_VECTORS_DIR, FAMC_FROZEN_DIR);
   ASSERT_GT(streams.size(), 140u);
   decode_counted(read_file(streams.front()), false);  // builds the engine's tables, once per process
   size_t decoded = 0, regular_bins = 0;
