@@ -75,14 +75,29 @@ struct ClusterAffine {
 ClusterAffine cluster_affine(const ClusterMotion& m, const int32_t centre[3]);
 
 // q = x0 2^24 + D (x0 - c) + b 2^12 = A x0 + t, per axis, in Q24 (|q| < 2^44.1).
-void cluster_predict_q24(const int32_t x0[3], const ClusterAffine& m, int64_t q[3]);
+inline void cluster_predict_q24(const int32_t x0[3], const ClusterAffine& m, int64_t q[3]) {
+  for (int i = 0; i < 3; ++i) q[i] = m.a[3 * i] * x0[0] + m.a[3 * i + 1] * x0[1] + m.a[3 * i + 2] * x0[2] + m.t[i];
+}
 
 // Weighted prediction p = (sum_j w_j q_j + 2^(Qw-1)) >> Qw over the pairs of `skin`, with q_j the
 // prediction of cluster j from affines[j's cluster] (the clusters' motions at one frame). A single
 // pair (eta = 0, w = 2^Qw) gives q exactly. Preconditions: 1 <= weight_bits <= 12, the weights of
-// `skin` sum to 2^weight_bits.
-void skinned_predict_q24(const int32_t x0[3], const VertexSkin& skin, const ClusterAffine* affines, int weight_bits,
-                         int64_t p[3]);
+// `skin` sum to 2^weight_bits. Inline: it runs once per vertex and frame.
+inline void skinned_predict_q24(const int32_t x0[3], const VertexSkin& skin, const ClusterAffine* affines,
+                                int weight_bits, int64_t p[3]) {
+  if (skin.count == 1) {  // w = 2^Qw: (2^Qw q + 2^(Qw-1)) >> Qw = q
+    cluster_predict_q24(x0, affines[skin.cluster[0]], p);
+    return;
+  }
+  int64_t acc[3] = {0, 0, 0};  // weights sum to 2^Qw <= 2^12 and |q| < 2^44.1: |acc| < 2^56.1
+  for (uint32_t j = 0; j < skin.count; ++j) {
+    if (skin.weight[j] == 0) continue;
+    int64_t q[3];
+    cluster_predict_q24(x0, affines[skin.cluster[j]], q);
+    for (int i = 0; i < 3; ++i) acc[i] += int64_t{skin.weight[j]} * q[i];
+  }
+  for (int i = 0; i < 3; ++i) p[i] = (acc[i] + (int64_t{1} << (weight_bits - 1))) >> weight_bits;
+}
 
 // Reconstructed grid coordinate: clip((p + r * 2^16 + 2^23) >> 24, 0, 2^G - 1).
 inline uint32_t reconstruct_coordinate(int64_t p_q24, int64_t r_q8, int grid_bits) {
