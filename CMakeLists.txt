@@ -56,6 +56,7 @@ add_subdirectory(cmodel)
 if(SystemCLanguage_FOUND OR SYSTEMC_FOUND)  # the HLS model (hls/README.md) needs SystemC
   add_subdirectory(hls)
 endif()
+add_subdirectory(rtl_sim)
 if(FAMC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

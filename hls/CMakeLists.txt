@@ -17,7 +17,7 @@ find_package(Threads REQUIRED)
 # for the HLS reports, and the HLS pragmas are unknown to the compiler.
 set(FAMC_HLS_WARNINGS -Wno-conversion -Wno-unknown-pragmas -Wno-unused-label)
 
-set(FAMC_HLS_SOURCES famc_hls_support.cpp famc_hls_decoder.cpp tb/famc_hls_output.cpp tb/famc_hls_stage_dump.cpp)
+set(FAMC_HLS_SOURCES famc_hls_support.cpp famc_hls_decoder.cpp tb/famc_hls_output.cpp tb/famc_hls_stage_dump.cpp tb/famc_hls_report.cpp)
 
 # The testbench sources take the md5 of the output from cmodel/vectors/md5.h (header only).
 add_library(famc_hls STATIC ${FAMC_HLS_SOURCES})

@@ -85,6 +85,74 @@ package famc_spec_pkg;
   localparam logic [ERROR_W-1:0] ERR_EFFICIENCY_NARY = 7'd59;  // unsupported_version
   localparam logic [ERROR_W-1:0] ERR_EFFICIENCY_ORPHAN_BINS = 7'd60;  // corrupt
 
+  // The status code of each error.
+  function automatic logic [STATUS_W-1:0] error_status(input logic [ERROR_W-1:0] error);
+    case (error)
+      ERR_OK: error_status = STATUS_OK;
+      ERR_SHORT_MAGIC: error_status = STATUS_TRUNCATED;
+      ERR_HEADER_TRUNCATED: error_status = STATUS_TRUNCATED;
+      ERR_BAD_MAGIC: error_status = STATUS_BAD_MAGIC;
+      ERR_VERSION: error_status = STATUS_UNSUPPORTED_VERSION;
+      ERR_ENTROPY_CODER: error_status = STATUS_UNSUPPORTED_VERSION;
+      ERR_RESERVED_BITS: error_status = STATUS_CORRUPT;
+      ERR_GRID_BITS: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_WEIGHT_BITS: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_F_SHIFT: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_SEGMENT_FRAMES: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_NUM_VERTICES: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_NUM_TRIANGLES: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_NUM_P_FRAMES: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_HW_NUM_VERTICES: error_status = STATUS_HW_LIMIT;
+      ERR_HW_NUM_TRIANGLES: error_status = STATUS_HW_LIMIT;
+      ERR_HW_ENTROPY_CODER: error_status = STATUS_UNSUPPORTED_VERSION;
+      ERR_IMESH_TRUNCATED: error_status = STATUS_TRUNCATED;
+      ERR_SKINNING_TRUNCATED: error_status = STATUS_TRUNCATED;
+      ERR_SEGMENT_TRUNCATED: error_status = STATUS_TRUNCATED;
+      ERR_INIT_OFFSET: error_status = STATUS_CORRUPT;
+      ERR_EG_PREFIX: error_status = STATUS_CORRUPT;
+      ERR_UEG_MAGNITUDE: error_status = STATUS_CORRUPT;
+      ERR_VERTEX_ORDER: error_status = STATUS_CORRUPT;
+      ERR_POSITION_RANGE: error_status = STATUS_CORRUPT;
+      ERR_TRIANGLE_INDEX: error_status = STATUS_CORRUPT;
+      ERR_PARTITION_SYMBOL: error_status = STATUS_CORRUPT;
+      ERR_PARTITION_RUN: error_status = STATUS_CORRUPT;
+      ERR_NUM_NEIGHBOURS: error_status = STATUS_CORRUPT;
+      ERR_NEIGHBOUR_INDEX: error_status = STATUS_CORRUPT;
+      ERR_WEIGHT_SUM: error_status = STATUS_CORRUPT;
+      ERR_SEGMENT_FRAME_COUNT: error_status = STATUS_CORRUPT;
+      ERR_STEP_ZERO: error_status = STATUS_CORRUPT;
+      ERR_DELTA_OFFSET: error_status = STATUS_CORRUPT;
+      ERR_DIMRES_RANGE: error_status = STATUS_CORRUPT;
+      ERR_DIMRES_SIGN: error_status = STATUS_CORRUPT;
+      ERR_LEVEL_RESIDUAL: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_LEVEL_DELTA: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_COEFFICIENT: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_TERMINATE: error_status = STATUS_CORRUPT;
+      ERR_ALIGNMENT: error_status = STATUS_CORRUPT;
+      ERR_BYTE_COUNT: error_status = STATUS_CORRUPT;
+      ERR_TRAILING_BYTES: error_status = STATUS_CORRUPT;
+      ERR_TB_DEADLOCK: error_status = STATUS_IO_ERROR;
+      ERR_TB_WATCHDOG: error_status = STATUS_IO_ERROR;
+      ERR_CABAC_DATA_ENDED: error_status = STATUS_TRUNCATED;
+      ERR_UNARY_LENGTH: error_status = STATUS_CORRUPT;
+      ERR_CODER1_DELTA_OFFSET: error_status = STATUS_CORRUPT;
+      ERR_CODER1_F_RANGE: error_status = STATUS_CORRUPT;
+      ERR_CODER1_PLANES: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_NARY_FIRST_BYTE: error_status = STATUS_CORRUPT;
+      ERR_NARY_DATA_ENDED: error_status = STATUS_TRUNCATED;
+      ERR_NARY_ESCAPE_LENGTH: error_status = STATUS_CORRUPT;
+      ERR_NARY_ESCAPE_RANGE: error_status = STATUS_CORRUPT;
+      ERR_NARY_ESCAPE_KNOWN: error_status = STATUS_CORRUPT;
+      ERR_NARY_ALPHABET: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_NARY_DELTA_OFFSET: error_status = STATUS_CORRUPT;
+      ERR_NARY_F_RANGE: error_status = STATUS_CORRUPT;
+      ERR_NARY_LEVEL_RESIDUAL: error_status = STATUS_PROFILE_VIOLATION;
+      ERR_EFFICIENCY_NARY: error_status = STATUS_UNSUPPORTED_VERSION;
+      ERR_EFFICIENCY_ORPHAN_BINS: error_status = STATUS_CORRUPT;
+      default: error_status = STATUS_OK;
+    endcase
+  endfunction
+
   // Processes: the source of a status (spec/stages.def).
   localparam int unsigned PROCESS_W = 3;
   localparam logic [PROCESS_W-1:0] PROC_PARSER = 3'd0;

@@ -261,6 +261,11 @@ std::string element_label(const SyntaxEvent& e) {
   return s;
 }
 
+DumpWriter::DumpWriter(DecodeDump& d) : impl_(std::make_unique<DumpObserver>(d)) {}
+DumpWriter::~DumpWriter() = default;
+DecoderObserver& DumpWriter::observer() { return *impl_; }
+void DumpWriter::finish() { static_cast<DumpObserver&>(*impl_).finish(); }
+
 Status decode_output(const std::vector<uint8_t>& stream, std::vector<uint8_t>& output, StreamHeader* header) {
   output.clear();
   StreamHeader h;

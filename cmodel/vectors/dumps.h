@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,20 @@ struct DecodeDump {
   uint64_t num_bins = 0, num_elements = 0, num_rows = 0;
   // Levels of every row after inverse delta prediction, in decoding order (for generator checks).
   std::vector<std::vector<int32_t>> row_levels;
+};
+
+// Writes the stage dumps of the events it is told, exactly as decode_with_dumps writes the golden
+// decoder's: for the events of another decoder (the RTL testbench). finish() moves the files into the
+// DecodeDump's `files`.
+class DumpWriter {
+ public:
+  explicit DumpWriter(DecodeDump& d);
+  ~DumpWriter();
+  DecoderObserver& observer();
+  void finish();
+
+ private:
+  std::unique_ptr<DecoderObserver> impl_;
 };
 
 // Decodes `stream` with the golden decoder and the dump observer. With `with_dumps` false only the

@@ -1,0 +1,204 @@
+// famc_dec_top: the famc RTL decoder (docs/rtl.md): four processes joined by FIFOs,
+//
+//   bytes -> [in] -> famc_parser -> [parse] -> famc_delta -> [levels] -> famc_dequant_idct
+//         -> [samples] -> famc_recon -> [out] -> output words (+ status)
+//
+// every link valid/ready. The byte stream is a data byte per word, then one end-of-stream word; the
+// output is the header echo, the vertex order, the triangles, frame 0 and every segment's positions
+// vertex by vertex, and an end word with the status (spec/tokens.def, "FAMC_OUT"). After a stream's
+// end every process is ready for the next one without a reset. The FIFO depths and the inverse DCT's
+// lanes are parameters; the defaults are the HLS model's (hls/famc_hls_limits.h), with which the
+// decoder takes exactly the cycles of the HLS cycle model (famc_hls_run).
+`default_nettype none
+
+module famc_dec_top #(
+  parameter int unsigned DEPTH_BYTES = famc_pkg::DEPTH_BYTES,
+  parameter int unsigned DEPTH_PARSE = famc_pkg::DEPTH_PARSE,
+  parameter int unsigned DEPTH_LEVELS = famc_pkg::DEPTH_LEVELS,
+  parameter int unsigned DEPTH_SAMPLES = famc_pkg::DEPTH_SAMPLES,
+  parameter int unsigned DEPTH_OUT = famc_pkg::DEPTH_OUT,
+  parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES
+) (
+  input  wire logic                                  clk_i,
+  // The reset is asynchronous; only the assertions' `disable iff` samples it at the clock.
+  /* verilator lint_off SYNCASYNCNET */
+  input  wire logic                                  rst_ni,
+  /* verilator lint_on SYNCASYNCNET */
+  // byte stream in
+  input  wire logic                                  in_valid_i,
+  output logic                                       in_ready_o,
+  input  wire logic [7:0]                            in_data_i,
+  input  wire logic                                  in_eos_i,     // the end-of-stream word (data ignored)
+  // output words
+  output logic                                       out_valid_o,
+  input  wire logic                                  out_ready_i,
+  output logic      [famc_pkg::OUT_KIND_W-1:0]       out_kind_o,
+  output logic      [famc_pkg::OUT_F_W-1:0]          out_frame_o,
+  output logic      [famc_pkg::OUT_F_W-1:0]          out_idx_o,
+  output logic      [famc_pkg::OUT_F_W-1:0]          out_v0_o,
+  output logic      [famc_pkg::OUT_F_W-1:0]          out_v1_o,
+  output logic      [famc_pkg::OUT_F_W-1:0]          out_v2_o,
+  // the status of the last stream (its end word carries it too)
+  output logic      [famc_spec_pkg::STATUS_W-1:0]    status_code_o,
+  output logic      [famc_spec_pkg::ERROR_W-1:0]     status_error_o,
+  output logic      [famc_spec_pkg::PROCESS_W-1:0]   status_process_o
+);
+  localparam int unsigned TW = famc_pkg::TOKEN_W;
+
+  logic in_q_valid, in_q_ready;
+  logic [famc_pkg::IN_W-1:0] in_q_data;
+  logic parse_w_valid, parse_w_ready, parse_r_valid, parse_r_ready;
+  logic [TW-1:0] parse_w_data, parse_r_data;
+  logic levels_w_valid, levels_w_ready, levels_r_valid, levels_r_ready;
+  logic [TW-1:0] levels_w_data, levels_r_data;
+  logic samples_w_valid, samples_w_ready, samples_r_valid, samples_r_ready;
+  logic [TW-1:0] samples_w_data, samples_r_data;
+  logic out_w_valid, out_w_ready;
+  logic [famc_pkg::OUT_W-1:0] out_w_data, out_data;
+
+  // the configuration and the occupancy of each FIFO (the testbench's reports)
+  logic [31:0] probe_depth_bytes /* verilator public_flat_rd */;
+  logic [31:0] probe_depth_parse /* verilator public_flat_rd */;
+  logic [31:0] probe_depth_levels /* verilator public_flat_rd */;
+  logic [31:0] probe_depth_samples /* verilator public_flat_rd */;
+  logic [31:0] probe_depth_out /* verilator public_flat_rd */;
+  logic [31:0] probe_idct_lanes /* verilator public_flat_rd */;
+  assign probe_depth_bytes = DEPTH_BYTES;
+  assign probe_depth_parse = DEPTH_PARSE;
+  assign probe_depth_levels = DEPTH_LEVELS;
+  assign probe_depth_samples = DEPTH_SAMPLES;
+  assign probe_depth_out = DEPTH_OUT;
+  assign probe_idct_lanes = IDCT_LANES;
+  logic [$clog2(DEPTH_BYTES+1)-1:0] probe_count_in /* verilator public_flat_rd */;
+  logic [$clog2(DEPTH_PARSE+1)-1:0] probe_count_parse /* verilator public_flat_rd */;
+  logic [$clog2(DEPTH_LEVELS+1)-1:0] probe_count_levels /* verilator public_flat_rd */;
+  logic [$clog2(DEPTH_SAMPLES+1)-1:0] probe_count_samples /* verilator public_flat_rd */;
+  logic [$clog2(DEPTH_OUT+1)-1:0] probe_count_out /* verilator public_flat_rd */;
+
+  famc_fifo #(.WIDTH(famc_pkg::IN_W), .DEPTH(DEPTH_BYTES)) u_fifo_in (
+    .clk_i   (clk_i),
+    .rst_ni  (rst_ni),
+    .wvalid_i(in_valid_i),
+    .wready_o(in_ready_o),
+    .wdata_i ({in_eos_i, in_data_i}),
+    .rvalid_o(in_q_valid),
+    .rready_i(in_q_ready),
+    .rdata_o (in_q_data),
+    .count_o (probe_count_in)
+  );
+
+  famc_parser u_parser (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (in_q_valid),
+    .in_ready_o (in_q_ready),
+    .in_data_i  (in_q_data),
+    .out_valid_o(parse_w_valid),
+    .out_ready_i(parse_w_ready),
+    .out_data_o (parse_w_data)
+  );
+
+  famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_PARSE)) u_fifo_parse (
+    .clk_i   (clk_i),
+    .rst_ni  (rst_ni),
+    .wvalid_i(parse_w_valid),
+    .wready_o(parse_w_ready),
+    .wdata_i (parse_w_data),
+    .rvalid_o(parse_r_valid),
+    .rready_i(parse_r_ready),
+    .rdata_o (parse_r_data),
+    .count_o (probe_count_parse)
+  );
+
+  famc_delta u_delta (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (parse_r_valid),
+    .in_ready_o (parse_r_ready),
+    .in_data_i  (parse_r_data),
+    .out_valid_o(levels_w_valid),
+    .out_ready_i(levels_w_ready),
+    .out_data_o (levels_w_data)
+  );
+
+  famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_LEVELS)) u_fifo_levels (
+    .clk_i   (clk_i),
+    .rst_ni  (rst_ni),
+    .wvalid_i(levels_w_valid),
+    .wready_o(levels_w_ready),
+    .wdata_i (levels_w_data),
+    .rvalid_o(levels_r_valid),
+    .rready_i(levels_r_ready),
+    .rdata_o (levels_r_data),
+    .count_o (probe_count_levels)
+  );
+
+  famc_dequant_idct #(.LANES(IDCT_LANES)) u_dequant_idct (
+    .clk_i      (clk_i),
+    .rst_ni     (rst_ni),
+    .in_valid_i (levels_r_valid),
+    .in_ready_o (levels_r_ready),
+    .in_data_i  (levels_r_data),
+    .out_valid_o(samples_w_valid),
+    .out_ready_i(samples_w_ready),
+    .out_data_o (samples_w_data)
+  );
+
+  famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_SAMPLES)) u_fifo_samples (
+    .clk_i   (clk_i),
+    .rst_ni  (rst_ni),
+    .wvalid_i(samples_w_valid),
+    .wready_o(samples_w_ready),
+    .wdata_i (samples_w_data),
+    .rvalid_o(samples_r_valid),
+    .rready_i(samples_r_ready),
+    .rdata_o (samples_r_data),
+    .count_o (probe_count_samples)
+  );
+
+  famc_recon u_recon (
+    .clk_i           (clk_i),
+    .rst_ni          (rst_ni),
+    .in_valid_i      (samples_r_valid),
+    .in_ready_o      (samples_r_ready),
+    .in_data_i       (samples_r_data),
+    .out_valid_o     (out_w_valid),
+    .out_ready_i     (out_w_ready),
+    .out_data_o      (out_w_data),
+    .status_code_o   (status_code_o),
+    .status_error_o  (status_error_o),
+    .status_process_o(status_process_o)
+  );
+
+  famc_fifo #(.WIDTH(famc_pkg::OUT_W), .DEPTH(DEPTH_OUT)) u_fifo_out (
+    .clk_i   (clk_i),
+    .rst_ni  (rst_ni),
+    .wvalid_i(out_w_valid),
+    .wready_o(out_w_ready),
+    .wdata_i (out_w_data),
+    .rvalid_o(out_valid_o),
+    .rready_i(out_ready_i),
+    .rdata_o (out_data),
+    .count_o (probe_count_out)
+  );
+
+  assign out_kind_o = out_data[famc_pkg::OUT_KIND_LSB +: famc_pkg::OUT_KIND_W];
+  assign out_frame_o = out_data[famc_pkg::OUT_FRAME_LSB +: famc_pkg::OUT_F_W];
+  assign out_idx_o = out_data[famc_pkg::OUT_IDX_LSB +: famc_pkg::OUT_F_W];
+  assign out_v0_o = out_data[famc_pkg::OUT_V0_LSB +: famc_pkg::OUT_F_W];
+  assign out_v1_o = out_data[famc_pkg::OUT_V1_LSB +: famc_pkg::OUT_F_W];
+  assign out_v2_o = out_data[famc_pkg::OUT_V2_LSB +: famc_pkg::OUT_F_W];
+
+`ifndef SYNTHESIS
+  // famc_pkg's layout widths hold the values of the specification's tables (yosys 0.23 reads no
+  // package that uses another, so the two packages are checked against each other here).
+  initial begin
+    if (famc_pkg::TK_KIND_W != famc_spec_pkg::TOKEN_KIND_W || famc_pkg::OUT_KIND_W != famc_spec_pkg::OUT_KIND_W)
+      $fatal(1, "famc_dec_top: famc_pkg's token kind widths differ from famc_spec_pkg");
+    if ((1 << famc_pkg::CTX_IDX_W) < famc_spec_pkg::CTX_SET_MOTION_COUNT + famc_spec_pkg::CTX_SET_RESIDUAL_COUNT)
+      $fatal(1, "famc_dec_top: famc_pkg::CTX_IDX_W cannot address a segment's contexts");
+  end
+`endif
+endmodule
+
+`default_nettype wire

@@ -1,0 +1,383 @@
+// famc_recon: process 4 of the famc decoder, the skinned prediction and the reconstruction
+// (docs/bitstream.md, "Decoding process", step 3.3; docs/fixed_point.md, "Prediction",
+// "Reconstruction") and the output words, with the cycle behaviour of the HLS model's Recon
+// (hls/famc_hls_recon.h).
+//
+// It keeps on chip what the prediction needs (x0, cluster, eta and own weight per vertex, the
+// neighbour weights, the centres and neighbour lists, the segment's motion D_k(t), b_k(t)). Once a
+// vertex's three residual rows have arrived it computes, one (frame t, cluster pair j) per cycle,
+//   acc += w_j q_j                                   (famc_skin_pred)
+// and after the vertex's last pair of frame t
+//   pred = (acc + 2^(Qw-1)) >> Qw,  pos = clip((pred + r(t) 2^16 + 2^23) >> 24, 0, 2^G - 1)
+// and writes the position word. Frame 0, the vertex order and the triangles are written as they
+// arrive; the end token becomes the end word and the status.
+`default_nettype none
+
+module famc_recon (
+  input  wire logic                              clk_i,
+  input  wire logic                              rst_ni,
+  input  wire logic                              in_valid_i,
+  output logic                                   in_ready_o,
+  input  wire logic [famc_pkg::TOKEN_W-1:0]      in_data_i,
+  output logic                                   out_valid_o,
+  input  wire logic                              out_ready_i,
+  output logic      [famc_pkg::OUT_W-1:0]        out_data_o,
+  // the status of the last stream (valid once its end word is out)
+  output logic      [famc_spec_pkg::STATUS_W-1:0]  status_code_o,
+  output logic      [famc_spec_pkg::ERROR_W-1:0]   status_error_o,
+  output logic      [famc_spec_pkg::PROCESS_W-1:0] status_process_o
+);
+  localparam int unsigned VW = famc_pkg::VERTEX_W;
+  localparam int unsigned KW = famc_pkg::CLUSTER_W;
+  localparam int unsigned WIW = famc_pkg::WEIGHT_IDX_W;
+  localparam int unsigned WCW = famc_pkg::WEIGHT_COUNT_W;
+  localparam int unsigned DW = famc_pkg::DCT_W;
+  localparam int unsigned MOTION_DEPTH = famc_pkg::MAX_DCT * famc_pkg::MAX_CLUSTERS;  // [t][k]
+  localparam int unsigned MW = $clog2(MOTION_DEPTH);
+  localparam int unsigned NW = $clog2(famc_pkg::MAX_CLUSTERS * famc_pkg::MAX_NEIGHBOURS);
+
+  typedef enum logic {
+    RECON_WAIT,  // a token: store it, or write its word
+    RECON_PAIRS  // one (frame, cluster pair) of the current vertex per cycle
+  } recon_state_e;
+
+  recon_state_e state_q, state_d;
+  logic [4:0] grid_bits_q, grid_bits_d;
+  logic [3:0] weight_bits_q, weight_bits_d;
+  logic [WCW-1:0] weight_count_q, weight_count_d;   // neighbour weights received
+  logic [WCW-1:0] weight_offset_q, weight_offset_d; // the current vertex's first weight
+  logic [famc_pkg::FRAME_W-1:0] first_frame_q, first_frame_d;
+  logic [DW-1:0] num_frames_q, num_frames_d, frame_q, frame_d;  // n, t
+  logic [3:0] pair_q, pair_d, num_pairs_q, num_pairs_d;          // j, 1 + neighbours
+  logic [VW-1:0] vertex_q, vertex_d;
+  logic signed [57:0] acc_q [3];
+  logic signed [57:0] acc_d [3];
+  logic [3:0] list_length_q [famc_pkg::MAX_CLUSTERS];            // neighbours of each cluster
+  logic [famc_spec_pkg::STATUS_W-1:0] status_code_q, status_code_d;
+  logic [famc_spec_pkg::ERROR_W-1:0] status_error_q, status_error_d;
+  logic [famc_spec_pkg::PROCESS_W-1:0] status_process_q, status_process_d;
+  // The link word carries the fields of every token kind; a process reads the bits its kinds use.
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [famc_pkg::TK_KIND_W-1:0] in_kind;
+  logic [7:0] in_a;
+  logic [famc_pkg::TK_IDX_W-1:0] in_idx;
+  logic [31:0] in_v0, in_v1, in_v2, in_v3;
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic word_valid, out_held, out_written, step, stall, commit;
+  logic [famc_pkg::OUT_W-1:0] word;
+  // memory ports
+  logic x0_we, cluster_we, eta_we, own_weight_we, weights_we, centre_we, neighbour_we, list_length_we;
+  logic [3:0] motion_we;                   // decoded below: D param or b param
+  logic [VW-1:0] vertex_raddr;
+  logic [47:0] x0_rdata, centre_rdata;
+  logic [KW-1:0] cluster_rdata, neighbour_rdata, pair_cluster;
+  logic eta_rdata;
+  logic [12:0] own_weight_rdata, weights_rdata, pair_weight;
+  logic [MW-1:0] motion_waddr, motion_raddr;
+  logic [9*28-1:0] d_rdata;
+  logic [3*32-1:0] b_rdata;
+  logic [3*27-1:0] residual_rdata;
+  logic [WIW-1:0] weights_raddr;
+  logic [NW-1:0] neighbour_raddr;
+  logic [3*58-1:0] wq;
+  // the reconstruction of frame t
+  logic signed [57:0] acc_sum [3];
+  logic signed [45:0] prediction [3];
+  logic signed [45:0] position_sum [3];
+  logic signed [21:0] position_grid [3];
+  logic [15:0] position [3];
+  logic [15:0] grid_max;
+
+  assign in_kind = in_data_i[famc_pkg::TK_KIND_LSB +: famc_pkg::TK_KIND_W];
+  assign in_a = in_data_i[famc_pkg::TK_A_LSB +: famc_pkg::TK_A_W];
+  assign in_idx = in_data_i[famc_pkg::TK_IDX_LSB +: famc_pkg::TK_IDX_W];
+  assign in_v0 = in_data_i[famc_pkg::TK_V0_LSB +: famc_pkg::TK_V_W];
+  assign in_v1 = in_data_i[famc_pkg::TK_V1_LSB +: famc_pkg::TK_V_W];
+  assign in_v2 = in_data_i[famc_pkg::TK_V2_LSB +: famc_pkg::TK_V_W];
+  assign in_v3 = in_data_i[famc_pkg::TK_V3_LSB +: famc_pkg::TK_V_W];
+
+  // ---- memories ----
+  // The vertex of a residual token (to count its pairs), then the vertex being reconstructed.
+  assign vertex_raddr = state_q == RECON_WAIT ? in_idx[VW-1:0] : vertex_q;
+
+  famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::MAX_VERTICES)) u_x0 (
+    .clk_i(clk_i), .we_i(x0_we && commit), .waddr_i(in_idx[VW-1:0]),
+    .wdata_i({in_v2[15:0], in_v1[15:0], in_v0[15:0]}), .raddr_i(vertex_q), .rdata_o(x0_rdata));
+  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::MAX_VERTICES)) u_cluster (
+    .clk_i(clk_i), .we_i(cluster_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_a[KW-1:0]),
+    .raddr_i(vertex_raddr), .rdata_o(cluster_rdata));
+  famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::MAX_VERTICES)) u_eta (
+    .clk_i(clk_i), .we_i(eta_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v0 != 32'd0),
+    .raddr_i(vertex_raddr), .rdata_o(eta_rdata));
+  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::MAX_VERTICES)) u_own_weight (
+    .clk_i(clk_i), .we_i(own_weight_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v1[12:0]),
+    .raddr_i(vertex_q), .rdata_o(own_weight_rdata));
+  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::MAX_WEIGHTS)) u_weights (
+    .clk_i(clk_i), .we_i(weights_we && commit), .waddr_i(weight_count_q[WIW-1:0]), .wdata_i(in_v0[12:0]),
+    .raddr_i(weights_raddr), .rdata_o(weights_rdata));
+  famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::MAX_CLUSTERS)) u_centre (
+    .clk_i(clk_i), .we_i(centre_we && commit), .waddr_i(in_idx[KW-1:0]),
+    .wdata_i({in_v2[15:0], in_v1[15:0], in_v0[15:0]}), .raddr_i(pair_cluster), .rdata_o(centre_rdata));
+  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::MAX_CLUSTERS * famc_pkg::MAX_NEIGHBOURS)) u_neighbour (
+    .clk_i(clk_i), .we_i(neighbour_we && commit), .waddr_i(NW'({in_idx[KW-1:0], in_a[2:0]})),
+    .wdata_i(in_v0[KW-1:0]), .raddr_i(neighbour_raddr), .rdata_o(neighbour_rdata));
+
+  // D_k(t) (9 params) and b_k(t) (3 params) of the segment, one memory per parameter, [t][k].
+  assign motion_waddr = MW'({in_v0[5:0], in_idx[KW-1:0]});
+  assign motion_raddr = MW'({frame_q[5:0], pair_cluster});
+  for (genvar p = 0; p < 12; p++) begin : g_motion
+    if (p < 9) begin : g_d
+      famc_ram #(.WIDTH(28), .DEPTH(MOTION_DEPTH)) u_d (
+        .clk_i(clk_i), .we_i(commit && motion_we == 4'(p)), .waddr_i(motion_waddr), .wdata_i(in_v1[27:0]),
+        .raddr_i(motion_raddr), .rdata_o(d_rdata[28 * p +: 28]));
+    end else begin : g_b
+      famc_ram #(.WIDTH(32), .DEPTH(MOTION_DEPTH)) u_b (
+        .clk_i(clk_i), .we_i(commit && motion_we == 4'(p)), .waddr_i(motion_waddr), .wdata_i(in_v1),
+        .raddr_i(motion_raddr), .rdata_o(b_rdata[32 * (p - 9) +: 32]));
+    end
+  end
+  // r_a(t) of the current vertex, one memory per axis.
+  for (genvar a = 0; a < 3; a++) begin : g_residual
+    famc_ram #(.WIDTH(27), .DEPTH(famc_pkg::MAX_DCT)) u_residual (
+      .clk_i(clk_i), .we_i(commit && state_q == RECON_WAIT && in_kind == famc_spec_pkg::TK_RSAMPLE && in_a[1:0] == 2'(a)),
+      .waddr_i(in_v0[5:0]), .wdata_i(in_v1[26:0]), .raddr_i(frame_q[5:0]), .rdata_o(residual_rdata[27 * a +: 27]));
+  end
+
+  // ---- the pair of this cycle: the own cluster first (own weight), then its neighbours ----
+  always_comb begin
+    neighbour_raddr = NW'({cluster_rdata, 3'(pair_q - 4'd1)});
+    weights_raddr = WIW'(weight_offset_q + WCW'(pair_q) - 1'b1);
+    if (pair_q == 4'd0) begin
+      pair_cluster = cluster_rdata;
+      pair_weight = own_weight_rdata;
+    end else begin
+      pair_cluster = neighbour_rdata;
+      pair_weight = weights_rdata;
+    end
+  end
+
+  famc_skin_pred u_skin_pred (
+    .x0_i    (x0_rdata),
+    .centre_i(centre_rdata),
+    .d_i     (d_rdata),
+    .b_i     (b_rdata),
+    .weight_i(pair_weight),
+    .wq_o    (wq)
+  );
+
+  // pred = (acc + 2^(Qw-1)) >> Qw; pos = clip((pred + r 2^16 + 2^23) >> 24, 0, 2^G - 1)
+  always_comb begin
+    grid_max = (16'd1 << grid_bits_q) - 16'd1;
+    for (int a = 0; a < 3; a++) begin
+      acc_sum[a] = acc_q[a] + (pair_weight != 13'd0 ? $signed(wq[58 * a +: 58]) : 58'sd0);
+      prediction[a] = 46'((acc_sum[a] + (58'sd1 <<< (weight_bits_q - 4'd1))) >>> weight_bits_q);
+      position_sum[a] = prediction[a] + 46'($signed({residual_rdata[27 * a +: 27], 16'd0})) + 46'sd8388608;
+      position_grid[a] = 22'(position_sum[a] >>> 24);
+      if (position_grid[a] < 0) position[a] = '0;
+      else if (position_grid[a] > $signed({6'd0, grid_max})) position[a] = grid_max;
+      else position[a] = position_grid[a][15:0];
+    end
+  end
+
+  assign step = !out_held;
+  assign stall = state_q == RECON_WAIT && !in_valid_i;
+  assign commit = step && !stall;
+  assign in_ready_o = commit && state_q == RECON_WAIT;
+
+  always_comb begin
+    state_d = state_q;
+    grid_bits_d = grid_bits_q;
+    weight_bits_d = weight_bits_q;
+    weight_count_d = weight_count_q;
+    weight_offset_d = weight_offset_q;
+    first_frame_d = first_frame_q;
+    num_frames_d = num_frames_q;
+    frame_d = frame_q;
+    pair_d = pair_q;
+    num_pairs_d = num_pairs_q;
+    vertex_d = vertex_q;
+    for (int a = 0; a < 3; a++) acc_d[a] = acc_q[a];
+    status_code_d = status_code_q;
+    status_error_d = status_error_q;
+    status_process_d = status_process_q;
+    x0_we = 1'b0;
+    cluster_we = 1'b0;
+    eta_we = 1'b0;
+    own_weight_we = 1'b0;
+    weights_we = 1'b0;
+    centre_we = 1'b0;
+    neighbour_we = 1'b0;
+    list_length_we = 1'b0;
+    motion_we = 4'd15;
+    word_valid = 1'b0;
+    word = '0;
+
+    if (state_q == RECON_WAIT) begin
+      unique case (in_kind)
+        famc_spec_pkg::TK_STREAM_HDR: begin
+          grid_bits_d = in_a[4:0];
+          weight_bits_d = in_v0[3:0];
+          word_valid = 1'b1;
+          word = famc_pkg::out_word(famc_spec_pkg::OUT_HDR, in_v2[20:0], in_idx, in_v3[20:0], 21'(in_a), '0);
+        end
+        famc_spec_pkg::TK_ORDER: begin
+          word_valid = 1'b1;
+          word = famc_pkg::out_word(famc_spec_pkg::OUT_ORDER, '0, '0, in_v0[20:0], '0, '0);
+        end
+        famc_spec_pkg::TK_PERM: begin
+          word_valid = 1'b1;
+          word = famc_pkg::out_word(famc_spec_pkg::OUT_PERM, '0, in_idx, in_v0[20:0], '0, '0);
+        end
+        famc_spec_pkg::TK_TRI: begin
+          word_valid = 1'b1;
+          word = famc_pkg::out_word(famc_spec_pkg::OUT_TRI, '0, in_idx, in_v0[20:0], in_v1[20:0], in_v2[20:0]);
+        end
+        famc_spec_pkg::TK_X0: begin  // frame 0
+          x0_we = 1'b1;
+          word_valid = 1'b1;
+          word = famc_pkg::out_word(famc_spec_pkg::OUT_POS, '0, in_idx, in_v0[20:0], in_v1[20:0], in_v2[20:0]);
+        end
+        famc_spec_pkg::TK_SKIN_K: weight_count_d = '0;
+        famc_spec_pkg::TK_CENTRE: centre_we = 1'b1;
+        famc_spec_pkg::TK_NB_COUNT: list_length_we = 1'b1;
+        famc_spec_pkg::TK_NB: neighbour_we = 1'b1;
+        famc_spec_pkg::TK_WEIGHT: begin
+          weights_we = 1'b1;
+          weight_count_d = weight_count_q + 1'b1;
+        end
+        famc_spec_pkg::TK_VTX_SKIN: begin
+          cluster_we = 1'b1;
+          eta_we = 1'b1;
+          own_weight_we = 1'b1;
+        end
+        famc_spec_pkg::TK_SEG_HDR: begin
+          first_frame_d = in_idx;
+          num_frames_d = in_v0[DW-1:0];
+          weight_offset_d = '0;
+        end
+        famc_spec_pkg::TK_MSAMPLE: motion_we = in_a[3:0];
+        famc_spec_pkg::TK_RSAMPLE: begin
+          if (in_a[1:0] == 2'd2 && 32'(in_v0) + 32'd1 == 32'(num_frames_q)) begin  // the vertex's rows are in
+            vertex_d = in_idx[VW-1:0];
+            frame_d = '0;
+            pair_d = '0;
+            num_pairs_d = 4'd1 + (eta_rdata ? list_length_q[cluster_rdata] : 4'd0);
+            for (int a = 0; a < 3; a++) acc_d[a] = '0;
+            state_d = RECON_PAIRS;
+          end
+        end
+        famc_spec_pkg::TK_END: begin
+          status_code_d = in_a[famc_spec_pkg::STATUS_W-1:0];
+          status_error_d = in_v0[famc_spec_pkg::ERROR_W-1:0];
+          status_process_d = in_v1[famc_spec_pkg::PROCESS_W-1:0];
+          word_valid = 1'b1;
+          word = famc_pkg::out_word(famc_spec_pkg::OUT_END, '0, '0, 21'(in_a), in_v0[20:0], in_v1[20:0]);
+        end
+        default: ;
+      endcase
+    end else begin  // one (frame, pair): accumulate; after the last pair, the positions of frame t
+      if (pair_q + 4'd1 < num_pairs_q) begin
+        for (int a = 0; a < 3; a++)
+          if (pair_weight != 13'd0) acc_d[a] = acc_q[a] + $signed(wq[58 * a +: 58]);
+        pair_d = pair_q + 4'd1;
+      end else begin
+        word_valid = 1'b1;
+        word = famc_pkg::out_word(famc_spec_pkg::OUT_POS, first_frame_q + famc_pkg::FRAME_W'(frame_q), 21'(vertex_q),
+                                  21'(position[0]), 21'(position[1]), 21'(position[2]));
+        for (int a = 0; a < 3; a++) acc_d[a] = '0;
+        pair_d = '0;
+        frame_d = frame_q + 1'b1;
+        if (frame_d == num_frames_q) begin
+          weight_offset_d = weight_offset_q + WCW'(num_pairs_q) - 1'b1;
+          state_d = RECON_WAIT;
+        end
+      end
+    end
+  end
+
+  famc_out_reg #(.WIDTH(famc_pkg::OUT_W)) u_out_reg (
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .word_valid_i(word_valid && commit),
+    .word_i      (word),
+    .valid_o     (out_valid_o),
+    .ready_i     (out_ready_i),
+    .data_o      (out_data_o),
+    .held_o      (out_held),
+    .written_o   (out_written)
+  );
+
+  always_ff @(posedge clk_i) begin
+    if (list_length_we && commit) list_length_q[in_idx[KW-1:0]] <= in_v0[3:0];
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= RECON_WAIT;
+      grid_bits_q <= '0;
+      weight_bits_q <= 4'd1;
+      weight_count_q <= '0;
+      weight_offset_q <= '0;
+      first_frame_q <= '0;
+      num_frames_q <= '0;
+      frame_q <= '0;
+      pair_q <= '0;
+      num_pairs_q <= '0;
+      vertex_q <= '0;
+      for (int a = 0; a < 3; a++) acc_q[a] <= '0;
+      status_code_q <= famc_spec_pkg::STATUS_OK;
+      status_error_q <= famc_spec_pkg::ERR_OK;
+      status_process_q <= famc_spec_pkg::PROC_PARSER;
+    end else if (commit) begin
+      state_q <= state_d;
+      grid_bits_q <= grid_bits_d;
+      weight_bits_q <= weight_bits_d;
+      weight_count_q <= weight_count_d;
+      weight_offset_q <= weight_offset_d;
+      first_frame_q <= first_frame_d;
+      num_frames_q <= num_frames_d;
+      frame_q <= frame_d;
+      pair_q <= pair_d;
+      num_pairs_q <= num_pairs_d;
+      vertex_q <= vertex_d;
+      for (int a = 0; a < 3; a++) acc_q[a] <= acc_d[a];
+      status_code_q <= status_code_d;
+      status_error_q <= status_error_d;
+      status_process_q <= status_process_d;
+    end
+  end
+
+  assign status_code_o = status_code_q;
+  assign status_error_o = status_error_q;
+  assign status_process_o = status_process_q;
+
+  // ---- probes for the testbench's prediction and reconstruction dumps (not part of the design) ----
+  logic probe_vertex_valid /* verilator public_flat_rd */;  // frame t of the vertex is reconstructed
+  logic [47:0] probe_pred_x /* verilator public_flat_rd */;
+  logic [47:0] probe_pred_y /* verilator public_flat_rd */;
+  logic [47:0] probe_pred_z /* verilator public_flat_rd */;
+  logic [VW-1:0] probe_vertex /* verilator public_flat_rd */;
+  logic [famc_pkg::FRAME_W-1:0] probe_frame /* verilator public_flat_rd */;
+  logic [15:0] probe_position_x /* verilator public_flat_rd */;
+  logic [15:0] probe_position_y /* verilator public_flat_rd */;
+  logic [15:0] probe_position_z /* verilator public_flat_rd */;
+  logic probe_pair_macs /* verilator public_flat_rd */;     // a pair with a non-zero weight: 12 MACs
+  logic probe_pair_step /* verilator public_flat_rd */;
+  logic probe_token_out /* verilator public_flat_rd */;
+  logic probe_busy /* verilator public_flat_rd */;
+  assign probe_pair_step = commit && state_q == RECON_PAIRS;
+  assign probe_token_out = out_written;
+  assign probe_pair_macs = commit && state_q == RECON_PAIRS && pair_weight != 13'd0;
+  assign probe_vertex_valid = commit && state_q == RECON_PAIRS && word_valid;
+  assign probe_vertex = vertex_q;
+  assign probe_frame = first_frame_q + famc_pkg::FRAME_W'(frame_q);
+  assign probe_position_x = position[0];
+  assign probe_position_y = position[1];
+  assign probe_position_z = position[2];
+  assign probe_pred_x = 48'(prediction[0]);
+  assign probe_pred_y = 48'(prediction[1]);
+  assign probe_pred_z = 48'(prediction[2]);
+  assign probe_busy = out_held ? out_written : commit;
+endmodule
+
+`default_nettype wire
