@@ -248,6 +248,7 @@ module famc_delta (
   end
 
   // ---- probes for the testbench's level dumps and counters (not part of the design) ----
+  logic probe_level_step /* verilator public_flat_rd */;   // a level is computed (it may overflow)
   logic probe_level_valid /* verilator public_flat_rd */;  // a level of the current row goes out
   logic [19:0] probe_level /* verilator public_flat_rd */;
   logic [1:0] probe_array /* verilator public_flat_rd */;
@@ -262,7 +263,8 @@ module famc_delta (
   assign probe_predicted = predicted;
   assign probe_row_out = commit && state_q == DELTA_ROW_OUT;
   assign probe_token_out = out_written;
-  assign probe_level_valid = commit && state_q == DELTA_LEVELS && state_d != DELTA_DRAIN;
+  assign probe_level_step = commit && state_q == DELTA_LEVELS;
+  assign probe_level_valid = probe_level_step && state_d != DELTA_DRAIN;
   assign probe_level = level;
   assign probe_array = array_q;
   assign probe_row = rows;

@@ -3,8 +3,12 @@
 // markdown rows (docs/hls_counts.md), --dump writes the output and the stage dumps in the vectors'
 // formats, so that `famc verify` checks them.
 //
-//   famc_rtl_run [--seed S] [--stall P] [--trace out.fst] [--dump DIR] STREAM.famc
-//   famc_rtl_run --table [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
+//   famc_rtl_run [--config NAME] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] STREAM.famc
+//   famc_rtl_run --table [--config NAME] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
+//   famc_rtl_run --configs      the configurations of this build
+//
+// --stall P: in every cycle the input has a gap and the output is not ready, each with probability P
+// (the output must not change; the cycles do).
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,15 +18,16 @@
 #include <vector>
 
 #include "famc_hls_report.h"
-#include "famc_rtl_config.h"
+#include "famc_rtl_decoder.h"
 #include "vectors/dumps.h"
 
 namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: famc_rtl_run [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] STREAM.famc\n"
-               "       famc_rtl_run --table [--seed S] [--stall P] STREAM.famc...\n");
+               "usage: famc_rtl_run [--config NAME] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] STREAM.famc\n"
+               "       famc_rtl_run --table [--config NAME] [--seed S] [--stall P] STREAM.famc...\n"
+               "       famc_rtl_run --configs\n");
   return 2;
 }
 
@@ -36,7 +41,7 @@ bool write_file(const std::string& path, const std::string& data) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> inputs;
-  std::string dump_dir;
+  std::string dump_dir, config = "standard";
   bool table = false;
   famc_rtl::RunOptions opt;
   for (int i = 1; i < argc; ++i) {
@@ -49,6 +54,12 @@ int main(int argc, char** argv) {
       opt.stall = std::strtod(argv[++i], nullptr);
     } else if (a == "--trace" && i + 1 < argc) {
       opt.trace_path = argv[++i];
+    } else if (a == "--config" && i + 1 < argc) {
+      config = argv[++i];
+    } else if (a == "--configs") {
+      for (const std::string& c : famc_rtl::configuration_names())
+        std::printf("%s: %s\n", c.c_str(), famc_rtl::make_decoder(c)->description());
+      return 0;
     } else if (a == "--dump" && i + 1 < argc) {
       dump_dir = argv[++i];
     } else if (a == "--help" || a == "-h") {
@@ -63,7 +74,15 @@ int main(int argc, char** argv) {
   }
   if (inputs.empty() || ((!dump_dir.empty() || !opt.trace_path.empty()) && inputs.size() != 1)) return usage();
 
-  auto dec = std::make_unique<famc_rtl::StandardDecoder>();
+  const std::unique_ptr<famc_rtl::Decoder> dec = famc_rtl::make_decoder(config);
+  if (!dec) {
+    std::fprintf(stderr, "famc_rtl_run: no configuration %s in this build (--configs)\n", config.c_str());
+    return 2;
+  }
+  if (!opt.trace_path.empty() && !dec->can_trace()) {
+    std::fprintf(stderr, "famc_rtl_run: configuration %s is built without waveform tracing\n", config.c_str());
+    return 2;
+  }
   if (table) famc_hls::print_table_header();
   bool all_ok = true;
   for (const std::string& in : inputs) {
@@ -86,8 +105,9 @@ int main(int argc, char** argv) {
     if (table) {
       famc_hls::print_table_row(famc_hls::short_name(in), out.V, out.F, r);
     } else {
-      famc_hls::print_report(in, r, famc_rtl::StandardDecoder::kDescription);
+      famc_hls::print_report(in, r, std::string("RTL ") + dec->name() + ": " + dec->description());
       if (!out.protocol_error.empty()) std::printf("  output protocol error: %s\n", out.protocol_error.c_str());
+      if (r.assertion_failures) std::printf("  %d assertion failures\n", r.assertion_failures);
       if (r.ok()) std::printf("  output md5 %s (positions, frame-major, coded vertex order, u16 little-endian)\n",
                               out.position_md5().c_str());
     }

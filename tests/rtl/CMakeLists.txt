@@ -1,0 +1,28 @@
+# The RTL decoder (rtl_sim/) against the HLS model and the golden C model, and its sources' lint
+# (label rtl). Built when the RTL is (Verilator and SystemC found).
+if(NOT TARGET famc_rtl)
+  return()
+endif()
+
+famc_unpack_excerpt(rtl_excerpt_frames)
+famc_add_test(test_rtl
+  SOURCES test_rtl.cpp
+  LIBS famc_rtl famc_hls_fast famc_enc famc_dec famc_vectors famc_io
+  LABELS rtl)
+target_include_directories(test_rtl PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls)
+target_link_libraries(test_rtl PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(test_rtl PRIVATE -Wno-conversion)
+target_compile_definitions(test_rtl PRIVATE
+  FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen"
+  FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
+  FAMC_EXCERPT_FRAMES="${rtl_excerpt_frames}"
+  FAMC_RTL_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+  FAMC_CLI="$<TARGET_FILE:famc>")
+add_dependencies(test_rtl famc)
+
+# verilator --lint-only -Wall on every source, as the design's own check: no warning at all (the
+# waivers are in the sources, each with its reason; docs/rtl.md lists them).
+add_test(NAME rtl_lint_clean
+         COMMAND ${CMAKE_COMMAND} -DVERILATOR=${VERILATOR_BIN} "-DSOURCES=${FAMC_RTL_SOURCES}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/lint.cmake)
+set_tests_properties(rtl_lint_clean PROPERTIES LABELS rtl)

@@ -1,0 +1,416 @@
+// The RTL decoder (rtl_sim/, Verilated) against the HLS model and the golden C model (label rtl).
+//
+//  - cycles: every frozen stream, every conformance vector and the demo stream take exactly the HLS
+//    cycle model's cycles in every configuration ("standard" against the HLS model's standard FIFO
+//    depths, "minimal" against every FIFO of depth 1), with every process's busy count, the bins,
+//    levels, multiply-accumulates and FIFO peaks (field by field);
+//  - output and dumps: every vector's output md5 and output.bin, and its six stage dumps (bins,
+//    levels, coeffs, idct, pred, recon; text and hex) byte for byte, and `famc verify` on them;
+//  - errors: every error vector ends with the HLS model's code and message (the C model's, or this
+//    hardware's own refusal);
+//  - robustness: every truncated prefix, a seeded sample of bit flips and byte replacements, and
+//    random payloads of one stream end with the HLS model's status, output and cycle count, within a
+//    watchdog budget derived from the stream;
+//  - stalls: random input gaps and output back-pressure (20 seeds per vector, seed printed) and the
+//    depth-1 FIFOs change no output; streams back to back without a reset decode as alone;
+//  - assertions: none fires on any of the above, and the protocol assertion does fire when the
+//    testbench breaks the input's valid/ready rule.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "enc/encoder.h"
+#include "famc_hls_report.h"
+#include "famc_rtl_decoder.h"
+#include "hls_test_util.h"
+#include "io/mesh_io.h"
+#include "md5.h"
+#include "nlohmann/json.hpp"
+#include "test_seed.h"
+#include "vectors/dumps.h"
+
+using namespace famc_hls_test;
+
+namespace {
+
+famc_rtl::Decoder& rtl(const std::string& config) {
+  static std::map<std::string, std::unique_ptr<famc_rtl::Decoder>> decoders;
+  auto& d = decoders[config];
+  if (!d) d = famc_rtl::make_decoder(config);
+  return *d;
+}
+
+// The HLS model's FIFO depths of each RTL configuration.
+famc_hls::Depths hls_depths(const std::string& config) {
+  return config == "minimal" ? famc_hls::Depths::minimal : famc_hls::Depths::standard;
+}
+
+struct RtlRun {
+  Decoded out;
+  famc_rtl::Report report;
+};
+
+RtlRun decode_rtl(const std::vector<uint8_t>& s, const std::string& config = "standard",
+                  famc_rtl::RunOptions opt = {}) {
+  RtlRun r;
+  famc_hls::Collector sink(r.out);
+  r.report = rtl(config).decode(s.data(), s.size(), sink, opt);
+  r.out.code = static_cast<uint32_t>(r.report.status.code);
+  r.out.msg = static_cast<uint32_t>(r.report.status.msg);
+  r.out.source = static_cast<uint32_t>(r.report.status.source);
+  return r;
+}
+
+// Empty when the RTL's counters equal the HLS model's, else every field that differs.
+std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl::Report& rtl) {
+  std::ostringstream o;
+  auto field = [&](const char* name, uint64_t h, uint64_t r) {
+    if (h != r) o << " " << name << " " << r << " (HLS " << h << ")";
+  };
+  using famc_hls::busy;
+  field("status", static_cast<unsigned>(hls.status.code), static_cast<unsigned>(rtl.status.code));
+  field("message", static_cast<unsigned>(hls.status.msg), static_cast<unsigned>(rtl.status.msg));
+  field("source", static_cast<unsigned>(hls.status.source), static_cast<unsigned>(rtl.status.source));
+  field("cycles", hls.cycles, rtl.cycles);
+  field("regular bins", hls.parser.bins_regular, rtl.parser.bins_regular);
+  field("bypass bins", hls.parser.bins_bypass, rtl.parser.bins_bypass);
+  field("terminating bins", hls.parser.bins_terminate, rtl.parser.bins_terminate);
+  field("section bytes", hls.parser.bytes, rtl.parser.bytes);
+  field("parser busy", busy(hls.parser.steps, hls.parser.stall_in, hls.parser.stall_out), rtl.parser.steps);
+  field("delta busy", busy(hls.delta.steps, hls.delta.stall_in, hls.delta.stall_out), rtl.delta.steps);
+  field("dequant_idct busy", busy(hls.idct.steps, hls.idct.stall_in, hls.idct.stall_out), rtl.idct.steps);
+  field("recon busy", busy(hls.recon.steps, hls.recon.stall_in, hls.recon.stall_out), rtl.recon.steps);
+  field("levels", hls.delta.levels, rtl.delta.levels);
+  field("predicted adds", hls.delta.adds, rtl.delta.adds);
+  field("dequant mults", hls.idct.dequant_mults, rtl.idct.dequant_mults);
+  field("IDCT MACs", hls.idct.idct_macs, rtl.idct.idct_macs);
+  field("recon MACs", hls.recon.macs, rtl.recon.macs);
+  field("parse FIFO peak", hls.fifo_parse.peak, rtl.fifo_parse.peak);
+  field("levels FIFO peak", hls.fifo_levels.peak, rtl.fifo_levels.peak);
+  field("samples FIFO peak", hls.fifo_samples.peak, rtl.fifo_samples.peak);
+  field("out FIFO peak", hls.fifo_out.peak, rtl.fifo_out.peak);
+  field("assertion failures", 0, static_cast<uint64_t>(rtl.assertion_failures));
+  return o.str();
+}
+
+const std::vector<FrozenStream>& frozen() {
+  static const std::vector<FrozenStream> v = frozen_streams(FAMC_FROZEN_DIR);
+  return v;
+}
+
+nlohmann::json manifest() {
+  std::ifstream mf(std::string(FAMC_VECTORS_DIR) + "/manifest.json");
+  return nlohmann::json::parse(mf);
+}
+
+struct Named {
+  std::string name;
+  std::vector<uint8_t> bytes;
+};
+
+const std::vector<Named>& vectors() {
+  static const std::vector<Named> v = [] {
+    std::vector<Named> r;
+    const nlohmann::json m = manifest();
+    for (const auto& e : m.at("vectors")) {
+      const std::string name = e.at("name");
+      r.push_back({name, read_file(std::string(FAMC_VECTORS_DIR) + "/" + name + "/stream.famc")});
+    }
+    return r;
+  }();
+  return v;
+}
+
+// The demo's stream: the bundled chicken excerpt encoded at Q 8 with the encoder's defaults, as
+// scripts/demo encodes it.
+const std::vector<uint8_t>& demo_stream() {
+  static const std::vector<uint8_t> s = [] {
+    famc::EncoderConfig cfg;
+    cfg.quant_bits = 8;
+    return famc::encode_animation(famc::read_animation(FAMC_EXCERPT_FRAMES), cfg).stream;
+  }();
+  return s;
+}
+
+// Every stream the cycle counts are checked on.
+std::vector<Named> count_streams() {
+  std::vector<Named> v;
+  for (const FrozenStream& f : frozen()) v.push_back({f.name, f.bytes});
+  for (const Named& n : vectors()) v.push_back(n);
+  return v;
+}
+
+void expect_cycle_exact(const std::string& config, const std::string& name, const std::vector<uint8_t>& s) {
+  const HlsRun hls = decode_hls(s, hls_depths(config));
+  const RtlRun r = decode_rtl(s, config);
+  EXPECT_EQ(counter_difference(hls.report, r.report), "") << name << " (" << config << ")";
+  EXPECT_EQ(first_divergence(hls.out, r.out), "") << name << " (" << config << ")";
+}
+
+}  // namespace
+
+TEST(RtlCycles, EveryFrozenStreamAndVectorTakesTheHlsModelsCycles) {
+  for (const std::string& config : famc_rtl::configuration_names()) {
+    size_t n = 0;
+    uint64_t cycles = 0;
+    for (const Named& s : count_streams()) {
+      expect_cycle_exact(config, s.name, s.bytes);
+      cycles += decode_hls(s.bytes, hls_depths(config)).report.cycles;
+      ++n;
+    }
+    std::printf("[ rtl      ] %-8s %zu streams: cycles, busy counts, bins, MACs and FIFO peaks equal the HLS model's "
+                "(%llu cycles in all)\n",
+                config.c_str(), n, static_cast<unsigned long long>(cycles));
+  }
+}
+
+TEST(RtlCycles, TheDemoStreamTakesTheHlsModelsCycles) {
+  if (std::string(FAMC_EXCERPT_FRAMES).empty()) GTEST_SKIP() << "the bundled excerpt is not unpacked";
+  for (const std::string& config : famc_rtl::configuration_names()) {
+    expect_cycle_exact(config, "demo", demo_stream());
+    std::printf("[ rtl      ] %-8s demo stream: %llu cycles, as the HLS model\n", config.c_str(),
+                static_cast<unsigned long long>(decode_rtl(demo_stream(), config).report.cycles));
+  }
+}
+
+TEST(RtlVectors, EveryVectorReproducesItsOutputAndStageDumps) {
+  const auto m = manifest();
+  const std::filesystem::path work = std::filesystem::path(FAMC_RTL_WORK_DIR) / "dumps";
+  size_t vectors_checked = 0, files = 0;
+  for (const auto& v : m.at("vectors")) {
+    const std::string name = v.at("name");
+    const std::string vdir = std::string(FAMC_VECTORS_DIR) + "/" + name + "/";
+    const std::vector<uint8_t> s = read_file(vdir + "stream.famc");
+    famc::vectors::DecodeDump dumps;
+    famc::vectors::DumpWriter writer(dumps);
+    famc_rtl::RunOptions opt;
+    opt.observer = &writer.observer();
+    const RtlRun r = decode_rtl(s, "standard", opt);
+    writer.finish();
+    ASSERT_TRUE(r.report.ok()) << name << ": " << famc_hls::status_name(r.out.code) << " ("
+                               << famc_hls::message_text(r.out.msg) << ")";
+    const std::vector<uint8_t> bytes = r.out.position_bytes();
+    EXPECT_EQ(famc::test::md5_hex(bytes), v.at("output_md5").get<std::string>()) << name;
+    EXPECT_TRUE(bytes == read_file(vdir + "output.bin")) << name << ": output.bin differs";
+    // The dumps byte for byte, then through famc verify (the tool users run on their own decoder).
+    const std::filesystem::path cand = work / name;
+    std::filesystem::create_directories(cand);
+    {
+      std::ofstream(cand / "output.bin", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                                  static_cast<std::streamsize>(bytes.size()));
+    }
+    for (const char* stage : {"bins", "levels", "coeffs", "idct", "pred", "recon"})
+      for (const char* ext : {".txt", ".hex"}) {
+        const std::string file = std::string(stage) + ext;
+        const std::vector<uint8_t> golden = read_file(vdir + file);
+        const std::string& mine = dumps.files[file];
+        EXPECT_TRUE(std::string(golden.begin(), golden.end()) == mine) << name << "/" << file << " differs";
+        std::ofstream(cand / file, std::ios::binary) << mine;
+        ++files;
+      }
+    const std::string cmd = std::string(FAMC_CLI) + " verify --golden " + vdir + " --candidate " + cand.string() +
+                            " > " + (cand / "verify.log").string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << name << ": famc verify finds a difference (" << cand / "verify.log" << ")";
+    ++vectors_checked;
+  }
+  std::printf("[ result   ] %zu vectors: output md5, output.bin and %zu stage dumps identical; famc verify: exact "
+              "match\n",
+              vectors_checked, files);
+}
+
+TEST(RtlVectors, EveryErrorVectorEndsWithTheHlsModelsCodeAndMessage) {
+  const auto m = manifest();
+  size_t n = 0, hardware_refusals = 0;
+  for (const auto& v : m.at("error_vectors")) {
+    const std::string name = v.at("name");
+    const std::vector<uint8_t> s =
+        read_file(std::string(FAMC_VECTORS_DIR) + "/" + v.at("folder").get<std::string>() + "/stream.famc");
+    const Reference ref = decode_reference(s, false);
+    const HlsRun hls = decode_hls(s);
+    famc_rtl::RunOptions opt;
+    opt.max_cycles = 10 * hls.report.cycles + 100 * uint64_t{famc_hls::kMaxVertices};
+    const RtlRun r = decode_rtl(s, "standard", opt);
+    EXPECT_EQ(counter_difference(hls.report, r.report), "") << name;
+    const uint32_t want = expected_code(s, ref);
+    EXPECT_EQ(std::string(famc_hls::status_name(r.out.code)),
+              want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_name(want))
+        << name;
+    if (want != ref.out.code) ++hardware_refusals;
+    ++n;
+  }
+  std::printf("[ result   ] %zu error vectors: the HLS model's code, message and cycles (%zu refused by the hardware "
+              "profile)\n",
+              n, hardware_refusals);
+}
+
+namespace {
+
+struct Tally {
+  size_t cases = 0, rejected = 0;
+  uint64_t max_cycles = 0;
+};
+
+// The budget of a damaged stream, as the HLS tests set it.
+uint64_t budget_for(uint64_t intact_cycles) { return 10 * intact_cycles + 100 * uint64_t{famc_hls::kMaxVertices}; }
+
+void check_damaged(const std::vector<uint8_t>& s, uint64_t budget, Tally& tally, const std::string& what) {
+  const HlsRun hls = decode_hls(s, famc_hls::Depths::standard, nullptr, budget);
+  famc_rtl::RunOptions opt;
+  opt.max_cycles = budget;
+  const RtlRun r = decode_rtl(s, "standard", opt);
+  ++tally.cases;
+  ASSERT_FALSE(r.report.watchdog) << what << ": no end word within " << budget << " cycles";
+  ASSERT_FALSE(r.report.deadlock) << what;
+  ASSERT_EQ(counter_difference(hls.report, r.report), "") << what;
+  ASSERT_EQ(first_divergence(hls.out, r.out), "") << what;
+  if (r.out.code != 0) ++tally.rejected;
+  if (r.report.cycles > tally.max_cycles) tally.max_cycles = r.report.cycles;
+}
+
+// The bits or bytes a sample of `count` out of `total` positions covers, drawn without repetition.
+std::vector<size_t> sample_positions(size_t total, size_t count, std::mt19937_64& rng) {
+  std::vector<size_t> all(total);
+  for (size_t i = 0; i < total; ++i) all[i] = i;
+  std::shuffle(all.begin(), all.end(), rng);
+  all.resize(std::min(count, total));
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+}  // namespace
+
+TEST(RtlRobustness, EveryTruncatedPrefixEndsLikeTheHlsModel) {
+  const std::vector<uint8_t> s = robustness_stream();
+  const uint64_t budget = budget_for(decode_hls(s).report.cycles);
+  Tally tally;
+  for (size_t len = 0; len < s.size(); ++len) {
+    check_damaged(std::vector<uint8_t>(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(len)), budget, tally,
+                  "prefix of " + std::to_string(len) + " bytes");
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_EQ(tally.rejected, tally.cases);
+  std::printf("[ result   ] %zu prefixes: status, message and cycles of the HLS model, at most %llu cycles (budget "
+              "%llu)\n",
+              tally.cases, static_cast<unsigned long long>(tally.max_cycles), static_cast<unsigned long long>(budget));
+}
+
+TEST(RtlRobustness, BitFlipsAndByteReplacementsEndLikeTheHlsModel) {
+  const uint64_t seed = famc::test::test_seed();
+  std::mt19937_64 rng(seed);
+  const std::vector<uint8_t> s = robustness_stream();
+  const uint64_t budget = budget_for(decode_hls(s).report.cycles);
+  Tally flips, bytes;
+  for (size_t bit : sample_positions(s.size() * 8, 1500, rng)) {
+    std::vector<uint8_t> c = s;
+    c[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+    check_damaged(c, budget, flips, "bit " + std::to_string(bit) + " flipped " + famc::test::seed_note(seed));
+    if (HasFatalFailure()) return;
+  }
+  for (size_t i : sample_positions(s.size(), 500, rng))
+    for (uint8_t v : {uint8_t{0x00}, uint8_t{0xff}, static_cast<uint8_t>(s[i] + 0x35)}) {
+      if (v == s[i]) continue;
+      std::vector<uint8_t> c = s;
+      c[i] = v;
+      check_damaged(c, budget, bytes,
+                    "byte " + std::to_string(i) + " = " + std::to_string(v) + " " + famc::test::seed_note(seed));
+      if (HasFatalFailure()) return;
+    }
+  std::printf("[ result   ] %zu bit flips (%zu rejected) and %zu byte replacements (%zu rejected) of %zu bytes, seed "
+              "%llu: as the HLS model; at most %llu cycles\n",
+              flips.cases, flips.rejected, bytes.cases, bytes.rejected, s.size(), static_cast<unsigned long long>(seed),
+              static_cast<unsigned long long>(std::max(flips.max_cycles, bytes.max_cycles)));
+}
+
+TEST(RtlRobustness, RandomPayloadBehindAValidHeaderEndsLikeTheHlsModel) {
+  const uint64_t seed = famc::test::test_seed();
+  std::mt19937_64 rng(seed);
+  const std::vector<uint8_t> s = robustness_stream();
+  const uint64_t budget = budget_for(decode_hls(s).report.cycles);
+  Tally tally;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<uint8_t> c(s.begin(), s.begin() + famc::kStreamHeaderBytes);
+    const size_t extra = rng() % 3000;
+    for (size_t i = 0; i < extra; ++i) c.push_back(static_cast<uint8_t>(rng()));
+    if (trial % 2) {  // plausible section sizes, so that the CABAC parsers are reached
+      const uint32_t n = static_cast<uint32_t>(rng() % 2000);
+      for (size_t i = 0; i < 4 && famc::kStreamHeaderBytes + i < c.size(); ++i)
+        c[famc::kStreamHeaderBytes + i] = static_cast<uint8_t>(n >> (8 * i));
+    }
+    check_damaged(c, budget, tally, "trial " + std::to_string(trial) + " " + famc::test::seed_note(seed));
+    if (HasFatalFailure()) return;
+  }
+  std::printf("[ result   ] %zu random payloads: %zu rejected, as the HLS model; at most %llu cycles\n", tally.cases,
+              tally.rejected, static_cast<unsigned long long>(tally.max_cycles));
+}
+
+TEST(RtlStalls, RandomGapsAndBackPressureChangeNoOutput) {
+  const uint64_t base_seed = famc::test::test_seed();
+  size_t runs = 0;
+  for (const std::string& config : famc_rtl::configuration_names()) {
+    const int seeds = config == "standard" ? 20 : 5;
+    for (const Named& v : vectors()) {
+      const RtlRun plain = decode_rtl(v.bytes, config);
+      ASSERT_TRUE(plain.report.ok()) << v.name;
+      for (int i = 0; i < seeds; ++i) {
+        famc_rtl::RunOptions opt;
+        opt.seed = base_seed + static_cast<uint64_t>(i);
+        opt.stall = 0.1 + 0.05 * (i % 10);  // 10 .. 55 % of the cycles without input or output
+        opt.max_cycles = 40 * plain.report.cycles + 1000;
+        const RtlRun r = decode_rtl(v.bytes, config, opt);
+        ASSERT_FALSE(r.report.watchdog || r.report.deadlock) << v.name << " " << config << " seed " << opt.seed;
+        EXPECT_EQ(r.report.assertion_failures, 0) << v.name << " " << config << " seed " << opt.seed;
+        EXPECT_EQ(first_divergence(plain.out, r.out), "") << v.name << " " << config << " seed " << opt.seed
+                                                          << " stall " << opt.stall;
+        EXPECT_GE(r.report.cycles, plain.report.cycles) << v.name;
+        ++runs;
+      }
+    }
+  }
+  std::printf("[ result   ] %zu runs with random input gaps and output back-pressure (seeds %llu + 0 .. 19): every "
+              "output as without stalls\n",
+              runs, static_cast<unsigned long long>(base_seed));
+}
+
+TEST(RtlStalls, StreamsBackToBackWithoutAResetDecodeAsAlone) {
+  // Valid streams and damaged ones in turn: every process must return to its start after each end.
+  std::vector<Named> streams;
+  for (size_t i = 0; i < vectors().size(); i += 5) streams.push_back(vectors()[i]);
+  const std::vector<uint8_t> s = robustness_stream();
+  streams.push_back({"prefix", std::vector<uint8_t>(s.begin(), s.begin() + 700)});
+  std::vector<uint8_t> flipped = s;
+  flipped[900] ^= 0x10;
+  streams.push_back({"flipped", flipped});
+  streams.push_back({"after the damage", s});
+  for (const std::string& config : famc_rtl::configuration_names()) {
+    std::vector<Decoded> alone;
+    for (const Named& n : streams) alone.push_back(decode_rtl(n.bytes, config).out);
+    famc_rtl::Decoder& dec = rtl(config);  // its last stream has ended: no reset from here on
+    for (size_t i = 0; i < streams.size(); ++i) {
+      Decoded out;
+      famc_hls::Collector sink(out);
+      const famc_rtl::Report r = dec.decode_next(streams[i].bytes.data(), streams[i].bytes.size(), sink, {});
+      out.code = static_cast<uint32_t>(r.status.code);
+      out.msg = static_cast<uint32_t>(r.status.msg);
+      EXPECT_EQ(first_divergence(alone[i], out), "") << streams[i].name << " after " << i << " streams (" << config << ")";
+      EXPECT_EQ(out.code, alone[i].code) << streams[i].name;
+    }
+  }
+}
+
+TEST(RtlAssertions, TheProtocolAssertionFiresWhenTheInputBreaksValidReady) {
+  // The input FIFO fills after 4 bytes while the parser works, so bytes are refused; the testbench
+  // then changes the refused byte.
+  famc_rtl::RunOptions opt;
+  opt.break_input_protocol = true;
+  opt.max_cycles = 1000000;
+  const RtlRun r = decode_rtl(frozen()[0].bytes, "standard", opt);
+  EXPECT_GT(r.report.assertion_failures, 0) << "famc_fifo's a_wdata_held did not fire";
+  const RtlRun clean = decode_rtl(frozen()[0].bytes, "standard");
+  EXPECT_EQ(clean.report.assertion_failures, 0);
+}
