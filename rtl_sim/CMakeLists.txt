@@ -33,6 +33,31 @@ set(FAMC_RTL_minimal_PARAMS -GDEPTH_BYTES=1 -GDEPTH_PARSE=1 -GDEPTH_LEVELS=1 -GD
 set(FAMC_RTL_minimal_DESCRIPTION "every FIFO of depth 1, 8 IDCT lanes")
 set(FAMC_RTL_minimal_TRACE OFF)
 
+# scripts/rtl_coverage: the standard configuration with line and toggle coverage (configuration "coverage").
+option(FAMC_RTL_COVERAGE "Also verilate the RTL with --coverage (scripts/rtl_coverage)" OFF)
+if(FAMC_RTL_COVERAGE)
+  list(APPEND FAMC_RTL_CONFIGS coverage)
+  set(FAMC_RTL_coverage_PARAMS "")
+  set(FAMC_RTL_coverage_DESCRIPTION "FIFO depths standard, 8 IDCT lanes, line and toggle coverage")
+  set(FAMC_RTL_coverage_TRACE OFF)
+  set(FAMC_RTL_coverage_COVERAGE ON)
+endif()
+
+# A decoder of your own behind the same harness (docs/rtl.md, "Your own RTL"): its sources and top
+# module, with famc_dec_top's ports, become the configuration "user" (no probes: output, status and
+# cycles only).
+set(FAMC_RTL_USER_SOURCES "" CACHE STRING "SystemVerilog sources of your own decoder (a list), for famc_rtl_run --config user")
+set(FAMC_RTL_USER_TOP "famc_dec_top" CACHE STRING "its top module (famc_dec_top's ports)")
+if(FAMC_RTL_USER_SOURCES)
+  list(APPEND FAMC_RTL_CONFIGS user)
+  set(FAMC_RTL_user_PARAMS "")
+  set(FAMC_RTL_user_DESCRIPTION "${FAMC_RTL_USER_TOP} from FAMC_RTL_USER_SOURCES")
+  set(FAMC_RTL_user_TRACE ON)
+  set(FAMC_RTL_user_PROBES OFF)
+  set(FAMC_RTL_user_SOURCES ${FAMC_RTL_USER_SOURCES})
+  set(FAMC_RTL_user_TOP ${FAMC_RTL_USER_TOP})
+endif()
+
 set(registry_decls "")
 set(registry_names "")
 set(registry_makes "")
@@ -40,6 +65,16 @@ foreach(cfg IN LISTS FAMC_RTL_CONFIGS)
   set(FAMC_RTL_CFG ${cfg})
   set(FAMC_RTL_PREFIX famc_${cfg})
   set(FAMC_RTL_DESCRIPTION "${FAMC_RTL_${cfg}_DESCRIPTION}")
+  set(FAMC_RTL_PROBES true)
+  set(cfg_sources ${FAMC_RTL_SOURCES})
+  set(cfg_top famc_dec_top)
+  set(cfg_lint_args ${FAMC_VERILATOR_ARGS})
+  if(DEFINED FAMC_RTL_${cfg}_PROBES AND NOT FAMC_RTL_${cfg}_PROBES)
+    set(FAMC_RTL_PROBES false)
+    set(cfg_sources ${FAMC_RTL_${cfg}_SOURCES})
+    set(cfg_top ${FAMC_RTL_${cfg}_TOP})
+    set(cfg_lint_args --assert -O3 --x-assign fast --x-initial fast)  # your code, your lint rules
+  endif()
   if(FAMC_RTL_${cfg}_TRACE)
     set(FAMC_RTL_TRACE true)
     set(trace_arg TRACE_FST)
@@ -47,17 +82,21 @@ foreach(cfg IN LISTS FAMC_RTL_CONFIGS)
     set(FAMC_RTL_TRACE false)
     set(trace_arg "")
   endif()
+  set(coverage_arg "")
+  if(FAMC_RTL_${cfg}_COVERAGE)
+    set(coverage_arg COVERAGE)
+  endif()
   configure_file(tb/famc_rtl_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_config_${cfg}.cpp @ONLY)
   add_library(famc_rtl_${cfg} STATIC ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_config_${cfg}.cpp)
   target_include_directories(famc_rtl_${cfg} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tb)
   target_link_libraries(famc_rtl_${cfg} PUBLIC famc_hls_fast famc_dec)
   target_compile_options(famc_rtl_${cfg} PRIVATE -Wno-conversion -Wno-shadow -Wno-unused-parameter)
   verilate(famc_rtl_${cfg}
-    SOURCES ${FAMC_RTL_SOURCES}
+    SOURCES ${cfg_sources}
     PREFIX V${FAMC_RTL_PREFIX}
-    TOP_MODULE famc_dec_top
-    ${trace_arg}
-    VERILATOR_ARGS ${FAMC_VERILATOR_ARGS} ${FAMC_RTL_${cfg}_PARAMS}
+    TOP_MODULE ${cfg_top}
+    ${trace_arg} ${coverage_arg}
+    VERILATOR_ARGS ${cfg_lint_args} ${FAMC_RTL_${cfg}_PARAMS}
     OPT_FAST -O2
     OPT_SLOW -O1)
   string(APPEND registry_decls "std::unique_ptr<Decoder> make_decoder_${cfg}();\n")

@@ -578,6 +578,7 @@ module famc_parser (
   logic probe_section_byte /* verilator public_flat_rd */;  // ... by the engine, in a section
   logic probe_token_out /* verilator public_flat_rd */;
   logic probe_busy /* verilator public_flat_rd */;       // the cycle did work (not a stall)
+  logic [5:0] probe_state /* verilator public_flat_rd */;  // the state of this step
   always_comb begin
     probe_bin_valid = commit && (engine_op == famc_pkg::ENGINE_DECISION || engine_op == famc_pkg::ENGINE_BYPASS ||
                                  engine_op == famc_pkg::ENGINE_TERMINATE);
@@ -601,6 +602,7 @@ module famc_parser (
     probe_section_byte = commit && engine_section_byte;
     probe_token_out = out_written;
     probe_busy = out_held ? out_written : commit;
+    probe_state = state_q;
   end
 
 `ifndef SYNTHESIS

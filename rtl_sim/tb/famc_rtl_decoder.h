@@ -23,11 +23,19 @@
 
 namespace famc_rtl {
 
+// What the runs reached: the parser states that did work, and each context's decoded zeros and
+// ones (the global numbering of dec/decoder_observer.h). Accumulates over runs.
+struct Coverage {
+  std::vector<uint64_t> state_steps = std::vector<uint64_t>(64, 0);
+  std::vector<uint64_t> ctx_zeros = std::vector<uint64_t>(512, 0), ctx_ones = std::vector<uint64_t>(512, 0);
+};
+
 struct RunOptions {
   uint64_t seed = 1;        // input gaps and output back-pressure
   double stall = 0.0;       // probability of a gap in the input and of a not-ready output, per cycle
   uint64_t max_cycles = 0;  // watchdog: 0 = none
   famc::DecoderObserver* observer = nullptr;
+  Coverage* coverage = nullptr;
   std::string trace_path;   // FST waveform ("" = none)
   // Breaks the input's valid/ready rule on purpose (a byte offered and not taken is replaced by
   // another in the next cycle): the testbench's check that the protocol assertions fire.
@@ -71,6 +79,10 @@ class Decoder {
   virtual const char* name() const = 0;         // "standard", "minimal", ...
   virtual const char* description() const = 0;  // its parameters
   virtual bool can_trace() const = 0;
+  // The famc RTL's probes: per-process counters, FIFO peaks, stage dumps, coverage. Without them
+  // (a user's decoder behind famc_dec_top's ports) a report holds the status, the cycles and the
+  // output only.
+  virtual bool has_probes() const = 0;
 };
 
 // The configurations this build has (rtl_sim/CMakeLists.txt, FAMC_RTL_CONFIGS), in their order.

@@ -3,6 +3,8 @@
 // includes the configuration's Verilated headers first.
 #pragma once
 
+#include <cstdlib>
+
 #include <verilated.h>
 #include <verilated_fst_c.h>
 
@@ -70,7 +72,10 @@ inline int64_t sign_extend(uint64_t v, int bits) {
 
 // The decoder of one configuration (Top: a Verilated famc_dec_top). Probe names are Verilator's
 // flattened names of the signals marked public_flat_rd in rtl_sim/.
-template <class Top, bool kTrace>
+// Top: the Verilated famc_dec_top of one configuration; kTrace: built with FST tracing; kProbes: the
+// design has the famc RTL's probes (a user's decoder behind the same ports has none: then only the
+// output, the status and the cycles are reported).
+template <class Top, bool kTrace, bool kProbes = true>
 class VerilatedDecoder final : public Decoder {
  public:
   VerilatedDecoder(const char* name, const char* description)
@@ -84,6 +89,11 @@ class VerilatedDecoder final : public Decoder {
   ~VerilatedDecoder() override {
     Verilated::threadContextp(ctx_.get());  // the model's scopes belong to this context
     top_->final();
+#if VM_COVERAGE
+    // a configuration built with verilator --coverage (scripts/rtl_coverage) writes its counts
+    const char* path = std::getenv("FAMC_RTL_COVERAGE_FILE");
+    ctx_->coveragep()->write(path ? path : "coverage.dat");
+#endif
     top_.reset();
   }
 
@@ -98,6 +108,7 @@ class VerilatedDecoder final : public Decoder {
   const char* name() const override { return name_; }
   const char* description() const override { return description_; }
   bool can_trace() const override { return kTrace; }
+  bool has_probes() const override { return kProbes; }
 
  private:
   void tick() {
@@ -120,7 +131,6 @@ class VerilatedDecoder final : public Decoder {
   }
 
   Report run(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) {
-    auto* r = top_->rootp;
     Verilated::threadContextp(ctx_.get());  // the assertions count their failures in this context
     if constexpr (kTrace) {
       if (!opt.trace_path.empty()) {
@@ -138,7 +148,6 @@ class VerilatedDecoder final : public Decoder {
     bool eos_sent = false, done = false, refused = false;
     const int errors_before = ctx_->errorCount();
     uint64_t cycle = 0, idle = 0, abs_bytes = 0;
-    int peak_in = 0, peak_parse = 0, peak_levels = 0, peak_samples = 0, peak_out = 0;
     while (!done) {
       if (opt.max_cycles != 0 && cycle >= opt.max_cycles) {
         rep.watchdog = true;
@@ -159,80 +168,7 @@ class VerilatedDecoder final : public Decoder {
       const bool out_fire = top_->out_valid_o && top_->out_ready_i;
       bool progress = in_fire || out_fire;
 
-      // the probes of this cycle (they describe what the coming edge does)
-      if (r->famc_dec_top__DOT__u_parser__DOT__probe_data_byte) ++abs_bytes;
-      if (r->famc_dec_top__DOT__u_parser__DOT__probe_bin_valid) {
-        const unsigned kind = r->famc_dec_top__DOT__u_parser__DOT__probe_bin_kind;
-        (kind == 0 ? rep.parser.bins_regular : kind == 1 ? rep.parser.bins_bypass : rep.parser.bins_terminate)++;
-        if (events) {
-          famc::BinEvent e{};
-          e.kind = static_cast<famc::BinKind>(kind);
-          e.ctx = -1;
-          if (kind == 0) {
-            const unsigned before = r->famc_dec_top__DOT__u_parser__DOT__probe_ctx_before;
-            const unsigned after = r->famc_dec_top__DOT__u_parser__DOT__probe_ctx_after;
-            e.ctx = static_cast<int16_t>(r->famc_dec_top__DOT__u_parser__DOT__probe_bin_ctx);
-            e.state_before = static_cast<uint8_t>(before >> 1);
-            e.mps_before = static_cast<uint8_t>(before & 1);
-            e.state_after = static_cast<uint8_t>(after >> 1);
-            e.mps_after = static_cast<uint8_t>(after & 1);
-          }
-          e.bin = r->famc_dec_top__DOT__u_parser__DOT__probe_bin;
-          e.range = r->famc_dec_top__DOT__u_parser__DOT__probe_range;
-          e.offset = r->famc_dec_top__DOT__u_parser__DOT__probe_offset;
-          e.bit_position = abs_bytes * 8 - r->famc_dec_top__DOT__u_parser__DOT__probe_cache_bits;
-          events->bin(e);
-        }
-      }
-      if (r->famc_dec_top__DOT__u_delta__DOT__probe_level_step) {  // counted as the HLS model counts them
-        ++rep.delta.levels;
-        if (r->famc_dec_top__DOT__u_delta__DOT__probe_predicted) ++rep.delta.adds;
-      }
-      if (r->famc_dec_top__DOT__u_delta__DOT__probe_level_valid) {
-        if (events)
-          events->level(r->famc_dec_top__DOT__u_delta__DOT__probe_array, r->famc_dec_top__DOT__u_delta__DOT__probe_row,
-                        r->famc_dec_top__DOT__u_delta__DOT__probe_p, r->famc_dec_top__DOT__u_delta__DOT__probe_f,
-                        r->famc_dec_top__DOT__u_delta__DOT__probe_length,
-                        static_cast<int32_t>(sign_extend(r->famc_dec_top__DOT__u_delta__DOT__probe_level, 20)));
-      }
-      if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff_valid) {
-        ++rep.idct.dequant_mults;
-        if (events) events->coeff(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff));
-      }
-      rep.idct.idct_macs += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs;
-      rep.idct.idct_macs_nonzero += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs_nonzero;
-      rep.idct.rows += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_row_in;
-      rep.delta.rows += r->famc_dec_top__DOT__u_delta__DOT__probe_row_out;
-      rep.recon.pair_steps += r->famc_dec_top__DOT__u_recon__DOT__probe_pair_step;
-      rep.parser.bytes += r->famc_dec_top__DOT__u_parser__DOT__probe_section_byte;
-      rep.parser.tokens += r->famc_dec_top__DOT__u_parser__DOT__probe_token_out;
-      rep.delta.tokens += r->famc_dec_top__DOT__u_delta__DOT__probe_token_out;
-      rep.idct.tokens += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_token_out;
-      rep.recon.tokens += r->famc_dec_top__DOT__u_recon__DOT__probe_token_out;
-      if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample_valid) {
-        ++rep.idct.samples;
-        if (events)
-          events->sample(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample),
-                         r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_num_frames);
-      }
-      if (r->famc_dec_top__DOT__u_recon__DOT__probe_pair_macs) rep.recon.macs += 12;
-      if (r->famc_dec_top__DOT__u_recon__DOT__probe_vertex_valid) {
-        ++rep.recon.positions;
-        if (events) {
-          const int64_t pred[3] = {sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_x, 48),
-                                   sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_y, 48),
-                                   sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_z, 48)};
-          const uint16_t pos[3] = {static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_x),
-                                   static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_y),
-                                   static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_z)};
-          events->vertex(r->famc_dec_top__DOT__u_recon__DOT__probe_vertex, r->famc_dec_top__DOT__u_recon__DOT__probe_frame,
-                         pred, pos);
-        }
-      }
-      count_busy(rep.parser.steps, r->famc_dec_top__DOT__u_parser__DOT__probe_busy, progress);
-      count_busy(rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__probe_busy, progress);
-      count_busy(rep.idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_busy, progress);
-      count_busy(rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__probe_busy, progress);
+      if constexpr (kProbes) read_probes(opt, events.get(), rep, abs_bytes, progress);
       refused = top_->in_valid_i && !top_->in_ready_o;
       if (in_fire) {
         ++rep.fifo_in.words;
@@ -256,11 +192,14 @@ class VerilatedDecoder final : public Decoder {
         }
       }
       tick();
-      peak(peak_in, r->famc_dec_top__DOT__probe_count_in);
-      peak(peak_parse, r->famc_dec_top__DOT__probe_count_parse);
-      peak(peak_levels, r->famc_dec_top__DOT__probe_count_levels);
-      peak(peak_samples, r->famc_dec_top__DOT__probe_count_samples);
-      peak(peak_out, r->famc_dec_top__DOT__probe_count_out);
+      if constexpr (kProbes) {
+        auto* r = top_->rootp;
+        peak(rep.fifo_in.peak, r->famc_dec_top__DOT__probe_count_in);
+        peak(rep.fifo_parse.peak, r->famc_dec_top__DOT__probe_count_parse);
+        peak(rep.fifo_levels.peak, r->famc_dec_top__DOT__probe_count_levels);
+        peak(rep.fifo_samples.peak, r->famc_dec_top__DOT__probe_count_samples);
+        peak(rep.fifo_out.peak, r->famc_dec_top__DOT__probe_count_out);
+      }
       idle = progress ? 0 : idle + 1;
       if (!done && idle > kDeadlockCycles) {
         rep.deadlock = true;
@@ -270,25 +209,107 @@ class VerilatedDecoder final : public Decoder {
     }
     rep.cycles = cycle;
     rep.assertion_failures = ctx_->errorCount() - errors_before;
-    rep.fifo_in.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_bytes);
-    rep.fifo_parse.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_parse);
-    rep.fifo_levels.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_levels);
-    rep.fifo_samples.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_samples);
-    rep.fifo_out.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_out);
-    rep.fifo_parse.words = rep.parser.tokens;
-    rep.fifo_levels.words = rep.delta.tokens;
-    rep.fifo_samples.words = rep.idct.tokens;
-    rep.fifo_out.words = rep.recon.tokens;
-    rep.fifo_in.peak = peak_in;
-    rep.fifo_parse.peak = peak_parse;
-    rep.fifo_levels.peak = peak_levels;
-    rep.fifo_samples.peak = peak_samples;
-    rep.fifo_out.peak = peak_out;
+    if constexpr (kProbes) {
+      auto* r = top_->rootp;
+      rep.fifo_in.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_bytes);
+      rep.fifo_parse.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_parse);
+      rep.fifo_levels.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_levels);
+      rep.fifo_samples.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_samples);
+      rep.fifo_out.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_out);
+      rep.fifo_parse.words = rep.parser.tokens;
+      rep.fifo_levels.words = rep.delta.tokens;
+      rep.fifo_samples.words = rep.idct.tokens;
+      rep.fifo_out.words = rep.recon.tokens;
+    }
     if (trace_) {
       trace_->close();
       trace_.reset();
     }
     return rep;
+  }
+
+  // The probes of this cycle (they describe what the coming edge does): counters, stage events and
+  // coverage. Only the famc RTL has them (Verilator's flattened names of its public_flat_rd signals).
+  void read_probes(const RunOptions& opt, StageEvents* events, Report& rep, uint64_t& abs_bytes, bool& progress) {
+    auto* r = top_->rootp;
+    if (r->famc_dec_top__DOT__u_parser__DOT__probe_data_byte) ++abs_bytes;
+    if (opt.coverage && r->famc_dec_top__DOT__u_parser__DOT__probe_busy)
+      ++opt.coverage->state_steps[r->famc_dec_top__DOT__u_parser__DOT__probe_state];
+    if (r->famc_dec_top__DOT__u_parser__DOT__probe_bin_valid) {
+      const unsigned kind = r->famc_dec_top__DOT__u_parser__DOT__probe_bin_kind;
+      if (opt.coverage && kind == 0)
+        ++(r->famc_dec_top__DOT__u_parser__DOT__probe_bin ? opt.coverage->ctx_ones
+                                                           : opt.coverage->ctx_zeros)[r->famc_dec_top__DOT__u_parser__DOT__probe_bin_ctx];
+      (kind == 0 ? rep.parser.bins_regular : kind == 1 ? rep.parser.bins_bypass : rep.parser.bins_terminate)++;
+      if (events) {
+        famc::BinEvent e{};
+        e.kind = static_cast<famc::BinKind>(kind);
+        e.ctx = -1;
+        if (kind == 0) {
+          const unsigned before = r->famc_dec_top__DOT__u_parser__DOT__probe_ctx_before;
+          const unsigned after = r->famc_dec_top__DOT__u_parser__DOT__probe_ctx_after;
+          e.ctx = static_cast<int16_t>(r->famc_dec_top__DOT__u_parser__DOT__probe_bin_ctx);
+          e.state_before = static_cast<uint8_t>(before >> 1);
+          e.mps_before = static_cast<uint8_t>(before & 1);
+          e.state_after = static_cast<uint8_t>(after >> 1);
+          e.mps_after = static_cast<uint8_t>(after & 1);
+        }
+        e.bin = r->famc_dec_top__DOT__u_parser__DOT__probe_bin;
+        e.range = r->famc_dec_top__DOT__u_parser__DOT__probe_range;
+        e.offset = r->famc_dec_top__DOT__u_parser__DOT__probe_offset;
+        e.bit_position = abs_bytes * 8 - r->famc_dec_top__DOT__u_parser__DOT__probe_cache_bits;
+        events->bin(e);
+      }
+    }
+    if (r->famc_dec_top__DOT__u_delta__DOT__probe_level_step) {  // counted as the HLS model counts them
+      ++rep.delta.levels;
+      if (r->famc_dec_top__DOT__u_delta__DOT__probe_predicted) ++rep.delta.adds;
+    }
+    if (r->famc_dec_top__DOT__u_delta__DOT__probe_level_valid) {
+      if (events)
+        events->level(r->famc_dec_top__DOT__u_delta__DOT__probe_array, r->famc_dec_top__DOT__u_delta__DOT__probe_row,
+                      r->famc_dec_top__DOT__u_delta__DOT__probe_p, r->famc_dec_top__DOT__u_delta__DOT__probe_f,
+                      r->famc_dec_top__DOT__u_delta__DOT__probe_length,
+                      static_cast<int32_t>(sign_extend(r->famc_dec_top__DOT__u_delta__DOT__probe_level, 20)));
+    }
+    if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff_valid) {
+      ++rep.idct.dequant_mults;
+      if (events) events->coeff(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff));
+    }
+    rep.idct.idct_macs += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs;
+    rep.idct.idct_macs_nonzero += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs_nonzero;
+    rep.idct.rows += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_row_in;
+    rep.delta.rows += r->famc_dec_top__DOT__u_delta__DOT__probe_row_out;
+    rep.recon.pair_steps += r->famc_dec_top__DOT__u_recon__DOT__probe_pair_step;
+    rep.parser.bytes += r->famc_dec_top__DOT__u_parser__DOT__probe_section_byte;
+    rep.parser.tokens += r->famc_dec_top__DOT__u_parser__DOT__probe_token_out;
+    rep.delta.tokens += r->famc_dec_top__DOT__u_delta__DOT__probe_token_out;
+    rep.idct.tokens += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_token_out;
+    rep.recon.tokens += r->famc_dec_top__DOT__u_recon__DOT__probe_token_out;
+    if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample_valid) {
+      ++rep.idct.samples;
+      if (events)
+        events->sample(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample),
+                       r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_num_frames);
+    }
+    if (r->famc_dec_top__DOT__u_recon__DOT__probe_pair_macs) rep.recon.macs += 12;
+    if (r->famc_dec_top__DOT__u_recon__DOT__probe_vertex_valid) {
+      ++rep.recon.positions;
+      if (events) {
+        const int64_t pred[3] = {sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_x, 48),
+                                 sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_y, 48),
+                                 sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_z, 48)};
+        const uint16_t pos[3] = {static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_x),
+                                 static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_y),
+                                 static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_z)};
+        events->vertex(r->famc_dec_top__DOT__u_recon__DOT__probe_vertex, r->famc_dec_top__DOT__u_recon__DOT__probe_frame,
+                       pred, pos);
+      }
+    }
+    count_busy(rep.parser.steps, r->famc_dec_top__DOT__u_parser__DOT__probe_busy, progress);
+    count_busy(rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__probe_busy, progress);
+    count_busy(rep.idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_busy, progress);
+    count_busy(rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__probe_busy, progress);
   }
 
   // The busy cycles of a process (docs/hls.md: iterations that did work), kept in `steps`.

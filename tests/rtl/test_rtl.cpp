@@ -414,3 +414,36 @@ TEST(RtlAssertions, TheProtocolAssertionFiresWhenTheInputBreaksValidReady) {
   const RtlRun clean = decode_rtl(frozen()[0].bytes, "standard");
   EXPECT_EQ(clean.report.assertion_failures, 0);
 }
+
+TEST(RtlCoverage, TheSuiteReachesEveryParserStateAndCodesEveryReachableContextBothWays) {
+  famc_rtl::Coverage cov;
+  famc_rtl::RunOptions opt;
+  opt.coverage = &cov;
+  for (const Named& v : vectors()) decode_rtl(v.bytes, "standard", opt);
+  const auto m = manifest();
+  for (const auto& v : m.at("error_vectors"))
+    decode_rtl(read_file(std::string(FAMC_VECTORS_DIR) + "/" + v.at("folder").get<std::string>() + "/stream.famc"),
+               "standard", opt);
+  // famc_pkg::parser_state_e has these 41 states, in this order (rtl_sim/famc_pkg.sv).
+  constexpr int kParserStates = 41;
+  int reached = 0;
+  for (int st = 0; st < kParserStates; ++st) {
+    EXPECT_GT(cov.state_steps[st], 0u) << "parser state " << st << " never did work";
+    reached += cov.state_steps[st] > 0;
+  }
+  for (int st = kParserStates; st < 64; ++st) EXPECT_EQ(cov.state_steps[st], 0u) << "no parser state " << st;
+  int both = 0, reachable = 0;
+  for (int g = 0; g < famc::kNumGlobalContexts; ++g) {
+    if (!famc::vectors::context_reachable(g)) {
+      EXPECT_EQ(cov.ctx_zeros[g] + cov.ctx_ones[g], 0u) << famc::context_name(g) << " is decoded";
+      continue;
+    }
+    ++reachable;
+    EXPECT_TRUE(cov.ctx_zeros[g] > 0 && cov.ctx_ones[g] > 0) << famc::context_name(g) << ": " << cov.ctx_zeros[g]
+                                                             << " zeros, " << cov.ctx_ones[g] << " ones";
+    both += cov.ctx_zeros[g] > 0 && cov.ctx_ones[g] > 0;
+  }
+  std::printf("[ result   ] the suite on the RTL: %d of %d parser states did work; %d of %d reachable contexts (of %d) "
+              "decoded with both bin values\n",
+              reached, kParserStates, both, reachable, famc::kNumGlobalContexts);
+}
