@@ -9,48 +9,57 @@ endif()
 set(FAMC_RTL_SOURCES
   famc_spec_pkg.sv famc_tables_pkg.sv famc_pkg.sv
   famc_fifo.sv famc_ram.sv famc_out_reg.sv
-  famc_cabac_engine.sv famc_ctx_ram.sv famc_binarizer.sv
+  famc_bypass_bin.sv famc_cabac_engine.sv famc_ctx_ram.sv famc_elem_step.sv famc_binarizer.sv
   famc_stream_header.sv famc_section_framer.sv famc_imesh_section.sv famc_skinning_section.sv
   famc_segment_header.sv famc_dct_row.sv famc_parser.sv
   famc_delta.sv
   famc_cos_rom.sv famc_dequant.sv famc_idct.sv famc_dequant_idct.sv
   famc_skin_pred.sv famc_recon.sv
-  famc_dec_top.sv)
+  famc_dec_top.sv famc_dec_fixed.sv)
 list(TRANSFORM FAMC_RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(FAMC_RTL_SOURCES ${FAMC_RTL_SOURCES} PARENT_SCOPE)
 
 # -Wall: the sources are lint-clean (tests/rtl checks it); --assert: the SystemVerilog assertions run.
 set(FAMC_VERILATOR_ARGS -Wall --assert -O3 --x-assign fast --x-initial fast)
 
-# The configurations: famc_dec_top's parameters (-G) per configuration; each is verilated into its
-# own library famc_rtl_<name>, and famc_rtl (tb/, make_decoder) knows them all. "standard" is the
-# HLS model's architecture (cycle-exact with famc_hls_run); "minimal" has every FIFO of depth 1.
-set(FAMC_RTL_CONFIGS standard minimal)
-set(FAMC_RTL_standard_PARAMS "")
-set(FAMC_RTL_standard_DESCRIPTION "FIFO depths standard, 8 IDCT lanes")
-set(FAMC_RTL_standard_TRACE ON)
-set(FAMC_RTL_minimal_PARAMS -GDEPTH_BYTES=1 -GDEPTH_PARSE=1 -GDEPTH_LEVELS=1 -GDEPTH_SAMPLES=1 -GDEPTH_OUT=1)
-set(FAMC_RTL_minimal_DESCRIPTION "every FIFO of depth 1, 8 IDCT lanes")
-set(FAMC_RTL_minimal_TRACE OFF)
+# The hardware: famc_dec_top's parameters, the most of each knob (cmodel/cycles/arch_config.h); a run
+# chooses its configuration within them through the cfg_*_i inputs (famc_rtl_run --config, tests).
+set(FAMC_RTL_HW_BYPASS_BINS 3 CACHE STRING "RTL hardware: the most bypass bins per cycle (0 .. 3)")
+set(FAMC_RTL_HW_IDCT_LANES 32 CACHE STRING "RTL hardware: IDCT multiply-accumulate lanes (a power of two <= 64)")
+set(FAMC_RTL_HW_DEPTH_BYTES 16 CACHE STRING "RTL hardware: input FIFO depth")
+set(FAMC_RTL_HW_DEPTH_PARSE 64 CACHE STRING "RTL hardware: parser -> delta FIFO depth")
+set(FAMC_RTL_HW_DEPTH_LEVELS 128 CACHE STRING "RTL hardware: delta -> dequant_idct FIFO depth")
+set(FAMC_RTL_HW_DEPTH_SAMPLES 128 CACHE STRING "RTL hardware: dequant_idct -> recon FIFO depth")
+set(FAMC_RTL_HW_DEPTH_OUT 16 CACHE STRING "RTL hardware: output FIFO depth")
+set(FAMC_RTL_HW_PARAMS
+  -GBYPASS_BINS=${FAMC_RTL_HW_BYPASS_BINS} -GIDCT_LANES=${FAMC_RTL_HW_IDCT_LANES}
+  -GDEPTH_BYTES=${FAMC_RTL_HW_DEPTH_BYTES} -GDEPTH_PARSE=${FAMC_RTL_HW_DEPTH_PARSE}
+  -GDEPTH_LEVELS=${FAMC_RTL_HW_DEPTH_LEVELS} -GDEPTH_SAMPLES=${FAMC_RTL_HW_DEPTH_SAMPLES}
+  -GDEPTH_OUT=${FAMC_RTL_HW_DEPTH_OUT})
+set(hw_description "up to ${FAMC_RTL_HW_BYPASS_BINS} bypass bins per cycle, ${FAMC_RTL_HW_IDCT_LANES} IDCT lanes, FIFO depths ${FAMC_RTL_HW_DEPTH_BYTES} ${FAMC_RTL_HW_DEPTH_PARSE} ${FAMC_RTL_HW_DEPTH_LEVELS} ${FAMC_RTL_HW_DEPTH_SAMPLES} ${FAMC_RTL_HW_DEPTH_OUT}")
 
-# scripts/rtl_coverage: the standard configuration with line and toggle coverage (configuration "coverage").
+# The builds: each is verilated into its own library famc_rtl_<name>, and famc_rtl (tb/,
+# make_decoder) knows them all. "famc" is the decoder of rtl_sim/ with FST tracing.
+set(FAMC_RTL_BUILDS famc)
+set(FAMC_RTL_famc_DESCRIPTION "${hw_description}")
+set(FAMC_RTL_famc_TRACE ON)
+
+# scripts/rtl_coverage: the same decoder with line and toggle coverage (build "coverage").
 option(FAMC_RTL_COVERAGE "Also verilate the RTL with --coverage (scripts/rtl_coverage)" OFF)
 if(FAMC_RTL_COVERAGE)
-  list(APPEND FAMC_RTL_CONFIGS coverage)
-  set(FAMC_RTL_coverage_PARAMS "")
-  set(FAMC_RTL_coverage_DESCRIPTION "FIFO depths standard, 8 IDCT lanes, line and toggle coverage")
+  list(APPEND FAMC_RTL_BUILDS coverage)
+  set(FAMC_RTL_coverage_DESCRIPTION "${hw_description}, line and toggle coverage")
   set(FAMC_RTL_coverage_TRACE OFF)
   set(FAMC_RTL_coverage_COVERAGE ON)
 endif()
 
 # A decoder of your own behind the same harness (docs/rtl.md, "Your own RTL"): its sources and top
-# module, with famc_dec_top's ports, become the configuration "user" (no probes: output, status and
-# cycles only).
-set(FAMC_RTL_USER_SOURCES "" CACHE STRING "SystemVerilog sources of your own decoder (a list), for famc_rtl_run --config user")
-set(FAMC_RTL_USER_TOP "famc_dec_top" CACHE STRING "its top module (famc_dec_top's ports)")
+# module, with famc_dec_top's ports less the cfg_*_i inputs (famc_dec_fixed's), become the build
+# "user" (no probes: output, status and cycles only; the standard configuration).
+set(FAMC_RTL_USER_SOURCES "" CACHE STRING "SystemVerilog sources of your own decoder (a list), for famc_rtl_run --build user")
+set(FAMC_RTL_USER_TOP "famc_dec_fixed" CACHE STRING "its top module (famc_dec_fixed's ports)")
 if(FAMC_RTL_USER_SOURCES)
-  list(APPEND FAMC_RTL_CONFIGS user)
-  set(FAMC_RTL_user_PARAMS "")
+  list(APPEND FAMC_RTL_BUILDS user)
   set(FAMC_RTL_user_DESCRIPTION "${FAMC_RTL_USER_TOP} from FAMC_RTL_USER_SOURCES")
   set(FAMC_RTL_user_TRACE ON)
   set(FAMC_RTL_user_PROBES OFF)
@@ -61,21 +70,21 @@ endif()
 set(registry_decls "")
 set(registry_names "")
 set(registry_makes "")
-foreach(cfg IN LISTS FAMC_RTL_CONFIGS)
-  set(FAMC_RTL_CFG ${cfg})
-  set(FAMC_RTL_PREFIX famc_${cfg})
-  set(FAMC_RTL_DESCRIPTION "${FAMC_RTL_${cfg}_DESCRIPTION}")
+foreach(build IN LISTS FAMC_RTL_BUILDS)
+  set(FAMC_RTL_BUILD ${build})
+  set(FAMC_RTL_PREFIX famc_${build})
+  set(FAMC_RTL_DESCRIPTION "${FAMC_RTL_${build}_DESCRIPTION}")
   set(FAMC_RTL_PROBES true)
-  set(cfg_sources ${FAMC_RTL_SOURCES})
-  set(cfg_top famc_dec_top)
-  set(cfg_lint_args ${FAMC_VERILATOR_ARGS})
-  if(DEFINED FAMC_RTL_${cfg}_PROBES AND NOT FAMC_RTL_${cfg}_PROBES)
+  set(build_sources ${FAMC_RTL_SOURCES})
+  set(build_top famc_dec_top)
+  set(build_args ${FAMC_VERILATOR_ARGS} ${FAMC_RTL_HW_PARAMS})
+  if(DEFINED FAMC_RTL_${build}_PROBES AND NOT FAMC_RTL_${build}_PROBES)
     set(FAMC_RTL_PROBES false)
-    set(cfg_sources ${FAMC_RTL_${cfg}_SOURCES})
-    set(cfg_top ${FAMC_RTL_${cfg}_TOP})
-    set(cfg_lint_args --assert -O3 --x-assign fast --x-initial fast)  # your code, your lint rules
+    set(build_sources ${FAMC_RTL_${build}_SOURCES})
+    set(build_top ${FAMC_RTL_${build}_TOP})
+    set(build_args --assert -O3 --x-assign fast --x-initial fast)  # your code, your lint rules
   endif()
-  if(FAMC_RTL_${cfg}_TRACE)
+  if(FAMC_RTL_${build}_TRACE)
     set(FAMC_RTL_TRACE true)
     set(trace_arg TRACE_FST)
   else()
@@ -83,34 +92,51 @@ foreach(cfg IN LISTS FAMC_RTL_CONFIGS)
     set(trace_arg "")
   endif()
   set(coverage_arg "")
-  if(FAMC_RTL_${cfg}_COVERAGE)
+  if(FAMC_RTL_${build}_COVERAGE)
     set(coverage_arg COVERAGE)
   endif()
-  configure_file(tb/famc_rtl_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_config_${cfg}.cpp @ONLY)
-  add_library(famc_rtl_${cfg} STATIC ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_config_${cfg}.cpp)
-  target_include_directories(famc_rtl_${cfg} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tb)
-  target_link_libraries(famc_rtl_${cfg} PUBLIC famc_hls_fast famc_dec)
-  target_compile_options(famc_rtl_${cfg} PRIVATE -Wno-conversion -Wno-shadow -Wno-unused-parameter)
-  verilate(famc_rtl_${cfg}
-    SOURCES ${cfg_sources}
+  if(NOT FAMC_RTL_PROBES)  # the hardware is the standard configuration's
+    foreach(knob BYPASS_BINS IDCT_LANES DEPTH_BYTES DEPTH_PARSE DEPTH_LEVELS DEPTH_SAMPLES DEPTH_OUT)
+      set(saved_${knob} ${FAMC_RTL_HW_${knob}})
+    endforeach()
+    set(FAMC_RTL_HW_BYPASS_BINS 0)
+    set(FAMC_RTL_HW_IDCT_LANES 8)
+    set(FAMC_RTL_HW_DEPTH_BYTES 4)
+    set(FAMC_RTL_HW_DEPTH_PARSE 32)
+    set(FAMC_RTL_HW_DEPTH_LEVELS 64)
+    set(FAMC_RTL_HW_DEPTH_SAMPLES 64)
+    set(FAMC_RTL_HW_DEPTH_OUT 4)
+  endif()
+  configure_file(tb/famc_rtl_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_config_${build}.cpp @ONLY)
+  if(NOT FAMC_RTL_PROBES)
+    foreach(knob BYPASS_BINS IDCT_LANES DEPTH_BYTES DEPTH_PARSE DEPTH_LEVELS DEPTH_SAMPLES DEPTH_OUT)
+      set(FAMC_RTL_HW_${knob} ${saved_${knob}})
+    endforeach()
+  endif()
+  add_library(famc_rtl_${build} STATIC ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_config_${build}.cpp)
+  target_include_directories(famc_rtl_${build} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tb)
+  target_link_libraries(famc_rtl_${build} PUBLIC famc_hls_fast famc_dec famc_cycles)
+  target_compile_options(famc_rtl_${build} PRIVATE -Wno-conversion -Wno-shadow -Wno-unused-parameter)
+  verilate(famc_rtl_${build}
+    SOURCES ${build_sources}
     PREFIX V${FAMC_RTL_PREFIX}
-    TOP_MODULE ${cfg_top}
+    TOP_MODULE ${build_top}
     ${trace_arg} ${coverage_arg}
-    VERILATOR_ARGS ${cfg_lint_args} ${FAMC_RTL_${cfg}_PARAMS}
+    VERILATOR_ARGS ${build_args}
     OPT_FAST -O2
     OPT_SLOW -O1)
-  string(APPEND registry_decls "std::unique_ptr<Decoder> make_decoder_${cfg}();\n")
-  string(APPEND registry_names "\"${cfg}\", ")
-  string(APPEND registry_makes "  if (name == \"${cfg}\") return make_decoder_${cfg}();\n")
+  string(APPEND registry_decls "std::unique_ptr<Decoder> make_decoder_${build}();\n")
+  string(APPEND registry_names "\"${build}\", ")
+  string(APPEND registry_makes "  if (name == \"${build}\") return make_decoder_${build}();\n")
 endforeach()
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_configs.cpp.tmp
-"// Generated by rtl_sim/CMakeLists.txt: the RTL configurations of this build.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_builds.cpp.tmp
+"// Generated by rtl_sim/CMakeLists.txt: the RTL builds of this build tree.
 #include \"famc_rtl_decoder.h\"
 
 namespace famc_rtl {
 
 ${registry_decls}
-std::vector<std::string> configuration_names() { return {${registry_names}}; }
+std::vector<std::string> build_names() { return {${registry_names}}; }
 
 std::unique_ptr<Decoder> make_decoder(const std::string& name) {
 ${registry_makes}  return nullptr;
@@ -118,13 +144,13 @@ ${registry_makes}  return nullptr;
 
 }  // namespace famc_rtl
 ")
-configure_file(${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_configs.cpp.tmp ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_configs.cpp COPYONLY)
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_builds.cpp.tmp ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_builds.cpp COPYONLY)
 
-# famc_rtl: every configuration behind make_decoder (tb/famc_rtl_decoder.h).
-add_library(famc_rtl STATIC ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_configs.cpp)
+# famc_rtl: every build behind make_decoder (tb/famc_rtl_decoder.h).
+add_library(famc_rtl STATIC ${CMAKE_CURRENT_BINARY_DIR}/famc_rtl_builds.cpp)
 target_include_directories(famc_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tb)
-foreach(cfg IN LISTS FAMC_RTL_CONFIGS)
-  target_link_libraries(famc_rtl PUBLIC famc_rtl_${cfg})
+foreach(build IN LISTS FAMC_RTL_BUILDS)
+  target_link_libraries(famc_rtl PUBLIC famc_rtl_${build})
 endforeach()
 
 add_executable(famc_rtl_run tb/famc_rtl_run.cpp)

@@ -1,259 +1,211 @@
-// famc_binarizer: the multi-bin syntax elements of docs/bitstream.md ("Binarizations"), one bin per
-// cycle: FL(m) (least significant bit first, bypass or on one context) and UEGk(k, uCoff) / sUEGk (a
-// truncated-unary prefix on one or two contexts, an Exp-Golomb suffix and a sign, both bypass). The
-// parser starts an element (start_i), then runs one bin of it in each of its steps (step_i); done_o
-// with value_o in the step of the element's last bin. The bounds are part of the definition: an EGk
-// prefix reaching k = 32, or a magnitude of 2^31 or more, ends the element with fail_o.
+// famc_binarizer: the multi-bin syntax elements of docs/bitstream.md ("Binarizations"): FL(m), UEGk /
+// sUEGk and the level-with-sign of the fast configurations (famc_elem_step). The parser starts an
+// element (start_i), then runs its bins in its steps (step_i); done_o with value_o in the step of the
+// element's last bin.
+//
+// Each step decodes the bin the engine decodes (op_o, ctx_o, bin_i). With bypass_bins_i = B >= 1 the
+// bypass bins of the same element that follow it are decoded in the same step too, up to B bypass
+// bins per step in all (so after a regular bin up to B, after a bypass bin up to B - 1 more), each by
+// a slice of famc_bypass_bin on the bit cache the engine's bin left (merge_o: its result replaces the
+// engine's). A slice may read one byte when the cache is empty and no byte was read in the step yet;
+// it never waits for input, never reads past the section's bytes or the stream's end and never follows
+// a truncated bin: the step then ends and the next one decodes that bin as B = 0 would, so errors and
+// their order are those of B = 0. B = 0 is the one-bin-per-step decoder of the HLS model.
 `default_nettype none
 
-module famc_binarizer (
+module famc_binarizer #(
+  parameter int unsigned BYPASS_BINS = 0  // the most bypass bins per step the hardware has (0 .. 3)
+) (
   input  wire logic                               clk_i,
   input  wire logic                               rst_ni,
   input  wire logic                               commit_i,
-  // one bin of the current element in this step
+  input  wire logic [1:0]                         bypass_bins_i,  // B in use (<= BYPASS_BINS), held
+  // the engine's bin of the current element in this step
   input  wire logic                               step_i,
   output famc_pkg::engine_op_e                    op_o,
   output logic      [famc_pkg::CTX_IDX_W-1:0]     ctx_o,
   input  wire logic                               bin_i,
+  input  wire logic                               truncated_i,
+  // the engine after its bin: codIRange, codIOffset, bit cache, whether it read (codIRange and the
+  // input are used only by the slices: not when BYPASS_BINS = 0)
+  /* verilator lint_off UNUSEDSIGNAL */
+  input  wire logic [8:0]                         range_i,
+  input  wire logic [8:0]                         offset_i,
+  input  wire logic [15:0]                        cache_i,
+  input  wire logic [4:0]                         cache_bits_i,
+  input  wire logic                               fetched_i,
+  // the input, for a byte the slices read
+  input  wire logic                               section_room_i,
+  input  wire logic                               eos_seen_i,
+  input  wire logic                               byte_valid_i,
+  input  wire logic [7:0]                         byte_i,
+  input  wire logic                               byte_eos_i,
+  /* verilator lint_on UNUSEDSIGNAL */
+  output logic                                    byte_pop_o,      // a slice took the input byte
+  // the engine after the slices
+  output logic                                    merge_o,
+  output logic      [8:0]                         merge_offset_o,
+  output logic      [15:0]                        merge_cache_o,
+  output logic      [4:0]                         merge_bits_o,
+  // the element
   output logic                                    done_o,
   output logic signed [31:0]                      value_o,
   output logic                                    fail_o,
   output logic      [famc_spec_pkg::ERROR_W-1:0]  fail_error_o,
-  // the next element (famc_pkg::elem_fl / elem_uegk), started after this step's bin
+  // the next element (famc_pkg::elem_fl / elem_uegk / elem_level), started after this step's bins
   input  wire logic                               start_i,
   input  wire logic [famc_pkg::ELEM_W-1:0]        start_elem_i
 );
-  localparam int unsigned CW = famc_pkg::CTX_IDX_W;
-  // {uegk, bits, bypass, ctx0, ctx1, k, ucoff, signed}
-  logic start_uegk, start_bypass, start_signed;
-  logic [4:0] start_bits, start_ucoff;
-  logic [CW-1:0] start_ctx0, start_ctx1;
-  logic [3:0] start_k;
-  assign {start_uegk, start_bits, start_bypass, start_ctx0, start_ctx1, start_k, start_ucoff, start_signed} =
-      start_elem_i;
+  localparam int unsigned SW = famc_pkg::ELEM_STATE_W;
+  localparam int unsigned EW = famc_spec_pkg::ERROR_W;
+  localparam int unsigned S = BYPASS_BINS + 1;  // slices: the engine's bin, then the bypass bins
 
-  typedef enum logic [1:0] {
-    UEGK_PREFIX,     // truncated unary, on the contexts
-    UEGK_EG_PREFIX,  // Exp-Golomb prefix, bypass
-    UEGK_EG_SUFFIX,  // Exp-Golomb suffix, bypass, most significant bit first
-    UEGK_SIGN        // sign bin of sUEGk, bypass
-  } uegk_phase_e;
+  logic [SW-1:0] state_q, state_d;
+  famc_pkg::engine_op_e op0;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [1:0] extra_bins;  // bypass bins the slices may add in this step (no slices: unused)
+  /* verilator lint_on UNUSEDSIGNAL */
 
-  logic uegk_q, uegk_d, bypass_q, bypass_d, signed_q, signed_d;
-  logic [CW-1:0] ctx0_q, ctx0_d, ctx1_q, ctx1_d;
-  logic [4:0] bits_q, bits_d, bin_index_q, bin_index_d;  // FL: length, bins done
-  logic [23:0] fl_value_q, fl_value_d;
-  uegk_phase_e phase_q, phase_d;
-  logic [4:0] ucoff_q, ucoff_d, prefix_ones_q, prefix_ones_d;
-  logic [3:0] k_q, k_d;
-  logic [5:0] eg_k_q, eg_k_d, suffix_left_q, suffix_left_d;
-  logic [31:0] eg_base_q, eg_base_d;
-  logic [30:0] suffix_q, suffix_d, magnitude_q, magnitude_d;
-  logic [33:0] magnitude;  // uCoff + base + suffix before the 31-bit check
-  // the registers after this step's bin (before a new element replaces them)
-  logic uegk_s, bypass_s, signed_s;
-  logic [CW-1:0] ctx0_s, ctx1_s;
-  logic [4:0] bits_s, bin_index_s, ucoff_s, prefix_ones_s;
-  logic [23:0] fl_value_s;
-  uegk_phase_e phase_s;
-  logic [3:0] k_s;
-  logic [5:0] eg_k_s, suffix_left_s;
-  logic [31:0] eg_base_s;
-  logic [30:0] suffix_s, magnitude_s;
-  logic finish;
-
-  // The bin this step asks for (a separate block: it must not depend on the bin's value).
   always_comb begin
-    op_o = famc_pkg::ENGINE_IDLE;
-    ctx_o = ctx0_q;
-    if (step_i) begin
-      if (!uegk_q) begin
-        if (bin_index_q != bits_q) op_o = bypass_q ? famc_pkg::ENGINE_BYPASS : famc_pkg::ENGINE_DECISION;
-      end else if (phase_q == UEGK_PREFIX) begin
-        op_o = famc_pkg::ENGINE_DECISION;
-        ctx_o = prefix_ones_q == 5'd0 ? ctx0_q : ctx1_q;
-      end else begin
-        op_o = famc_pkg::ENGINE_BYPASS;
-      end
+    extra_bins = '0;
+    if (bypass_bins_i != 2'd0 && !truncated_i) begin
+      extra_bins = op0 == famc_pkg::ENGINE_BYPASS ? bypass_bins_i - 2'd1 : bypass_bins_i;
     end
   end
 
-  always_comb begin
-    uegk_s = uegk_q;
-    bypass_s = bypass_q;
-    signed_s = signed_q;
-    ctx0_s = ctx0_q;
-    ctx1_s = ctx1_q;
-    bits_s = bits_q;
-    bin_index_s = bin_index_q;
-    fl_value_s = fl_value_q;
-    phase_s = phase_q;
-    ucoff_s = ucoff_q;
-    prefix_ones_s = prefix_ones_q;
-    k_s = k_q;
-    eg_k_s = eg_k_q;
-    suffix_left_s = suffix_left_q;
-    eg_base_s = eg_base_q;
-    suffix_s = suffix_q;
-    magnitude_s = magnitude_q;
-    done_o = 1'b0;
-    value_o = '0;
-    fail_o = 1'b0;
-    fail_error_o = famc_spec_pkg::ERR_OK;
-    magnitude = '0;
-    finish = 1'b0;
-
-    if (step_i) begin
-      if (!uegk_q) begin
-        if (bin_index_q == bits_q) begin  // FL(0): no bin
-          done_o = 1'b1;
-        end else begin
-          fl_value_s = fl_value_q | (24'(bin_i) << bin_index_q);
-          bin_index_s = bin_index_q + 5'd1;
-          if (bin_index_s == bits_q) begin
-            done_o = 1'b1;
-            value_o = 32'(fl_value_s);
-          end
-        end
-      end else begin
-        unique case (phase_q)
-          UEGK_PREFIX: begin
-            if (bin_i) begin
-              prefix_ones_s = prefix_ones_q + 5'd1;
-              if (prefix_ones_s == ucoff_q) begin
-                phase_s = UEGK_EG_PREFIX;
-                eg_k_s = 6'(k_q);
-                eg_base_s = '0;
-              end
-            end else begin
-              finish = 1'b1;
-              magnitude = 34'(prefix_ones_q);
-            end
-          end
-          UEGK_EG_PREFIX: begin
-            if (bin_i) begin
-              eg_base_s = eg_base_q + (32'd1 << eg_k_q);
-              eg_k_s = eg_k_q + 6'd1;
-              if (eg_k_s == 6'd32) begin
-                fail_o = 1'b1;
-                fail_error_o = famc_spec_pkg::ERR_EG_PREFIX;
-                done_o = 1'b1;
-              end
-            end else if (eg_k_q == 6'd0) begin
-              finish = 1'b1;
-              magnitude = 34'(ucoff_q) + 34'(eg_base_q);
-            end else begin
-              phase_s = UEGK_EG_SUFFIX;
-              suffix_left_s = eg_k_q;
-              suffix_s = '0;
-            end
-          end
-          UEGK_EG_SUFFIX: begin
-            suffix_s = {suffix_q[29:0], bin_i};
-            suffix_left_s = suffix_left_q - 6'd1;
-            if (suffix_left_s == 6'd0) begin
-              finish = 1'b1;
-              magnitude = 34'(ucoff_q) + 34'(eg_base_q) + 34'(suffix_s);
-            end
-          end
-          default: begin  // UEGK_SIGN
-            value_o = bin_i ? -$signed({1'b0, magnitude_q}) : $signed({1'b0, magnitude_q});
-            done_o = 1'b1;
-          end
-        endcase
-        if (finish) begin
-          done_o = 1'b1;
-          if (magnitude >= 34'h0_8000_0000) begin
-            fail_o = 1'b1;
-            fail_error_o = famc_spec_pkg::ERR_UEG_MAGNITUDE;
-          end else begin
-            magnitude_s = magnitude[30:0];
-            if (signed_q && magnitude != '0) begin
-              phase_s = UEGK_SIGN;
-              done_o = 1'b0;
-            end else begin
-              value_o = $signed({1'b0, magnitude[30:0]});
-            end
-          end
-        end
-      end
+  // Slice s: its bin (slice 0: the engine's), the element after it, the engine after it, whether it
+  // ran; then the step's result so far (end_*: the last slice
+  // that ran, since a slice runs only after one that did not end the element).
+  for (genvar s = 0; s < S; s++) begin : g_slice
+    logic run, bin, done, fail;
+    logic [SW-1:0] state;
+    logic signed [31:0] value;
+    logic [EW-1:0] fail_error;
+    logic [8:0] offset;
+    logic [15:0] cache;
+    logic [4:0] bits;
+    logic [SW-1:0] end_state;
+    logic end_done, end_fail, end_merge, end_pop;
+    logic signed [31:0] end_value;
+    logic [EW-1:0] end_fail_error;
+    logic [8:0] end_offset;
+    logic [15:0] end_cache;
+    logic [4:0] end_bits;
+    if (s == 0) begin : g_engine_bin
+      famc_elem_step u_step (
+        .state_i     (state_q),
+        .op_o        (op0),
+        .ctx_o       (ctx_o),
+        .bin_i       (bin_i),
+        .state_o     (state),
+        .done_o      (done),
+        .value_o     (value),
+        .fail_o      (fail),
+        .fail_error_o(fail_error)
+      );
+      assign run = step_i;
+      assign bin = bin_i;
+      assign offset = offset_i;
+      assign cache = cache_i;
+      assign bits = cache_bits_i;
+      assign end_state = run ? state : state_q;
+      assign end_done = run && done;
+      assign end_value = value;
+      assign end_fail = run && fail;
+      assign end_fail_error = fail_error;
+      assign end_merge = 1'b0;
+      assign end_pop = 1'b0;
+      assign end_offset = offset;
+      assign end_cache = cache;
+      assign end_bits = bits;
+    end else begin : g_bypass_bin
+      famc_pkg::engine_op_e op;
+      logic need_byte, can_read, pop;
+      logic [15:0] cache_f;
+      logic [4:0] bits_f;
+      /* verilator lint_off UNUSEDSIGNAL */
+      logic [famc_pkg::CTX_IDX_W-1:0] no_ctx;  // a bypass bin has no context
+      /* verilator lint_on UNUSEDSIGNAL */
+      famc_elem_step u_step (
+        .state_i     (g_slice[s-1].state),
+        .op_o        (op),
+        .ctx_o       (no_ctx),
+        .bin_i       (bin),
+        .state_o     (state),
+        .done_o      (done),
+        .value_o     (value),
+        .fail_o      (fail),
+        .fail_error_o(fail_error)
+      );
+      assign need_byte = g_slice[s-1].bits == 5'd0;
+      assign can_read = !fetched_i && !g_slice[s-1].end_pop && section_room_i && !eos_seen_i && byte_valid_i && !byte_eos_i;
+      assign run = g_slice[s-1].run && !g_slice[s-1].done && op == famc_pkg::ENGINE_BYPASS && 2'(s) <= extra_bins &&
+                   (!need_byte || can_read);
+      assign pop = run && need_byte;
+      assign cache_f = need_byte ? {8'd0, byte_i} : g_slice[s-1].cache;
+      assign bits_f = need_byte ? 5'd8 : g_slice[s-1].bits;
+      famc_bypass_bin u_bypass_bin (
+        .range_i (range_i),
+        .offset_i(g_slice[s-1].offset),
+        .cache_i (cache_f),
+        .bits_i  (bits_f),
+        .bin_o   (bin),
+        .offset_o(offset),
+        .cache_o (cache),
+        .bits_o  (bits)
+      );
+      assign end_state = run ? state : g_slice[s-1].end_state;
+      assign end_done = run ? done : g_slice[s-1].end_done;
+      assign end_value = run ? value : g_slice[s-1].end_value;
+      assign end_fail = run ? fail : g_slice[s-1].end_fail;
+      assign end_fail_error = run ? fail_error : g_slice[s-1].end_fail_error;
+      assign end_merge = run || g_slice[s-1].end_merge;
+      assign end_pop = pop || g_slice[s-1].end_pop;
+      assign end_offset = run ? offset : g_slice[s-1].end_offset;
+      assign end_cache = run ? cache : g_slice[s-1].end_cache;
+      assign end_bits = run ? bits : g_slice[s-1].end_bits;
     end
   end
 
-  // The next element replaces the current one after this step's bin.
-  always_comb begin
-    uegk_d = uegk_s;
-    bypass_d = bypass_s;
-    signed_d = signed_s;
-    ctx0_d = ctx0_s;
-    ctx1_d = ctx1_s;
-    bits_d = bits_s;
-    bin_index_d = bin_index_s;
-    fl_value_d = fl_value_s;
-    phase_d = phase_s;
-    ucoff_d = ucoff_s;
-    prefix_ones_d = prefix_ones_s;
-    k_d = k_s;
-    eg_k_d = eg_k_s;
-    suffix_left_d = suffix_left_s;
-    eg_base_d = eg_base_s;
-    suffix_d = suffix_s;
-    magnitude_d = magnitude_s;
-    if (start_i) begin
-      uegk_d = start_uegk;
-      bits_d = start_bits;
-      bin_index_d = '0;
-      fl_value_d = '0;
-      bypass_d = start_bypass;
-      ctx0_d = start_ctx0;
-      ctx1_d = start_ctx1;
-      k_d = start_k;
-      ucoff_d = start_ucoff;
-      signed_d = start_signed;
-      phase_d = UEGK_PREFIX;
-      prefix_ones_d = '0;
-    end
-  end
+  assign op_o = step_i ? op0 : famc_pkg::ENGINE_IDLE;
+  assign done_o = g_slice[S-1].end_done;
+  assign value_o = g_slice[S-1].end_value;
+  assign fail_o = g_slice[S-1].end_fail;
+  assign fail_error_o = g_slice[S-1].end_fail_error;
+  assign merge_o = g_slice[S-1].end_merge;
+  assign merge_offset_o = g_slice[S-1].end_offset;
+  assign merge_cache_o = g_slice[S-1].end_cache;
+  assign merge_bits_o = g_slice[S-1].end_bits;
+  assign byte_pop_o = g_slice[S-1].end_pop;
+  assign state_d = start_i ? famc_pkg::elem_state_start(start_elem_i) : g_slice[S-1].end_state;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      uegk_q <= 1'b0;
-      bypass_q <= 1'b1;
-      signed_q <= 1'b0;
-      ctx0_q <= '0;
-      ctx1_q <= '0;
-      bits_q <= '0;
-      bin_index_q <= '0;
-      fl_value_q <= '0;
-      phase_q <= UEGK_PREFIX;
-      ucoff_q <= '0;
-      prefix_ones_q <= '0;
-      k_q <= '0;
-      eg_k_q <= '0;
-      suffix_left_q <= '0;
-      eg_base_q <= '0;
-      suffix_q <= '0;
-      magnitude_q <= '0;
-    end else if (commit_i) begin
-      uegk_q <= uegk_d;
-      bypass_q <= bypass_d;
-      signed_q <= signed_d;
-      ctx0_q <= ctx0_d;
-      ctx1_q <= ctx1_d;
-      bits_q <= bits_d;
-      bin_index_q <= bin_index_d;
-      fl_value_q <= fl_value_d;
-      phase_q <= phase_d;
-      ucoff_q <= ucoff_d;
-      prefix_ones_q <= prefix_ones_d;
-      k_q <= k_d;
-      eg_k_q <= eg_k_d;
-      suffix_left_q <= suffix_left_d;
-      eg_base_q <= eg_base_d;
-      suffix_q <= suffix_d;
-      magnitude_q <= magnitude_d;
-    end
+    if (!rst_ni) state_q <= famc_pkg::elem_state_start(famc_pkg::elem_fl(5'd0, 1'b1, '0));
+    else if (commit_i) state_q <= state_d;
   end
+
+  // ---- probes for the testbench's bin dumps (not part of the design): the slices' bins (slice 0,
+  // the engine's, is the parser's probe) ----
+  logic [S-1:0] probe_slice_valid /* verilator public_flat_rd */;
+  logic [S-1:0] probe_slice_bin /* verilator public_flat_rd */;
+  logic [S-1:0] probe_slice_fetched /* verilator public_flat_rd */;  // a slice up to s read a byte
+  logic [9*S-1:0] probe_slice_offset /* verilator public_flat_rd */;
+  logic [5*S-1:0] probe_slice_cache_bits /* verilator public_flat_rd */;
+  for (genvar s = 0; s < S; s++) begin : g_probe
+    assign probe_slice_valid[s] = commit_i && s != 0 && g_slice[s].run;
+    assign probe_slice_bin[s] = g_slice[s].bin;
+    assign probe_slice_fetched[s] = g_slice[s].end_pop;
+    assign probe_slice_offset[9 * s +: 9] = g_slice[s].offset;
+    assign probe_slice_cache_bits[5 * s +: 5] = g_slice[s].bits;
+  end
+
+`ifndef SYNTHESIS
+  a_bypass_bins: assert property (@(posedge clk_i) disable iff (!rst_ni) 32'(bypass_bins_i) <= BYPASS_BINS)
+    else $error("famc_binarizer: bypass_bins_i above BYPASS_BINS");
+  // A slice reads a byte only when neither the engine nor an earlier slice read one in the step.
+  a_one_read: assert property (@(posedge clk_i) disable iff (!rst_ni) !(fetched_i && byte_pop_o))
+    else $error("famc_binarizer: two bytes read in a step");
+`endif
 endmodule
 
 `default_nettype wire

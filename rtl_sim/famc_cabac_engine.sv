@@ -9,7 +9,9 @@
 // The engine reads a byte of the section only when it needs one of its bits (the byte count check
 // of docs/bitstream.md depends on it). Past the section's byte count or the data it supplies zero bits
 // and reports truncated_o (the parser records `truncated`). Registers change only when the parser's
-// step completes (commit_i); stall_o: the byte it needs has not arrived.
+// step completes (commit_i); stall_o: the byte it needs has not arrived. In the configurations that
+// decode bypass bins after the engine's bin in the same cycle (famc_binarizer), the state after the
+// last of them replaces the engine's own result (merge_i); codIRange is unchanged by bypass bins.
 `default_nettype none
 
 module famc_cabac_engine (
@@ -36,10 +38,18 @@ module famc_cabac_engine (
   output logic                            start_done_o,    // ENGINE_START: the 9 bits are in
   output logic                            start_bad_o,     // ENGINE_START: codIOffset 510 or 511
   output logic                            align_nonzero_o, // ENGINE_ALIGN: a 1 in the alignment bits
-  // the registers after the operation (bin dumps: codIRange, codIOffset, bits consumed)
+  // the registers after the operation (bin dumps: codIRange, codIOffset, bits consumed), and whether
+  // it fetched (a byte, or zero bits past the data)
   output logic [8:0]                      range_o,
   output logic [8:0]                      offset_o,
-  output logic [4:0]                      cache_bits_o
+  output logic [15:0]                     cache_o,
+  output logic [4:0]                      cache_bits_o,
+  output logic                            fetched_o,
+  // the state after the bypass bins that followed in this cycle
+  input  wire logic                       merge_i,
+  input  wire logic [8:0]                 merge_offset_i,
+  input  wire logic [15:0]                merge_cache_i,
+  input  wire logic [4:0]                 merge_bits_i
 );
   logic [8:0] range_q, range_d, offset_q, offset_d;
   logic [15:0] cache_q, cache_d;     // bits not yet consumed, right-aligned
@@ -59,7 +69,10 @@ module famc_cabac_engine (
   logic [15:0] cache_f;
   logic [4:0] bits_f;
   logic [4:0] left;
-  logic [9:0] bypass_offset;
+  logic bypass_bin;
+  logic [8:0] bypass_offset;
+  logic [15:0] bypass_cache;
+  logic [4:0] bypass_bits;
 
   // Shift that brings r (2 .. 510) to 256 .. 510; 0 when r >= 256.
   function automatic logic [2:0] renorm_shift(input logic [8:0] r);
@@ -94,24 +107,14 @@ module famc_cabac_engine (
     term_one = offset_q >= term_range;
   end
 
+  // Fetch: one byte of the section, or zero bits past its end or the data's (a block of its own: the
+  // bin's arithmetic below and famc_bypass_bin take the cache after it).
   always_comb begin
-    range_d = range_q;
-    offset_d = offset_q;
-    cache_d = cache_q;
-    cache_bits_d = cache_bits_q;
-    ctx_state_o = ctx_state_i;
-    bin_o = 1'b0;
-    start_done_o = 1'b0;
-    start_bad_o = 1'b0;
-    align_nonzero_o = 1'b0;
     byte_pop_o = 1'b0;
     eos_read_o = 1'b0;
     section_byte_o = 1'b0;
     truncated_o = 1'b0;
     stall_o = 1'b0;
-    left = '0;
-    bypass_offset = '0;
-
     unique case (op_i)
       famc_pkg::ENGINE_DECISION:  need_byte = 5'(dec_shift) > cache_bits_q;
       famc_pkg::ENGINE_BYPASS:    need_byte = cache_bits_q == 5'd0;
@@ -119,8 +122,6 @@ module famc_cabac_engine (
       famc_pkg::ENGINE_START:     need_byte = cache_bits_q < 5'd9;
       default:                    need_byte = 1'b0;
     endcase
-
-    // Fetch: one byte of the section, or zero bits past its end or the data's.
     fetched = 1'b0;
     fetched_byte = 8'd0;
     if (need_byte) begin
@@ -143,6 +144,19 @@ module famc_cabac_engine (
     end
     cache_f = fetched ? {cache_q[7:0], fetched_byte} : cache_q;
     bits_f = fetched ? cache_bits_q + 5'd8 : cache_bits_q;
+  end
+
+  always_comb begin
+    range_d = range_q;
+    offset_d = offset_q;
+    cache_d = cache_q;
+    cache_bits_d = cache_bits_q;
+    ctx_state_o = ctx_state_i;
+    bin_o = 1'b0;
+    start_done_o = 1'b0;
+    start_bad_o = 1'b0;
+    align_nonzero_o = 1'b0;
+    left = '0;
 
     unique case (op_i)
       famc_pkg::ENGINE_DECISION: begin
@@ -159,15 +173,10 @@ module famc_cabac_engine (
         end
       end
       famc_pkg::ENGINE_BYPASS: begin
-        left = bits_f - 5'd1;
-        bypass_offset = {offset_q, cache_f[left[3:0]]};
-        if (bypass_offset >= {1'b0, range_q}) begin
-          bin_o = 1'b1;
-          bypass_offset = bypass_offset - {1'b0, range_q};
-        end
-        offset_d = bypass_offset[8:0];
-        cache_d = keep_low(cache_f, left);
-        cache_bits_d = left;
+        bin_o = bypass_bin;
+        offset_d = bypass_offset;
+        cache_d = bypass_cache;
+        cache_bits_d = bypass_bits;
       end
       famc_pkg::ENGINE_TERMINATE: begin
         if (term_one) begin
@@ -209,9 +218,22 @@ module famc_cabac_engine (
     endcase
   end
 
+  famc_bypass_bin u_bypass_bin (
+    .range_i (range_q),
+    .offset_i(offset_q),
+    .cache_i (cache_f),
+    .bits_i  (bits_f),
+    .bin_o   (bypass_bin),
+    .offset_o(bypass_offset),
+    .cache_o (bypass_cache),
+    .bits_o  (bypass_bits)
+  );
+
   assign range_o = range_d;
   assign offset_o = offset_d;
+  assign cache_o = cache_d;
   assign cache_bits_o = cache_bits_d;
+  assign fetched_o = fetched;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -221,9 +243,9 @@ module famc_cabac_engine (
       cache_bits_q <= '0;
     end else if (commit_i) begin
       range_q <= range_d;
-      offset_q <= offset_d;
-      cache_q <= cache_d;
-      cache_bits_q <= cache_bits_d;
+      offset_q <= merge_i ? merge_offset_i : offset_d;
+      cache_q <= merge_i ? merge_cache_i : cache_d;
+      cache_bits_q <= merge_i ? merge_bits_i : cache_bits_d;
     end
   end
 

@@ -21,6 +21,8 @@ module famc_dct_row (
   input  wire logic [famc_pkg::DCT_W-1:0]            f_max_i,
   input  wire logic [15:0]                           level_k_i,
   input  wire logic [3:0]                            level_two_ctx_i,
+  // abs_level_minus1 and coeff_sign_flag as one element (famc_pkg::elem_level), held for a stream
+  input  wire logic                                  level_sign_i,
   // the element decoded in this step, and this state's own bins
   input  wire logic signed [31:0]                    value_i,
   output famc_pkg::engine_op_e                       op_o,
@@ -47,8 +49,6 @@ module famc_dct_row (
   localparam logic [CW-1:0] CTX_SIGNIFICANT = CW'(famc_spec_pkg::CTX_DCT_SIGNIFICANT_COEFF_FLAG);
   localparam logic [CW-1:0] CTX_LAST = CW'(famc_spec_pkg::CTX_DCT_LAST_SIGNIFICANT_COEFF_FLAG);
   localparam logic [CW-1:0] CTX_LEVEL_PREFIX = CW'(famc_spec_pkg::CTX_DCT_ABS_LEVEL_PREFIX);
-  // abs_level_minus1 >= 2 (2^17 - 1) is a profile violation (checked before the sign bin).
-  localparam logic [31:0] MAX_ABS_LEVEL_MINUS1 = 32'd2 * ((32'd1 << 17) - 32'd1);
 
   logic [1:0] array_q, array_d;                               // 0 motion, 1 .. 3 residual x, y, z
   logic [CW-1:0] ctx_base_q, ctx_base_d;
@@ -260,7 +260,9 @@ module famc_dct_row (
         else sig_advance();
       end
       famc_pkg::ROW_ABS_LEVEL_MINUS1: if (run_i) begin
-        if (value_u >= MAX_ABS_LEVEL_MINUS1) begin
+        if (level_sign_i) begin  // the signed level, its bound checked before the sign (elem_level)
+          emit_level(19'(value_i));
+        end else if (value_u >= famc_pkg::MAX_ABS_LEVEL_MINUS1) begin
           fail_o = 1'b1;
           fail_error_o = famc_spec_pkg::ERR_LEVEL_RESIDUAL;
         end else begin
@@ -270,16 +272,7 @@ module famc_dct_row (
         end
       end
       famc_pkg::ROW_COEFF_SIGN_FLAG: begin  // 1 = negative
-        level = bin_i ? -$signed({1'b0, level_magnitude_q}) : $signed({1'b0, level_magnitude_q});
-        emit_o = 1'b1;
-        token_o = famc_pkg::token(famc_spec_pkg::TK_COEF, 8'(sig_pos_q[level_index_q]), '0,
-                                  32'(level), '0, '0, '0);
-        if (level_index_q == '0) begin
-          row_done();
-        end else begin
-          level_index_d = level_index_q - 6'd1;
-          start_level();
-        end
+        emit_level(bin_i ? -$signed({1'b0, level_magnitude_q}) : $signed({1'b0, level_magnitude_q}));
       end
       default: ;
     endcase
@@ -304,14 +297,32 @@ module famc_dct_row (
     end
   endtask
 
-  // The first level of the row (the highest significant frequency): UEGk with the array's coding.
+  // The next level (the first: the highest significant frequency): UEGk with the array's coding.
   task automatic start_level();
     start_o = 1'b1;
-    start_elem_o = famc_pkg::elem_uegk(level_k, 5'(famc_spec_pkg::SYN_ABS_LEVEL_MINUS1_UCOFF),
-                                       ctx_base_q + CTX_LEVEL_PREFIX,
-                                       ctx_base_q + CTX_LEVEL_PREFIX + CW'(level_two_ctx), 1'b0);
+    if (level_sign_i)
+      start_elem_o = famc_pkg::elem_level(level_k, 5'(famc_spec_pkg::SYN_ABS_LEVEL_MINUS1_UCOFF),
+                                          ctx_base_q + CTX_LEVEL_PREFIX,
+                                          ctx_base_q + CTX_LEVEL_PREFIX + CW'(level_two_ctx));
+    else
+      start_elem_o = famc_pkg::elem_uegk(level_k, 5'(famc_spec_pkg::SYN_ABS_LEVEL_MINUS1_UCOFF),
+                                         ctx_base_q + CTX_LEVEL_PREFIX,
+                                         ctx_base_q + CTX_LEVEL_PREFIX + CW'(level_two_ctx), 1'b0);
     state_valid_o = 1'b1;
     state_o = famc_pkg::ROW_ABS_LEVEL_MINUS1;
+  endtask
+
+  // A level goes out as a coef token; then the next level, or the row is complete.
+  task automatic emit_level(input logic signed [18:0] value);
+    level = value;
+    emit_o = 1'b1;
+    token_o = famc_pkg::token(famc_spec_pkg::TK_COEF, 8'(sig_pos_q[level_index_q]), '0, 32'(level), '0, '0, '0);
+    if (level_index_q == '0) begin
+      row_done();
+    end else begin
+      level_index_d = level_index_q - 6'd1;
+      start_level();
+    end
   endtask
 
   // The significance map is complete: the row's side information goes out, then its levels.

@@ -6,9 +6,16 @@
 // every link valid/ready. The byte stream is a data byte per word, then one end-of-stream word; the
 // output is the header echo, the vertex order, the triangles, frame 0 and every segment's positions
 // vertex by vertex, and an end word with the status (spec/tokens.def, "FAMC_OUT"). After a stream's
-// end every process is ready for the next one without a reset. The FIFO depths and the inverse DCT's
-// lanes are parameters; the defaults are the HLS model's (hls/famc_hls_limits.h), with which the
-// decoder takes exactly the cycles of the HLS cycle model (famc_hls_run).
+// end every process is ready for the next one without a reset.
+//
+// The parameters are what the hardware has: the FIFOs' depths, the inverse DCT's multiply-accumulate
+// lanes (a power of two) and the bypass bins the parser decodes per cycle. The cfg_*_i inputs choose
+// what the decoder uses: any depth from 1 to the FIFO's, 2^n lanes up to IDCT_LANES, up to
+// BYPASS_BINS bypass bins. With CFG_REGISTERED (the default) they are configuration registers, loaded
+// at every clock edge while rst_ni is low and held from then on; without, they are used as they are
+// (famc_dec_fixed ties them to its parameters, so that synthesis keeps only that configuration's
+// logic). With the HLS model's values (famc_pkg's defaults: bypass bins 0, 8 lanes, depths 4 32 64 64
+// 4) the decoder takes exactly the cycles of the HLS cycle model (famc_hls_run).
 `default_nettype none
 
 module famc_dec_top #(
@@ -17,13 +24,24 @@ module famc_dec_top #(
   parameter int unsigned DEPTH_LEVELS = famc_pkg::DEPTH_LEVELS,
   parameter int unsigned DEPTH_SAMPLES = famc_pkg::DEPTH_SAMPLES,
   parameter int unsigned DEPTH_OUT = famc_pkg::DEPTH_OUT,
-  parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES
+  parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES,
+  parameter int unsigned BYPASS_BINS = 0,
+  parameter bit CFG_REGISTERED = 1'b1
 ) (
   input  wire logic                                  clk_i,
-  // The reset is asynchronous; only the assertions' `disable iff` samples it at the clock.
+  // The reset is asynchronous for the decoder; the configuration registers and the assertions'
+  // `disable iff` sample it at the clock.
   /* verilator lint_off SYNCASYNCNET */
   input  wire logic                                  rst_ni,
   /* verilator lint_on SYNCASYNCNET */
+  // the configuration (CFG_REGISTERED: loaded while rst_ni is low)
+  input  wire logic [1:0]                            cfg_bypass_bins_i,
+  input  wire logic [2:0]                            cfg_idct_lanes_log2_i,
+  input  wire logic [$clog2(DEPTH_BYTES+1)-1:0]      cfg_depth_bytes_i,
+  input  wire logic [$clog2(DEPTH_PARSE+1)-1:0]      cfg_depth_parse_i,
+  input  wire logic [$clog2(DEPTH_LEVELS+1)-1:0]     cfg_depth_levels_i,
+  input  wire logic [$clog2(DEPTH_SAMPLES+1)-1:0]    cfg_depth_samples_i,
+  input  wire logic [$clog2(DEPTH_OUT+1)-1:0]        cfg_depth_out_i,
   // byte stream in
   input  wire logic                                  in_valid_i,
   output logic                                       in_ready_o,
@@ -44,6 +62,30 @@ module famc_dec_top #(
   output logic      [famc_spec_pkg::PROCESS_W-1:0]   status_process_o
 );
   localparam int unsigned TW = famc_pkg::TOKEN_W;
+  localparam int unsigned CFG_W = 2 + 3 + $clog2(DEPTH_BYTES+1) + $clog2(DEPTH_PARSE+1) + $clog2(DEPTH_LEVELS+1) +
+                                  $clog2(DEPTH_SAMPLES+1) + $clog2(DEPTH_OUT+1);
+
+  // the configuration in use
+  logic [CFG_W-1:0] cfg_in, cfg;
+  logic [1:0] bypass_bins;
+  logic [2:0] idct_lanes_log2;
+  logic [$clog2(DEPTH_BYTES+1)-1:0] depth_bytes;
+  logic [$clog2(DEPTH_PARSE+1)-1:0] depth_parse;
+  logic [$clog2(DEPTH_LEVELS+1)-1:0] depth_levels;
+  logic [$clog2(DEPTH_SAMPLES+1)-1:0] depth_samples;
+  logic [$clog2(DEPTH_OUT+1)-1:0] depth_out;
+  assign cfg_in = {cfg_bypass_bins_i, cfg_idct_lanes_log2_i, cfg_depth_bytes_i, cfg_depth_parse_i, cfg_depth_levels_i,
+                   cfg_depth_samples_i, cfg_depth_out_i};
+  if (CFG_REGISTERED) begin : g_cfg_registers
+    logic [CFG_W-1:0] cfg_q;
+    always_ff @(posedge clk_i) begin
+      if (!rst_ni) cfg_q <= cfg_in;
+    end
+    assign cfg = cfg_q;
+  end else begin : g_cfg_inputs
+    assign cfg = cfg_in;
+  end
+  assign {bypass_bins, idct_lanes_log2, depth_bytes, depth_parse, depth_levels, depth_samples, depth_out} = cfg;
 
   logic in_q_valid, in_q_ready;
   logic [famc_pkg::IN_W-1:0] in_q_data;
@@ -63,12 +105,14 @@ module famc_dec_top #(
   logic [31:0] probe_depth_samples /* verilator public_flat_rd */;
   logic [31:0] probe_depth_out /* verilator public_flat_rd */;
   logic [31:0] probe_idct_lanes /* verilator public_flat_rd */;
-  assign probe_depth_bytes = DEPTH_BYTES;
-  assign probe_depth_parse = DEPTH_PARSE;
-  assign probe_depth_levels = DEPTH_LEVELS;
-  assign probe_depth_samples = DEPTH_SAMPLES;
-  assign probe_depth_out = DEPTH_OUT;
-  assign probe_idct_lanes = IDCT_LANES;
+  logic [31:0] probe_bypass_bins /* verilator public_flat_rd */;
+  assign probe_depth_bytes = 32'(depth_bytes);
+  assign probe_depth_parse = 32'(depth_parse);
+  assign probe_depth_levels = 32'(depth_levels);
+  assign probe_depth_samples = 32'(depth_samples);
+  assign probe_depth_out = 32'(depth_out);
+  assign probe_idct_lanes = 32'd1 << idct_lanes_log2;
+  assign probe_bypass_bins = 32'(bypass_bins);
   logic [$clog2(DEPTH_BYTES+1)-1:0] probe_count_in /* verilator public_flat_rd */;
   logic [$clog2(DEPTH_PARSE+1)-1:0] probe_count_parse /* verilator public_flat_rd */;
   logic [$clog2(DEPTH_LEVELS+1)-1:0] probe_count_levels /* verilator public_flat_rd */;
@@ -78,6 +122,7 @@ module famc_dec_top #(
   famc_fifo #(.WIDTH(famc_pkg::IN_W), .DEPTH(DEPTH_BYTES)) u_fifo_in (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
+    .depth_i (depth_bytes),
     .wvalid_i(in_valid_i),
     .wready_o(in_ready_o),
     .wdata_i ({in_eos_i, in_data_i}),
@@ -87,20 +132,22 @@ module famc_dec_top #(
     .count_o (probe_count_in)
   );
 
-  famc_parser u_parser (
-    .clk_i      (clk_i),
-    .rst_ni     (rst_ni),
-    .in_valid_i (in_q_valid),
-    .in_ready_o (in_q_ready),
-    .in_data_i  (in_q_data),
-    .out_valid_o(parse_w_valid),
-    .out_ready_i(parse_w_ready),
-    .out_data_o (parse_w_data)
+  famc_parser #(.BYPASS_BINS(BYPASS_BINS)) u_parser (
+    .clk_i        (clk_i),
+    .rst_ni       (rst_ni),
+    .bypass_bins_i(bypass_bins),
+    .in_valid_i   (in_q_valid),
+    .in_ready_o   (in_q_ready),
+    .in_data_i    (in_q_data),
+    .out_valid_o  (parse_w_valid),
+    .out_ready_i  (parse_w_ready),
+    .out_data_o   (parse_w_data)
   );
 
   famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_PARSE)) u_fifo_parse (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
+    .depth_i (depth_parse),
     .wvalid_i(parse_w_valid),
     .wready_o(parse_w_ready),
     .wdata_i (parse_w_data),
@@ -124,6 +171,7 @@ module famc_dec_top #(
   famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_LEVELS)) u_fifo_levels (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
+    .depth_i (depth_levels),
     .wvalid_i(levels_w_valid),
     .wready_o(levels_w_ready),
     .wdata_i (levels_w_data),
@@ -134,19 +182,21 @@ module famc_dec_top #(
   );
 
   famc_dequant_idct #(.LANES(IDCT_LANES)) u_dequant_idct (
-    .clk_i      (clk_i),
-    .rst_ni     (rst_ni),
-    .in_valid_i (levels_r_valid),
-    .in_ready_o (levels_r_ready),
-    .in_data_i  (levels_r_data),
-    .out_valid_o(samples_w_valid),
-    .out_ready_i(samples_w_ready),
-    .out_data_o (samples_w_data)
+    .clk_i       (clk_i),
+    .rst_ni      (rst_ni),
+    .lanes_log2_i(idct_lanes_log2),
+    .in_valid_i  (levels_r_valid),
+    .in_ready_o  (levels_r_ready),
+    .in_data_i   (levels_r_data),
+    .out_valid_o (samples_w_valid),
+    .out_ready_i (samples_w_ready),
+    .out_data_o  (samples_w_data)
   );
 
   famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_SAMPLES)) u_fifo_samples (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
+    .depth_i (depth_samples),
     .wvalid_i(samples_w_valid),
     .wready_o(samples_w_ready),
     .wdata_i (samples_w_data),
@@ -173,6 +223,7 @@ module famc_dec_top #(
   famc_fifo #(.WIDTH(famc_pkg::OUT_W), .DEPTH(DEPTH_OUT)) u_fifo_out (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
+    .depth_i (depth_out),
     .wvalid_i(out_w_valid),
     .wready_o(out_w_ready),
     .wdata_i (out_w_data),
@@ -197,6 +248,13 @@ module famc_dec_top #(
       $fatal(1, "famc_dec_top: famc_pkg's token kind widths differ from famc_spec_pkg");
     if ((1 << famc_pkg::CTX_IDX_W) < famc_spec_pkg::CTX_SET_MOTION_COUNT + famc_spec_pkg::CTX_SET_RESIDUAL_COUNT)
       $fatal(1, "famc_dec_top: famc_pkg::CTX_IDX_W cannot address a segment's contexts");
+    if (BYPASS_BINS > 3 || IDCT_LANES > famc_pkg::MAX_DCT || (IDCT_LANES & (IDCT_LANES - 1)) != 0)
+      $fatal(1, "famc_dec_top: BYPASS_BINS above 3, or IDCT_LANES not a power of two up to MAX_DCT");
+  end
+  // Without the registers the inputs must hold while the decoder runs (they are read at every step).
+  if (!CFG_REGISTERED) begin : g_cfg_held
+    a_cfg_stable: assert property (@(posedge clk_i) disable iff (!rst_ni) $stable(cfg_in))
+      else $error("famc_dec_top: the configuration inputs changed while out of reset");
   end
 `endif
 endmodule

@@ -6,7 +6,8 @@
 //   X[k] = level[k] * step   (step_d for motion params 0 .. 8, step_b for 9 .. 11, step_residual for residuals),
 //   |X[k]| > 2^31 - 1 is a profile violation, checked for the whole row once it is received;
 //   y[t] = clip((sum_k X[k] T(k, t) + 2^13) >> 14, +-L),  t < n,  L = 2^26 (D), 2^30 (b), 2^25 (residual),
-// LANES multiply-accumulates per cycle, so an output takes ceil(N / LANES) cycles. Motion rows go out
+// 2^lanes_log2_i multiply-accumulates per cycle (of the LANES the datapath has; held for a stream),
+// so an output takes ceil(N / 2^lanes_log2_i) cycles. Motion rows go out
 // as msample tokens (param, cluster, t), residual rows as rsample tokens (axis, vertex, t). Every
 // other token goes on unchanged.
 `default_nettype none
@@ -16,6 +17,7 @@ module famc_dequant_idct #(
 ) (
   input  wire logic                         clk_i,
   input  wire logic                         rst_ni,
+  input  wire logic [2:0]                   lanes_log2_i,  // the lanes in use: 2^lanes_log2_i <= LANES
   input  wire logic                         in_valid_i,
   output logic                              in_ready_o,
   input  wire logic [famc_pkg::TOKEN_W-1:0] in_data_i,
@@ -24,13 +26,12 @@ module famc_dequant_idct #(
   output logic      [famc_pkg::TOKEN_W-1:0] out_data_o
 );
   localparam int unsigned DW = famc_pkg::DCT_W;
-  localparam int unsigned BLOCKS = (famc_pkg::MAX_DCT + LANES - 1) / LANES;
-  localparam int unsigned BW = $clog2(BLOCKS + 1);
+  localparam int unsigned BW = famc_pkg::DCT_W;  // blocks of lanes done of an output: up to N
 
   typedef enum logic [1:0] {
     DQ_WAIT,    // an lrow token, or a token to pass on
     DQ_LEVELS,  // the row's N levels, dequantised as they arrive
-    DQ_IDCT,    // LANES multiply-accumulates per cycle, one output every ceil(N / LANES) cycles
+    DQ_IDCT,    // 2^lanes_log2_i multiply-accumulates per cycle, an output every ceil(N / 2^lanes_log2_i)
     DQ_DRAIN    // after an own error: the input up to the upstream end token
   } dequant_idct_state_e;
 
@@ -38,7 +39,8 @@ module famc_dequant_idct #(
   logic [famc_pkg::CLUSTER_COUNT_W-1:0] num_clusters_q, num_clusters_d;  // K
   logic [2:0] log2_length_q, log2_length_d;
   logic [DW-1:0] length_q, length_d, num_frames_q, num_frames_d, frame_q, frame_d;  // N, n, t
-  logic [BW-1:0] block_q, block_d;                                     // lanes done of output t
+  logic [BW-1:0] block_q, block_d;                                     // blocks of lanes done of output t
+  logic [DW-1:0] first_k;                                               // the block's first coefficient
   logic [23:0] step_q [3];
   logic [23:0] step_d [3];
   logic [23:0] row_step_q, row_step_d;
@@ -86,11 +88,15 @@ module famc_dequant_idct #(
     .overflow_o(dequant_overflow)
   );
 
-  // The lanes of output t: coefficients block * LANES + l (0 beyond N) and their basis.
+  // The lanes of output t: coefficients block * 2^lanes_log2_i + l for the lanes in use (0 beyond N)
+  // and their basis.
+  assign first_k = DW'({1'b0, block_q} << lanes_log2_i);
   for (genvar l = 0; l < LANES; l++) begin : g_lane
     logic [DW-1:0] k;
-    assign k = DW'(32'(block_q) * LANES + l);
-    assign lane_coeffs[32 * l +: 32] = k < length_q ? coeff_q[k[5:0]] : 32'd0;
+    logic in_use;
+    assign k = first_k + DW'(l);
+    assign in_use = 32'(l) < (32'd1 << lanes_log2_i) && k < length_q;
+    assign lane_coeffs[32 * l +: 32] = in_use ? coeff_q[k[5:0]] : 32'd0;
     famc_cos_rom u_cos_rom (
       .log2_length_i(log2_length_q),
       .k_i          (k[5:0]),
@@ -189,7 +195,7 @@ module famc_dequant_idct #(
       DQ_IDCT: begin  // LANES multiply-accumulates per cycle
         acc_d = sum;
         block_d = block_q + 1'b1;
-        if (32'(block_d) * LANES >= 32'(length_q)) begin  // output t is complete
+        if ((32'(block_d) << lanes_log2_i) >= 32'(length_q)) begin  // output t is complete
           word_valid = 1'b1;
           if (array_q == 2'd0)
             word = famc_pkg::token(famc_spec_pkg::TK_MSAMPLE, 8'(param_q), 21'(cluster_q), 32'(frame_q), sample, '0, '0);
@@ -287,7 +293,7 @@ module famc_dequant_idct #(
     probe_macs_nonzero = '0;
     if (commit && state_q == DQ_IDCT)
       for (int l = 0; l < LANES; l++)
-        if (32'(block_q) * LANES + l < 32'(length_q)) begin
+        if (32'(l) < (32'd1 << lanes_log2_i) && 32'(first_k) + 32'(l) < 32'(length_q)) begin
           probe_macs = probe_macs + 8'd1;
           if (lane_coeffs[32 * l +: 32] != 32'd0) probe_macs_nonzero = probe_macs_nonzero + 8'd1;
         end
@@ -301,6 +307,11 @@ module famc_dequant_idct #(
   assign probe_sample_valid = commit && state_q == DQ_IDCT && word_valid;
   assign probe_sample = sample;
   assign probe_busy = out_held ? out_written : commit;
+`ifndef SYNTHESIS
+  // The lanes in use are a power of two the datapath has.
+  a_lanes: assert property (@(posedge clk_i) disable iff (!rst_ni) (32'd1 << lanes_log2_i) <= LANES)
+    else $error("famc_dequant_idct: 2^lanes_log2_i above LANES");
+`endif
 endmodule
 
 `default_nettype wire

@@ -1,9 +1,11 @@
-// famc_fifo: a first-in first-out buffer of DEPTH words between two processes (valid/ready on both
-// sides), with the timing of the HLS cycle model's FIFO (hls/famc_hls_stream.h run by
+// famc_fifo: a first-in first-out buffer of up to DEPTH words between two processes (valid/ready on
+// both sides), with the timing of the HLS cycle model's FIFO (hls/famc_hls_stream.h run by
 // hls/famc_hls_decoder.cpp, consumers before producers):
 //  - a word written in a cycle can be read in the next one (rvalid_o is registered state);
 //  - a slot freed by a read is writable in the same cycle (wready_o = not full, or a read now).
-// Any DEPTH >= 1 works; the decoder's processes never deadlock on depth-1 FIFOs (docs/hls.md).
+// depth_i (1 .. DEPTH, held for a stream) is the depth in use: the FIFO is full at depth_i words, a
+// programmable threshold, so that one build runs every smaller depth. Any depth >= 1 works; the
+// decoder's processes never deadlock on depth-1 FIFOs (docs/hls.md).
 `default_nettype none
 
 module famc_fifo #(
@@ -12,6 +14,7 @@ module famc_fifo #(
 ) (
   input  wire logic             clk_i,
   input  wire logic             rst_ni,
+  input  wire logic [$clog2(DEPTH+1)-1:0] depth_i,
   // write side
   input  wire logic             wvalid_i,
   output logic                  wready_o,
@@ -35,7 +38,7 @@ module famc_fifo #(
   assign rvalid_o = count_q != '0;
   assign rdata_o = mem_q[rd_q];
   assign pop = rvalid_o && rready_i;
-  assign wready_o = count_q != COUNT_W'(DEPTH) || pop;
+  assign wready_o = count_q < depth_i || pop;
   assign push = wvalid_i && wready_o;
   assign count_o = count_q;
 
@@ -71,9 +74,12 @@ module famc_fifo #(
     @(posedge clk_i) disable iff (!rst_ni) (wvalid_i && !wready_o) |=> (wvalid_i && $stable(wdata_i));
   endproperty
   a_wdata_held: assert property (p_wdata_held) else $error("famc_fifo: write data dropped or changed while not ready");
-  // The occupancy never leaves 0 .. DEPTH.
-  a_count_bound: assert property (@(posedge clk_i) disable iff (!rst_ni) count_q <= COUNT_W'(DEPTH))
-    else $error("famc_fifo: occupancy above DEPTH");
+  // The occupancy never leaves 0 .. depth_i, and depth_i stays within 1 .. DEPTH.
+  a_count_bound: assert property (@(posedge clk_i) disable iff (!rst_ni) count_q <= depth_i)
+    else $error("famc_fifo: occupancy above the depth in use");
+  a_depth_range: assert property (@(posedge clk_i) disable iff (!rst_ni)
+      depth_i >= COUNT_W'(1) && depth_i <= COUNT_W'(DEPTH))
+    else $error("famc_fifo: depth_i outside 1 .. DEPTH");
 `endif
 endmodule
 

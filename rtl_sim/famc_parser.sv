@@ -3,7 +3,8 @@
 // It reads the byte stream, parses the stream header, the I mesh and skinning sections and every
 // segment, and sends the in-band command stream (spec/tokens.def) to the delta prediction. One step
 // per cycle, as the HLS model's Parser (hls/famc_hls_parser.h), with the same cycle behaviour: at most
-// one bin, one input word and one output token per step; a step that needs a byte that has not
+// one bin (bypass_bins_i = 0; otherwise the bypass bins of the element that follow it too, see
+// famc_binarizer), one input word and one output token per step; a step that needs a byte that has not
 // arrived stalls without changing any state; while the output register holds a token that the FIFO
 // did not take, the parser makes no step. The state is one register (famc_pkg::parser_state_e); each
 // section's syntax is a module that acts in the states it owns, all sharing the engine, the context
@@ -11,9 +12,12 @@
 // rest of the stream's input up to its end marker is discarded and the next stream begins.
 `default_nettype none
 
-module famc_parser (
+module famc_parser #(
+  parameter int unsigned BYPASS_BINS = 0  // the most bypass bins per step (famc_binarizer)
+) (
   input  wire logic                         clk_i,
   input  wire logic                         rst_ni,
+  input  wire logic [1:0]                   bypass_bins_i,  // in use, held for a stream
   // byte stream in: {end of stream, data byte}
   input  wire logic                         in_valid_i,
   output logic                              in_ready_o,
@@ -55,7 +59,12 @@ module famc_parser (
   logic engine_bin, engine_pop, engine_eos_read, engine_section_byte, engine_truncated, engine_stall;
   logic engine_start_done, engine_start_bad, engine_align_nonzero;
   logic [8:0] engine_range, engine_offset;
+  logic [15:0] engine_cache;
   logic [4:0] engine_cache_bits;
+  logic engine_fetched, bin_pop, merge;
+  logic [8:0] merge_offset;
+  logic [15:0] merge_cache;
+  logic [4:0] merge_bits;
   famc_pkg::engine_op_e bin_op;
   logic [CW-1:0] bin_ctx;
   logic bin_done, bin_fail;
@@ -201,7 +210,7 @@ module famc_parser (
   assign raw_stall = raw_request && !eos_seen_q && !in_valid_i;
   assign raw_pop = raw_request && !eos_seen_q && in_valid_i;
   assign raw_eos = raw_request && (eos_seen_q || (in_valid_i && in_data_i[8]));
-  assign in_ready_o = raw_pop || engine_pop;
+  assign in_ready_o = raw_pop || engine_pop || bin_pop;
 
   assign stall = engine_stall || raw_stall;
   assign commit = step && !stall;
@@ -364,23 +373,46 @@ module famc_parser (
     .align_nonzero_o(engine_align_nonzero),
     .range_o        (engine_range),
     .offset_o       (engine_offset),
-    .cache_bits_o   (engine_cache_bits)
+    .cache_o        (engine_cache),
+    .cache_bits_o   (engine_cache_bits),
+    .fetched_o      (engine_fetched),
+    .merge_i        (merge),
+    .merge_offset_i (merge_offset),
+    .merge_cache_i  (merge_cache),
+    .merge_bits_i   (merge_bits)
   );
 
-  famc_binarizer u_binarizer (
-    .clk_i       (clk_i),
-    .rst_ni      (rst_ni),
-    .commit_i    (commit),
-    .step_i      (step && elem_state),
-    .op_o        (bin_op),
-    .ctx_o       (bin_ctx),
-    .bin_i       (engine_bin),
-    .done_o      (bin_done),
-    .value_o     (bin_value),
-    .fail_o      (bin_fail),
-    .fail_error_o(bin_fail_error),
-    .start_i     (start),
-    .start_elem_i(start_elem)
+  famc_binarizer #(.BYPASS_BINS(BYPASS_BINS)) u_binarizer (
+    .clk_i         (clk_i),
+    .rst_ni        (rst_ni),
+    .commit_i      (commit),
+    .bypass_bins_i (bypass_bins_i),
+    .step_i        (step && elem_state),
+    .op_o          (bin_op),
+    .ctx_o         (bin_ctx),
+    .bin_i         (engine_bin),
+    .truncated_i   (engine_truncated),
+    .range_i       (engine_range),
+    .offset_i      (engine_offset),
+    .cache_i       (engine_cache),
+    .cache_bits_i  (engine_cache_bits),
+    .fetched_i     (engine_fetched),
+    .section_room_i(section_room),
+    .eos_seen_i    (eos_seen_q),
+    .byte_valid_i  (in_valid_i),
+    .byte_i        (in_data_i[7:0]),
+    .byte_eos_i    (in_data_i[8]),
+    .byte_pop_o    (bin_pop),
+    .merge_o       (merge),
+    .merge_offset_o(merge_offset),
+    .merge_cache_o (merge_cache),
+    .merge_bits_o  (merge_bits),
+    .done_o        (bin_done),
+    .value_o       (bin_value),
+    .fail_o        (bin_fail),
+    .fail_error_o  (bin_fail_error),
+    .start_i       (start),
+    .start_elem_i  (start_elem)
   );
 
   famc_out_reg #(.WIDTH(famc_pkg::TOKEN_W)) u_out_reg (
@@ -442,7 +474,7 @@ module famc_parser (
     .start_done_i    (engine_start_done),
     .start_bad_i     (engine_start_bad),
     .align_nonzero_i (engine_align_nonzero),
-    .section_byte_i  (engine_section_byte),
+    .section_byte_i  (engine_section_byte || bin_pop),
     .section_room_o  (section_room),
     .ctx_we_o        (fr_ctx_we),
     .ctx_waddr_o     (fr_ctx_waddr),
@@ -548,6 +580,7 @@ module famc_parser (
     .f_max_i        (f_max),
     .level_k_i      (level_k),
     .level_two_ctx_i(level_two_ctx),
+    .level_sign_i   (bypass_bins_i != 2'd0),
     .value_i        (bin_value),
     .op_o           (row_op),
     .ctx_o          (row_ctx),
@@ -599,7 +632,7 @@ module famc_parser (
     probe_offset = engine_offset;
     probe_cache_bits = engine_cache_bits;
     probe_data_byte = in_valid_i && in_ready_o && !in_data_i[8];
-    probe_section_byte = commit && engine_section_byte;
+    probe_section_byte = commit && (engine_section_byte || bin_pop);
     probe_token_out = out_written;
     probe_busy = out_held ? out_written : commit;
     probe_state = state_q;

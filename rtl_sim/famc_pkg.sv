@@ -114,20 +114,48 @@ package famc_pkg;
     out_word = {kind, frame, idx, v0, v1, v2};
   endfunction
 
-  // ---- a syntax element for famc_binarizer: {uegk, bits, bypass, ctx0, ctx1, k, ucoff, signed} ----
-  localparam int unsigned ELEM_W = 1 + 5 + 1 + 2 * CTX_IDX_W + 4 + 5 + 1;
+  // ---- a syntax element for famc_binarizer: {uegk, bits, bypass, ctx0, ctx1, k, ucoff, signed, level} ----
+  localparam int unsigned ELEM_W = 1 + 5 + 1 + 2 * CTX_IDX_W + 4 + 5 + 1 + 1;
 
   // FL(bits), bypass or on one context.
   function automatic logic [ELEM_W-1:0] elem_fl(input logic [4:0] bits, input logic bypass,
                                                 input logic [CTX_IDX_W-1:0] ctx);
-    elem_fl = {1'b0, bits, bypass, ctx, ctx, 4'd0, 5'd0, 1'b0};
+    elem_fl = {1'b0, bits, bypass, ctx, ctx, 4'd0, 5'd0, 1'b0, 1'b0};
   endfunction
 
   // UEGk(k, ucoff) (sUEGk when is_signed), prefix on ctx0 (first bin) and ctx1 (the others).
   function automatic logic [ELEM_W-1:0] elem_uegk(input logic [3:0] k, input logic [4:0] ucoff,
                                                   input logic [CTX_IDX_W-1:0] ctx0,
                                                   input logic [CTX_IDX_W-1:0] ctx1, input logic is_signed);
-    elem_uegk = {1'b1, 5'd0, 1'b0, ctx0, ctx1, k, ucoff, is_signed};
+    elem_uegk = {1'b1, 5'd0, 1'b0, ctx0, ctx1, k, ucoff, is_signed, 1'b0};
+  endfunction
+
+  // A level with its sign (the configurations that decode bypass bins after a regular one, so that
+  // abs_level_minus1 and its coeff_sign_flag can share a cycle): abs_level_minus1 as UEGk(k, ucoff),
+  // the profile check (>= MAX_ABS_LEVEL_MINUS1: level_residual) before the sign, then
+  // coeff_sign_flag; the value is +-(abs_level_minus1 + 1).
+  function automatic logic [ELEM_W-1:0] elem_level(input logic [3:0] k, input logic [4:0] ucoff,
+                                                   input logic [CTX_IDX_W-1:0] ctx0,
+                                                   input logic [CTX_IDX_W-1:0] ctx1);
+    elem_level = {1'b1, 5'd0, 1'b0, ctx0, ctx1, k, ucoff, 1'b0, 1'b1};
+  endfunction
+
+  // abs_level_minus1 >= 2 (2^17 - 1) is a profile violation (docs/bitstream.md, "Coefficients").
+  localparam logic [31:0] MAX_ABS_LEVEL_MINUS1 = 32'd2 * ((32'd1 << 17) - 32'd1);
+
+  // The state of an element being decoded (famc_elem_step): {uegk, bypass, is_signed, level, ctx0,
+  // ctx1, bits, bin_index, fl_value, phase, ucoff, prefix_ones, k, eg_k, suffix_left, eg_base, suffix,
+  // magnitude}.
+  localparam int unsigned ELEM_STATE_W = 4 + 2 * CTX_IDX_W + 5 + 5 + 24 + 2 + 5 + 5 + 4 + 6 + 6 + 32 + 31 + 31;
+
+  function automatic logic [ELEM_STATE_W-1:0] elem_state_start(input logic [ELEM_W-1:0] spec);
+    logic uegk, bypass, is_signed, level;
+    logic [4:0] bits, ucoff;
+    logic [CTX_IDX_W-1:0] ctx0, ctx1;
+    logic [3:0] k;
+    {uegk, bits, bypass, ctx0, ctx1, k, ucoff, is_signed, level} = spec;
+    elem_state_start = {uegk, bypass, is_signed, level, ctx0, ctx1, bits, 5'd0, 24'd0, 2'd0, ucoff, 5'd0, k,
+                        6'd0, 6'd0, 32'd0, 31'd0, 31'd0};
   endfunction
 
   // ceil(log2(x)) for 1 <= x <= 2^16: the FL length of an index below x.

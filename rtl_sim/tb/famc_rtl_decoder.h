@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cycles/arch_config.h"
 #include "dec/decoder_observer.h"
 #include "famc_hls_output.h"
 
@@ -31,6 +32,9 @@ struct Coverage {
 };
 
 struct RunOptions {
+  // The configuration the decoder runs with (famc_dec_top's cfg_*_i inputs): within the build's
+  // hardware (Decoder::hardware()); the standard one is the HLS model's.
+  famc::cycles::ArchConfig arch;
   uint64_t seed = 1;        // input gaps and output back-pressure
   double stall = 0.0;       // probability of a gap in the input and of a not-ready output, per cycle
   uint64_t max_cycles = 0;  // watchdog: 0 = none
@@ -66,18 +70,22 @@ class Random {
   uint64_t s_;
 };
 
-// One configuration of the RTL decoder (rtl_sim/CMakeLists.txt verilates famc_dec_top once per
-// configuration, with its parameters).
+// One build of the RTL decoder (rtl_sim/CMakeLists.txt verilates famc_dec_top with the parameters of
+// its hardware: the most bypass bins, IDCT lanes and FIFO depths; a run chooses its configuration
+// within them, RunOptions::arch).
 class Decoder {
  public:
   virtual ~Decoder() = default;
-  // Decodes one stream from reset.
+  // Decodes one stream from reset. Throws std::invalid_argument when opt.arch does not fit hardware().
   virtual Report decode(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) = 0;
   // Decodes one stream without a reset first: the processes restart by themselves after a stream's
-  // end, so streams can follow each other (the first call after construction starts from reset).
+  // end, so streams can follow each other (the first call after construction, and a call with
+  // another configuration than the last, start from reset).
   virtual Report decode_next(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) = 0;
-  virtual const char* name() const = 0;         // "standard", "minimal", ...
-  virtual const char* description() const = 0;  // its parameters
+  virtual const char* name() const = 0;         // "famc", "coverage", "user"
+  virtual const char* description() const = 0;  // its hardware
+  // The most the build has of each knob (a user's decoder: the standard configuration only).
+  virtual const famc::cycles::ArchConfig& hardware() const = 0;
   virtual bool can_trace() const = 0;
   // The famc RTL's probes: per-process counters, FIFO peaks, stage dumps, coverage. Without them
   // (a user's decoder behind famc_dec_top's ports) a report holds the status, the cycles and the
@@ -85,9 +93,9 @@ class Decoder {
   virtual bool has_probes() const = 0;
 };
 
-// The configurations this build has (rtl_sim/CMakeLists.txt, FAMC_RTL_CONFIGS), in their order.
-std::vector<std::string> configuration_names();
+// The builds (rtl_sim/CMakeLists.txt, FAMC_RTL_BUILDS), in their order: "famc" first.
+std::vector<std::string> build_names();
 // nullptr for an unknown name.
-std::unique_ptr<Decoder> make_decoder(const std::string& name);
+std::unique_ptr<Decoder> make_decoder(const std::string& build = "famc");
 
 }  // namespace famc_rtl

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <stdexcept>
 
 #include <verilated.h>
 #include <verilated_fst_c.h>
@@ -72,14 +73,15 @@ inline int64_t sign_extend(uint64_t v, int bits) {
 
 // The decoder of one configuration (Top: a Verilated famc_dec_top). Probe names are Verilator's
 // flattened names of the signals marked public_flat_rd in rtl_sim/.
-// Top: the Verilated famc_dec_top of one configuration; kTrace: built with FST tracing; kProbes: the
-// design has the famc RTL's probes (a user's decoder behind the same ports has none: then only the
-// output, the status and the cycles are reported).
-template <class Top, bool kTrace, bool kProbes = true>
+// Top: the Verilated famc_dec_top of one build; kTrace: built with FST tracing; kProbes: the design
+// is the famc RTL, with its probes and configuration inputs (a user's decoder behind the same ports
+// has neither: then only the output, the status and the cycles are reported, in the standard
+// configuration); kSlices: 1 + the build's bypass bins per cycle (famc_binarizer's slices).
+template <class Top, bool kTrace, bool kProbes, int kSlices>
 class VerilatedDecoder final : public Decoder {
  public:
-  VerilatedDecoder(const char* name, const char* description)
-      : name_(name), description_(description), ctx_(std::make_unique<VerilatedContext>()) {
+  VerilatedDecoder(const char* name, const char* description, const famc::cycles::ArchConfig& hardware)
+      : name_(name), description_(description), hardware_(hardware), ctx_(std::make_unique<VerilatedContext>()) {
     ctx_->traceEverOn(kTrace);
     // A failing assertion is counted (Report::assertion_failures), not fatal: the test names the stream.
     ctx_->fatalOnError(false);
@@ -98,19 +100,42 @@ class VerilatedDecoder final : public Decoder {
   }
 
   Report decode(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) override {
+    configure(opt.arch);
     reset();
     return run(data, size, sink, opt);
   }
   Report decode_next(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) override {
-    if (edges_ == 0) reset();
+    if (edges_ == 0 || opt.arch != arch_) {
+      configure(opt.arch);
+      reset();
+    }
     return run(data, size, sink, opt);
   }
   const char* name() const override { return name_; }
   const char* description() const override { return description_; }
   bool can_trace() const override { return kTrace; }
   bool has_probes() const override { return kProbes; }
+  const famc::cycles::ArchConfig& hardware() const override { return hardware_; }
 
  private:
+  // The configuration inputs, held from the reset on (famc_dec_top's a_cfg_stable).
+  void configure(const famc::cycles::ArchConfig& arch) {
+    const std::string e = famc::cycles::check_within(arch, hardware_);
+    if (!e.empty()) throw std::invalid_argument(std::string("RTL build ") + name_ + ": " + e);
+    if constexpr (kProbes) {
+      int lanes_log2 = 0;
+      while ((1 << lanes_log2) < arch.idct_lanes) ++lanes_log2;
+      top_->cfg_bypass_bins_i = static_cast<uint8_t>(arch.bypass_per_cycle);
+      top_->cfg_idct_lanes_log2_i = static_cast<uint8_t>(lanes_log2);
+      top_->cfg_depth_bytes_i = arch.depth_bytes;
+      top_->cfg_depth_parse_i = arch.depth_parse;
+      top_->cfg_depth_levels_i = arch.depth_levels;
+      top_->cfg_depth_samples_i = arch.depth_samples;
+      top_->cfg_depth_out_i = arch.depth_out;
+    }
+    arch_ = arch;
+  }
+
   void tick() {
     top_->clk_i = 1;
     top_->eval();
@@ -232,7 +257,12 @@ class VerilatedDecoder final : public Decoder {
   // coverage. Only the famc RTL has them (Verilator's flattened names of its public_flat_rd signals).
   void read_probes(const RunOptions& opt, StageEvents* events, Report& rep, uint64_t& abs_bytes, bool& progress) {
     auto* r = top_->rootp;
-    if (r->famc_dec_top__DOT__u_parser__DOT__probe_data_byte) ++abs_bytes;
+    // A data byte read in this cycle: by the engine's bin, or by one of the bypass slices after it.
+    const bool byte_now = r->famc_dec_top__DOT__u_parser__DOT__probe_data_byte;
+    const uint64_t slice_read = r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_fetched;
+    const bool late_read = (slice_read >> (kSlices - 1)) & 1;
+    const uint64_t bytes_before = abs_bytes;
+    if (byte_now) ++abs_bytes;
     if (opt.coverage && r->famc_dec_top__DOT__u_parser__DOT__probe_busy)
       ++opt.coverage->state_steps[r->famc_dec_top__DOT__u_parser__DOT__probe_state];
     if (r->famc_dec_top__DOT__u_parser__DOT__probe_bin_valid) {
@@ -257,7 +287,23 @@ class VerilatedDecoder final : public Decoder {
         e.bin = r->famc_dec_top__DOT__u_parser__DOT__probe_bin;
         e.range = r->famc_dec_top__DOT__u_parser__DOT__probe_range;
         e.offset = r->famc_dec_top__DOT__u_parser__DOT__probe_offset;
-        e.bit_position = abs_bytes * 8 - r->famc_dec_top__DOT__u_parser__DOT__probe_cache_bits;
+        e.bit_position = (bytes_before + (byte_now && !late_read)) * 8 - r->famc_dec_top__DOT__u_parser__DOT__probe_cache_bits;
+        events->bin(e);
+      }
+      // the bypass bins the slices decoded after it in the same cycle
+      const uint64_t slices = r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_valid;
+      for (int s = 1; s < kSlices && ((slices >> s) & 1); ++s) {
+        ++rep.parser.bins_bypass;
+        if (!events) continue;
+        famc::BinEvent e{};
+        e.kind = famc::BinKind::bypass;
+        e.ctx = -1;
+        e.bin = (r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_bin >> s) & 1;
+        e.range = r->famc_dec_top__DOT__u_parser__DOT__probe_range;
+        e.offset = (r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_offset >> (9 * s)) & 0x1ff;
+        const bool read_by_now = byte_now && (!late_read || ((slice_read >> s) & 1));
+        e.bit_position = (bytes_before + read_by_now) * 8 -
+                         ((r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_cache_bits >> (5 * s)) & 0x1f);
         events->bin(e);
       }
     }
@@ -330,6 +376,7 @@ class VerilatedDecoder final : public Decoder {
 
   const char* name_;
   const char* description_;
+  famc::cycles::ArchConfig hardware_, arch_;
   std::unique_ptr<VerilatedContext> ctx_;
   std::unique_ptr<Top> top_;
   std::unique_ptr<VerilatedFstC> trace_;

@@ -3,10 +3,13 @@
 // markdown rows (docs/hls_counts.md), --dump writes the output and the stage dumps in the vectors'
 // formats, so that `famc verify` checks them.
 //
-//   famc_rtl_run [--config NAME] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] STREAM.famc
-//   famc_rtl_run --table [--config NAME] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
-//   famc_rtl_run --configs      the configurations of this build
+//   famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] STREAM.famc
+//   famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
+//   famc_rtl_run --configs      the named configurations and the builds
 //
+// CONFIG: --config NAME|FILE (a named configuration or a `key = value` file, cmodel/cycles/
+// arch_config.h; default standard), then any of --bypass-per-cycle N, --idct-lanes N,
+// --depth-bytes N, --depth-parse N, --depth-levels N, --depth-samples N, --depth-out N.
 // --stall P: in every cycle the input has a gap and the output is not ready, each with probability P
 // (the output must not change; the cycles do).
 #include <cstdio>
@@ -25,9 +28,12 @@ namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: famc_rtl_run [--config NAME] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] STREAM.famc\n"
-               "       famc_rtl_run --table [--config NAME] [--seed S] [--stall P] STREAM.famc...\n"
-               "       famc_rtl_run --configs\n");
+               "usage: famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] "
+               "STREAM.famc\n"
+               "       famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc...\n"
+               "       famc_rtl_run --configs\n"
+               "CONFIG: --config NAME|FILE, --bypass-per-cycle N, --idct-lanes N, --depth-bytes N, --depth-parse N,\n"
+               "        --depth-levels N, --depth-samples N, --depth-out N\n");
   return 2;
 }
 
@@ -41,12 +47,21 @@ bool write_file(const std::string& path, const std::string& data) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> inputs;
-  std::string dump_dir, config = "standard";
+  std::string dump_dir, build = "famc";
   bool table = false;
   famc_rtl::RunOptions opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--table") {
+    if (a.rfind("--depth-", 0) == 0 || a == "--bypass-per-cycle" || a == "--idct-lanes") {
+      std::string key = a.substr(2);
+      for (char& c : key)
+        if (c == '-') c = '_';
+      const std::string e = i + 1 < argc ? famc::cycles::set_field(opt.arch, key, argv[++i]) : "a value is missing";
+      if (!e.empty()) {
+        std::fprintf(stderr, "famc_rtl_run: %s: %s\n", a.c_str(), e.c_str());
+        return 2;
+      }
+    } else if (a == "--table") {
       table = true;
     } else if (a == "--seed" && i + 1 < argc) {
       opt.seed = std::strtoull(argv[++i], nullptr, 0);
@@ -55,10 +70,25 @@ int main(int argc, char** argv) {
     } else if (a == "--trace" && i + 1 < argc) {
       opt.trace_path = argv[++i];
     } else if (a == "--config" && i + 1 < argc) {
-      config = argv[++i];
+      const std::string c = argv[++i];
+      if (!famc::cycles::preset(c, opt.arch)) {
+        const std::string e = famc::cycles::read_config_file(c, opt.arch);
+        if (!e.empty()) {
+          std::fprintf(stderr, "famc_rtl_run: --config %s: not a named configuration (--configs), and %s\n",
+                       c.c_str(), e.c_str());
+          return 2;
+        }
+      }
+    } else if (a == "--build" && i + 1 < argc) {
+      build = argv[++i];
     } else if (a == "--configs") {
-      for (const std::string& c : famc_rtl::configuration_names())
-        std::printf("%s: %s\n", c.c_str(), famc_rtl::make_decoder(c)->description());
+      for (const std::string& c : famc::cycles::preset_names()) {
+        famc::cycles::ArchConfig arch;
+        famc::cycles::preset(c, arch);
+        std::printf("configuration %s: %s\n", c.c_str(), famc::cycles::describe(arch).c_str());
+      }
+      for (const std::string& b : famc_rtl::build_names())
+        std::printf("build %s: %s\n", b.c_str(), famc_rtl::make_decoder(b)->description());
       return 0;
     } else if (a == "--dump" && i + 1 < argc) {
       dump_dir = argv[++i];
@@ -74,13 +104,19 @@ int main(int argc, char** argv) {
   }
   if (inputs.empty() || ((!dump_dir.empty() || !opt.trace_path.empty()) && inputs.size() != 1)) return usage();
 
-  const std::unique_ptr<famc_rtl::Decoder> dec = famc_rtl::make_decoder(config);
+  const std::unique_ptr<famc_rtl::Decoder> dec = famc_rtl::make_decoder(build);
   if (!dec) {
-    std::fprintf(stderr, "famc_rtl_run: no configuration %s in this build (--configs)\n", config.c_str());
+    std::fprintf(stderr, "famc_rtl_run: no build %s here (--configs)\n", build.c_str());
     return 2;
   }
   if (!opt.trace_path.empty() && !dec->can_trace()) {
-    std::fprintf(stderr, "famc_rtl_run: configuration %s is built without waveform tracing\n", config.c_str());
+    std::fprintf(stderr, "famc_rtl_run: build %s is built without waveform tracing\n", build.c_str());
+    return 2;
+  }
+  const std::string fits = famc::cycles::check_within(opt.arch, dec->hardware());
+  if (!fits.empty()) {
+    std::fprintf(stderr, "famc_rtl_run: the configuration does not fit build %s (%s): %s\n", build.c_str(),
+                 dec->description(), fits.c_str());
     return 2;
   }
   if (table) famc_hls::print_table_header();
@@ -105,7 +141,7 @@ int main(int argc, char** argv) {
     if (table) {
       famc_hls::print_table_row(famc_hls::short_name(in), out.V, out.F, r);
     } else {
-      famc_hls::print_report(in, r, std::string("RTL ") + dec->name() + ": " + dec->description());
+      famc_hls::print_report(in, r, std::string("RTL ") + famc::cycles::describe(opt.arch));
       if (!out.protocol_error.empty()) std::printf("  output protocol error: %s\n", out.protocol_error.c_str());
       if (r.assertion_failures) std::printf("  %d assertion failures\n", r.assertion_failures);
       if (r.ok()) std::printf("  output md5 %s (positions, frame-major, coded vertex order, u16 little-endian)\n",

@@ -1,16 +1,20 @@
-// The RTL decoder (rtl_sim/, Verilated) against the HLS model and the golden C model (label rtl).
+// The RTL decoder (rtl_sim/, Verilated) against the HLS model and the golden C model (label rtl), in
+// the CI configurations (cmodel/cycles/arch_config.h): standard (the HLS model's architecture),
+// minimal (every FIFO of depth 1) and fast (32 IDCT lanes, 3 bypass bins per cycle), all run by the
+// one build of the hardware with the most of each knob.
 //
 //  - cycles: every frozen stream, every conformance vector and the demo stream take exactly the HLS
-//    cycle model's cycles in every configuration ("standard" against the HLS model's standard FIFO
-//    depths, "minimal" against every FIFO of depth 1), with every process's busy count, the bins,
-//    levels, multiply-accumulates and FIFO peaks (field by field);
+//    cycle model's cycles in the configurations it models ("standard" against the HLS model's
+//    standard FIFO depths, "minimal" against every FIFO of depth 1), with every process's busy count,
+//    the bins, levels, multiply-accumulates and FIFO peaks (field by field); in the others the bins,
+//    levels and MACs are the HLS model's (the cycles are checked against famc cycles, tests/cycles);
 //  - output and dumps: every vector's output md5 and output.bin, and its six stage dumps (bins,
 //    levels, coeffs, idct, pred, recon; text and hex) byte for byte, and `famc verify` on them;
 //  - errors: every error vector ends with the HLS model's code and message (the C model's, or this
 //    hardware's own refusal);
 //  - robustness: every truncated prefix, a seeded sample of bit flips and byte replacements, and
-//    random payloads of one stream end with the HLS model's status, output and cycle count, within a
-//    watchdog budget derived from the stream;
+//    random payloads of one stream end with the HLS model's status and output (and cycle count, in
+//    the configurations it models), within a watchdog budget derived from the stream;
 //  - stalls: random input gaps and output back-pressure (20 seeds per vector, seed printed) and the
 //    depth-1 FIFOs change no output; streams back to back without a reset decode as alone;
 //  - assertions: none fires on any of the above, and the protocol assertion does fire when the
@@ -24,6 +28,7 @@
 #include <map>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "enc/encoder.h"
 #include "famc_hls_report.h"
@@ -39,14 +44,24 @@ using namespace famc_hls_test;
 
 namespace {
 
-famc_rtl::Decoder& rtl(const std::string& config) {
-  static std::map<std::string, std::unique_ptr<famc_rtl::Decoder>> decoders;
-  auto& d = decoders[config];
-  if (!d) d = famc_rtl::make_decoder(config);
+// The configurations CI runs every RTL check in.
+const std::vector<std::string> kCiConfigs = {"standard", "minimal", "fast"};
+
+famc_rtl::Decoder& rtl() {
+  static const std::unique_ptr<famc_rtl::Decoder> d = famc_rtl::make_decoder("famc");
   return *d;
 }
 
-// The HLS model's FIFO depths of each RTL configuration.
+famc::cycles::ArchConfig arch(const std::string& config) {
+  famc::cycles::ArchConfig a;
+  EXPECT_TRUE(famc::cycles::preset(config, a)) << config;
+  return a;
+}
+
+// Whether the HLS cycle model models a configuration (its parser and inverse DCT, its FIFO depths).
+bool hls_models(const std::string& config) { return config == "standard" || config == "minimal"; }
+
+// The HLS model's FIFO depths of each configuration it models.
 famc_hls::Depths hls_depths(const std::string& config) {
   return config == "minimal" ? famc_hls::Depths::minimal : famc_hls::Depths::standard;
 }
@@ -60,15 +75,18 @@ RtlRun decode_rtl(const std::vector<uint8_t>& s, const std::string& config = "st
                   famc_rtl::RunOptions opt = {}) {
   RtlRun r;
   famc_hls::Collector sink(r.out);
-  r.report = rtl(config).decode(s.data(), s.size(), sink, opt);
+  opt.arch = arch(config);
+  r.report = rtl().decode(s.data(), s.size(), sink, opt);
   r.out.code = static_cast<uint32_t>(r.report.status.code);
   r.out.msg = static_cast<uint32_t>(r.report.status.msg);
   r.out.source = static_cast<uint32_t>(r.report.status.source);
   return r;
 }
 
-// Empty when the RTL's counters equal the HLS model's, else every field that differs.
-std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl::Report& rtl) {
+// Empty when the RTL's counters equal the HLS model's, else every field that differs. With timing
+// (a configuration the HLS model models) also the cycles, busy counts and FIFO peaks; the work (bins,
+// bytes, levels, multiplications) is the same in every configuration.
+std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl::Report& rtl, bool timing = true) {
   std::ostringstream o;
   auto field = [&](const char* name, uint64_t h, uint64_t r) {
     if (h != r) o << " " << name << " " << r << " (HLS " << h << ")";
@@ -77,25 +95,27 @@ std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl
   field("status", static_cast<unsigned>(hls.status.code), static_cast<unsigned>(rtl.status.code));
   field("message", static_cast<unsigned>(hls.status.msg), static_cast<unsigned>(rtl.status.msg));
   field("source", static_cast<unsigned>(hls.status.source), static_cast<unsigned>(rtl.status.source));
-  field("cycles", hls.cycles, rtl.cycles);
   field("regular bins", hls.parser.bins_regular, rtl.parser.bins_regular);
   field("bypass bins", hls.parser.bins_bypass, rtl.parser.bins_bypass);
   field("terminating bins", hls.parser.bins_terminate, rtl.parser.bins_terminate);
   field("section bytes", hls.parser.bytes, rtl.parser.bytes);
-  field("parser busy", busy(hls.parser.steps, hls.parser.stall_in, hls.parser.stall_out), rtl.parser.steps);
-  field("delta busy", busy(hls.delta.steps, hls.delta.stall_in, hls.delta.stall_out), rtl.delta.steps);
-  field("dequant_idct busy", busy(hls.idct.steps, hls.idct.stall_in, hls.idct.stall_out), rtl.idct.steps);
-  field("recon busy", busy(hls.recon.steps, hls.recon.stall_in, hls.recon.stall_out), rtl.recon.steps);
   field("levels", hls.delta.levels, rtl.delta.levels);
   field("predicted adds", hls.delta.adds, rtl.delta.adds);
   field("dequant mults", hls.idct.dequant_mults, rtl.idct.dequant_mults);
   field("IDCT MACs", hls.idct.idct_macs, rtl.idct.idct_macs);
   field("recon MACs", hls.recon.macs, rtl.recon.macs);
-  field("parse FIFO peak", hls.fifo_parse.peak, rtl.fifo_parse.peak);
-  field("levels FIFO peak", hls.fifo_levels.peak, rtl.fifo_levels.peak);
-  field("samples FIFO peak", hls.fifo_samples.peak, rtl.fifo_samples.peak);
-  field("out FIFO peak", hls.fifo_out.peak, rtl.fifo_out.peak);
   field("assertion failures", 0, static_cast<uint64_t>(rtl.assertion_failures));
+  if (timing) {
+    field("cycles", hls.cycles, rtl.cycles);
+    field("parser busy", busy(hls.parser.steps, hls.parser.stall_in, hls.parser.stall_out), rtl.parser.steps);
+    field("delta busy", busy(hls.delta.steps, hls.delta.stall_in, hls.delta.stall_out), rtl.delta.steps);
+    field("dequant_idct busy", busy(hls.idct.steps, hls.idct.stall_in, hls.idct.stall_out), rtl.idct.steps);
+    field("recon busy", busy(hls.recon.steps, hls.recon.stall_in, hls.recon.stall_out), rtl.recon.steps);
+    field("parse FIFO peak", hls.fifo_parse.peak, rtl.fifo_parse.peak);
+    field("levels FIFO peak", hls.fifo_levels.peak, rtl.fifo_levels.peak);
+    field("samples FIFO peak", hls.fifo_samples.peak, rtl.fifo_samples.peak);
+    field("out FIFO peak", hls.fifo_out.peak, rtl.fifo_out.peak);
+  }
   return o.str();
 }
 
@@ -153,35 +173,61 @@ void expect_cycle_exact(const std::string& config, const std::string& name, cons
   EXPECT_EQ(first_divergence(hls.out, r.out), "") << name << " (" << config << ")";
 }
 
+// The RTL checks, once per CI configuration.
+class RtlConfig : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Ci, RtlConfig, ::testing::ValuesIn(kCiConfigs),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+// The configurations the HLS cycle model models: the cycles themselves.
+class RtlHlsConfig : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(Hls, RtlHlsConfig, ::testing::Values("standard", "minimal"),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
 }  // namespace
 
-TEST(RtlCycles, EveryFrozenStreamAndVectorTakesTheHlsModelsCycles) {
-  for (const std::string& config : famc_rtl::configuration_names()) {
-    size_t n = 0;
-    uint64_t cycles = 0;
-    for (const Named& s : count_streams()) {
-      expect_cycle_exact(config, s.name, s.bytes);
-      cycles += decode_hls(s.bytes, hls_depths(config)).report.cycles;
-      ++n;
-    }
-    std::printf("[ rtl      ] %-8s %zu streams: cycles, busy counts, bins, MACs and FIFO peaks equal the HLS model's "
-                "(%llu cycles in all)\n",
-                config.c_str(), n, static_cast<unsigned long long>(cycles));
+TEST_P(RtlHlsConfig, EveryFrozenStreamAndVectorTakesTheHlsModelsCycles) {
+  const std::string config = GetParam();
+  size_t n = 0;
+  uint64_t cycles = 0;
+  for (const Named& s : count_streams()) {
+    expect_cycle_exact(config, s.name, s.bytes);
+    cycles += decode_hls(s.bytes, hls_depths(config)).report.cycles;
+    ++n;
   }
+  std::printf("[ rtl      ] %-8s %zu streams: cycles, busy counts, bins, MACs and FIFO peaks equal the HLS model's "
+              "(%llu cycles in all)\n",
+              config.c_str(), n, static_cast<unsigned long long>(cycles));
 }
 
-TEST(RtlCycles, TheDemoStreamTakesTheHlsModelsCycles) {
+TEST_P(RtlHlsConfig, TheDemoStreamTakesTheHlsModelsCycles) {
   if (std::string(FAMC_EXCERPT_FRAMES).empty()) GTEST_SKIP() << "the bundled excerpt is not unpacked";
-  for (const std::string& config : famc_rtl::configuration_names()) {
-    expect_cycle_exact(config, "demo", demo_stream());
-    std::printf("[ rtl      ] %-8s demo stream: %llu cycles, as the HLS model\n", config.c_str(),
-                static_cast<unsigned long long>(decode_rtl(demo_stream(), config).report.cycles));
+  const std::string config = GetParam();
+  expect_cycle_exact(config, "demo", demo_stream());
+  std::printf("[ rtl      ] %-8s demo stream: %llu cycles, as the HLS model\n", config.c_str(),
+              static_cast<unsigned long long>(decode_rtl(demo_stream(), config).report.cycles));
+}
+
+TEST_P(RtlConfig, EveryFrozenStreamAndTheDemoDecodeAsTheHlsModelDoes) {
+  // The output and the work of every stream; in the configurations the HLS model does not model the
+  // cycles are famc cycles' to check (tests/cycles).
+  const std::string config = GetParam();
+  std::vector<Named> streams;
+  for (const FrozenStream& f : frozen()) streams.push_back({f.name, f.bytes});
+  if (!std::string(FAMC_EXCERPT_FRAMES).empty()) streams.push_back({"demo", demo_stream()});
+  for (const Named& s : streams) {
+    const HlsRun hls = decode_hls(s.bytes, hls_models(config) ? hls_depths(config) : famc_hls::Depths::standard);
+    const RtlRun r = decode_rtl(s.bytes, config);
+    EXPECT_EQ(counter_difference(hls.report, r.report, hls_models(config)), "") << s.name << " (" << config << ")";
+    EXPECT_EQ(first_divergence(hls.out, r.out), "") << s.name << " (" << config << ")";
+    std::printf("[ rtl      ] %-8s %-28s %llu cycles (HLS model, standard: %llu)\n", config.c_str(), s.name.c_str(),
+                static_cast<unsigned long long>(r.report.cycles), static_cast<unsigned long long>(hls.report.cycles));
   }
 }
 
-TEST(RtlVectors, EveryVectorReproducesItsOutputAndStageDumps) {
+TEST_P(RtlConfig, EveryVectorReproducesItsOutputAndStageDumps) {
+  const std::string config = GetParam();
   const auto m = manifest();
-  const std::filesystem::path work = std::filesystem::path(FAMC_RTL_WORK_DIR) / "dumps";
+  const std::filesystem::path work = std::filesystem::path(FAMC_RTL_WORK_DIR) / ("dumps_" + config);
   size_t vectors_checked = 0, files = 0;
   for (const auto& v : m.at("vectors")) {
     const std::string name = v.at("name");
@@ -191,7 +237,7 @@ TEST(RtlVectors, EveryVectorReproducesItsOutputAndStageDumps) {
     famc::vectors::DumpWriter writer(dumps);
     famc_rtl::RunOptions opt;
     opt.observer = &writer.observer();
-    const RtlRun r = decode_rtl(s, "standard", opt);
+    const RtlRun r = decode_rtl(s, config, opt);
     writer.finish();
     ASSERT_TRUE(r.report.ok()) << name << ": " << famc_hls::status_name(r.out.code) << " ("
                                << famc_hls::message_text(r.out.msg) << ")";
@@ -210,7 +256,8 @@ TEST(RtlVectors, EveryVectorReproducesItsOutputAndStageDumps) {
         const std::string file = std::string(stage) + ext;
         const std::vector<uint8_t> golden = read_file(vdir + file);
         const std::string& mine = dumps.files[file];
-        EXPECT_TRUE(std::string(golden.begin(), golden.end()) == mine) << name << "/" << file << " differs";
+        EXPECT_TRUE(std::string(golden.begin(), golden.end()) == mine) << name << "/" << file << " differs (" << config
+                                                                       << ")";
         std::ofstream(cand / file, std::ios::binary) << mine;
         ++files;
       }
@@ -219,12 +266,13 @@ TEST(RtlVectors, EveryVectorReproducesItsOutputAndStageDumps) {
     EXPECT_EQ(std::system(cmd.c_str()), 0) << name << ": famc verify finds a difference (" << cand / "verify.log" << ")";
     ++vectors_checked;
   }
-  std::printf("[ result   ] %zu vectors: output md5, output.bin and %zu stage dumps identical; famc verify: exact "
+  std::printf("[ result   ] %s: %zu vectors: output md5, output.bin and %zu stage dumps identical; famc verify: exact "
               "match\n",
-              vectors_checked, files);
+              config.c_str(), vectors_checked, files);
 }
 
-TEST(RtlVectors, EveryErrorVectorEndsWithTheHlsModelsCodeAndMessage) {
+TEST_P(RtlConfig, EveryErrorVectorEndsWithTheHlsModelsCodeAndMessage) {
+  const std::string config = GetParam();
   const auto m = manifest();
   size_t n = 0, hardware_refusals = 0;
   for (const auto& v : m.at("error_vectors")) {
@@ -232,11 +280,11 @@ TEST(RtlVectors, EveryErrorVectorEndsWithTheHlsModelsCodeAndMessage) {
     const std::vector<uint8_t> s =
         read_file(std::string(FAMC_VECTORS_DIR) + "/" + v.at("folder").get<std::string>() + "/stream.famc");
     const Reference ref = decode_reference(s, false);
-    const HlsRun hls = decode_hls(s);
+    const HlsRun hls = decode_hls(s, hls_models(config) ? hls_depths(config) : famc_hls::Depths::standard);
     famc_rtl::RunOptions opt;
     opt.max_cycles = 10 * hls.report.cycles + 100 * uint64_t{famc_hls::kMaxVertices};
-    const RtlRun r = decode_rtl(s, "standard", opt);
-    EXPECT_EQ(counter_difference(hls.report, r.report), "") << name;
+    const RtlRun r = decode_rtl(s, config, opt);
+    EXPECT_EQ(counter_difference(hls.report, r.report, hls_models(config)), "") << name << " (" << config << ")";
     const uint32_t want = expected_code(s, ref);
     EXPECT_EQ(std::string(famc_hls::status_name(r.out.code)),
               want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_name(want))
@@ -244,9 +292,9 @@ TEST(RtlVectors, EveryErrorVectorEndsWithTheHlsModelsCodeAndMessage) {
     if (want != ref.out.code) ++hardware_refusals;
     ++n;
   }
-  std::printf("[ result   ] %zu error vectors: the HLS model's code, message and cycles (%zu refused by the hardware "
+  std::printf("[ result   ] %s: %zu error vectors: the HLS model's code and message%s (%zu refused by the hardware "
               "profile)\n",
-              n, hardware_refusals);
+              config.c_str(), n, hls_models(config) ? " and cycles" : "", hardware_refusals);
 }
 
 namespace {
@@ -259,15 +307,17 @@ struct Tally {
 // The budget of a damaged stream, as the HLS tests set it.
 uint64_t budget_for(uint64_t intact_cycles) { return 10 * intact_cycles + 100 * uint64_t{famc_hls::kMaxVertices}; }
 
-void check_damaged(const std::vector<uint8_t>& s, uint64_t budget, Tally& tally, const std::string& what) {
-  const HlsRun hls = decode_hls(s, famc_hls::Depths::standard, nullptr, budget);
+void check_damaged(const std::string& config, const std::vector<uint8_t>& s, uint64_t budget, Tally& tally,
+                   const std::string& what) {
+  const HlsRun hls =
+      decode_hls(s, hls_models(config) ? hls_depths(config) : famc_hls::Depths::standard, nullptr, budget);
   famc_rtl::RunOptions opt;
   opt.max_cycles = budget;
-  const RtlRun r = decode_rtl(s, "standard", opt);
+  const RtlRun r = decode_rtl(s, config, opt);
   ++tally.cases;
   ASSERT_FALSE(r.report.watchdog) << what << ": no end word within " << budget << " cycles";
   ASSERT_FALSE(r.report.deadlock) << what;
-  ASSERT_EQ(counter_difference(hls.report, r.report), "") << what;
+  ASSERT_EQ(counter_difference(hls.report, r.report, hls_models(config)), "") << what;
   ASSERT_EQ(first_divergence(hls.out, r.out), "") << what;
   if (r.out.code != 0) ++tally.rejected;
   if (r.report.cycles > tally.max_cycles) tally.max_cycles = r.report.cycles;
@@ -285,55 +335,65 @@ std::vector<size_t> sample_positions(size_t total, size_t count, std::mt19937_64
 
 }  // namespace
 
-TEST(RtlRobustness, EveryTruncatedPrefixEndsLikeTheHlsModel) {
+TEST_P(RtlConfig, EveryTruncatedPrefixEndsLikeTheHlsModel) {
+  const std::string config = GetParam();
   const std::vector<uint8_t> s = robustness_stream();
   const uint64_t budget = budget_for(decode_hls(s).report.cycles);
   Tally tally;
   for (size_t len = 0; len < s.size(); ++len) {
-    check_damaged(std::vector<uint8_t>(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(len)), budget, tally,
-                  "prefix of " + std::to_string(len) + " bytes");
+    check_damaged(config, std::vector<uint8_t>(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(len)), budget,
+                  tally, "prefix of " + std::to_string(len) + " bytes (" + config + ")");
     if (HasFatalFailure()) return;
   }
   EXPECT_EQ(tally.rejected, tally.cases);
-  std::printf("[ result   ] %zu prefixes: status, message and cycles of the HLS model, at most %llu cycles (budget "
-              "%llu)\n",
-              tally.cases, static_cast<unsigned long long>(tally.max_cycles), static_cast<unsigned long long>(budget));
+  std::printf("[ result   ] %s: %zu prefixes: status, message and output of the HLS model%s, at most %llu cycles "
+              "(budget %llu)\n",
+              config.c_str(), tally.cases, hls_models(config) ? " and its cycles" : "",
+              static_cast<unsigned long long>(tally.max_cycles), static_cast<unsigned long long>(budget));
 }
 
-TEST(RtlRobustness, BitFlipsAndByteReplacementsEndLikeTheHlsModel) {
+TEST_P(RtlConfig, BitFlipsAndByteReplacementsEndLikeTheHlsModel) {
+  const std::string config = GetParam();
   const uint64_t seed = famc::test::test_seed();
   std::mt19937_64 rng(seed);
   const std::vector<uint8_t> s = robustness_stream();
   const uint64_t budget = budget_for(decode_hls(s).report.cycles);
+  // the standard configuration takes the full sample, the others a third of it
+  const size_t share = config == "standard" ? 1 : 3;
   Tally flips, bytes;
-  for (size_t bit : sample_positions(s.size() * 8, 1500, rng)) {
+  for (size_t bit : sample_positions(s.size() * 8, 1500 / share, rng)) {
     std::vector<uint8_t> c = s;
     c[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
-    check_damaged(c, budget, flips, "bit " + std::to_string(bit) + " flipped " + famc::test::seed_note(seed));
+    check_damaged(config, c, budget, flips,
+                  "bit " + std::to_string(bit) + " flipped (" + config + ") " + famc::test::seed_note(seed));
     if (HasFatalFailure()) return;
   }
-  for (size_t i : sample_positions(s.size(), 500, rng))
+  for (size_t i : sample_positions(s.size(), 500 / share, rng))
     for (uint8_t v : {uint8_t{0x00}, uint8_t{0xff}, static_cast<uint8_t>(s[i] + 0x35)}) {
       if (v == s[i]) continue;
       std::vector<uint8_t> c = s;
       c[i] = v;
-      check_damaged(c, budget, bytes,
-                    "byte " + std::to_string(i) + " = " + std::to_string(v) + " " + famc::test::seed_note(seed));
+      check_damaged(config, c, budget, bytes,
+                    "byte " + std::to_string(i) + " = " + std::to_string(v) + " (" + config + ") " +
+                        famc::test::seed_note(seed));
       if (HasFatalFailure()) return;
     }
-  std::printf("[ result   ] %zu bit flips (%zu rejected) and %zu byte replacements (%zu rejected) of %zu bytes, seed "
-              "%llu: as the HLS model; at most %llu cycles\n",
-              flips.cases, flips.rejected, bytes.cases, bytes.rejected, s.size(), static_cast<unsigned long long>(seed),
+  std::printf("[ result   ] %s: %zu bit flips (%zu rejected) and %zu byte replacements (%zu rejected) of %zu bytes, "
+              "seed %llu: as the HLS model; at most %llu cycles\n",
+              config.c_str(), flips.cases, flips.rejected, bytes.cases, bytes.rejected, s.size(),
+              static_cast<unsigned long long>(seed),
               static_cast<unsigned long long>(std::max(flips.max_cycles, bytes.max_cycles)));
 }
 
-TEST(RtlRobustness, RandomPayloadBehindAValidHeaderEndsLikeTheHlsModel) {
+TEST_P(RtlConfig, RandomPayloadBehindAValidHeaderEndsLikeTheHlsModel) {
+  const std::string config = GetParam();
   const uint64_t seed = famc::test::test_seed();
   std::mt19937_64 rng(seed);
   const std::vector<uint8_t> s = robustness_stream();
   const uint64_t budget = budget_for(decode_hls(s).report.cycles);
   Tally tally;
-  for (int trial = 0; trial < 300; ++trial) {
+  const int trials = config == "standard" ? 300 : 100;
+  for (int trial = 0; trial < trials; ++trial) {
     std::vector<uint8_t> c(s.begin(), s.begin() + famc::kStreamHeaderBytes);
     const size_t extra = rng() % 3000;
     for (size_t i = 0; i < extra; ++i) c.push_back(static_cast<uint8_t>(rng()));
@@ -342,43 +402,44 @@ TEST(RtlRobustness, RandomPayloadBehindAValidHeaderEndsLikeTheHlsModel) {
       for (size_t i = 0; i < 4 && famc::kStreamHeaderBytes + i < c.size(); ++i)
         c[famc::kStreamHeaderBytes + i] = static_cast<uint8_t>(n >> (8 * i));
     }
-    check_damaged(c, budget, tally, "trial " + std::to_string(trial) + " " + famc::test::seed_note(seed));
+    check_damaged(config, c, budget, tally,
+                  "trial " + std::to_string(trial) + " (" + config + ") " + famc::test::seed_note(seed));
     if (HasFatalFailure()) return;
   }
-  std::printf("[ result   ] %zu random payloads: %zu rejected, as the HLS model; at most %llu cycles\n", tally.cases,
-              tally.rejected, static_cast<unsigned long long>(tally.max_cycles));
+  std::printf("[ result   ] %s: %zu random payloads: %zu rejected, as the HLS model; at most %llu cycles\n",
+              config.c_str(), tally.cases, tally.rejected, static_cast<unsigned long long>(tally.max_cycles));
 }
 
-TEST(RtlStalls, RandomGapsAndBackPressureChangeNoOutput) {
+TEST_P(RtlConfig, RandomGapsAndBackPressureChangeNoOutput) {
+  const std::string config = GetParam();
   const uint64_t base_seed = famc::test::test_seed();
+  const int seeds = config == "standard" ? 20 : 5;
   size_t runs = 0;
-  for (const std::string& config : famc_rtl::configuration_names()) {
-    const int seeds = config == "standard" ? 20 : 5;
-    for (const Named& v : vectors()) {
-      const RtlRun plain = decode_rtl(v.bytes, config);
-      ASSERT_TRUE(plain.report.ok()) << v.name;
-      for (int i = 0; i < seeds; ++i) {
-        famc_rtl::RunOptions opt;
-        opt.seed = base_seed + static_cast<uint64_t>(i);
-        opt.stall = 0.1 + 0.05 * (i % 10);  // 10 .. 55 % of the cycles without input or output
-        opt.max_cycles = 40 * plain.report.cycles + 1000;
-        const RtlRun r = decode_rtl(v.bytes, config, opt);
-        ASSERT_FALSE(r.report.watchdog || r.report.deadlock) << v.name << " " << config << " seed " << opt.seed;
-        EXPECT_EQ(r.report.assertion_failures, 0) << v.name << " " << config << " seed " << opt.seed;
-        EXPECT_EQ(first_divergence(plain.out, r.out), "") << v.name << " " << config << " seed " << opt.seed
-                                                          << " stall " << opt.stall;
-        EXPECT_GE(r.report.cycles, plain.report.cycles) << v.name;
-        ++runs;
-      }
+  for (const Named& v : vectors()) {
+    const RtlRun plain = decode_rtl(v.bytes, config);
+    ASSERT_TRUE(plain.report.ok()) << v.name;
+    for (int i = 0; i < seeds; ++i) {
+      famc_rtl::RunOptions opt;
+      opt.seed = base_seed + static_cast<uint64_t>(i);
+      opt.stall = 0.1 + 0.05 * (i % 10);  // 10 .. 55 % of the cycles without input or output
+      opt.max_cycles = 40 * plain.report.cycles + 1000;
+      const RtlRun r = decode_rtl(v.bytes, config, opt);
+      ASSERT_FALSE(r.report.watchdog || r.report.deadlock) << v.name << " " << config << " seed " << opt.seed;
+      EXPECT_EQ(r.report.assertion_failures, 0) << v.name << " " << config << " seed " << opt.seed;
+      EXPECT_EQ(first_divergence(plain.out, r.out), "") << v.name << " " << config << " seed " << opt.seed
+                                                        << " stall " << opt.stall;
+      EXPECT_GE(r.report.cycles, plain.report.cycles) << v.name;
+      ++runs;
     }
   }
-  std::printf("[ result   ] %zu runs with random input gaps and output back-pressure (seeds %llu + 0 .. 19): every "
+  std::printf("[ result   ] %s: %zu runs with random input gaps and output back-pressure (seeds %llu + 0 .. %d): every "
               "output as without stalls\n",
-              runs, static_cast<unsigned long long>(base_seed));
+              config.c_str(), runs, static_cast<unsigned long long>(base_seed), seeds - 1);
 }
 
-TEST(RtlStalls, StreamsBackToBackWithoutAResetDecodeAsAlone) {
+TEST_P(RtlConfig, StreamsBackToBackWithoutAResetDecodeAsAlone) {
   // Valid streams and damaged ones in turn: every process must return to its start after each end.
+  const std::string config = GetParam();
   std::vector<Named> streams;
   for (size_t i = 0; i < vectors().size(); i += 5) streams.push_back(vectors()[i]);
   const std::vector<uint8_t> s = robustness_stream();
@@ -387,19 +448,19 @@ TEST(RtlStalls, StreamsBackToBackWithoutAResetDecodeAsAlone) {
   flipped[900] ^= 0x10;
   streams.push_back({"flipped", flipped});
   streams.push_back({"after the damage", s});
-  for (const std::string& config : famc_rtl::configuration_names()) {
-    std::vector<Decoded> alone;
-    for (const Named& n : streams) alone.push_back(decode_rtl(n.bytes, config).out);
-    famc_rtl::Decoder& dec = rtl(config);  // its last stream has ended: no reset from here on
-    for (size_t i = 0; i < streams.size(); ++i) {
-      Decoded out;
-      famc_hls::Collector sink(out);
-      const famc_rtl::Report r = dec.decode_next(streams[i].bytes.data(), streams[i].bytes.size(), sink, {});
-      out.code = static_cast<uint32_t>(r.status.code);
-      out.msg = static_cast<uint32_t>(r.status.msg);
-      EXPECT_EQ(first_divergence(alone[i], out), "") << streams[i].name << " after " << i << " streams (" << config << ")";
-      EXPECT_EQ(out.code, alone[i].code) << streams[i].name;
-    }
+  std::vector<Decoded> alone;
+  for (const Named& n : streams) alone.push_back(decode_rtl(n.bytes, config).out);
+  famc_rtl::RunOptions opt;
+  opt.arch = arch(config);  // the configuration of the last decode: no reset from here on
+  for (size_t i = 0; i < streams.size(); ++i) {
+    Decoded out;
+    famc_hls::Collector sink(out);
+    const famc_rtl::Report r = rtl().decode_next(streams[i].bytes.data(), streams[i].bytes.size(), sink, opt);
+    out.code = static_cast<uint32_t>(r.status.code);
+    out.msg = static_cast<uint32_t>(r.status.msg);
+    EXPECT_EQ(first_divergence(alone[i], out), "") << streams[i].name << " after " << i << " streams (" << config << ")";
+    EXPECT_EQ(out.code, alone[i].code) << streams[i].name;
+    EXPECT_EQ(r.assertion_failures, 0) << streams[i].name;
   }
 }
 
@@ -415,23 +476,36 @@ TEST(RtlAssertions, TheProtocolAssertionFiresWhenTheInputBreaksValidReady) {
   EXPECT_EQ(clean.report.assertion_failures, 0);
 }
 
-TEST(RtlCoverage, TheSuiteReachesEveryParserStateAndCodesEveryReachableContextBothWays) {
+TEST(RtlAssertions, AConfigurationOutsideTheHardwareIsRefused) {
+  famc::cycles::ArchConfig too_much = rtl().hardware();
+  too_much.idct_lanes *= 2;
+  famc_hls::Decoded out;
+  famc_hls::Collector sink(out);
+  famc_rtl::RunOptions opt;
+  opt.arch = too_much;
+  EXPECT_THROW(rtl().decode(frozen()[0].bytes.data(), frozen()[0].bytes.size(), sink, opt), std::invalid_argument);
+}
+
+TEST_P(RtlConfig, TheSuiteReachesEveryParserStateAndCodesEveryReachableContextBothWays) {
+  const std::string config = GetParam();
   famc_rtl::Coverage cov;
   famc_rtl::RunOptions opt;
   opt.coverage = &cov;
-  for (const Named& v : vectors()) decode_rtl(v.bytes, "standard", opt);
+  for (const Named& v : vectors()) decode_rtl(v.bytes, config, opt);
   const auto m = manifest();
   for (const auto& v : m.at("error_vectors"))
     decode_rtl(read_file(std::string(FAMC_VECTORS_DIR) + "/" + v.at("folder").get<std::string>() + "/stream.famc"),
-               "standard", opt);
-  // famc_pkg::parser_state_e has these 41 states, in this order (rtl_sim/famc_pkg.sv).
+               config, opt);
+  // famc_pkg::parser_state_e has these 41 states, in this order (rtl_sim/famc_pkg.sv); with bypass bins
+  // after a regular one, ROW_COEFF_SIGN_FLAG (the last) is part of ROW_ABS_LEVEL_MINUS1's element.
   constexpr int kParserStates = 41;
+  const int used_states = arch(config).bypass_per_cycle > 0 ? kParserStates - 1 : kParserStates;
   int reached = 0;
-  for (int st = 0; st < kParserStates; ++st) {
-    EXPECT_GT(cov.state_steps[st], 0u) << "parser state " << st << " never did work";
+  for (int st = 0; st < used_states; ++st) {
+    EXPECT_GT(cov.state_steps[st], 0u) << "parser state " << st << " never did work (" << config << ")";
     reached += cov.state_steps[st] > 0;
   }
-  for (int st = kParserStates; st < 64; ++st) EXPECT_EQ(cov.state_steps[st], 0u) << "no parser state " << st;
+  for (int st = used_states; st < 64; ++st) EXPECT_EQ(cov.state_steps[st], 0u) << "parser state " << st << " did work";
   int both = 0, reachable = 0;
   for (int g = 0; g < famc::kNumGlobalContexts; ++g) {
     if (!famc::vectors::context_reachable(g)) {
@@ -443,7 +517,7 @@ TEST(RtlCoverage, TheSuiteReachesEveryParserStateAndCodesEveryReachableContextBo
                                                              << " zeros, " << cov.ctx_ones[g] << " ones";
     both += cov.ctx_zeros[g] > 0 && cov.ctx_ones[g] > 0;
   }
-  std::printf("[ result   ] the suite on the RTL: %d of %d parser states did work; %d of %d reachable contexts (of %d) "
-              "decoded with both bin values\n",
-              reached, kParserStates, both, reachable, famc::kNumGlobalContexts);
+  std::printf("[ result   ] %s: the suite on the RTL: %d of %d parser states did work; %d of %d reachable contexts (of "
+              "%d) decoded with both bin values\n",
+              config.c_str(), reached, used_states, both, reachable, famc::kNumGlobalContexts);
 }

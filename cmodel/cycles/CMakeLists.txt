@@ -1,0 +1,7 @@
+# famc_cycles: the architecture configurations of the hardware decoder and the cycle-cost estimator
+# (famc cycles; docs/cycles.md), exact against the RTL decoder.
+add_library(famc_cycles STATIC
+  arch_config.cpp
+)
+target_include_directories(famc_cycles PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
+target_link_libraries(famc_cycles PUBLIC famc_dec)

@@ -1,0 +1,55 @@
+// The architecture knobs of the famc hardware decoder (docs/rtl.md, "Configurations"; docs/cycles.md):
+// what `famc cycles` estimates for and what the RTL decoder (rtl_sim/famc_dec_top's cfg_*_i inputs)
+// runs with. The standard configuration is the HLS model's architecture.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace famc::cycles {
+
+struct ArchConfig {
+  // Bypass bins the parser decodes per cycle: 0 = one bin per cycle (the HLS model's parser); B >= 1 =
+  // a bin and the bypass bins of the same syntax element that follow it, up to B bypass bins per
+  // cycle (abs_level_minus1 and its coeff_sign_flag count as one element).
+  int bypass_per_cycle = 0;
+  // Multiply-accumulates of the inverse DCT per cycle (a power of two): an output of an N-point row
+  // takes ceil(N / lanes) cycles.
+  int idct_lanes = 8;
+  // FIFO depths (words): byte stream in, parser -> delta, delta -> dequant_idct, dequant_idct ->
+  // recon, output.
+  int depth_bytes = 4, depth_parse = 32, depth_levels = 64, depth_samples = 64, depth_out = 4;
+
+  bool operator==(const ArchConfig& o) const;
+  bool operator!=(const ArchConfig& o) const { return !(*this == o); }
+};
+
+// The named configurations (docs/rtl.md): standard (the HLS model's), minimal (every FIFO of depth
+// 1), lanes32 (32 IDCT lanes), bypass1 / bypass2 (32 lanes and 1 / 2 bypass bins per cycle), fast
+// (32 lanes, 3 bypass bins per cycle).
+const std::vector<std::string>& preset_names();
+// false when `name` is not a preset.
+bool preset(const std::string& name, ArchConfig& out);
+
+// Empty when c is a configuration the model describes (bypass 0 .. 3, lanes a power of two 1 .. 64,
+// depths 1 .. 65536), else what is wrong.
+std::string check(const ArchConfig& c);
+// Empty when c fits hardware with the maxima `max` (bypass, lanes and every depth at most max's).
+std::string check_within(const ArchConfig& c, const ArchConfig& max);
+
+// Reads a configuration file: `key = value` lines (keys as the fields above: bypass_per_cycle,
+// idct_lanes, depth_bytes, ...), '#' comments; keys not given keep the standard values. Empty on
+// success, else the error (file, line, what).
+std::string read_config_file(const std::string& path, ArchConfig& out);
+// Applies one `key = value` setting; empty on success, else the error.
+std::string set_field(ArchConfig& c, const std::string& key, const std::string& value);
+// The settings as a config file's lines, and as one line ("bypass 3, 32 lanes, depths 4 32 64 64 4").
+std::string to_config_text(const ArchConfig& c);
+std::string describe(const ArchConfig& c);
+
+// A random configuration within `max` (for the exactness tests: bypass 0 .. max, lanes 2^k, depths
+// 1 .. max each, small depths more likely). `state` is a splitmix64 state, advanced.
+ArchConfig random_config(uint64_t& state, const ArchConfig& max);
+
+}  // namespace famc::cycles
