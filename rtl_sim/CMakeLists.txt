@@ -13,7 +13,7 @@ set(FAMC_RTL_SOURCES
   famc_stream_header.sv famc_section_framer.sv famc_imesh_section.sv famc_skinning_section.sv
   famc_segment_header.sv famc_dct_row.sv famc_parser.sv
   famc_delta.sv
-  famc_cos_rom.sv famc_dequant.sv famc_idct.sv famc_dequant_idct.sv
+  famc_dequant.sv famc_idct.sv famc_dequant_idct.sv
   famc_skin_pred.sv famc_recon.sv
   famc_dec_top.sv famc_dec_fixed.sv)
 list(TRANSFORM FAMC_RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -40,7 +40,7 @@ module famc_dequant_idct #(
   logic [2:0] log2_length_q, log2_length_d;
   logic [DW-1:0] length_q, length_d, num_frames_q, num_frames_d, frame_q, frame_d;  // N, n, t
   logic [BW-1:0] block_q, block_d;                                     // blocks of lanes done of output t
-  logic [DW-1:0] first_k;                                               // the block's first coefficient
+  logic [DW-1:0] first_k, lanes_in_use;                                 // the block's first coefficient
   logic [23:0] step_q [3];
   logic [23:0] step_d [3];
   logic [23:0] row_step_q, row_step_d;
@@ -88,24 +88,53 @@ module famc_dequant_idct #(
     .overflow_o(dequant_overflow)
   );
 
-  // The lanes of output t: coefficients block * 2^lanes_log2_i + l for the lanes in use (0 beyond N)
-  // and their basis.
+  // The basis T(k, t) of a length-N inverse DCT, Q14 (docs/fixed_point.md, "Inverse DCT"):
+  //   T(0, t) = cos_rom[32]  (2^14 / sqrt 2),
+  //   T(k, t) = +-cos_rom[...] of the angle a = ((2t + 1) k << (6 - log2 N)) mod 256 by quarter waves.
+  function automatic logic signed [15:0] basis(input logic [2:0] log2_length, input logic [5:0] k, input logic [5:0] t);
+    logic [13:0] product;
+    logic [7:0] angle;
+    logic [6:0] index;
+    logic negative;
+    product = (14'(t) * 14'd2 + 14'd1) * 14'(k);
+    angle = 8'(product << (3'd6 - log2_length));
+    index = 7'd32;
+    negative = 1'b0;
+    if (k != 6'd0) begin
+      if (angle <= 8'd64) begin
+        index = 7'(angle);
+      end else if (angle <= 8'd128) begin
+        index = 7'(8'd128 - angle);
+        negative = 1'b1;
+      end else if (angle <= 8'd192) begin
+        index = 7'(angle - 8'd128);
+        negative = 1'b1;
+      end else begin
+        index = 7'(9'd256 - 9'(angle));
+      end
+    end
+    basis = negative ? -$signed({1'b0, famc_tables_pkg::cos_rom(index)}) : $signed({1'b0, famc_tables_pkg::cos_rom(index)});
+  endfunction
+
+  // The lanes of output t: coefficient block * 2^lanes_log2_i + l and its basis, one ROM lookup per
+  // lane; lanes not in use, or beyond N, carry X = 0 (and are not evaluated by a simulator).
   assign first_k = DW'({1'b0, block_q} << lanes_log2_i);
-  for (genvar l = 0; l < LANES; l++) begin : g_lane
-    logic [DW-1:0] k;
-    logic in_use;
-    assign k = first_k + DW'(l);
-    assign in_use = 32'(l) < (32'd1 << lanes_log2_i) && k < length_q;
-    assign lane_coeffs[32 * l +: 32] = in_use ? coeff_q[k[5:0]] : 32'd0;
-    famc_cos_rom u_cos_rom (
-      .log2_length_i(log2_length_q),
-      .k_i          (k[5:0]),
-      .t_i          (frame_q[5:0]),
-      .basis_o      (lane_basis[16 * l +: 16])
-    );
+  assign lanes_in_use = DW'(1) << lanes_log2_i;
+  always_comb begin
+    lane_coeffs = '0;
+    lane_basis = '0;
+    if (state_q == DQ_IDCT) begin
+      for (int l = 0; l < LANES; l++) begin
+        if (DW'(l) < lanes_in_use && first_k + DW'(l) < length_q) begin
+          lane_coeffs[32 * l +: 32] = coeff_q[6'(first_k + DW'(l))];
+          lane_basis[16 * l +: 16] = basis(log2_length_q, 6'(first_k + DW'(l)), frame_q[5:0]);
+        end
+      end
+    end
   end
 
   famc_idct #(.LANES(LANES)) u_idct (
+    .lanes_i (lanes_in_use),
     .coeffs_i(lane_coeffs),
     .basis_i (lane_basis),
     .acc_i   (acc_q),
@@ -293,7 +322,7 @@ module famc_dequant_idct #(
     probe_macs_nonzero = '0;
     if (commit && state_q == DQ_IDCT)
       for (int l = 0; l < LANES; l++)
-        if (32'(l) < (32'd1 << lanes_log2_i) && 32'(first_k) + 32'(l) < 32'(length_q)) begin
+        if (DW'(l) < lanes_in_use && first_k + DW'(l) < length_q) begin
           probe_macs = probe_macs + 8'd1;
           if (lane_coeffs[32 * l +: 32] != 32'd0) probe_macs_nonzero = probe_macs_nonzero + 8'd1;
         end
