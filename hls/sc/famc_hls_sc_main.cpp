@@ -186,7 +186,7 @@ int sc_main(int argc, char* argv[]) {
   tb->status_valid(status_valid);
 
   sc_core::sc_start();
-  std::printf("famc_hls_sc: %zu stream(s), %s, simulated %s; busy cycles parser %llu delta %llu idct %llu recon %llu\n",
+  std::printf("famc_hls_sc: %zu stream(s), %s, simulated %s; busy cycles parser %llu delta %llu dequant_idct %llu recon %llu\n",
               jobs.size(), minimal ? "minimal FIFO depths" : "standard FIFO depths",
               sc_core::sc_time_stamp().to_string().c_str(), static_cast<unsigned long long>(dut->parser.busy_cycles),
               static_cast<unsigned long long>(dut->delta.busy_cycles),
