@@ -42,7 +42,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (report.deadlock || report.watchdog) __builtin_trap();  // no input may hang the hardware model
   const uint32_t code = static_cast<uint32_t>(report.status.code);
   const bool software_only = size >= 6 && data[5] < 2;
-  if (code == famc_hls::kHwLimit || (software_only && code == famc_hls::kUnsupportedVersion)) return 0;
+  if (code == famc_hls::to_word(famc::StatusCode::hw_limit) ||
+      (software_only && code == famc_hls::to_word(famc::StatusCode::unsupported_version)))
+    return 0;
   if (code != static_cast<uint32_t>(golden.code)) __builtin_trap();
   if (golden.ok() && out.pos != c.pos) __builtin_trap();
   return 0;

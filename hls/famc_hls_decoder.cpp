@@ -13,6 +13,14 @@ const char* depths_name(Depths d) {
 }
 
 namespace {
+StatusOut testbench_status(famc::ErrorId e) {  // the testbench's own verdicts: deadlock, cycle budget
+  StatusOut s;
+  s.code = to_word(famc::error_status(e));
+  s.error = to_word(e);
+  s.process = to_word(famc::ProcessId::testbench);
+  return s;
+}
+
 template <class S>
 FifoReport report(const S& s) {
   FifoReport r;
@@ -42,9 +50,7 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
   while (!done) {
     if (max_cycles != 0 && cycle >= max_cycles) {
       rep.watchdog = true;
-      rep.status.code = kIoError;
-      rep.status.msg = kMsgWatchdog;
-      rep.status.source = kSrcTestbench;
+      rep.status = testbench_status(famc::ErrorId::tb_watchdog);
       break;
     }
     ++cycle;
@@ -54,10 +60,10 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
       const OutToken t = f.out.read();
       sink.on_token(t);
       progress = true;
-      if (t.kind == OUT_END) {
+      if (kind_of(t) == famc::OutKind::end) {
         rep.status.code = t.v0;
-        rep.status.msg = t.v1;
-        rep.status.source = t.v2;
+        rep.status.error = t.v1;
+        rep.status.process = t.v2;
         done = true;
       }
     }
@@ -82,9 +88,7 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
     }
     if (!progress && !done) {
       rep.deadlock = true;
-      rep.status.code = kIoError;
-      rep.status.msg = kMsgDeadlock;
-      rep.status.source = kSrcTestbench;
+      rep.status = testbench_status(famc::ErrorId::tb_deadlock);
       break;
     }
   }

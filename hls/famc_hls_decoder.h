@@ -47,7 +47,7 @@ struct DecodeReport {
   IdctStats idct;
   ReconStats recon;
 #endif
-  bool ok() const { return !deadlock && !watchdog && status.code == kOk; }
+  bool ok() const { return !deadlock && !watchdog && status.code == to_word(famc::StatusCode::ok); }
 };
 
 template <int DB, int DP, int DL, int DS, int DO>

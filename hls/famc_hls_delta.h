@@ -1,14 +1,14 @@
 // Process 2 of the famc HLS decoder: inverse delta prediction (docs/bitstream.md, "Inverse delta
 // prediction"; docs/fixed_point.md, "Delta prediction").
 //
-// Per DCT row it collects the parser's TK_ROW (array, p, f, number of coefficients) and the sparse
-// TK_COEF residuals, then produces the row's N quantised levels, one per iteration:
+// Per DCT row it collects the parser's row token (array, p, f, number of coefficients) and the sparse
+// coef tokens (the non-zero residuals), then produces the row's N quantised levels, one per iteration:
 //   level[k] = residual[k] + ((p > 0 && k < f) ? level_{r-p}[k] : 0),  |level| <= 2^17 - 1
 // from a history of the last 33 rows of each of the four arrays (motion, x, y, z), and sends them as
-// TK_LROW + N x TK_LEVEL. Every other token is forwarded unchanged.
+// lrow + N x level tokens. Every other token is forwarded unchanged.
 //
-// A level beyond 17 bits is profile_violation: the process emits TK_END with it and discards its input
-// up to the parser's TK_END (which ends the stream on this link).
+// A level beyond 17 bits is profile_violation: the process emits an end token with it and discards its
+// input up to the parser's end token (which ends the stream on this link).
 #pragma once
 
 #include "famc_hls_limits.h"
@@ -67,16 +67,16 @@ class DeltaPredictor {
           return false;
         }
         const Token tk = in.read();
-        const unsigned kind = static_cast<unsigned>(tk.kind);
-        if (st == D_DRAIN) {  // after an own error: swallow everything up to the upstream TK_END
-          if (kind == TK_END) finished = true;
+        const famc::TokenKind kind = kind_of(tk);
+        if (st == D_DRAIN) {  // after an own error: swallow everything up to the upstream end token
+          if (kind == famc::TokenKind::end) finished = true;
           break;
         }
-        if (kind == TK_END) {  // upstream ended the stream (possibly inside a row)
+        if (kind == famc::TokenKind::end) {  // upstream ended the stream (possibly inside a row)
           forward(tk);
           break;
         }
-        if (st == D_COEF && kind == TK_COEF) {
+        if (st == D_COEF && kind == famc::TokenKind::coef) {
           const unsigned pos = static_cast<unsigned>(tk.a);
           res[pos] = static_cast<int64_t>(tk.v0);
           mask = to_u64(mask) | (uint64_t{1} << pos);
@@ -84,7 +84,7 @@ class DeltaPredictor {
           if (cnt == 0) st = D_LROW;
           break;
         }
-        if (kind == TK_ROW) {
+        if (kind == famc::TokenKind::row) {
           arr = tk.a;
           p = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
           f = static_cast<uint64_t>(static_cast<int64_t>(tk.v1));
@@ -93,7 +93,7 @@ class DeltaPredictor {
           st = cnt == 0 ? D_LROW : D_COEF;
           break;
         }
-        if (kind == TK_SEG_HDR) {
+        if (kind == famc::TokenKind::seg_hdr) {
 #ifndef __SYNTHESIS__
           ++probe_segments;
 #endif
@@ -110,7 +110,7 @@ class DeltaPredictor {
       }
       case D_LROW: {
         const unsigned a = static_cast<unsigned>(arr);
-        emit(TK_LROW, a, to_u64(rows[a]), 0);
+        emit(to_word(famc::TokenKind::lrow), a, to_u64(rows[a]), 0);
         const unsigned w = static_cast<unsigned>(wr[a]);
         const unsigned pp = static_cast<unsigned>(p);
         ref = w >= pp ? w - pp : w + kHistoryRows - pp;  // row r - p in the ring of 33
@@ -135,12 +135,13 @@ class DeltaPredictor {
         if (predicted) ++stats.adds;
 #endif
         if (level > kMaxAbsLevel || level < -kMaxAbsLevel) {
-          emit(TK_END, kProfileViolation, 0, kMsgLevelDelta, kSrcDelta);
+          emit(to_word(famc::TokenKind::end), to_word(famc::error_status(famc::ErrorId::level_delta)), 0,
+               to_word(famc::ErrorId::level_delta), to_word(famc::ProcessId::delta));
           st = D_DRAIN;
           break;
         }
         hist[a][to_u64(wr[a])][k] = level;
-        emit(TK_LEVEL, k, 0, level);
+        emit(to_word(famc::TokenKind::level), k, 0, level);
         kk = kk + 1;
         if (kk == N) {
 #ifndef __SYNTHESIS__
@@ -183,12 +184,12 @@ class DeltaPredictor {
     pend_tok.v2 = 0;
     pend_tok.v3 = 0;
     pend = true;
-    pend_is_end = false;  // an own error: this process ends when the upstream TK_END has been drained
+    pend_is_end = false;  // an own error: this process ends when the upstream end token has been drained
   }
   void forward(const Token& tk) {
     pend_tok = tk;
     pend = true;
-    pend_is_end = static_cast<unsigned>(tk.kind) == TK_END;
+    pend_is_end = kind_of(tk) == famc::TokenKind::end;
   }
   template <class Out>
   void write_pending(Out& out) {

@@ -1,14 +1,14 @@
 // Process 3 of the famc HLS decoder: dequantisation and the integer inverse DCT
 // (docs/fixed_point.md, "Dequantisation" and "Inverse DCT").
 //
-// Per row (TK_LROW + N x TK_LEVEL from the delta prediction):
+// Per row (lrow + N x level tokens from the delta prediction):
 //   X[k] = level[k] * step   (step_d for motion params 0..8, step_b for 9..11, step_res for residuals)
 //   |X[k]| > 2^31 - 1 is profile_violation, checked for the whole row once it is received;
 //   y[t] = clip((sum_k X[k] T(k, t) + 2^13) >> 14, +-L),  t < n,
 // T from the 65-word cosine ROM by the quarter-wave rule, L = 2^26 (D), 2^30 (b), 2^25 (residual).
 // The sum is computed kIdctLanes coefficients per iteration (kIdctLanes multipliers), so an output
-// takes ceil(N / kIdctLanes) iterations. Motion rows go out as TK_MSAMPLE (param, cluster, t),
-// residual rows as TK_RSAMPLE (axis, vertex, t). Every other token is forwarded unchanged.
+// takes ceil(N / kIdctLanes) iterations. Motion rows go out as msample tokens (param, cluster, t),
+// residual rows as rsample tokens (axis, vertex, t). Every other token is forwarded unchanged.
 #pragma once
 
 #include "famc_hls_limits.h"
@@ -79,16 +79,16 @@ class DequantIdct {
           return false;
         }
         const Token tk = in.read();
-        const unsigned kind = static_cast<unsigned>(tk.kind);
+        const famc::TokenKind kind = kind_of(tk);
         if (st == Q_DRAIN) {
-          if (kind == TK_END) finished = true;
+          if (kind == famc::TokenKind::end) finished = true;
           break;
         }
-        if (kind == TK_END) {
+        if (kind == famc::TokenKind::end) {
           forward(tk);
           break;
         }
-        if (st == Q_LEVEL && kind == TK_LEVEL) {
+        if (st == Q_LEVEL && kind == famc::TokenKind::level) {
           const unsigned k = static_cast<unsigned>(tk.a);
           const int_t<42> prodw = static_cast<int64_t>(tk.v0) * static_cast<int64_t>(to_u64(step_row));
           const int64_t prod = static_cast<int64_t>(prodw);
@@ -99,7 +99,7 @@ class DequantIdct {
           X[k] = ovf ? 0 : prod;
           if (k + 1 == static_cast<unsigned>(N)) {
             if (ovf) {
-              emit_end(kProfileViolation, kMsgCoefficient);
+              emit_end(famc::ErrorId::coefficient);
               st = Q_DRAIN;
             } else {
               t = 0;
@@ -110,7 +110,7 @@ class DequantIdct {
           }
           break;
         }
-        if (kind == TK_LROW) {
+        if (kind == famc::TokenKind::lrow) {
           arr = tk.a;
 #ifndef __SYNTHESIS__
           probe_row = static_cast<unsigned>(to_u64(tk.idx));
@@ -130,8 +130,8 @@ class DequantIdct {
 #endif
           break;
         }
-        if (kind == TK_SKIN_K) K = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
-        if (kind == TK_SEG_HDR) {
+        if (kind == famc::TokenKind::skin_k) K = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
+        if (kind == famc::TokenKind::seg_hdr) {
 #ifndef __SYNTHESIS__
           ++probe_segments;
 #endif
@@ -178,9 +178,9 @@ class DequantIdct {
         probe_samples[tt] = v;
 #endif
         if (arr == 0)
-          emit(TK_MSAMPLE, static_cast<unsigned>(param), to_u64(clus), tt, v);
+          emit(to_word(famc::TokenKind::msample), static_cast<unsigned>(param), to_u64(clus), tt, v);
         else
-          emit(TK_RSAMPLE, static_cast<unsigned>(arr) - 1, to_u64(vtx), tt, v);
+          emit(to_word(famc::TokenKind::rsample), static_cast<unsigned>(arr) - 1, to_u64(vtx), tt, v);
 #ifndef __SYNTHESIS__
         ++stats.samples;
 #endif
@@ -235,14 +235,14 @@ class DequantIdct {
     pend = true;
     pend_is_end = false;
   }
-  void emit_end(unsigned code, unsigned msg) {
-    emit(TK_END, 0, 0, msg, kSrcIdct);
-    pend_tok.a = code;
+  void emit_end(famc::ErrorId error) {
+    emit(to_word(famc::TokenKind::end), 0, 0, to_word(error), to_word(famc::ProcessId::dequant_idct));
+    pend_tok.a = to_word(famc::error_status(error));
   }
   void forward(const Token& tk) {
     pend_tok = tk;
     pend = true;
-    pend_is_end = static_cast<unsigned>(tk.kind) == TK_END;
+    pend_is_end = kind_of(tk) == famc::TokenKind::end;
   }
   template <class Out>
   void write_pending(Out& out) {

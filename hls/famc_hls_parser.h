@@ -13,8 +13,8 @@
 // arrived, or has a token the next FIFO cannot take, stalls without changing any state.
 //
 // Specification: docs/bitstream.md (syntax, checks and their order), docs/cabac.md (engine).
-// The first error ends the stream: the parser emits TK_END with the status and then only drains its
-// input up to the end-of-stream marker, ready for the next stream.
+// The first error ends the stream: the parser emits the end token with the status and then only drains
+// its input up to the end-of-stream marker, ready for the next stream.
 #pragma once
 
 #include "famc_hls_limits.h"
@@ -49,8 +49,8 @@ class Parser {
   // Prepares for a new stream (control registers only; the arrays are always written before read).
   void reset() {
     st = P_HDR;
-    code = kOk;
-    msg = kMsgOk;
+    code = to_word(famc::StatusCode::ok);
+    error = to_word(famc::ErrorId::ok);
     pend = false;
     pend_is_end = false;
     eos_seen = false;
@@ -92,7 +92,7 @@ class Parser {
 #endif
       return false;
     }
-    if (code != kOk && st != P_FINISH && st != P_DRAIN) st = P_FINISH;
+    if (!ok() && st != P_FINISH && st != P_DRAIN) st = P_FINISH;
     if (pend && !out.full()) {
       out.write(pend_tok);
       pend = false;
@@ -104,9 +104,9 @@ class Parser {
     return true;
   }
 
-  // True once this stream's TK_END has been written and the input drained to its end marker.
+  // True once this stream's end token has been written and the input drained to its end marker.
   bool finished = false;
-  bool finished_end = false;  // TK_END written (the drain may still be running)
+  bool finished_end = false;  // the end token written (the drain may still be running)
 
 #ifndef __SYNTHESIS__
   ParserStats stats;
@@ -135,8 +135,8 @@ class Parser {
 #endif
   // ---- registers -------------------------------------------------------------------------------
   uint_t<6> st;
-  uint_t<3> code;
-  uint_t<7> msg;
+  uint_t<kStatusCodeBits> code;
+  uint_t<kErrorIdBits> error;
   bool pend;
   bool pend_is_end = false;
   Token pend_tok;
@@ -239,14 +239,15 @@ class Parser {
   uint_t<6> sig_pos[kMaxDct];
 
   // ---- helpers -----------------------------------------------------------------------------------
-  void fail(unsigned c_, unsigned m_) {
-    if (code == kOk) {
-      code = c_;
-      msg = m_;
+  bool ok() const { return code == to_word(famc::StatusCode::ok); }
+  void fail(famc::ErrorId e) {  // the first error of the stream is kept
+    if (ok()) {
+      code = to_word(famc::error_status(e));
+      error = to_word(e);
     }
   }
-  unsigned truncated_msg() const {
-    return sec == SEC_IMESH ? kMsgImeshTruncated : sec == SEC_SKIN ? kMsgSkinningTruncated : kMsgSegmentTruncated;
+  famc::ErrorId truncated_error() const {
+    return sec == SEC_IMESH ? famc::ErrorId::imesh_truncated : sec == SEC_SKIN ? famc::ErrorId::skinning_truncated : famc::ErrorId::segment_truncated;
   }
   void emit(unsigned kind, unsigned a, uint64_t idx, int64_t v0 = 0, int64_t v1 = 0, int64_t v2 = 0, int64_t v3 = 0) {
     pend_tok.kind = kind;
@@ -257,7 +258,7 @@ class Parser {
     pend_tok.v2 = v2;
     pend_tok.v3 = v3;
     pend = true;
-    pend_is_end = kind == TK_END;
+    pend_is_end = kind == to_word(famc::TokenKind::end);
   }
   static unsigned index_bits(uint64_t x) {  // ceil(log2(x)), x >= 1
     unsigned b = 0;
@@ -307,12 +308,12 @@ class Parser {
   bool fetch(In& in) {
     unsigned byte = 0;
     if (sec_pos >= sec_limit) {
-      fail(kTruncated, truncated_msg());
+      fail(truncated_error());
     } else {
       bool got_eos = false;
       if (!raw_read(in, byte, got_eos)) return false;
       if (got_eos) {
-        fail(kTruncated, truncated_msg());
+        fail(truncated_error());
       } else {
         sec_pos = sec_pos + 1;
 #ifndef __SYNTHESIS__
@@ -439,7 +440,7 @@ class Parser {
   }
   void finish_mag(uint64_t m) {
     if (m >= (uint64_t{1} << 31)) {
-      fail(kCorrupt, kMsgUegMagnitude);
+      fail(famc::ErrorId::ueg_magnitude);
       e_done = true;
       return;
     }
@@ -493,7 +494,7 @@ class Parser {
           e_base = to_u64(e_base) + (uint64_t{1} << static_cast<unsigned>(e_kk));
           e_kk = e_kk + 1;
           if (e_kk == 32) {
-            fail(kCorrupt, kMsgEgPrefix);
+            fail(famc::ErrorId::eg_prefix);
             e_done = true;
           }
         } else if (e_kk == 0) {
@@ -557,7 +558,7 @@ class Parser {
   void header_byte(unsigned i, unsigned b) {
     static const uint8_t kMagicBytes[4] = {'F', 'A', 'M', 'C'};
     if (i < 4) {
-      if (b != kMagicBytes[i]) fail(kBadMagic, kMsgBadMagic);
+      if (b != kMagicBytes[i]) fail(famc::ErrorId::bad_magic);
       return;
     }
     // Like the C model, only the magic is checked as it arrives; the other fields once all 40 bytes are
@@ -574,19 +575,19 @@ class Parser {
     if (i >= 20 && i < 24) F32 = to_u64(F32) | (uint64_t{b} << (8 * (i - 20)));
   }
   void header_checks() {  // docs/bitstream.md: version, coder, reserved, G, Qw, b, S, V, T, F, the hardware profile
-    if (raw_version != 1) return fail(kUnsupportedVersion, kMsgVersion);
-    if (raw_coder > 3) return fail(kUnsupportedVersion, kMsgCoder);
-    if (raw_coder < 2) return fail(kUnsupportedVersion, kMsgHwCoder);  // nary and coder1: C model only
-    if (raw_reserved != 0) return fail(kCorrupt, kMsgReserved);
-    if (raw_g < v1::kMinGridBits || raw_g > v1::kMaxGridBits) return fail(kProfileViolation, kMsgGridBits);
-    if (raw_qw < v1::kMinWeightBits || raw_qw > v1::kMaxWeightBits) return fail(kProfileViolation, kMsgWeightBits);
-    if (raw_b > v1::kMaxFShift) return fail(kProfileViolation, kMsgFShift);
-    if (raw_s < 1 || raw_s > v1::kMaxSegmentFrames) return fail(kProfileViolation, kMsgSegmentFrames);
-    if (V32 < 1 || V32 > v1::kMaxVertices) return fail(kProfileViolation, kMsgVertices);
-    if (T32 > v1::kMaxTriangles) return fail(kProfileViolation, kMsgTriangles);
-    if (F32 > v1::kMaxFrames) return fail(kProfileViolation, kMsgFrames);
-    if (V32 > kMaxVertices) return fail(kHwLimit, kMsgHwVertices);
-    if (T32 > kMaxTriangles) return fail(kHwLimit, kMsgHwTriangles);
+    if (raw_version != 1) return fail(famc::ErrorId::version);
+    if (raw_coder > 3) return fail(famc::ErrorId::entropy_coder);
+    if (raw_coder < 2) return fail(famc::ErrorId::hw_entropy_coder);  // nary and coder1: C model only
+    if (raw_reserved != 0) return fail(famc::ErrorId::reserved_bits);
+    if (raw_g < v1::kMinGridBits || raw_g > v1::kMaxGridBits) return fail(famc::ErrorId::grid_bits);
+    if (raw_qw < v1::kMinWeightBits || raw_qw > v1::kMaxWeightBits) return fail(famc::ErrorId::weight_bits);
+    if (raw_b > v1::kMaxFShift) return fail(famc::ErrorId::f_shift);
+    if (raw_s < 1 || raw_s > v1::kMaxSegmentFrames) return fail(famc::ErrorId::segment_frames);
+    if (V32 < 1 || V32 > v1::kMaxVertices) return fail(famc::ErrorId::num_vertices);
+    if (T32 > v1::kMaxTriangles) return fail(famc::ErrorId::num_triangles);
+    if (F32 > v1::kMaxFrames) return fail(famc::ErrorId::num_p_frames);
+    if (V32 > kMaxVertices) return fail(famc::ErrorId::hw_num_vertices);
+    if (T32 > kMaxTriangles) return fail(famc::ErrorId::hw_num_triangles);
     G = raw_g;
     Qw = raw_qw;
     fshift = raw_b;
@@ -610,7 +611,7 @@ class Parser {
     st = P_R_LEV;
   }
   void begin_levels() {  // the significance map is complete: send the row's side information
-    emit(TK_ROW, static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)),
+    emit(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)),
          static_cast<int64_t>(to_u64(ns)));
     jlev = to_u64(ns) - 1;
     start_level();
@@ -667,7 +668,7 @@ class Parser {
                             state == P_SG_LK || state == P_R_P || state == P_R_DIM || state == P_R_LEV;
     if (elem_state) {
       if (!elem_step(in)) return false;
-      if (!e_done || code != kOk) return true;
+      if (!e_done || !ok()) return true;
     }
     const int64_t val = static_cast<int64_t>(e_val);
     switch (state) {
@@ -675,7 +676,7 @@ class Parser {
       case P_HDR: {
         if (!raw_read(in, b, got_eos)) return false;
         if (got_eos) {
-          fail(kTruncated, hdr_i < 4 ? kMsgShortMagic : kMsgHeaderTruncated);
+          fail(hdr_i < 4 ? famc::ErrorId::short_magic : famc::ErrorId::header_truncated);
           break;
         }
         if (hdr_i == 0) {
@@ -687,10 +688,10 @@ class Parser {
         }
         header_byte(static_cast<unsigned>(hdr_i), b);
         hdr_i = hdr_i + 1;
-        if (code == kOk && hdr_i == 40) {
+        if (ok() && hdr_i == 40) {
           header_checks();
-          if (code == kOk) {
-            emit(TK_STREAM_HDR, static_cast<unsigned>(G), to_u64(V), static_cast<int64_t>(to_u64(Qw)),
+          if (ok()) {
+            emit(to_word(famc::TokenKind::stream_hdr), static_cast<unsigned>(G), to_u64(V), static_cast<int64_t>(to_u64(Qw)),
                  static_cast<int64_t>(to_u64(fshift)), static_cast<int64_t>(to_u64(F)),
                  static_cast<int64_t>(to_u64(T)));
             open_section(SEC_IMESH);
@@ -701,7 +702,7 @@ class Parser {
       case P_LEN: {
         if (!raw_read(in, b, got_eos)) return false;
         if (got_eos) {
-          fail(kTruncated, truncated_msg());
+          fail(truncated_error());
           break;
         }
         sec_limit = to_u64(sec_limit) | (uint64_t{b} << (8 * static_cast<unsigned>(len_i)));
@@ -721,7 +722,7 @@ class Parser {
         }
         range = 510;
         offset = take(9);
-        if (offset >= 510) fail(kCorrupt, kMsgInitOffset);
+        if (offset >= 510) fail(famc::ErrorId::init_offset);
         ctx_i = 0;
         ctx_n = sec == SEC_IMESH ? 12 : sec == SEC_SKIN ? 6 : kNumContexts;
         st = P_CTXINIT;
@@ -735,18 +736,18 @@ class Parser {
       }
       case P_TERM: {
         if (!bin_term(in, b)) return false;
-        if (b != 1) fail(kCorrupt, kMsgTerminate);
+        if (b != 1) fail(famc::ErrorId::terminate);
         st = P_ALIGN;
         break;
       }
       case P_ALIGN: {  // the rest of the byte must be zero (no byte is read)
-        if (take(static_cast<unsigned>(cache_bits)) != 0) fail(kCorrupt, kMsgAlignment);
+        if (take(static_cast<unsigned>(cache_bits)) != 0) fail(famc::ErrorId::alignment);
         st = P_COUNT;
         break;
       }
       case P_COUNT: {
         if (sec_pos != sec_limit) {
-          fail(kCorrupt, kMsgByteCount);
+          fail(famc::ErrorId::byte_count);
           break;
         }
         next_section();
@@ -754,12 +755,13 @@ class Parser {
       }
       case P_TRAIL: {
         if (!raw_read(in, b, got_eos)) return false;
-        if (!got_eos) fail(kCorrupt, kMsgTrailing);
+        if (!got_eos) fail(famc::ErrorId::trailing_bytes);
         st = P_FINISH;
         break;
       }
       case P_FINISH: {
-        emit(TK_END, static_cast<unsigned>(code), 0, static_cast<int64_t>(to_u64(msg)), kSrcParser);
+        emit(to_word(famc::TokenKind::end), static_cast<unsigned>(code), 0, static_cast<int64_t>(to_u64(error)),
+             to_word(famc::ProcessId::parser));
         st = P_DRAIN;
         break;
       }
@@ -773,7 +775,7 @@ class Parser {
       case P_IM_VOP: {
         if (!bin_byp(in, b)) return false;
         vop = b;
-        emit(TK_ORDER, 0, 0, b);
+        emit(to_word(famc::TokenKind::order), 0, 0, b);
         c = 0;
         if (vop) {
           st = P_IM_CLEAR;
@@ -798,11 +800,11 @@ class Parser {
       case P_IM_PERM: {
         const uint64_t o = static_cast<uint64_t>(val);
         if (o >= to_u64(V) || seen[o]) {
-          fail(kCorrupt, kMsgPermutation);
+          fail(famc::ErrorId::vertex_order);
           break;
         }
         seen[o] = true;
-        emit(TK_PERM, 0, to_u64(c), val);
+        emit(to_word(famc::TokenKind::perm), 0, to_u64(c), val);
         c = c + 1;
         if (c == V) {
           c = 0;
@@ -820,13 +822,13 @@ class Parser {
         const int_t<34> vw = static_cast<int64_t>(to_u64(prev[a])) + val;  // 33-bit signed before the check
         const int64_t v = static_cast<int64_t>(vw);
         if (v < 0 || v > (int64_t{1} << static_cast<unsigned>(G)) - 1) {
-          fail(kCorrupt, kMsgPosition);
+          fail(famc::ErrorId::position_range);
           break;
         }
         prev[a] = static_cast<uint64_t>(v);
         pos[a] = static_cast<uint64_t>(v);
         if (a == 2) {
-          emit(TK_X0, 0, to_u64(c), static_cast<int64_t>(to_u64(pos[0])), static_cast<int64_t>(to_u64(pos[1])),
+          emit(to_word(famc::TokenKind::x0), 0, to_u64(c), static_cast<int64_t>(to_u64(pos[0])), static_cast<int64_t>(to_u64(pos[1])),
                static_cast<int64_t>(to_u64(pos[2])));
           axis = 0;
           c = c + 1;
@@ -863,10 +865,10 @@ class Parser {
         const int64_t i0 = static_cast<int64_t>(i0w), i1 = static_cast<int64_t>(i1w), i2 = static_cast<int64_t>(i2w);
         const int64_t vmax = static_cast<int64_t>(to_u64(V));
         if (i0 < 0 || i0 >= vmax || i1 < 0 || i1 >= vmax || i2 < 0 || i2 >= vmax) {
-          fail(kCorrupt, kMsgTriangle);
+          fail(famc::ErrorId::triangle_index);
           break;
         }
-        emit(TK_TRI, 0, to_u64(t), i0, i1, i2);
+        emit(to_word(famc::TokenKind::tri), 0, to_u64(t), i0, i1, i2);
         prev0 = static_cast<uint64_t>(i0);
         axis = 0;
         t = t + 1;
@@ -882,7 +884,7 @@ class Parser {
       case P_SK_K: {
         K = static_cast<uint64_t>(val) + 1;
         kbits = index_bits(to_u64(K));
-        emit(TK_SKIN_K, 0, 0, static_cast<int64_t>(to_u64(K)));
+        emit(to_word(famc::TokenKind::skin_k), 0, 0, static_cast<int64_t>(to_u64(K)));
         if (K > 1) {
           vi = 0;
           start_fl(static_cast<unsigned>(kbits), false, 0);
@@ -903,11 +905,11 @@ class Parser {
       }
       case P_SK_RUN: {  // checked after the pair's run is decoded
         if (to_u64(sym) > to_u64(K) - 1) {
-          fail(kCorrupt, kMsgSymbol);
+          fail(famc::ErrorId::partition_symbol);
           break;
         }
         if (static_cast<uint64_t>(val) >= to_u64(V) - to_u64(vi)) {
-          fail(kCorrupt, kMsgRun);
+          fail(famc::ErrorId::partition_run);
           break;
         }
         fill_left = static_cast<uint64_t>(val) + 1;
@@ -939,7 +941,7 @@ class Parser {
           start_fl(static_cast<unsigned>(G), true, 0);
           break;
         }
-        emit(TK_CENTRE, 0, to_u64(k), static_cast<int64_t>(to_u64(ctr[0])), static_cast<int64_t>(to_u64(ctr[1])),
+        emit(to_word(famc::TokenKind::centre), 0, to_u64(k), static_cast<int64_t>(to_u64(ctr[0])), static_cast<int64_t>(to_u64(ctr[1])),
              static_cast<int64_t>(to_u64(ctr[2])));
         axis = 0;
         k = k + 1;
@@ -959,12 +961,12 @@ class Parser {
       case P_SK_NBC: {
         const uint64_t nn = static_cast<uint64_t>(val);
         if (nn > kMaxNeighbours || nn >= to_u64(K)) {
-          fail(kCorrupt, kMsgNeighbourCount);
+          fail(famc::ErrorId::num_neighbours);
           break;
         }
         nbn = nn;
         nnb[to_u64(k)] = nn;
-        emit(TK_NB_COUNT, 0, to_u64(k), static_cast<int64_t>(nn));
+        emit(to_word(famc::TokenKind::nb_count), 0, to_u64(k), static_cast<int64_t>(nn));
         nbi = 0;
         nb_last = -1;
         if (nn > 0) {
@@ -979,10 +981,10 @@ class Parser {
         const int64_t j = val;
         if (j >= static_cast<int64_t>(to_u64(K)) || j == static_cast<int64_t>(to_u64(k)) ||
             j <= static_cast<int64_t>(nb_last)) {
-          fail(kCorrupt, kMsgNeighbourIndex);
+          fail(famc::ErrorId::neighbour_index);
           break;
         }
-        emit(TK_NB, static_cast<unsigned>(to_u64(nbi)), to_u64(k), j);
+        emit(to_word(famc::TokenKind::nb), static_cast<unsigned>(to_u64(nbi)), to_u64(k), j);
         nb_last = j;
         nbi = nbi + 1;
         if (nbi == nbn)
@@ -993,7 +995,7 @@ class Parser {
       }
       case P_SK_K1: {  // K = 1: one cluster without neighbours
         nnb[0] = 0;
-        emit(TK_NB_COUNT, 0, 0, 0);
+        emit(to_word(famc::TokenKind::nb_count), 0, 0, 0);
         vi = 0;
         W = 0;
         st = P_SK_ETA;
@@ -1042,16 +1044,16 @@ class Parser {
         if (to_u64(nbi) < nb) {
           const uint64_t w = to_u64(wl[to_u64(wi)]);
           wsum = to_u64(wsum) + w;
-          emit(TK_WEIGHT, 0, 0, static_cast<int64_t>(w));
+          emit(to_word(famc::TokenKind::weight), 0, 0, static_cast<int64_t>(w));
           nbi = nbi + 1;
           wi = wi + 1;
           break;
         }
         if (e && to_u64(wsum) > total) {
-          fail(kCorrupt, kMsgWeightSum);
+          fail(famc::ErrorId::weight_sum);
           break;
         }
-        emit(TK_VTX_SKIN, static_cast<unsigned>(cl), v, e ? 1 : 0, static_cast<int64_t>(total - to_u64(wsum)));
+        emit(to_word(famc::TokenKind::vtx_skin), static_cast<unsigned>(cl), v, e ? 1 : 0, static_cast<int64_t>(total - to_u64(wsum)));
         nbi = 0;
         wsum = 0;
         vi = vi + 1;
@@ -1071,7 +1073,7 @@ class Parser {
         const uint64_t rest = to_u64(F) - to_u64(frames_done);
         const uint64_t expected = rest < to_u64(S) ? rest : to_u64(S);
         if (to_u64(n) != expected || val > kMaxLog2Dct || (int64_t{1} << val) < static_cast<int64_t>(to_u64(n))) {
-          fail(kCorrupt, kMsgSegmentFrameCount);
+          fail(famc::ErrorId::segment_frame_count);
           break;
         }
         N = uint64_t{1} << val;
@@ -1084,7 +1086,7 @@ class Parser {
       case P_SG_STEP: {
         step_q[to_u64(si)] = static_cast<uint64_t>(val);
         if (val == 0) {
-          fail(kCorrupt, kMsgStepZero);
+          fail(famc::ErrorId::step_zero);
           break;
         }
         if (si == 2) {
@@ -1115,7 +1117,7 @@ class Parser {
         break;
       }
       case P_SG_EMIT: {
-        emit(TK_SEG_HDR, static_cast<unsigned>(log2N), to_u64(frames_done) + 1, static_cast<int64_t>(to_u64(n)),
+        emit(to_word(famc::TokenKind::seg_hdr), static_cast<unsigned>(log2N), to_u64(frames_done) + 1, static_cast<int64_t>(to_u64(n)),
              static_cast<int64_t>(to_u64(step_q[0])), static_cast<int64_t>(to_u64(step_q[1])),
              static_cast<int64_t>(to_u64(step_q[2])));
       seg_array_reset:
@@ -1150,7 +1152,7 @@ class Parser {
       case P_R_P: {
         const unsigned a = static_cast<unsigned>(arr);
         if (val > static_cast<int64_t>(to_u64(rsat[a]))) {  // p <= min(r, 32)
-          fail(kCorrupt, kMsgDeltaOffset);
+          fail(famc::ErrorId::delta_offset);
           break;
         }
         p = static_cast<uint64_t>(val);
@@ -1166,7 +1168,7 @@ class Parser {
       case P_R_DIM: {
         const unsigned a = static_cast<unsigned>(arr);
         if (val > static_cast<int64_t>(to_u64(fmax))) {
-          fail(kCorrupt, kMsgDimResRange);
+          fail(famc::ErrorId::dimres_range);
           break;
         }
         if (val == 0) {  // f = f_pred
@@ -1184,7 +1186,7 @@ class Parser {
           f_pred[a] = f;
           st = P_R_CBF;
         } else {
-          fail(kCorrupt, kMsgDimResSign);
+          fail(famc::ErrorId::dimres_sign);
         }
         break;
       }
@@ -1201,7 +1203,7 @@ class Parser {
         if (!bin_dec(static_cast<unsigned>(cbase) + 5, in, b)) return false;
         ns = 0;
         if (!b) {  // all residuals zero
-          emit(TK_ROW, static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)), 0);
+          emit(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)), 0);
           row_done();
           break;
         }
@@ -1238,7 +1240,7 @@ class Parser {
       }
       case P_R_LEV: {
         if (val >= 2 * ((1 << 17) - 1)) {  // checked before the sign bin
-          fail(kProfileViolation, kMsgLevelResidual);
+          fail(famc::ErrorId::level_residual);
           break;
         }
         lmag = static_cast<uint64_t>(val) + 1;
@@ -1248,7 +1250,7 @@ class Parser {
       case P_R_LSIGN: {
         if (!bin_byp(in, b)) return false;
         const int64_t m = static_cast<int64_t>(to_u64(lmag));
-        emit(TK_COEF, static_cast<unsigned>(to_u64(sig_pos[to_u64(jlev)])), 0, b ? -m : m);
+        emit(to_word(famc::TokenKind::coef), static_cast<unsigned>(to_u64(sig_pos[to_u64(jlev)])), 0, b ? -m : m);
         if (jlev == 0) {
           row_done();
         } else {

@@ -9,8 +9,8 @@
 //   acc += w_j * q_j                                                          (58-bit)
 // and after the vertex's last pair
 //   p    = (acc + 2^(Qw-1)) >> Qw,   pos = clip((p + r(t) * 2^16 + 2^23) >> 24, 0, 2^G - 1)
-// and writes OUT_POS (frame, vertex, x y z). Frame 0 (x0), the vertex order and the triangles are
-// written as they arrive. TK_END becomes OUT_END and the status output.
+// and writes a pos word (frame, vertex, x y z). Frame 0 (x0), the vertex order and the triangles are
+// written as they arrive. The end token becomes the end word and the status output.
 #pragma once
 
 #include "famc_hls_limits.h"
@@ -39,9 +39,9 @@ class Reconstructor {
 #ifndef __SYNTHESIS__
     probe_segments = 0;
 #endif
-    status.code = kOk;
-    status.msg = kMsgOk;
-    status.source = kSrcParser;
+    status.code = to_word(famc::StatusCode::ok);
+    status.error = to_word(famc::ErrorId::ok);
+    status.process = to_word(famc::ProcessId::parser);
   }
 
   template <class In, class Out>
@@ -96,7 +96,7 @@ class Reconstructor {
     pend_tok.v1 = v1;
     pend_tok.v2 = v2;
     pend = true;
-    pend_is_end = kind == OUT_END;
+    pend_is_end = kind == to_word(famc::OutKind::end);
   }
   template <class Out>
   void write_pending(Out& out) {
@@ -112,43 +112,43 @@ class Reconstructor {
   void consume(const Token& tk) {
     const uint64_t idx = to_u64(tk.idx);
     const unsigned a = static_cast<unsigned>(tk.a);
-    switch (static_cast<unsigned>(tk.kind)) {
-      case TK_STREAM_HDR:
+    switch (kind_of(tk)) {
+      case famc::TokenKind::stream_hdr:
         G = a;
         V = idx;
         Qw = u(tk.v0);
-        emit(OUT_HDR, u(tk.v2), idx, u(tk.v3), a);
+        emit(to_word(famc::OutKind::hdr), u(tk.v2), idx, u(tk.v3), a);
         break;
-      case TK_ORDER: emit(OUT_ORDER, 0, 0, u(tk.v0)); break;
-      case TK_PERM: emit(OUT_PERM, 0, idx, u(tk.v0)); break;
-      case TK_TRI: emit(OUT_TRI, 0, idx, u(tk.v0), u(tk.v1), u(tk.v2)); break;
-      case TK_X0:
+      case famc::TokenKind::order: emit(to_word(famc::OutKind::order), 0, 0, u(tk.v0)); break;
+      case famc::TokenKind::perm: emit(to_word(famc::OutKind::perm), 0, idx, u(tk.v0)); break;
+      case famc::TokenKind::tri: emit(to_word(famc::OutKind::tri), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2)); break;
+      case famc::TokenKind::x0:
         x0[idx][0] = u(tk.v0);
         x0[idx][1] = u(tk.v1);
         x0[idx][2] = u(tk.v2);
-        emit(OUT_POS, 0, idx, u(tk.v0), u(tk.v1), u(tk.v2));
+        emit(to_word(famc::OutKind::pos), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2));
         break;
-      case TK_SKIN_K:
+      case famc::TokenKind::skin_k:
         K = u(tk.v0);
         wcount = 0;
         break;
-      case TK_CENTRE:
+      case famc::TokenKind::centre:
         centre[idx][0] = u(tk.v0);
         centre[idx][1] = u(tk.v1);
         centre[idx][2] = u(tk.v2);
         break;
-      case TK_NB_COUNT: nnb[idx] = u(tk.v0); break;
-      case TK_NB: nb[idx][a] = u(tk.v0); break;
-      case TK_WEIGHT:
+      case famc::TokenKind::nb_count: nnb[idx] = u(tk.v0); break;
+      case famc::TokenKind::nb: nb[idx][a] = u(tk.v0); break;
+      case famc::TokenKind::weight:
         wl[to_u64(wcount)] = u(tk.v0);
         wcount = wcount + 1;
         break;
-      case TK_VTX_SKIN:
+      case famc::TokenKind::vtx_skin:
         cl[idx] = a;
         eta[idx] = tk.v0 != 0;
         ownw[idx] = u(tk.v1);
         break;
-      case TK_SEG_HDR:
+      case famc::TokenKind::seg_hdr:
 #ifndef __SYNTHESIS__
         ++probe_segments;
 #endif
@@ -156,7 +156,7 @@ class Reconstructor {
         n = u(tk.v0);
         woff = 0;
         break;
-      case TK_MSAMPLE: {
+      case famc::TokenKind::msample: {
         const uint64_t m = static_cast<uint64_t>(u(tk.v0)) * kMaxClusters + idx;  // [t][k]
         if (a < 9)
           motD[a][m] = static_cast<int64_t>(tk.v1);
@@ -164,7 +164,7 @@ class Reconstructor {
           motB[a - 9][m] = static_cast<int64_t>(tk.v1);
         break;
       }
-      case TK_RSAMPLE: {
+      case famc::TokenKind::rsample: {
         const uint64_t tt = u(tk.v0);
         res[a][tt] = static_cast<int64_t>(tk.v1);
         if (a == 2 && tt + 1 == to_u64(n)) {  // the vertex's three rows are complete
@@ -182,11 +182,11 @@ class Reconstructor {
         }
         break;
       }
-      case TK_END:
+      case famc::TokenKind::end:
         status.code = a;
-        status.msg = u(tk.v0);
-        status.source = u(tk.v1);
-        emit(OUT_END, 0, 0, a, u(tk.v0), u(tk.v1));
+        status.error = u(tk.v0);
+        status.process = u(tk.v1);
+        emit(to_word(famc::OutKind::end), 0, 0, a, u(tk.v0), u(tk.v1));
         break;
       default:
         break;
@@ -272,7 +272,7 @@ class Reconstructor {
       probe->on_vertex(probe_segments - 1, static_cast<unsigned>(v), static_cast<unsigned>(to_u64(first) + tt), probe_pred, probe_res, pp);
     }
 #endif
-    emit(OUT_POS, to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]);
+    emit(to_word(famc::OutKind::pos), to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]);
 #ifndef __SYNTHESIS__
     ++stats.positions;
 #endif

@@ -3,7 +3,7 @@
 // connected by sc_fifo channels of the depths in famc_hls_limits.h.
 //
 //   FamcHlsDecoder: sc_fifo_in<InByte> in -> [parser] -> [delta] -> [dequant_idct] -> [recon]
-//                   -> sc_fifo_out<OutToken> out, plus status (code | msg << 3 | source << 10) and
+//                   -> sc_fifo_out<OutToken> out, plus status (code | error << 3 | process << 10) and
 //                   status_valid (one cycle per stream).
 //
 // Each process reads a FIFO only when it is not empty and writes only when it is not full (the step()
@@ -78,8 +78,8 @@ class ReconModule : public StageModule<Reconstructor, Token, OutToken> {
 
  private:
   void stream_done() override {
-    status.write(static_cast<unsigned>(proc.status.code) | static_cast<unsigned>(proc.status.msg) << 3 |
-                 static_cast<unsigned>(proc.status.source) << 10);
+    status.write(static_cast<unsigned>(proc.status.code) | static_cast<unsigned>(proc.status.error) << kStatusCodeBits |
+                 static_cast<unsigned>(proc.status.process) << (kStatusCodeBits + kErrorIdBits));
     pulse.notify(sc_core::SC_ZERO_TIME);
   }
   void valid_pulse() {

@@ -90,7 +90,7 @@ class Testbench : public sc_core::sc_module {
           const OutToken t = from_dut.read();
           c.on_token(t);
           last_progress = cycle;
-          end = static_cast<unsigned>(t.kind) == OUT_END;
+          end = kind_of(t) == famc::OutKind::end;
         } else if (cycle - last_progress > max_idle_) {
           std::fprintf(stderr, "famc_hls_sc: %s: no output for %llu cycles: hang\n", jobs_[s].in.c_str(),
                        static_cast<unsigned long long>(max_idle_));
@@ -101,8 +101,8 @@ class Testbench : public sc_core::sc_module {
       }
       d.cycles = cycle - stream_start;
       stream_start = cycle;
-      std::printf("famc_hls_sc: %s: %s (%s, from %s), %llu cycles\n", jobs_[s].in.c_str(), status_name(d.code),
-                  message_text(d.msg), source_name(d.source), static_cast<unsigned long long>(d.cycles));
+      std::printf("famc_hls_sc: %s: %s (%s, from %s), %llu cycles\n", jobs_[s].in.c_str(), status_code_name(d.code),
+                  error_message(d.error), process_name(d.process), static_cast<unsigned long long>(d.cycles));
       if (d.code == 0) std::printf("famc_hls_sc: %s: output md5 %s\n", jobs_[s].in.c_str(), d.position_md5().c_str());
       if (!d.protocol_error.empty()) std::printf("famc_hls_sc: %s: output protocol: %s\n", jobs_[s].in.c_str(), d.protocol_error.c_str());
       if (!write_dump(jobs_[s].out, d)) std::fprintf(stderr, "famc_hls_sc: cannot write %s\n", jobs_[s].out.c_str());

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "spec/famc_spec_text.h"
 #include "vectors/md5.h"
 
 namespace famc_hls {
@@ -21,6 +22,17 @@ std::vector<uint8_t> Decoded::position_bytes() const {
 std::string Decoded::position_md5() const {
   const std::vector<uint8_t> b = position_bytes();
   return famc::vectors::md5_hex(b.data(), b.size());
+}
+
+const char* status_code_name(uint64_t code) {
+  return code < famc::kNumStatusCodes ? famc::status_code_name(static_cast<famc::StatusCode>(code)) : "unknown";
+}
+const char* error_message(uint64_t error) {
+  return error < famc::kNumErrorIds ? famc::error_message(static_cast<famc::ErrorId>(error)) : "unknown";
+}
+const char* process_name(uint64_t process) {
+  return process <= to_word(famc::ProcessId::testbench) ? famc::process_name(static_cast<famc::ProcessId>(process))
+                                                        : "unknown";
 }
 
 void peek_header(const uint8_t* data, size_t size, uint32_t& V, uint32_t& T, uint32_t& F) {
@@ -55,8 +67,8 @@ void Collector::on_token(const OutToken& t) {
     o << what << " (word " << t << ")";
     d_.protocol_error = o.str();
   };
-  switch (static_cast<unsigned>(t.kind)) {
-    case OUT_HDR:
+  switch (kind_of(t)) {
+    case famc::OutKind::hdr:
       d_.have_header = true;
       d_.V = static_cast<uint32_t>(idx);
       d_.F = static_cast<uint32_t>(frame);
@@ -67,23 +79,23 @@ void Collector::on_token(const OutToken& t) {
       // stream that ends in the I mesh.
       if (d_.perm.size() != d_.V) d_.perm.assign(d_.V, 0);
       break;
-    case OUT_ORDER:
+    case famc::OutKind::order:
       d_.vop = v0;
       if (!v0)
         for (uint32_t c = 0; c < d_.V; ++c) d_.perm[c] = c;
       break;
-    case OUT_PERM:
+    case famc::OutKind::perm:
       if (idx >= d_.V) return protocol("vertex order index out of range");
       d_.perm[idx] = v0;
       ++d_.perm_words;
       break;
-    case OUT_TRI:
+    case famc::OutKind::tri:
       if (idx >= d_.T) return protocol("triangle index out of range");
       if (idx >= d_.tri.size()) d_.tri.resize(idx + 1);
       d_.tri[idx] = {v0, v1, v2};
       ++d_.tri_words;
       break;
-    case OUT_POS: {
+    case famc::OutKind::pos: {
       if (idx >= d_.V || frame > d_.F) return protocol("position out of range");
       if ((frame + 1) * d_.V * 3 > d_.pos.size()) d_.pos.resize((frame + 1) * d_.V * 3);  // frame by frame
       uint16_t* p = &d_.pos[(frame * d_.V + idx) * 3];
@@ -93,10 +105,10 @@ void Collector::on_token(const OutToken& t) {
       ++d_.pos_words;
       break;
     }
-    case OUT_END:
+    case famc::OutKind::end:
       d_.code = v0;
-      d_.msg = v1;
-      d_.source = v2;
+      d_.error = v1;
+      d_.process = v2;
       break;
     default:
       protocol("unknown output word");
@@ -122,7 +134,7 @@ bool write_dump(const std::string& path, const Decoded& d) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return false;
   std::fwrite("FHLS", 1, 4, f);
-  for (uint32_t v : {d.code, d.msg, d.source, d.V, d.T, d.F, d.G, d.vop}) put32(f, v);
+  for (uint32_t v : {d.code, d.error, d.process, d.V, d.T, d.F, d.G, d.vop}) put32(f, v);
   put32(f, static_cast<uint32_t>(d.cycles));
   put32(f, static_cast<uint32_t>(d.cycles >> 32));
   put32(f, static_cast<uint32_t>(d.pos_words));
@@ -143,7 +155,7 @@ bool read_dump(const std::string& path, Decoded& d) {
   char magic[4];
   bool ok = std::fread(magic, 1, 4, f) == 4 && std::string(magic, 4) == "FHLS";
   uint32_t lo = 0, hi = 0;
-  ok = ok && get32(f, d.code) && get32(f, d.msg) && get32(f, d.source) && get32(f, d.V) && get32(f, d.T) &&
+  ok = ok && get32(f, d.code) && get32(f, d.error) && get32(f, d.process) && get32(f, d.V) && get32(f, d.T) &&
        get32(f, d.F) && get32(f, d.G) && get32(f, d.vop) && get32(f, lo) && get32(f, hi);
   uint32_t words = 0;
   ok = ok && get32(f, words);

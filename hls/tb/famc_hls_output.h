@@ -2,7 +2,7 @@
 // stream (header fields, vertex order, triangles, positions frame-major), and reads / writes it as a
 // dump file so that the SystemC simulation, the plain C++ model and the tests can exchange results.
 //
-// Dump file (little-endian): "FHLS", u32 status code, u32 message, u32 source, u32 V, u32 T, u32 F,
+// Dump file (little-endian): "FHLS", u32 status code, u32 error id, u32 process id, u32 V, u32 T, u32 F,
 // u32 G, u32 vertex_order_present, u64 cycles, u32 position words received, then V x u32 coded_to_original, T x 3 x u32 triangles,
 // (F + 1) x V x 3 x u16 positions (frame-major, coded vertex order: the md5 layout of
 // tests/codec/frozen/md5.txt).
@@ -19,7 +19,7 @@ namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
 struct Decoded {
-  uint32_t code = 0, msg = 0, source = 0;
+  uint32_t code = 0, error = 0, process = 0;  // famc::StatusCode, ErrorId, ProcessId
   bool have_header = false;
   uint32_t V = 0, T = 0, F = 0, G = 0;
   uint32_t vop = 0;
@@ -48,6 +48,12 @@ class Collector final : public OutputSink {
   void size_for(uint32_t V, uint32_t T, uint32_t F);
   Decoded& d_;
 };
+
+// The name or message of a status field's value (spec/famc_spec_text.h); "unknown" for a value outside
+// the tables (a damaged dump file).
+const char* status_code_name(uint64_t code);
+const char* error_message(uint64_t error);
+const char* process_name(uint64_t process);
 
 // Header fields V, T, F read from a stream's bytes (0 when the stream is shorter).
 void peek_header(const uint8_t* data, size_t size, uint32_t& V, uint32_t& T, uint32_t& F);

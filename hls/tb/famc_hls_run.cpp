@@ -35,8 +35,7 @@ uint64_t busy(uint64_t steps, uint64_t stall_in, uint64_t stall_out) { return st
 
 void print_report(const std::string& in, const DecodeReport& r, Depths depths) {
   std::printf("%s: %s (%s, from %s), %llu cycles, types %s, FIFO depths %s\n", in.c_str(),
-              status_name(static_cast<unsigned>(r.status.code)), message_text(static_cast<unsigned>(r.status.msg)),
-              source_name(static_cast<unsigned>(r.status.source)), static_cast<ull>(r.cycles), kTypeBuild,
+              status_code_name(r.status.code), error_message(r.status.error), process_name(r.status.process), static_cast<ull>(r.cycles), kTypeBuild,
               depths_name(depths));
   std::printf("  parser: %llu regular + %llu bypass + %llu terminate bins, %llu bytes, %llu tokens, busy %llu\n",
               (ull)r.parser.bins_regular, (ull)r.parser.bins_bypass, (ull)r.parser.bins_terminate,
@@ -65,7 +64,7 @@ void print_table_row(const std::string& name, uint32_t V, uint32_t F, const Deco
   const ParserStats& p = r.parser;
   std::printf("| %s | %u | %u | %s | %llu | %llu (%llu + %llu + %llu) | %llu | %llu / %llu | %llu / %llu | %llu | "
               "%llu / %llu / %llu | %d / %d / %d / %d |\n",
-              name.c_str(), V, F, status_name(static_cast<unsigned>(r.status.code)), (ull)r.cycles,
+              name.c_str(), V, F, status_code_name(r.status.code), (ull)r.cycles,
               (ull)(p.bins_regular + p.bins_bypass + p.bins_terminate), (ull)p.bins_regular, (ull)p.bins_bypass,
               (ull)p.bins_terminate, (ull)busy(p.steps, p.stall_in, p.stall_out), (ull)r.delta.levels,
               (ull)r.delta.adds, (ull)r.idct.dequant_mults, (ull)r.idct.idct_macs, (ull)r.recon.macs,

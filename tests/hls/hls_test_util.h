@@ -240,10 +240,10 @@ inline uint32_t expected_code(const std::vector<uint8_t>& s, const Reference& re
   famc::MemoryByteSource src(s.data(), s.size());
   famc::StreamHeader h;
   if (s.size() >= 6 && s[0] == 'F' && s[1] == 'A' && s[2] == 'M' && s[3] == 'C' && s[4] == 1 && s[5] < 2)
-    return famc_hls::kUnsupportedVersion;  // nary and coder1: the C model decodes them, this decoder does not
+    return famc_hls::to_word(famc::StatusCode::unsupported_version);  // nary and coder1: C model only
   if (famc::read_stream_header(src, h).ok() &&
       (h.num_vertices > famc_hls::kMaxVertices || h.num_triangles > famc_hls::kMaxTriangles))
-    return famc_hls::kHwLimit;
+    return famc_hls::to_word(famc::StatusCode::hw_limit);
   return static_cast<uint32_t>(ref.status.code);
 }
 
@@ -254,8 +254,8 @@ inline uint32_t expected_code(const std::vector<uint8_t>& s, const Reference& re
 inline std::string first_divergence(const Decoded& cm, const Decoded& hls) {
   std::ostringstream o;
   if (cm.code != hls.code) {
-    o << "status " << famc_hls::status_name(hls.code) << " (" << famc_hls::message_text(hls.msg) << "), C model "
-      << famc_hls::status_name(cm.code);
+    o << "status " << famc_hls::status_code_name(hls.code) << " (" << famc_hls::error_message(hls.error)
+      << "), C model " << famc_hls::status_code_name(cm.code);
     return o.str();
   }
   if (cm.code != 0) return {};

@@ -139,8 +139,8 @@ TEST(HLS_SUITE(Frozen), EveryFrozenStreamDecodesToItsMd5) {
   for (const FrozenStream& f : frozen()) {
     ASSERT_FALSE(f.bytes.empty()) << f.name;
     const HlsRun run = decode_hls(f.bytes);
-    ASSERT_TRUE(run.report.ok()) << f.name << ": " << famc_hls::status_name(run.out.code) << " "
-                                 << famc_hls::message_text(run.out.msg);
+    ASSERT_TRUE(run.report.ok()) << f.name << ": " << famc_hls::status_code_name(run.out.code) << " "
+                                 << famc_hls::error_message(run.out.error);
     EXPECT_EQ(famc::test::md5_hex(run.out.position_bytes()), f.output_md5) << f.name;
   }
 }
@@ -216,9 +216,10 @@ TEST(HLS_SUITE(Header), OnlyCoder2AndCoder3AreDecoded) {
   for (uint8_t coder : {0, 1, 4, 255}) {
     s[5] = coder;
     const HlsRun r = decode_hls(s);
-    EXPECT_EQ(r.out.code, famc_hls::kUnsupportedVersion) << int(coder);
+    EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::unsupported_version)) << int(coder);
     // nary and coder1 exist (the C model decodes them) but not in hardware; 4 and up do not exist.
-    EXPECT_EQ(r.out.msg, coder < 2 ? famc_hls::kMsgHwCoder : famc_hls::kMsgCoder) << int(coder);
+    EXPECT_EQ(r.out.error, famc_hls::to_word(coder < 2 ? famc::ErrorId::hw_entropy_coder : famc::ErrorId::entropy_coder))
+        << int(coder);
   }
 }
 
@@ -231,27 +232,27 @@ TEST(HLS_SUITE(Header), StreamsAboveTheHardwareProfileAreRejected) {
   std::vector<uint8_t> s;
   famc::write_stream_header(h, s);
   HlsRun r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kHwLimit);
-  EXPECT_EQ(r.out.msg, famc_hls::kMsgHwVertices);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::hw_limit));
+  EXPECT_EQ(r.out.error, famc_hls::to_word(famc::ErrorId::hw_num_vertices));
   h.num_vertices = famc_hls::kMaxVertices;
   h.num_triangles = famc_hls::kMaxTriangles + 1;
   s.clear();
   famc::write_stream_header(h, s);
   r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kHwLimit);
-  EXPECT_EQ(r.out.msg, famc_hls::kMsgHwTriangles);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::hw_limit));
+  EXPECT_EQ(r.out.error, famc_hls::to_word(famc::ErrorId::hw_num_triangles));
   // at the limits: accepted (then truncated: no sections)
   h.num_triangles = famc_hls::kMaxTriangles;
   s.clear();
   famc::write_stream_header(h, s);
   r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kTruncated);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::truncated));
   // outside the v1 profile: the v1 code comes first
   h.num_vertices = (1u << 20) + 1;
   s.clear();
   famc::write_stream_header(h, s);
   r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kProfileViolation);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::profile_violation));
 }
 
 namespace {
@@ -510,11 +511,11 @@ TEST(HLS_SUITE(Vectors), EveryVectorReproducesItsOutputAndStageDumps) {
     dec.set_probe(nullptr);
     const int coder = v.at("header").at("entropy_coder");
     if (coder != 2 && coder != 3) {  // decoded by the C model only
-      EXPECT_EQ(static_cast<unsigned>(r.status.code), famc_hls::kUnsupportedVersion) << name;
+      EXPECT_EQ(static_cast<unsigned>(r.status.code), famc_hls::to_word(famc::StatusCode::unsupported_version)) << name;
       continue;
     }
-    ASSERT_TRUE(r.ok()) << name << ": " << famc_hls::status_name(static_cast<unsigned>(r.status.code)) << " ("
-                        << famc_hls::message_text(static_cast<unsigned>(r.status.msg)) << ")";
+    ASSERT_TRUE(r.ok()) << name << ": " << famc_hls::status_code_name(r.status.code) << " ("
+                        << famc_hls::error_message(r.status.error) << ")";
     const std::vector<uint8_t> bytes = out.position_bytes();
     EXPECT_EQ(famc::test::md5_hex(bytes), v.at("output_md5").get<std::string>()) << name;
     EXPECT_TRUE(bytes == read_file(vdir + "output.bin")) << name << ": output.bin differs";
@@ -548,11 +549,11 @@ TEST(HLS_SUITE(Vectors), EveryErrorVectorEndsWithItsErrorAndMessage) {
     const HlsRun run = decode_hls(stream, Depths::standard, nullptr, budget_for(50000));
     ASSERT_FALSE(run.report.deadlock || run.report.watchdog) << name;
     const uint32_t want = expected_code(stream, ref);
-    EXPECT_EQ(std::string(famc_hls::status_name(run.out.code)),
-              want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_name(want))
+    EXPECT_EQ(std::string(famc_hls::status_code_name(run.out.code)),
+              want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_code_name(want))
         << name;
     if (want == ref.out.code) {
-      EXPECT_EQ(std::string(famc_hls::message_text(run.out.msg)), v.at("check").get<std::string>()) << name;
+      EXPECT_EQ(std::string(famc_hls::error_message(run.out.error)), v.at("check").get<std::string>()) << name;
     } else {
       ++adjusted;
     }

@@ -53,12 +53,12 @@ std::vector<Case> cases() {
   }
   std::vector<uint8_t> coder1 = small;
   coder1[5] = 1;
-  v.push_back({"coder1_rejected", coder1, famc_hls::kUnsupportedVersion, false, ""});
+  v.push_back({"coder1_rejected", coder1, famc_hls::to_word(famc::StatusCode::unsupported_version), false, ""});
   famc::StreamHeader h;
   h.num_vertices = famc_hls::kMaxVertices + 1;
   std::vector<uint8_t> big;
   famc::write_stream_header(h, big);
-  v.push_back({"above_hardware_profile", big, famc_hls::kHwLimit, false, ""});
+  v.push_back({"above_hardware_profile", big, famc_hls::to_word(famc::StatusCode::hw_limit), false, ""});
   damaged("empty", {});
   return v;
 }
@@ -81,8 +81,8 @@ void simulate(const std::vector<Case>& cs, bool minimal) {
   for (const Case& c : cs) {
     Decoded d;
     ASSERT_TRUE(famc_hls::read_dump((dir / (c.name + ".hlsdump")).string(), d)) << c.name << ": no dump";
-    EXPECT_EQ(d.code, c.expected_code) << c.name << ": " << famc_hls::status_name(d.code) << " ("
-                                       << famc_hls::message_text(d.msg) << ")";
+    EXPECT_EQ(d.code, c.expected_code) << c.name << ": " << famc_hls::status_code_name(d.code) << " ("
+                                       << famc_hls::error_message(d.error) << ")";
     if (c.compare_output) {
       const Reference ref = decode_reference(c.bytes, false);
       EXPECT_EQ(first_divergence(ref.out, d), "") << c.name;
@@ -91,7 +91,7 @@ void simulate(const std::vector<Case>& cs, bool minimal) {
       EXPECT_EQ(famc::test::md5_hex(d.position_bytes()), c.md5) << c.name;
     }
     std::printf("[ systemc  ] %-34s %-8s %-20s %9llu cycles\n", c.name.c_str(), minimal ? "minimal" : "standard",
-                famc_hls::status_name(d.code), static_cast<unsigned long long>(d.cycles));
+                famc_hls::status_code_name(d.code), static_cast<unsigned long long>(d.cycles));
   }
 }
 
@@ -128,7 +128,8 @@ TEST(HlsSystemC, EveryVectorReproducesItsOutputAndStageDumps) {
     const std::string dump = (work / (name + ".hlsdump")).string();
     Decoded d;
     ASSERT_TRUE(famc_hls::read_dump(dump, d)) << name;
-    EXPECT_EQ(d.code, 0u) << name << ": " << famc_hls::status_name(d.code) << " (" << famc_hls::message_text(d.msg) << ")";
+    EXPECT_EQ(d.code, 0u) << name << ": " << famc_hls::status_code_name(d.code) << " ("
+                          << famc_hls::error_message(d.error) << ")";
     EXPECT_EQ(famc::test::md5_hex(d.position_bytes()), v.at("output_md5").get<std::string>()) << name;
     for (int st = 0; st < famc_hls::kNumDumpStages; ++st) {
       const std::string stage = famc_hls::dump_stage_name(static_cast<famc_hls::DumpStage>(st));
@@ -172,8 +173,8 @@ TEST(HlsSystemC, EveryErrorVectorEndsWithItsError) {
       EXPECT_EQ(d.code, want) << name;
       ++adjusted;
     } else {
-      EXPECT_EQ(std::string(famc_hls::status_name(d.code)), v.at("expected_error").get<std::string>()) << name;
-      EXPECT_EQ(std::string(famc_hls::message_text(d.msg)), v.at("check").get<std::string>()) << name;
+      EXPECT_EQ(std::string(famc_hls::status_code_name(d.code)), v.at("expected_error").get<std::string>()) << name;
+      EXPECT_EQ(std::string(famc_hls::error_message(d.error)), v.at("check").get<std::string>()) << name;
     }
     ++n;
   }
