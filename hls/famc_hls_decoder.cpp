@@ -36,11 +36,11 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
   f.reset();
   parser_.reset();
   delta_.reset();
-  idct_.reset();
+  dequant_idct_.reset();
   recon_.reset();
   parser_.stats = {};
   delta_.stats = {};
-  idct_.stats = {};
+  dequant_idct_.stats = {};
   recon_.stats = {};
   DecodeReport rep;
   size_t src = 0;
@@ -69,7 +69,7 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
     }
     // the processes, consumers first: a word written in a cycle is read in the next one
     progress |= recon_.step(f.samples, f.out);
-    progress |= idct_.step(f.levels, f.samples);
+    progress |= dequant_idct_.step(f.levels, f.samples);
     progress |= delta_.step(f.parse, f.levels);
     progress |= parser_.step(f.in, f.parse);
     // source (the producer of the byte stream)
@@ -100,7 +100,7 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
   rep.fifo_out = report(f.out);
   rep.parser = parser_.stats;
   rep.delta = delta_.stats;
-  rep.idct = idct_.stats;
+  rep.dequant_idct = dequant_idct_.stats;
   rep.recon = recon_.stats;
   return rep;
 }

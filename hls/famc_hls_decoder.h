@@ -44,7 +44,7 @@ struct DecodeReport {
 #ifndef __SYNTHESIS__
   ParserStats parser;
   DeltaStats delta;
-  IdctStats idct;
+  DequantIdctStats dequant_idct;
   ReconStats recon;
 #endif
   bool ok() const { return !deadlock && !watchdog && status.code == to_word(famc::StatusCode::ok); }
@@ -75,7 +75,7 @@ class Decoder {
   void set_probe(Probe* p) {
     parser_.probe = p;
     delta_.probe = p;
-    idct_.probe = p;
+    dequant_idct_.probe = p;
     recon_.probe = p;
   }
 
@@ -84,9 +84,9 @@ class Decoder {
   DecodeReport run(F& fifos, const uint8_t* data, size_t size, OutputSink& sink, uint64_t max_cycles);
 
   Parser parser_;
-  DeltaPredictor delta_;
-  DequantIdct idct_;
-  Reconstructor recon_;
+  Delta delta_;
+  DequantIdct dequant_idct_;
+  Recon recon_;
   FifoSet<kDepthBytes, kDepthParse, kDepthLevels, kDepthSamples, kDepthOut> standard_;
   FifoSet<1, 1, 1, 1, 1> minimal_;
   FifoSet<4096, 4096, 4096, 4096, 4096> deep_;

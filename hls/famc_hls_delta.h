@@ -25,7 +25,7 @@ struct DeltaStats {
 };
 #endif
 
-class DeltaPredictor {
+class Delta {
  public:
   enum State : uint8_t { D_IDLE, D_COEF, D_LROW, D_LEVEL, D_DRAIN };
 

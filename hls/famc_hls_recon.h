@@ -27,7 +27,7 @@ struct ReconStats {
 };
 #endif
 
-class Reconstructor {
+class Recon {
  public:
   enum State : uint8_t { R_IDLE, R_RECON };
 

@@ -1,13 +1,14 @@
 // The famc HLS decoder as an HLS tool takes it: four dataflow processes connected by bounded FIFO
 // streams,
 //
-//   in (bytes) -> parser_process -> delta_process -> idct_process -> recon_process -> out (+ status)
-//                 CABAC engine,     inverse delta    dequantisation    weighted affine
-//                 syntax parser     prediction       + inverse DCT     prediction, reconstruction
+//   in (bytes) -> parser_process -> delta_process -> dequant_idct_process -> recon_process -> out (+ status)
+//                 CABAC engine,     inverse delta    dequantisation          weighted affine
+//                 syntax parser     prediction       + inverse DCT           prediction, reconstruction
 //
-// Each process is one pipelined loop (II = 1) around its step() (famc_hls_{parser,delta,idct,recon}.h);
-// its state is a static object (on-chip registers and memories). A stall is an iteration that does
-// nothing. The chain has no reconvergent path, so it cannot deadlock for any FIFO depth >= 1.
+// Each process is one pipelined loop (II = 1) around its step() (Parser, Delta, DequantIdct, Recon:
+// famc_hls_parser.h, famc_hls_delta.h, famc_hls_dequant_idct.h, famc_hls_recon.h); its state is a
+// static object (on-chip registers and memories). A stall is an iteration that does nothing. The chain
+// has no reconvergent path, so it cannot deadlock for any FIFO depth >= 1.
 //
 // famc_hls_decode_top() decodes one stream (the processes return after the stream's end word) and is
 // the synthesis top. In C simulation the DATAFLOW region runs its processes one after the other (as
@@ -17,7 +18,7 @@
 #pragma once
 
 #include "famc_hls_delta.h"
-#include "famc_hls_idct.h"
+#include "famc_hls_dequant_idct.h"
 #include "famc_hls_limits.h"
 #include "famc_hls_parser.h"
 #include "famc_hls_recon.h"
@@ -52,17 +53,17 @@ void parser_process(In& in, Out& out) {
 }
 template <class In, class Out>
 void delta_process(In& in, Out& out) {
-  static DeltaPredictor d;
+  static Delta d;
   run_process(d, in, out);
 }
 template <class In, class Out>
-void idct_process(In& in, Out& out) {
+void dequant_idct_process(In& in, Out& out) {
   static DequantIdct q;
   run_process(q, in, out);
 }
 template <class In, class Out>
 void recon_process(In& in, Out& out, StatusOut& status) {
-  static Reconstructor r;
+  static Recon r;
   run_process(r, in, out);
   status = r.status;
 }
@@ -80,15 +81,15 @@ void famc_hls_decode_top(In& in, Out& out, StatusOut& status) {
 #pragma HLS INTERFACE axis port = out
 #pragma HLS DATAFLOW
   static Stream<Token, DepthParse> parse_to_delta;
-  static Stream<Token, DepthLevels> delta_to_idct;
-  static Stream<Token, DepthSamples> idct_to_recon;
+  static Stream<Token, DepthLevels> delta_to_dequant_idct;
+  static Stream<Token, DepthSamples> dequant_idct_to_recon;
 #pragma HLS STREAM variable = parse_to_delta depth = DepthParse
-#pragma HLS STREAM variable = delta_to_idct depth = DepthLevels
-#pragma HLS STREAM variable = idct_to_recon depth = DepthSamples
+#pragma HLS STREAM variable = delta_to_dequant_idct depth = DepthLevels
+#pragma HLS STREAM variable = dequant_idct_to_recon depth = DepthSamples
   parser_process(in, parse_to_delta);
-  delta_process(parse_to_delta, delta_to_idct);
-  idct_process(delta_to_idct, idct_to_recon);
-  recon_process(idct_to_recon, out, status);
+  delta_process(parse_to_delta, delta_to_dequant_idct);
+  dequant_idct_process(delta_to_dequant_idct, dequant_idct_to_recon);
+  recon_process(dequant_idct_to_recon, out, status);
 }
 
 }  // namespace FAMC_HLS_NS

@@ -34,14 +34,14 @@ struct ScFifoOut {
 };
 
 template <class Proc, class TIn, class TOut>
-class StageModule : public sc_core::sc_module {
+class ProcessModule : public sc_core::sc_module {
  public:
   sc_core::sc_in<bool> clk;
   sc_core::sc_fifo_in<TIn> in;
   sc_core::sc_fifo_out<TOut> out;
 
-  SC_HAS_PROCESS(StageModule);
-  explicit StageModule(sc_core::sc_module_name nm) : sc_core::sc_module(nm) { SC_CTHREAD(thread, clk.pos()); }
+  SC_HAS_PROCESS(ProcessModule);
+  explicit ProcessModule(sc_core::sc_module_name nm) : sc_core::sc_module(nm) { SC_CTHREAD(thread, clk.pos()); }
 
   Proc proc;
   uint64_t busy_cycles = 0, streams = 0;
@@ -69,11 +69,11 @@ class StageModule : public sc_core::sc_module {
   }
 };
 
-class ReconModule : public StageModule<Reconstructor, Token, OutToken> {
+class ReconModule : public ProcessModule<Recon, Token, OutToken> {
  public:
   sc_core::sc_out<sc_dt::sc_uint<16>> status;
   sc_core::sc_out<bool> status_valid;
-  explicit ReconModule(sc_core::sc_module_name nm) : StageModule(nm) { SC_THREAD(valid_pulse); }
+  explicit ReconModule(sc_core::sc_module_name nm) : ProcessModule(nm) { SC_THREAD(valid_pulse); }
   SC_HAS_PROCESS(ReconModule);
 
  private:
@@ -102,33 +102,33 @@ class FamcHlsDecoder : public sc_core::sc_module {
   sc_core::sc_out<sc_dt::sc_uint<16>> status;
   sc_core::sc_out<bool> status_valid;
 
-  StageModule<Parser, InByte, Token> parser;
-  StageModule<DeltaPredictor, Token, Token> delta;
-  StageModule<DequantIdct, Token, Token> idct;
+  ProcessModule<Parser, InByte, Token> parser;
+  ProcessModule<Delta, Token, Token> delta;
+  ProcessModule<DequantIdct, Token, Token> dequant_idct;
   ReconModule recon;
-  sc_core::sc_fifo<Token> parse_to_delta, delta_to_idct, idct_to_recon;
+  sc_core::sc_fifo<Token> parse_to_delta, delta_to_dequant_idct, dequant_idct_to_recon;
 
   // depth_scale = 0: every internal FIFO of depth 1; otherwise the depths of famc_hls_limits.h.
   FamcHlsDecoder(sc_core::sc_module_name nm, bool minimal_depths)
       : sc_core::sc_module(nm),
         parser("parser"),
         delta("delta"),
-        idct("dequant_idct"),
+        dequant_idct("dequant_idct"),
         recon("recon"),
         parse_to_delta("parse_to_delta", minimal_depths ? 1 : kDepthParse),
-        delta_to_idct("delta_to_idct", minimal_depths ? 1 : kDepthLevels),
-        idct_to_recon("idct_to_recon", minimal_depths ? 1 : kDepthSamples) {
+        delta_to_dequant_idct("delta_to_dequant_idct", minimal_depths ? 1 : kDepthLevels),
+        dequant_idct_to_recon("dequant_idct_to_recon", minimal_depths ? 1 : kDepthSamples) {
     parser.clk(clk);
     delta.clk(clk);
-    idct.clk(clk);
+    dequant_idct.clk(clk);
     recon.clk(clk);
     parser.in(in);
     parser.out(parse_to_delta);
     delta.in(parse_to_delta);
-    delta.out(delta_to_idct);
-    idct.in(delta_to_idct);
-    idct.out(idct_to_recon);
-    recon.in(idct_to_recon);
+    delta.out(delta_to_dequant_idct);
+    dequant_idct.in(delta_to_dequant_idct);
+    dequant_idct.out(dequant_idct_to_recon);
+    recon.in(dequant_idct_to_recon);
     recon.out(out);
     recon.status(status);
     recon.status_valid(status_valid);

@@ -171,7 +171,7 @@ int sc_main(int argc, char* argv[]) {
   if (stages) {
     dut->parser.probes = &probes;
     dut->delta.probes = &probes;
-    dut->idct.probes = &probes;
+    dut->dequant_idct.probes = &probes;
     dut->recon.probes = &probes;
   }
   dut->clk(clk);
@@ -190,7 +190,7 @@ int sc_main(int argc, char* argv[]) {
               jobs.size(), minimal ? "minimal FIFO depths" : "standard FIFO depths",
               sc_core::sc_time_stamp().to_string().c_str(), static_cast<unsigned long long>(dut->parser.busy_cycles),
               static_cast<unsigned long long>(dut->delta.busy_cycles),
-              static_cast<unsigned long long>(dut->idct.busy_cycles),
+              static_cast<unsigned long long>(dut->dequant_idct.busy_cycles),
               static_cast<unsigned long long>(dut->recon.busy_cycles));
   if (tb->hang) return 1;
   return tb->all_done ? 0 : 1;

@@ -43,9 +43,9 @@ void print_report(const std::string& in, const DecodeReport& r, Depths depths) {
               (ull)busy(r.parser.steps, r.parser.stall_in, r.parser.stall_out));
   std::printf("  delta: %llu rows, %llu levels, %llu predicted adds, busy %llu\n", (ull)r.delta.rows,
               (ull)r.delta.levels, (ull)r.delta.adds, (ull)busy(r.delta.steps, r.delta.stall_in, r.delta.stall_out));
-  std::printf("  idct: %llu rows, %llu dequant mults, %llu MACs (%llu non-zero), %llu samples, busy %llu\n",
-              (ull)r.idct.rows, (ull)r.idct.dequant_mults, (ull)r.idct.idct_macs, (ull)r.idct.idct_macs_nonzero,
-              (ull)r.idct.samples, (ull)busy(r.idct.steps, r.idct.stall_in, r.idct.stall_out));
+  std::printf("  dequant_idct: %llu rows, %llu dequant mults, %llu MACs (%llu non-zero), %llu samples, busy %llu\n",
+              (ull)r.dequant_idct.rows, (ull)r.dequant_idct.dequant_mults, (ull)r.dequant_idct.idct_macs, (ull)r.dequant_idct.idct_macs_nonzero,
+              (ull)r.dequant_idct.samples, (ull)busy(r.dequant_idct.steps, r.dequant_idct.stall_in, r.dequant_idct.stall_out));
   std::printf("  recon: %llu pair steps, %llu MACs, %llu positions, busy %llu\n", (ull)r.recon.pair_steps,
               (ull)r.recon.macs, (ull)r.recon.positions, (ull)busy(r.recon.steps, r.recon.stall_in, r.recon.stall_out));
   std::printf("  FIFO peaks: in %d/%d parse %d/%d levels %d/%d samples %d/%d out %d/%d\n", r.fifo_in.peak,
@@ -67,9 +67,9 @@ void print_table_row(const std::string& name, uint32_t V, uint32_t F, const Deco
               name.c_str(), V, F, status_code_name(r.status.code), (ull)r.cycles,
               (ull)(p.bins_regular + p.bins_bypass + p.bins_terminate), (ull)p.bins_regular, (ull)p.bins_bypass,
               (ull)p.bins_terminate, (ull)busy(p.steps, p.stall_in, p.stall_out), (ull)r.delta.levels,
-              (ull)r.delta.adds, (ull)r.idct.dequant_mults, (ull)r.idct.idct_macs, (ull)r.recon.macs,
+              (ull)r.delta.adds, (ull)r.dequant_idct.dequant_mults, (ull)r.dequant_idct.idct_macs, (ull)r.recon.macs,
               (ull)busy(r.delta.steps, r.delta.stall_in, r.delta.stall_out),
-              (ull)busy(r.idct.steps, r.idct.stall_in, r.idct.stall_out),
+              (ull)busy(r.dequant_idct.steps, r.dequant_idct.stall_in, r.dequant_idct.stall_out),
               (ull)busy(r.recon.steps, r.recon.stall_in, r.recon.stall_out), r.fifo_parse.peak, r.fifo_levels.peak,
               r.fifo_samples.peak, r.fifo_out.peak);
 }

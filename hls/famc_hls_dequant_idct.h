@@ -21,7 +21,7 @@ namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
 #ifndef __SYNTHESIS__
-struct IdctStats {
+struct DequantIdctStats {
   uint64_t steps = 0, stall_in = 0, stall_out = 0, rows = 0, dequant_mults = 0, idct_macs = 0,
            idct_macs_nonzero = 0, samples = 0, tokens = 0;
 };
@@ -216,7 +216,7 @@ class DequantIdct {
 
   bool finished = false;
 #ifndef __SYNTHESIS__
-  IdctStats stats;
+  DequantIdctStats stats;
   Probe* probe = nullptr;
   unsigned probe_segments = 0;  // segment headers seen in this stream
 #endif
