@@ -13,6 +13,7 @@
 
 #include "famc_hls_limits.h"
 #include "famc_hls_probe.h"
+#include "famc_hls_process.h"
 #include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
 
@@ -20,56 +21,40 @@ namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
 #ifndef __SYNTHESIS__
-struct DeltaStats {
-  uint64_t steps = 0, stall_in = 0, stall_out = 0, rows = 0, levels = 0, adds = 0, tokens = 0;
+struct DeltaStats : ProcessStats {
+  uint64_t rows = 0, levels = 0, adds = 0;
 };
 #endif
 
-class Delta {
+class Delta : public Process<Delta, Token, DeltaStats> {
  public:
   enum State : uint8_t { D_IDLE, D_COEF, D_LROW, D_LEVEL, D_DRAIN };
 
   void reset() {
     st = D_IDLE;
-    pend = false;
-    pend_is_end = false;
-    finished = false;
+    reset_output();
+    drained = false;
 #ifndef __SYNTHESIS__
     probe_segments = 0;
 #endif
   }
 
-  template <class In, class Out>
-  bool step(In& in, Out& out) {
+  // True once the stream's end token has been written (or, after an own error, read from upstream).
+  bool finished() const { return last_written() || drained; }
+
+  // The process's work in one iteration (Process::step): false = stalled on the input.
+  template <class In>
+  bool work(In& in) {
 #pragma HLS ARRAY_PARTITION variable = hist dim = 1 complete
-    if (finished) return false;
-#ifndef __SYNTHESIS__
-    ++stats.steps;
-#endif
-    if (pend) {
-      if (out.full()) {
-#ifndef __SYNTHESIS__
-        ++stats.stall_out;
-#endif
-        return false;
-      }
-      write_pending(out);
-      return true;
-    }
     switch (static_cast<unsigned>(st)) {
       case D_IDLE:
       case D_COEF:
       case D_DRAIN: {
-        if (in.empty()) {
-#ifndef __SYNTHESIS__
-          ++stats.stall_in;
-#endif
-          return false;
-        }
+        if (in.empty()) return false;
         const Token tk = in.read();
         const famc::TokenKind kind = kind_of(tk);
         if (st == D_DRAIN) {  // after an own error: swallow everything up to the upstream end token
-          if (kind == famc::TokenKind::end) finished = true;
+          if (kind == famc::TokenKind::end) drained = true;
           break;
         }
         if (kind == famc::TokenKind::end) {  // upstream ended the stream (possibly inside a row)
@@ -110,7 +95,7 @@ class Delta {
       }
       case D_LROW: {
         const unsigned a = static_cast<unsigned>(arr);
-        emit(to_word(famc::TokenKind::lrow), a, to_u64(rows[a]), 0);
+        emit_token(to_word(famc::TokenKind::lrow), a, to_u64(rows[a]), 0);
         const unsigned w = static_cast<unsigned>(wr[a]);
         const unsigned pp = static_cast<unsigned>(p);
         ref = w >= pp ? w - pp : w + kHistoryRows - pp;  // row r - p in the ring of 33
@@ -135,13 +120,13 @@ class Delta {
         if (predicted) ++stats.adds;
 #endif
         if (level > kMaxAbsLevel || level < -kMaxAbsLevel) {
-          emit(to_word(famc::TokenKind::end), to_word(famc::error_status(famc::ErrorId::level_delta)), 0,
-               to_word(famc::ErrorId::level_delta), to_word(famc::ProcessId::delta));
+          emit_token(to_word(famc::TokenKind::end), to_word(famc::error_status(famc::ErrorId::level_delta)), 0,
+                     to_word(famc::ErrorId::level_delta), to_word(famc::ProcessId::delta));
           st = D_DRAIN;
           break;
         }
         hist[a][to_u64(wr[a])][k] = level;
-        emit(to_word(famc::TokenKind::level), k, 0, level);
+        emit_token(to_word(famc::TokenKind::level), k, 0, level);
         kk = kk + 1;
         if (kk == N) {
 #ifndef __SYNTHESIS__
@@ -161,49 +146,33 @@ class Delta {
       default:
         break;
     }
-    if (pend && !out.full()) write_pending(out);
     return true;
   }
 
-  bool finished = false;
 #ifndef __SYNTHESIS__
-  DeltaStats stats;
-  Probe* probe = nullptr;
   unsigned probe_segments = 0;  // segment headers seen in this stream
 #endif
 
  private:
   static constexpr int64_t kMaxAbsLevel = (1 << 17) - 1;
 
-  void emit(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1 = 0) {
-    pend_tok.kind = kind;
-    pend_tok.a = a;
-    pend_tok.idx = idx;
-    pend_tok.v0 = v0;
-    pend_tok.v1 = v1;
-    pend_tok.v2 = 0;
-    pend_tok.v3 = 0;
-    pend = true;
-    pend_is_end = false;  // an own error: this process ends when the upstream end token has been drained
+  // An own word (an own error's end token too: this process ends when the upstream end token has
+  // been drained).
+  void emit_token(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1 = 0) {
+    Token word;
+    word.kind = kind;
+    word.a = a;
+    word.idx = idx;
+    word.v0 = v0;
+    word.v1 = v1;
+    word.v2 = 0;
+    word.v3 = 0;
+    emit(word);
   }
-  void forward(const Token& tk) {
-    pend_tok = tk;
-    pend = true;
-    pend_is_end = kind_of(tk) == famc::TokenKind::end;
-  }
-  template <class Out>
-  void write_pending(Out& out) {
-    out.write(pend_tok);
-    pend = false;
-#ifndef __SYNTHESIS__
-    ++stats.tokens;
-#endif
-    if (pend_is_end) finished = true;
-  }
+  void forward(const Token& tk) { emit(tk, kind_of(tk) == famc::TokenKind::end); }
 
   uint_t<3> st;
-  bool pend, pend_is_end;
-  Token pend_tok;
+  bool drained;
   uint_t<7> N;
   uint_t<2> arr;
   uint_t<6> p;

@@ -13,6 +13,7 @@
 
 #include "famc_hls_limits.h"
 #include "famc_hls_probe.h"
+#include "famc_hls_process.h"
 #include "famc_hls_tables.h"
 #include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
@@ -21,9 +22,8 @@ namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
 #ifndef __SYNTHESIS__
-struct DequantIdctStats {
-  uint64_t steps = 0, stall_in = 0, stall_out = 0, rows = 0, dequant_mults = 0, idct_macs = 0,
-           idct_macs_nonzero = 0, samples = 0, tokens = 0;
+struct DequantIdctStats : ProcessStats {
+  uint64_t rows = 0, dequant_mults = 0, idct_macs = 0, idct_macs_nonzero = 0, samples = 0;
 };
 #endif
 
@@ -37,51 +37,35 @@ inline int64_t idct_basis(unsigned log2n, unsigned k, unsigned t) {
   return kCos[256 - a];
 }
 
-class DequantIdct {
+class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
  public:
   enum State : uint8_t { Q_IDLE, Q_LEVEL, Q_IDCT, Q_DRAIN };
 
   void reset() {
     st = Q_IDLE;
-    pend = false;
-    pend_is_end = false;
-    finished = false;
+    reset_output();
+    drained = false;
 #ifndef __SYNTHESIS__
     probe_segments = 0;
 #endif
   }
 
-  template <class In, class Out>
-  bool step(In& in, Out& out) {
+  // True once the stream's end token has been written (or, after an own error, read from upstream).
+  bool finished() const { return last_written() || drained; }
+
+  // The process's work in one iteration (Process::step): false = stalled on the input.
+  template <class In>
+  bool work(In& in) {
 #pragma HLS ARRAY_PARTITION variable = X cyclic factor = 8
-    if (finished) return false;
-#ifndef __SYNTHESIS__
-    ++stats.steps;
-#endif
-    if (pend) {
-      if (out.full()) {
-#ifndef __SYNTHESIS__
-        ++stats.stall_out;
-#endif
-        return false;
-      }
-      write_pending(out);
-      return true;
-    }
     switch (static_cast<unsigned>(st)) {
       case Q_IDLE:
       case Q_LEVEL:
       case Q_DRAIN: {
-        if (in.empty()) {
-#ifndef __SYNTHESIS__
-          ++stats.stall_in;
-#endif
-          return false;
-        }
+        if (in.empty()) return false;
         const Token tk = in.read();
         const famc::TokenKind kind = kind_of(tk);
         if (st == Q_DRAIN) {
-          if (kind == famc::TokenKind::end) finished = true;
+          if (kind == famc::TokenKind::end) drained = true;
           break;
         }
         if (kind == famc::TokenKind::end) {
@@ -178,9 +162,9 @@ class DequantIdct {
         probe_samples[tt] = v;
 #endif
         if (arr == 0)
-          emit(to_word(famc::TokenKind::msample), static_cast<unsigned>(param), to_u64(clus), tt, v);
+          emit_token(to_word(famc::TokenKind::msample), static_cast<unsigned>(param), to_u64(clus), tt, v);
         else
-          emit(to_word(famc::TokenKind::rsample), static_cast<unsigned>(arr) - 1, to_u64(vtx), tt, v);
+          emit_token(to_word(famc::TokenKind::rsample), static_cast<unsigned>(arr) - 1, to_u64(vtx), tt, v);
 #ifndef __SYNTHESIS__
         ++stats.samples;
 #endif
@@ -210,53 +194,37 @@ class DequantIdct {
       default:
         break;
     }
-    if (pend && !out.full()) write_pending(out);
     return true;
   }
 
-  bool finished = false;
 #ifndef __SYNTHESIS__
-  DequantIdctStats stats;
-  Probe* probe = nullptr;
   unsigned probe_segments = 0;  // segment headers seen in this stream
 #endif
 
  private:
   static constexpr int64_t kMaxAbsCoef = (int64_t{1} << 31) - 1;
 
-  void emit(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1) {
-    pend_tok.kind = kind;
-    pend_tok.a = a;
-    pend_tok.idx = idx;
-    pend_tok.v0 = v0;
-    pend_tok.v1 = v1;
-    pend_tok.v2 = 0;
-    pend_tok.v3 = 0;
-    pend = true;
-    pend_is_end = false;
+  // An own word (an own error's end token too: this process ends when the upstream end token has
+  // been drained).
+  void emit_token(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1) {
+    Token word;
+    word.kind = kind;
+    word.a = a;
+    word.idx = idx;
+    word.v0 = v0;
+    word.v1 = v1;
+    word.v2 = 0;
+    word.v3 = 0;
+    emit(word);
   }
   void emit_end(famc::ErrorId error) {
-    emit(to_word(famc::TokenKind::end), 0, 0, to_word(error), to_word(famc::ProcessId::dequant_idct));
-    pend_tok.a = to_word(famc::error_status(error));
+    emit_token(to_word(famc::TokenKind::end), to_word(famc::error_status(error)), 0, to_word(error),
+               to_word(famc::ProcessId::dequant_idct));
   }
-  void forward(const Token& tk) {
-    pend_tok = tk;
-    pend = true;
-    pend_is_end = kind_of(tk) == famc::TokenKind::end;
-  }
-  template <class Out>
-  void write_pending(Out& out) {
-    out.write(pend_tok);
-    pend = false;
-#ifndef __SYNTHESIS__
-    ++stats.tokens;
-#endif
-    if (pend_is_end) finished = true;
-  }
+  void forward(const Token& tk) { emit(tk, kind_of(tk) == famc::TokenKind::end); }
 
   uint_t<2> st;
-  bool pend, pend_is_end, ovf;
-  Token pend_tok;
+  bool drained, ovf;
   uint_t<kClusterCountBits> K;
   uint_t<3> log2N;
   uint_t<7> N, n, t;

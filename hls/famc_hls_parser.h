@@ -19,6 +19,7 @@
 
 #include "famc_hls_limits.h"
 #include "famc_hls_probe.h"
+#include "famc_hls_process.h"
 #include "famc_hls_tables.h"
 #include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
@@ -27,13 +28,12 @@ namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
 #ifndef __SYNTHESIS__
-struct ParserStats {
-  uint64_t steps = 0, stall_in = 0, stall_out = 0;
-  uint64_t bins_regular = 0, bins_bypass = 0, bins_terminate = 0, bytes = 0, tokens = 0;
+struct ParserStats : ProcessStats {
+  uint64_t bins_regular = 0, bins_bypass = 0, bins_terminate = 0, bytes = 0;
 };
 #endif
 
-class Parser {
+class Parser : public Process<Parser, Token, ParserStats> {
  public:
   // Syntax states.
   enum State : uint8_t {
@@ -51,11 +51,9 @@ class Parser {
     st = P_HDR;
     code = to_word(famc::StatusCode::ok);
     error = to_word(famc::ErrorId::ok);
-    pend = false;
-    pend_is_end = false;
+    reset_output();
     eos_seen = false;
-    finished = false;
-    finished_end = false;
+    drained = false;
     hdr_i = 0;
     cache = 0;
     cache_bits = 0;
@@ -64,53 +62,18 @@ class Parser {
 #endif
   }
 
-  // One loop iteration. Returns true when the step did something (false: stalled on a FIFO).
-  template <class In, class Out>
-  bool step(In& in, Out& out) {
-    if (finished) return false;  // idle until reset() for the next stream
-#ifndef __SYNTHESIS__
-    ++stats.steps;
-#endif
-    if (pend) {  // the output register holds a token: nothing else happens until it is written
-      if (out.full()) {
-#ifndef __SYNTHESIS__
-        ++stats.stall_out;
-#endif
-        return false;
-      }
-      out.write(pend_tok);
-      pend = false;
-#ifndef __SYNTHESIS__
-      ++stats.tokens;
-#endif
-      if (pend_is_end) finished_end = true;
-      return true;
-    }
-    if (!fsm(in)) {
-#ifndef __SYNTHESIS__
-      ++stats.stall_in;
-#endif
-      return false;
-    }
+  // True once this stream's end token has been written and the input drained to its end marker.
+  bool finished() const { return drained; }
+
+  // The process's work in one iteration (Process::step): false = stalled on the input.
+  template <class In>
+  bool work(In& in) {
+    if (!fsm(in)) return false;
     if (!ok() && st != P_FINISH && st != P_DRAIN) st = P_FINISH;
-    if (pend && !out.full()) {
-      out.write(pend_tok);
-      pend = false;
-#ifndef __SYNTHESIS__
-      ++stats.tokens;
-#endif
-      if (pend_is_end) finished_end = true;
-    }
     return true;
   }
 
-  // True once this stream's end token has been written and the input drained to its end marker.
-  bool finished = false;
-  bool finished_end = false;  // the end token written (the drain may still be running)
-
 #ifndef __SYNTHESIS__
-  ParserStats stats;
-  Probe* probe = nullptr;
   uint64_t abs_bytes = 0;  // data bytes read from the stream (for the probe's bit positions)
 #endif
 
@@ -137,10 +100,7 @@ class Parser {
   uint_t<6> st;
   uint_t<kStatusCodeBits> code;
   uint_t<kErrorIdBits> error;
-  bool pend;
-  bool pend_is_end = false;
-  Token pend_tok;
-  bool eos_seen;
+  bool eos_seen, drained;
 
   // stream header
   uint_t<6> hdr_i;
@@ -249,16 +209,18 @@ class Parser {
   famc::ErrorId truncated_error() const {
     return sec == SEC_IMESH ? famc::ErrorId::imesh_truncated : sec == SEC_SKIN ? famc::ErrorId::skinning_truncated : famc::ErrorId::segment_truncated;
   }
-  void emit(unsigned kind, unsigned a, uint64_t idx, int64_t v0 = 0, int64_t v1 = 0, int64_t v2 = 0, int64_t v3 = 0) {
-    pend_tok.kind = kind;
-    pend_tok.a = a;
-    pend_tok.idx = idx;
-    pend_tok.v0 = v0;
-    pend_tok.v1 = v1;
-    pend_tok.v2 = v2;
-    pend_tok.v3 = v3;
-    pend = true;
-    pend_is_end = kind == to_word(famc::TokenKind::end);
+  // The parser's end token is not its last action: it drains its input to the end marker after it.
+  void emit_token(unsigned kind, unsigned a, uint64_t idx, int64_t v0 = 0, int64_t v1 = 0, int64_t v2 = 0,
+                  int64_t v3 = 0) {
+    Token word;
+    word.kind = kind;
+    word.a = a;
+    word.idx = idx;
+    word.v0 = v0;
+    word.v1 = v1;
+    word.v2 = v2;
+    word.v3 = v3;
+    emit(word);
   }
   static unsigned index_bits(uint64_t x) {  // ceil(log2(x)), x >= 1
     unsigned b = 0;
@@ -611,7 +573,7 @@ class Parser {
     st = P_R_LEV;
   }
   void begin_levels() {  // the significance map is complete: send the row's side information
-    emit(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)),
+    emit_token(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)),
          static_cast<int64_t>(to_u64(ns)));
     jlev = to_u64(ns) - 1;
     start_level();
@@ -691,7 +653,7 @@ class Parser {
         if (ok() && hdr_i == 40) {
           header_checks();
           if (ok()) {
-            emit(to_word(famc::TokenKind::stream_hdr), static_cast<unsigned>(G), to_u64(V), static_cast<int64_t>(to_u64(Qw)),
+            emit_token(to_word(famc::TokenKind::stream_hdr), static_cast<unsigned>(G), to_u64(V), static_cast<int64_t>(to_u64(Qw)),
                  static_cast<int64_t>(to_u64(fshift)), static_cast<int64_t>(to_u64(F)),
                  static_cast<int64_t>(to_u64(T)));
             open_section(SEC_IMESH);
@@ -760,14 +722,14 @@ class Parser {
         break;
       }
       case P_FINISH: {
-        emit(to_word(famc::TokenKind::end), static_cast<unsigned>(code), 0, static_cast<int64_t>(to_u64(error)),
+        emit_token(to_word(famc::TokenKind::end), static_cast<unsigned>(code), 0, static_cast<int64_t>(to_u64(error)),
              to_word(famc::ProcessId::parser));
         st = P_DRAIN;
         break;
       }
       case P_DRAIN: {  // discard the rest of this stream, up to its end marker
         if (!eos_seen && !raw_read(in, b, got_eos)) return false;
-        if (eos_seen) finished = true;
+        if (eos_seen) drained = true;
         break;
       }
 
@@ -775,7 +737,7 @@ class Parser {
       case P_IM_VOP: {
         if (!bin_byp(in, b)) return false;
         vop = b;
-        emit(to_word(famc::TokenKind::order), 0, 0, b);
+        emit_token(to_word(famc::TokenKind::order), 0, 0, b);
         c = 0;
         if (vop) {
           st = P_IM_CLEAR;
@@ -804,7 +766,7 @@ class Parser {
           break;
         }
         seen[o] = true;
-        emit(to_word(famc::TokenKind::perm), 0, to_u64(c), val);
+        emit_token(to_word(famc::TokenKind::perm), 0, to_u64(c), val);
         c = c + 1;
         if (c == V) {
           c = 0;
@@ -828,7 +790,7 @@ class Parser {
         prev[a] = static_cast<uint64_t>(v);
         pos[a] = static_cast<uint64_t>(v);
         if (a == 2) {
-          emit(to_word(famc::TokenKind::x0), 0, to_u64(c), static_cast<int64_t>(to_u64(pos[0])), static_cast<int64_t>(to_u64(pos[1])),
+          emit_token(to_word(famc::TokenKind::x0), 0, to_u64(c), static_cast<int64_t>(to_u64(pos[0])), static_cast<int64_t>(to_u64(pos[1])),
                static_cast<int64_t>(to_u64(pos[2])));
           axis = 0;
           c = c + 1;
@@ -868,7 +830,7 @@ class Parser {
           fail(famc::ErrorId::triangle_index);
           break;
         }
-        emit(to_word(famc::TokenKind::tri), 0, to_u64(t), i0, i1, i2);
+        emit_token(to_word(famc::TokenKind::tri), 0, to_u64(t), i0, i1, i2);
         prev0 = static_cast<uint64_t>(i0);
         axis = 0;
         t = t + 1;
@@ -884,7 +846,7 @@ class Parser {
       case P_SK_K: {
         K = static_cast<uint64_t>(val) + 1;
         kbits = index_bits(to_u64(K));
-        emit(to_word(famc::TokenKind::skin_k), 0, 0, static_cast<int64_t>(to_u64(K)));
+        emit_token(to_word(famc::TokenKind::skin_k), 0, 0, static_cast<int64_t>(to_u64(K)));
         if (K > 1) {
           vi = 0;
           start_fl(static_cast<unsigned>(kbits), false, 0);
@@ -941,7 +903,7 @@ class Parser {
           start_fl(static_cast<unsigned>(G), true, 0);
           break;
         }
-        emit(to_word(famc::TokenKind::centre), 0, to_u64(k), static_cast<int64_t>(to_u64(ctr[0])), static_cast<int64_t>(to_u64(ctr[1])),
+        emit_token(to_word(famc::TokenKind::centre), 0, to_u64(k), static_cast<int64_t>(to_u64(ctr[0])), static_cast<int64_t>(to_u64(ctr[1])),
              static_cast<int64_t>(to_u64(ctr[2])));
         axis = 0;
         k = k + 1;
@@ -966,7 +928,7 @@ class Parser {
         }
         nbn = nn;
         nnb[to_u64(k)] = nn;
-        emit(to_word(famc::TokenKind::nb_count), 0, to_u64(k), static_cast<int64_t>(nn));
+        emit_token(to_word(famc::TokenKind::nb_count), 0, to_u64(k), static_cast<int64_t>(nn));
         nbi = 0;
         nb_last = -1;
         if (nn > 0) {
@@ -984,7 +946,7 @@ class Parser {
           fail(famc::ErrorId::neighbour_index);
           break;
         }
-        emit(to_word(famc::TokenKind::nb), static_cast<unsigned>(to_u64(nbi)), to_u64(k), j);
+        emit_token(to_word(famc::TokenKind::nb), static_cast<unsigned>(to_u64(nbi)), to_u64(k), j);
         nb_last = j;
         nbi = nbi + 1;
         if (nbi == nbn)
@@ -995,7 +957,7 @@ class Parser {
       }
       case P_SK_K1: {  // K = 1: one cluster without neighbours
         nnb[0] = 0;
-        emit(to_word(famc::TokenKind::nb_count), 0, 0, 0);
+        emit_token(to_word(famc::TokenKind::nb_count), 0, 0, 0);
         vi = 0;
         W = 0;
         st = P_SK_ETA;
@@ -1044,7 +1006,7 @@ class Parser {
         if (to_u64(nbi) < nb) {
           const uint64_t w = to_u64(wl[to_u64(wi)]);
           wsum = to_u64(wsum) + w;
-          emit(to_word(famc::TokenKind::weight), 0, 0, static_cast<int64_t>(w));
+          emit_token(to_word(famc::TokenKind::weight), 0, 0, static_cast<int64_t>(w));
           nbi = nbi + 1;
           wi = wi + 1;
           break;
@@ -1053,7 +1015,7 @@ class Parser {
           fail(famc::ErrorId::weight_sum);
           break;
         }
-        emit(to_word(famc::TokenKind::vtx_skin), static_cast<unsigned>(cl), v, e ? 1 : 0, static_cast<int64_t>(total - to_u64(wsum)));
+        emit_token(to_word(famc::TokenKind::vtx_skin), static_cast<unsigned>(cl), v, e ? 1 : 0, static_cast<int64_t>(total - to_u64(wsum)));
         nbi = 0;
         wsum = 0;
         vi = vi + 1;
@@ -1117,7 +1079,7 @@ class Parser {
         break;
       }
       case P_SG_EMIT: {
-        emit(to_word(famc::TokenKind::seg_hdr), static_cast<unsigned>(log2N), to_u64(frames_done) + 1, static_cast<int64_t>(to_u64(n)),
+        emit_token(to_word(famc::TokenKind::seg_hdr), static_cast<unsigned>(log2N), to_u64(frames_done) + 1, static_cast<int64_t>(to_u64(n)),
              static_cast<int64_t>(to_u64(step_q[0])), static_cast<int64_t>(to_u64(step_q[1])),
              static_cast<int64_t>(to_u64(step_q[2])));
       seg_array_reset:
@@ -1203,7 +1165,7 @@ class Parser {
         if (!bin_dec(static_cast<unsigned>(cbase) + 5, in, b)) return false;
         ns = 0;
         if (!b) {  // all residuals zero
-          emit(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)), 0);
+          emit_token(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)), 0);
           row_done();
           break;
         }
@@ -1250,7 +1212,7 @@ class Parser {
       case P_R_LSIGN: {
         if (!bin_byp(in, b)) return false;
         const int64_t m = static_cast<int64_t>(to_u64(lmag));
-        emit(to_word(famc::TokenKind::coef), static_cast<unsigned>(to_u64(sig_pos[to_u64(jlev)])), 0, b ? -m : m);
+        emit_token(to_word(famc::TokenKind::coef), static_cast<unsigned>(to_u64(sig_pos[to_u64(jlev)])), 0, b ? -m : m);
         if (jlev == 0) {
           row_done();
         } else {

@@ -15,6 +15,7 @@
 
 #include "famc_hls_limits.h"
 #include "famc_hls_probe.h"
+#include "famc_hls_process.h"
 #include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
 
@@ -22,20 +23,18 @@ namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
 #ifndef __SYNTHESIS__
-struct ReconStats {
-  uint64_t steps = 0, stall_in = 0, stall_out = 0, pair_steps = 0, macs = 0, positions = 0, tokens = 0;
+struct ReconStats : ProcessStats {
+  uint64_t pair_steps = 0, macs = 0, positions = 0;
 };
 #endif
 
-class Recon {
+class Recon : public Process<Recon, OutToken, ReconStats> {
  public:
   enum State : uint8_t { R_IDLE, R_RECON };
 
   void reset() {
     st = R_IDLE;
-    pend = false;
-    pend_is_end = false;
-    finished = false;
+    reset_output();
 #ifndef __SYNTHESIS__
     probe_segments = 0;
 #endif
@@ -44,68 +43,40 @@ class Recon {
     status.process = to_word(famc::ProcessId::parser);
   }
 
-  template <class In, class Out>
-  bool step(In& in, Out& out) {
+  // True once the stream's end word has been written.
+  bool finished() const { return last_written(); }
+
+  // The process's work in one iteration (Process::step): false = stalled on the input.
+  template <class In>
+  bool work(In& in) {
 #pragma HLS ARRAY_PARTITION variable = motD dim = 1 complete
 #pragma HLS ARRAY_PARTITION variable = motB dim = 1 complete
 #pragma HLS ARRAY_PARTITION variable = x0 dim = 2 complete
 #pragma HLS ARRAY_PARTITION variable = centre dim = 2 complete
-    if (finished) return false;
-#ifndef __SYNTHESIS__
-    ++stats.steps;
-#endif
-    if (pend) {
-      if (out.full()) {
-#ifndef __SYNTHESIS__
-        ++stats.stall_out;
-#endif
-        return false;
-      }
-      write_pending(out);
-      return true;
-    }
     if (st == R_IDLE) {
-      if (in.empty()) {
-#ifndef __SYNTHESIS__
-        ++stats.stall_in;
-#endif
-        return false;
-      }
+      if (in.empty()) return false;
       consume(in.read());
     } else {
       recon_pair();
     }
-    if (pend && !out.full()) write_pending(out);
     return true;
   }
 
-  bool finished = false;
   StatusOut status;  // valid once finished
 #ifndef __SYNTHESIS__
-  ReconStats stats;
-  Probe* probe = nullptr;
   unsigned probe_segments = 0;  // segment headers seen in this stream
 #endif
 
  private:
-  void emit(unsigned kind, uint64_t frame, uint64_t idx, uint64_t v0, uint64_t v1 = 0, uint64_t v2 = 0) {
-    pend_tok.kind = kind;
-    pend_tok.frame = frame;
-    pend_tok.idx = idx;
-    pend_tok.v0 = v0;
-    pend_tok.v1 = v1;
-    pend_tok.v2 = v2;
-    pend = true;
-    pend_is_end = kind == to_word(famc::OutKind::end);
-  }
-  template <class Out>
-  void write_pending(Out& out) {
-    out.write(pend_tok);
-    pend = false;
-#ifndef __SYNTHESIS__
-    ++stats.tokens;
-#endif
-    if (pend_is_end) finished = true;
+  void emit_word(unsigned kind, uint64_t frame, uint64_t idx, uint64_t v0, uint64_t v1 = 0, uint64_t v2 = 0) {
+    OutToken word;
+    word.kind = kind;
+    word.frame = frame;
+    word.idx = idx;
+    word.v0 = v0;
+    word.v1 = v1;
+    word.v2 = v2;
+    emit(word, kind == to_word(famc::OutKind::end));
   }
   static uint64_t u(const int_t<32>& v) { return static_cast<uint64_t>(static_cast<int64_t>(v)); }
 
@@ -117,16 +88,16 @@ class Recon {
         G = a;
         V = idx;
         Qw = u(tk.v0);
-        emit(to_word(famc::OutKind::hdr), u(tk.v2), idx, u(tk.v3), a);
+        emit_word(to_word(famc::OutKind::hdr), u(tk.v2), idx, u(tk.v3), a);
         break;
-      case famc::TokenKind::order: emit(to_word(famc::OutKind::order), 0, 0, u(tk.v0)); break;
-      case famc::TokenKind::perm: emit(to_word(famc::OutKind::perm), 0, idx, u(tk.v0)); break;
-      case famc::TokenKind::tri: emit(to_word(famc::OutKind::tri), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2)); break;
+      case famc::TokenKind::order: emit_word(to_word(famc::OutKind::order), 0, 0, u(tk.v0)); break;
+      case famc::TokenKind::perm: emit_word(to_word(famc::OutKind::perm), 0, idx, u(tk.v0)); break;
+      case famc::TokenKind::tri: emit_word(to_word(famc::OutKind::tri), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2)); break;
       case famc::TokenKind::x0:
         x0[idx][0] = u(tk.v0);
         x0[idx][1] = u(tk.v1);
         x0[idx][2] = u(tk.v2);
-        emit(to_word(famc::OutKind::pos), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2));
+        emit_word(to_word(famc::OutKind::pos), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2));
         break;
       case famc::TokenKind::skin_k:
         K = u(tk.v0);
@@ -186,7 +157,7 @@ class Recon {
         status.code = a;
         status.error = u(tk.v0);
         status.process = u(tk.v1);
-        emit(to_word(famc::OutKind::end), 0, 0, a, u(tk.v0), u(tk.v1));
+        emit_word(to_word(famc::OutKind::end), 0, 0, a, u(tk.v0), u(tk.v1));
         break;
       default:
         break;
@@ -272,7 +243,7 @@ class Recon {
       probe->on_vertex(probe_segments - 1, static_cast<unsigned>(v), static_cast<unsigned>(to_u64(first) + tt), probe_pred, probe_res, pp);
     }
 #endif
-    emit(to_word(famc::OutKind::pos), to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]);
+    emit_word(to_word(famc::OutKind::pos), to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]);
 #ifndef __SYNTHESIS__
     ++stats.positions;
 #endif
@@ -285,8 +256,6 @@ class Recon {
   }
 
   uint_t<1> st;
-  bool pend, pend_is_end;
-  OutToken pend_tok;
   uint_t<5> G;
   uint_t<4> Qw;
   uint_t<kVertexCountBits> V;

@@ -34,7 +34,7 @@ template <class Process, class In, class Out>
 void run_process(Process& proc, In& in, Out& out) {
   proc.reset();
 process_loop:
-  while (!proc.finished) {
+  while (!proc.finished()) {
 #pragma HLS PIPELINE II = 1
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = 100000000
     const bool progress = proc.step(in, out);

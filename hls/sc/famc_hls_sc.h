@@ -58,7 +58,7 @@ class ProcessModule : public sc_core::sc_module {
     ScFifoOut<TOut> o{out};
     for (;;) {
       if (proc.step(i, o)) ++busy_cycles;
-      if (proc.finished) {
+      if (proc.finished()) {
         stream_done();
         ++streams;
         proc.reset();
