@@ -61,9 +61,9 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
       sink.on_token(t);
       progress = true;
       if (kind_of(t) == famc::OutKind::end) {
-        rep.status.code = t.v0;
-        rep.status.error = t.v1;
-        rep.status.process = t.v2;
+        rep.status.code = get(t, out::end::status);
+        rep.status.error = get(t, out::end::error);
+        rep.status.process = get(t, out::end::process);
         done = true;
       }
     }

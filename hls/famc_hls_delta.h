@@ -62,18 +62,18 @@ class Delta : public Process<Delta, Token, DeltaStats> {
           break;
         }
         if (st == D_COEF && kind == famc::TokenKind::coef) {
-          const unsigned pos = static_cast<unsigned>(tk.a);
-          res[pos] = static_cast<int64_t>(tk.v0);
+          const unsigned pos = get(tk, token::coef::coeff_index);
+          res[pos] = get(tk, token::coef::residual);
           mask = to_u64(mask) | (uint64_t{1} << pos);
           cnt = cnt - 1;
           if (cnt == 0) st = D_LROW;
           break;
         }
         if (kind == famc::TokenKind::row) {
-          arr = tk.a;
-          p = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
-          f = static_cast<uint64_t>(static_cast<int64_t>(tk.v1));
-          cnt = static_cast<uint64_t>(static_cast<int64_t>(tk.v2));
+          arr = get(tk, token::row::array);
+          p = get(tk, token::row::p);
+          f = get(tk, token::row::f);
+          cnt = get(tk, token::row::num_coeffs);
           mask = 0;
           st = cnt == 0 ? D_LROW : D_COEF;
           break;
@@ -82,7 +82,7 @@ class Delta : public Process<Delta, Token, DeltaStats> {
 #ifndef __SYNTHESIS__
           ++probe_segments;
 #endif
-          N = uint64_t{1} << static_cast<unsigned>(tk.a);
+          N = uint64_t{1} << get(tk, token::seg_hdr::log2_dct_length);
         seg_reset:
           for (unsigned a = 0; a < 4; ++a) {
 #pragma HLS UNROLL
@@ -95,7 +95,7 @@ class Delta : public Process<Delta, Token, DeltaStats> {
       }
       case D_LROW: {
         const unsigned a = static_cast<unsigned>(arr);
-        emit_token(to_word(famc::TokenKind::lrow), a, to_u64(rows[a]), 0);
+        emit(lrow_token(a, to_u64(rows[a])));
         const unsigned w = static_cast<unsigned>(wr[a]);
         const unsigned pp = static_cast<unsigned>(p);
         ref = w >= pp ? w - pp : w + kHistoryRows - pp;  // row r - p in the ring of 33
@@ -120,13 +120,13 @@ class Delta : public Process<Delta, Token, DeltaStats> {
         if (predicted) ++stats.adds;
 #endif
         if (level > kMaxAbsLevel || level < -kMaxAbsLevel) {
-          emit_token(to_word(famc::TokenKind::end), to_word(famc::error_status(famc::ErrorId::level_delta)), 0,
-                     to_word(famc::ErrorId::level_delta), to_word(famc::ProcessId::delta));
+          // an own error: this process ends once the upstream end token has been drained
+          emit(end_token(famc::ErrorId::level_delta, famc::ProcessId::delta));
           st = D_DRAIN;
           break;
         }
         hist[a][to_u64(wr[a])][k] = level;
-        emit_token(to_word(famc::TokenKind::level), k, 0, level);
+        emit(level_token(k, level));
         kk = kk + 1;
         if (kk == N) {
 #ifndef __SYNTHESIS__
@@ -156,19 +156,6 @@ class Delta : public Process<Delta, Token, DeltaStats> {
  private:
   static constexpr int64_t kMaxAbsLevel = (1 << 17) - 1;
 
-  // An own word (an own error's end token too: this process ends when the upstream end token has
-  // been drained).
-  void emit_token(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1 = 0) {
-    Token word;
-    word.kind = kind;
-    word.a = a;
-    word.idx = idx;
-    word.v0 = v0;
-    word.v1 = v1;
-    word.v2 = 0;
-    word.v3 = 0;
-    emit(word);
-  }
   void forward(const Token& tk) { emit(tk, kind_of(tk) == famc::TokenKind::end); }
 
   uint_t<3> st;

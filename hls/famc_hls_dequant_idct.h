@@ -73,8 +73,8 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
           break;
         }
         if (st == Q_LEVEL && kind == famc::TokenKind::level) {
-          const unsigned k = static_cast<unsigned>(tk.a);
-          const int_t<42> prodw = static_cast<int64_t>(tk.v0) * static_cast<int64_t>(to_u64(step_row));
+          const unsigned k = get(tk, token::level::coeff_index);
+          const int_t<42> prodw = get(tk, token::level::level) * static_cast<int64_t>(to_u64(step_row));
           const int64_t prod = static_cast<int64_t>(prodw);
 #ifndef __SYNTHESIS__
           ++stats.dequant_mults;
@@ -83,7 +83,7 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
           X[k] = ovf ? 0 : prod;
           if (k + 1 == static_cast<unsigned>(N)) {
             if (ovf) {
-              emit_end(famc::ErrorId::coefficient);
+              emit(end_token(famc::ErrorId::coefficient, famc::ProcessId::dequant_idct));
               st = Q_DRAIN;
             } else {
               t = 0;
@@ -95,9 +95,9 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
           break;
         }
         if (kind == famc::TokenKind::lrow) {
-          arr = tk.a;
+          arr = get(tk, token::lrow::array);
 #ifndef __SYNTHESIS__
-          probe_row = static_cast<unsigned>(to_u64(tk.idx));
+          probe_row = get(tk, token::lrow::row);
 #endif
           if (arr == 0) {
             step_row = param < 9 ? step_q[0] : step_q[1];
@@ -105,7 +105,7 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
           } else {
             step_row = step_q[2];
             limit = int64_t{1} << 25;
-            vtx = to_u64(tk.idx);
+            vtx = get(tk, token::lrow::row);
           }
           ovf = false;
           st = Q_LEVEL;
@@ -114,17 +114,17 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
 #endif
           break;
         }
-        if (kind == famc::TokenKind::skin_k) K = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
+        if (kind == famc::TokenKind::skin_k) K = get(tk, token::skin_k::num_clusters);
         if (kind == famc::TokenKind::seg_hdr) {
 #ifndef __SYNTHESIS__
           ++probe_segments;
 #endif
-          log2N = tk.a;
-          N = uint64_t{1} << static_cast<unsigned>(tk.a);
-          n = static_cast<uint64_t>(static_cast<int64_t>(tk.v0));
-          step_q[0] = static_cast<uint64_t>(static_cast<int64_t>(tk.v1));
-          step_q[1] = static_cast<uint64_t>(static_cast<int64_t>(tk.v2));
-          step_q[2] = static_cast<uint64_t>(static_cast<int64_t>(tk.v3));
+          log2N = get(tk, token::seg_hdr::log2_dct_length);
+          N = uint64_t{1} << get(tk, token::seg_hdr::log2_dct_length);
+          n = get(tk, token::seg_hdr::num_frames);
+          step_q[0] = get(tk, token::seg_hdr::step_d);
+          step_q[1] = get(tk, token::seg_hdr::step_b);
+          step_q[2] = get(tk, token::seg_hdr::step_residual);
           param = 0;
           clus = 0;
         }
@@ -162,9 +162,9 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
         probe_samples[tt] = v;
 #endif
         if (arr == 0)
-          emit_token(to_word(famc::TokenKind::msample), static_cast<unsigned>(param), to_u64(clus), tt, v);
+          emit(msample_token(to_u64(param), to_u64(clus), tt, v));
         else
-          emit_token(to_word(famc::TokenKind::rsample), static_cast<unsigned>(arr) - 1, to_u64(vtx), tt, v);
+          emit(rsample_token(to_u64(arr) - 1, to_u64(vtx), tt, v));
 #ifndef __SYNTHESIS__
         ++stats.samples;
 #endif
@@ -204,23 +204,6 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
  private:
   static constexpr int64_t kMaxAbsCoef = (int64_t{1} << 31) - 1;
 
-  // An own word (an own error's end token too: this process ends when the upstream end token has
-  // been drained).
-  void emit_token(unsigned kind, unsigned a, uint64_t idx, int64_t v0, int64_t v1) {
-    Token word;
-    word.kind = kind;
-    word.a = a;
-    word.idx = idx;
-    word.v0 = v0;
-    word.v1 = v1;
-    word.v2 = 0;
-    word.v3 = 0;
-    emit(word);
-  }
-  void emit_end(famc::ErrorId error) {
-    emit_token(to_word(famc::TokenKind::end), to_word(famc::error_status(error)), 0, to_word(error),
-               to_word(famc::ProcessId::dequant_idct));
-  }
   void forward(const Token& tk) { emit(tk, kind_of(tk) == famc::TokenKind::end); }
 
   uint_t<2> st;

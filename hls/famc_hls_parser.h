@@ -209,19 +209,6 @@ class Parser : public Process<Parser, Token, ParserStats> {
   famc::ErrorId truncated_error() const {
     return sec == SEC_IMESH ? famc::ErrorId::imesh_truncated : sec == SEC_SKIN ? famc::ErrorId::skinning_truncated : famc::ErrorId::segment_truncated;
   }
-  // The parser's end token is not its last action: it drains its input to the end marker after it.
-  void emit_token(unsigned kind, unsigned a, uint64_t idx, int64_t v0 = 0, int64_t v1 = 0, int64_t v2 = 0,
-                  int64_t v3 = 0) {
-    Token word;
-    word.kind = kind;
-    word.a = a;
-    word.idx = idx;
-    word.v0 = v0;
-    word.v1 = v1;
-    word.v2 = v2;
-    word.v3 = v3;
-    emit(word);
-  }
   static unsigned index_bits(uint64_t x) {  // ceil(log2(x)), x >= 1
     unsigned b = 0;
   index_bits_loop:
@@ -573,8 +560,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
     st = P_R_LEV;
   }
   void begin_levels() {  // the significance map is complete: send the row's side information
-    emit_token(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)),
-         static_cast<int64_t>(to_u64(ns)));
+    emit(row_token(to_u64(arr), to_u64(p), to_u64(f), to_u64(ns)));
     jlev = to_u64(ns) - 1;
     start_level();
   }
@@ -653,9 +639,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
         if (ok() && hdr_i == 40) {
           header_checks();
           if (ok()) {
-            emit_token(to_word(famc::TokenKind::stream_hdr), static_cast<unsigned>(G), to_u64(V), static_cast<int64_t>(to_u64(Qw)),
-                 static_cast<int64_t>(to_u64(fshift)), static_cast<int64_t>(to_u64(F)),
-                 static_cast<int64_t>(to_u64(T)));
+            emit(stream_hdr_token(to_u64(G), to_u64(V), to_u64(Qw), to_u64(fshift), to_u64(F), to_u64(T)));
             open_section(SEC_IMESH);
           }
         }
@@ -722,8 +706,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
         break;
       }
       case P_FINISH: {
-        emit_token(to_word(famc::TokenKind::end), static_cast<unsigned>(code), 0, static_cast<int64_t>(to_u64(error)),
-             to_word(famc::ProcessId::parser));
+        emit(end_token(to_u64(code), to_u64(error), famc::ProcessId::parser));
         st = P_DRAIN;
         break;
       }
@@ -737,7 +720,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
       case P_IM_VOP: {
         if (!bin_byp(in, b)) return false;
         vop = b;
-        emit_token(to_word(famc::TokenKind::order), 0, 0, b);
+        emit(order_token(b));
         c = 0;
         if (vop) {
           st = P_IM_CLEAR;
@@ -766,7 +749,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
           break;
         }
         seen[o] = true;
-        emit_token(to_word(famc::TokenKind::perm), 0, to_u64(c), val);
+        emit(perm_token(to_u64(c), val));
         c = c + 1;
         if (c == V) {
           c = 0;
@@ -790,8 +773,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
         prev[a] = static_cast<uint64_t>(v);
         pos[a] = static_cast<uint64_t>(v);
         if (a == 2) {
-          emit_token(to_word(famc::TokenKind::x0), 0, to_u64(c), static_cast<int64_t>(to_u64(pos[0])), static_cast<int64_t>(to_u64(pos[1])),
-               static_cast<int64_t>(to_u64(pos[2])));
+          emit(x0_token(to_u64(c), to_u64(pos[0]), to_u64(pos[1]), to_u64(pos[2])));
           axis = 0;
           c = c + 1;
           if (c == V) {
@@ -830,7 +812,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
           fail(famc::ErrorId::triangle_index);
           break;
         }
-        emit_token(to_word(famc::TokenKind::tri), 0, to_u64(t), i0, i1, i2);
+        emit(tri_token(to_u64(t), i0, i1, i2));
         prev0 = static_cast<uint64_t>(i0);
         axis = 0;
         t = t + 1;
@@ -846,7 +828,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
       case P_SK_K: {
         K = static_cast<uint64_t>(val) + 1;
         kbits = index_bits(to_u64(K));
-        emit_token(to_word(famc::TokenKind::skin_k), 0, 0, static_cast<int64_t>(to_u64(K)));
+        emit(skin_k_token(to_u64(K)));
         if (K > 1) {
           vi = 0;
           start_fl(static_cast<unsigned>(kbits), false, 0);
@@ -903,8 +885,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
           start_fl(static_cast<unsigned>(G), true, 0);
           break;
         }
-        emit_token(to_word(famc::TokenKind::centre), 0, to_u64(k), static_cast<int64_t>(to_u64(ctr[0])), static_cast<int64_t>(to_u64(ctr[1])),
-             static_cast<int64_t>(to_u64(ctr[2])));
+        emit(centre_token(to_u64(k), to_u64(ctr[0]), to_u64(ctr[1]), to_u64(ctr[2])));
         axis = 0;
         k = k + 1;
         if (k == K) {
@@ -928,7 +909,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
         }
         nbn = nn;
         nnb[to_u64(k)] = nn;
-        emit_token(to_word(famc::TokenKind::nb_count), 0, to_u64(k), static_cast<int64_t>(nn));
+        emit(nb_count_token(to_u64(k), nn));
         nbi = 0;
         nb_last = -1;
         if (nn > 0) {
@@ -946,7 +927,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
           fail(famc::ErrorId::neighbour_index);
           break;
         }
-        emit_token(to_word(famc::TokenKind::nb), static_cast<unsigned>(to_u64(nbi)), to_u64(k), j);
+        emit(nb_token(to_u64(nbi), to_u64(k), j));
         nb_last = j;
         nbi = nbi + 1;
         if (nbi == nbn)
@@ -957,7 +938,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
       }
       case P_SK_K1: {  // K = 1: one cluster without neighbours
         nnb[0] = 0;
-        emit_token(to_word(famc::TokenKind::nb_count), 0, 0, 0);
+        emit(nb_count_token(0, 0));
         vi = 0;
         W = 0;
         st = P_SK_ETA;
@@ -1006,7 +987,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
         if (to_u64(nbi) < nb) {
           const uint64_t w = to_u64(wl[to_u64(wi)]);
           wsum = to_u64(wsum) + w;
-          emit_token(to_word(famc::TokenKind::weight), 0, 0, static_cast<int64_t>(w));
+          emit(weight_token(w));
           nbi = nbi + 1;
           wi = wi + 1;
           break;
@@ -1015,7 +996,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
           fail(famc::ErrorId::weight_sum);
           break;
         }
-        emit_token(to_word(famc::TokenKind::vtx_skin), static_cast<unsigned>(cl), v, e ? 1 : 0, static_cast<int64_t>(total - to_u64(wsum)));
+        emit(vtx_skin_token(cl, v, e ? 1 : 0, total - to_u64(wsum)));
         nbi = 0;
         wsum = 0;
         vi = vi + 1;
@@ -1079,9 +1060,8 @@ class Parser : public Process<Parser, Token, ParserStats> {
         break;
       }
       case P_SG_EMIT: {
-        emit_token(to_word(famc::TokenKind::seg_hdr), static_cast<unsigned>(log2N), to_u64(frames_done) + 1, static_cast<int64_t>(to_u64(n)),
-             static_cast<int64_t>(to_u64(step_q[0])), static_cast<int64_t>(to_u64(step_q[1])),
-             static_cast<int64_t>(to_u64(step_q[2])));
+        emit(seg_hdr_token(to_u64(log2N), to_u64(frames_done) + 1, to_u64(n), to_u64(step_q[0]), to_u64(step_q[1]),
+                           to_u64(step_q[2])));
       seg_array_reset:
         for (unsigned a = 0; a < 4; ++a) {
 #pragma HLS UNROLL
@@ -1165,7 +1145,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
         if (!bin_dec(static_cast<unsigned>(cbase) + 5, in, b)) return false;
         ns = 0;
         if (!b) {  // all residuals zero
-          emit_token(to_word(famc::TokenKind::row), static_cast<unsigned>(arr), 0, static_cast<int64_t>(to_u64(p)), static_cast<int64_t>(to_u64(f)), 0);
+          emit(row_token(to_u64(arr), to_u64(p), to_u64(f), 0));
           row_done();
           break;
         }
@@ -1212,7 +1192,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
       case P_R_LSIGN: {
         if (!bin_byp(in, b)) return false;
         const int64_t m = static_cast<int64_t>(to_u64(lmag));
-        emit_token(to_word(famc::TokenKind::coef), static_cast<unsigned>(to_u64(sig_pos[to_u64(jlev)])), 0, b ? -m : m);
+        emit(coef_token(to_u64(sig_pos[to_u64(jlev)]), b ? -m : m));
         if (jlev == 0) {
           row_done();
         } else {

@@ -68,76 +68,78 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
 #endif
 
  private:
-  void emit_word(unsigned kind, uint64_t frame, uint64_t idx, uint64_t v0, uint64_t v1 = 0, uint64_t v2 = 0) {
-    OutToken word;
-    word.kind = kind;
-    word.frame = frame;
-    word.idx = idx;
-    word.v0 = v0;
-    word.v1 = v1;
-    word.v2 = v2;
-    emit(word, kind == to_word(famc::OutKind::end));
-  }
-  static uint64_t u(const int_t<32>& v) { return static_cast<uint64_t>(static_cast<int64_t>(v)); }
-
   void consume(const Token& tk) {
-    const uint64_t idx = to_u64(tk.idx);
-    const unsigned a = static_cast<unsigned>(tk.a);
     switch (kind_of(tk)) {
       case famc::TokenKind::stream_hdr:
-        G = a;
-        V = idx;
-        Qw = u(tk.v0);
-        emit_word(to_word(famc::OutKind::hdr), u(tk.v2), idx, u(tk.v3), a);
+        G = get(tk, token::stream_hdr::grid_bits);
+        Qw = get(tk, token::stream_hdr::weight_bits);
+        emit(hdr_word(get(tk, token::stream_hdr::num_p_frames), get(tk, token::stream_hdr::num_vertices),
+                      get(tk, token::stream_hdr::num_triangles), get(tk, token::stream_hdr::grid_bits)));
         break;
-      case famc::TokenKind::order: emit_word(to_word(famc::OutKind::order), 0, 0, u(tk.v0)); break;
-      case famc::TokenKind::perm: emit_word(to_word(famc::OutKind::perm), 0, idx, u(tk.v0)); break;
-      case famc::TokenKind::tri: emit_word(to_word(famc::OutKind::tri), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2)); break;
-      case famc::TokenKind::x0:
-        x0[idx][0] = u(tk.v0);
-        x0[idx][1] = u(tk.v1);
-        x0[idx][2] = u(tk.v2);
-        emit_word(to_word(famc::OutKind::pos), 0, idx, u(tk.v0), u(tk.v1), u(tk.v2));
+      case famc::TokenKind::order: emit(order_word(get(tk, token::order::vertex_order_present))); break;
+      case famc::TokenKind::perm:
+        emit(perm_word(get(tk, token::perm::coded_index), get(tk, token::perm::coded_to_original)));
         break;
-      case famc::TokenKind::skin_k:
-        K = u(tk.v0);
-        wcount = 0;
+      case famc::TokenKind::tri:
+        emit(tri_word(get(tk, token::tri::triangle), get(tk, token::tri::corner0), get(tk, token::tri::corner1),
+                      get(tk, token::tri::corner2)));
         break;
-      case famc::TokenKind::centre:
-        centre[idx][0] = u(tk.v0);
-        centre[idx][1] = u(tk.v1);
-        centre[idx][2] = u(tk.v2);
+      case famc::TokenKind::x0: {
+        const uint64_t c = get(tk, token::x0::coded_index);
+        x0[c][0] = get(tk, token::x0::x);
+        x0[c][1] = get(tk, token::x0::y);
+        x0[c][2] = get(tk, token::x0::z);
+        emit(pos_word(0, c, get(tk, token::x0::x), get(tk, token::x0::y), get(tk, token::x0::z)));
         break;
-      case famc::TokenKind::nb_count: nnb[idx] = u(tk.v0); break;
-      case famc::TokenKind::nb: nb[idx][a] = u(tk.v0); break;
+      }
+      case famc::TokenKind::skin_k: wcount = 0; break;
+      case famc::TokenKind::centre: {
+        const uint64_t k = get(tk, token::centre::cluster);
+        centre[k][0] = get(tk, token::centre::x);
+        centre[k][1] = get(tk, token::centre::y);
+        centre[k][2] = get(tk, token::centre::z);
+        break;
+      }
+      case famc::TokenKind::nb_count:
+        nnb[get(tk, token::nb_count::cluster)] = get(tk, token::nb_count::num_neighbours);
+        break;
+      case famc::TokenKind::nb:
+        nb[get(tk, token::nb::cluster)][get(tk, token::nb::neighbour_slot)] = get(tk, token::nb::neighbour);
+        break;
       case famc::TokenKind::weight:
-        wl[to_u64(wcount)] = u(tk.v0);
+        wl[to_u64(wcount)] = get(tk, token::weight::neighbour_weight);
         wcount = wcount + 1;
         break;
-      case famc::TokenKind::vtx_skin:
-        cl[idx] = a;
-        eta[idx] = tk.v0 != 0;
-        ownw[idx] = u(tk.v1);
+      case famc::TokenKind::vtx_skin: {
+        const uint64_t v = get(tk, token::vtx_skin::vertex);
+        cl[v] = get(tk, token::vtx_skin::cluster);
+        eta[v] = get(tk, token::vtx_skin::eta) != 0;
+        ownw[v] = get(tk, token::vtx_skin::own_weight);
         break;
+      }
       case famc::TokenKind::seg_hdr:
 #ifndef __SYNTHESIS__
         ++probe_segments;
 #endif
-        first = idx;
-        n = u(tk.v0);
+        first = get(tk, token::seg_hdr::first_frame);
+        n = get(tk, token::seg_hdr::num_frames);
         woff = 0;
         break;
       case famc::TokenKind::msample: {
-        const uint64_t m = static_cast<uint64_t>(u(tk.v0)) * kMaxClusters + idx;  // [t][k]
+        const unsigned a = get(tk, token::msample::param);
+        const uint64_t m = static_cast<uint64_t>(get(tk, token::msample::frame)) * kMaxClusters +
+                           static_cast<uint64_t>(get(tk, token::msample::cluster));  // [t][k]
         if (a < 9)
-          motD[a][m] = static_cast<int64_t>(tk.v1);
+          motD[a][m] = get(tk, token::msample::value);
         else
-          motB[a - 9][m] = static_cast<int64_t>(tk.v1);
+          motB[a - 9][m] = get(tk, token::msample::value);
         break;
       }
       case famc::TokenKind::rsample: {
-        const uint64_t tt = u(tk.v0);
-        res[a][tt] = static_cast<int64_t>(tk.v1);
+        const unsigned a = get(tk, token::rsample::axis);
+        const uint64_t tt = get(tk, token::rsample::frame);
+        const uint64_t idx = get(tk, token::rsample::vertex);
+        res[a][tt] = get(tk, token::rsample::value);
         if (a == 2 && tt + 1 == to_u64(n)) {  // the vertex's three rows are complete
           vtx = idx;
           t = 0;
@@ -154,10 +156,10 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
         break;
       }
       case famc::TokenKind::end:
-        status.code = a;
-        status.error = u(tk.v0);
-        status.process = u(tk.v1);
-        emit_word(to_word(famc::OutKind::end), 0, 0, a, u(tk.v0), u(tk.v1));
+        status.code = get(tk, token::end::status);
+        status.error = get(tk, token::end::error);
+        status.process = get(tk, token::end::process);
+        emit(end_word(get(tk, token::end::status), get(tk, token::end::error), get(tk, token::end::process)), true);
         break;
       default:
         break;
@@ -243,7 +245,7 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
       probe->on_vertex(probe_segments - 1, static_cast<unsigned>(v), static_cast<unsigned>(to_u64(first) + tt), probe_pred, probe_res, pp);
     }
 #endif
-    emit_word(to_word(famc::OutKind::pos), to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]);
+    emit(pos_word(to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]));
 #ifndef __SYNTHESIS__
     ++stats.positions;
 #endif
@@ -258,8 +260,6 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
   uint_t<1> st;
   uint_t<5> G;
   uint_t<4> Qw;
-  uint_t<kVertexCountBits> V;
-  uint_t<kClusterCountBits> K;
   uint_t<kFrameBits> first;
   uint_t<7> n, t;
   uint_t<4> j, npairs;

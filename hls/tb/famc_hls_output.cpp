@@ -59,56 +59,60 @@ void Collector::preallocate(uint32_t V, uint32_t T, uint32_t F) {
 }
 
 void Collector::on_token(const OutToken& t) {
-  const uint64_t idx = static_cast<uint64_t>(t.idx), frame = static_cast<uint64_t>(t.frame);
-  const uint32_t v0 = static_cast<uint32_t>(t.v0), v1 = static_cast<uint32_t>(t.v1), v2 = static_cast<uint32_t>(t.v2);
   auto protocol = [&](const char* what) {
     if (!d_.protocol_error.empty()) return;
     std::ostringstream o;
     o << what << " (word " << t << ")";
     d_.protocol_error = o.str();
   };
+  auto field = [&](OutField f) { return static_cast<uint32_t>(get(t, f)); };
   switch (kind_of(t)) {
     case famc::OutKind::hdr:
       d_.have_header = true;
-      d_.V = static_cast<uint32_t>(idx);
-      d_.F = static_cast<uint32_t>(frame);
-      d_.T = v0;
-      d_.G = v1;
+      d_.V = field(out::hdr::num_vertices);
+      d_.F = field(out::hdr::num_p_frames);
+      d_.T = field(out::hdr::num_triangles);
+      d_.G = field(out::hdr::grid_bits);
       // Unless preallocate() sized them, the buffers grow with the words that arrive: a 41-byte stream
       // may declare 2^20 frames, and sizing the positions from the header would take gigabytes for a
       // stream that ends in the I mesh.
       if (d_.perm.size() != d_.V) d_.perm.assign(d_.V, 0);
       break;
     case famc::OutKind::order:
-      d_.vop = v0;
-      if (!v0)
+      d_.vop = field(out::order::vertex_order_present);
+      if (!d_.vop)
         for (uint32_t c = 0; c < d_.V; ++c) d_.perm[c] = c;
       break;
-    case famc::OutKind::perm:
-      if (idx >= d_.V) return protocol("vertex order index out of range");
-      d_.perm[idx] = v0;
+    case famc::OutKind::perm: {
+      const uint32_t c = field(out::perm::coded_index);
+      if (c >= d_.V) return protocol("vertex order index out of range");
+      d_.perm[c] = field(out::perm::coded_to_original);
       ++d_.perm_words;
       break;
-    case famc::OutKind::tri:
-      if (idx >= d_.T) return protocol("triangle index out of range");
-      if (idx >= d_.tri.size()) d_.tri.resize(idx + 1);
-      d_.tri[idx] = {v0, v1, v2};
+    }
+    case famc::OutKind::tri: {
+      const uint32_t i = field(out::tri::triangle);
+      if (i >= d_.T) return protocol("triangle index out of range");
+      if (i >= d_.tri.size()) d_.tri.resize(i + 1);
+      d_.tri[i] = {field(out::tri::corner0), field(out::tri::corner1), field(out::tri::corner2)};
       ++d_.tri_words;
       break;
+    }
     case famc::OutKind::pos: {
-      if (idx >= d_.V || frame > d_.F) return protocol("position out of range");
+      const uint64_t frame = field(out::pos::frame), c = field(out::pos::coded_index);
+      if (c >= d_.V || frame > d_.F) return protocol("position out of range");
       if ((frame + 1) * d_.V * 3 > d_.pos.size()) d_.pos.resize((frame + 1) * d_.V * 3);  // frame by frame
-      uint16_t* p = &d_.pos[(frame * d_.V + idx) * 3];
-      p[0] = static_cast<uint16_t>(v0);
-      p[1] = static_cast<uint16_t>(v1);
-      p[2] = static_cast<uint16_t>(v2);
+      uint16_t* p = &d_.pos[(frame * d_.V + c) * 3];
+      p[0] = static_cast<uint16_t>(field(out::pos::x));
+      p[1] = static_cast<uint16_t>(field(out::pos::y));
+      p[2] = static_cast<uint16_t>(field(out::pos::z));
       ++d_.pos_words;
       break;
     }
     case famc::OutKind::end:
-      d_.code = v0;
-      d_.error = v1;
-      d_.process = v2;
+      d_.code = field(out::end::status);
+      d_.error = field(out::end::error);
+      d_.process = field(out::end::process);
       break;
     default:
       protocol("unknown output word");
