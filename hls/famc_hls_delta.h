@@ -26,21 +26,14 @@ struct DeltaStats : ProcessStats {
 };
 #endif
 
-class Delta : public Process<Delta, Token, DeltaStats> {
+class Delta : public ChainProcess<Delta, DeltaStats> {
  public:
-  enum State : uint8_t { D_IDLE, D_COEF, D_LROW, D_LEVEL, D_DRAIN };
+  enum State : uint8_t { D_IDLE, D_COEF, D_LROW, D_LEVEL };
 
   void reset() {
     st = D_IDLE;
-    reset_output();
-    drained = false;
-#ifndef __SYNTHESIS__
-    probe_segments = 0;
-#endif
+    reset_chain();
   }
-
-  // True once the stream's end token has been written (or, after an own error, read from upstream).
-  bool finished() const { return last_written() || drained; }
 
   // The process's work in one iteration (Process::step): false = stalled on the input.
   template <class In>
@@ -48,19 +41,12 @@ class Delta : public Process<Delta, Token, DeltaStats> {
 #pragma HLS ARRAY_PARTITION variable = hist dim = 1 complete
     switch (static_cast<unsigned>(st)) {
       case D_IDLE:
-      case D_COEF:
-      case D_DRAIN: {
-        if (in.empty()) return false;
-        const Token tk = in.read();
+      case D_COEF: {
+        Token tk;
+        const Input got = next_token(in, tk);
+        if (got == Input::empty) return false;
+        if (got == Input::handled) break;  // an end token (possibly inside a row), or after an own error
         const famc::TokenKind kind = kind_of(tk);
-        if (st == D_DRAIN) {  // after an own error: swallow everything up to the upstream end token
-          if (kind == famc::TokenKind::end) drained = true;
-          break;
-        }
-        if (kind == famc::TokenKind::end) {  // upstream ended the stream (possibly inside a row)
-          forward(tk);
-          break;
-        }
         if (st == D_COEF && kind == famc::TokenKind::coef) {
           const unsigned pos = get(tk, token::coef::coeff_index);
           res[pos] = get(tk, token::coef::residual);
@@ -90,7 +76,7 @@ class Delta : public Process<Delta, Token, DeltaStats> {
             rows[a] = 0;
           }
         }
-        forward(tk);
+        emit(tk);  // forwarded unchanged
         break;
       }
       case D_LROW: {
@@ -120,9 +106,8 @@ class Delta : public Process<Delta, Token, DeltaStats> {
         if (predicted) ++stats.adds;
 #endif
         if (level > kMaxAbsLevel || level < -kMaxAbsLevel) {
-          // an own error: this process ends once the upstream end token has been drained
-          emit(end_token(famc::ErrorId::level_delta, famc::ProcessId::delta));
-          st = D_DRAIN;
+          fail(famc::ErrorId::level_delta, famc::ProcessId::delta);
+          st = D_IDLE;
           break;
         }
         hist[a][to_u64(wr[a])][k] = level;
@@ -149,17 +134,10 @@ class Delta : public Process<Delta, Token, DeltaStats> {
     return true;
   }
 
-#ifndef __SYNTHESIS__
-  unsigned probe_segments = 0;  // segment headers seen in this stream
-#endif
-
  private:
   static constexpr int64_t kMaxAbsLevel = (1 << 17) - 1;
 
-  void forward(const Token& tk) { emit(tk, kind_of(tk) == famc::TokenKind::end); }
-
-  uint_t<3> st;
-  bool drained;
+  uint_t<2> st;
   uint_t<7> N;
   uint_t<2> arr;
   uint_t<6> p;

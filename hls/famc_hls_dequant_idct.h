@@ -37,21 +37,14 @@ inline int64_t idct_basis(unsigned log2n, unsigned k, unsigned t) {
   return kCos[256 - a];
 }
 
-class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
+class DequantIdct : public ChainProcess<DequantIdct, DequantIdctStats> {
  public:
-  enum State : uint8_t { Q_IDLE, Q_LEVEL, Q_IDCT, Q_DRAIN };
+  enum State : uint8_t { Q_IDLE, Q_LEVEL, Q_IDCT };
 
   void reset() {
     st = Q_IDLE;
-    reset_output();
-    drained = false;
-#ifndef __SYNTHESIS__
-    probe_segments = 0;
-#endif
+    reset_chain();
   }
-
-  // True once the stream's end token has been written (or, after an own error, read from upstream).
-  bool finished() const { return last_written() || drained; }
 
   // The process's work in one iteration (Process::step): false = stalled on the input.
   template <class In>
@@ -59,19 +52,12 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
 #pragma HLS ARRAY_PARTITION variable = X cyclic factor = 8
     switch (static_cast<unsigned>(st)) {
       case Q_IDLE:
-      case Q_LEVEL:
-      case Q_DRAIN: {
-        if (in.empty()) return false;
-        const Token tk = in.read();
+      case Q_LEVEL: {
+        Token tk;
+        const Input got = next_token(in, tk);
+        if (got == Input::empty) return false;
+        if (got == Input::handled) break;  // an end token (possibly inside a row), or after an own error
         const famc::TokenKind kind = kind_of(tk);
-        if (st == Q_DRAIN) {
-          if (kind == famc::TokenKind::end) drained = true;
-          break;
-        }
-        if (kind == famc::TokenKind::end) {
-          forward(tk);
-          break;
-        }
         if (st == Q_LEVEL && kind == famc::TokenKind::level) {
           const unsigned k = get(tk, token::level::coeff_index);
           const int_t<42> prodw = get(tk, token::level::level) * static_cast<int64_t>(to_u64(step_row));
@@ -83,8 +69,8 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
           X[k] = ovf ? 0 : prod;
           if (k + 1 == static_cast<unsigned>(N)) {
             if (ovf) {
-              emit(end_token(famc::ErrorId::coefficient, famc::ProcessId::dequant_idct));
-              st = Q_DRAIN;
+              fail(famc::ErrorId::coefficient, famc::ProcessId::dequant_idct);
+              st = Q_IDLE;
             } else {
               t = 0;
               kb = 0;
@@ -128,7 +114,7 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
           param = 0;
           clus = 0;
         }
-        forward(tk);
+        emit(tk);  // forwarded unchanged
         break;
       }
       case Q_IDCT: {  // kIdctLanes multiply-accumulates per iteration
@@ -197,17 +183,11 @@ class DequantIdct : public Process<DequantIdct, Token, DequantIdctStats> {
     return true;
   }
 
-#ifndef __SYNTHESIS__
-  unsigned probe_segments = 0;  // segment headers seen in this stream
-#endif
-
  private:
   static constexpr int64_t kMaxAbsCoef = (int64_t{1} << 31) - 1;
 
-  void forward(const Token& tk) { emit(tk, kind_of(tk) == famc::TokenKind::end); }
-
   uint_t<2> st;
-  bool drained, ovf;
+  bool ovf;
   uint_t<kClusterCountBits> K;
   uint_t<3> log2N;
   uint_t<7> N, n, t;

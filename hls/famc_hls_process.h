@@ -7,12 +7,15 @@
 //     nothing changed), which may load a word; the word is written in the same iteration if the FIFO
 //     has room.
 //
-// A process derives from Process<Derived, Word, Stats> and provides work(in) and finished().
+// A process derives from Process<Derived, Word, Stats> and provides work(in) and finished(); the two
+// processes between the parser and the reconstruction derive from ChainProcess, which adds the
+// in-band status handling they share.
 #pragma once
 
 #include <cstdint>
 
 #include "famc_hls_probe.h"
+#include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
 
 namespace famc_hls {
@@ -62,10 +65,14 @@ class Process {
 #ifndef __SYNTHESIS__
   Stats stats;
   Probe* probe = nullptr;
+  unsigned probe_segments = 0;  // segment headers seen in this stream (the probe's segment numbers)
 #endif
 
  protected:
   void reset_output() {
+#ifndef __SYNTHESIS__
+    probe_segments = 0;
+#endif
     held_ = false;
     holds_last_ = false;
     last_written_ = false;
@@ -92,6 +99,50 @@ class Process {
 
   Word word_;
   bool held_ = false, holds_last_ = false, last_written_ = false;
+};
+
+// The in-band status of a process between the parser and the reconstruction (Delta, DequantIdct):
+// every link carries exactly one end token per stream. An upstream end token is forwarded and ends
+// the stream here too; an own error sends an end token with it and then discards the input up to the
+// upstream end token (tokens keep stream order, so the first error in stream order reaches the output).
+template <class Derived, class Stats>
+class ChainProcess : public Process<Derived, Token, Stats> {
+ public:
+  // True once the stream's end token has been written (or, after an own error, read from upstream).
+  bool finished() const { return this->last_written() || drained_; }
+
+ protected:
+  enum class Input : uint8_t {
+    empty,    // no token: the iteration stalls
+    handled,  // an end token forwarded, or a token discarded after an own error
+    token,    // a token for the process
+  };
+  void reset_chain() {
+    this->reset_output();
+    draining_ = false;
+    drained_ = false;
+  }
+  // Reads the next input token.
+  template <class In>
+  Input next_token(In& in, Token& tk) {
+    if (in.empty()) return Input::empty;
+    tk = in.read();
+    const bool end = kind_of(tk) == famc::TokenKind::end;
+    if (draining_) {
+      if (end) drained_ = true;
+      return Input::handled;
+    }
+    if (!end) return Input::token;
+    this->emit(tk, true);
+    return Input::handled;
+  }
+  void fail(famc::ErrorId error, famc::ProcessId process) {
+    this->emit(end_token(error, process));
+    draining_ = true;
+  }
+
+ private:
+  bool draining_ = false, drained_ = false;
 };
 
 }  // namespace FAMC_HLS_NS

@@ -35,9 +35,6 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
   void reset() {
     st = R_IDLE;
     reset_output();
-#ifndef __SYNTHESIS__
-    probe_segments = 0;
-#endif
     status.code = to_word(famc::StatusCode::ok);
     status.error = to_word(famc::ErrorId::ok);
     status.process = to_word(famc::ProcessId::parser);
@@ -63,10 +60,6 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
   }
 
   StatusOut status;  // valid once finished
-#ifndef __SYNTHESIS__
-  unsigned probe_segments = 0;  // segment headers seen in this stream
-#endif
-
  private:
   void consume(const Token& tk) {
     switch (kind_of(tk)) {
