@@ -39,141 +39,146 @@ inline int64_t idct_basis(unsigned log2n, unsigned k, unsigned t) {
 
 class DequantIdct : public ChainProcess<DequantIdct, DequantIdctStats> {
  public:
-  enum State : uint8_t { Q_IDLE, Q_LEVEL, Q_IDCT };
+  enum State : uint8_t {
+    AWAIT_ROW,    // forwarding tokens up to the next lrow token
+    DEQUANTISE,   // the row's N level tokens, one multiply each
+    INVERSE_DCT,  // kIdctLanes multiply-accumulates per iteration, one output sample every ceil(N / lanes)
+  };
 
   void reset() {
-    st = Q_IDLE;
+    state = AWAIT_ROW;
     reset_chain();
   }
 
   // The process's work in one iteration (Process::step): false = stalled on the input.
   template <class In>
   bool work(In& in) {
-#pragma HLS ARRAY_PARTITION variable = X cyclic factor = 8
-    switch (static_cast<unsigned>(st)) {
-      case Q_IDLE:
-      case Q_LEVEL: {
+#pragma HLS ARRAY_PARTITION variable = coeff cyclic factor = 8
+    switch (static_cast<unsigned>(state)) {
+      case AWAIT_ROW:
+      case DEQUANTISE: {
         Token tk;
         const Input got = next_token(in, tk);
         if (got == Input::empty) return false;
         if (got == Input::handled) break;  // an end token (possibly inside a row), or after an own error
         const famc::TokenKind kind = kind_of(tk);
-        if (st == Q_LEVEL && kind == famc::TokenKind::level) {
+        if (state == DEQUANTISE && kind == famc::TokenKind::level) {
           const unsigned k = get(tk, token::level::coeff_index);
-          const int_t<42> prodw = get(tk, token::level::level) * static_cast<int64_t>(to_u64(step_row));
+          const int_t<42> prodw = get(tk, token::level::level) * static_cast<int64_t>(to_u64(row_step));
           const int64_t prod = static_cast<int64_t>(prodw);
 #ifndef __SYNTHESIS__
           ++stats.dequant_mults;
 #endif
-          if (prod > kMaxAbsCoef || prod < -kMaxAbsCoef) ovf = true;
-          X[k] = ovf ? 0 : prod;
-          if (k + 1 == static_cast<unsigned>(N)) {
-            if (ovf) {
+          if (prod > kMaxAbsCoef || prod < -kMaxAbsCoef) overflow = true;
+          coeff[k] = overflow ? 0 : prod;
+          if (k + 1 == static_cast<unsigned>(dct_length)) {
+            if (overflow) {
               fail(famc::ErrorId::coefficient, famc::ProcessId::dequant_idct);
-              st = Q_IDLE;
+              state = AWAIT_ROW;
             } else {
-              t = 0;
-              kb = 0;
-              acc = 0;
-              st = Q_IDCT;
+              frame = 0;
+              lane_block = 0;
+              accumulator = 0;
+              state = INVERSE_DCT;
             }
           }
           break;
         }
         if (kind == famc::TokenKind::lrow) {
-          arr = get(tk, token::lrow::array);
+          array = get(tk, token::lrow::array);
 #ifndef __SYNTHESIS__
           probe_row = get(tk, token::lrow::row);
 #endif
-          if (arr == 0) {
-            step_row = param < 9 ? step_q[0] : step_q[1];
-            limit = param < 9 ? (int64_t{1} << 26) : (int64_t{1} << 30);
+          if (array == 0) {
+            const bool is_d = motion_param < kDParams;
+            row_step = is_d ? quant_step[0] : quant_step[1];
+            clip_limit = is_d ? kClipD : kClipB;
           } else {
-            step_row = step_q[2];
-            limit = int64_t{1} << 25;
-            vtx = get(tk, token::lrow::row);
+            row_step = quant_step[2];
+            clip_limit = kClipResidual;
+            vertex = get(tk, token::lrow::row);
           }
-          ovf = false;
-          st = Q_LEVEL;
+          overflow = false;
+          state = DEQUANTISE;
 #ifndef __SYNTHESIS__
           ++stats.rows;
 #endif
           break;
         }
-        if (kind == famc::TokenKind::skin_k) K = get(tk, token::skin_k::num_clusters);
+        if (kind == famc::TokenKind::skin_k) num_clusters = get(tk, token::skin_k::num_clusters);
         if (kind == famc::TokenKind::seg_hdr) {
 #ifndef __SYNTHESIS__
           ++probe_segments;
 #endif
-          log2N = get(tk, token::seg_hdr::log2_dct_length);
-          N = uint64_t{1} << get(tk, token::seg_hdr::log2_dct_length);
-          n = get(tk, token::seg_hdr::num_frames);
-          step_q[0] = get(tk, token::seg_hdr::step_d);
-          step_q[1] = get(tk, token::seg_hdr::step_b);
-          step_q[2] = get(tk, token::seg_hdr::step_residual);
-          param = 0;
-          clus = 0;
+          log2_dct_length = get(tk, token::seg_hdr::log2_dct_length);
+          dct_length = uint64_t{1} << get(tk, token::seg_hdr::log2_dct_length);
+          num_frames = get(tk, token::seg_hdr::num_frames);
+          quant_step[0] = get(tk, token::seg_hdr::step_d);
+          quant_step[1] = get(tk, token::seg_hdr::step_b);
+          quant_step[2] = get(tk, token::seg_hdr::step_residual);
+          motion_param = 0;
+          cluster = 0;
         }
         emit(tk);  // forwarded unchanged
         break;
       }
-      case Q_IDCT: {  // kIdctLanes multiply-accumulates per iteration
-        const unsigned L = static_cast<unsigned>(log2N);
-        const unsigned tt = static_cast<unsigned>(t);
-        const unsigned base = static_cast<unsigned>(kb) * kIdctLanes;
-        int_t<52> sum = acc;
+      case INVERSE_DCT: {
+        const unsigned log2n = static_cast<unsigned>(log2_dct_length);
+        const unsigned t = static_cast<unsigned>(frame);
+        const unsigned base = static_cast<unsigned>(lane_block) * kIdctLanes;
+        int_t<52> sum = accumulator;
       idct_lanes:
         for (unsigned l = 0; l < kIdctLanes; ++l) {
 #pragma HLS UNROLL
           const unsigned k = base + l;
-          if (k < static_cast<unsigned>(N)) {
-            const int_t<16> T = idct_basis(L, k, tt);
-            const int_t<46> prod = static_cast<int64_t>(X[k]) * static_cast<int64_t>(T);  // 32 x 16 bits
+          if (k < static_cast<unsigned>(dct_length)) {
+            const int_t<16> basis = idct_basis(log2n, k, t);
+            const int_t<46> prod = static_cast<int64_t>(coeff[k]) * static_cast<int64_t>(basis);  // 32 x 16 bits
             sum = static_cast<int64_t>(sum) + static_cast<int64_t>(prod);
 #ifndef __SYNTHESIS__
             ++stats.idct_macs;
-            if (X[k] != 0) ++stats.idct_macs_nonzero;
+            if (coeff[k] != 0) ++stats.idct_macs_nonzero;
 #endif
           }
         }
-        acc = sum;
-        kb = kb + 1;
-        if (to_u64(kb) * kIdctLanes < to_u64(N)) break;
+        accumulator = sum;
+        lane_block = lane_block + 1;
+        if (to_u64(lane_block) * kIdctLanes < to_u64(dct_length)) break;
         // output t complete
         const int_t<38> yw = (static_cast<int64_t>(sum) + (int64_t{1} << 13)) >> 14;  // arithmetic shift: floor
         const int64_t y = static_cast<int64_t>(yw);
-        const int64_t lim = static_cast<int64_t>(limit);
+        const int64_t lim = static_cast<int64_t>(clip_limit);
         const int64_t v = y > lim ? lim : y < -lim ? -lim : y;
 #ifndef __SYNTHESIS__
-        probe_samples[tt] = v;
+        probe_samples[t] = v;
 #endif
-        if (arr == 0)
-          emit(msample_token(to_u64(param), to_u64(clus), tt, v));
+        if (array == 0)
+          emit(msample_token(to_u64(motion_param), to_u64(cluster), t, v));
         else
-          emit(rsample_token(to_u64(arr) - 1, to_u64(vtx), tt, v));
+          emit(rsample_token(to_u64(array) - 1, to_u64(vertex), t, v));
 #ifndef __SYNTHESIS__
         ++stats.samples;
 #endif
-        acc = 0;
-        kb = 0;
-        t = t + 1;
-        if (t == n) {
+        accumulator = 0;
+        lane_block = 0;
+        frame = frame + 1;
+        if (frame == num_frames) {
 #ifndef __SYNTHESIS__
           if (probe) {
-            int64_t cf[kMaxDct];
-            for (unsigned i = 0; i < static_cast<unsigned>(N); ++i) cf[i] = static_cast<int64_t>(X[i]);
-            probe->on_idct(probe_segments - 1, static_cast<unsigned>(arr), probe_row, static_cast<unsigned>(N), static_cast<unsigned>(n),
-                           cf, probe_samples);
+            int64_t coeffs[kMaxDct];
+            for (unsigned i = 0; i < static_cast<unsigned>(dct_length); ++i) coeffs[i] = static_cast<int64_t>(coeff[i]);
+            probe->on_idct(probe_segments - 1, static_cast<unsigned>(array), probe_row,
+                           static_cast<unsigned>(dct_length), static_cast<unsigned>(num_frames), coeffs, probe_samples);
           }
 #endif
-          if (arr == 0) {
-            clus = clus + 1;
-            if (clus == K) {
-              clus = 0;
-              param = param + 1;
+          if (array == 0) {
+            cluster = cluster + 1;
+            if (cluster == num_clusters) {
+              cluster = 0;
+              motion_param = motion_param + 1;
             }
           }
-          st = Q_IDLE;
+          state = AWAIT_ROW;
         }
         break;
       }
@@ -185,21 +190,22 @@ class DequantIdct : public ChainProcess<DequantIdct, DequantIdctStats> {
 
  private:
   static constexpr int64_t kMaxAbsCoef = (int64_t{1} << 31) - 1;
+  static constexpr int64_t kClipD = int64_t{1} << 26, kClipB = int64_t{1} << 30, kClipResidual = int64_t{1} << 25;
 
-  uint_t<2> st;
-  bool ovf;
-  uint_t<kClusterCountBits> K;
-  uint_t<3> log2N;
-  uint_t<7> N, n, t;
-  uint_t<4> kb;
-  uint_t<24> step_q[3], step_row;
-  int_t<32> limit;
-  uint_t<2> arr;
-  uint_t<4> param;
-  uint_t<kClusterCountBits> clus;
-  uint_t<kVertexBits> vtx;
-  int_t<32> X[kMaxDct];
-  int_t<52> acc;
+  uint_t<2> state;
+  bool overflow;                                  // a coefficient of the current row beyond 32 bits
+  uint_t<kClusterCountBits> num_clusters;         // K
+  uint_t<3> log2_dct_length;
+  uint_t<7> dct_length, num_frames, frame;        // N, n of the segment; t of the next output sample
+  uint_t<4> lane_block;                           // the kIdctLanes coefficients of this iteration
+  uint_t<24> quant_step[3], row_step;             // step_d, step_b, step_residual; the current row's
+  int_t<32> clip_limit;                           // L of the current row
+  uint_t<2> array;                                // of the current row: 0 motion, 1..3 residual x, y, z
+  uint_t<4> motion_param;                         // of the current motion row: 0..8 D, 9..11 b
+  uint_t<kClusterCountBits> cluster;              // of the current motion row
+  uint_t<kVertexBits> vertex;                     // of the current residual row
+  int_t<32> coeff[kMaxDct];                       // X[k], the row's dequantised coefficients
+  int_t<52> accumulator;
 #ifndef __SYNTHESIS__
   unsigned probe_row = 0;
   int64_t probe_samples[kMaxDct] = {};

@@ -38,6 +38,7 @@ constexpr int kMaxLog2Dct = 6;             // N = 2^log2N <= 64 (= v1)
 constexpr uint32_t kMaxDct = 1u << kMaxLog2Dct;
 constexpr uint32_t kMaxSegmentFrames = 64; // n (= v1)
 constexpr uint32_t kAffineParams = 12;     // D (9) then b (3)
+constexpr uint32_t kDParams = 9;           // params 0 .. 8: D (Q24); 9 .. 11: b (Q12)
 constexpr uint32_t kMaxWeights = kMaxNeighbours * kMaxVertices;  // W, neighbour weights in a stream
 constexpr int kWeightCountBits = 18;       // 0 .. 131072
 constexpr uint32_t kHistoryRows = 33;      // delta prediction: p <= 32 rows back, plus the current row

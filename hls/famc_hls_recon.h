@@ -30,10 +30,10 @@ struct ReconStats : ProcessStats {
 
 class Recon : public Process<Recon, OutToken, ReconStats> {
  public:
-  enum State : uint8_t { R_IDLE, R_RECON };
+  enum State : uint8_t { AWAIT_TOKEN, RECONSTRUCT };
 
   void reset() {
-    st = R_IDLE;
+    state = AWAIT_TOKEN;
     reset_output();
     status.code = to_word(famc::StatusCode::ok);
     status.error = to_word(famc::ErrorId::ok);
@@ -46,15 +46,15 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
   // The process's work in one iteration (Process::step): false = stalled on the input.
   template <class In>
   bool work(In& in) {
-#pragma HLS ARRAY_PARTITION variable = motD dim = 1 complete
-#pragma HLS ARRAY_PARTITION variable = motB dim = 1 complete
+#pragma HLS ARRAY_PARTITION variable = motion_d dim = 1 complete
+#pragma HLS ARRAY_PARTITION variable = motion_b dim = 1 complete
 #pragma HLS ARRAY_PARTITION variable = x0 dim = 2 complete
-#pragma HLS ARRAY_PARTITION variable = centre dim = 2 complete
-    if (st == R_IDLE) {
+#pragma HLS ARRAY_PARTITION variable = cluster_centre dim = 2 complete
+    if (state == AWAIT_TOKEN) {
       if (in.empty()) return false;
       consume(in.read());
     } else {
-      recon_pair();
+      reconstruct_pair();
     }
     return true;
   }
@@ -64,8 +64,8 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
   void consume(const Token& tk) {
     switch (kind_of(tk)) {
       case famc::TokenKind::stream_hdr:
-        G = get(tk, token::stream_hdr::grid_bits);
-        Qw = get(tk, token::stream_hdr::weight_bits);
+        grid_bits = get(tk, token::stream_hdr::grid_bits);
+        weight_bits = get(tk, token::stream_hdr::weight_bits);
         emit(hdr_word(get(tk, token::stream_hdr::num_p_frames), get(tk, token::stream_hdr::num_vertices),
                       get(tk, token::stream_hdr::num_triangles), get(tk, token::stream_hdr::grid_bits)));
         break;
@@ -85,66 +85,66 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
         emit(pos_word(0, c, get(tk, token::x0::x), get(tk, token::x0::y), get(tk, token::x0::z)));
         break;
       }
-      case famc::TokenKind::skin_k: wcount = 0; break;
+      case famc::TokenKind::skin_k: weights_received = 0; break;
       case famc::TokenKind::centre: {
         const uint64_t k = get(tk, token::centre::cluster);
-        centre[k][0] = get(tk, token::centre::x);
-        centre[k][1] = get(tk, token::centre::y);
-        centre[k][2] = get(tk, token::centre::z);
+        cluster_centre[k][0] = get(tk, token::centre::x);
+        cluster_centre[k][1] = get(tk, token::centre::y);
+        cluster_centre[k][2] = get(tk, token::centre::z);
         break;
       }
       case famc::TokenKind::nb_count:
-        nnb[get(tk, token::nb_count::cluster)] = get(tk, token::nb_count::num_neighbours);
+        num_neighbours[get(tk, token::nb_count::cluster)] = get(tk, token::nb_count::num_neighbours);
         break;
       case famc::TokenKind::nb:
-        nb[get(tk, token::nb::cluster)][get(tk, token::nb::neighbour_slot)] = get(tk, token::nb::neighbour);
+        neighbour[get(tk, token::nb::cluster)][get(tk, token::nb::neighbour_slot)] = get(tk, token::nb::neighbour);
         break;
       case famc::TokenKind::weight:
-        wl[to_u64(wcount)] = get(tk, token::weight::neighbour_weight);
-        wcount = wcount + 1;
+        neighbour_weight[to_u64(weights_received)] = get(tk, token::weight::neighbour_weight);
+        weights_received = weights_received + 1;
         break;
       case famc::TokenKind::vtx_skin: {
         const uint64_t v = get(tk, token::vtx_skin::vertex);
-        cl[v] = get(tk, token::vtx_skin::cluster);
-        eta[v] = get(tk, token::vtx_skin::eta) != 0;
-        ownw[v] = get(tk, token::vtx_skin::own_weight);
+        vertex_cluster[v] = get(tk, token::vtx_skin::cluster);
+        vertex_eta[v] = get(tk, token::vtx_skin::eta) != 0;
+        own_weight[v] = get(tk, token::vtx_skin::own_weight);
         break;
       }
       case famc::TokenKind::seg_hdr:
 #ifndef __SYNTHESIS__
         ++probe_segments;
 #endif
-        first = get(tk, token::seg_hdr::first_frame);
-        n = get(tk, token::seg_hdr::num_frames);
-        woff = 0;
+        first_frame = get(tk, token::seg_hdr::first_frame);
+        num_frames = get(tk, token::seg_hdr::num_frames);
+        weight_offset = 0;
         break;
       case famc::TokenKind::msample: {
         const unsigned a = get(tk, token::msample::param);
         const uint64_t m = static_cast<uint64_t>(get(tk, token::msample::frame)) * kMaxClusters +
                            static_cast<uint64_t>(get(tk, token::msample::cluster));  // [t][k]
-        if (a < 9)
-          motD[a][m] = get(tk, token::msample::value);
+        if (a < kDParams)
+          motion_d[a][m] = get(tk, token::msample::value);
         else
-          motB[a - 9][m] = get(tk, token::msample::value);
+          motion_b[a - kDParams][m] = get(tk, token::msample::value);
         break;
       }
       case famc::TokenKind::rsample: {
         const unsigned a = get(tk, token::rsample::axis);
         const uint64_t tt = get(tk, token::rsample::frame);
         const uint64_t idx = get(tk, token::rsample::vertex);
-        res[a][tt] = get(tk, token::rsample::value);
-        if (a == 2 && tt + 1 == to_u64(n)) {  // the vertex's three rows are complete
-          vtx = idx;
-          t = 0;
-          j = 0;
-          const uint64_t own = to_u64(cl[idx]);
-          npairs = 1 + (eta[idx] ? to_u64(nnb[own]) : 0);
+        residual[a][tt] = get(tk, token::rsample::value);
+        if (a == 2 && tt + 1 == to_u64(num_frames)) {  // the vertex's three rows are complete
+          vertex = idx;
+          frame = 0;
+          pair = 0;
+          const uint64_t own = to_u64(vertex_cluster[idx]);
+          num_pairs = 1 + (vertex_eta[idx] ? to_u64(num_neighbours[own]) : 0);
         recon_acc_clear:
           for (unsigned i = 0; i < 3; ++i) {
 #pragma HLS UNROLL
-            acc[i] = 0;
+            accumulator[i] = 0;
           }
-          st = R_RECON;
+          state = RECONSTRUCT;
         }
         break;
       }
@@ -160,19 +160,19 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
   }
 
   // One (frame t, cluster pair j) of the current vertex.
-  void recon_pair() {
-    const uint64_t v = to_u64(vtx);
-    const uint64_t own = to_u64(cl[v]);
-    const unsigned jj = static_cast<unsigned>(j);
+  void reconstruct_pair() {
+    const uint64_t v = to_u64(vertex);
+    const uint64_t own = to_u64(vertex_cluster[v]);
+    const unsigned jj = static_cast<unsigned>(pair);
     uint64_t cj, w;
     if (jj == 0) {
       cj = own;
-      w = to_u64(ownw[v]);
+      w = to_u64(own_weight[v]);
     } else {
-      cj = to_u64(nb[own][jj - 1]);
-      w = to_u64(wl[to_u64(woff) + jj - 1]);
+      cj = to_u64(neighbour[own][jj - 1]);
+      w = to_u64(neighbour_weight[to_u64(weight_offset) + jj - 1]);
     }
-    const uint64_t tt = to_u64(t);
+    const uint64_t tt = to_u64(frame);
     const uint64_t m = tt * kMaxClusters + cj;
 #ifndef __SYNTHESIS__
     ++stats.pair_steps;
@@ -183,7 +183,7 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
     recon_offset:
       for (unsigned i = 0; i < 3; ++i) {
 #pragma HLS UNROLL
-        dd[i] = static_cast<int64_t>(to_u64(x0[v][i])) - static_cast<int64_t>(to_u64(centre[cj][i]));
+        dd[i] = static_cast<int64_t>(to_u64(x0[v][i])) - static_cast<int64_t>(to_u64(cluster_centre[cj][i]));
       }
     recon_axes:
       for (unsigned i = 0; i < 3; ++i) {
@@ -193,25 +193,26 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
       recon_products:
         for (unsigned a = 0; a < 3; ++a) {
 #pragma HLS UNROLL
-          prod[a] = static_cast<int64_t>(motD[3 * i + a][m]) * static_cast<int64_t>(dd[a]);
+          prod[a] = static_cast<int64_t>(motion_d[3 * i + a][m]) * static_cast<int64_t>(dd[a]);
         }
-        const int_t<45> dsum = static_cast<int64_t>(prod[0]) + static_cast<int64_t>(prod[1]) + static_cast<int64_t>(prod[2]);
-        const int_t<44> bq = static_cast<int64_t>(motB[i][m]) * (int64_t{1} << 12);  // b * 2^12
+        const int_t<45> dsum =
+            static_cast<int64_t>(prod[0]) + static_cast<int64_t>(prod[1]) + static_cast<int64_t>(prod[2]);
+        const int_t<44> bq = static_cast<int64_t>(motion_b[i][m]) * (int64_t{1} << 12);  // b * 2^12
         const int_t<46> q = static_cast<int64_t>(xq) + static_cast<int64_t>(dsum) + static_cast<int64_t>(bq);
         const int_t<58> wq = static_cast<int64_t>(w) * static_cast<int64_t>(q);
-        acc[i] = static_cast<int64_t>(acc[i]) + static_cast<int64_t>(wq);
+        accumulator[i] = static_cast<int64_t>(accumulator[i]) + static_cast<int64_t>(wq);
       }
 #ifndef __SYNTHESIS__
       stats.macs += 12;
 #endif
     }
-    if (jj + 1 < static_cast<unsigned>(npairs)) {
-      j = jj + 1;
+    if (jj + 1 < static_cast<unsigned>(num_pairs)) {
+      pair = jj + 1;
       return;
     }
     // all pairs of frame t: skinned prediction and reconstruction
-    const unsigned qw = static_cast<unsigned>(Qw);
-    const int64_t gmax = (int64_t{1} << static_cast<unsigned>(G)) - 1;
+    const unsigned qw = static_cast<unsigned>(weight_bits);
+    const int64_t gmax = (int64_t{1} << static_cast<unsigned>(grid_bits)) - 1;
     uint64_t out_pos[3];
 #ifndef __SYNTHESIS__
     int64_t probe_pred[3], probe_res[3];
@@ -219,58 +220,59 @@ class Recon : public Process<Recon, OutToken, ReconStats> {
   recon_out:
     for (unsigned i = 0; i < 3; ++i) {
 #pragma HLS UNROLL
-      const int_t<46> pr = (static_cast<int64_t>(acc[i]) + (int64_t{1} << (qw - 1))) >> qw;  // skinned prediction
-      const int_t<43> rq = static_cast<int64_t>(res[i][tt]) * (int64_t{1} << 16);            // r * 2^16
+      const int_t<46> pr = (static_cast<int64_t>(accumulator[i]) + (int64_t{1} << (qw - 1))) >> qw;  // prediction
+      const int_t<43> rq = static_cast<int64_t>(residual[i][tt]) * (int64_t{1} << 16);                // r * 2^16
       const int_t<46> sum = static_cast<int64_t>(pr) + static_cast<int64_t>(rq) + (int64_t{1} << 23);
       const int_t<22> s = static_cast<int64_t>(sum) >> 24;
       const int64_t sv = static_cast<int64_t>(s);
       out_pos[i] = static_cast<uint64_t>(sv < 0 ? 0 : sv > gmax ? gmax : sv);
-      acc[i] = 0;
+      accumulator[i] = 0;
 #ifndef __SYNTHESIS__
       probe_pred[i] = static_cast<int64_t>(pr);
-      probe_res[i] = static_cast<int64_t>(res[i][tt]);
+      probe_res[i] = static_cast<int64_t>(residual[i][tt]);
 #endif
     }
 #ifndef __SYNTHESIS__
     if (probe) {
       const uint16_t pp[3] = {static_cast<uint16_t>(out_pos[0]), static_cast<uint16_t>(out_pos[1]),
                               static_cast<uint16_t>(out_pos[2])};
-      probe->on_vertex(probe_segments - 1, static_cast<unsigned>(v), static_cast<unsigned>(to_u64(first) + tt), probe_pred, probe_res, pp);
+      probe->on_vertex(probe_segments - 1, static_cast<unsigned>(v), static_cast<unsigned>(to_u64(first_frame) + tt),
+                       probe_pred, probe_res, pp);
     }
 #endif
-    emit(pos_word(to_u64(first) + tt, v, out_pos[0], out_pos[1], out_pos[2]));
+    emit(pos_word(to_u64(first_frame) + tt, v, out_pos[0], out_pos[1], out_pos[2]));
 #ifndef __SYNTHESIS__
     ++stats.positions;
 #endif
-    j = 0;
-    t = t + 1;
-    if (t == n) {
-      woff = to_u64(woff) + to_u64(npairs) - 1;
-      st = R_IDLE;
+    pair = 0;
+    frame = frame + 1;
+    if (frame == num_frames) {
+      weight_offset = to_u64(weight_offset) + to_u64(num_pairs) - 1;
+      state = AWAIT_TOKEN;
     }
   }
 
-  uint_t<1> st;
-  uint_t<5> G;
-  uint_t<4> Qw;
-  uint_t<kFrameBits> first;
-  uint_t<7> n, t;
-  uint_t<4> j, npairs;
-  uint_t<kVertexBits> vtx;
-  uint_t<kWeightCountBits> wcount, woff;
-  int_t<58> acc[3];
+  uint_t<1> state;
+  uint_t<5> grid_bits;                                  // G
+  uint_t<4> weight_bits;                                // Qw
+  uint_t<kFrameBits> first_frame;                       // of the segment
+  uint_t<7> num_frames, frame;                          // n of the segment; t of the current vertex
+  uint_t<4> pair, num_pairs;                            // j; 1 + the neighbours the vertex is weighted with
+  uint_t<kVertexBits> vertex;                           // the vertex being reconstructed
+  uint_t<kWeightCountBits> weights_received, weight_offset;  // neighbour weights; the vertex's first
+  int_t<58> accumulator[3];                             // sum_j w_j q_j per axis
 
-  uint_t<16> x0[kMaxVertices][3];
-  uint_t<kClusterBits> cl[kMaxVertices];
-  bool eta[kMaxVertices];
-  uint_t<13> ownw[kMaxVertices];
-  uint_t<13> wl[kMaxWeights];
-  uint_t<16> centre[kMaxClusters][3];
-  uint_t<4> nnb[kMaxClusters];
-  uint_t<kClusterBits> nb[kMaxClusters][kMaxNeighbours];
-  int_t<28> motD[9][kMaxSegmentFrames * kMaxClusters];  // D_k(t), Q24, [param][t * 64 + k]
-  int_t<32> motB[3][kMaxSegmentFrames * kMaxClusters];  // b_k(t), Q12
-  int_t<27> res[3][kMaxSegmentFrames];                  // residual of the current vertex, Q8
+  uint_t<16> x0[kMaxVertices][3];                       // I-mesh positions
+  uint_t<kClusterBits> vertex_cluster[kMaxVertices];
+  bool vertex_eta[kMaxVertices];
+  uint_t<13> own_weight[kMaxVertices];
+  uint_t<13> neighbour_weight[kMaxWeights];             // vertex order, neighbour order
+  uint_t<16> cluster_centre[kMaxClusters][3];
+  uint_t<4> num_neighbours[kMaxClusters];
+  uint_t<kClusterBits> neighbour[kMaxClusters][kMaxNeighbours];
+  int_t<28> motion_d[kDParams][kMaxSegmentFrames * kMaxClusters];                  // D_k(t), Q24, [param][t * 64 + k]
+  int_t<32> motion_b[kAffineParams - kDParams][kMaxSegmentFrames * kMaxClusters];  // b_k(t), Q12
+  int_t<27> residual[3][kMaxSegmentFrames];             // residual of the current vertex, Q8
 };
 
 }  // namespace FAMC_HLS_NS
