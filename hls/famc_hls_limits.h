@@ -45,10 +45,6 @@ constexpr uint32_t kHistoryRows = 33;      // delta prediction: p <= 32 rows bac
 constexpr uint32_t kMaxDeltaOffset = 32;
 constexpr int kFrameBits = 21;             // frame numbers 0 .. 2^20
 
-// Contexts: I mesh 12, skinning 6, a segment 2 x 136 (motion set at 0, residual set at 136).
-constexpr uint32_t kDctCtxPerSet = 136;
-constexpr uint32_t kNumContexts = 2 * kDctCtxPerSet;
-
 // Inverse DCT datapath: multiply-accumulate lanes (coefficients per cycle). One output sample of a
 // row of length N takes ceil(N / kIdctLanes) cycles.
 constexpr uint32_t kIdctLanes = 8;
