@@ -15,7 +15,8 @@ foreach(variant scdt stdint)
     LIBS ${lib} famc_enc famc_dec famc_vectors
     LABELS hls)
   target_compile_definitions(test_hls_model_${variant} PRIVATE FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen"
-                                                               FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors")
+                                                               FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
+                                                               FAMC_HLS_DIR="${PROJECT_SOURCE_DIR}/hls")
   target_link_libraries(test_hls_model_${variant} PRIVATE nlohmann_json::nlohmann_json)
   target_compile_options(test_hls_model_${variant} PRIVATE -Wno-conversion)
 endforeach()

@@ -15,12 +15,14 @@
 //    stage dumps bins, levels, coeffs, idct, pred, recon line by line;
 //  - differential: the stress generator's streams with fresh seeds and random mutations of them and of
 //    every conformance vector end with the C model's status and output;
-//  - the synthesis top (DATAFLOW, processes run one after the other as in HLS C simulation).
+//  - the synthesis top (DATAFLOW, processes run one after the other as in HLS C simulation);
+//  - the stage and process names of spec/stages.def are the model's files and classes.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <random>
 
@@ -132,6 +134,39 @@ TEST(HLS_SUITE(Tables), RomsEqualTheCModelTables) {
     for (uint32_t k = 0; k < (1u << L); ++k)
       for (uint32_t n = 0; n < (1u << L); ++n)
         ASSERT_EQ(famc_hls::idct_basis(L, k, n), famc::idct_basis(L, k, n)) << L << " " << k << " " << n;
+}
+
+TEST(HLS_SUITE(Spec), EveryStageFileAndProcessClassOfStagesDefIsTheModels) {
+  struct Row {
+    std::string name, hls;
+  };
+  const std::vector<Row> stages = {
+#define FAMC_STAGE(name, process, spec_section, cmodel, hls_file, rtl_module, dump) {#name, hls_file},
+#include "spec/stages.def"
+#undef FAMC_STAGE
+  };
+  const std::vector<Row> processes = {
+#define FAMC_PROCESS(id, name, hls_class, rtl_module) {#name, #hls_class},
+#include "spec/stages.def"
+#undef FAMC_PROCESS
+  };
+  std::string sources;  // every header of the model
+  for (const auto& f : std::filesystem::directory_iterator(FAMC_HLS_DIR))
+    if (f.path().extension() == ".h") {
+      const std::vector<uint8_t> text = read_file(f.path().string());
+      sources.append(text.begin(), text.end());
+    }
+  for (const Row& s : stages)
+    EXPECT_FALSE(read_file(std::string(FAMC_HLS_DIR) + "/" + s.hls).empty())
+        << "stage " << s.name << ": hls/" << s.hls << " does not exist";
+  size_t classes = 0;
+  for (const Row& p : processes) {
+    if (p.hls == "-") continue;
+    EXPECT_NE(sources.find("class " + p.hls + " : public"), std::string::npos)
+        << "process " << p.name << ": no process class " << p.hls << " in hls/";
+    ++classes;
+  }
+  EXPECT_EQ(classes, 4u);
 }
 
 TEST(HLS_SUITE(Frozen), EveryFrozenStreamDecodesToItsMd5) {
