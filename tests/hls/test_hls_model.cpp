@@ -487,9 +487,9 @@ TEST(HLS_SUITE(Differential), MutatedConformanceVectorsEndLikeTheCModel) {
 }
 
 TEST(HLS_SUITE(Robustness), AHugeDeclaredStreamThatEndsEarlyCostsWhatItHolds) {
-  // fuzz_hls_differential's first finding: 41 bytes declaring V = 2815, T = 11 and 262656 P frames, cut
-  // in the I mesh. The testbench's collector sized all (F + 1) x V positions (4.4 GB) from the header;
-  // it now grows with the words that arrive.
+  // 41 bytes declaring V = 2815, T = 11 and 262656 P frames, cut in the I mesh (an input of
+  // fuzz_hls_differential): the testbench's collector grows with the words that arrive, so the stream
+  // costs what it holds, not the (F + 1) x V positions (4.4 GB) its header declares.
   const std::vector<uint8_t> s = {0x46, 0x41, 0x4d, 0x43, 0x01, 0x03, 0x04, 0x03, 0x02, 0x04, 0x00, 0x00, 0xff, 0x0a, 0x00, 0x00, 0x00, 0x0b, 0x00, 0x00, 0x00, 0x02, 0x04, 0x00, 0x00, 0x0a, 0x00, 0x00, 0x00, 0x0b, 0x00, 0x00, 0x00, 0xfb, 0x3d, 0x0c, 0x41, 0x67, 0x56, 0x7d, 0x09};
   uint32_t V, T, F;
   famc_hls::peek_header(s.data(), s.size(), V, T, F);
