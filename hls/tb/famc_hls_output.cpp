@@ -79,8 +79,8 @@ void Collector::on_token(const OutToken& t) {
       if (d_.perm.size() != d_.V) d_.perm.assign(d_.V, 0);
       break;
     case famc::OutKind::order:
-      d_.vop = field(out::order::vertex_order_present);
-      if (!d_.vop)
+      d_.vertex_order_present = field(out::order::vertex_order_present);
+      if (!d_.vertex_order_present)
         for (uint32_t c = 0; c < d_.V; ++c) d_.perm[c] = c;
       break;
     case famc::OutKind::perm: {
@@ -138,7 +138,7 @@ bool write_dump(const std::string& path, const Decoded& d) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return false;
   std::fwrite("FHLS", 1, 4, f);
-  for (uint32_t v : {d.code, d.error, d.process, d.V, d.T, d.F, d.G, d.vop}) put32(f, v);
+  for (uint32_t v : {d.code, d.error, d.process, d.V, d.T, d.F, d.G, d.vertex_order_present}) put32(f, v);
   put32(f, static_cast<uint32_t>(d.cycles));
   put32(f, static_cast<uint32_t>(d.cycles >> 32));
   put32(f, static_cast<uint32_t>(d.pos_words));
@@ -160,7 +160,7 @@ bool read_dump(const std::string& path, Decoded& d) {
   bool ok = std::fread(magic, 1, 4, f) == 4 && std::string(magic, 4) == "FHLS";
   uint32_t lo = 0, hi = 0;
   ok = ok && get32(f, d.code) && get32(f, d.error) && get32(f, d.process) && get32(f, d.V) && get32(f, d.T) &&
-       get32(f, d.F) && get32(f, d.G) && get32(f, d.vop) && get32(f, lo) && get32(f, hi);
+       get32(f, d.F) && get32(f, d.G) && get32(f, d.vertex_order_present) && get32(f, lo) && get32(f, hi);
   uint32_t words = 0;
   ok = ok && get32(f, words);
   d.pos_words = words;

@@ -22,9 +22,9 @@ struct Decoded {
   uint32_t code = 0, error = 0, process = 0;  // famc::StatusCode, ErrorId, ProcessId
   bool have_header = false;
   uint32_t V = 0, T = 0, F = 0, G = 0;
-  uint32_t vop = 0;
+  uint32_t vertex_order_present = 0;
   uint64_t cycles = 0;
-  std::vector<uint32_t> perm;                    // coded_to_original (identity when vop = 0)
+  std::vector<uint32_t> perm;                    // coded_to_original (identity when vertex_order_present = 0)
   std::vector<std::array<uint32_t, 3>> tri;
   std::vector<uint16_t> pos;                     // ((frame * V) + vertex) * 3 + axis
   uint64_t pos_words = 0, tri_words = 0, perm_words = 0;
