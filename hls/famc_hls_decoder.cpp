@@ -13,6 +13,14 @@ const char* depths_name(Depths d) {
 }
 
 namespace {
+StatusOut testbench_status(famc::ErrorId e) {  // the testbench's own verdicts: deadlock, cycle budget
+  StatusOut s;
+  s.code = to_word(famc::error_status(e));
+  s.error = to_word(e);
+  s.process = to_word(famc::ProcessId::testbench);
+  return s;
+}
+
 template <class S>
 FifoReport report(const S& s) {
   FifoReport r;
@@ -28,11 +36,11 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
   f.reset();
   parser_.reset();
   delta_.reset();
-  idct_.reset();
+  dequant_idct_.reset();
   recon_.reset();
   parser_.stats = {};
   delta_.stats = {};
-  idct_.stats = {};
+  dequant_idct_.stats = {};
   recon_.stats = {};
   DecodeReport rep;
   size_t src = 0;
@@ -42,9 +50,7 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
   while (!done) {
     if (max_cycles != 0 && cycle >= max_cycles) {
       rep.watchdog = true;
-      rep.status.code = kIoError;
-      rep.status.msg = kMsgWatchdog;
-      rep.status.source = kSrcTestbench;
+      rep.status = testbench_status(famc::ErrorId::tb_watchdog);
       break;
     }
     ++cycle;
@@ -54,16 +60,16 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
       const OutToken t = f.out.read();
       sink.on_token(t);
       progress = true;
-      if (t.kind == OUT_END) {
-        rep.status.code = t.v0;
-        rep.status.msg = t.v1;
-        rep.status.source = t.v2;
+      if (kind_of(t) == famc::OutKind::end) {
+        rep.status.code = get(t, out::end::status);
+        rep.status.error = get(t, out::end::error);
+        rep.status.process = get(t, out::end::process);
         done = true;
       }
     }
     // the processes, consumers first: a word written in a cycle is read in the next one
     progress |= recon_.step(f.samples, f.out);
-    progress |= idct_.step(f.levels, f.samples);
+    progress |= dequant_idct_.step(f.levels, f.samples);
     progress |= delta_.step(f.parse, f.levels);
     progress |= parser_.step(f.in, f.parse);
     // source (the producer of the byte stream)
@@ -82,9 +88,7 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
     }
     if (!progress && !done) {
       rep.deadlock = true;
-      rep.status.code = kIoError;
-      rep.status.msg = kMsgDeadlock;
-      rep.status.source = kSrcTestbench;
+      rep.status = testbench_status(famc::ErrorId::tb_deadlock);
       break;
     }
   }
@@ -96,7 +100,7 @@ DecodeReport Decoder::run(F& f, const uint8_t* data, size_t size, OutputSink& si
   rep.fifo_out = report(f.out);
   rep.parser = parser_.stats;
   rep.delta = delta_.stats;
-  rep.idct = idct_.stats;
+  rep.dequant_idct = dequant_idct_.stats;
   rep.recon = recon_.stats;
   return rep;
 }

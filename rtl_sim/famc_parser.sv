@@ -318,7 +318,9 @@ module famc_parser #(
 
   assign start = commit && module_start;
   assign start_elem = module_start_elem;
-  assign word_valid = commit && module_emit;
+  // A token of the step that raises the stream's error is dropped, as the HLS model drops it: it may
+  // come from a bin decoded past the section's end.
+  assign word_valid = commit && module_emit && (error_q != famc_spec_pkg::ERR_OK || (element_error == famc_spec_pkg::ERR_OK && !module_fail));
   assign word = module_token;
 
   // The context memory: a decision's update, or the initialisation of the section's contexts.

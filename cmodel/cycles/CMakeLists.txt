@@ -2,6 +2,7 @@
 # (famc cycles; docs/cycles.md), exact against the RTL decoder.
 add_library(famc_cycles STATIC
   arch_config.cpp
+  cycle_model.cpp
 )
 target_include_directories(famc_cycles PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
 target_link_libraries(famc_cycles PUBLIC famc_dec)

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "spec/famc_spec_text.h"
 #include "vectors/md5.h"
 
 namespace famc_hls {
@@ -21,6 +22,17 @@ std::vector<uint8_t> Decoded::position_bytes() const {
 std::string Decoded::position_md5() const {
   const std::vector<uint8_t> b = position_bytes();
   return famc::vectors::md5_hex(b.data(), b.size());
+}
+
+const char* status_code_name(uint64_t code) {
+  return code < famc::kNumStatusCodes ? famc::status_code_name(static_cast<famc::StatusCode>(code)) : "unknown";
+}
+const char* error_message(uint64_t error) {
+  return error < famc::kNumErrorIds ? famc::error_message(static_cast<famc::ErrorId>(error)) : "unknown";
+}
+const char* process_name(uint64_t process) {
+  return process <= to_word(famc::ProcessId::testbench) ? famc::process_name(static_cast<famc::ProcessId>(process))
+                                                        : "unknown";
 }
 
 void peek_header(const uint8_t* data, size_t size, uint32_t& V, uint32_t& T, uint32_t& F) {
@@ -47,56 +59,60 @@ void Collector::preallocate(uint32_t V, uint32_t T, uint32_t F) {
 }
 
 void Collector::on_token(const OutToken& t) {
-  const uint64_t idx = static_cast<uint64_t>(t.idx), frame = static_cast<uint64_t>(t.frame);
-  const uint32_t v0 = static_cast<uint32_t>(t.v0), v1 = static_cast<uint32_t>(t.v1), v2 = static_cast<uint32_t>(t.v2);
   auto protocol = [&](const char* what) {
     if (!d_.protocol_error.empty()) return;
     std::ostringstream o;
     o << what << " (word " << t << ")";
     d_.protocol_error = o.str();
   };
-  switch (static_cast<unsigned>(t.kind)) {
-    case OUT_HDR:
+  auto field = [&](OutField f) { return static_cast<uint32_t>(get(t, f)); };
+  switch (kind_of(t)) {
+    case famc::OutKind::hdr:
       d_.have_header = true;
-      d_.V = static_cast<uint32_t>(idx);
-      d_.F = static_cast<uint32_t>(frame);
-      d_.T = v0;
-      d_.G = v1;
+      d_.V = field(out::hdr::num_vertices);
+      d_.F = field(out::hdr::num_p_frames);
+      d_.T = field(out::hdr::num_triangles);
+      d_.G = field(out::hdr::grid_bits);
       // Unless preallocate() sized them, the buffers grow with the words that arrive: a 41-byte stream
       // may declare 2^20 frames, and sizing the positions from the header would take gigabytes for a
       // stream that ends in the I mesh.
       if (d_.perm.size() != d_.V) d_.perm.assign(d_.V, 0);
       break;
-    case OUT_ORDER:
-      d_.vop = v0;
-      if (!v0)
+    case famc::OutKind::order:
+      d_.vertex_order_present = field(out::order::vertex_order_present);
+      if (!d_.vertex_order_present)
         for (uint32_t c = 0; c < d_.V; ++c) d_.perm[c] = c;
       break;
-    case OUT_PERM:
-      if (idx >= d_.V) return protocol("vertex order index out of range");
-      d_.perm[idx] = v0;
+    case famc::OutKind::perm: {
+      const uint32_t c = field(out::perm::coded_index);
+      if (c >= d_.V) return protocol("vertex order index out of range");
+      d_.perm[c] = field(out::perm::coded_to_original);
       ++d_.perm_words;
       break;
-    case OUT_TRI:
-      if (idx >= d_.T) return protocol("triangle index out of range");
-      if (idx >= d_.tri.size()) d_.tri.resize(idx + 1);
-      d_.tri[idx] = {v0, v1, v2};
+    }
+    case famc::OutKind::tri: {
+      const uint32_t i = field(out::tri::triangle);
+      if (i >= d_.T) return protocol("triangle index out of range");
+      if (i >= d_.tri.size()) d_.tri.resize(i + 1);
+      d_.tri[i] = {field(out::tri::corner0), field(out::tri::corner1), field(out::tri::corner2)};
       ++d_.tri_words;
       break;
-    case OUT_POS: {
-      if (idx >= d_.V || frame > d_.F) return protocol("position out of range");
+    }
+    case famc::OutKind::pos: {
+      const uint64_t frame = field(out::pos::frame), c = field(out::pos::coded_index);
+      if (c >= d_.V || frame > d_.F) return protocol("position out of range");
       if ((frame + 1) * d_.V * 3 > d_.pos.size()) d_.pos.resize((frame + 1) * d_.V * 3);  // frame by frame
-      uint16_t* p = &d_.pos[(frame * d_.V + idx) * 3];
-      p[0] = static_cast<uint16_t>(v0);
-      p[1] = static_cast<uint16_t>(v1);
-      p[2] = static_cast<uint16_t>(v2);
+      uint16_t* p = &d_.pos[(frame * d_.V + c) * 3];
+      p[0] = static_cast<uint16_t>(field(out::pos::x));
+      p[1] = static_cast<uint16_t>(field(out::pos::y));
+      p[2] = static_cast<uint16_t>(field(out::pos::z));
       ++d_.pos_words;
       break;
     }
-    case OUT_END:
-      d_.code = v0;
-      d_.msg = v1;
-      d_.source = v2;
+    case famc::OutKind::end:
+      d_.code = field(out::end::status);
+      d_.error = field(out::end::error);
+      d_.process = field(out::end::process);
       break;
     default:
       protocol("unknown output word");
@@ -122,7 +138,7 @@ bool write_dump(const std::string& path, const Decoded& d) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return false;
   std::fwrite("FHLS", 1, 4, f);
-  for (uint32_t v : {d.code, d.msg, d.source, d.V, d.T, d.F, d.G, d.vop}) put32(f, v);
+  for (uint32_t v : {d.code, d.error, d.process, d.V, d.T, d.F, d.G, d.vertex_order_present}) put32(f, v);
   put32(f, static_cast<uint32_t>(d.cycles));
   put32(f, static_cast<uint32_t>(d.cycles >> 32));
   put32(f, static_cast<uint32_t>(d.pos_words));
@@ -143,8 +159,8 @@ bool read_dump(const std::string& path, Decoded& d) {
   char magic[4];
   bool ok = std::fread(magic, 1, 4, f) == 4 && std::string(magic, 4) == "FHLS";
   uint32_t lo = 0, hi = 0;
-  ok = ok && get32(f, d.code) && get32(f, d.msg) && get32(f, d.source) && get32(f, d.V) && get32(f, d.T) &&
-       get32(f, d.F) && get32(f, d.G) && get32(f, d.vop) && get32(f, lo) && get32(f, hi);
+  ok = ok && get32(f, d.code) && get32(f, d.error) && get32(f, d.process) && get32(f, d.V) && get32(f, d.T) &&
+       get32(f, d.F) && get32(f, d.G) && get32(f, d.vertex_order_present) && get32(f, lo) && get32(f, hi);
   uint32_t words = 0;
   ok = ok && get32(f, words);
   d.pos_words = words;

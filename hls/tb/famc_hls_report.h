@@ -6,6 +6,7 @@
 #include <string>
 
 #include "famc_hls_decoder.h"
+#include "famc_hls_output.h"
 
 namespace famc_hls {
 inline namespace FAMC_HLS_NS {

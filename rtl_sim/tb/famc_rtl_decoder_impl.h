@@ -209,10 +209,10 @@ class VerilatedDecoder final : public Decoder {
         t.v1 = top_->out_v1_o;
         t.v2 = top_->out_v2_o;
         sink.on_token(t);
-        if (static_cast<unsigned>(t.kind) == famc_hls::OUT_END) {
+        if (famc_hls::kind_of(t) == famc::OutKind::end) {
           rep.status.code = t.v0;
-          rep.status.msg = t.v1;
-          rep.status.source = t.v2;
+          rep.status.error = t.v1;
+          rep.status.process = t.v2;
           done = true;
         }
       }
@@ -243,7 +243,7 @@ class VerilatedDecoder final : public Decoder {
       rep.fifo_out.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_out);
       rep.fifo_parse.words = rep.parser.tokens;
       rep.fifo_levels.words = rep.delta.tokens;
-      rep.fifo_samples.words = rep.idct.tokens;
+      rep.fifo_samples.words = rep.dequant_idct.tokens;
       rep.fifo_out.words = rep.recon.tokens;
     }
     if (trace_) {
@@ -319,21 +319,21 @@ class VerilatedDecoder final : public Decoder {
                       static_cast<int32_t>(sign_extend(r->famc_dec_top__DOT__u_delta__DOT__probe_level, 20)));
     }
     if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff_valid) {
-      ++rep.idct.dequant_mults;
+      ++rep.dequant_idct.dequant_mults;
       if (events) events->coeff(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff));
     }
-    rep.idct.idct_macs += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs;
-    rep.idct.idct_macs_nonzero += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs_nonzero;
-    rep.idct.rows += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_row_in;
+    rep.dequant_idct.idct_macs += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs;
+    rep.dequant_idct.idct_macs_nonzero += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs_nonzero;
+    rep.dequant_idct.rows += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_row_in;
     rep.delta.rows += r->famc_dec_top__DOT__u_delta__DOT__probe_row_out;
     rep.recon.pair_steps += r->famc_dec_top__DOT__u_recon__DOT__probe_pair_step;
     rep.parser.bytes += r->famc_dec_top__DOT__u_parser__DOT__probe_section_byte;
     rep.parser.tokens += r->famc_dec_top__DOT__u_parser__DOT__probe_token_out;
     rep.delta.tokens += r->famc_dec_top__DOT__u_delta__DOT__probe_token_out;
-    rep.idct.tokens += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_token_out;
+    rep.dequant_idct.tokens += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_token_out;
     rep.recon.tokens += r->famc_dec_top__DOT__u_recon__DOT__probe_token_out;
     if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample_valid) {
-      ++rep.idct.samples;
+      ++rep.dequant_idct.samples;
       if (events)
         events->sample(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample),
                        r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_num_frames);
@@ -354,7 +354,7 @@ class VerilatedDecoder final : public Decoder {
     }
     count_busy(rep.parser.steps, r->famc_dec_top__DOT__u_parser__DOT__probe_busy, progress);
     count_busy(rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__probe_busy, progress);
-    count_busy(rep.idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_busy, progress);
+    count_busy(rep.dequant_idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_busy, progress);
     count_busy(rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__probe_busy, progress);
   }
 
@@ -367,8 +367,8 @@ class VerilatedDecoder final : public Decoder {
   }
   static void set_testbench_status(Report& rep, famc::ErrorId e) {
     rep.status.code = static_cast<unsigned>(famc::error_status(e));
-    rep.status.msg = static_cast<unsigned>(e);
-    rep.status.source = static_cast<unsigned>(famc::ProcessId::testbench);
+    rep.status.error = static_cast<unsigned>(e);
+    rep.status.process = static_cast<unsigned>(famc::ProcessId::testbench);
   }
 
   // No word moved and no process worked for this long while the environment was ready: deadlock.

@@ -15,12 +15,14 @@
 //    stage dumps bins, levels, coeffs, idct, pred, recon line by line;
 //  - differential: the stress generator's streams with fresh seeds and random mutations of them and of
 //    every conformance vector end with the C model's status and output;
-//  - the synthesis top (DATAFLOW, processes run one after the other as in HLS C simulation).
+//  - the synthesis top (DATAFLOW, processes run one after the other as in HLS C simulation);
+//  - the stage and process names of spec/stages.def are the model's files and classes.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <random>
 
@@ -134,13 +136,46 @@ TEST(HLS_SUITE(Tables), RomsEqualTheCModelTables) {
         ASSERT_EQ(famc_hls::idct_basis(L, k, n), famc::idct_basis(L, k, n)) << L << " " << k << " " << n;
 }
 
+TEST(HLS_SUITE(Spec), EveryStageFileAndProcessClassOfStagesDefIsTheModels) {
+  struct Row {
+    std::string name, hls;
+  };
+  const std::vector<Row> stages = {
+#define FAMC_STAGE(name, process, spec_section, cmodel, hls_file, rtl_module, dump) {#name, hls_file},
+#include "spec/stages.def"
+#undef FAMC_STAGE
+  };
+  const std::vector<Row> processes = {
+#define FAMC_PROCESS(id, name, hls_class, rtl_module) {#name, #hls_class},
+#include "spec/stages.def"
+#undef FAMC_PROCESS
+  };
+  std::string sources;  // every header of the model
+  for (const auto& f : std::filesystem::directory_iterator(FAMC_HLS_DIR))
+    if (f.path().extension() == ".h") {
+      const std::vector<uint8_t> text = read_file(f.path().string());
+      sources.append(text.begin(), text.end());
+    }
+  for (const Row& s : stages)
+    EXPECT_FALSE(read_file(std::string(FAMC_HLS_DIR) + "/" + s.hls).empty())
+        << "stage " << s.name << ": hls/" << s.hls << " does not exist";
+  size_t classes = 0;
+  for (const Row& p : processes) {
+    if (p.hls == "-") continue;
+    EXPECT_NE(sources.find("class " + p.hls + " : public"), std::string::npos)
+        << "process " << p.name << ": no process class " << p.hls << " in hls/";
+    ++classes;
+  }
+  EXPECT_EQ(classes, 4u);
+}
+
 TEST(HLS_SUITE(Frozen), EveryFrozenStreamDecodesToItsMd5) {
   ASSERT_EQ(frozen().size(), 3u) << "tests/codec/frozen/md5.txt lists three streams";
   for (const FrozenStream& f : frozen()) {
     ASSERT_FALSE(f.bytes.empty()) << f.name;
     const HlsRun run = decode_hls(f.bytes);
-    ASSERT_TRUE(run.report.ok()) << f.name << ": " << famc_hls::status_name(run.out.code) << " "
-                                 << famc_hls::message_text(run.out.msg);
+    ASSERT_TRUE(run.report.ok()) << f.name << ": " << famc_hls::status_code_name(run.out.code) << " "
+                                 << famc_hls::error_message(run.out.error);
     EXPECT_EQ(famc::test::md5_hex(run.out.position_bytes()), f.output_md5) << f.name;
   }
 }
@@ -216,9 +251,10 @@ TEST(HLS_SUITE(Header), OnlyCoder2AndCoder3AreDecoded) {
   for (uint8_t coder : {0, 1, 4, 255}) {
     s[5] = coder;
     const HlsRun r = decode_hls(s);
-    EXPECT_EQ(r.out.code, famc_hls::kUnsupportedVersion) << int(coder);
+    EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::unsupported_version)) << int(coder);
     // nary and coder1 exist (the C model decodes them) but not in hardware; 4 and up do not exist.
-    EXPECT_EQ(r.out.msg, coder < 2 ? famc_hls::kMsgHwCoder : famc_hls::kMsgCoder) << int(coder);
+    EXPECT_EQ(r.out.error, famc_hls::to_word(coder < 2 ? famc::ErrorId::hw_entropy_coder : famc::ErrorId::entropy_coder))
+        << int(coder);
   }
 }
 
@@ -231,27 +267,27 @@ TEST(HLS_SUITE(Header), StreamsAboveTheHardwareProfileAreRejected) {
   std::vector<uint8_t> s;
   famc::write_stream_header(h, s);
   HlsRun r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kHwLimit);
-  EXPECT_EQ(r.out.msg, famc_hls::kMsgHwVertices);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::hw_limit));
+  EXPECT_EQ(r.out.error, famc_hls::to_word(famc::ErrorId::hw_num_vertices));
   h.num_vertices = famc_hls::kMaxVertices;
   h.num_triangles = famc_hls::kMaxTriangles + 1;
   s.clear();
   famc::write_stream_header(h, s);
   r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kHwLimit);
-  EXPECT_EQ(r.out.msg, famc_hls::kMsgHwTriangles);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::hw_limit));
+  EXPECT_EQ(r.out.error, famc_hls::to_word(famc::ErrorId::hw_num_triangles));
   // at the limits: accepted (then truncated: no sections)
   h.num_triangles = famc_hls::kMaxTriangles;
   s.clear();
   famc::write_stream_header(h, s);
   r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kTruncated);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::truncated));
   // outside the v1 profile: the v1 code comes first
   h.num_vertices = (1u << 20) + 1;
   s.clear();
   famc::write_stream_header(h, s);
   r = decode_hls(s);
-  EXPECT_EQ(r.out.code, famc_hls::kProfileViolation);
+  EXPECT_EQ(r.out.code, famc_hls::to_word(famc::StatusCode::profile_violation));
 }
 
 namespace {
@@ -451,9 +487,9 @@ TEST(HLS_SUITE(Differential), MutatedConformanceVectorsEndLikeTheCModel) {
 }
 
 TEST(HLS_SUITE(Robustness), AHugeDeclaredStreamThatEndsEarlyCostsWhatItHolds) {
-  // fuzz_hls_differential's first finding: 41 bytes declaring V = 2815, T = 11 and 262656 P frames, cut
-  // in the I mesh. The testbench's collector sized all (F + 1) x V positions (4.4 GB) from the header;
-  // it now grows with the words that arrive.
+  // 41 bytes declaring V = 2815, T = 11 and 262656 P frames, cut in the I mesh (an input of
+  // fuzz_hls_differential): the testbench's collector grows with the words that arrive, so the stream
+  // costs what it holds, not the (F + 1) x V positions (4.4 GB) its header declares.
   const std::vector<uint8_t> s = {0x46, 0x41, 0x4d, 0x43, 0x01, 0x03, 0x04, 0x03, 0x02, 0x04, 0x00, 0x00, 0xff, 0x0a, 0x00, 0x00, 0x00, 0x0b, 0x00, 0x00, 0x00, 0x02, 0x04, 0x00, 0x00, 0x0a, 0x00, 0x00, 0x00, 0x0b, 0x00, 0x00, 0x00, 0xfb, 0x3d, 0x0c, 0x41, 0x67, 0x56, 0x7d, 0x09};
   uint32_t V, T, F;
   famc_hls::peek_header(s.data(), s.size(), V, T, F);
@@ -510,11 +546,11 @@ TEST(HLS_SUITE(Vectors), EveryVectorReproducesItsOutputAndStageDumps) {
     dec.set_probe(nullptr);
     const int coder = v.at("header").at("entropy_coder");
     if (coder != 2 && coder != 3) {  // decoded by the C model only
-      EXPECT_EQ(static_cast<unsigned>(r.status.code), famc_hls::kUnsupportedVersion) << name;
+      EXPECT_EQ(static_cast<unsigned>(r.status.code), famc_hls::to_word(famc::StatusCode::unsupported_version)) << name;
       continue;
     }
-    ASSERT_TRUE(r.ok()) << name << ": " << famc_hls::status_name(static_cast<unsigned>(r.status.code)) << " ("
-                        << famc_hls::message_text(static_cast<unsigned>(r.status.msg)) << ")";
+    ASSERT_TRUE(r.ok()) << name << ": " << famc_hls::status_code_name(r.status.code) << " ("
+                        << famc_hls::error_message(r.status.error) << ")";
     const std::vector<uint8_t> bytes = out.position_bytes();
     EXPECT_EQ(famc::test::md5_hex(bytes), v.at("output_md5").get<std::string>()) << name;
     EXPECT_TRUE(bytes == read_file(vdir + "output.bin")) << name << ": output.bin differs";
@@ -548,11 +584,11 @@ TEST(HLS_SUITE(Vectors), EveryErrorVectorEndsWithItsErrorAndMessage) {
     const HlsRun run = decode_hls(stream, Depths::standard, nullptr, budget_for(50000));
     ASSERT_FALSE(run.report.deadlock || run.report.watchdog) << name;
     const uint32_t want = expected_code(stream, ref);
-    EXPECT_EQ(std::string(famc_hls::status_name(run.out.code)),
-              want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_name(want))
+    EXPECT_EQ(std::string(famc_hls::status_code_name(run.out.code)),
+              want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_code_name(want))
         << name;
     if (want == ref.out.code) {
-      EXPECT_EQ(std::string(famc_hls::message_text(run.out.msg)), v.at("check").get<std::string>()) << name;
+      EXPECT_EQ(std::string(famc_hls::error_message(run.out.error)), v.at("check").get<std::string>()) << name;
     } else {
       ++adjusted;
     }

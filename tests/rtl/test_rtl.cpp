@@ -78,8 +78,8 @@ RtlRun decode_rtl(const std::vector<uint8_t>& s, const std::string& config = "st
   opt.arch = arch(config);
   r.report = rtl().decode(s.data(), s.size(), sink, opt);
   r.out.code = static_cast<uint32_t>(r.report.status.code);
-  r.out.msg = static_cast<uint32_t>(r.report.status.msg);
-  r.out.source = static_cast<uint32_t>(r.report.status.source);
+  r.out.error = static_cast<uint32_t>(r.report.status.error);
+  r.out.process = static_cast<uint32_t>(r.report.status.process);
   return r;
 }
 
@@ -93,23 +93,23 @@ std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl
   };
   using famc_hls::busy;
   field("status", static_cast<unsigned>(hls.status.code), static_cast<unsigned>(rtl.status.code));
-  field("message", static_cast<unsigned>(hls.status.msg), static_cast<unsigned>(rtl.status.msg));
-  field("source", static_cast<unsigned>(hls.status.source), static_cast<unsigned>(rtl.status.source));
+  field("message", static_cast<unsigned>(hls.status.error), static_cast<unsigned>(rtl.status.error));
+  field("source", static_cast<unsigned>(hls.status.process), static_cast<unsigned>(rtl.status.process));
   field("regular bins", hls.parser.bins_regular, rtl.parser.bins_regular);
   field("bypass bins", hls.parser.bins_bypass, rtl.parser.bins_bypass);
   field("terminating bins", hls.parser.bins_terminate, rtl.parser.bins_terminate);
   field("section bytes", hls.parser.bytes, rtl.parser.bytes);
   field("levels", hls.delta.levels, rtl.delta.levels);
   field("predicted adds", hls.delta.adds, rtl.delta.adds);
-  field("dequant mults", hls.idct.dequant_mults, rtl.idct.dequant_mults);
-  field("IDCT MACs", hls.idct.idct_macs, rtl.idct.idct_macs);
+  field("dequant mults", hls.dequant_idct.dequant_mults, rtl.dequant_idct.dequant_mults);
+  field("IDCT MACs", hls.dequant_idct.idct_macs, rtl.dequant_idct.idct_macs);
   field("recon MACs", hls.recon.macs, rtl.recon.macs);
   field("assertion failures", 0, static_cast<uint64_t>(rtl.assertion_failures));
   if (timing) {
     field("cycles", hls.cycles, rtl.cycles);
     field("parser busy", busy(hls.parser.steps, hls.parser.stall_in, hls.parser.stall_out), rtl.parser.steps);
     field("delta busy", busy(hls.delta.steps, hls.delta.stall_in, hls.delta.stall_out), rtl.delta.steps);
-    field("dequant_idct busy", busy(hls.idct.steps, hls.idct.stall_in, hls.idct.stall_out), rtl.idct.steps);
+    field("dequant_idct busy", busy(hls.dequant_idct.steps, hls.dequant_idct.stall_in, hls.dequant_idct.stall_out), rtl.dequant_idct.steps);
     field("recon busy", busy(hls.recon.steps, hls.recon.stall_in, hls.recon.stall_out), rtl.recon.steps);
     field("parse FIFO peak", hls.fifo_parse.peak, rtl.fifo_parse.peak);
     field("levels FIFO peak", hls.fifo_levels.peak, rtl.fifo_levels.peak);
@@ -219,8 +219,9 @@ TEST_P(RtlConfig, EveryFrozenStreamAndTheDemoDecodeAsTheHlsModelDoes) {
     const RtlRun r = decode_rtl(s.bytes, config);
     EXPECT_EQ(counter_difference(hls.report, r.report, hls_models(config)), "") << s.name << " (" << config << ")";
     EXPECT_EQ(first_divergence(hls.out, r.out), "") << s.name << " (" << config << ")";
-    std::printf("[ rtl      ] %-8s %-28s %llu cycles (HLS model, standard: %llu)\n", config.c_str(), s.name.c_str(),
-                static_cast<unsigned long long>(r.report.cycles), static_cast<unsigned long long>(hls.report.cycles));
+    std::printf("[ rtl      ] %-8s %-28s %llu cycles (HLS model%s: %llu)\n", config.c_str(), s.name.c_str(),
+                static_cast<unsigned long long>(r.report.cycles), hls_models(config) ? "" : ", standard",
+                static_cast<unsigned long long>(hls.report.cycles));
   }
 }
 
@@ -239,8 +240,8 @@ TEST_P(RtlConfig, EveryVectorReproducesItsOutputAndStageDumps) {
     opt.observer = &writer.observer();
     const RtlRun r = decode_rtl(s, config, opt);
     writer.finish();
-    ASSERT_TRUE(r.report.ok()) << name << ": " << famc_hls::status_name(r.out.code) << " ("
-                               << famc_hls::message_text(r.out.msg) << ")";
+    ASSERT_TRUE(r.report.ok()) << name << ": " << famc_hls::status_code_name(r.out.code) << " ("
+                               << famc_hls::error_message(r.out.error) << ")";
     const std::vector<uint8_t> bytes = r.out.position_bytes();
     EXPECT_EQ(famc::test::md5_hex(bytes), v.at("output_md5").get<std::string>()) << name;
     EXPECT_TRUE(bytes == read_file(vdir + "output.bin")) << name << ": output.bin differs";
@@ -286,8 +287,8 @@ TEST_P(RtlConfig, EveryErrorVectorEndsWithTheHlsModelsCodeAndMessage) {
     const RtlRun r = decode_rtl(s, config, opt);
     EXPECT_EQ(counter_difference(hls.report, r.report, hls_models(config)), "") << name << " (" << config << ")";
     const uint32_t want = expected_code(s, ref);
-    EXPECT_EQ(std::string(famc_hls::status_name(r.out.code)),
-              want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_name(want))
+    EXPECT_EQ(std::string(famc_hls::status_code_name(r.out.code)),
+              want == ref.out.code ? v.at("expected_error").get<std::string>() : famc_hls::status_code_name(want))
         << name;
     if (want != ref.out.code) ++hardware_refusals;
     ++n;
@@ -457,7 +458,7 @@ TEST_P(RtlConfig, StreamsBackToBackWithoutAResetDecodeAsAlone) {
     famc_hls::Collector sink(out);
     const famc_rtl::Report r = rtl().decode_next(streams[i].bytes.data(), streams[i].bytes.size(), sink, opt);
     out.code = static_cast<uint32_t>(r.status.code);
-    out.msg = static_cast<uint32_t>(r.status.msg);
+    out.error = static_cast<uint32_t>(r.status.error);
     EXPECT_EQ(first_divergence(alone[i], out), "") << streams[i].name << " after " << i << " streams (" << config << ")";
     EXPECT_EQ(out.code, alone[i].code) << streams[i].name;
     EXPECT_EQ(r.assertion_failures, 0) << streams[i].name;
