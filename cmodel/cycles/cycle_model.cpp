@@ -1,0 +1,743 @@
+#include "cycles/cycle_model.h"
+
+#include <algorithm>
+#include <deque>
+#include <memory>
+
+#include "common/byte_source.h"
+#include "common/profile.h"
+#include "common/stream_format.h"
+#include "dec/decoder.h"
+
+namespace famc::cycles {
+
+const char* process_name(Process p) {
+  switch (p) {
+    case Process::parser: return "parser";
+    case Process::delta: return "delta";
+    case Process::dequant_idct: return "dequant_idct";
+    case Process::recon: return "recon";
+  }
+  return "?";
+}
+
+namespace {
+
+// ---- the link words, as far as timing needs them (spec/tokens.def) ----
+enum Kind : uint8_t {
+  kStreamHdr, kOrder, kPerm, kX0, kTri, kSkinK, kCentre, kNbCount, kNb, kWeight, kVtxSkin, kSegHdr, kRow, kCoef,
+  kEnd,
+  kLrow, kLevel,  // delta -> dequant_idct
+  kSample,        // dequant_idct -> recon
+};
+
+struct Word {
+  uint8_t kind = 0;
+  uint8_t flag = 0;     // row, lrow: the array (0 motion, 1 .. 3 x y z); seg_hdr: log2 N; sample: last of z
+  uint16_t phase = 0;   // the index of the phase it belongs to
+  uint32_t value = 0;   // row: coefficients; seg_hdr: n frames; skin_k: K
+  uint32_t vertex = 0;  // residual rows and their samples
+};
+
+// A FIFO between two processes: the words written and not yet read with their write edges, and the
+// read edges of the last `depth` words read (the slot rule: word j is written at the earliest edge
+// >= its step at which word j - depth has been read, the same edge included).
+class Link {
+ public:
+  explicit Link(int depth) : depth_(static_cast<uint64_t>(depth)), read_edges_(static_cast<size_t>(depth), 0) {}
+  bool empty() const { return words_.empty(); }
+  const Word& front() const { return words_.front(); }
+  uint64_t front_edge() const { return write_edges_.front(); }
+  // Whether the edge of the next write's slot is known (the consumer has read word written - depth).
+  bool slot_known() const { return written_ < depth_ || read_ > written_ - depth_; }
+  uint64_t slot_edge() const { return written_ < depth_ ? 0 : read_edges_[(written_ - depth_) % depth_]; }
+  void write(const Word& w, uint64_t edge) {
+    words_.push_back(w);
+    write_edges_.push_back(edge);
+    pending_.push_back({written_, edge});
+    ++written_;
+  }
+  void read(uint64_t edge) {
+    // the occupancy after each write earlier than this read is now known
+    while (!pending_.empty() && pending_.front().second < edge) {
+      peak_ = std::max(peak_, pending_.front().first + 1 - read_);
+      pending_.pop_front();
+    }
+    read_edges_[read_ % depth_] = edge;
+    ++read_;
+    words_.pop_front();
+    write_edges_.pop_front();
+  }
+  FifoStats stats() const {
+    uint64_t peak = peak_;
+    for (const auto& p : pending_) peak = std::max(peak, p.first + 1 - read_);
+    return {static_cast<int>(depth_), written_, peak};
+  }
+
+ private:
+  uint64_t depth_;
+  std::deque<Word> words_;
+  std::deque<uint64_t> write_edges_;
+  std::vector<uint64_t> read_edges_;
+  std::deque<std::pair<uint64_t, uint64_t>> pending_;  // (word, write edge) whose occupancy is not final
+  uint64_t written_ = 0, read_ = 0, peak_ = 0;
+};
+
+// The timing of one process: the earliest edge of its next step, and its counters.
+struct Timing {
+  uint64_t next = 1;
+  ProcessCycles c;
+  std::vector<uint64_t>* phase_busy = nullptr;  // per phase
+  std::vector<uint64_t>* phase_end = nullptr;
+
+  // A step at `edge` (>= next) on a word of `phase`; next is set by done() or write().
+  void step(uint64_t edge, uint16_t phase) {
+    c.stall_in += edge - next;
+    ++c.steps;
+    ++c.busy;
+    (*phase_busy)[phase] += 1;
+    (*phase_end)[phase] = std::max((*phase_end)[phase], edge);
+    next = edge + 1;
+  }
+  // Steps without a link word in between: `n` steps from next on.
+  void steps(uint64_t n, uint16_t phase) {
+    if (n == 0) return;
+    c.steps += n;
+    c.busy += n;
+    (*phase_busy)[phase] += n;
+    next += n;
+    (*phase_end)[phase] = std::max((*phase_end)[phase], next - 1);
+  }
+  // The step at edge `edge` wrote a word into `out` (its slot known): held until the slot frees.
+  uint64_t write(Link& out, const Word& w, uint64_t edge) {
+    const uint64_t at = std::max(edge, out.slot_edge());
+    out.write(w, at);
+    if (at > edge) {  // held: the cycles between are stalls, the write's cycle is busy
+      c.stall_out += at - edge - 1;
+      ++c.busy;
+      (*phase_busy)[w.phase] += 1;
+      (*phase_end)[w.phase] = std::max((*phase_end)[w.phase], at);
+    }
+    next = at + 1;
+    return at;
+  }
+};
+
+// ---- the processes (rtl_sim/famc_delta.sv, famc_dequant_idct.sv, famc_recon.sv) ----
+class Delta {
+ public:
+  Delta(Link& in, Link& out, Timing& t) : in_(in), out_(out), t_(t) {}
+  bool run() {
+    bool progress = false;
+    for (;;) {
+      if (state_ == kLevels || state_ == kRowOut) {
+        if (!out_.slot_known()) return progress;
+        const uint64_t edge = t_.next;
+        t_.step(edge, row_.phase);
+        Word w = row_;
+        w.kind = state_ == kRowOut ? kLrow : kLevel;
+        t_.write(out_, w, edge);
+        if (state_ == kRowOut) {
+          state_ = kLevels;
+          left_ = length_;
+        } else if (--left_ == 0) {
+          state_ = kWait;
+        }
+      } else {
+        if (in_.empty()) return progress;
+        const Word w = in_.front();
+        const bool coef = state_ == kCoeffs && w.kind == kCoef;
+        const bool pass = w.kind == kEnd || (!coef && w.kind != kRow);
+        if (pass && !out_.slot_known()) return progress;
+        const uint64_t edge = std::max(t_.next, in_.front_edge() + 1);
+        in_.read(edge);
+        t_.step(edge, w.phase);
+        if (pass) {
+          if (w.kind == kSegHdr) length_ = 1u << w.flag;
+          t_.write(out_, w, edge);
+          state_ = kWait;
+        } else if (coef) {
+          if (--coeffs_ == 0) state_ = kRowOut;
+        } else {  // a row
+          row_ = w;
+          coeffs_ = w.value;
+          state_ = coeffs_ == 0 ? kRowOut : kCoeffs;
+        }
+      }
+      progress = true;
+    }
+  }
+
+ private:
+  enum State { kWait, kCoeffs, kRowOut, kLevels };
+  Link& in_;
+  Link& out_;
+  Timing& t_;
+  State state_ = kWait;
+  Word row_;
+  uint32_t length_ = 1, coeffs_ = 0, left_ = 0;
+};
+
+class DequantIdct {
+ public:
+  DequantIdct(Link& in, Link& out, Timing& t, int lanes) : in_(in), out_(out), t_(t), lanes_(lanes) {}
+  bool run() {
+    bool progress = false;
+    for (;;) {
+      if (state_ == kIdct) {
+        if (!out_.slot_known()) return progress;
+        // ceil(N / lanes) steps per output, the last one writes it
+        const uint64_t per_output = (length_ + lanes_ - 1) / lanes_;
+        t_.steps(per_output - 1, row_.phase);
+        const uint64_t edge = t_.next;
+        t_.step(edge, row_.phase);
+        Word s = row_;
+        s.kind = kSample;
+        s.flag = row_.flag == 3 && frame_ + 1 == frames_;
+        t_.write(out_, s, edge);
+        if (++frame_ == frames_) state_ = kWait;
+      } else {
+        if (in_.empty()) return progress;
+        const Word w = in_.front();
+        const bool level = state_ == kLevels && w.kind == kLevel;
+        const bool pass = w.kind == kEnd || (!level && w.kind != kLrow);
+        if (pass && !out_.slot_known()) return progress;
+        const uint64_t edge = std::max(t_.next, in_.front_edge() + 1);
+        in_.read(edge);
+        t_.step(edge, w.phase);
+        if (pass) {
+          if (w.kind == kSegHdr) {
+            length_ = 1u << w.flag;
+            frames_ = w.value;
+          }
+          t_.write(out_, w, edge);
+          state_ = kWait;
+        } else if (level) {
+          if (++levels_ == length_) {
+            state_ = kIdct;
+            frame_ = 0;
+          }
+        } else {  // lrow
+          row_ = w;
+          levels_ = 0;
+          state_ = kLevels;
+        }
+      }
+      progress = true;
+    }
+  }
+
+ private:
+  enum State { kWait, kLevels, kIdct };
+  Link& in_;
+  Link& out_;
+  Timing& t_;
+  uint64_t lanes_;
+  State state_ = kWait;
+  Word row_;
+  uint32_t length_ = 1, frames_ = 0, frame_ = 0, levels_ = 0;
+};
+
+class Recon {
+ public:
+  Recon(Link& in, Link& out, Timing& t, const std::vector<uint8_t>& pairs) : in_(in), out_(out), t_(t), pairs_(pairs) {}
+  bool run() {
+    bool progress = false;
+    for (;;) {
+      if (frames_left_ > 0) {  // one (frame, cluster pair) per step; a frame's last pair writes its position
+        t_.steps(pairs_of_vertex_ - 1, vertex_phase_);
+        const uint64_t edge = t_.next;
+        t_.step(edge, vertex_phase_);
+        Word pos;
+        pos.phase = vertex_phase_;
+        emit(pos, edge);
+        --frames_left_;
+      } else {
+        if (in_.empty()) return progress;
+        const Word w = in_.front();
+        const uint64_t edge = std::max(t_.next, in_.front_edge() + 1);
+        in_.read(edge);
+        t_.step(edge, w.phase);
+        switch (w.kind) {
+          case kStreamHdr: case kOrder: case kPerm: case kTri: case kX0: case kEnd:
+            emit(w, edge);
+            if (w.kind == kEnd) end_edge_ = edge;
+            break;
+          case kSegHdr: frames_ = w.value; break;
+          case kSample:
+            if (w.flag) {
+              frames_left_ = frames_;
+              pairs_of_vertex_ = w.vertex < pairs_.size() ? pairs_[w.vertex] : 1;
+              vertex_phase_ = w.phase;
+            }
+            break;
+          default: break;
+        }
+      }
+      progress = true;
+    }
+  }
+  // The edge of the end word's write (0 before it).
+  uint64_t end_edge() const { return end_edge_; }
+
+ private:
+  // The output FIFO: the testbench takes a word the cycle after it is written, so a slot is always
+  // free (a word is written at most every other... at most once per cycle, and read the next).
+  void emit(const Word& w, uint64_t edge) {
+    const uint64_t at = t_.write(out_, w, edge);
+    out_.read(at + 1);
+  }
+  Link& in_;
+  Link& out_;
+  Timing& t_;
+  const std::vector<uint8_t>& pairs_;
+  uint32_t frames_ = 0, frames_left_ = 0;
+  uint64_t pairs_of_vertex_ = 1;
+  uint16_t vertex_phase_ = 0;
+  uint64_t end_edge_ = 0;
+};
+
+// ---- the parser's steps, from the golden decoder's bins and syntax elements ----
+// The parser emits the words of `words_` at its steps `steps_`; the pipeline turns them into edges.
+class Pipeline {
+ public:
+  Pipeline(const ArchConfig& a, const std::vector<uint8_t>& pairs, std::vector<uint64_t>* busy,
+           std::vector<uint64_t>* end)
+      : parse_(a.depth_parse), levels_(a.depth_levels), samples_(a.depth_samples), out_(a.depth_out),
+        delta_(parse_, levels_, t_[1]), idct_(levels_, samples_, t_[2], a.idct_lanes),
+        recon_(samples_, out_, t_[3], pairs) {
+    for (int p = 0; p < kProcesses; ++p) {
+      t_[p].phase_busy = &busy[p];
+      t_[p].phase_end = &end[p];
+    }
+    t_[0].next = 1;
+  }
+  // The parser emits w at its step `step` (0 = its first step, at edge 2: the first byte is readable
+  // the cycle after it entered the input FIFO).
+  void emit(const Word& w, uint64_t step) { pending_.push_back({w, step}); }
+  // The parser's last step (its total, for the counters).
+  void set_parser_steps(uint64_t steps) { parser_steps_ = steps; }
+  void run() {
+    bool progress = true;
+    while (progress) {
+      progress = recon_.run();
+      progress = idct_.run() || progress;
+      progress = delta_.run() || progress;
+      progress = run_parser() || progress;
+    }
+  }
+  uint64_t cycles() const { return recon_.end_edge() + 1; }
+  void finish(Estimate& e, uint16_t last_phase) {
+    // the parser's steps after its last word (the drain of the stream's end)
+    Timing& p = t_[0];
+    if (parser_steps_ > steps_done_) p.steps(parser_steps_ - steps_done_, last_phase);
+    for (int i = 0; i < kProcesses; ++i) e.process[i] = t_[i].c;
+    e.parse = parse_.stats();
+    e.levels = levels_.stats();
+    e.samples = samples_.stats();
+    e.out = out_.stats();
+  }
+
+ private:
+  bool run_parser() {
+    bool progress = false;
+    Timing& p = t_[0];
+    while (!pending_.empty() && parse_.slot_known()) {
+      const auto [w, step] = pending_.front();
+      // the steps since the previous word, one per cycle (the first at edge 2)
+      if (steps_done_ == 0) p.next = 2;
+      p.steps(step - steps_done_, w.phase);
+      const uint64_t edge = p.next;
+      p.step(edge, w.phase);
+      steps_done_ = step + 1;
+      p.write(parse_, w, edge);
+      pending_.pop_front();
+      progress = true;
+    }
+    return progress;
+  }
+  Link parse_, levels_, samples_, out_;
+  Timing t_[kProcesses];
+  Delta delta_;
+  DequantIdct idct_;
+  Recon recon_;
+  std::deque<std::pair<Word, uint64_t>> pending_;
+  uint64_t steps_done_ = 0, parser_steps_ = 0;
+};
+
+// Which syntax elements the RTL decodes as one binarizer element (famc_parser's elem_state states):
+// their bins run in consecutive steps, the bypass bins among them can share a step.
+bool binarizer_element(SyntaxId id) {
+  switch (id) {
+    case SyntaxId::coded_to_original: case SyntaxId::position_delta: case SyntaxId::corner0_delta:
+    case SyntaxId::corner1_delta: case SyntaxId::corner2_delta: case SyntaxId::num_clusters_minus1:
+    case SyntaxId::partition_symbol: case SyntaxId::partition_run_minus1: case SyntaxId::cluster_centre:
+    case SyntaxId::num_neighbours: case SyntaxId::neighbour: case SyntaxId::n_frames_minus1:
+    case SyntaxId::log2_dct_length: case SyntaxId::step_d: case SyntaxId::step_b: case SyntaxId::step_residual:
+    case SyntaxId::level_k_minus1: case SyntaxId::p: case SyntaxId::abs_dim_res: case SyntaxId::abs_level_minus1:
+      return true;
+    default:
+      return false;
+  }
+}
+
+class Scheduler final : public DecoderObserver, public DecoderSink {
+ public:
+  Scheduler(const ArchConfig& arch, Estimate& est) : arch_(arch), est_(est) {}
+
+  void on_header(const StreamHeader& h) override {
+    header_ = h;
+    // the 40 header bytes, one per step; the header word leaves with the last
+    new_phase("header", 0, 0, 0);
+    pipeline_ = std::make_unique<Pipeline>(arch_, pairs_, phase_busy_, phase_end_);
+    steps_ += kStreamHeaderBytes;
+    emit(kStreamHdr);
+  }
+  void on_skinning(const SkinningOutput& s) override {
+    // the cluster pairs of each vertex's prediction: its own cluster, and its neighbours' when eta
+    pairs_.assign(header_.num_vertices, 1);
+    for (uint32_t v = 0; v < header_.num_vertices; ++v)
+      if (s.num_clusters > 1 && s.eta[v]) pairs_[v] = static_cast<uint8_t>(1 + s.neighbours[s.cluster_of_vertex[v]].size());
+    clusters_ = s.num_clusters;
+    for (const auto& n : s.neighbours)
+      max_neighbours_ = std::max<uint32_t>(max_neighbours_, static_cast<uint32_t>(n.size()));
+  }
+
+  void on_section(const SectionEvent& e) override {
+    if (e.section == SectionKind::header) return;  // its 40 bytes: on_header
+    section_ = e.section;
+    if (e.section == SectionKind::imesh) new_phase("imesh", 0, 0, 0);
+    if (e.section == SectionKind::skinning) new_phase("skinning", 0, 0, 0);
+    if (e.section == SectionKind::segment) {
+      const uint32_t first = 1 + e.segment * header_.segment_frames;
+      const uint32_t frames = std::min<uint32_t>(header_.segment_frames, header_.num_p_frames - first + 1);
+      new_phase("segment " + std::to_string(e.segment), e.segment, first, frames);
+      rows_ = 0;
+      level_codings_ = 0;
+    }
+    // byte count (4 raw bytes), engine start (2 bytes), one context per step
+    int contexts = e.section == SectionKind::imesh      ? context_count(ContextSetId::imesh)
+                   : e.section == SectionKind::skinning ? context_count(ContextSetId::skinning)
+                                                        : context_count(ContextSetId::motion) +
+                                                              context_count(ContextSetId::residual);
+    steps_ += 4 + 2 + static_cast<uint64_t>(contexts);
+    position_ = e.byte_offset * 8 + 9;
+    eta_bins_ = 0;
+    weights_ = 0;
+  }
+
+  void on_bin(const BinEvent& e) override {
+    Phase& ph = est_.phases.back();
+    (e.kind == BinKind::regular ? ph.bins_regular : e.kind == BinKind::bypass ? ph.bins_bypass : ph.bins_terminate)++;
+    // the engine reads a byte exactly when the bin needs a bit the cache does not hold
+    const bool reads = (e.bit_position + 7) / 8 > (position_ + 7) / 8;
+    position_ = e.bit_position;
+    bins_.push_back({e.kind, reads});
+  }
+
+  void on_syntax(const SyntaxEvent& e) override {
+    if (e.section == SectionKind::header) return;
+    const SyntaxId id = e.id;
+    if (id == SyntaxId::end_of_section && section_ == SectionKind::skinning) {
+      // before the terminating bin: the eta flags take a step per vertex (K > 1; one step for K = 1),
+      // coded or not; then per vertex its weight words and its skin word, one per step
+      const uint64_t V = header_.num_vertices;
+      steps_ += num_clusters_ > 1 ? V - eta_bins_ : 1;
+      for (uint64_t i = 0; i < weights_ + V; ++i) {
+        ++steps_;
+        emit(i < weights_ ? kWeight : kVtxSkin);
+      }
+      est_.needs.weights = weights_;
+    }
+    // with bypass bins after a regular one, abs_level_minus1 and its coeff_sign_flag are one element
+    if (id == SyntaxId::abs_level_minus1 && arch_.bypass_per_cycle > 0) return;
+    if (id == SyntaxId::coeff_sign_flag && arch_.bypass_per_cycle > 0) {
+      element_steps();
+    } else if (binarizer_element(id)) {
+      element_steps();
+    } else {
+      steps_ += bins_.size();  // one bin per step
+      bins_.clear();
+    }
+    switch (id) {
+      case SyntaxId::vertex_order_present:
+        emit(kOrder);
+        if (e.value) steps_ += header_.num_vertices;  // the seen map is cleared, one entry per step
+        break;
+      case SyntaxId::coded_to_original: emit(kPerm); break;
+      case SyntaxId::position_delta:
+        if (e.idx[1] == 2) emit(kX0);
+        break;
+      case SyntaxId::corner2_delta: emit(kTri); break;
+      case SyntaxId::num_clusters_minus1: {
+        Word w;
+        w.value = static_cast<uint32_t>(e.value + 1);
+        emit(kSkinK, w);
+        num_clusters_ = static_cast<uint32_t>(e.value + 1);
+        break;
+      }
+      case SyntaxId::partition_run_minus1: steps_ += static_cast<uint64_t>(e.value) + 1; break;  // the fill
+      case SyntaxId::cluster_centre:
+        if (e.idx[1] == 2) {
+          emit(kCentre);
+          if (num_clusters_ == 1) {  // one cluster: its (empty) neighbour list in a step of its own
+            ++steps_;
+            emit(kNbCount);
+          }
+        }
+        break;
+      case SyntaxId::num_neighbours: emit(kNbCount); break;
+      case SyntaxId::neighbour: emit(kNb); break;
+      case SyntaxId::eta: ++eta_bins_; break;
+      case SyntaxId::neighbour_weight: ++weights_; break;
+      case SyntaxId::level_two_prefix_ctx:
+        if (++level_codings_ == 4) {  // the segment header word, in a step of its own
+          ++steps_;
+          Word w;
+          w.flag = static_cast<uint8_t>(log2_length_);
+          w.value = frames_;
+          emit(kSegHdr, w);
+        }
+        break;
+      case SyntaxId::n_frames_minus1: frames_ = static_cast<uint32_t>(e.value + 1); break;
+      case SyntaxId::log2_dct_length: log2_length_ = static_cast<uint32_t>(e.value); break;
+      case SyntaxId::coded_block_flag:
+        sig_ones_ = 0;
+        if (e.value == 0) row_word(0);
+        else if (log2_length_ == 0) row_word(1);  // N = 1: coefficient 0, no map
+        break;
+      case SyntaxId::significant_coeff_flag:
+        if (e.value) ++sig_ones_;
+        else if (e.idx[2] + 2 == (1 << log2_length_)) row_word(sig_ones_ + 1);  // the last one inferred
+        break;
+      case SyntaxId::last_significant_coeff_flag:
+        if (e.value) row_word(sig_ones_);
+        else if (e.idx[2] + 2 == (1 << log2_length_)) row_word(sig_ones_ + 1);
+        break;
+      case SyntaxId::coeff_sign_flag: emit(kCoef, row_); break;
+      case SyntaxId::end_of_section:
+        steps_ += 2;  // alignment bits, byte count check
+        est_.phases.back().parser_steps = steps_ - phase_first_step_;
+        flush_words();
+        break;
+      default: break;
+    }
+  }
+
+  // After the last section: the trailing-bytes check, the end word, the drain of the stream's end.
+  void finish() {
+    new_phase("end", 0, 0, 0);
+    steps_ += 1;
+    emit(kEnd);
+    steps_ += 1;
+    est_.phases.back().parser_steps = steps_ - phase_first_step_;
+    pipeline_->set_parser_steps(steps_);
+    flush_words();
+    pipeline_->finish(est_, static_cast<uint16_t>(est_.phases.size() - 1));
+    est_.cycles = pipeline_->cycles();
+    for (size_t i = 0; i < est_.phases.size(); ++i) {
+      Phase& ph = est_.phases[i];
+      for (int p = 0; p < kProcesses; ++p) ph.busy[p] = phase_busy_[p][i];
+      ph.busy[0] = ph.parser_steps;  // the parser's steps by the section they parse
+      ph.end = phase_end_[kProcesses - 1][i];
+      ph.cycles = ph.end - (i == 0 ? 0 : est_.phases[i - 1].end);
+      int best = 0;
+      for (int p = 1; p < kProcesses; ++p)
+        if (ph.busy[p] > ph.busy[best]) best = p;
+      ph.bottleneck = static_cast<Process>(best);
+      est_.bins_regular += ph.bins_regular;
+      est_.bins_bypass += ph.bins_bypass;
+      est_.bins_terminate += ph.bins_terminate;
+    }
+    est_.needs.clusters = clusters_;
+    est_.needs.max_neighbours = max_neighbours_;
+  }
+
+  uint32_t max_frames() const { return max_frames_; }
+  uint32_t max_log2_length() const { return max_log2_length_; }
+
+ private:
+  struct Bin {
+    BinKind kind;
+    bool reads;
+  };
+
+  // The steps of one binarizer element's bins: a bin, then (bypass_per_cycle B > 0) the bypass bins
+  // after it, up to B bypass bins in the step, while at most one byte is read in the step
+  // (famc_binarizer's slices). An element takes a step even without a bin (FL(0)).
+  void element_steps() {
+    const int B = arch_.bypass_per_cycle;
+    size_t i = 0;
+    uint64_t n = 0;
+    while (i < bins_.size()) {
+      bool read = bins_[i].reads;
+      int bypass = bins_[i].kind == BinKind::bypass;
+      ++i;
+      while (B > 0 && i < bins_.size() && bins_[i].kind == BinKind::bypass && bypass < B &&
+             !(read && bins_[i].reads)) {
+        read = read || bins_[i].reads;
+        ++bypass;
+        ++i;
+      }
+      ++n;
+    }
+    steps_ += std::max<uint64_t>(n, 1);
+    bins_.clear();
+  }
+
+  void new_phase(const std::string& name, uint32_t segment, uint32_t first_frame, uint32_t frames) {
+    Phase ph;
+    ph.name = name;
+    ph.segment = segment;
+    ph.first_frame = first_frame;
+    ph.frames = frames;
+    est_.phases.push_back(ph);
+    phase_first_step_ = steps_;
+    for (auto& b : phase_busy_) b.push_back(0);
+    for (auto& e : phase_end_) e.push_back(0);
+    if (frames > max_frames_) max_frames_ = frames;
+  }
+
+  // A DCT row's side information is complete: its row word, with the number of its coefficients.
+  void row_word(uint32_t coefficients) {
+    const uint32_t K = num_clusters_;
+    row_ = Word{};
+    row_.value = coefficients;
+    if (rows_ < 12 * K) {
+      row_.flag = 0;
+    } else {
+      row_.flag = static_cast<uint8_t>(1 + (rows_ - 12 * K) % 3);
+      row_.vertex = (rows_ - 12 * K) / 3;
+    }
+    ++rows_;
+    if (log2_length_ > max_log2_length_) max_log2_length_ = log2_length_;
+    emit(kRow, row_);
+  }
+
+  // The word leaves the parser at its current step (the last one counted). The pipeline runs every
+  // few thousand words, so that the words in flight stay few.
+  void emit(uint8_t kind, Word w = {}) {
+    w.kind = kind;
+    w.phase = static_cast<uint16_t>(est_.phases.size() - 1);
+    pipeline_->emit(w, steps_ - 1);
+    if (++unrun_ == 4096) flush_words();
+  }
+  void flush_words() {
+    unrun_ = 0;
+    pipeline_->run();
+  }
+
+  const ArchConfig& arch_;
+  Estimate& est_;
+  StreamHeader header_;
+  std::unique_ptr<Pipeline> pipeline_;
+  std::vector<uint8_t> pairs_;
+  std::vector<uint64_t> phase_busy_[kProcesses], phase_end_[kProcesses];
+  std::vector<Bin> bins_;
+  uint32_t unrun_ = 0;
+  SectionKind section_ = SectionKind::header;
+  uint64_t steps_ = 0, phase_first_step_ = 0, position_ = 0, eta_bins_ = 0, weights_ = 0;
+  uint32_t num_clusters_ = 1, clusters_ = 1, max_neighbours_ = 0, rows_ = 0, level_codings_ = 0;
+  uint32_t frames_ = 0, log2_length_ = 0, sig_ones_ = 0, max_frames_ = 0, max_log2_length_ = 0;
+  Word row_;
+};
+
+// Bins of UEGk(k, uCoff) for `value` (docs/bitstream.md, "Binarizations"): the truncated-unary prefix,
+// then the Exp-Golomb prefix and suffix; `regular` receives the prefix bins (on contexts).
+uint64_t uegk_bins(uint64_t value, unsigned k, unsigned ucoff, uint64_t& regular) {
+  if (value < ucoff) {
+    regular = value + 1;
+    return value + 1;
+  }
+  regular = ucoff;
+  uint64_t v = value - ucoff, ones = 0;
+  while (v >= (uint64_t{1} << k)) {
+    v -= uint64_t{1} << k;
+    ++ones;
+    ++k;
+  }
+  return ucoff + ones + 1 + k;
+}
+
+void fill_needs(const Estimate& e, uint32_t triangles, uint32_t max_frames, uint32_t max_log2_length, Needs& n) {
+  n.vertices = e.vertices;
+  n.triangles = triangles;
+  n.max_segment_frames = max_frames;
+  n.max_dct_length = 1u << max_log2_length;
+  const uint64_t V = n.vertices, W = n.weights, K = n.clusters, N = n.max_dct_length, F = max_frames;
+  // the memories of rtl_sim/, sized for the stream (widths as there)
+  n.memories = {
+      {"vertex order seen map (imesh)", V},
+      {"cluster and eta per vertex (skinning)", V * (6 + 1)},
+      {"neighbour weight list (skinning)", W * 13},
+      {"context states", 512 * 7},
+      {"significant positions (DCT row)", 64 * 6},
+      {"residuals and level history (delta)", 64 * 19 + 4 * 33 * N * 18},
+      {"coefficients of a row (dequant_idct)", 64 * 32},
+      {"x0, cluster, eta, own weight per vertex (recon)", V * (48 + 6 + 1 + 13)},
+      {"neighbour weights (recon)", W * 13},
+      {"centres and neighbour lists (recon)", K * 48 + K * 8 * 6},
+      {"segment motion D, b (recon)", F * K * (9 * 28 + 3 * 32)},
+      {"residual rows of a vertex (recon)", 3 * N * 27},
+  };
+  n.memory_bits = 0;
+  for (const auto& m : n.memories) n.memory_bits += m.bits;
+  // the RTL's hardware profile (rtl_sim/famc_pkg.sv)
+  if (V > 16384) n.above_profile.push_back("num_vertices " + std::to_string(V) + " > 16384");
+  if (triangles > 32768) n.above_profile.push_back("num_triangles " + std::to_string(triangles) + " > 32768");
+  if (W > 8 * 16384) n.above_profile.push_back("neighbour weights " + std::to_string(W) + " > 131072");
+}
+
+}  // namespace
+
+uint64_t worst_case_frame_cycles(const ArchConfig& arch) {
+  // The profile's largest segment: V 16384, K 64, N = n = 64, every row at the largest code of each
+  // element. At every clock edge but the first some process does a step (a process waits only for
+  // its input, and the parser never does), so a stream's cycles are at most 1 + the sum of the
+  // processes' busy cycles; per frame, that sum per segment over its frames. The parser is bounded by
+  // one step per bin (bins that share a cycle only make it shorter).
+  const uint64_t V = 16384, K = 64, N = 64, n = 64, rows = 12 * K + 3 * V;
+  uint64_t reg = 0;
+  const uint64_t p_bins = 1 + uegk_bins(32, 0, 16, reg);                           // skip_flag, p <= 32
+  const uint64_t dimres_bins = uegk_bins(N, 0, 16, reg) + 1;                       // |dim res| <= f_max, sign
+  uint64_t level_bins = 0;
+  for (unsigned k = 1; k <= 8; ++k)
+    level_bins = std::max(level_bins, uegk_bins(2 * uint64_t{profile::kMaxAbsLevel} - 1, k, 16, reg) + 1);
+  const uint64_t row_bins = p_bins + dimres_bins + 1 + 2 * (N - 1) + N * level_bins;  // cbf, map, levels
+  const uint64_t parser = rows * row_bins;
+  const uint64_t delta = rows * (1 + N + 1 + N);
+  const uint64_t idct = rows * (1 + N + n * ((N + static_cast<uint64_t>(arch.idct_lanes) - 1) / arch.idct_lanes));
+  const uint64_t recon = rows * n + V * n * (1 + 8);
+  return (parser + delta + idct + recon + n - 1) / n;
+}
+
+Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch) {
+  Estimate e;
+  e.arch = arch;
+  StreamHeader h;
+  {
+    MemoryByteSource peek(data, size);
+    const Status st = read_stream_header(peek, h);
+    if (!st.ok()) {
+      e.status = st;
+      return e;
+    }
+  }
+  if (h.entropy_coder != EntropyCoder::coder2 && h.entropy_coder != EntropyCoder::coder3) {
+    e.status = Status::of(ErrorId::hw_entropy_coder);
+    return e;
+  }
+  e.vertices = h.num_vertices;
+  e.frames = h.num_p_frames;
+  e.segments = h.num_segments();
+  Scheduler scheduler(arch, e);
+  MemoryByteSource src(data, size);
+  e.status = decode_stream(src, scheduler, &scheduler);
+  if (!e.status.ok()) return e;
+  scheduler.finish();
+  fill_needs(e, h.num_triangles, scheduler.max_frames(), scheduler.max_log2_length(), e.needs);
+  e.worst_case_frame_cycles = worst_case_frame_cycles(arch);
+  return e;
+}
+
+}  // namespace famc::cycles
