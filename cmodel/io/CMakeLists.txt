@@ -2,6 +2,7 @@
 # target animations) and the distortion/rate metrics. Floating point, so it is not part of the
 # fixed-point decoder.
 add_library(famc_io STATIC
+  file_output.cpp
   mesh_io.cpp
   metrics.cpp
   gltf_reader.cpp

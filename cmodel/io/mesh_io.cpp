@@ -1,5 +1,6 @@
 #include "io/mesh_io.h"
 
+#include "io/file_output.h"
 #include "io/gltf_reader.h"
 
 #include <algorithm>
@@ -534,13 +535,6 @@ void check_writable(const AnimatedMesh& mesh, double max_magnitude) {
   }
 }
 
-void write_file(const fs::path& path, std::string_view contents) {
-  std::FILE* file = std::fopen(path.string().c_str(), "wb");
-  if (!file) throw std::runtime_error(path.string() + ": cannot create: " + std::strerror(errno));
-  const bool written = std::fwrite(contents.data(), 1, contents.size(), file) == contents.size();
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) throw std::runtime_error(path.string() + ": write error");
-}
 
 void create_folder(const std::string& dir) {
   std::error_code ec;
@@ -646,7 +640,7 @@ void write_obj_folder(const AnimatedMesh& mesh, const std::string& dir) {
     text.clear();
     append_positions(text, "v ", mesh.frames[f]);
     append_triangles(text, "f ", mesh.triangles, 1);
-    write_file(fs::path(dir) / (std::to_string(f + 1) + ".obj"), text);
+    write_file_atomically((fs::path(dir) / (std::to_string(f + 1) + ".obj")).string(), text);
   }
 }
 
@@ -662,11 +656,11 @@ void write_off_folder(const AnimatedMesh& mesh, const std::string& dir) {
     text += " 0\n";
     append_positions(text, "", mesh.frames[f]);
     append_triangles(text, "3 ", mesh.triangles, 0);
-    write_file(fs::path(dir) / (std::to_string(f + 1) + ".off"), text);
+    write_file_atomically((fs::path(dir) / (std::to_string(f + 1) + ".off")).string(), text);
   }
 }
 
-void write_pc2(const AnimatedMesh& mesh, const std::string& path) {
+std::string pc2_bytes(const AnimatedMesh& mesh) {
   // The limit also keeps the double -> float conversion below defined (it is not, out of range).
   check_writable(mesh, FLT_MAX);
   constexpr auto kMaxCount = static_cast<std::size_t>(std::numeric_limits<int32_t>::max());
@@ -687,7 +681,9 @@ void write_pc2(const AnimatedMesh& mesh, const std::string& path) {
       }
     }
   }
-  write_file(path, data);
+  return data;
 }
+
+void write_pc2(const AnimatedMesh& mesh, const std::string& path) { write_file_atomically(path, pc2_bytes(mesh)); }
 
 }  // namespace famc

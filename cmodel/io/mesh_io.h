@@ -64,10 +64,11 @@ class InputError : public std::runtime_error {
 // Never returns an empty or inconsistent mesh.
 AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path = "", double fps = 0.0);
 
-// The writers create the output folder if needed and overwrite existing files of the same name;
-// other files in the folder are left alone, so write into an empty folder when the result is to be
-// read back with read_animation. They throw std::invalid_argument for a mesh that is not
-// well-formed (see mesh.h) or that has a coordinate the reader would reject (NaN, infinite, or
+// The writers create the output folder if needed and replace existing files of the same name, each
+// file atomically (io/file_output.h: a failed write leaves the old file); other files in the folder
+// are left alone, so write into an empty folder (a StagedFolder, to replace an old output only once
+// the new one is complete) when the result is to be read back with read_animation. They throw
+// std::invalid_argument for a mesh that is not well-formed (see mesh.h) or that has a coordinate the reader would reject (NaN, infinite, or
 // above 1e308 in magnitude for the text formats, above FLT_MAX for PC2), and std::runtime_error
 // naming the file when it cannot be written.
 
@@ -84,5 +85,7 @@ void write_off_folder(const AnimatedMesh& mesh, const std::string& dir);
 // float32. The connectivity is not stored: write it separately (e.g. one frame with
 // write_obj_folder). Also throws std::invalid_argument when a count overflows int32.
 void write_pc2(const AnimatedMesh& mesh, const std::string& path);
+// The bytes write_pc2 writes (for an output that is not a file, e.g. standard output).
+std::string pc2_bytes(const AnimatedMesh& mesh);
 
 }  // namespace famc

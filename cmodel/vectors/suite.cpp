@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "enc/encoder.h"
+#include "io/file_output.h"
 #include "vectors/content.h"
 #include "vectors/errors.h"
 #include "vectors/md5.h"
@@ -26,9 +27,7 @@ std::vector<uint8_t> read_file_bytes(const std::string& path) {
 }
 
 void write_file_bytes(const std::string& path, const void* data, size_t size) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-  if (!out) throw std::runtime_error("cannot write " + path);
+  write_file_atomically(path, std::string_view(static_cast<const char*>(data), size));
 }
 
 namespace {

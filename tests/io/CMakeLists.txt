@@ -1,4 +1,4 @@
-# test_io: mesh readers/writers and metrics. The real-sequence tests read the shared cow and chicken
+# test_io: mesh readers/writers, atomic outputs (io/file_output.h) and metrics. The real-sequence tests read the shared cow and chicken
 # sequences (skipped when ../shared/data is absent) and the bundled chicken excerpt.
 famc_unpack_sequence(cow cow_dir)
 famc_unpack_sequence(chicken chicken_dir)
@@ -18,7 +18,7 @@ if(chicken_dir)
 endif()
 
 famc_add_test(test_io
-  SOURCES test_mesh_io.cpp test_metrics.cpp
+  SOURCES test_file_output.cpp test_mesh_io.cpp test_metrics.cpp
   LIBS famc_io
   LABELS io)
 target_compile_definitions(test_io PRIVATE
