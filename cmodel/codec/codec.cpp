@@ -1,5 +1,6 @@
 #include "codec/codec.h"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -14,36 +15,54 @@ double float_from_bits(uint32_t bits) {
   return value;
 }
 
-// Collects the decoder's output in the user's vertex order.
+// Collects the decoder's output in the user's vertex order, and follows which section comes next and
+// where it starts, so that an error can be placed.
 class AnimationSink final : public DecoderSink {
  public:
-  explicit AnimationSink(DecodedAnimation& out) : out_(out) {}
+  AnimationSink(DecodedAnimation& out, const ByteSource& src) : out_(out), src_(src) {}
 
-  void on_header(const StreamHeader& h) override { out_.header = h; }
+  void on_header(const StreamHeader& h) override {
+    out_.header = h;
+    next(StreamPart::imesh);
+  }
 
   void on_imesh(const ImeshOutput& im) override {
-    coded_to_original_ = im.coded_to_original;
-    out_.grid.assign(1, std::vector<std::array<uint16_t, 3>>(coded_to_original_.size()));
-    for (size_t c = 0; c < im.positions.size(); ++c) out_.grid[0][coded_to_original_[c]] = im.positions[c];
+    out_.coded_to_original = im.coded_to_original;
+    const std::vector<uint32_t>& order = out_.coded_to_original;
+    out_.grid.assign(1, std::vector<std::array<uint16_t, 3>>(order.size()));
+    for (size_t c = 0; c < im.positions.size(); ++c) out_.grid[0][order[c]] = im.positions[c];
     triangles_.resize(im.triangles.size());
     for (size_t t = 0; t < im.triangles.size(); ++t)
-      for (int j = 0; j < 3; ++j) triangles_[t][j] = coded_to_original_[im.triangles[t][j]];
+      for (int j = 0; j < 3; ++j) triangles_[t][j] = order[im.triangles[t][j]];
+    next(StreamPart::skinning);
   }
+
+  void on_skinning(const SkinningOutput&) override { next(out_.header.num_segments() ? StreamPart::segment : StreamPart::trailer); }
 
   // Segments arrive in order (frames 1, 1 + segment_frames, ...), so appending keeps frames[f] at f.
   void on_segment(const SegmentOutput& seg) override {
-    const size_t V = coded_to_original_.size();
+    const std::vector<uint32_t>& order = out_.coded_to_original;
+    const size_t V = order.size();
     for (uint32_t t = 0; t < seg.num_frames; ++t) {
       std::vector<std::array<uint16_t, 3>>& frame = out_.grid.emplace_back(V);
-      for (size_t c = 0; c < V; ++c) frame[coded_to_original_[c]] = seg.positions[t * V + c];
+      for (size_t c = 0; c < V; ++c) frame[order[c]] = seg.positions[t * V + c];
     }
+    ++out_.segments;
+    next(out_.segments < out_.header.num_segments() ? StreamPart::segment : StreamPart::trailer);
+    out_.damage.segment = out_.segments;
   }
 
   std::vector<Triangle>& triangles() { return triangles_; }
 
  private:
+  // The section that follows starts where the source is now.
+  void next(StreamPart part) {
+    out_.damage.part = part;
+    out_.damage.part_offset = src_.position();
+  }
+
   DecodedAnimation& out_;
-  std::vector<uint32_t> coded_to_original_;
+  const ByteSource& src_;
   std::vector<Triangle> triangles_;
 };
 
@@ -57,19 +76,32 @@ Status skip_section(ByteSource& src, uint32_t& bytes, const char* truncated) {
 }
 
 Status walk_sections(ByteSource& src, StreamInfo& info) {
+  StreamDamage& d = info.damage;
+  d.part = StreamPart::header;
+  d.part_offset = src.position();
   Status st = read_stream_header(src, info.header);
   if (!st.ok()) return st;
+  d.part = StreamPart::imesh;
+  d.part_offset = src.position();
   st = skip_section(src, info.imesh_bytes, "I mesh section truncated");
   if (!st.ok()) return st;
+  d.part = StreamPart::skinning;
+  d.part_offset = info.skinning_offset = src.position();
   st = skip_section(src, info.skinning_bytes, "skinning section truncated");
   if (!st.ok()) return st;
   // Grows with the segments present, not with the count the header declares.
   for (uint32_t s = 0; s < info.header.num_segments(); ++s) {
+    d.part = StreamPart::segment;
+    d.segment = s;
+    d.part_offset = src.position();
     uint32_t bytes = 0;
     st = skip_section(src, bytes, "segment truncated");
     if (!st.ok()) return st;
+    info.segment_offsets.push_back(d.part_offset);
     info.segment_bytes.push_back(bytes);
   }
+  d.part = StreamPart::trailer;
+  d.part_offset = src.position();
   uint8_t extra;
   if (src.next_byte(extra)) return {StatusCode::corrupt, "bytes after the last segment"};
   return Status::success();
@@ -98,14 +130,40 @@ AnimatedMesh grid_frames_to_mesh(const StreamHeader& h, const GridFrames& grid, 
 
 Status decode_animation(ByteSource& src, DecodedAnimation& out) {
   out = DecodedAnimation{};
-  AnimationSink sink(out);
+  out.damage.part_offset = src.position();
+  AnimationSink sink(out, src);
   const Status st = decode_stream(src, sink);
-  if (!st.ok()) {
-    out = DecodedAnimation{};
-    return st;
-  }
+  out.damage.status = st;
+  out.damage.stop_offset = src.position();
   out.mesh = grid_frames_to_mesh(out.header, out.grid, std::move(sink.triangles()));
   return st;
+}
+
+std::vector<uint8_t> output_bytes(const DecodedAnimation& d) {
+  std::vector<uint8_t> out;
+  out.reserve(d.grid.size() * d.coded_to_original.size() * 6);
+  for (const auto& frame : d.grid)
+    for (uint32_t original : d.coded_to_original)
+      for (uint16_t x : frame[original]) out.push_back(static_cast<uint8_t>(x)), out.push_back(static_cast<uint8_t>(x >> 8));
+  return out;
+}
+
+std::string describe_damage(const StreamDamage& d, const StreamHeader& h) {
+  std::string where;
+  switch (d.part) {
+    case StreamPart::header: where = "the stream header"; break;
+    case StreamPart::imesh: where = "the I mesh section"; break;
+    case StreamPart::skinning: where = "the skinning section"; break;
+    case StreamPart::segment: {
+      const uint64_t first = 1 + uint64_t{d.segment} * h.segment_frames;
+      const uint64_t last = std::min<uint64_t>(first + h.segment_frames - 1, h.num_p_frames);
+      where = "segment " + std::to_string(d.segment) + " of " + std::to_string(h.num_segments()) + " (P frames " +
+              std::to_string(first) + ".." + std::to_string(last) + ")";
+      break;
+    }
+    case StreamPart::trailer: where = "after the last segment"; break;
+  }
+  return where + " at byte " + std::to_string(d.part_offset) + ", stopped at byte " + std::to_string(d.stop_offset);
 }
 
 Status read_stream_info(ByteSource& src, StreamInfo& info) {
@@ -113,6 +171,8 @@ Status read_stream_info(ByteSource& src, StreamInfo& info) {
   const uint64_t start = src.position();
   const Status st = walk_sections(src, info);
   info.total_bytes = src.position() - start;
+  info.damage.status = st;
+  info.damage.stop_offset = src.position();
   return st;
 }
 

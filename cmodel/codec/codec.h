@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/byte_source.h"
@@ -17,10 +18,29 @@
 
 namespace famc {
 
+// The parts of a stream, in stream order, for saying where a stream is damaged.
+enum class StreamPart : uint8_t { header, imesh, skinning, segment, trailer };
+
+// Where decoding (or walking the byte counts) stopped on an error.
+struct StreamDamage {
+  Status status;                          // the first error; ok when the stream is whole
+  StreamPart part = StreamPart::header;   // the section it is in (trailer: bytes after the last segment)
+  uint32_t segment = 0;                   // the segment's index, when part == segment
+  uint64_t part_offset = 0;               // stream offset where that section (its byte count) starts
+  uint64_t stop_offset = 0;               // bytes read when decoding stopped
+};
+
+// Where, for a person: "segment 3 of 4 (P frames 25..32) at byte 1234, stopped at byte 1300" (the
+// section, the offset of its byte count, and the bytes read); `h` gives the frame numbers.
+std::string describe_damage(const StreamDamage& d, const StreamHeader& h);
+
 struct DecodedAnimation {
   StreamHeader header;
   GridFrames grid;    // frames[f][v] in the user's vertex order; f = 0 is the I mesh
   AnimatedMesh mesh;  // the same positions as floats (grid_position_to_float), triangles in user indices
+  std::vector<uint32_t> coded_to_original;  // from the I mesh section: user index of coded vertex c
+  uint32_t segments = 0;                    // segments decoded
+  StreamDamage damage;                      // status ok when the whole stream decoded
 };
 
 // Coordinate a of grid point q: float32(bbox_min[a]) + q[a] * float32(grid_step), evaluated in double
@@ -31,9 +51,16 @@ std::array<double, 3> grid_position_to_float(const StreamHeader& h, const std::a
 // Maps every frame of `grid` to floats; the result has `triangles` as its connectivity.
 AnimatedMesh grid_frames_to_mesh(const StreamHeader& h, const GridFrames& grid, std::vector<Triangle> triangles);
 
-// Decodes a whole stream with decode_stream. On failure returns the decoder's status and leaves `out`
-// empty. Memory grows with the frames actually decoded, not with the sizes the header declares.
+// Decodes a whole stream with decode_stream. On failure returns the decoder's status, says in
+// out.damage where decoding stopped, and leaves in `out` what decoded before the error: the I mesh
+// and the whole segments before the failing one (frames 0 .. k, every one of them correct), or no
+// frame when the I mesh did not decode. Memory grows with the frames actually decoded, not with the
+// sizes the header declares.
 Status decode_animation(ByteSource& src, DecodedAnimation& out);
+
+// The decoded positions in the conformance suite's output.bin layout (docs/conformance.md): frames
+// 0 .. F, coded vertex order, x y z as u16 little-endian.
+std::vector<uint8_t> output_bytes(const DecodedAnimation& decoded);
 
 // A stream's layout as its byte counts describe it.
 struct StreamInfo {
@@ -42,13 +69,19 @@ struct StreamInfo {
   // Payload bytes of each section: the value of its 32-bit byte count, which itself (4 bytes) is not
   // included. total_bytes = kStreamHeaderBytes + 4 * (2 + segments) + the sum of the payloads.
   uint32_t imesh_bytes = 0, skinning_bytes = 0;
-  std::vector<uint32_t> segment_bytes;  // header.num_segments() entries
+  std::vector<uint32_t> segment_bytes;  // header.num_segments() entries (fewer when damaged)
+  // Stream offset of each section's byte count (the I mesh's is kStreamHeaderBytes).
+  uint64_t skinning_offset = 0;
+  std::vector<uint64_t> segment_offsets;  // as segment_bytes
+  StreamDamage damage;                    // status ok when the byte counts add up to the stream
 };
 
 // Reads and validates the header, then walks the section byte counts, skipping each section's bytes
 // without decoding them. Fails with `truncated` when a count runs past the end of the data and with
 // `corrupt` when bytes follow the last segment. Says nothing about whether the sections decode.
-// On failure `info` keeps what was read before the error, and total_bytes counts the bytes read.
+// On failure `info` keeps what was read before the error (the header, if it was valid, and the
+// sections whose bytes are all there), `info.damage` says where it stopped, and total_bytes counts
+// the bytes read.
 Status read_stream_info(ByteSource& src, StreamInfo& info);
 
 }  // namespace famc

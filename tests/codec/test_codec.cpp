@@ -1,8 +1,10 @@
 // The codec library against the encoder: decode_animation returns the encoder's reconstruction in
-// the user's vertex order, read_stream_info's byte counts add up, every truncation and trailing byte
-// is reported, and FileByteSource hands out a file's bytes exactly.
+// the user's vertex order (and output_bytes the golden decoder's coded-order output), read_stream_info's
+// byte counts add up, every truncation and trailing byte is reported and placed, with the frames
+// before it kept, and FileByteSource hands out a file's bytes exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -11,6 +13,7 @@
 
 #include "codec/codec.h"
 #include "codec/file_byte_source.h"
+#include "codec_util.h"
 #include "enc/encoder.h"
 #include "synthetic.h"
 #include "test_seed.h"
@@ -74,16 +77,40 @@ TEST(ReadStreamInfo, ByteCountsAddUpToTheStream) {
   EXPECT_EQ(r.stats.segment_bytes, sum - r.stats.header_bytes - r.stats.imesh_bytes - r.stats.skinning_bytes);
 }
 
-TEST(Truncation, EveryPrefixFailsAndLeavesNothing) {
+// Every prefix of a stream fails, and keeps exactly the frames of the sections that are whole in it
+// (the I mesh, then each segment), with the damage placed in the first section that is not: both
+// derived here from the byte counts of the whole stream.
+TEST(Truncation, EveryPrefixFailsAndKeepsTheWholeSectionsBeforeIt) {
   const EncodeResult r = encode_sheet(true);
+  StreamInfo whole;
+  ASSERT_TRUE(info_of(r.stream, whole).ok());
+  // Section i: its start (the byte count) and its end.
+  std::vector<uint64_t> starts = {0, kStreamHeaderBytes, whole.skinning_offset};
+  starts.insert(starts.end(), whole.segment_offsets.begin(), whole.segment_offsets.end());
+  std::vector<uint64_t> ends(starts.begin() + 1, starts.end());
+  ends.push_back(r.stream.size());
+  const uint32_t S = r.header.segment_frames;
   for (size_t size = 0; size < r.stream.size(); ++size) {
     const std::vector<uint8_t> prefix(r.stream.begin(), r.stream.begin() + static_cast<std::ptrdiff_t>(size));
     StreamInfo info;
     EXPECT_EQ(info_of(prefix, info).code, StatusCode::truncated) << size << " bytes";
     EXPECT_EQ(info.total_bytes, size);
     DecodedAnimation d;
-    EXPECT_FALSE(decode_bytes(prefix, d).ok()) << size << " bytes";
-    EXPECT_TRUE(d.grid.empty() && d.mesh.frames.empty()) << size << " bytes";
+    EXPECT_EQ(decode_bytes(prefix, d).code, StatusCode::truncated) << size << " bytes";
+    size_t damaged = 0;  // the first section not whole in the prefix
+    while (ends[damaged] <= size) ++damaged;
+    const size_t whole_segments = damaged > 3 ? damaged - 3 : 0;
+    const size_t frames = damaged >= 2 ? 1 + std::min<size_t>(whole_segments * S, r.header.num_p_frames) : 0;
+    ASSERT_EQ(d.grid.size(), frames) << size << " bytes";
+    EXPECT_EQ(d.mesh.frames.size(), frames) << size << " bytes";
+    EXPECT_EQ(d.segments, whole_segments) << size << " bytes";
+    for (size_t f = 0; f < frames; ++f) EXPECT_EQ(d.grid[f], r.reconstruction[f]) << size << " bytes, frame " << f;
+    for (const StreamDamage& damage : {d.damage, info.damage}) {
+      EXPECT_EQ(static_cast<size_t>(damage.part), std::min<size_t>(damaged, 3)) << size << " bytes";
+      EXPECT_EQ(damage.part_offset, starts[damaged]) << size << " bytes";
+      if (damaged >= 3) EXPECT_EQ(damage.segment, damaged - 3) << size << " bytes";
+      EXPECT_EQ(damage.stop_offset, size) << size << " bytes";
+    }
   }
 }
 
@@ -92,8 +119,23 @@ TEST(Truncation, TrailingByteIsCorrupt) {
   stream.push_back(0);
   StreamInfo info;
   EXPECT_EQ(info_of(stream, info).code, StatusCode::corrupt);
+  EXPECT_EQ(info.damage.part, StreamPart::trailer);
+  EXPECT_EQ(info.damage.part_offset, stream.size() - 1);
   DecodedAnimation d;
   EXPECT_EQ(decode_bytes(stream, d).code, StatusCode::corrupt);
+  EXPECT_EQ(d.damage.part, StreamPart::trailer);
+  EXPECT_EQ(d.damage.part_offset, stream.size() - 1);
+  EXPECT_EQ(d.grid.size(), 9u);  // every frame decoded before the stray byte
+}
+
+TEST(OutputBytes, IsTheConformanceLayoutInCodedOrder) {
+  const EncodeResult r = encode_sheet(true);
+  DecodedAnimation d;
+  ASSERT_TRUE(decode_bytes(r.stream, d).ok());
+  test::GridCollector g;  // the golden decoder's own coded-order output
+  ASSERT_TRUE(test::decode_grid(r.stream, g).ok());
+  EXPECT_EQ(output_bytes(d), test::output_bytes(g.coded));
+  EXPECT_EQ(d.coded_to_original, g.order);
 }
 
 TEST(FileByteSource, HandsOutEveryByteAcrossBufferRefills) {
