@@ -1,8 +1,10 @@
 // `famc decode`: decodes a stream with the golden decoder and writes the animation as a folder of OBJ
-// or OFF frames or as a PC2 point cache. The whole stream is decoded before anything is written, so a
-// stream that does not decode leaves no output behind. --md5 prints the fingerprint of the decoded
-// positions in the conformance suite's layout, to compare with another decoder's (famc_hls_run, an RTL
-// testbench).
+// or OFF frames, a PC2 point cache, or the raw output.bin of the conformance suite. The stream is
+// decoded before anything is written, and the output appears complete or not at all (outputs.h), so
+// a stream that does not decode, a write error or an interrupted run leave the old output as it was.
+// With --keep-going a damaged stream's frames before the damage are written (exit 3 all the same).
+// --md5 prints the fingerprint of the decoded positions in the conformance suite's layout, to compare
+// with another decoder's (famc_hls_run, an RTL testbench).
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -11,56 +13,94 @@
 #include <string>
 
 #include "commands.h"
+#include "console.h"
 #include "errors.h"
+#include "io/file_output.h"
 #include "io/mesh_io.h"
+#include "json_report.h"
+#include "outputs.h"
+#include "report.h"
 #include "stream_file.h"
-#include "vectors/dumps.h"
 #include "vectors/md5.h"
-#include "vectors/suite.h"
 
 namespace famc::cli {
 namespace {
 
 struct DecodeOptions {
   std::string input, output, format;
-  bool md5 = false;
+  bool md5 = false, keep_going = false, force = false, json = false;
 };
 
-bool ends_with_pc2(std::string path) {
+bool ends_with(std::string path, const char* ext) {
   std::transform(path.begin(), path.end(), path.begin(), [](unsigned char c) { return std::tolower(c); });
-  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".pc2") == 0;
+  const std::string e = ext;
+  return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
 }
 
-int run_decode(const DecodeOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  const DecodedAnimation decoded = decode_stream_file(o.input);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+std::string output_format(const DecodeOptions& o) {
+  if (!o.format.empty()) return o.format;
+  return ends_with(o.output, ".pc2") ? "pc2" : ends_with(o.output, ".bin") ? "raw" : "obj";
+}
 
-  std::printf("decoded   %s: %u vertices, %zu triangles, %zu frames in %.2f s\n", o.input.c_str(),
-              decoded.mesh.num_vertices, decoded.mesh.triangles.size(), decoded.mesh.frames.size(), seconds);
-  if (o.md5) {
-    // The layout of vectors/*/output.bin (coded vertex order): decoded again, from memory.
-    std::vector<uint8_t> stream, output;
-    try {
-      stream = vectors::read_file_bytes(o.input);
-    } catch (const std::runtime_error& e) {
-      throw IoError(e.what());
-    }
-    const Status st = vectors::decode_output(stream, output);
-    if (!st.ok()) throw StreamError(st);
-    std::printf("md5       %s (positions, frame-major, coded vertex order, u16 little-endian)\n",
-                vectors::md5_hex(output.data(), output.size()).c_str());
-  }
-
-  const std::string format = !o.format.empty() ? o.format : ends_with_pc2(o.output) ? "pc2" : "obj";
-  if (format == "pc2") {
-    write_pc2(decoded.mesh, o.output);
-    std::printf("wrote     %s: %zu PC2 samples (positions only: PC2 holds no triangles)\n", o.output.c_str(),
-                decoded.mesh.frames.size());
+void write_output(const DecodedAnimation& d, const std::string& format, const std::string& path) {
+  if (format == "obj" || format == "off") {
+    StagedFolder staged(path);
+    (format == "off" ? write_off_folder : write_obj_folder)(d.mesh, staged.path());
+    staged.commit();
+    report("wrote     %s: 1.%s .. %zu.%s\n", path.c_str(), format.c_str(), d.mesh.frames.size(), format.c_str());
+  } else if (format == "pc2") {
+    write_output_file(path, pc2_bytes(d.mesh), true);
+    report("wrote     %s: %zu PC2 samples (positions only: PC2 holds no triangles)\n", path.c_str(), d.mesh.frames.size());
   } else {
-    (format == "off" ? write_off_folder : write_obj_folder)(decoded.mesh, o.output);
-    std::printf("wrote     %s: 1.%s .. %zu.%s\n", o.output.c_str(), format.c_str(), decoded.mesh.frames.size(),
-                format.c_str());
+    const std::vector<uint8_t> raw = output_bytes(d);
+    write_output_file(path, std::string_view(reinterpret_cast<const char*>(raw.data()), raw.size()), true);
+    report("wrote     %s: %zu bytes, the conformance suite's output.bin layout (frames 0..%zu, coded vertex order, "
+           "x y z u16 little-endian)\n",
+           path.c_str(), raw.size(), d.grid.size() - 1);
+  }
+}
+
+int run_decode(const DecodeOptions& o, JsonReport& json) {
+  const std::string format = output_format(o);
+  const bool folder = format == "obj" || format == "off";
+  if (is_stdout(o.output)) {
+    if (folder) throw UsageError("-o - writes one file to standard output: give --format pc2 or raw");
+    if (o.json) throw UsageError("-o - and --json both want standard output: give -o a file name");
+    set_report_stream(stderr);
+  }
+  refuse_output_over_input(o.output, {o.input});
+  if (folder) check_folder_output(o.output, o.force);
+
+  const auto start = std::chrono::steady_clock::now();
+  DecodedAnimation decoded;
+  const Status st = decode_stream_file(o.input, decoded);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json.body()["stream"] = o.input;
+  json.body()["damage"] = damage_json(decoded.damage, decoded.header);
+  if (!st.ok() && (!o.keep_going || decoded.grid.empty())) throw_stream_error(decoded.damage, decoded.header);
+
+  report("decoded   %s: %u vertices, %zu triangles, %zu frames in %.2f s\n", o.input.c_str(),
+         decoded.mesh.num_vertices, decoded.mesh.triangles.size(), decoded.mesh.frames.size(), seconds);
+  json.body()["decoded"] = {{"vertices", decoded.mesh.num_vertices},
+                            {"triangles", decoded.mesh.triangles.size()},
+                            {"frames", decoded.mesh.frames.size()},
+                            {"segments", decoded.segments},
+                            {"seconds", seconds}};
+  json.body()["partial"] = !st.ok();
+  if (o.md5) {
+    const std::vector<uint8_t> bytes = output_bytes(decoded);
+    const std::string md5 = vectors::md5_hex(bytes);
+    report("md5       %s (positions, frame-major, coded vertex order, u16 little-endian)\n", md5.c_str());
+    json.body()["output_md5"] = md5;
+  }
+  write_output(decoded, format, o.output);
+  json.body()["output"] = {{"path", o.output}, {"format", format}, {"frames", decoded.grid.size()}};
+  if (!st.ok()) {
+    report("partial   frames 0..%zu of %llu: decoding stopped in %s\n", decoded.grid.size() - 1,
+           static_cast<unsigned long long>(decoded.header.num_p_frames),
+           describe_damage(decoded.damage, decoded.header).c_str());
+    throw StreamError(st, describe_damage(decoded.damage, decoded.header) + "; --keep-going wrote the " +
+                              std::to_string(decoded.grid.size()) + " frames decoded before it to " + o.output);
   }
   return kExitOk;
 }
@@ -70,14 +110,28 @@ int run_decode(const DecodeOptions& o) {
 void add_decode_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<DecodeOptions>();
   CLI::App* cmd = app.add_subcommand("decode", "Decode a famc stream with the C model (golden) decoder");
-  cmd->add_option("input", o->input, "famc stream")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->output, "Output folder (obj, off: 1.obj .. N.obj) or .pc2 file")->required();
-  cmd->add_option("--format", o->format, "obj, off or pc2; default: pc2 when the output ends in .pc2, else obj")
-      ->check(CLI::IsMember({"obj", "off", "pc2"}));
+  cmd->add_option("STREAM", o->input, "famc stream")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output,
+                  "Output folder (obj, off: 1.obj .. N.obj), .pc2 file, raw .bin file, or - (standard output; pc2 "
+                  "and raw)")
+      ->required()
+      ->type_name("OUT");
+  cmd->add_option("--format", o->format,
+                  "obj, off, pc2 or raw (output.bin of the conformance suite); default: pc2 for an output ending in "
+                  ".pc2, raw for .bin, else obj")
+      ->check(CLI::IsMember({"obj", "off", "pc2", "raw"}));
   cmd->add_flag("--md5", o->md5,
                 "Also print the md5 of the decoded positions as the conformance suite's output.md5 takes it "
                 "(frame-major, coded vertex order, u16 little-endian)");
-  cmd->callback([o, &exit_code] { exit_code = run_command([&] { return run_decode(*o); }); });
+  cmd->add_flag("--keep-going", o->keep_going,
+                "On a damaged stream, write the frames decoded before the damage (the I mesh and the whole segments "
+                "before it), report them as partial and exit 3");
+  add_force_flag(cmd, o->force);
+  add_json_flag(cmd, o->json);
+  cmd->callback([o, &exit_code] {
+    JsonReport json("decode", o->json);
+    exit_code = run_command([&] { return run_decode(*o, json); }, &json);
+  });
 }
 
 }  // namespace famc::cli

@@ -1,6 +1,7 @@
 // `famc encode`: reads an animation, encodes it, writes the stream and reports its rate and the
-// reconstruction's distortion. With --check, decodes the written file with the golden decoder and
-// requires its output to equal the encoder's reconstruction bit for bit.
+// reconstruction's distortion. With --check, decodes the written stream with the golden decoder and
+// requires its output to equal the encoder's reconstruction bit for bit. The stream never replaces
+// an input and appears complete or not at all (outputs.h).
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -9,10 +10,13 @@
 #include "codec/codec.h"
 #include "commands.h"
 #include "common/byte_source.h"
+#include "console.h"
 #include "enc/encoder.h"
 #include "errors.h"
 #include "io/mesh_io.h"
 #include "io/metrics.h"
+#include "json_report.h"
+#include "outputs.h"
 #include "progress.h"
 #include "report.h"
 #include "stream_file.h"
@@ -27,7 +31,7 @@ struct EncodeOptions {
   double fps = 0.0;  // glTF input: 0 samples at the keyframe times
   EncoderConfig config;
   std::string coder = "coder3";
-  bool check = false;
+  bool check = false, json = false, quiet = false;
 };
 
 double seconds_since(Clock::time_point start) {
@@ -45,78 +49,129 @@ AnimatedMesh grid_units(const GridFrames& grid) {
   return mesh;
 }
 
-void print_rate(const StreamInfo& info) {
+struct Rate {
+  uint64_t stream_bits, segment_bits;
+  double bpvf, segment_bpvf;  // bits per vertex per frame: all frames; P frames only (0 without P frames)
+};
+
+Rate measure_rate(const StreamInfo& info) {
   const uint32_t V = info.header.num_vertices, F = info.header.num_p_frames;
-  const uint64_t stream_bits = 8 * info.total_bytes;
-  std::printf("rate      %.4f bits per vertex per frame = %llu stream bits / (%u vertices * %u frames, "
-              "I mesh included)\n",
-              bits_per_vertex_per_frame(stream_bits, V, F + 1), static_cast<unsigned long long>(stream_bits), V, F + 1);
+  Rate r{8 * info.total_bytes, 0, 0.0, 0.0};
+  for (uint32_t bytes : info.segment_bytes) r.segment_bits += 8 * (4 + uint64_t{bytes});
+  r.bpvf = bits_per_vertex_per_frame(r.stream_bits, V, F + 1);
+  if (F > 0) r.segment_bpvf = bits_per_vertex_per_frame(r.segment_bits, V, F);
+  return r;
+}
+
+void print_rate(const StreamInfo& info, const Rate& r) {
+  const uint32_t V = info.header.num_vertices, F = info.header.num_p_frames;
+  report("rate      %.4f bits per vertex per frame = %llu stream bits / (%u vertices * %u frames, I mesh included)\n",
+         r.bpvf, static_cast<unsigned long long>(r.stream_bits), V, F + 1);
   if (F == 0) {
-    std::printf("          no P frames\n");
+    report("          no P frames\n");
     return;
   }
-  uint64_t segment_bits = 0;
-  for (uint32_t bytes : info.segment_bytes) segment_bits += 8 * (4 + uint64_t{bytes});
-  std::printf("          %.4f bits per vertex per frame = %llu segment bits (with their byte counts) / "
-              "(%u vertices * %u P frames)\n",
-              bits_per_vertex_per_frame(segment_bits, V, F), static_cast<unsigned long long>(segment_bits), V, F);
+  report("          %.4f bits per vertex per frame = %llu segment bits (with their byte counts) / "
+         "(%u vertices * %u P frames)\n",
+         r.segment_bpvf, static_cast<unsigned long long>(r.segment_bits), V, F);
 }
 
-void print_summary(const EncodeOptions& o, const AnimatedMesh& mesh, const EncodeResult& r, const StreamInfo& info) {
+void report_input(const EncodeOptions& o, const AnimatedMesh& mesh, double read_seconds, JsonReport& json) {
+  report("input     %s: %u vertices, %zu triangles, %zu frames (I mesh + %zu P frames)\n", o.input.c_str(),
+         mesh.num_vertices, mesh.triangles.size(), mesh.frames.size(), mesh.frames.size() - 1);
+  json.body()["input"] = {{"path", o.input},
+                          {"pc2", o.pc2.empty() ? Json(nullptr) : Json(o.pc2)},
+                          {"vertices", mesh.num_vertices},
+                          {"triangles", mesh.triangles.size()},
+                          {"frames", mesh.frames.size()},
+                          {"read_seconds", read_seconds}};
+}
+
+void report_result(const EncodeOptions& o, const AnimatedMesh& mesh, const EncodeResult& r, const StreamInfo& info,
+                   JsonReport& json) {
   const StreamHeader& h = r.header;
-  std::printf("input     %s: %u vertices, %zu triangles, %zu frames (I mesh + %u P frames)\n", o.input.c_str(),
-              mesh.num_vertices, mesh.triangles.size(), mesh.frames.size(), h.num_p_frames);
-  std::printf("coding    %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
-              "max p %u, %s\n",
-              o.coder.c_str(), o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
-              o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, o.config.max_p,
-              o.config.reorder_vertices ? "vertices reordered breadth first" : "vertices in input order");
-  std::printf("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
+  report("coding    %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
+         "max p %u, %s\n",
+         o.coder.c_str(), o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
+         o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, o.config.max_p,
+         o.config.reorder_vertices ? "vertices reordered breadth first" : "vertices in input order");
+  report("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
   print_stream_parts(info);
-  std::printf("  in the segments: motion %llu bits, residuals %llu bits\n",
-              static_cast<unsigned long long>(r.stats.motion_bits),
-              static_cast<unsigned long long>(r.stats.residual_bits));
-  print_rate(info);
+  report("  in the segments: motion %llu bits, residuals %llu bits\n",
+         static_cast<unsigned long long>(r.stats.motion_bits), static_cast<unsigned long long>(r.stats.residual_bits));
+  const Rate rate = measure_rate(info);
+  print_rate(info, rate);
   const AnimatedMesh decoded = grid_frames_to_mesh(h, r.reconstruction, mesh.triangles);
-  print_distortion("error     input units: ", mesh, decoded);
-  print_distortion("          grid units:  ", grid_units(r.input_on_grid), grid_units(r.reconstruction));
+  const Distortion input_units = measure_distortion(mesh, decoded);
+  const Distortion grid = measure_distortion(grid_units(r.input_on_grid), grid_units(r.reconstruction));
+  print_distortion("error     input units: ", input_units);
+  print_distortion("          grid units:  ", grid);
+
+  json.body()["coding"] = {{"coder", o.coder},
+                           {"quant_bits", o.config.quant_bits},
+                           {"affine_bits", o.config.affine_bits},
+                           {"grid_bits", h.grid_bits},
+                           {"clusters", r.stats.clusters},
+                           {"clusters_chosen_by_encoder", o.config.clusters == 0},
+                           {"segment_frames", h.segment_frames},
+                           {"max_p", o.config.max_p},
+                           {"reorder_vertices", o.config.reorder_vertices}};
+  json.body()["stream"] = {{"path", o.output},
+                           {"bytes", info.total_bytes},
+                           {"parts", stream_parts_json(info)},
+                           {"motion_bits", r.stats.motion_bits},
+                           {"residual_bits", r.stats.residual_bits}};
+  json.body()["rate"] = {{"stream_bits", rate.stream_bits},
+                         {"bits_per_vertex_per_frame", rate.bpvf},
+                         {"segment_bits", rate.segment_bits},
+                         {"segment_bits_per_vertex_per_p_frame", rate.segment_bpvf}};
+  json.body()["distortion"] = {{"input_units", distortion_json(input_units)}, {"grid_units", distortion_json(grid)}};
 }
 
-// Decodes the file just written and compares it with what the encoder reconstructed.
-int check_stream(const std::string& path, const EncodeResult& r, const AnimatedMesh& mesh) {
-  const DecodedAnimation decoded = decode_stream_file(path);
-  if (decoded.grid.size() != r.reconstruction.size()) {
-    std::printf("C model decoder: MISMATCH: %zu frames decoded, the encoder reconstructed %zu\n",
-                decoded.grid.size(), r.reconstruction.size());
-    return kExitCheckFailed;
+// Decodes the stream as written (the file, or the bytes sent to standard output) and compares it with
+// what the encoder reconstructed; returns the mismatch, or empty.
+std::string check_stream(const EncodeOptions& o, const EncodeResult& r, const AnimatedMesh& mesh) {
+  DecodedAnimation decoded;
+  if (is_stdout(o.output)) {
+    MemoryByteSource src(r.stream.data(), r.stream.size());
+    decode_animation(src, decoded);
+  } else {
+    decode_stream_file(o.output, decoded);
   }
+  if (!decoded.damage.status.ok()) throw_stream_error(decoded.damage, decoded.header);
+  if (decoded.grid.size() != r.reconstruction.size())
+    return std::to_string(decoded.grid.size()) + " frames decoded, the encoder reconstructed " +
+           std::to_string(r.reconstruction.size());
   for (size_t f = 0; f < decoded.grid.size(); ++f) {
     for (size_t v = 0; v < decoded.grid[f].size(); ++v) {
       const auto& d = decoded.grid[f][v];
       const auto& e = r.reconstruction[f][v];
       if (d != e) {
-        std::printf("C model decoder: MISMATCH at frame %zu, vertex %zu: decoded (%u %u %u), encoder (%u %u %u)\n", f,
-                    v, unsigned{d[0]}, unsigned{d[1]}, unsigned{d[2]}, unsigned{e[0]}, unsigned{e[1]}, unsigned{e[2]});
-        return kExitCheckFailed;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "at frame %zu, vertex %zu: decoded (%u %u %u), encoder (%u %u %u)", f, v,
+                      unsigned{d[0]}, unsigned{d[1]}, unsigned{d[2]}, unsigned{e[0]}, unsigned{e[1]}, unsigned{e[2]});
+        return buf;
       }
     }
   }
-  if (decoded.mesh.triangles != mesh.triangles) {
-    std::printf("C model decoder: MISMATCH: the decoded triangle list differs from the input's\n");
-    return kExitCheckFailed;
-  }
-  std::printf("C model decoder: bit-exact with the encoder's reconstruction (%llu vertex-frames)\n",
-              static_cast<unsigned long long>(uint64_t{r.header.num_vertices} * r.reconstruction.size()));
-  return kExitOk;
+  if (decoded.mesh.triangles != mesh.triangles) return "the decoded triangle list differs from the input's";
+  return {};
 }
 
-int run_encode(EncodeOptions& o) {
+int run_encode(EncodeOptions& o, JsonReport& json) {
+  if (is_stdout(o.output)) {
+    if (o.json) throw UsageError("-o - and --json both want standard output: give -o a file name");
+    set_report_stream(stderr);
+  }
+  refuse_output_over_input(o.output, {o.input, o.pc2});
+
   const Clock::time_point read_start = Clock::now();
   const AnimatedMesh mesh = read_animation(o.input, o.pc2, o.fps);
   const double read_seconds = seconds_since(read_start);
+  report_input(o, mesh, read_seconds, json);
 
-  ProgressBar bar;
-  o.config.progress = [&bar](double fraction, const char* stage) { bar.update(fraction, stage); };
+  Progress progress("famc encode", o.quiet);
+  o.config.progress = [&progress](double fraction, const char* stage) { progress.update(fraction, stage); };
   const Clock::time_point encode_start = Clock::now();
   o.config.coder = o.coder == "nary"     ? EntropyCoder::nary
                    : o.coder == "coder1" ? EntropyCoder::coder1
@@ -124,7 +179,7 @@ int run_encode(EncodeOptions& o) {
                                          : EntropyCoder::coder3;
   const EncodeResult r = encode_animation(mesh, o.config);
   const double encode_seconds = seconds_since(encode_start);
-  bar.finish();
+  progress.finish();
 
   // Parsing the stream's own byte counts makes the report say what `famc info` will say.
   StreamInfo info;
@@ -133,9 +188,19 @@ int run_encode(EncodeOptions& o) {
   if (!st.ok()) throw StreamError(st);
   write_stream_file(o.output, r.stream);
 
-  print_summary(o, mesh, r, info);
-  std::printf("time      read %.2f s, encode %.2f s\n", read_seconds, encode_seconds);
-  return o.check ? check_stream(o.output, r, mesh) : kExitOk;
+  report_result(o, mesh, r, info, json);
+  report("time      read %.2f s, encode %.2f s\n", read_seconds, encode_seconds);
+  json.body()["encode_seconds"] = encode_seconds;
+  if (!o.check) return kExitOk;
+  const std::string mismatch = check_stream(o, r, mesh);
+  json.body()["check"] = {{"bit_exact", mismatch.empty()}, {"mismatch", mismatch.empty() ? Json(nullptr) : Json(mismatch)}};
+  if (!mismatch.empty()) {
+    report("C model decoder: MISMATCH %s\n", mismatch.c_str());
+    return kExitCheckFailed;
+  }
+  report("C model decoder: bit-exact with the encoder's reconstruction (%llu vertex-frames)\n",
+         static_cast<unsigned long long>(uint64_t{r.header.num_vertices} * r.reconstruction.size()));
+  return kExitOk;
 }
 
 }  // namespace
@@ -143,12 +208,14 @@ int run_encode(EncodeOptions& o) {
 void add_encode_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EncodeOptions>();
   CLI::App* cmd = app.add_subcommand("encode", "Encode an animated mesh into a famc stream");
-  cmd->add_option("input", o->input,
+  cmd->add_option("INPUT", o->input,
                   "Folder of OBJ or OFF frames, a base OBJ/OFF mesh (with --pc2), or a glTF/GLB file animated by "
                   "morph targets")
       ->required();
-  cmd->add_option("-o,--output", o->output, "Stream file to write (replaced only when encoding succeeds)")
-      ->required();
+  cmd->add_option("-o,--output", o->output,
+                  "Stream file to write (replaced only when encoding succeeds), or - for standard output")
+      ->required()
+      ->type_name("OUT.famc");
   cmd->add_option("--pc2", o->pc2, "PC2 point cache holding all the frames; the input mesh gives the triangles");
   cmd->add_option("--fps", o->fps,
                   "glTF input: sample the morph-weight animation at this many frames per second (linear, step "
@@ -184,7 +251,12 @@ void add_encode_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--check", o->check,
                 "Decode the written stream with the C model decoder; exit 1 unless it equals the encoder's "
                 "reconstruction bit for bit (the stream is kept, for inspection)");
-  cmd->callback([o, &exit_code] { exit_code = run_command([&] { return run_encode(*o); }); });
+  add_json_flag(cmd, o->json);
+  add_quiet_flag(cmd, o->quiet);
+  cmd->callback([o, &exit_code] {
+    JsonReport json("encode", o->json);
+    exit_code = run_command([&] { return run_encode(*o, json); }, &json);
+  });
 }
 
 }  // namespace famc::cli

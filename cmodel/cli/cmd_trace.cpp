@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "errors.h"
+#include "outputs.h"
 #include "vectors/suite.h"
 #include "vectors/trace.h"
 
@@ -14,11 +15,12 @@ namespace famc::cli {
 namespace {
 
 struct TraceCliOptions {
-  std::string input, output;
+  std::string input, output = "-";
   bool bins = false, no_rows = false, vertices = false;
 };
 
 int run_trace(const TraceCliOptions& o) {
+  refuse_output_over_input(o.output, {o.input});
   std::vector<uint8_t> stream;
   try {
     stream = vectors::read_file_bytes(o.input);
@@ -29,15 +31,7 @@ int run_trace(const TraceCliOptions& o) {
   to.bins = o.bins, to.rows = !o.no_rows, to.vertices = o.vertices;
   std::string text;
   const Status st = vectors::trace_stream(stream, to, text);
-  if (o.output.empty()) {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-  } else {
-    try {
-      vectors::write_file_bytes(o.output, text);
-    } catch (const std::runtime_error& e) {
-      throw IoError(e.what());
-    }
-  }
+  write_output_file(o.output, text, false);
   if (!st.ok()) throw StreamError(st);
   return kExitOk;
 }
@@ -47,8 +41,8 @@ int run_trace(const TraceCliOptions& o) {
 void add_trace_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TraceCliOptions>();
   CLI::App* cmd = app.add_subcommand("trace", "Print a readable syntax trace of a famc stream");
-  cmd->add_option("stream", o->input, "famc stream")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->output, "Write the trace to this file instead of standard output");
+  cmd->add_option("STREAM", o->input, "famc stream")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "Write the trace to this file (default -: standard output)");
   cmd->add_flag("--bins", o->bins, "Every bin under its element: context, state, MPS, codIRange, codIOffset");
   cmd->add_flag("--no-rows", o->no_rows, "Leave out the per-row levels, coefficients and inverse DCT outputs");
   cmd->add_flag("--vertices", o->vertices, "Add the prediction and reconstruction of every vertex and frame");

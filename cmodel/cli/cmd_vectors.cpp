@@ -2,14 +2,17 @@
 // that the golden decoder reproduces a committed suite.
 //
 //   famc vectors --out vectors/ [--sources DIR] [--data DIR] [--only NAME]
-//   famc vectors --check vectors/ [--no-dumps] [--contexts]
+//   famc vectors --check vectors/ [--no-dumps] [--contexts] [--json]
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "commands.h"
+#include "console.h"
 #include "errors.h"
 #include "io/mesh_io.h"
+#include "json_report.h"
+#include "progress.h"
 #include "vectors/suite.h"
 
 namespace famc::cli {
@@ -17,31 +20,66 @@ namespace {
 
 struct VectorsOptions {
   std::string out, sources, data, only, check;
-  bool no_dumps = false, contexts = false;
+  bool no_dumps = false, contexts = false, json = false, quiet = false;
 };
 
-int run_vectors(const VectorsOptions& o) {
-  auto log = [](const std::string& s) { std::printf("%s\n", s.c_str()); };
-  if (!o.check.empty()) {
-    const vectors::CheckResult r = vectors::check_suite(o.check, !o.no_dumps, log);
-    if (o.contexts && !o.no_dumps) std::printf("%s", vectors::context_coverage_report(r.contexts, false).c_str());
-    else if (!o.no_dumps) std::printf("%s", vectors::context_coverage_report(r.contexts, true).c_str());
-    std::printf("checked   %u vectors: %u failures\n", r.vectors, r.failures);
-    return r.failures == 0 && r.vectors > 0 ? kExitOk : kExitCheckFailed;
+int run_check(const VectorsOptions& o, JsonReport& json) {
+  Progress progress("famc vectors --check", o.quiet);
+  const vectors::CheckResult r = vectors::check_suite(
+      o.check, !o.no_dumps, [](const std::string& s) { report("%s\n", s.c_str()); },
+      [&progress](double f, const std::string& stage) { progress.update(f, stage); });
+  progress.finish();
+  if (!o.no_dumps) report("%s", vectors::context_coverage_report(r.contexts, !o.contexts).c_str());
+  report("checked   %u vectors: %u failures\n", r.vectors, r.failures);
+  json.body()["suite"] = o.check;
+  json.body()["dumps_checked"] = !o.no_dumps;
+  json.body()["vectors_checked"] = r.vectors;
+  json.body()["failures"] = r.failures;
+  json.body()["failure_messages"] = r.messages;
+  if (!o.no_dumps) {
+    const auto [both, reachable] = vectors::context_coverage_count(r.contexts);
+    json.body()["contexts"] = {{"reachable", reachable}, {"coded_with_both_values", both}};
   }
-  if (o.out.empty()) throw std::invalid_argument("give --out DIR to generate the suite or --check DIR to check one");
+  return r.failures == 0 && r.vectors > 0 ? kExitOk : kExitCheckFailed;
+}
+
+int run_generate(const VectorsOptions& o) {
+  Progress progress("famc vectors", o.quiet);
   vectors::SuiteOptions so;
   so.out_dir = o.out;
   so.sources_dir = o.sources;
   so.data_dir = o.data;
   so.only = o.only;
-  so.log = log;
-  const vectors::SuiteSummary s = vectors::generate_suite(so);
+  so.log = [](const std::string& s) { report("%s\n", s.c_str()); };
+  so.progress = [&progress](double f, const std::string& stage) { progress.update(f, stage); };
+  vectors::SuiteSummary s;
+  try {
+    s = vectors::generate_suite(so);
+  } catch (const vectors::GenerationError& e) {
+    progress.finish();
+    std::fprintf(stderr, "famc: %s\n", e.what());
+    return kExitCheckFailed;
+  }
+  progress.finish();
   const auto [both, reachable] = vectors::context_coverage_count(s.contexts);
-  std::printf("wrote     %u vectors and %u error vectors, %llu bytes, to %s\n", s.vectors, s.error_vectors,
-              static_cast<unsigned long long>(s.total_bytes), o.out.c_str());
-  std::printf("contexts  %d of %d reachable contexts coded with both bin values\n", both, reachable);
+  report("wrote     %u vectors and %u error vectors, %llu bytes, to %s\n", s.vectors, s.error_vectors,
+         static_cast<unsigned long long>(s.total_bytes), o.out.c_str());
+  report("contexts  %d of %d reachable contexts coded with both bin values\n", both, reachable);
   return kExitOk;
+}
+
+int run_vectors(const VectorsOptions& o, JsonReport& json) {
+  if (!o.check.empty() && !o.out.empty()) throw UsageError("give either --out DIR (generate) or --check DIR, not both");
+  if (!o.check.empty()) {
+    try {
+      return run_check(o, json);
+    } catch (const std::runtime_error& e) {  // a suite folder without a readable manifest
+      throw IoError(e.what());
+    }
+  }
+  if (o.out.empty()) throw UsageError("give --out DIR to generate the suite or --check DIR to check one");
+  if (o.json) throw UsageError("--json goes with --check");
+  return run_generate(o);
 }
 
 }  // namespace
@@ -57,19 +95,11 @@ void add_vectors_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--check", o->check, "Check the suite in this folder: every vector decodes to its md5 and dumps");
   cmd->add_flag("--no-dumps", o->no_dumps, "With --check: compare the decoded output only");
   cmd->add_flag("--contexts", o->contexts, "With --check: print the coverage of every context");
+  add_json_flag(cmd, o->json);
+  add_quiet_flag(cmd, o->quiet);
   cmd->callback([o, &exit_code] {
-    exit_code = run_command([&] {
-      try {
-        return run_vectors(*o);
-      } catch (const std::invalid_argument&) {
-        throw;
-      } catch (const InputError&) {
-        throw;
-      } catch (const std::runtime_error& e) {
-        std::fprintf(stderr, "famc: %s\n", e.what());
-        return static_cast<int>(kExitCheckFailed);
-      }
-    });
+    JsonReport json("vectors", o->json);
+    exit_code = run_command([&] { return run_vectors(*o, json); }, &json);
   });
 }
 

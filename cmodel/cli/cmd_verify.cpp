@@ -44,8 +44,8 @@ int run_verify(const VerifyOptions& o) {
 void add_verify_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<VerifyOptions>();
   CLI::App* cmd = app.add_subcommand("verify", "Compare a decoder's output or stage dumps with a golden vector");
-  cmd->add_option("--golden", o->golden, "A vector folder of the suite (or the suite folder)")->required();
-  cmd->add_option("--candidate", o->candidate, "A dump or output file, or a folder of them")->required();
+  cmd->add_option("--golden", o->golden, "A vector folder of the suite (or the suite folder)")->required()->type_name("GOLDEN");
+  cmd->add_option("--candidate", o->candidate, "A dump or output file, or a folder of them")->required()->type_name("CANDIDATE");
   cmd->add_option("--stage", o->stage, "Which golden file the candidate file is (e.g. levels.hex), if its name does not say");
   cmd->callback([o, &exit_code] { exit_code = run_command([&] { return run_verify(*o); }); });
 }

@@ -15,4 +15,18 @@ void add_trace_command(CLI::App& app, int& exit_code);
 void add_verify_command(CLI::App& app, int& exit_code);
 void add_efficiency_command(CLI::App& app, int& exit_code);
 
+// The options several commands share, with one wording: --json (json_report.h), --quiet (progress.h)
+// and --force (outputs.h, check_folder_output).
+inline void add_json_flag(CLI::App* cmd, bool& json) {
+  cmd->add_flag("--json", json, "Print one JSON document on stdout instead of the report (docs/cli.md, \"JSON output\")");
+}
+inline void add_quiet_flag(CLI::App* cmd, bool& quiet) {
+  cmd->add_flag("-q,--quiet", quiet, "No progress on stderr");
+}
+inline void add_force_flag(CLI::App* cmd, bool& force) {
+  cmd->add_flag("--force", force,
+                "Replace a non-empty output folder as a whole, once the new output is complete (a folder with "
+                "subfolders is never replaced)");
+}
+
 }  // namespace famc::cli

@@ -4,28 +4,67 @@
 #include <new>
 
 #include "io/mesh_io.h"
+#include "json_report.h"
 
 namespace famc::cli {
 
-int run_command(const std::function<int()>& command) {
+const char* exit_code_name(int code) {
+  switch (code) {
+    case kExitOk: return "ok";
+    case kExitCheckFailed: return "check_failed";
+    case kExitBadInput: return "bad_input";
+    case kExitDecodeError: return "decode_error";
+    case kExitIoError: return "io_error";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// The exit code of the exception in flight and its one-line message; `decode_status` is set for a
+// stream error.
+int classify(std::string& message, const char*& decode_status) {
   try {
-    return command();
+    throw;
   } catch (const InputError& e) {  // names the file (and line) already
-    std::fprintf(stderr, "famc: %s\n", e.what());
+    message = e.what();
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    message = e.what();
     return kExitBadInput;
   } catch (const StreamError& e) {
-    std::fprintf(stderr, "famc: decode error (%s): %s\n", status_code_name(e.status().code), e.what());
+    decode_status = status_code_name(e.status().code);
+    message = std::string("decode error (") + decode_status + "): " + e.what();
     return kExitDecodeError;
   } catch (const std::invalid_argument& e) {  // the encoder's configuration and mesh checks
-    std::fprintf(stderr, "famc: %s\n", e.what());
+    message = e.what();
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "famc: out of memory\n");
+    message = "out of memory";
     return kExitBadInput;
   } catch (const std::runtime_error& e) {  // IoError, and famc_io's writers on a failed write
-    std::fprintf(stderr, "famc: %s\n", e.what());
+    message = e.what();
     return kExitIoError;
+  } catch (const std::exception& e) {  // e.g. a malformed JSON file (nlohmann::json)
+    message = e.what();
+    return kExitBadInput;
   }
+}
+
+}  // namespace
+
+int run_command(const std::function<int()>& command, JsonReport* json) {
+  int code = kExitOk;
+  std::string message;
+  const char* decode_status = nullptr;
+  try {
+    code = command();
+  } catch (const std::exception&) {
+    code = classify(message, decode_status);
+    std::fprintf(stderr, "famc: %s\n", message.c_str());
+  }
+  if (json && json->enabled()) json->emit(code, message, decode_status);
+  return code;
 }
 
 }  // namespace famc::cli

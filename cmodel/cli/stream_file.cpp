@@ -1,11 +1,8 @@
 #include "stream_file.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-
 #include "codec/file_byte_source.h"
 #include "errors.h"
+#include "outputs.h"
 
 namespace famc::cli {
 namespace {
@@ -18,20 +15,7 @@ void throw_if_unreadable(const FileByteSource& src) {
 }  // namespace
 
 void write_stream_file(const std::string& path, const std::vector<uint8_t>& bytes) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (!file) throw IoError(tmp + ": cannot create: " + std::strerror(errno));
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
-    std::remove(tmp.c_str());
-    throw IoError(tmp + ": write error");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(tmp.c_str());
-    throw IoError(path + ": cannot replace with " + tmp + ": " + std::strerror(error));
-  }
+  write_output_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), true);
 }
 
 bool is_stream_file(const std::string& path) {
@@ -43,13 +27,17 @@ bool is_stream_file(const std::string& path) {
   return true;
 }
 
-DecodedAnimation decode_stream_file(const std::string& path) {
+Status decode_stream_file(const std::string& path, DecodedAnimation& out) {
   FileByteSource src(path);
   throw_if_unreadable(src);
-  DecodedAnimation decoded;
-  const Status st = decode_animation(src, decoded);
+  const Status st = decode_animation(src, out);
   throw_if_unreadable(src);
-  if (!st.ok()) throw StreamError(st);
+  return st;
+}
+
+DecodedAnimation decode_whole_stream_file(const std::string& path) {
+  DecodedAnimation decoded;
+  if (!decode_stream_file(path, decoded).ok()) throw_stream_error(decoded.damage, decoded.header);
   return decoded;
 }
 
@@ -59,6 +47,10 @@ Status read_stream_file_info(const std::string& path, StreamInfo& info) {
   const Status st = read_stream_info(src, info);
   throw_if_unreadable(src);
   return st;
+}
+
+void throw_stream_error(const StreamDamage& damage, const StreamHeader& header) {
+  throw StreamError(damage.status, describe_damage(damage, header));
 }
 
 }  // namespace famc::cli

@@ -36,6 +36,11 @@ void log_line(const SuiteOptions& o, const std::string& s) {
   if (o.log) o.log(s);
 }
 
+void report_progress(const std::function<void(double, const std::string&)>& progress, size_t done, size_t total,
+                     const std::string& stage) {
+  if (progress) progress(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, stage);
+}
+
 json header_json(const StreamHeader& h) {
   return {{"num_vertices", h.num_vertices},
           {"num_triangles", h.num_triangles},
@@ -117,7 +122,7 @@ json write_vector(const std::string& dir, const std::string& name, const std::ve
 }
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw std::runtime_error(what);
+  if (!ok) throw GenerationError(what);
 }
 
 }  // namespace
@@ -157,8 +162,12 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
                            {"files", files}});
   }
 
+  // Progress counts vectors; the error vectors, found in one search, count as one step.
+  const size_t steps = encoder_suite().size() + stress_suite().size() + 1;
+  size_t step = 0;
   json vectors = json::array();
   for (const EncoderSpec& spec : encoder_suite()) {
+    report_progress(o.progress, step++, steps, "encoder vectors");
     if (!o.only.empty() && spec.name.find(o.only) == std::string::npos) continue;
     AnimatedMesh mesh = read_source(src_out, spec.source);
     require(spec.frames <= mesh.frames.size(), spec.name + ": the source has too few frames");
@@ -202,6 +211,7 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
       "stress_k2_eta_none"};
   std::vector<NamedStream> error_bases;
   for (const StressSpec& spec : stress_suite()) {
+    report_progress(o.progress, step++, steps, "stress vectors");
     const bool base = std::find_if(std::begin(kErrorBases), std::end(kErrorBases),
                                    [&](const char* n) { return spec.name == n; }) != std::end(kErrorBases);
     if (base && o.only.empty()) error_bases.push_back({spec.name, generate_stress_vector(spec).stream});
@@ -229,6 +239,7 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
 
   // Error vectors: streams to reject, each with the error code a decoder must report.
   json errors = json::array();
+  report_progress(o.progress, step++, steps, "error vectors");
   for (const ErrorVector& e : find_error_vectors(error_bases)) {
     const std::string vdir = out + "/errors/" + e.name;
     fs::create_directories(vdir);
@@ -280,14 +291,18 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
   sum.total_bytes += text.size();
   // total_bytes of the manifest itself cannot be inside it; it is reported by the tool.
   write_file_bytes(out + "/manifest.json", text);
+  report_progress(o.progress, steps, steps, "done");
   return sum;
 }
 
-CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log) {
+CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log,
+                        const std::function<void(double, const std::string&)>& progress) {
   CheckResult r;
   const std::vector<uint8_t> mbytes = read_file_bytes(dir + "/manifest.json");
   const json manifest = json::parse(mbytes.begin(), mbytes.end());
+  const size_t total = manifest.at("vectors").size() + manifest.value("error_vectors", json::array()).size();
   for (const json& v : manifest.at("vectors")) {
+    report_progress(progress, r.vectors, total, "valid vectors");
     const std::string name = v.at("name").get<std::string>();
     const std::string vdir = dir + "/" + name;
     ++r.vectors;
@@ -338,6 +353,7 @@ CheckResult check_suite(const std::string& dir, bool dumps, const std::function<
   }
   if (manifest.contains("error_vectors"))
     for (const json& v : manifest.at("error_vectors")) {
+      report_progress(progress, r.vectors, total, "error vectors");
       const std::string name = v.at("name").get<std::string>();
       ++r.vectors;
       std::vector<uint8_t> stream, out;
@@ -359,6 +375,7 @@ CheckResult check_suite(const std::string& dir, bool dumps, const std::function<
       if (dumps) decode_with_dumps(stream);  // the observer on invalid streams (coverage of its error paths)
       if (log) log("ok        " + name + " (" + status_code_name(st.code) + ")");
     }
+  report_progress(progress, total, total, "done");
   return r;
 }
 

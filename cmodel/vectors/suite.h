@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct SuiteOptions {
   std::string data_dir;      // if set: cut the sources anew from the unpacked sequences in this folder
   std::string only;          // if set: only the vectors whose name contains this
   std::function<void(const std::string&)> log;
+  // Called with the fraction done (0..1) and the stage ("encoder vectors", ...), for a progress display.
+  std::function<void(double, const std::string&)> progress;
 };
 
 struct SuiteSummary {
@@ -25,8 +28,15 @@ struct SuiteSummary {
   ContextCoverage contexts;
 };
 
-// Generates the suite; throws std::runtime_error on any failure (a vector the golden decoder does
-// not decode, or decodes differently from what the generator intended).
+// One of the generator's own checks failed: a vector the golden decoder does not decode, or decodes
+// differently from what the generator intended.
+class GenerationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Generates the suite; throws GenerationError when a check fails, and std::runtime_error on any other
+// failure (a file that cannot be read or written).
 SuiteSummary generate_suite(const SuiteOptions& options);
 
 struct CheckResult {
@@ -38,14 +48,16 @@ struct CheckResult {
 // Decodes every vector of the manifest in `dir` with the golden decoder and compares the output with
 // output.bin and its md5; with `dumps` also decodes with the observer and compares every dump file
 // byte for byte (and the output of the two decodes).
-CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log = {});
+// `log` gets one line per vector, `progress` the fraction done and the stage.
+CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log = {},
+                        const std::function<void(double, const std::string&)>& progress = {});
 
 // A table of the contexts: how often each was coded with 0 and with 1; the unreachable ones marked.
 std::string context_coverage_report(const ContextCoverage& c, bool only_missing);
 // Number of reachable contexts coded with both bin values, and the number of reachable contexts.
 std::pair<int, int> context_coverage_count(const ContextCoverage& c);
 
-// Files and folders as the suite writes them.
+// Files and folders as the suite writes them; each file is written atomically (io/file_output.h).
 std::vector<uint8_t> read_file_bytes(const std::string& path);
 void write_file_bytes(const std::string& path, const void* data, size_t size);
 inline void write_file_bytes(const std::string& path, const std::string& s) { write_file_bytes(path, s.data(), s.size()); }

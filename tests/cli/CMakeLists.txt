@@ -1,6 +1,7 @@
 # test_cli: runs the built famc tool on a small synthetic animation (every subcommand, the exit codes,
 # no output left behind on error).
-famc_add_test(test_cli SOURCES test_cli.cpp LIBS famc_io LABELS codec)
+famc_add_test(test_cli SOURCES test_cli.cpp LIBS famc_io nlohmann_json::nlohmann_json LABELS codec)
 target_compile_definitions(test_cli PRIVATE FAMC_CLI="$<TARGET_FILE:famc>"
-                                           FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen")
+                                           FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen"
+                                           FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors")
 add_dependencies(test_cli famc)

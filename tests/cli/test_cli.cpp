@@ -1,16 +1,28 @@
-// The famc tool end to end: encode, info, decode (OBJ, OFF, PC2) and compare on a small synthetic
-// animation, and the documented exit code for each kind of failure, with no output left behind.
+// The famc tool end to end: encode, info, decode (OBJ, OFF, PC2, raw) and compare on a small synthetic
+// animation; the documented exit code for each kind of failure, with no output left behind; outputs
+// that never replace an input or an old output unless complete (write errors through RLIMIT_FSIZE in
+// the child); the command-line conventions (--version, --help, unknown commands and options, -o -,
+// line-buffered reports, progress lines).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <random>
 #include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "io/mesh_io.h"
+#include "md5.h"
 #include "synthetic.h"
 
 namespace fs = std::filesystem;
@@ -45,17 +57,56 @@ class Cli : public ::testing::Test {
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
+  std::string command(const std::string& args) const {
+    return "cd '" + dir_.string() + "' && exec '" FAMC_CLI "' " + args + " >stdout.txt 2>stderr.txt";
+  }
+
   // Runs famc with `args` (paths in them are relative to the temp folder); returns its exit code and
   // keeps its stdout and stderr in out_ and err_.
   int famc(const std::string& args) {
-    const std::string command = "cd '" + dir_.string() + "' && '" FAMC_CLI "' " + args + " >stdout.txt 2>stderr.txt";
-    const int status = std::system(command.c_str());
+    const int status = std::system(command(args).c_str());
+    out_ = read_text(dir_ / "stdout.txt");
+    err_ = read_text(dir_ / "stderr.txt");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  // famc in a child whose files may not grow beyond `max_file_bytes` (RLIMIT_FSIZE; SIGXFSZ ignored,
+  // so that a write beyond the limit fails with EFBIG as on a full or size-limited file system).
+  int famc_limited(const std::string& args, rlim_t max_file_bytes) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{max_file_bytes, max_file_bytes};
+      setrlimit(RLIMIT_FSIZE, &limit);
+      execl("/bin/sh", "sh", "-c", command(args).c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
     out_ = read_text(dir_ / "stdout.txt");
     err_ = read_text(dir_ / "stderr.txt");
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
   bool exists(const std::string& name) const { return fs::exists(dir_ / name); }
+
+  // Every file under `name` (a file or a folder) with its contents, to compare before and after.
+  std::map<std::string, std::string> snapshot(const std::string& name) const {
+    std::map<std::string, std::string> files;
+    const fs::path root = dir_ / name;
+    if (fs::is_regular_file(root)) files[name] = read_text(root);
+    if (fs::is_directory(root))
+      for (const auto& e : fs::recursive_directory_iterator(root)) files[fs::relative(e.path(), dir_).string()] = read_text(e.path());
+    return files;
+  }
+
+  // Names in the temp folder that look like a famc temporary (a file or folder left behind).
+  std::vector<std::string> temporaries() const {
+    std::vector<std::string> found;
+    for (const auto& e : fs::recursive_directory_iterator(dir_))
+      if (e.path().filename().string().find(".famc-tmp-") != std::string::npos) found.push_back(e.path().string());
+    return found;
+  }
 
   fs::path dir_;
   AnimatedMesh mesh_;
@@ -71,9 +122,8 @@ TEST_F(Cli, EncodeChecksAndReports) {
   EXPECT_TRUE(contains(out_, "segment bits (with their byte counts) / (50 vertices * 8 P frames)")) << out_;
   EXPECT_TRUE(contains(out_, "(2 segments)")) << out_;
   EXPECT_TRUE(contains(out_, "KG error")) << out_;
-  EXPECT_TRUE(err_.empty()) << "the progress bar is for terminals only: " << err_;
   EXPECT_TRUE(exists("s.famc"));
-  EXPECT_FALSE(exists("s.famc.tmp"));
+  EXPECT_TRUE(temporaries().empty());
 }
 
 TEST_F(Cli, EncodeFromPointCacheAndReordered) {
@@ -121,7 +171,7 @@ TEST_F(Cli, DecodePrintsTheFrozenStreamsOutputMd5) {
   std::string name, output_md5, stream_md5;
   int checked = 0;
   while (list >> name >> output_md5 >> stream_md5 && checked < 3) {
-    ASSERT_EQ(famc("decode '" FAMC_FROZEN_DIR "/" + name + ".famc' -o out --md5"), 0) << err_;
+    ASSERT_EQ(famc("decode '" FAMC_FROZEN_DIR "/" + name + ".famc' -o " + name + ".pc2 --md5"), 0) << err_;
     EXPECT_NE(out_.find("md5       " + output_md5 + " "), std::string::npos) << name << "\n" << out_;
     ++checked;
   }
@@ -140,7 +190,7 @@ TEST_F(Cli, EmptyFolderIsBadInputAndWritesNothing) {
   EXPECT_EQ(famc("encode empty -o s.famc"), 2);
   EXPECT_TRUE(contains(err_, "famc: empty")) << err_;
   EXPECT_FALSE(exists("s.famc"));
-  EXPECT_FALSE(exists("s.famc.tmp"));
+  EXPECT_TRUE(temporaries().empty());
 }
 
 TEST_F(Cli, FailedEncodeKeepsTheOldStream) {
@@ -148,7 +198,7 @@ TEST_F(Cli, FailedEncodeKeepsTheOldStream) {
   const std::string before = read_text(dir_ / "s.famc");
   EXPECT_EQ(famc("encode empty -o s.famc"), 2);
   EXPECT_EQ(read_text(dir_ / "s.famc"), before);
-  EXPECT_FALSE(exists("s.famc.tmp"));
+  EXPECT_TRUE(temporaries().empty());
 }
 
 TEST_F(Cli, BadOptionIsBadUsage) {
@@ -181,7 +231,7 @@ TEST_F(Cli, NotAStreamIsDecodeError) {
 
 TEST_F(Cli, MissingOutputFolderIsIoErrorAndWritesNothing) {
   EXPECT_EQ(famc("encode in -o no_such_dir/s.famc"), 4);
-  EXPECT_TRUE(contains(err_, "no_such_dir/s.famc.tmp: cannot create")) << err_;
+  EXPECT_TRUE(contains(err_, "no_such_dir/s.famc: cannot create")) << err_;
   EXPECT_FALSE(exists("no_such_dir"));
   ASSERT_EQ(famc("encode in -o s.famc"), 0) << err_;
   EXPECT_EQ(famc("decode s.famc -o no_such_dir/out.pc2"), 4);
@@ -195,6 +245,385 @@ TEST_F(Cli, HelpDocumentsTheExitCodes) {
     EXPECT_EQ(famc(std::string(command) + " --help"), 0) << command;
     EXPECT_TRUE(contains(out_, "Usage:")) << command;
   }
+}
+
+// --- nothing is ever lost ------------------------------------------------------------------------
+
+TEST_F(Cli, DecodeRefusesToWriteOverItsInput) {
+  ASSERT_EQ(famc("encode in -o s.famc"), 0) << err_;
+  const auto before = snapshot("s.famc");
+  EXPECT_EQ(famc("decode s.famc -o s.famc --format pc2"), 2);
+  EXPECT_TRUE(contains(err_, "the output s.famc is the input s.famc")) << err_;
+  EXPECT_EQ(snapshot("s.famc"), before);
+  EXPECT_EQ(famc("info s.famc"), 0) << err_;  // still a stream
+  // The same file under another name: a hard link and a symbolic link.
+  fs::create_hard_link(dir_ / "s.famc", dir_ / "hard.pc2");
+  fs::create_symlink(dir_ / "s.famc", dir_ / "soft.bin");
+  EXPECT_EQ(famc("decode s.famc -o hard.pc2"), 2);
+  EXPECT_TRUE(contains(err_, "(the same file)")) << err_;
+  EXPECT_EQ(famc("decode s.famc -o soft.bin"), 2);
+  EXPECT_EQ(famc("trace s.famc -o hard.pc2"), 2);
+  EXPECT_EQ(snapshot("s.famc"), before);
+  EXPECT_TRUE(temporaries().empty());
+}
+
+TEST_F(Cli, EncodeRefusesToWriteOverItsInputs) {
+  const auto mesh = snapshot("base");
+  const auto cache = snapshot("in.pc2");
+  EXPECT_EQ(famc("encode base/1.obj -o base/1.obj"), 2);
+  EXPECT_TRUE(contains(err_, "the output base/1.obj is the input base/1.obj")) << err_;
+  EXPECT_EQ(famc("encode base/1.obj --pc2 in.pc2 -o in.pc2"), 2);
+  EXPECT_TRUE(contains(err_, "the output in.pc2 is the input in.pc2")) << err_;
+  EXPECT_EQ(famc("encode base/1.obj --pc2 in.pc2 -o ./base/../in.pc2"), 2);
+  EXPECT_EQ(famc("encode in -o in"), 2);  // the input folder itself
+  EXPECT_EQ(snapshot("base"), mesh);
+  EXPECT_EQ(snapshot("in.pc2"), cache);
+  EXPECT_TRUE(temporaries().empty());
+}
+
+// A 9-frame decode into a folder holding the 61 frames of another animation must not leave 52 of them
+// behind: refused, or with --force the folder replaced as a whole.
+TEST_F(Cli, DecodeIntoAFolderOfOtherFramesIsRefusedOrReplacedWhole) {
+  write_obj_folder(test::synthetic_animation(4, 3, 61, 7), path("old"));
+  ASSERT_EQ(famc("encode in -o s.famc --bits 12"), 0) << err_;
+  const auto before = snapshot("old");
+  ASSERT_EQ(before.size(), 61u);
+  EXPECT_EQ(famc("decode s.famc -o old"), 2);
+  EXPECT_TRUE(contains(err_, "the output folder old is not empty (61 files")) << err_;
+  EXPECT_TRUE(contains(err_, "--force")) << err_;
+  EXPECT_EQ(snapshot("old"), before);
+
+  ASSERT_EQ(famc("decode s.famc -o old --force"), 0) << err_;
+  const AnimatedMesh decoded = read_animation(path("old"));
+  EXPECT_EQ(decoded.frames.size(), 9u);
+  EXPECT_EQ(snapshot("old").size(), 9u);  // 1.obj .. 9.obj and nothing else
+  ASSERT_EQ(famc("decode s.famc -o fresh"), 0) << err_;
+  EXPECT_EQ(snapshot("fresh").size(), 9u);
+  EXPECT_EQ(read_animation(path("fresh")).frames, decoded.frames);
+
+  // An empty folder is written into; a folder with subfolders is never replaced.
+  ASSERT_EQ(famc("decode s.famc -o empty --format off"), 0) << err_;
+  EXPECT_EQ(snapshot("empty").size(), 9u);
+  fs::create_directories(dir_ / "tree" / "sub");
+  EXPECT_EQ(famc("decode s.famc -o tree --force"), 2);
+  EXPECT_TRUE(contains(err_, "holds a subfolder ('sub')")) << err_;
+  EXPECT_TRUE(fs::is_directory(dir_ / "tree" / "sub"));
+  // A folder that holds the input is never replaced either.
+  fs::create_directories(dir_ / "holder");
+  fs::copy_file(dir_ / "s.famc", dir_ / "holder" / "s.famc");
+  EXPECT_EQ(famc("decode holder/s.famc -o holder --force"), 2);
+  EXPECT_TRUE(contains(err_, "contains the input")) << err_;
+  EXPECT_TRUE(exists("holder/s.famc"));
+  EXPECT_TRUE(temporaries().empty());
+}
+
+// Write errors (files limited to 1 KiB in the child): the old output stays as it was, nothing
+// partial or temporary is left, exit 4.
+TEST_F(Cli, AWriteErrorKeepsTheOldPc2) {
+  ASSERT_EQ(famc("encode in -o s.famc --bits 12"), 0) << err_;
+  std::ofstream(dir_ / "out.pc2", std::ios::binary) << "the previous output";
+  const auto before = snapshot("out.pc2");
+  EXPECT_EQ(famc_limited("decode s.famc -o out.pc2", 1024), 4) << err_;
+  EXPECT_TRUE(contains(err_, "out.pc2: write error")) << err_;
+  EXPECT_EQ(snapshot("out.pc2"), before);
+  EXPECT_TRUE(temporaries().empty());
+  ASSERT_EQ(famc("decode s.famc -o out.pc2"), 0) << err_;  // without the limit it works
+  EXPECT_EQ(fs::file_size(dir_ / "out.pc2"), 32u + 50 * 9 * 12);
+}
+
+TEST_F(Cli, AWriteErrorKeepsTheOldFolderOrLeavesNone) {
+  ASSERT_EQ(famc("encode in -o old.famc --bits 4"), 0) << err_;
+  ASSERT_EQ(famc("decode old.famc -o out_obj"), 0) << err_;
+  ASSERT_EQ(famc("encode in -o s.famc --bits 12"), 0) << err_;
+  const auto before = snapshot("out_obj");
+  EXPECT_EQ(famc_limited("decode s.famc -o out_obj --force", 1024), 4) << err_;
+  EXPECT_TRUE(contains(err_, "write error")) << err_;
+  EXPECT_EQ(snapshot("out_obj"), before);
+  EXPECT_EQ(famc_limited("decode s.famc -o new_obj", 1024), 4) << err_;
+  EXPECT_FALSE(exists("new_obj"));
+  EXPECT_TRUE(temporaries().empty());
+}
+
+TEST_F(Cli, AWriteErrorKeepsTheOldStream) {
+  ASSERT_EQ(famc("encode in -o s.famc --bits 4"), 0) << err_;
+  const auto before = snapshot("s.famc");
+  EXPECT_EQ(famc_limited("encode in -o s.famc --bits 16", fs::file_size(dir_ / "s.famc")), 4) << err_;
+  EXPECT_EQ(snapshot("s.famc"), before);
+  EXPECT_TRUE(temporaries().empty());
+}
+
+// --- command-line conventions --------------------------------------------------------------------
+
+TEST_F(Cli, VersionNamesTheReleaseRevisionAndBitstream) {
+  ASSERT_EQ(famc("--version"), 0) << err_;
+  EXPECT_TRUE(contains(out_, "famc 0.1.0 (git ")) << out_;
+  EXPECT_TRUE(contains(out_, "bitstream version 1, profile famc-v1")) << out_;
+}
+
+TEST_F(Cli, HelpListsEveryCommandWithItsSynopsisAndSummary) {
+  ASSERT_EQ(famc("--help"), 0);
+  for (const char* synopsis :
+       {"famc encode INPUT --output OUT.famc [options]", "famc decode STREAM --output OUT [options]",
+        "famc info STREAM [options]", "famc compare A B [options]", "famc verify --golden GOLDEN --candidate CANDIDATE",
+        "famc trace STREAM [options]", "famc efficiency STREAMS... [options]", "famc vectors [options]"})
+    EXPECT_TRUE(contains(out_, synopsis)) << synopsis << "\n" << out_;
+  EXPECT_TRUE(contains(out_, "Decode a famc stream with the C model (golden) decoder")) << out_;
+  EXPECT_TRUE(contains(out_, "docs/cli.md")) << out_;
+}
+
+TEST_F(Cli, UnknownCommandsAndOptionsAreNamed) {
+  EXPECT_EQ(famc("frobnicate x"), 2);
+  EXPECT_TRUE(contains(err_, "unknown command 'frobnicate'")) << err_;
+  EXPECT_EQ(famc(""), 2);
+  EXPECT_TRUE(contains(err_, "no command given")) << err_;
+  // Named before the missing -o, which CLI11 would otherwise report first.
+  EXPECT_EQ(famc("encode --bogus x"), 2);
+  EXPECT_TRUE(contains(err_, "encode: unknown option '--bogus'")) << err_;
+  EXPECT_FALSE(contains(err_, "required")) << err_;
+  EXPECT_EQ(famc("decode s.famc -o out --formt pc2"), 2);
+  EXPECT_TRUE(contains(err_, "unknown option '--formt'")) << err_;
+  EXPECT_EQ(famc("--bogus"), 2);
+  EXPECT_TRUE(contains(err_, "unknown option '--bogus'")) << err_;
+}
+
+// -o - writes the data to stdout and moves the report to stderr.
+TEST_F(Cli, DashIsStandardOutput) {
+  ASSERT_EQ(famc("encode in -o s.famc --bits 10 --quiet"), 0) << err_;
+  ASSERT_EQ(famc("encode in -o - --bits 10 --quiet"), 0) << err_;
+  EXPECT_EQ(out_, read_text(dir_ / "s.famc"));
+  EXPECT_TRUE(contains(err_, "rate      ")) << err_;
+  ASSERT_EQ(famc("decode s.famc -o file.pc2"), 0) << err_;
+  ASSERT_EQ(famc("decode s.famc -o - --format pc2"), 0) << err_;
+  EXPECT_EQ(out_, read_text(dir_ / "file.pc2"));
+  EXPECT_TRUE(contains(err_, "decoded   s.famc")) << err_;
+  EXPECT_EQ(famc("decode s.famc -o -"), 2);  // a folder format cannot go to stdout
+  EXPECT_TRUE(contains(err_, "give --format pc2 or raw")) << err_;
+  EXPECT_EQ(famc("decode s.famc -o - --format pc2 --json"), 2);
+}
+
+// Killed while encoding, a run with its stdout in a file has logged every line printed before: stdout
+// is line buffered (it was fully buffered, and such a log stayed empty).
+TEST_F(Cli, AKilledRunHasLoggedEveryLinePrinted) {
+  write_obj_folder(test::synthetic_animation(60, 60, 40, 3), path("big"));
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    execl("/bin/sh", "sh", "-c", command("encode big -o big.famc").c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The first progress line comes once the input is read and reported, before the encoding.
+  bool progress_seen = false;
+  int status = 0;
+  for (int i = 0; i < 20000 && !progress_seen; ++i) {
+    progress_seen = contains(read_text(dir_ / "stderr.txt"), "famc encode:   0 % segmentation");
+    if (!progress_seen) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (waitpid(pid, &status, WNOHANG) == pid) break;
+  }
+  kill(-pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(progress_seen) << "no progress line on stderr before the run ended";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the encode finished before it could be killed";
+  EXPECT_TRUE(contains(read_text(dir_ / "stdout.txt"), "input     big: 3600 vertices, 6962 triangles, 40 frames"))
+      << read_text(dir_ / "stdout.txt");
+  EXPECT_FALSE(exists("big.famc"));
+}
+
+// The same for a run that prints a line per step: killed after three vectors of the suite are written,
+// its log holds the lines of the vectors before.
+TEST_F(Cli, AKilledSuiteGenerationHasLoggedItsVectors) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    execl("/bin/sh", "sh", "-c", command("vectors --out gen --sources '" FAMC_VECTORS_DIR "/sources'").c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  auto vector_folders = [&] {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir_ / "gen", ec))
+      n += e.is_directory() && e.path().filename() != "sources";
+    return n;
+  };
+  int status = 0;
+  bool ended = false;
+  while (vector_folders() < 3 && !(ended = waitpid(pid, &status, WNOHANG) == pid))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  kill(-pid, SIGKILL);
+  if (!ended) waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the generation ended before three vectors were written";
+  const std::string log = read_text(dir_ / "stdout.txt");
+  EXPECT_TRUE(contains(log, "vector    enc_")) << "log: \"" << log << "\"";
+}
+
+TEST_F(Cli, ProgressIsPlainLinesOffATerminalAndQuietSilencesIt) {
+  ASSERT_EQ(famc("encode in -o s.famc"), 0) << err_;
+  for (const char* line : {"famc encode:   0 % segmentation, ", "famc encode:  30 % skinning, ",
+                           "famc encode:  35 % segments, ", "famc encode: 100 % done, "})
+    EXPECT_TRUE(contains(err_, line)) << line << "\n" << err_;
+  EXPECT_FALSE(contains(err_, "\r")) << "a bar on a log";
+  ASSERT_EQ(famc("encode in -o s.famc --quiet"), 0) << err_;
+  EXPECT_EQ(err_, "");
+}
+
+// --- JSON documents ------------------------------------------------------------------------------
+
+nlohmann::json parse_json(const std::string& text) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not one JSON document: " << e.what() << "\n" << text;
+    return nlohmann::json::object();
+  }
+}
+
+uint32_t le32_at(const std::string& bytes, size_t at) {
+  uint32_t v = 0;
+  for (int i = 3; i >= 0; --i) v = v << 8 | static_cast<uint8_t>(bytes[at + static_cast<size_t>(i)]);
+  return v;
+}
+
+// The offsets of the byte counts of the skinning section and of each segment, read from the stream's
+// bytes here (docs/bitstream.md, "Stream structure": a 40-byte header, then sections of a u32le byte
+// count and that many bytes).
+std::vector<size_t> section_offsets(const std::string& stream) {
+  std::vector<size_t> offsets;
+  for (size_t at = 40; at + 4 <= stream.size(); at += 4 + le32_at(stream, at)) offsets.push_back(at);
+  return offsets;  // I mesh, skinning, segments
+}
+
+void expect_envelope(const nlohmann::json& j, const char* command, int exit_code) {
+  EXPECT_EQ(j.value("command", ""), command) << j.dump(1);
+  EXPECT_EQ(j.value("schema_version", 0), 1);
+  EXPECT_EQ(j["famc"].value("bitstream_version", 0), 1);
+  EXPECT_EQ(j["famc"].value("version", ""), "0.1.0");
+  EXPECT_EQ(j.value("exit_code", -1), exit_code) << j.dump(1);
+  EXPECT_TRUE(j.contains("warnings") && j.contains("error"));
+}
+
+TEST_F(Cli, InfoJson) {
+  ASSERT_EQ(famc("encode in -o s.famc --segment 4 --quiet"), 0) << err_;
+  ASSERT_EQ(famc("info s.famc --json"), 0) << err_;
+  const nlohmann::json j = parse_json(out_);
+  expect_envelope(j, "info", 0);
+  EXPECT_EQ(j["error"], nullptr);
+  const std::string stream = read_text(dir_ / "s.famc");
+  EXPECT_EQ(j["stream"]["bytes"], stream.size());
+  EXPECT_EQ(j["header"]["num_vertices"], 50);
+  EXPECT_EQ(j["header"]["num_p_frames"], 8);
+  EXPECT_EQ(j["header"]["segment_frames"], 4);
+  EXPECT_EQ(j["parts"]["total_bytes"], stream.size());
+  const std::vector<size_t> offsets = section_offsets(stream);
+  ASSERT_EQ(offsets.size(), 4u);
+  ASSERT_EQ(j["segments"].size(), 2u);
+  for (size_t s = 0; s < 2; ++s) {
+    EXPECT_EQ(j["segments"][s]["offset"], offsets[2 + s]);
+    EXPECT_EQ(j["segments"][s]["payload_bytes"], le32_at(stream, offsets[2 + s]));
+    EXPECT_EQ(j["segments"][s]["first_frame"], 1 + 4 * s);
+    EXPECT_EQ(j["segments"][s]["last_frame"], 4 + 4 * s);
+  }
+  EXPECT_EQ(j["damage"], nullptr);
+}
+
+// A stream whose last segment is cut: info prints the header and the segments before, then the
+// segment and byte offset where the byte counts stop; decode --keep-going writes those frames.
+TEST_F(Cli, ADamagedStreamIsShownUpToTheDamageAndDecodedWithKeepGoing) {
+  ASSERT_EQ(famc("encode in -o s.famc --segment 4 --bits 12 --quiet"), 0) << err_;
+  const std::string stream = read_text(dir_ / "s.famc");
+  const size_t last = section_offsets(stream)[3];
+  std::ofstream(dir_ / "cut.famc", std::ios::binary) << stream.substr(0, last + 10);
+  const std::string where = "segment 1 of 2 (P frames 5..8) at byte " + std::to_string(last) + ", stopped at byte " +
+                            std::to_string(last + 10);
+
+  EXPECT_EQ(famc("info cut.famc"), 3);
+  EXPECT_TRUE(contains(out_, "vertices  50, triangles 72")) << out_;
+  EXPECT_TRUE(contains(out_, "      0         1..4")) << out_;
+  EXPECT_FALSE(contains(out_, "5..8  ")) << out_;
+  EXPECT_TRUE(contains(out_, "damaged   " + where + ": truncated: segment truncated")) << out_;
+  EXPECT_TRUE(contains(err_, "famc: decode error (truncated): " + where)) << err_;
+  EXPECT_EQ(famc("info cut.famc --json"), 3);
+  nlohmann::json j = parse_json(out_);
+  expect_envelope(j, "info", 3);
+  EXPECT_EQ(j["error"]["decode_status"], "truncated");
+  EXPECT_EQ(j["header"]["num_vertices"], 50);
+  EXPECT_EQ(j["segments"].size(), 1u);
+  EXPECT_EQ(j["damage"]["part"], "segment");
+  EXPECT_EQ(j["damage"]["segment"], 1);
+  EXPECT_EQ(j["damage"]["offset"], last);
+
+  ASSERT_EQ(famc("decode s.famc -o full.pc2"), 0) << err_;
+  EXPECT_EQ(famc("decode cut.famc -o part.pc2"), 3);
+  EXPECT_FALSE(exists("part.pc2"));
+  EXPECT_EQ(famc("decode cut.famc -o part.pc2 --keep-going"), 3);
+  EXPECT_TRUE(contains(out_, "partial   frames 0..4 of 8: decoding stopped in " + where)) << out_;
+  EXPECT_TRUE(contains(err_, "--keep-going wrote the 5 frames decoded before it to part.pc2")) << err_;
+  const AnimatedMesh full = read_animation(path("base/1.obj"), path("full.pc2"));
+  const AnimatedMesh part = read_animation(path("base/1.obj"), path("part.pc2"));
+  ASSERT_EQ(part.frames.size(), 5u);
+  for (size_t f = 0; f < 5; ++f) EXPECT_EQ(part.frames[f], full.frames[f]) << "frame " << f;
+  // A stream cut inside its I mesh has no frame to write.
+  std::ofstream(dir_ / "head.famc", std::ios::binary) << stream.substr(0, 60);
+  EXPECT_EQ(famc("decode head.famc -o head.pc2 --keep-going"), 3);
+  EXPECT_FALSE(exists("head.pc2"));
+}
+
+TEST_F(Cli, EncodeDecodeCompareAndEfficiencyJson) {
+  ASSERT_EQ(famc("encode in -o s.famc --segment 4 --bits 12 --check --json"), 0) << err_;
+  nlohmann::json j = parse_json(out_);
+  expect_envelope(j, "encode", 0);
+  const size_t bytes = fs::file_size(dir_ / "s.famc");
+  EXPECT_EQ(j["stream"]["bytes"], bytes);
+  EXPECT_EQ(j["stream"]["parts"]["total_bytes"], bytes);
+  EXPECT_EQ(j["rate"]["stream_bits"], 8 * bytes);
+  EXPECT_DOUBLE_EQ(j["rate"]["bits_per_vertex_per_frame"].get<double>(), 8.0 * static_cast<double>(bytes) / (50 * 9));
+  EXPECT_EQ(j["input"]["vertices"], 50);
+  EXPECT_EQ(j["input"]["frames"], 9);
+  EXPECT_EQ(j["coding"]["segment_frames"], 4);
+  EXPECT_EQ(j["coding"]["quant_bits"], 12);
+  EXPECT_EQ(j["check"]["bit_exact"], true);
+
+  ASSERT_EQ(famc("decode s.famc -o out.bin --md5 --json"), 0) << err_;
+  j = parse_json(out_);
+  expect_envelope(j, "decode", 0);
+  EXPECT_EQ(j["output"]["format"], "raw");
+  EXPECT_EQ(j["decoded"]["frames"], 9);
+  EXPECT_EQ(j["partial"], false);
+  const std::string raw = read_text(dir_ / "out.bin");
+  EXPECT_EQ(raw.size(), 6u * 50 * 9);
+  EXPECT_EQ(j["output_md5"], test::md5_hex(reinterpret_cast<const uint8_t*>(raw.data()), raw.size()));
+
+  // b differs from a in one coordinate, by 0.25.
+  AnimatedMesh moved = read_animation(path("in"));
+  moved.frames[3][17][1] += 0.25;
+  write_obj_folder(moved, path("moved"));
+  EXPECT_EQ(famc("compare in moved --max-error 0.1 --json"), 1);
+  j = parse_json(out_);
+  expect_envelope(j, "compare", 1);
+  EXPECT_EQ(j["shapes_match"], true);
+  EXPECT_NEAR(j["distortion"]["max_abs_error"].get<double>(), 0.25, 1e-8);
+  EXPECT_EQ(j["check"]["passed"], false);
+  EXPECT_EQ(j["a"]["kind"], "mesh");
+  EXPECT_EQ(j["b"]["frames"], 9);
+
+  // The coded bits of the bins, the CABAC framing and the raw bytes add up to the stream (the
+  // telescoping accounting of vectors/efficiency.h).
+  ASSERT_EQ(famc("efficiency s.famc --json"), 0) << err_;
+  j = parse_json(out_);
+  expect_envelope(j, "efficiency", 0);
+  EXPECT_EQ(j["stream_bits"], 8 * bytes);
+  EXPECT_NEAR(j["all_bins"]["coded_bits"].get<double>() + j["framing_bits"].get<double>() + j["raw_bits"].get<double>(),
+              8.0 * static_cast<double>(bytes), 1e-6);
+  EXPECT_GE(j["parts"].size(), 5u);
+}
+
+TEST_F(Cli, JsonOnFailureCarriesTheExitCodeAndError) {
+  ASSERT_EQ(famc("encode in -o s.famc --quiet"), 0) << err_;
+  EXPECT_EQ(famc("decode s.famc -o s.famc --format pc2 --json"), 2);
+  const nlohmann::json j = parse_json(out_);
+  expect_envelope(j, "decode", 2);
+  EXPECT_EQ(j["exit_status"], "bad_input");
+  EXPECT_NE(j["error"]["message"].get<std::string>().find("is the input"), std::string::npos) << j.dump(1);
+  EXPECT_TRUE(contains(err_, "famc: the output s.famc is the input")) << err_;
 }
 
 }  // namespace
