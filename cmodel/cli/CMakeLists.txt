@@ -3,6 +3,7 @@ add_executable(famc
   cabac_roundtrip.cpp
   cmd_compare.cpp
   cmd_decode.cpp
+  cmd_dump.cpp
   cmd_efficiency.cpp
   cmd_encode.cpp
   cmd_info.cpp

@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   add_encode_command(app, exit_code);
   add_decode_command(app, exit_code);
+  add_dump_command(app, exit_code);
   add_info_command(app, exit_code);
   add_compare_command(app, exit_code);
   add_trace_command(app, exit_code);

@@ -1,8 +1,10 @@
 #include "vectors/dumps.h"
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdarg>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace famc::vectors {
 
@@ -36,6 +38,50 @@ void append_hex128(std::string& s, uint64_t hi, uint64_t lo, int bits) {
   appendf(s, "%0*" PRIx64 "%016" PRIx64 "\n", hi_digits, hi, lo);
 }
 
+// Lines of a dump after its one comment line: its records (text) or words (hex).
+size_t data_lines(const std::string& dump) {
+  const size_t lines = static_cast<size_t>(std::count(dump.begin(), dump.end(), '\n'));
+  return lines > 0 ? lines - 1 : 0;
+}
+
+// dumps.json: for each dump file its record or word count, and for the hex files the word width and
+// bit fields, so that a testbench can size its arrays and split its words without reading the dumps.
+std::string dump_manifest(const DecodeDump& d, const std::string* text, const std::string* hex) {
+  using Json = nlohmann::ordered_json;
+  Json files = Json::array();
+  for (Stage st : kStages) {
+    const std::string name = stage_name(st);
+    const std::string& t = text[static_cast<int>(st)];
+    files.push_back({{"file", name + ".txt"},
+                     {"stage", name},
+                     {"records", data_lines(t)},
+                     {"first_record_line", 2},
+                     {"columns", t.substr(t.find(": ") + 2, t.find('\n') - t.find(": ") - 2)}});
+    Json fields = Json::array();
+    for (const DumpField& f : stage_fields(st))
+      fields.push_back({{"name", f.name}, {"msb", f.msb}, {"lsb", f.lsb}, {"signed", f.is_signed}});
+    files.push_back({{"file", name + ".hex"},
+                     {"stage", name},
+                     {"words", data_lines(hex[static_cast<int>(st)])},
+                     {"word_bits", stage_hex_bits(st)},
+                     {"hex_digits", (stage_hex_bits(st) + 3) / 4},
+                     {"first_word_line", 2},
+                     {"unit", stage_unit(st)},
+                     {"fields", fields}});
+  }
+  const uint64_t V = d.coded_to_original.size();
+  files.push_back({{"file", "output.bin"},
+                   {"bytes", d.output.size()},
+                   {"words", d.output.size() / 2},
+                   {"word_bits", 16},
+                   {"vertices", V},
+                   {"frames", V ? d.output.size() / (6 * V) : 0},
+                   {"unit", "x, y, z of each coded vertex of each frame 0 .. F, u16 little-endian; coordinate a of "
+                            "vertex c at frame f at byte ((f * V + c) * 3 + a) * 2"}});
+  const Json manifest = {{"format", "famc dumps manifest v1"}, {"layout", "docs/conformance.md"}, {"files", files}};
+  return manifest.dump(1) + "\n";
+}
+
 class DumpObserver final : public DecoderObserver {
  public:
   explicit DumpObserver(DecodeDump& d) : d_(d) {
@@ -49,6 +95,8 @@ class DumpObserver final : public DecoderObserver {
         case Stage::bins:
           t += "# famc bin trace v1: bit_position kind ctx pStateIdx(before>after) valMPS(before>after) bin codIRange codIOffset\n";
           break;
+        case Stage::imesh: t += "# famc imesh v1: coded vertex : I mesh position x y z (frame 0, grid units)\n"; break;
+        case Stage::triangles: t += "# famc triangles v1: triangle : coded vertex indices of corners 0 1 2\n"; break;
         case Stage::levels: t += "# famc levels v1: segment array row p f : N levels after inverse delta prediction\n"; break;
         case Stage::coeffs: t += "# famc coeffs v1: segment array row : N dequantised coefficients\n"; break;
         case Stage::idct: t += "# famc idct v1: segment array row : n inverse DCT outputs (clipped)\n"; break;
@@ -128,6 +176,20 @@ class DumpObserver final : public DecoderObserver {
     }
   }
 
+  // The I mesh section's output, which the decoder hands to its sink, not to the observer.
+  void imesh(const ImeshOutput& im) {
+    for (size_t c = 0; c < im.positions.size(); ++c) {
+      const auto& p = im.positions[c];
+      appendf(txt(Stage::imesh), "v%zu : %u %u %u\n", c, p[0], p[1], p[2]);
+      for (uint16_t x : p) append_hex(hex(Stage::imesh), x, 16);
+    }
+    for (size_t t = 0; t < im.triangles.size(); ++t) {
+      const auto& tri = im.triangles[t];
+      appendf(txt(Stage::triangles), "t%zu : %u %u %u\n", t, tri[0], tri[1], tri[2]);
+      for (uint32_t i : tri) append_hex(hex(Stage::triangles), i, 20);
+    }
+  }
+
   void collect(const SyntaxEvent& e) {
     SyntaxStats& st = d_.stats;
     const int id = static_cast<int>(e.id);
@@ -157,6 +219,7 @@ class DumpObserver final : public DecoderObserver {
   }
 
   void finish() {
+    d_.files["dumps.json"] = dump_manifest(d_, text_, hexs_);
     for (Stage st : kStages) {
       d_.files[std::string(stage_name(st)) + ".txt"] = std::move(txt(st));
       d_.files[std::string(stage_name(st)) + ".hex"] = std::move(hex(st));
@@ -168,19 +231,21 @@ class DumpObserver final : public DecoderObserver {
   std::string& hex(Stage s) { return hexs_[static_cast<int>(s)]; }
 
   DecodeDump& d_;
-  std::string text_[7], hexs_[7];
+  std::string text_[std::size(kStages)], hexs_[std::size(kStages)];
   bool sign_pending_ = false, last_pending_ = false;
   uint32_t n_ = 1, k_ = 0;
 };
 
-// Collects the output: frames 0..F in coded vertex order.
+// Collects the output: frames 0..F in coded vertex order (and hands the I mesh to the dumps).
 class OutputSink final : public DecoderSink {
  public:
-  OutputSink(std::vector<uint8_t>& out, StreamHeader& h, std::vector<uint32_t>* order = nullptr)
-      : out_(out), h_(h), order_(order) {}
+  OutputSink(std::vector<uint8_t>& out, StreamHeader& h, std::vector<uint32_t>* order = nullptr,
+             DumpObserver* dumps = nullptr)
+      : out_(out), h_(h), order_(order), dumps_(dumps) {}
   void on_header(const StreamHeader& h) override { h_ = h; }
   void on_imesh(const ImeshOutput& im) override {
     if (order_) *order_ = im.coded_to_original;
+    if (dumps_) dumps_->imesh(im);
     for (const auto& p : im.positions) put(p);
   }
   void on_segment(const SegmentOutput& s) override {
@@ -194,6 +259,7 @@ class OutputSink final : public DecoderSink {
   std::vector<uint8_t>& out_;
   StreamHeader& h_;
   std::vector<uint32_t>* order_;
+  DumpObserver* dumps_;
 };
 
 const char* const kImeshCtxNames[12] = {
@@ -220,6 +286,8 @@ const char* stage_name(Stage s) {
   switch (s) {
     case Stage::syntax: return "syntax";
     case Stage::bins: return "bins";
+    case Stage::imesh: return "imesh";
+    case Stage::triangles: return "triangles";
     case Stage::levels: return "levels";
     case Stage::coeffs: return "coeffs";
     case Stage::idct: return "idct";
@@ -233,6 +301,8 @@ int stage_hex_bits(Stage s) {
   switch (s) {
     case Stage::syntax: return 72;
     case Stage::bins: return 48;
+    case Stage::imesh: return 16;
+    case Stage::triangles: return 20;
     case Stage::levels: return 20;
     case Stage::coeffs: return 32;
     case Stage::idct: return 32;
@@ -240,6 +310,50 @@ int stage_hex_bits(Stage s) {
     case Stage::recon: return 16;
   }
   return 0;
+}
+
+const std::vector<DumpField>& stage_fields(Stage s) {
+  static const std::vector<DumpField> kSyntax = {
+      {"id", 71, 64, false}, {"bit_position", 63, 32, false}, {"value", 31, 0, true}};
+  static const std::vector<DumpField> kBins = {
+      {"kind", 47, 46, false},          {"ctx", 45, 37, false},         {"pStateIdx_before", 36, 31, false},
+      {"valMPS_before", 30, 30, false}, {"pStateIdx_after", 29, 24, false}, {"valMPS_after", 23, 23, false},
+      {"bin", 22, 22, false},           {"codIRange", 21, 13, false},   {"codIOffset", 12, 4, false},
+      {"zero", 3, 0, false}};
+  static const std::vector<DumpField> kImesh = {{"position", 15, 0, false}};
+  static const std::vector<DumpField> kTriangles = {{"vertex", 19, 0, false}};
+  static const std::vector<DumpField> kLevels = {{"level", 19, 0, true}};
+  static const std::vector<DumpField> kCoeffs = {{"coefficient", 31, 0, true}};
+  static const std::vector<DumpField> kIdct = {{"output", 31, 0, true}};
+  static const std::vector<DumpField> kPred = {{"prediction", 47, 0, true}};
+  static const std::vector<DumpField> kRecon = {{"position", 15, 0, false}};
+  switch (s) {
+    case Stage::syntax: return kSyntax;
+    case Stage::bins: return kBins;
+    case Stage::imesh: return kImesh;
+    case Stage::triangles: return kTriangles;
+    case Stage::levels: return kLevels;
+    case Stage::coeffs: return kCoeffs;
+    case Stage::idct: return kIdct;
+    case Stage::pred: return kPred;
+    case Stage::recon: return kRecon;
+  }
+  return kRecon;
+}
+
+const char* stage_unit(Stage s) {
+  switch (s) {
+    case Stage::syntax: return "one word per syntax element, in decoding order";
+    case Stage::bins: return "one word per bin (regular, bypass, terminating), in decoding order";
+    case Stage::imesh: return "x, y, z of each coded vertex of the I mesh (frame 0)";
+    case Stage::triangles: return "corners 0, 1, 2 of each triangle, as coded vertex indices";
+    case Stage::levels: return "N words per DCT row (the levels after inverse delta prediction), rows in stream order";
+    case Stage::coeffs: return "N words per DCT row (the dequantised coefficients), rows in stream order";
+    case Stage::idct: return "n words per DCT row (the segment's frames of the inverse DCT output), rows in stream order";
+    case Stage::pred: return "x, y, z of the skinned prediction (Q24) of each coded vertex and frame, per segment";
+    case Stage::recon: return "x, y, z of the reconstructed position of each coded vertex and frame, per segment";
+  }
+  return "";
 }
 
 void ContextCoverage::add(const ContextCoverage& o) {
@@ -307,7 +421,7 @@ DecodeDump decode_with_dumps(const std::vector<uint8_t>& stream, bool with_dumps
     return d;
   }
   DumpObserver obs(d);
-  OutputSink sink(d.output, d.header, &d.coded_to_original);
+  OutputSink sink(d.output, d.header, &d.coded_to_original, &obs);
   MemoryByteSource src(stream.data(), stream.size());
   d.status = decode_stream(src, sink, &obs);
   obs.finish();

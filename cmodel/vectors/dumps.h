@@ -18,13 +18,25 @@ namespace famc::vectors {
 // printf into the end of `s` (the text dumps, the trace and the efficiency report).
 void appendf(std::string& s, const char* fmt, ...) __attribute__((format(printf, 2, 3)));
 
-// The dump stages, in decoding-pipeline order. File names: <stage>.txt and <stage>.hex.
-enum class Stage { syntax, bins, levels, coeffs, idct, pred, recon };
-constexpr Stage kStages[] = {Stage::syntax, Stage::bins,  Stage::levels, Stage::coeffs,
-                             Stage::idct,   Stage::pred, Stage::recon};
+// The dump stages, in decoding-pipeline order. File names: <stage>.txt and <stage>.hex. imesh and
+// triangles are the I mesh section's output: frame 0 (x0 of every coded vertex) and the triangles in
+// coded vertex indices.
+enum class Stage { syntax, bins, imesh, triangles, levels, coeffs, idct, pred, recon };
+constexpr Stage kStages[] = {Stage::syntax, Stage::bins,   Stage::imesh, Stage::triangles, Stage::levels,
+                             Stage::coeffs, Stage::idct, Stage::pred,  Stage::recon};
 const char* stage_name(Stage s);
 // Width in bits of one word of <stage>.hex (one word per line, two's complement where signed).
 int stage_hex_bits(Stage s);
+
+// A bit field of a <stage>.hex word, most significant field first (docs/conformance.md, "Dump files").
+struct DumpField {
+  const char* name;
+  int msb, lsb;
+  bool is_signed;
+};
+const std::vector<DumpField>& stage_fields(Stage s);
+// What the records (text) and words (hex) of a stage are, one line for the dumps manifest.
+const char* stage_unit(Stage s);
 
 // How often each context (global numbering, dec/decoder_observer.h) was coded with bin 0 and bin 1.
 struct ContextCoverage {
@@ -53,7 +65,9 @@ struct DecodeDump {
   StreamHeader header;
   std::vector<uint8_t> output;                 // frames 0..F, coded vertex, x y z, u16 little-endian
   std::vector<uint32_t> coded_to_original;     // from the I mesh section
-  std::map<std::string, std::string> files;    // file name -> contents (syntax.txt, syntax.hex, ...)
+  // file name -> contents: <stage>.txt and <stage>.hex of every stage, and dumps.json, the manifest of
+  // the dumps (their word counts, word widths and field layouts).
+  std::map<std::string, std::string> files;
   ContextCoverage contexts;
   SyntaxStats stats;
   uint64_t num_bins = 0, num_elements = 0, num_rows = 0;

@@ -97,19 +97,8 @@ json stats_json(const DecodeDump& d) {
 // Writes one vector's folder and returns its manifest entry.
 json write_vector(const std::string& dir, const std::string& name, const std::vector<uint8_t>& stream,
                   const DecodeDump& d, uint64_t& total_bytes) {
-  const std::string vdir = dir + "/" + name;
-  fs::create_directories(vdir);
-  json files = json::object();
-  auto put = [&](const std::string& file, const void* data, size_t size) {
-    write_file_bytes(vdir + "/" + file, data, size);
-    files[file] = {{"bytes", size}, {"md5", md5_hex(static_cast<const uint8_t*>(data), size)}};
-    total_bytes += size;
-  };
-  put("stream.famc", stream.data(), stream.size());
-  put("output.bin", d.output.data(), d.output.size());
-  const std::string md5_line = md5_hex(d.output) + "  output.bin\n";
-  put("output.md5", md5_line.data(), md5_line.size());
-  for (const auto& [file, text] : d.files) put(file, text.data(), text.size());
+  const json files = write_vector_files(dir + "/" + name, stream, d);
+  for (const auto& [file, info] : files.items()) total_bytes += info.at("bytes").get<uint64_t>();
   return {{"name", name},
           {"header", header_json(d.header)},
           {"profile", "famc-v1"},
@@ -126,6 +115,26 @@ void require(bool ok, const std::string& what) {
 }
 
 }  // namespace
+
+json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stream, const DecodeDump& d) {
+  fs::create_directories(dir);
+  json files = json::object();
+  auto put = [&](const std::string& file, const void* data, size_t size) {
+    write_file_bytes(dir + "/" + file, data, size);
+    files[file] = {{"bytes", size}, {"md5", md5_hex(static_cast<const uint8_t*>(data), size)}};
+  };
+  put("stream.famc", stream.data(), stream.size());
+  if (!d.status.ok()) {
+    const std::string error = std::string(status_code_name(d.status.code)) + "\n" + d.status.message + "\n";
+    put("error.txt", error.data(), error.size());
+    return files;
+  }
+  put("output.bin", d.output.data(), d.output.size());
+  const std::string md5_line = md5_hex(d.output) + "  output.bin\n";
+  put("output.md5", md5_line.data(), md5_line.size());
+  for (const auto& [file, text] : d.files) put(file, text.data(), text.size());
+  return files;
+}
 
 SuiteSummary generate_suite(const SuiteOptions& o) {
   SuiteSummary sum;
@@ -241,18 +250,10 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
   json errors = json::array();
   report_progress(o.progress, step++, steps, "error vectors");
   for (const ErrorVector& e : find_error_vectors(error_bases)) {
-    const std::string vdir = out + "/errors/" + e.name;
-    fs::create_directories(vdir);
     const DecodeDump d = decode_with_dumps(e.stream);
     require(d.status.code == e.code && e.message == d.status.message, e.name + ": the observer changes the error");
-    json files = json::object();
-    auto put = [&](const std::string& file, const std::string& data) {
-      write_file_bytes(vdir + "/" + file, data);
-      files[file] = {{"bytes", data.size()}, {"md5", md5_hex(reinterpret_cast<const uint8_t*>(data.data()), data.size())}};
-      sum.total_bytes += data.size();
-    };
-    put("stream.famc", std::string(e.stream.begin(), e.stream.end()));
-    put("error.txt", std::string(status_code_name(e.code)) + "\n" + e.message + "\n");
+    const json files = write_vector_files(out + "/errors/" + e.name, e.stream, d);
+    for (const auto& [file, info] : files.items()) sum.total_bytes += info.at("bytes").get<uint64_t>();
     errors.push_back({{"name", e.name},
                       {"folder", "errors/" + e.name},
                       {"expected_error", status_code_name(e.code)},

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -56,6 +57,12 @@ CheckResult check_suite(const std::string& dir, bool dumps, const std::function<
 std::string context_coverage_report(const ContextCoverage& c, bool only_missing);
 // Number of reachable contexts coded with both bin values, and the number of reachable contexts.
 std::pair<int, int> context_coverage_count(const ContextCoverage& c);
+
+// Writes the files of one vector into `dir` (created if needed): for a stream that decodes,
+// stream.famc, output.bin, output.md5 and every dump of `d` (decode_with_dumps of `stream`); for one
+// that does not (an error vector), stream.famc and error.txt (the error code, then the golden
+// decoder's message). Returns {file: {"bytes", "md5"}} of what it wrote.
+nlohmann::json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stream, const DecodeDump& d);
 
 // Files and folders as the suite writes them; each file is written atomically (io/file_output.h).
 std::vector<uint8_t> read_file_bytes(const std::string& path);

@@ -13,7 +13,7 @@ if(vectors_chicken_dir AND vectors_cow_dir AND vectors_dance_dir AND vectors_gal
 endif()
 
 famc_add_test(test_vectors
-  SOURCES test_vectors.cpp
+  SOURCES test_vectors.cpp test_verify.cpp
   LIBS famc_vectors famc_codec
   LABELS vectors)
 target_compile_definitions(test_vectors PRIVATE

@@ -1,4 +1,6 @@
-// The conformance suite in vectors/ (docs/conformance.md).
+// The conformance suite in vectors/ (docs/conformance.md): regenerating it is byte-identical, the
+// golden decoder reproduces every output and dump, every error vector is rejected with its code, the
+// manifest describes every file. (verify and dump: test_verify.cpp.)
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -15,27 +17,17 @@
 #include "vectors/content.h"
 #include "vectors/dumps.h"
 #include "vectors/suite.h"
-#include "vectors/trace.h"
-#include "vectors/verify.h"
+#include "vectors_test_util.h"
 
 namespace famc {
 namespace {
 namespace fs = std::filesystem;
 using vectors::read_file_bytes;
 
-const std::string kDir = FAMC_VECTORS_DIR;
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("famc_test_vectors_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-nlohmann::json manifest() {
-  const std::vector<uint8_t> m = read_file_bytes(kDir + "/manifest.json");
-  return nlohmann::json::parse(m.begin(), m.end());
-}
+const std::string& kDir = test::kVectorsDir;
+using test::run_famc;
+using test::temp_dir;
+nlohmann::json manifest() { return test::suite_manifest(); }
 
 // Every file under `a` and `b`, relative paths, except the folder's README.md.
 std::vector<std::string> listing(const fs::path& root) {
@@ -158,155 +150,15 @@ TEST(Vectors, TheManifestDescribesEveryVector) {
   EXPECT_GE(encoder, 10);
 }
 
-// --- verify --------------------------------------------------------------------------------------
-
-struct Injected {
-  fs::path dir;
-  std::string vector = "stress_random_b";
-};
-
-Injected copy_vector() {
-  Injected c;
-  c.dir = temp_dir("verify");
-  for (const auto& e : fs::directory_iterator(kDir + "/" + c.vector)) fs::copy_file(e.path(), c.dir / e.path().filename());
-  return c;
-}
-
-// Replaces record `index` (0-based, comments skipped) of a dump file with `value`.
-void replace_record(const fs::path& file, size_t index, const std::string& value) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  std::string l;
-  size_t rec = 0;
-  while (std::getline(in, l)) {
-    const bool comment = l.rfind("//", 0) == 0 || l.rfind("#", 0) == 0;
-    if (!comment && rec++ == index) l = value;
-    lines.push_back(l);
-  }
-  in.close();
-  std::ofstream out(file, std::ios::trunc);
-  for (const std::string& s : lines) out << s << "\n";
-}
-
-TEST(Verify, AnUnchangedCopyMatchesExactly) {
-  const Injected c = copy_vector();
-  const vectors::VerifyResult r = vectors::verify_vector(kDir + "/" + c.vector, c.dir.string());
-  EXPECT_TRUE(r.match()) << vectors::format_verify_result(r);
-  EXPECT_EQ(r.files.size(), 15u);  // 7 stages x (txt, hex) + output.bin
-  fs::remove_all(c.dir);
-}
-
-TEST(Verify, NamesAnInjectedLevel) {
-  const Injected c = copy_vector();
-  // word 5 of levels.hex: the first row's coefficient k = 5 when N >= 8, else a later row
-  replace_record(c.dir / "levels.hex", 5, "12345");
-  const vectors::VerifyResult r = vectors::verify_vector(kDir + "/" + c.vector, (c.dir / "levels.hex").string());
-  ASSERT_FALSE(r.match());
-  const vectors::FileVerdict* d = r.first_divergence();
-  ASSERT_NE(d, nullptr);
-  EXPECT_EQ(d->file, "levels.hex");
-  EXPECT_NE(d->divergence.find("quantised level"), std::string::npos) << d->divergence;
-  EXPECT_NE(d->divergence.find("segment 0, array M row"), std::string::npos) << d->divergence;
-  EXPECT_NE(d->divergence.find("candidate 12345"), std::string::npos) << d->divergence;
-  fs::remove_all(c.dir);
-}
-
-TEST(Verify, NamesAnInjectedOutputCoordinate) {
-  const Injected c = copy_vector();
-  std::vector<uint8_t> out = read_file_bytes((c.dir / "output.bin").string());
-  const vectors::DecodeDump d = vectors::decode_with_dumps(read_file_bytes((c.dir / "stream.famc").string()), false);
-  const uint32_t V = d.header.num_vertices;
-  // frame 2, coded vertex 1, coordinate z
-  const size_t at = ((size_t{2} * V + 1) * 3 + 2) * 2;
-  out[at] ^= 1;
-  vectors::write_file_bytes((c.dir / "output.bin").string(), out);
-  const vectors::VerifyResult r = vectors::verify_vector(kDir + "/" + c.vector, c.dir.string());
-  ASSERT_FALSE(r.match());
-  const vectors::FileVerdict* f = r.first_divergence();
-  ASSERT_NE(f, nullptr);
-  EXPECT_EQ(f->file, "output.bin");
-  EXPECT_NE(f->divergence.find("frame 2, coded vertex 1, coordinate z"), std::string::npos) << f->divergence;
-  fs::remove_all(c.dir);
-}
-
-TEST(Verify, NamesAnInjectedSyntaxElementAndBin) {
-  const Injected c = copy_vector();
-  // text record 20 of syntax.txt: change its value
-  {
-    std::ifstream in(c.dir / "syntax.txt");
-    std::string l;
-    std::vector<std::string> recs;
-    while (std::getline(in, l))
-      if (l[0] != '#') recs.push_back(l);
-    const std::string r20 = recs[20];
-    const std::string changed = r20.substr(0, r20.rfind(' ')) + " 999";
-    in.close();
-    replace_record(c.dir / "syntax.txt", 20, changed);
-  }
-  // bin 100 of bins.hex: flip the bin value (bit 22)
-  {
-    std::ifstream in(c.dir / "bins.hex");
-    std::string l;
-    std::vector<std::string> recs;
-    while (std::getline(in, l))
-      if (l.rfind("//", 0) != 0) recs.push_back(l);
-    uint64_t w = std::stoull(recs[100], nullptr, 16) ^ (uint64_t{1} << 22);
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%012llx", static_cast<unsigned long long>(w));
-    in.close();
-    replace_record(c.dir / "bins.hex", 100, buf);
-  }
-  const vectors::VerifyResult r = vectors::verify_vector(kDir + "/" + c.vector, c.dir.string());
-  ASSERT_FALSE(r.match());
-  const vectors::FileVerdict* f = r.first_divergence();
-  ASSERT_NE(f, nullptr);
-  EXPECT_EQ(f->file, "syntax.txt");  // the most upstream stage
-  EXPECT_NE(f->divergence.find("element #20"), std::string::npos) << f->divergence;
-  EXPECT_NE(f->divergence.find("at bit"), std::string::npos) << f->divergence;
-  bool bins_named = false;
-  for (const auto& v : r.files)
-    if (v.file == "bins.hex") {
-      EXPECT_FALSE(v.match);
-      EXPECT_NE(v.divergence.find("bin #100"), std::string::npos) << v.divergence;
-      bins_named = true;
-    }
-  EXPECT_TRUE(bins_named);
-  fs::remove_all(c.dir);
-}
-
-// --- the command-line tool -----------------------------------------------------------------------
-
-int run(const std::string& args, std::string* output = nullptr) {
-  const std::string out_file = (fs::temp_directory_path() / ("famc_test_vectors_cli_" + std::to_string(::getpid()))).string();
-  const int rc = std::system((std::string(FAMC_CLI) + " " + args + " >" + out_file + " 2>&1").c_str());
-  if (output) {
-    const std::vector<uint8_t> b = read_file_bytes(out_file);
-    output->assign(b.begin(), b.end());
-  }
-  fs::remove(out_file);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-TEST(Cli, VerifyExitsZeroOnlyOnAnExactMatch) {
-  const Injected c = copy_vector();
-  const std::string golden = kDir + "/" + c.vector;
-  EXPECT_EQ(run("verify --golden " + golden + " --candidate " + c.dir.string()), 0);
-  EXPECT_EQ(run("verify --golden " + golden + " --candidate " + (c.dir / "recon.txt").string()), 0);
-  replace_record(c.dir / "recon.hex", 7, "ffff");
-  std::string out;
-  EXPECT_EQ(run("verify --golden " + golden + " --candidate " + c.dir.string(), &out), 1);
-  EXPECT_NE(out.find("reconstructed position"), std::string::npos) << out;
-  EXPECT_NE(out.find("first divergence"), std::string::npos) << out;
-  fs::remove_all(c.dir);
-}
+// --- the command-line tool ---------------------------------------------------------------------
 
 TEST(Cli, TraceAndCheck) {
   std::string out;
-  EXPECT_EQ(run("trace --bins " + kDir + "/stress_minimal/stream.famc", &out), 0);
+  EXPECT_EQ(run_famc("trace --bins " + kDir + "/stress_minimal/stream.famc", &out), 0);
   EXPECT_NE(out.find("vertex_order_present"), std::string::npos) << out;
   EXPECT_NE(out.find("end of stream"), std::string::npos) << out;
-  EXPECT_EQ(run("vectors --check " + kDir + " --no-dumps", &out), 0) << out;
-  EXPECT_NE(run("trace " + std::string(FAMC_FROZEN_DIR) + "/md5.txt", &out), 0);  // not a stream
+  EXPECT_EQ(run_famc("vectors --check " + kDir + " --no-dumps", &out), 0) << out;
+  EXPECT_NE(run_famc("trace " + std::string(FAMC_FROZEN_DIR) + "/md5.txt", &out), 0);  // not a stream
 }
 
 }  // namespace
