@@ -13,6 +13,7 @@ add_executable(famc
   console.cpp
   errors.cpp
   json_report.cpp
+  mesh_input.cpp
   outputs.cpp
   progress.cpp
   report.cpp

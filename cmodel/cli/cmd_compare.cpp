@@ -1,5 +1,6 @@
 // `famc compare`: the distortion between two animations, each a mesh folder or file (optionally with a
 // PC2 point cache) or a famc stream, which is decoded first. The first is the reference.
+#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -7,8 +8,10 @@
 #include "commands.h"
 #include "console.h"
 #include "errors.h"
+#include "io/gltf_reader.h"
 #include "io/mesh_io.h"
 #include "json_report.h"
+#include "mesh_input.h"
 #include "report.h"
 #include "stream_file.h"
 
@@ -19,12 +22,24 @@ struct CompareOptions {
   std::string a, b, pc2_a, pc2_b;
   double max_error = 0.0;
   const CLI::Option* max_error_given = nullptr;
+  ReadOptions read;  // for a and b alike
   bool json = false;
 };
 
-AnimatedMesh load(const char* name, const std::string& path, const std::string& pc2, JsonReport& json) {
+bool ends_with_obj(std::string path) {
+  for (char& c : path) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".obj") == 0;
+}
+
+AnimatedMesh load(const char* name, const std::string& path, const std::string& pc2, const ReadOptions& read,
+                  JsonReport& json) {
   const bool stream = pc2.empty() && is_stream_file(path);
-  AnimatedMesh mesh = stream ? decode_whole_stream_file(path).mesh : read_animation(path, pc2);
+  ReadOptions options = read;
+  // A glTF sampling rate or objects as frames apply to the input they fit (the other may be a stream
+  // or a folder of frames).
+  if (!is_gltf_path(path)) options.fps = 0;
+  if (!pc2.empty() || !ends_with_obj(path)) options.objects_as_frames = false;
+  AnimatedMesh mesh = stream ? decode_whole_stream_file(path).mesh : read_input(path, pc2, options);
   report("%-10s%s%s%s: %u vertices, %zu frames%s\n", name, path.c_str(), pc2.empty() ? "" : " + ", pc2.c_str(),
          mesh.num_vertices, mesh.frames.size(), stream ? " (famc stream, decoded)" : "");
   json.body()[name] = {{"path", path},
@@ -36,8 +51,11 @@ AnimatedMesh load(const char* name, const std::string& path, const std::string& 
 }
 
 int run_compare(const CompareOptions& o, JsonReport& json) {
-  const AnimatedMesh a = load("a", o.a, o.pc2_a, json);
-  const AnimatedMesh b = load("b", o.b, o.pc2_b, json);
+  if (o.read.fps != 0 && !is_gltf_path(o.a) && !is_gltf_path(o.b)) throw UsageError("--fps applies to glTF input only");
+  if (o.read.objects_as_frames && !(o.pc2_a.empty() && ends_with_obj(o.a)) && !(o.pc2_b.empty() && ends_with_obj(o.b)))
+    throw UsageError("--objects-as-frames applies to an OBJ file (without --pc2-a / --pc2-b) only");
+  const AnimatedMesh a = load("a", o.a, o.pc2_a, o.read, json);
+  const AnimatedMesh b = load("b", o.b, o.pc2_b, o.read, json);
   const bool same_shape = a.num_vertices == b.num_vertices && a.frames.size() == b.frames.size();
   json.body()["shapes_match"] = same_shape;
   if (!same_shape) {
@@ -71,6 +89,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--pc2-b", o->pc2_b, "Read b as a base mesh with this PC2 point cache");
   o->max_error_given = cmd->add_option("--max-error", o->max_error, "Exit 1 when the max abs error exceeds this")
                            ->check(CLI::NonNegativeNumber);
+  add_mesh_input_options(cmd, o->read);
   add_json_flag(cmd, o->json);
   cmd->callback([o, &exit_code] {
     JsonReport json("compare", o->json);

@@ -16,6 +16,7 @@
 #include "io/mesh_io.h"
 #include "io/metrics.h"
 #include "json_report.h"
+#include "mesh_input.h"
 #include "outputs.h"
 #include "progress.h"
 #include "report.h"
@@ -28,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 
 struct EncodeOptions {
   std::string input, output, pc2;
-  double fps = 0.0;  // glTF input: 0 samples at the keyframe times
+  ReadOptions read;
   EncoderConfig config;
   std::string coder = "coder3";
   bool check = false, json = false, quiet = false;
@@ -166,7 +167,7 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
   refuse_output_over_input(o.output, {o.input, o.pc2});
 
   const Clock::time_point read_start = Clock::now();
-  const AnimatedMesh mesh = read_animation(o.input, o.pc2, o.fps);
+  const AnimatedMesh mesh = read_input(o.input, o.pc2, o.read);
   const double read_seconds = seconds_since(read_start);
   report_input(o, mesh, read_seconds, json);
 
@@ -209,19 +210,15 @@ void add_encode_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EncodeOptions>();
   CLI::App* cmd = app.add_subcommand("encode", "Encode an animated mesh into a famc stream");
   cmd->add_option("INPUT", o->input,
-                  "Folder of OBJ or OFF frames, a base OBJ/OFF mesh (with --pc2), or a glTF/GLB file animated by "
-                  "morph targets")
+                  "Folder of OBJ or OFF frames, a base OBJ/OFF mesh (with --pc2), an OBJ file of one object per "
+                  "frame (with --objects-as-frames), or a glTF/GLB file animated by morph targets or a skin")
       ->required();
   cmd->add_option("-o,--output", o->output,
                   "Stream file to write (replaced only when encoding succeeds), or - for standard output")
       ->required()
       ->type_name("OUT.famc");
   cmd->add_option("--pc2", o->pc2, "PC2 point cache holding all the frames; the input mesh gives the triangles");
-  cmd->add_option("--fps", o->fps,
-                  "glTF input: sample the morph-weight animation at this many frames per second (linear, step "
-                  "or cubic-spline interpolation as the file says); 0 takes one frame per keyframe")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_mesh_input_options(cmd, o->read);
   cmd->add_option("--bits", o->config.quant_bits, "Q: quantisation bits of the residuals")
       ->capture_default_str()
       ->check(CLI::Range(4, 16));

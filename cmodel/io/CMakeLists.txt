@@ -1,10 +1,12 @@
 # famc_io: reading and writing animated meshes (OBJ/OFF frame folders, PC2 point caches, glTF morph
-# target animations) and the distortion/rate metrics. Floating point, so it is not part of the
+# target and skeletal animations), atomic outputs, and the distortion/rate metrics. Floating point, so it is not part of the
 # fixed-point decoder.
 add_library(famc_io STATIC
   file_output.cpp
   mesh_io.cpp
   metrics.cpp
+  gltf_accessor.cpp
+  gltf_animation.cpp
   gltf_reader.cpp
 )
 target_include_directories(famc_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -6,15 +6,16 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <memory>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
+#include "io/gltf_accessor.h"
+#include "io/gltf_animation.h"
 #include "io/mesh_io.h"
-
-#if FAMC_HAVE_TINYGLTF
-#include <tiny_gltf.h>
-#endif
 
 namespace famc {
 
@@ -31,7 +32,7 @@ bool is_gltf_path(const std::string& path) {
 
 bool gltf_input_supported() { return false; }
 
-AnimatedMesh read_gltf_animation(const std::string& path, double) {
+AnimatedMesh read_gltf_animation(const std::string& path, double, const std::function<void(const std::string&)>&) {
   throw InputError(path, 0,
                    "glTF input is not available: famc was built without tinygltf (install the Debian package "
                    "libtinygltf-dev and configure again)");
@@ -43,182 +44,13 @@ bool gltf_input_supported() { return true; }
 
 namespace {
 
+using gltf::AccessorReader;
+using gltf::Components;
+using gltf::fail;
+using gltf::Mat4;
+
 // The largest frame count sampling at --fps may produce (memory guard against a typo like 1e9).
 constexpr uint64_t kMaxSampledFrames = uint64_t{1} << 20;
-
-[[noreturn]] void fail(const std::string& path, const std::string& what) { throw InputError(path, 0, what); }
-
-// Which component types an accessor may have, and how its values are turned into numbers.
-enum class Components {
-  float_only,           // FLOAT
-  float_or_normalized,  // FLOAT, or normalized (U)BYTE / (U)SHORT mapped to [0, 1] or [-1, 1]
-  unsigned_integer,     // UNSIGNED_BYTE / SHORT / INT, not normalized (indices)
-};
-
-int component_size(int type) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_INT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
-  }
-}
-
-const char* type_name(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    default: return "a matrix or unknown type";
-  }
-}
-
-// One component at p (little-endian, as glTF stores it; x86-64 and AArch64 are little-endian).
-double load_component(const unsigned char* p, int type, bool normalized) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      int8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? std::max(v / 127.0, -1.0) : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      int16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? std::max(v / 32767.0, -1.0) : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      uint16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? v / 65535.0 : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_INT: {
-      int32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    default: {  // FLOAT
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-  }
-}
-
-class AccessorReader {
- public:
-  AccessorReader(const std::string& path, const tinygltf::Model& model) : path_(path), model_(model) {}
-
-  // Reads accessor `index` (`what` names it in messages) as count * components doubles, with the
-  // sparse substitution applied. The accessor must be of `type` and of a component type `allowed`.
-  std::vector<double> read(int index, int type, Components allowed, const std::string& what) const {
-    if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size())
-      fail(path_, what + ": accessor " + std::to_string(index) + " does not exist");
-    const tinygltf::Accessor& a = model_.accessors[static_cast<std::size_t>(index)];
-    const std::string name = what + " (accessor " + std::to_string(index) + ")";
-    if (a.type != type) fail(path_, name + ": must be " + type_name(type) + ", is " + type_name(a.type));
-    check_component_type(a.componentType, a.normalized, allowed, name);
-    if (a.count == 0) fail(path_, name + ": has no elements");
-    const std::size_t n = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)));
-    const std::size_t csize = static_cast<std::size_t>(component_size(a.componentType));
-    std::vector<double> values(a.count * n, 0.0);  // an accessor without a buffer view is all zeros
-    if (a.bufferView >= 0) {
-      const tinygltf::BufferView& view = buffer_view(a.bufferView, name);
-      const int stride = a.ByteStride(view);
-      if (stride <= 0) fail(path_, name + ": invalid byte stride");
-      const uint64_t needed =
-          uint64_t{a.byteOffset} + uint64_t(stride) * (uint64_t{a.count} - 1) + uint64_t{n * csize};
-      if (needed > view.byteLength) fail(path_, name + ": runs past the end of its buffer view");
-      const unsigned char* base = view_data(view) + a.byteOffset;
-      for (std::size_t e = 0; e < a.count; ++e)
-        for (std::size_t c = 0; c < n; ++c)
-          values[e * n + c] = load_component(base + e * std::size_t(stride) + c * csize, a.componentType, a.normalized);
-    }
-    if (a.sparse.isSparse) apply_sparse(a, n, csize, name, values);
-    for (double v : values)
-      if (!std::isfinite(v)) fail(path_, name + ": holds a NaN or infinite value");
-    return values;
-  }
-
- private:
-  void check_component_type(int ct, bool normalized, Components allowed, const std::string& name) const {
-    const bool is_float = ct == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    bool ok = false;
-    switch (allowed) {
-      case Components::float_only: ok = is_float; break;
-      case Components::float_or_normalized:
-        ok = is_float || (normalized && (ct == TINYGLTF_COMPONENT_TYPE_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                         ct == TINYGLTF_COMPONENT_TYPE_SHORT || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT));
-        break;
-      case Components::unsigned_integer:
-        ok = !normalized && (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
-                             ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-        break;
-    }
-    if (!ok) {
-      static const char* const kAllowed[] = {"FLOAT", "FLOAT or normalized (UNSIGNED_)BYTE/SHORT",
-                                             "UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT"};
-      fail(path_, name + ": component type " + std::to_string(ct) + (normalized ? " (normalized)" : "") +
-                      " is not supported here (expected " + kAllowed[static_cast<int>(allowed)] + ")");
-    }
-  }
-
-  const tinygltf::BufferView& buffer_view(int index, const std::string& name) const {
-    if (index < 0 || static_cast<std::size_t>(index) >= model_.bufferViews.size())
-      fail(path_, name + ": buffer view " + std::to_string(index) + " does not exist");
-    const tinygltf::BufferView& view = model_.bufferViews[static_cast<std::size_t>(index)];
-    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model_.buffers.size())
-      fail(path_, name + ": buffer view " + std::to_string(index) + " names no buffer");
-    const std::size_t size = model_.buffers[static_cast<std::size_t>(view.buffer)].data.size();
-    if (uint64_t{view.byteOffset} + uint64_t{view.byteLength} > size)
-      fail(path_, name + ": buffer view " + std::to_string(index) + " runs past the end of its buffer");
-    return view;
-  }
-
-  const unsigned char* view_data(const tinygltf::BufferView& view) const {
-    return model_.buffers[static_cast<std::size_t>(view.buffer)].data.data() + view.byteOffset;
-  }
-
-  void apply_sparse(const tinygltf::Accessor& a, std::size_t n, std::size_t csize, const std::string& name,
-                    std::vector<double>& values) const {
-    const auto& s = a.sparse;
-    if (s.count <= 0 || static_cast<std::size_t>(s.count) > a.count) fail(path_, name + ": bad sparse count");
-    const std::size_t count = static_cast<std::size_t>(s.count);
-    const int ict = s.indices.componentType;
-    if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-        ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-      fail(path_, name + ": sparse indices must be unsigned integers");
-    const std::size_t isize = static_cast<std::size_t>(component_size(ict));
-    const tinygltf::BufferView& iview = buffer_view(s.indices.bufferView, name + " sparse indices");
-    const tinygltf::BufferView& vview = buffer_view(s.values.bufferView, name + " sparse values");
-    if (s.indices.byteOffset < 0 || s.values.byteOffset < 0) fail(path_, name + ": negative sparse byte offset");
-    if (uint64_t(s.indices.byteOffset) + uint64_t{count} * isize > iview.byteLength ||
-        uint64_t(s.values.byteOffset) + uint64_t{count} * n * csize > vview.byteLength)
-      fail(path_, name + ": sparse data run past the end of their buffer views");
-    const unsigned char* ip = view_data(iview) + s.indices.byteOffset;
-    const unsigned char* vp = view_data(vview) + s.values.byteOffset;
-    for (std::size_t k = 0; k < count; ++k) {
-      const double target = load_component(ip + k * isize, ict, false);
-      if (target >= static_cast<double>(a.count)) fail(path_, name + ": sparse index past the accessor's count");
-      const std::size_t e = static_cast<std::size_t>(target);
-      for (std::size_t c = 0; c < n; ++c)
-        values[e * n + c] = load_component(vp + (k * n + c) * csize, a.componentType, a.normalized);
-    }
-  }
-
-  const std::string& path_;
-  const tinygltf::Model& model_;
-};
 
 // Keeps images out of the way: famc reads geometry only, and the Debian build's image decoder need
 // not be able to decode whatever texture the file carries.
@@ -253,69 +85,220 @@ tinygltf::Model load_model(const std::string& path) {
   return model;
 }
 
-struct Interpolator {
-  enum class Kind { linear, step, cubic } kind = Kind::linear;
-  std::vector<double> times;
-  std::vector<double> output;
-  std::size_t targets = 0;
+// The first node that shows mesh `mesh` with a skin, or -1.
+int skinned_node(const tinygltf::Model& model, int mesh) {
+  for (std::size_t n = 0; n < model.nodes.size(); ++n)
+    if (model.nodes[n].mesh == mesh && model.nodes[n].skin >= 0) return static_cast<int>(n);
+  return -1;
+}
 
-  // Keyframe k's value, in-tangent and out-tangent of target i.
-  double value(std::size_t k, std::size_t i) const {
-    return kind == Kind::cubic ? output[(3 * k + 1) * targets + i] : output[k * targets + i];
-  }
-  double in_tangent(std::size_t k, std::size_t i) const { return output[(3 * k) * targets + i]; }
-  double out_tangent(std::size_t k, std::size_t i) const { return output[(3 * k + 2) * targets + i]; }
-
-  // The weights at keyframe k.
-  std::vector<double> at_key(std::size_t k) const {
-    std::vector<double> w(targets);
-    for (std::size_t i = 0; i < targets; ++i) w[i] = value(k, i);
-    return w;
-  }
-
-  // The weights at time t (clamped to the keyframe range).
-  std::vector<double> at_time(double t) const {
-    if (t <= times.front()) return at_key(0);
-    if (t >= times.back()) return at_key(times.size() - 1);
-    const std::size_t k1 = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin());
-    const std::size_t k0 = k1 - 1;
-    if (kind == Kind::step) return at_key(k0);
-    const double td = times[k1] - times[k0];
-    const double s = (t - times[k0]) / td;
-    std::vector<double> w(targets);
-    for (std::size_t i = 0; i < targets; ++i) {
-      if (kind == Kind::linear) {
-        w[i] = (1.0 - s) * value(k0, i) + s * value(k1, i);
-      } else {
-        const double s2 = s * s, s3 = s2 * s;
-        w[i] = (2 * s3 - 3 * s2 + 1) * value(k0, i) + (s3 - 2 * s2 + s) * td * out_tangent(k0, i) +
-               (-2 * s3 + 3 * s2) * value(k1, i) + (s3 - s2) * td * in_tangent(k1, i);
-      }
-    }
-    return w;
-  }
+// The first primitive animated by morph targets or by a skin.
+struct Animated {
+  int mesh = -1, primitive = -1;
+  int skin_node = -1;  // the node showing the mesh with its skin, or -1
+  const tinygltf::Primitive* prim = nullptr;
 };
+
+Animated find_animated_primitive(const tinygltf::Model& model) {
+  for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+    const int node = skinned_node(model, static_cast<int>(m));
+    for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = model.meshes[m].primitives[p];
+      const bool skinned = node >= 0 && prim.attributes.count("JOINTS_0") && prim.attributes.count("WEIGHTS_0");
+      if (!prim.targets.empty() || skinned)
+        return {static_cast<int>(m), static_cast<int>(p), skinned ? node : -1, &prim};
+    }
+  }
+  return {};
+}
+
+// The skin of a primitive: per joint the inverse bind matrix, per vertex its (joint, weight) pairs
+// from JOINTS_n / WEIGHTS_n, n = 0, 1, ...
+struct Skin {
+  std::vector<int> joints;      // node indices
+  std::vector<Mat4> inverse_bind;
+  std::size_t per_vertex = 0;   // 4 per JOINTS_n set
+  std::vector<uint32_t> joint;  // [v * per_vertex + i]: index into `joints`
+  std::vector<double> weight;
+};
+
+Skin read_skin(const std::string& path, const tinygltf::Model& model, const AccessorReader& reader,
+               const tinygltf::Primitive& prim, int node, std::size_t num_vertices, const std::string& where) {
+  const int skin_index = model.nodes[static_cast<std::size_t>(node)].skin;
+  if (static_cast<std::size_t>(skin_index) >= model.skins.size())
+    fail(path, "node " + std::to_string(node) + ": skin " + std::to_string(skin_index) + " does not exist");
+  const tinygltf::Skin& s = model.skins[static_cast<std::size_t>(skin_index)];
+  const std::string name = "skin " + std::to_string(skin_index);
+  Skin skin;
+  skin.joints = s.joints;
+  if (skin.joints.empty()) fail(path, name + ": has no joints");
+  for (int j : skin.joints)
+    if (j < 0 || static_cast<std::size_t>(j) >= model.nodes.size())
+      fail(path, name + ": joint node " + std::to_string(j) + " does not exist");
+  skin.inverse_bind.assign(skin.joints.size(), gltf::kIdentity);  // absent: identity matrices
+  if (s.inverseBindMatrices >= 0) {
+    const std::vector<double> m = reader.read(s.inverseBindMatrices, TINYGLTF_TYPE_MAT4, Components::float_only,
+                                              name + " inverseBindMatrices");
+    if (m.size() != 16 * skin.joints.size())
+      fail(path, name + ": " + std::to_string(m.size() / 16) + " inverse bind matrices for " +
+                     std::to_string(skin.joints.size()) + " joints");
+    for (std::size_t j = 0; j < skin.joints.size(); ++j)
+      std::copy(m.begin() + static_cast<std::ptrdiff_t>(16 * j), m.begin() + static_cast<std::ptrdiff_t>(16 * j + 16),
+                skin.inverse_bind[j].begin());
+  }
+  std::size_t sets = 0;
+  while (prim.attributes.count("JOINTS_" + std::to_string(sets)) && prim.attributes.count("WEIGHTS_" + std::to_string(sets))) ++sets;
+  skin.per_vertex = 4 * sets;
+  skin.joint.resize(num_vertices * skin.per_vertex);
+  skin.weight.resize(num_vertices * skin.per_vertex);
+  for (std::size_t set = 0; set < sets; ++set) {
+    const std::string n = std::to_string(set);
+    const std::vector<double> j = reader.read(prim.attributes.at("JOINTS_" + n), TINYGLTF_TYPE_VEC4,
+                                              Components::unsigned_integer, where + " JOINTS_" + n);
+    const std::vector<double> w = reader.read(prim.attributes.at("WEIGHTS_" + n), TINYGLTF_TYPE_VEC4,
+                                              Components::float_or_normalized, where + " WEIGHTS_" + n);
+    if (j.size() != 4 * num_vertices || w.size() != 4 * num_vertices)
+      fail(path, where + ": JOINTS_" + n + " or WEIGHTS_" + n + " does not have one element per vertex");
+    for (std::size_t v = 0; v < num_vertices; ++v)
+      for (std::size_t i = 0; i < 4; ++i) {
+        const std::size_t at = v * skin.per_vertex + 4 * set + i;
+        if (j[4 * v + i] >= static_cast<double>(skin.joints.size()) && w[4 * v + i] != 0)
+          fail(path, where + ": vertex " + std::to_string(v) + " names joint " + std::to_string(static_cast<uint64_t>(j[4 * v + i])) +
+                         " of a skin of " + std::to_string(skin.joints.size()) + " joints");
+        skin.joint[at] = j[4 * v + i] < static_cast<double>(skin.joints.size()) ? static_cast<uint32_t>(j[4 * v + i]) : 0;
+        skin.weight[at] = w[4 * v + i];
+      }
+  }
+  return skin;
+}
+
+// The node animations that move the skeleton: every channel of translation, rotation or scale on a
+// joint or an ancestor of one. Exporters often write one animation per joint (COLLADA2GLTF), which
+// together are one clip; when two animations drive the same property of the same node they are
+// different clips, and only the first is used.
+gltf::Pose skeleton_pose(const std::string& path, const tinygltf::Model& model, const AccessorReader& reader,
+                         const Skin& skin, const std::function<void(const std::string&)>& warn) {
+  gltf::Pose pose(path, model);
+  auto moves_skeleton = [&](int node) {
+    for (int j : skin.joints)
+      if (pose.is_below(j, node)) return true;
+    return false;
+  };
+  std::vector<std::size_t> candidates;
+  std::set<std::pair<int, std::string>> driven;
+  bool clash = false;
+  for (std::size_t a = 0; a < model.animations.size(); ++a) {
+    bool moves = false;
+    for (const tinygltf::AnimationChannel& ch : model.animations[a].channels) {
+      const bool trs = ch.target_path == "translation" || ch.target_path == "rotation" || ch.target_path == "scale";
+      if (!trs || ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= model.nodes.size() ||
+          !moves_skeleton(ch.target_node))
+        continue;
+      moves = true;
+      clash |= !driven.insert({ch.target_node, ch.target_path}).second;
+    }
+    if (moves) candidates.push_back(a);
+  }
+  if (candidates.empty()) fail(path, "no animation moves the joints of the skin (translation, rotation or scale channels)");
+  if (clash) {
+    if (warn && candidates.size() > 1)
+      warn(path + ": " + std::to_string(candidates.size() - 1) + " more animations move the skeleton (the first is " +
+           std::to_string(candidates[0]) + "); they drive the same nodes, so they are other clips: only animation " +
+           std::to_string(candidates[0]) + " is read");
+    candidates.resize(1);
+  }
+  for (std::size_t a : candidates) {
+    const tinygltf::Animation& anim = model.animations[a];
+    for (std::size_t c = 0; c < anim.channels.size(); ++c) {
+      const tinygltf::AnimationChannel& ch = anim.channels[c];
+      const bool rotation = ch.target_path == "rotation";
+      if ((!rotation && ch.target_path != "translation" && ch.target_path != "scale") || ch.target_node < 0 ||
+          static_cast<std::size_t>(ch.target_node) >= model.nodes.size() || !moves_skeleton(ch.target_node))
+        continue;
+      const std::string what = "animation " + std::to_string(a) + " channel " + std::to_string(c);
+      pose.add_channel(ch.target_node, ch.target_path,
+                       gltf::Sampler(reader, path, anim, ch.sampler, rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3,
+                                     rotation ? 4 : 3, "components", rotation, what));
+    }
+  }
+  return pose;
+}
+
+// The sampler of the first channel driving the morph weights of a node that shows mesh `mesh`.
+std::unique_ptr<gltf::Sampler> weights_sampler(const std::string& path, const tinygltf::Model& model,
+                                               const AccessorReader& reader, int mesh, std::size_t targets) {
+  for (std::size_t a = 0; a < model.animations.size(); ++a) {
+    const tinygltf::Animation& anim = model.animations[a];
+    for (std::size_t c = 0; c < anim.channels.size(); ++c) {
+      const tinygltf::AnimationChannel& ch = anim.channels[c];
+      if (ch.target_path != "weights" || ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= model.nodes.size() ||
+          model.nodes[static_cast<std::size_t>(ch.target_node)].mesh != mesh)
+        continue;
+      return std::make_unique<gltf::Sampler>(reader, path, anim, ch.sampler, TINYGLTF_TYPE_SCALAR,
+                                             static_cast<int>(targets), "morph targets", false,
+                                             "animation " + std::to_string(a) + " channel " + std::to_string(c));
+    }
+  }
+  return nullptr;
+}
+
+// The sampling times: every keyframe time (fps == 0), or t0 + k / fps while within the keyframes.
+std::vector<double> sample_times(const std::string& path, std::vector<double> keys, double fps) {
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  if (fps == 0.0) return keys;
+  const double t0 = keys.front(), t1 = keys.back();
+  const double last = std::floor((t1 - t0 + 1e-9) * fps);
+  if (last + 1 > static_cast<double>(kMaxSampledFrames))
+    fail(path, "sampling " + std::to_string(t1 - t0) + " s at " + std::to_string(fps) + " fps gives more than " +
+                   std::to_string(kMaxSampledFrames) + " frames");
+  std::vector<double> times(static_cast<std::size_t>(last) + 1);
+  for (std::size_t k = 0; k < times.size(); ++k) times[k] = t0 + static_cast<double>(k) / fps;
+  return times;
+}
+
+// One warning per kind of thing the reader leaves out.
+void warn_dropped(const std::string& path, const tinygltf::Model& model, const Animated& a, const std::string& where,
+                  const std::function<void(const std::string&)>& warn) {
+  if (!warn) return;
+  std::string attributes;
+  for (const auto& [name, accessor] : a.prim->attributes)
+    if (name != "POSITION" && name.rfind("JOINTS_", 0) != 0 && name.rfind("WEIGHTS_", 0) != 0)
+      attributes += (attributes.empty() ? "" : ", ") + name;
+  for (const auto& target : a.prim->targets)
+    for (const auto& [name, accessor] : target)
+      if (name != "POSITION" && attributes.find("morph " + name) == std::string::npos)
+        attributes += (attributes.empty() ? "morph " : ", morph ") + name;
+  if (!attributes.empty()) warn(path + ": " + where + ": attributes " + attributes + " dropped (famc codes positions and triangles only)");
+  if (a.prim->material >= 0) warn(path + ": " + where + ": material " + std::to_string(a.prim->material) + " dropped");
+  std::size_t others = 0;
+  for (const tinygltf::Mesh& m : model.meshes) others += m.primitives.size();
+  if (others > 1) warn(path + ": " + std::to_string(others - 1) + " other mesh primitives dropped (famc reads one animated primitive)");
+  if (a.skin_node >= 0) return;
+  // Morph targets without a skin are read in the mesh's own coordinates.
+  for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+    const tinygltf::Node& node = model.nodes[n];
+    if (node.mesh == a.mesh && (!node.matrix.empty() || !node.translation.empty() || !node.rotation.empty() || !node.scale.empty())) {
+      warn(path + ": the transform of node " + std::to_string(n) + " is not applied: positions are in the mesh's own coordinates");
+      return;
+    }
+  }
+}
 
 }  // namespace
 
-AnimatedMesh read_gltf_animation(const std::string& path, double fps) {
+AnimatedMesh read_gltf_animation(const std::string& path, double fps, const std::function<void(const std::string&)>& warn) {
   if (!(fps >= 0.0) || !std::isfinite(fps))
     throw std::invalid_argument("the glTF sampling rate (fps) must be 0 (keyframe times) or positive and finite");
   const tinygltf::Model model = load_model(path);
   const AccessorReader reader(path, model);
 
-  // The first primitive with morph targets.
-  std::size_t mesh_index = 0, prim_index = 0;
-  const tinygltf::Primitive* prim = nullptr;
-  for (std::size_t m = 0; m < model.meshes.size() && !prim; ++m)
-    for (std::size_t p = 0; p < model.meshes[m].primitives.size() && !prim; ++p)
-      if (!model.meshes[m].primitives[p].targets.empty()) {
-        mesh_index = m;
-        prim_index = p;
-        prim = &model.meshes[m].primitives[p];
-      }
-  if (!prim) fail(path, "no mesh primitive has morph targets (famc reads meshes animated by morph targets)");
-  const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(prim_index);
+  const Animated a = find_animated_primitive(model);
+  if (!a.prim)
+    fail(path, "no mesh primitive has morph targets or a skin (JOINTS_0 and WEIGHTS_0, shown by a node with a skin): "
+               "famc reads meshes animated by morph targets or by skeletal animation");
+  const tinygltf::Primitive* prim = a.prim;
+  const std::string where = "mesh " + std::to_string(a.mesh) + " primitive " + std::to_string(a.primitive);
   if (prim->extensions.count("KHR_draco_mesh_compression") || prim->extensions.count("EXT_meshopt_compression"))
     fail(path, where + ": compressed primitives are not supported");
   if (prim->mode != TINYGLTF_MODE_TRIANGLES)
@@ -366,77 +349,63 @@ AnimatedMesh read_gltf_animation(const std::string& path, double fps) {
                      " displacements for " + std::to_string(num_vertices) + " vertices");
   }
 
-  // The first channel driving the weights of a node that instances the mesh.
-  const tinygltf::AnimationSampler* sampler = nullptr;
-  std::string channel_name;
-  for (std::size_t a = 0; a < model.animations.size() && !sampler; ++a) {
-    const tinygltf::Animation& anim = model.animations[a];
-    for (std::size_t c = 0; c < anim.channels.size() && !sampler; ++c) {
-      const tinygltf::AnimationChannel& ch = anim.channels[c];
-      if (ch.target_path != "weights" || ch.target_node < 0 ||
-          static_cast<std::size_t>(ch.target_node) >= model.nodes.size() ||
-          model.nodes[static_cast<std::size_t>(ch.target_node)].mesh != static_cast<int>(mesh_index))
-        continue;
-      channel_name = "animation " + std::to_string(a) + " channel " + std::to_string(c);
-      if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= anim.samplers.size())
-        fail(path, channel_name + ": sampler " + std::to_string(ch.sampler) + " does not exist");
-      sampler = &anim.samplers[static_cast<std::size_t>(ch.sampler)];
-    }
-  }
-  if (!sampler)
+  // The animation: the morph weights' channel, and the skeleton's.
+  const std::unique_ptr<gltf::Sampler> weights =
+      num_targets ? weights_sampler(path, model, reader, a.mesh, num_targets) : nullptr;
+  std::vector<double> static_weights(num_targets, 0.0);  // without a channel: the mesh's default weights
+  const std::vector<double>& mesh_weights = model.meshes[static_cast<std::size_t>(a.mesh)].weights;
+  if (mesh_weights.size() == num_targets) static_weights = mesh_weights;
+  std::vector<double> keys;
+  if (weights) keys = weights->times();
+  Skin skin;
+  std::unique_ptr<gltf::Pose> pose;
+  if (a.skin_node >= 0) {
+    skin = read_skin(path, model, reader, *prim, a.skin_node, num_vertices, where);
+    pose = std::make_unique<gltf::Pose>(skeleton_pose(path, model, reader, skin, warn));
+    const std::vector<double> k = pose->key_times();
+    keys.insert(keys.end(), k.begin(), k.end());
+  } else if (!weights) {
     fail(path, "no animation channel drives the morph weights (path \"weights\") of a node showing mesh " +
-                   std::to_string(mesh_index));
-
-  Interpolator interp;
-  interp.targets = num_targets;
-  if (sampler->interpolation == "LINEAR") {
-    interp.kind = Interpolator::Kind::linear;
-  } else if (sampler->interpolation == "STEP") {
-    interp.kind = Interpolator::Kind::step;
-  } else if (sampler->interpolation == "CUBICSPLINE") {
-    interp.kind = Interpolator::Kind::cubic;
-  } else {
-    fail(path, channel_name + ": unknown interpolation \"" + sampler->interpolation +
-                   "\" (expected LINEAR, STEP or CUBICSPLINE)");
+                   std::to_string(a.mesh));
   }
-  interp.times = reader.read(sampler->input, TINYGLTF_TYPE_SCALAR, Components::float_only, channel_name + " input");
-  for (std::size_t k = 1; k < interp.times.size(); ++k)
-    if (!(interp.times[k] > interp.times[k - 1]))
-      fail(path, channel_name + ": keyframe times do not increase strictly (key " + std::to_string(k) + ")");
-  interp.output =
-      reader.read(sampler->output, TINYGLTF_TYPE_SCALAR, Components::float_or_normalized, channel_name + " output");
-  const std::size_t per_key = num_targets * (interp.kind == Interpolator::Kind::cubic ? 3 : 1);
-  if (interp.output.size() != interp.times.size() * per_key)
-    fail(path, channel_name + ": " + std::to_string(interp.output.size()) + " output values for " +
-                   std::to_string(interp.times.size()) + " keyframes and " + std::to_string(num_targets) +
-                   " morph targets (expected " + std::to_string(interp.times.size() * per_key) + ")");
+  warn_dropped(path, model, a, where, warn);
 
-  // The weights of every frame.
-  std::vector<std::vector<double>> weights;
-  if (fps == 0.0) {
-    for (std::size_t k = 0; k < interp.times.size(); ++k) weights.push_back(interp.at_key(k));
-  } else {
-    const double t0 = interp.times.front(), t1 = interp.times.back();
-    const double last = std::floor((t1 - t0 + 1e-9) * fps);
-    if (last + 1 > static_cast<double>(kMaxSampledFrames))
-      fail(path, "sampling " + std::to_string(t1 - t0) + " s at " + std::to_string(fps) + " fps gives more than " +
-                     std::to_string(kMaxSampledFrames) + " frames");
-    const std::size_t n = static_cast<std::size_t>(last) + 1;
-    for (std::size_t k = 0; k < n; ++k) weights.push_back(interp.at_time(t0 + static_cast<double>(k) / fps));
-  }
-
-  out.frames.resize(weights.size());
-  for (std::size_t f = 0; f < weights.size(); ++f) {
+  const std::vector<double> times = sample_times(path, keys, fps);
+  out.frames.resize(times.size());
+  std::vector<double> morphed(base.size());
+  for (std::size_t f = 0; f < times.size(); ++f) {
+    const std::vector<double> w = weights ? weights->at(times[f]) : static_weights;
+    for (std::size_t x = 0; x < base.size(); ++x) {
+      double v = base[x];
+      for (std::size_t i = 0; i < num_targets; ++i) v += w[i] * targets[i][x];
+      morphed[x] = v;
+    }
     std::vector<Position>& frame = out.frames[f];
     frame.resize(num_vertices);
-    for (std::size_t v = 0; v < num_vertices; ++v) {
-      for (std::size_t c = 0; c < 3; ++c) {
-        double x = base[3 * v + c];
-        for (std::size_t i = 0; i < num_targets; ++i) x += weights[f][i] * targets[i][3 * v + c];
-        if (!std::isfinite(x)) fail(path, "frame " + std::to_string(f) + ": a position is not finite");
-        frame[v][c] = x;
+    if (!pose) {
+      for (std::size_t v = 0; v < num_vertices; ++v) frame[v] = {morphed[3 * v], morphed[3 * v + 1], morphed[3 * v + 2]};
+    } else {
+      // Linear blend skinning: sum over the vertex's joints of weight * global(joint) * inverse bind
+      // * position; the transform of the node showing the mesh is not applied (glTF 2.0, 3.8.3).
+      const std::vector<Mat4> global = pose->globals(times[f]);
+      std::vector<Mat4> joint(skin.joints.size());
+      for (std::size_t j = 0; j < joint.size(); ++j)
+        joint[j] = gltf::multiply(global[static_cast<std::size_t>(skin.joints[j])], skin.inverse_bind[j]);
+      for (std::size_t v = 0; v < num_vertices; ++v) {
+        Position p{0, 0, 0};
+        const double* x = &morphed[3 * v];
+        for (std::size_t i = 0; i < skin.per_vertex; ++i) {
+          const double wt = skin.weight[v * skin.per_vertex + i];
+          if (wt == 0) continue;
+          const Mat4& m = joint[skin.joint[v * skin.per_vertex + i]];
+          for (int r = 0; r < 3; ++r) p[r] += wt * (m[r] * x[0] + m[4 + r] * x[1] + m[8 + r] * x[2] + m[12 + r]);
+        }
+        frame[v] = p;
       }
     }
+    for (const Position& p : frame)
+      for (double c : p)
+        if (!std::isfinite(c)) fail(path, "frame " + std::to_string(f) + ": a position is not finite");
   }
   return out;
 }

@@ -31,10 +31,29 @@ std::string error_message(const std::string& path, std::size_t line, const std::
 // ---------------------------------------------------------------------------------------------
 // Parsing
 
+// What mesh files held that the codec has no place for, counted for the warnings (ReadOptions::warn).
+struct Dropped {
+  uint64_t normals = 0, texcoords = 0, material_lines = 0, vertex_colours = 0, face_colours = 0, polylines = 0,
+           points = 0, polygons = 0, polygon_triangles = 0;
+  void add(const Dropped& o) {
+    normals += o.normals, texcoords += o.texcoords, material_lines += o.material_lines;
+    vertex_colours += o.vertex_colours, face_colours += o.face_colours, polylines += o.polylines;
+    points += o.points, polygons += o.polygons, polygon_triangles += o.polygon_triangles;
+  }
+};
+
+// An OBJ object: its name and where its vertices and faces start.
+struct ObjObject {
+  std::string name;
+  std::size_t first_vertex, first_triangle;
+};
+
 // One frame as it comes out of an OBJ or OFF file.
 struct MeshFile {
   std::vector<Position> positions;
   std::vector<Triangle> triangles;
+  Dropped dropped;
+  std::vector<ObjObject> objects;  // OBJ "o" lines
 };
 
 // The whole file in one read: the parsers then run at std::from_chars speed over memory instead of
@@ -167,6 +186,7 @@ void add_polygon(TextCursor& text, MeshFile& mesh, const std::vector<uint32_t>& 
   for (std::size_t i = 2; i < polygon.size(); ++i) {
     mesh.triangles.push_back({polygon[0], polygon[i - 1], polygon[i]});
   }
+  if (polygon.size() > 3) ++mesh.dropped.polygons, mesh.dropped.polygon_triangles += polygon.size() - 2;
 }
 
 // One "f" entry: i, i/t, i//n or i/t/n. Returns the 0-based vertex index.
@@ -210,14 +230,25 @@ void parse_obj(const std::string& path, std::string_view contents, MeshFile& mes
         text.fail("a vertex needs 3 coordinates (or 6 with a colour), found " +
                   std::string(count == values.size() ? "more" : std::to_string(count)));
       }
+      mesh.dropped.vertex_colours += count == 6;
       add_vertex(text, mesh, {values[0], values[1], values[2]});
     } else if (keyword == "f") {
       polygon.clear();
       while (!text.line_done())
         polygon.push_back(parse_obj_face_vertex(text, mesh.positions.size()));
       add_polygon(text, mesh, polygon);
+    } else if (keyword == "o") {
+      const std::string_view name = text.token();
+      mesh.objects.push_back({std::string(name), mesh.positions.size(), mesh.triangles.size()});
+    } else {
+      // The rest carries nothing the codec codes; what a user may miss is counted for a warning.
+      Dropped& d = mesh.dropped;
+      d.normals += keyword == "vn";
+      d.texcoords += keyword == "vt";
+      d.material_lines += keyword == "usemtl" || keyword == "mtllib";
+      d.polylines += keyword == "l";
+      d.points += keyword == "p";
     }
-    // Everything else (vn, vt, o, g, s, usemtl, mtllib, l, p, ...) carries nothing we code.
   }
 }
 
@@ -281,6 +312,7 @@ void parse_off(const std::string& path, std::string_view contents, MeshFile& mes
       polygon.push_back(static_cast<uint32_t>(index));
     }
     // The rest of the line is the optional face colour.
+    mesh.dropped.face_colours += !text.line_done();
     add_polygon(text, mesh, polygon);
   }
   if (next_content_line(text)) text.fail("unexpected content after the last face");
@@ -301,8 +333,10 @@ std::optional<MeshFormat> format_of(const fs::path& path) {
 void read_mesh_file(const std::string& path, MeshFormat format, std::string& contents,
                     MeshFile& mesh) {
   load_file(path, contents);
-  mesh.positions.clear();
+  mesh.positions.clear();  // clear() keeps the capacity for the next frame
   mesh.triangles.clear();
+  mesh.dropped = {};
+  mesh.objects.clear();
   if (format == MeshFormat::obj) {
     parse_obj(path, contents, mesh);
   } else {
@@ -379,7 +413,8 @@ std::string describe_triangle(const Triangle& triangle) {
          std::to_string(triangle[2]) + ")";
 }
 
-AnimatedMesh read_folder(const std::string& dir) {
+// `dropped` sums what the frames held that is not coded; `objects` are those of the first frame.
+AnimatedMesh read_folder(const std::string& dir, Dropped& dropped, std::vector<ObjObject>& objects) {
   MeshFormat format;
   const std::vector<FrameFile> files = list_frames(dir, format);
   const std::string first_path = files.front().path.string();
@@ -391,9 +426,11 @@ AnimatedMesh read_folder(const std::string& dir) {
   for (const FrameFile& file : files) {
     const std::string path = file.path.string();
     read_mesh_file(path, format, contents, frame);
+    dropped.add(frame.dropped);
     if (animation.frames.empty()) {
       animation.num_vertices = static_cast<uint32_t>(frame.positions.size());
       animation.triangles = frame.triangles;
+      objects = frame.objects;
     } else if (frame.positions.size() != animation.num_vertices) {
       throw InputError(path, 0,
                        "has " + std::to_string(frame.positions.size()) +
@@ -592,18 +629,83 @@ void store_le_float(std::string& out, float value) {
   store_le32(out, bits);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Objects and what was dropped
+
+// The objects of `file` as frames (ReadOptions::objects_as_frames); `file` is consumed.
+AnimatedMesh objects_as_frames(const std::string& path, MeshFile& file) {
+  std::vector<ObjObject> objects = std::move(file.objects);
+  if (objects.empty() || objects.front().first_vertex > 0 || objects.front().first_triangle > 0)
+    objects.insert(objects.begin(), {"(before the first o line)", 0, 0});
+  objects.push_back({"", file.positions.size(), file.triangles.size()});  // the end of the last one
+  AnimatedMesh animation;
+  for (std::size_t k = 0; k + 1 < objects.size(); ++k) {
+    const ObjObject& o = objects[k];
+    const std::size_t vertices = objects[k + 1].first_vertex - o.first_vertex;
+    const std::string name = "object " + std::to_string(k) + " '" + o.name + "'";
+    if (vertices == 0) throw InputError(path, 0, name + " has no vertices, so it cannot be a frame");
+    std::vector<Triangle> triangles(file.triangles.begin() + static_cast<std::ptrdiff_t>(o.first_triangle),
+                                    file.triangles.begin() + static_cast<std::ptrdiff_t>(objects[k + 1].first_triangle));
+    for (Triangle& t : triangles)
+      for (uint32_t& i : t) {
+        if (i < o.first_vertex || i >= o.first_vertex + vertices)
+          throw InputError(path, 0, name + ": a face names vertex " + std::to_string(i + 1) + " of another object");
+        i -= static_cast<uint32_t>(o.first_vertex);
+      }
+    if (k == 0) {
+      animation.num_vertices = static_cast<uint32_t>(vertices);
+      animation.triangles = std::move(triangles);
+    } else if (vertices != animation.num_vertices || triangles != animation.triangles) {
+      throw InputError(path, 0,
+                       name + " has " + std::to_string(vertices) + " vertices and " + std::to_string(triangles.size()) +
+                           " triangles, the first object " + std::to_string(animation.num_vertices) + " and " +
+                           std::to_string(animation.triangles.size()) +
+                           " (as frames, every object needs the vertex count and the faces of the first)");
+    }
+    animation.frames.emplace_back(file.positions.begin() + static_cast<std::ptrdiff_t>(o.first_vertex),
+                                  file.positions.begin() + static_cast<std::ptrdiff_t>(o.first_vertex + vertices));
+  }
+  return animation;
+}
+
+// One warning per kind of thing dropped or changed; `where` names the file or the folder.
+void warn_dropped(const ReadOptions& options, const std::string& where, const Dropped& d,
+                  const std::vector<ObjObject>& objects, uint32_t merged_vertices) {
+  if (!options.warn) return;
+  auto say = [&](uint64_t count, const std::string& what) {
+    if (count) options.warn(where + ": " + std::to_string(count) + " " + what);
+  };
+  say(d.normals, "normals (vn lines) dropped: famc codes positions and triangles only");
+  say(d.texcoords, "texture coordinates (vt lines) dropped");
+  say(d.material_lines, "material lines (mtllib, usemtl) dropped");
+  say(d.vertex_colours, "vertex colours dropped");
+  say(d.face_colours, "face colours dropped");
+  say(d.polylines, "polylines (l lines) dropped");
+  say(d.points, "point elements (p lines) dropped");
+  if (d.polygons)
+    options.warn(where + ": " + std::to_string(d.polygons) + " faces with more than 3 corners split into " +
+                 std::to_string(d.polygon_triangles) + " triangles (fan triangulation)");
+  if (objects.size() > 1 && !options.objects_as_frames)
+    options.warn(where + ": " + std::to_string(objects.size()) + " objects (o lines, '" + objects.front().name +
+                 "' .. '" + objects.back().name + "') merged into one mesh of " + std::to_string(merged_vertices) +
+                 " vertices (--objects-as-frames reads one frame per object)");
+}
+
 }  // namespace
 
 InputError::InputError(const std::string& path, std::size_t line, const std::string& what)
     : std::runtime_error(error_message(path, line, what)), path_(path), line_(line) {}
 
-AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path, double fps) {
+AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path, const ReadOptions& options) {
   std::error_code gltf_ec;
-  if (is_gltf_path(path) && fs::is_regular_file(path, gltf_ec)) {
+  const bool gltf = is_gltf_path(path) && fs::is_regular_file(path, gltf_ec);
+  if (options.objects_as_frames && (gltf || !pc2_path.empty() || format_of(path) != MeshFormat::obj))
+    throw InputError(path, 0, "reading objects as frames applies only to one OBJ file (without a PC2 point cache)");
+  if (gltf) {
     if (!pc2_path.empty()) throw InputError(path, 0, "a PC2 point cache cannot be combined with a glTF file");
-    return read_gltf_animation(path, fps);
+    return read_gltf_animation(path, options.fps, options.warn);
   }
-  if (fps != 0.0) throw InputError(path, 0, "a sampling rate (fps) applies only to glTF input");
+  if (options.fps != 0.0) throw InputError(path, 0, "a sampling rate (fps) applies only to glTF input");
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (status.type() == fs::file_type::not_found)
@@ -613,7 +715,12 @@ AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path
     if (!pc2_path.empty()) {
       throw InputError(path, 0, "a PC2 point cache needs a single base mesh file, not a folder");
     }
-    return read_folder(path);
+    Dropped dropped;
+    std::vector<ObjObject> objects;
+    AnimatedMesh animation = read_folder(path, dropped, objects);
+    warn_dropped(options, path + " (" + std::to_string(animation.frames.size()) + " frame files)", dropped, objects,
+                 animation.num_vertices);
+    return animation;
   }
 
   const std::optional<MeshFormat> format = format_of(path);
@@ -621,6 +728,15 @@ AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path
   std::string contents;
   MeshFile base;
   read_mesh_file(path, *format, contents, base);
+  warn_dropped(options, path, base.dropped, base.objects, static_cast<uint32_t>(base.positions.size()));
+  if (options.objects_as_frames) {
+    AnimatedMesh animation = objects_as_frames(path, base);
+    if (options.note)
+      options.note(path + ": read " + std::to_string(animation.frames.size()) + " objects as " +
+                   std::to_string(animation.frames.size()) + " frames of " + std::to_string(animation.num_vertices) +
+                   " vertices and " + std::to_string(animation.triangles.size()) + " triangles");
+    return animation;
+  }
   AnimatedMesh animation;
   animation.num_vertices = static_cast<uint32_t>(base.positions.size());
   animation.triangles = std::move(base.triangles);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -36,17 +37,26 @@ class InputError : public std::runtime_error {
 //   (sample 0 is the I mesh); the OBJ/OFF file only provides the connectivity, its vertex
 //   positions are not used, and its vertex count must equal the point count of the cache.
 // * path is an OBJ/OFF file, pc2_path empty: a one-frame animation.
+// * path is an OBJ file holding several objects ("o" lines), pc2_path empty, objects_as_frames:
+//   each object is one frame, in file order; every object must have the same vertex count and the
+//   same faces (relative to its first vertex) as the first, and its faces must name only its own
+//   vertices. Vertices and faces before the first "o" line form an object of their own.
 // * path is a glTF 2.0 file (".gltf" or ".glb", case-insensitive), pc2_path empty: the first mesh
-//   primitive with morph targets, animated by the channel driving its weights, sampled at the
-//   keyframe times (fps == 0) or at fps frames per second (io/gltf_reader.h says exactly how).
-//   fps must be 0 for every other kind of input.
+//   primitive animated by morph targets or by a skin, sampled at the keyframe times (fps == 0) or at
+//   fps frames per second (io/gltf_reader.h says exactly how). fps must be 0 for every other kind of
+//   input, and objects_as_frames false for every input but one OBJ file.
 //
-// OBJ: "v x y z" (an optional per-vertex colour "v x y z r g b" is ignored) and "f" lines are read;
+// OBJ: "v x y z" (an optional per-vertex colour "v x y z r g b" is dropped) and "f" lines are read;
 // "f" entries may be "i", "i/t", "i//n" or "i/t/n"; a negative i counts back from the last vertex
 // read so far (-1 is the latest), positive indices are 1-based and must name a vertex defined
-// earlier in the file. All other lines ("vn", "vt", "o", "g", "s", "usemtl", "mtllib", "l", ...)
-// are ignored, as is everything from a '#' to the end of a line. Line continuations ('\') are not
-// supported.
+// earlier in the file. "o" lines start objects, which are merged into one mesh (or read as frames,
+// above). All other lines ("vn", "vt", "g", "s", "usemtl", "mtllib", "l", "p", ...) are ignored, as
+// is everything from a '#' to the end of a line. Line continuations ('\') are not supported.
+//
+// What is dropped or changed is told to options.warn, one line per kind (with the counts, summed
+// over the frame files of a folder): normals (vn), texture coordinates (vt), material lines
+// (mtllib, usemtl), vertex and face colours, polylines (l) and points (p), several objects merged,
+// faces with more than 3 corners split into triangles; for glTF what gltf_reader.h lists.
 // OFF: the "OFF" keyword, the counts "V F E", V lines "x y z", F lines "n i0 .. i(n-1)" with
 // 0-based indices; anything after the n indices of a face (the optional face colour) is ignored.
 // Faces with more than three vertices are fan-triangulated: (i0 i1 i2), (i0 i2 i3), ...
@@ -60,9 +70,18 @@ class InputError : public std::runtime_error {
 // folder without OBJ/OFF files, a folder that mixes the two, a frame name without a number, two
 // frames with the same number, a malformed "v"/"f"/OFF line, a NaN or infinite coordinate, a face
 // index that names no vertex, a mesh without vertices, a vertex count or face list that differs
-// from the first frame, a bad or truncated PC2 file, or pc2_path given together with a folder.
+// from the first frame, a bad or truncated PC2 file, pc2_path given together with a folder, or
+// objects that cannot be frames (different vertex counts or faces, a face across objects).
 // Never returns an empty or inconsistent mesh.
-AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path = "", double fps = 0.0);
+struct ReadOptions {
+  double fps = 0.0;                // glTF: 0 samples at the keyframe times, else frames per second
+  bool objects_as_frames = false;  // one OBJ file of several objects: one frame per object
+  // Told one line for each kind of thing the reader dropped or changed (above).
+  std::function<void(const std::string&)> warn;
+  // Told one line saying what it did on request (objects_as_frames).
+  std::function<void(const std::string&)> note;
+};
+AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path = "", const ReadOptions& options = {});
 
 // The writers create the output folder if needed and replace existing files of the same name, each
 // file atomically (io/file_output.h: a failed write leaves the old file); other files in the folder

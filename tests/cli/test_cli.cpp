@@ -16,6 +16,7 @@
 #include <iterator>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -624,6 +625,58 @@ TEST_F(Cli, JsonOnFailureCarriesTheExitCodeAndError) {
   EXPECT_EQ(j["exit_status"], "bad_input");
   EXPECT_NE(j["error"]["message"].get<std::string>().find("is the input"), std::string::npos) << j.dump(1);
   EXPECT_TRUE(contains(err_, "famc: the output s.famc is the input")) << err_;
+}
+
+// --- inputs ----------------------------------------------------------------------------------------
+
+// The synthetic animation as one OBJ file, one object per frame, the way exporters write them
+// (faces in the file's global indices), with normals and texture coordinates the codec drops.
+std::string objects_obj(const AnimatedMesh& m) {
+  std::ostringstream o;
+  o.precision(17);
+  for (size_t f = 0; f < m.frames.size(); ++f) {
+    o << "o frame" << f << "\n";
+    for (const Position& p : m.frames[f]) o << "v " << p[0] << " " << p[1] << " " << p[2] << "\nvn 0 0 1\n";
+    o << "vt 0 0\n";
+    for (const Triangle& t : m.triangles) {
+      o << "f";
+      for (uint32_t i : t) o << " " << f * m.num_vertices + i + 1 << "/1";
+      o << "\n";
+    }
+  }
+  return o.str();
+}
+
+TEST_F(Cli, ObjectsAsFramesAndWhatTheInputLoses) {
+  std::ofstream(dir_ / "anim.obj") << objects_obj(mesh_);
+  ASSERT_EQ(famc("encode anim.obj -o s.famc --objects-as-frames --quiet --check"), 0) << err_;
+  EXPECT_TRUE(contains(out_, "objects   anim.obj: read 9 objects as 9 frames of 50 vertices and 72 triangles")) << out_;
+  EXPECT_TRUE(contains(out_, "input     anim.obj: 50 vertices, 72 triangles, 9 frames")) << out_;
+  EXPECT_TRUE(contains(err_, "famc: warning: anim.obj: 450 normals (vn lines) dropped")) << err_;
+  EXPECT_TRUE(contains(err_, "famc: warning: anim.obj: 9 texture coordinates (vt lines) dropped")) << err_;
+  EXPECT_FALSE(contains(err_, "merged")) << err_;
+  // The same frames as the folder of OBJ files (written with 9 significant digits).
+  EXPECT_EQ(famc("compare in anim.obj --objects-as-frames --max-error 1e-7"), 0) << out_ << err_;
+  // Without the option one merged frame, and a warning saying how to get the frames.
+  ASSERT_EQ(famc("encode anim.obj -o merged.famc --quiet --json"), 0) << err_;
+  EXPECT_TRUE(contains(err_, "9 objects (o lines, 'frame0' .. 'frame8') merged into one mesh of 450 vertices")) << err_;
+  const nlohmann::json j = parse_json(out_);
+  EXPECT_EQ(j["input"]["frames"], 1);
+  ASSERT_EQ(j["warnings"].size(), 3u);
+  EXPECT_NE(j["warnings"][2].get<std::string>().find("--objects-as-frames"), std::string::npos);
+  EXPECT_EQ(famc("encode in -o s.famc --objects-as-frames"), 2);  // a folder
+}
+
+// compare --fps samples a glTF as encode --fps does (without it, 2 keyframes against 38 frames).
+TEST_F(Cli, CompareSamplesAGltfLikeEncode) {
+  const std::string glb = "'" FAMC_RIGGED_FIGURE "'";
+  ASSERT_EQ(famc("encode " + glb + " -o s.famc --fps 30 --bits 12 --quiet"), 0) << err_;
+  EXPECT_TRUE(contains(out_, "370 vertices, 256 triangles, 38 frames")) << out_;
+  EXPECT_EQ(famc("compare " + glb + " s.famc"), 1);
+  EXPECT_TRUE(contains(out_, "shapes differ: 370 vertices x 2 frames vs 370 x 38")) << out_;
+  EXPECT_EQ(famc("compare " + glb + " s.famc --fps 30 --max-error 1e-3"), 0) << out_ << err_;
+  EXPECT_TRUE(contains(out_, "38 frames")) << out_;
+  EXPECT_EQ(famc("compare in s.famc --fps 30"), 2);  // no glTF to sample
 }
 
 }  // namespace

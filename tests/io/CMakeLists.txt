@@ -27,7 +27,8 @@ target_compile_definitions(test_io PRIVATE
   FAMC_CHICKEN_FRAMES="${chicken_frames}"
   FAMC_CHICKEN_EXCERPT_FRAMES="${excerpt_frames}")
 
-# test_gltf: glTF morph-target input (tiny glTF files written by the test; the three.js horse from
-# ../shared/data/threejs-horse-morph when present). Its tests skip when famc is built without tinygltf.
-famc_add_test(test_gltf SOURCES test_gltf.cpp LIBS famc_io nlohmann_json::nlohmann_json LABELS io)
-target_compile_definitions(test_gltf PRIVATE FAMC_HORSE_GLB="${FAMC_SHARED_DATA}/threejs-horse-morph/Horse.glb")
+# test_gltf: glTF morph-target and skinned input (tiny glTF files written by the test; the three.js horse
+# from ../shared/data/threejs-horse-morph when present; the RiggedFigure in data/rigged-figure). Its tests skip when famc is built without tinygltf.
+famc_add_test(test_gltf SOURCES test_gltf.cpp LIBS famc_io nlohmann_json::nlohmann_json Eigen3::Eigen LABELS io)
+target_compile_definitions(test_gltf PRIVATE FAMC_HORSE_GLB="${FAMC_SHARED_DATA}/threejs-horse-morph/Horse.glb"
+                                            FAMC_RIGGED_FIGURE="${PROJECT_SOURCE_DIR}/data/rigged-figure/RiggedFigure.glb")

@@ -1,20 +1,28 @@
-// glTF morph-target input (io/gltf_reader.h, through read_animation): a tiny glTF written here (JSON
-// with a base64 buffer: 3 vertices, 2 morph targets, 3 keyframes) against positions derived by hand,
-// for every interpolation, sparse targets and keyframe or fps sampling; one test per kind of bad
-// input; and the three.js horse (Horse.glb from ../shared/data, skipped when absent) against an
-// independent reading of its binary chunk.
+// glTF input (io/gltf_reader.h, through read_animation). Morph targets: a tiny glTF written here
+// (JSON with a base64 buffer: 3 vertices, 2 morph targets, 3 keyframes) against positions derived by
+// hand, for every interpolation, sparse targets and keyframe or fps sampling; one test per kind of
+// bad input; and the three.js horse (Horse.glb from ../shared/data, skipped when absent) against an
+// independent reading of its binary chunk. Skins: a tiny skinned model written here (a two-joint
+// chain under an armature, two JOINTS/WEIGHTS sets, slerp and step channels, animations split per
+// channel or a second clip) against positions derived by hand; bad skinned inputs; and the real
+// RiggedFigure (data/rigged-figure) against an independent evaluation with Eigen, and a rigidity
+// property.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "io/gltf_reader.h"
@@ -183,6 +191,12 @@ void expect_frames(const AnimatedMesh& mesh, const std::vector<Frame>& expected)
         EXPECT_NEAR(mesh.frames[f][v][c], expected[f][v][c], 1e-12) << "frame " << f << " vertex " << v << " axis " << c;
 }
 
+ReadOptions fps(double f) {
+  ReadOptions o;
+  o.fps = f;
+  return o;
+}
+
 #define SKIP_WITHOUT_GLTF() \
   if (!gltf_input_supported()) GTEST_SKIP() << "famc built without tinygltf (libtinygltf-dev)"
 
@@ -210,7 +224,7 @@ TEST(Gltf, TinyLinearAtFps) {
   SKIP_WITHOUT_GLTF();
   TempDir dir;
   // t = 0, 0.5, 1, 1.5, 2: at 1.5 the weights are halfway between (1,0) and (0.5,1).
-  const AnimatedMesh mesh = read_animation(write_tiny(dir, {}), "", 2.0);
+  const AnimatedMesh mesh = read_animation(write_tiny(dir, {}), "", fps(2.0));
   expect_frames(mesh, {tiny_frame(0, 0), tiny_frame(0.5, 0), tiny_frame(1, 0), tiny_frame(0.75, 0.5),
                        tiny_frame(0.5, 1)});
   // 3 fps: t = 0, 1/3, ..., 2 (7 frames; the last sample lands on the last keyframe).
@@ -227,7 +241,7 @@ TEST(Gltf, TinyStep) {
   TempDir dir;
   TinyOptions o;
   o.interpolation = "STEP";
-  expect_frames(read_animation(write_tiny(dir, o), "", 2.0),
+  expect_frames(read_animation(write_tiny(dir, o), "", fps(2.0)),
                 {tiny_frame(0, 0), tiny_frame(0, 0), tiny_frame(1, 0), tiny_frame(1, 0), tiny_frame(0.5, 1)});
 }
 
@@ -243,7 +257,7 @@ TEST(Gltf, TinyCubicSpline) {
               0, 0, 0.5f, 1, 0, 0};
   // At t = 0.5 (s = 0.5, interval 1): h00 = h01 = 0.5, h10 = 0.125, h11 = -0.125, so
   // w0 = 0.5*0 + 0.125*2 + 0.5*1 + (-0.125)*(-4) = 1.25, w1 = 0. At t = 1.5: w0 = 0.75, w1 = 0.5.
-  expect_frames(read_animation(write_tiny(dir, o), "", 2.0),
+  expect_frames(read_animation(write_tiny(dir, o), "", fps(2.0)),
                 {tiny_frame(0, 0), tiny_frame(1.25, 0), tiny_frame(1, 0), tiny_frame(0.75, 0.5), tiny_frame(0.5, 1)});
   // At the keyframes, the values alone.
   expect_frames(read_animation(write_tiny(dir, o)), {tiny_frame(0, 0), tiny_frame(1, 0), tiny_frame(0.5, 1)});
@@ -262,7 +276,7 @@ TEST(Gltf, TimesNeedNotStartAtZero) {
   TempDir dir;
   TinyOptions o;
   o.times = {10, 11, 12};
-  expect_frames(read_animation(write_tiny(dir, o), "", 2.0), {tiny_frame(0, 0), tiny_frame(0.5, 0), tiny_frame(1, 0),
+  expect_frames(read_animation(write_tiny(dir, o), "", fps(2.0)), {tiny_frame(0, 0), tiny_frame(0.5, 0), tiny_frame(1, 0),
                                                               tiny_frame(0.75, 0.5), tiny_frame(0.5, 1)});
 }
 
@@ -287,7 +301,7 @@ TEST(Gltf, BadInputs) {
   };
   TinyOptions o;
   o.with_targets = false;
-  bad(o, "no mesh primitive has morph targets", "no_targets.gltf");
+  bad(o, "no mesh primitive has morph targets or a skin", "no_targets.gltf");
   o = {};
   o.with_animation = false;
   bad(o, "no animation channel drives the morph weights", "no_animation.gltf");
@@ -325,8 +339,376 @@ TEST(Gltf, FpsOnlyForGltf) {
   TempDir dir;
   const std::string obj = dir.file("one.obj");
   std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  expect_input_error([&] { read_animation(obj, "", 30.0); }, obj, "applies only to glTF input");
+  expect_input_error([&] { read_animation(obj, "", fps(30.0)); }, obj, "applies only to glTF input");
   EXPECT_EQ(read_animation(obj).frames.size(), 1u);
+}
+
+uint32_t le32(const std::string& s, std::size_t at) {
+  uint32_t v;
+  std::memcpy(&v, s.data() + at, 4);
+  return v;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Skinned meshes
+
+// A skinned model built here: an armature node at (0, 0, 5) holding joint 0, which holds joint 1 at
+// (0, 1, 0); the mesh node (translated by (100, 0, 0), which glTF says to ignore) shows 4 vertices:
+// v0 (0,0,0) and v1 (0,1,0) and v3 (0,2,0) on joints 0, 1, 1; v2 (1,1,0) half on each, its second
+// joint in a JOINTS_1 / WEIGHTS_1 set. The inverse bind matrices undo the bind pose: T(0,0,-5) and
+// T(0,-1,-5). The animation moves joint 0 by (t, 0, 0) (keys at 0, 0.5, 1) and turns joint 1 about
+// z by 180 degrees * t (keys at 0 and 1: the quaternions (0,0,0,1) and (0,0,1,0), both exact).
+struct SkinOptions {
+  std::string translation_interpolation = "LINEAR";
+  bool split_animations = false;  // one animation per channel, as COLLADA exporters write them
+  bool extra_clip = false;        // a second animation driving joint 0 again: another clip
+  bool animated_matrix = false;   // joint 1 given by a matrix, and still animated
+  bool second_parent = false;     // the armature also lists joint 1 as its child
+  bool with_animation = true;
+  uint16_t v3_joint = 1;
+};
+
+nlohmann::json skinned_gltf_json(const SkinOptions& o) {
+  using nlohmann::json;
+  BufferBuilder b;
+  json accessors = json::array();
+  auto accessor = [&](int view, int component, int count, const char* type) {
+    accessors.push_back({{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}});
+    return static_cast<int>(accessors.size()) - 1;
+  };
+  const int pos = accessor(b.add_floats({0, 0, 0, 0, 1, 0, 1, 1, 0, 0, 2, 0}), 5126, 4, "VEC3");
+  accessors[pos]["min"] = json::array({0, 0, 0});
+  accessors[pos]["max"] = json::array({1, 2, 0});
+  const int indices = accessor(b.add_ints<uint16_t>({0, 1, 2, 1, 3, 2}), 5123, 6, "SCALAR");
+  const int joints0 = accessor(b.add_ints<uint16_t>({0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, o.v3_joint, 0, 0, 0}), 5123, 4, "VEC4");
+  const int weights0 = accessor(b.add_floats({1, 0, 0, 0, 1, 0, 0, 0, 0.5f, 0, 0, 0, 1, 0, 0, 0}), 5126, 4, "VEC4");
+  const int joints1 = accessor(b.add_ints<uint16_t>({0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0}), 5123, 4, "VEC4");
+  const int weights1 = accessor(b.add_floats({0, 0, 0, 0, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0, 0, 0}), 5126, 4, "VEC4");
+  const int ibm = accessor(b.add_floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -5, 1,  //
+                                         1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, -5, 1}),
+                           5126, 2, "MAT4");
+  const int t_times = accessor(b.add_floats({0, 0.5f, 1}), 5126, 3, "SCALAR");
+  accessors[t_times]["min"] = json::array({0});
+  accessors[t_times]["max"] = json::array({1});
+  const int t_values = accessor(b.add_floats({0, 0, 0, 0.5f, 0, 0, 1, 0, 0}), 5126, 3, "VEC3");
+  const int r_times = accessor(b.add_floats({0, 1}), 5126, 2, "SCALAR");
+  accessors[r_times]["min"] = json::array({0});
+  accessors[r_times]["max"] = json::array({1});
+  const int r_values = accessor(b.add_floats({0, 0, 0, 1, 0, 0, 1, 0}), 5126, 2, "VEC4");
+  const int clip_values = accessor(b.add_floats({0, 0, 0, 0, 0, 7, 0, 0, 0}), 5126, 3, "VEC3");
+
+  json gltf = json::object();
+  gltf["asset"] = {{"version", "2.0"}};
+  gltf["scene"] = 0;
+  gltf["scenes"] = json::array({json{{"nodes", json::array({0, 3})}}});
+  json armature = {{"translation", json::array({0, 0, 5})}, {"children", json::array({1})}};
+  if (o.second_parent) armature["children"].push_back(2);
+  json joint1 = {{"translation", json::array({0, 1, 0})}};
+  if (o.animated_matrix) joint1 = {{"matrix", json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1})}};
+  gltf["nodes"] = json::array({armature, json{{"children", json::array({2})}}, joint1,
+                               json{{"mesh", 0}, {"skin", 0}, {"translation", json::array({100, 0, 0})}}});
+  gltf["skins"] = json::array({json{{"joints", json::array({1, 2})}, {"inverseBindMatrices", ibm}}});
+  gltf["meshes"] = json::array({json{
+      {"primitives", json::array({json{{"attributes",
+                                        {{"POSITION", pos}, {"JOINTS_0", joints0}, {"WEIGHTS_0", weights0},
+                                         {"JOINTS_1", joints1}, {"WEIGHTS_1", weights1}}},
+                                       {"indices", indices},
+                                       {"mode", 4}}})}}});
+  gltf["accessors"] = accessors;
+  gltf["bufferViews"] = b.views;
+  gltf["buffers"] = json::array(
+      {json{{"byteLength", b.bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(b.bytes)}}});
+  if (o.with_animation) {
+    const json translation_sampler = {{"input", t_times}, {"output", t_values}, {"interpolation", o.translation_interpolation}};
+    const json rotation_sampler = {{"input", r_times}, {"output", r_values}, {"interpolation", "LINEAR"}};
+    const json translation_channel = {{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}};
+    json animations = json::array();
+    if (o.split_animations) {
+      animations.push_back({{"samplers", json::array({translation_sampler})}, {"channels", json::array({translation_channel})}});
+      animations.push_back({{"samplers", json::array({rotation_sampler})},
+                            {"channels", json::array({json{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}})}});
+    } else {
+      animations.push_back({{"samplers", json::array({translation_sampler, rotation_sampler})},
+                            {"channels", json::array({translation_channel,
+                                                      json{{"sampler", 1}, {"target", {{"node", 2}, {"path", "rotation"}}}}})}});
+    }
+    if (o.extra_clip)
+      animations.push_back({{"samplers", json::array({json{{"input", t_times}, {"output", clip_values}, {"interpolation", "LINEAR"}}})},
+                            {"channels", json::array({translation_channel})}});
+    gltf["animations"] = animations;
+  }
+  return gltf;
+}
+
+std::string write_skinned(const TempDir& dir, const SkinOptions& o, const std::string& name = "skinned.gltf") {
+  const std::string path = dir.file(name);
+  std::ofstream(path) << skinned_gltf_json(o).dump(1);
+  return path;
+}
+
+// The skinned positions at time t, derived by hand from the model above: joint 0's matrix is
+// T(t, 0, 0), joint 1's T(t, 1, 0) Rz(a) T(0, -1, 0) with a = pi t (the armature's offset cancels
+// against the inverse bind matrices).
+Frame skinned_frame(double t, double a) {
+  return {{t, 0, 0}, {t, 1, 0}, {(1 + 2 * t + std::cos(a)) / 2, (2 + std::sin(a)) / 2, 0}, {t - std::sin(a), 1 + std::cos(a), 0}};
+}
+
+void expect_skinned_frames(const AnimatedMesh& mesh, const std::vector<double>& times) {
+  ASSERT_EQ(mesh.frames.size(), times.size());
+  for (std::size_t f = 0; f < times.size(); ++f) {
+    const Frame want = skinned_frame(times[f], std::acos(-1.0) * times[f]);
+    for (std::size_t v = 0; v < 4; ++v)
+      for (std::size_t c = 0; c < 3; ++c)
+        EXPECT_NEAR(mesh.frames[f][v][c], want[v][c], 1e-12) << "t " << times[f] << " vertex " << v << " axis " << c;
+  }
+}
+
+TEST(GltfSkin, TinySkinnedModelAtKeyframesAndFps) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  const std::string path = write_skinned(dir, {});
+  // Keyframes: the union of the channels' times.
+  const AnimatedMesh keys = read_animation(path);
+  EXPECT_EQ(keys.num_vertices, 4u);
+  EXPECT_EQ(keys.triangles, (std::vector<Triangle>{{0, 1, 2}, {1, 3, 2}}));
+  expect_skinned_frames(keys, {0, 0.5, 1});
+  // 4 fps: t = 0.25 turns joint 1 by 45 degrees by slerp (a normalised linear blend of the two
+  // quaternions would give 36.87 degrees).
+  expect_skinned_frames(read_animation(path, "", fps(4)), {0, 0.25, 0.5, 0.75, 1});
+  // Channels in one animation each are one clip, read together.
+  SkinOptions split;
+  split.split_animations = true;
+  expect_skinned_frames(read_animation(write_skinned(dir, split, "split.gltf"), "", fps(4)), {0, 0.25, 0.5, 0.75, 1});
+}
+
+TEST(GltfSkin, StepInterpolationHoldsTheKeyframeBefore) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  SkinOptions o;
+  o.translation_interpolation = "STEP";
+  const AnimatedMesh mesh = read_animation(write_skinned(dir, o), "", fps(4));
+  ASSERT_EQ(mesh.frames.size(), 5u);
+  // At t = 0.75 the translation is the key at 0.5: v0 = (0.5, 0, 0), v1 = (0.5, 1, 0).
+  EXPECT_NEAR(mesh.frames[3][0][0], 0.5, 1e-12);
+  EXPECT_NEAR(mesh.frames[3][1][0], 0.5, 1e-12);
+  EXPECT_NEAR(mesh.frames[3][1][1], 1.0, 1e-12);
+  EXPECT_NEAR(mesh.frames[1][0][0], 0.0, 1e-12);
+}
+
+TEST(GltfSkin, AnotherClipIsLeftOutAndSaidSo) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  SkinOptions o;
+  o.extra_clip = true;
+  ReadOptions r = fps(4);
+  std::vector<std::string> warnings;
+  r.warn = [&](const std::string& w) { warnings.push_back(w); };
+  expect_skinned_frames(read_animation(write_skinned(dir, o), "", r), {0, 0.25, 0.5, 0.75, 1});
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("1 more animations move the skeleton"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("only animation 0 is read"), std::string::npos) << warnings[0];
+}
+
+TEST(GltfSkin, BadSkinnedInputs) {
+  SKIP_WITHOUT_GLTF();
+  TempDir dir;
+  auto bad = [&](SkinOptions o, const std::string& what, const std::string& name) {
+    const std::string path = write_skinned(dir, o, name);
+    expect_input_error([&] { read_animation(path); }, path, what);
+  };
+  SkinOptions o;
+  o.v3_joint = 5;
+  bad(o, "vertex 3 names joint 5 of a skin of 2 joints", "joint.gltf");
+  o = {};
+  o.animated_matrix = true;
+  bad(o, "an animation drives the rotation of node 2, which has a matrix", "matrix.gltf");
+  o = {};
+  o.second_parent = true;
+  bad(o, "node 2 has two parents", "parents.gltf");
+  o = {};
+  o.with_animation = false;
+  bad(o, "no animation moves the joints of the skin", "still.gltf");
+}
+
+// ---------------------------------------------------------------------------------------------
+// RiggedFigure: a real skinned model (data/rigged-figure), against an independent evaluation here:
+// the GLB read by hand, the transforms and the slerp with Eigen.
+
+#ifndef FAMC_RIGGED_FIGURE
+#define FAMC_RIGGED_FIGURE ""
+#endif
+
+struct Glb {
+  nlohmann::json j;
+  std::string bin;
+  explicit Glb(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const uint32_t json_len = le32(data, 12);
+    j = nlohmann::json::parse(data.substr(20, json_len));
+    bin = data.substr(20 + json_len + 8);
+  }
+  // Accessor `a` as doubles: float, or unsigned byte / short (not normalized), any byte stride.
+  std::vector<double> read(int a) const {
+    const auto& acc = j["accessors"][a];
+    const auto& view = j["bufferViews"][acc["bufferView"].get<int>()];
+    static const std::map<std::string, int> kComponents = {{"SCALAR", 1}, {"VEC3", 3}, {"VEC4", 4}, {"MAT4", 16}};
+    const int n = kComponents.at(acc["type"]);
+    const int ct = acc["componentType"];
+    const std::size_t size = ct == 5126 ? 4 : ct == 5123 ? 2 : 1;
+    const std::size_t stride = view.value("byteStride", n * size);
+    const std::size_t base = view.value("byteOffset", std::size_t{0}) + acc.value("byteOffset", std::size_t{0});
+    std::vector<double> out;
+    for (std::size_t e = 0; e < acc["count"].get<std::size_t>(); ++e)
+      for (int c = 0; c < n; ++c) {
+        const char* p = bin.data() + base + e * stride + static_cast<std::size_t>(c) * size;
+        if (ct == 5126) {
+          float f;
+          std::memcpy(&f, p, 4);
+          out.push_back(f);
+        } else if (ct == 5123) {
+          uint16_t u;
+          std::memcpy(&u, p, 2);
+          out.push_back(u);
+        } else {
+          out.push_back(static_cast<uint8_t>(*p));
+        }
+      }
+    return out;
+  }
+};
+
+// The positions of the skinned mesh at time t, by the glTF rules, written independently of the
+// reader: Eigen transforms, Eigen's slerp, recursion over the children lists.
+std::vector<Eigen::Vector3d> reference_pose(const Glb& g, double t) {
+  const auto& nodes = g.j["nodes"];
+  const std::size_t count = nodes.size();
+  std::vector<Eigen::Vector3d> translation(count, Eigen::Vector3d::Zero()), scale(count, Eigen::Vector3d::Ones());
+  std::vector<Eigen::Quaterniond> rotation(count, Eigen::Quaterniond::Identity());
+  for (std::size_t n = 0; n < count; ++n) {
+    const auto& node = nodes[n];
+    auto vec3 = [&](const char* key) {
+      return Eigen::Vector3d(node[key][0].get<double>(), node[key][1].get<double>(), node[key][2].get<double>());
+    };
+    if (node.contains("translation")) translation[n] = vec3("translation");
+    if (node.contains("scale")) scale[n] = vec3("scale");
+    if (node.contains("rotation"))
+      rotation[n] = Eigen::Quaterniond(node["rotation"][3].get<double>(), node["rotation"][0].get<double>(),
+                                       node["rotation"][1].get<double>(), node["rotation"][2].get<double>());
+  }
+  for (const auto& anim : g.j["animations"])
+    for (const auto& ch : anim["channels"]) {
+      const auto& sampler = anim["samplers"][ch["sampler"].get<int>()];
+      EXPECT_EQ(sampler["interpolation"], "LINEAR");
+      const std::vector<double> times = g.read(sampler["input"].get<int>()), values = g.read(sampler["output"].get<int>());
+      std::size_t k = 0;
+      while (k + 2 < times.size() && times[k + 1] <= t) ++k;
+      const double s = std::clamp((t - times[k]) / (times[k + 1] - times[k]), 0.0, 1.0);
+      const std::size_t node = ch["target"]["node"];
+      const std::string path = ch["target"]["path"];
+      if (path == "rotation") {
+        const Eigen::Quaterniond a(values[4 * k + 3], values[4 * k], values[4 * k + 1], values[4 * k + 2]);
+        const Eigen::Quaterniond b(values[4 * k + 7], values[4 * k + 4], values[4 * k + 5], values[4 * k + 6]);
+        rotation[node] = a.normalized().slerp(s, b.normalized());
+      } else {
+        const Eigen::Vector3d a(values[3 * k], values[3 * k + 1], values[3 * k + 2]);
+        const Eigen::Vector3d b(values[3 * k + 3], values[3 * k + 4], values[3 * k + 5]);
+        (path == "translation" ? translation : scale)[node] = a + s * (b - a);
+      }
+    }
+  std::vector<Eigen::Matrix4d> global(count);
+  std::function<void(std::size_t, const Eigen::Matrix4d&)> visit = [&](std::size_t n, const Eigen::Matrix4d& parent) {
+    Eigen::Matrix4d local;
+    if (nodes[n].contains("matrix")) {
+      for (int i = 0; i < 16; ++i) local(i % 4, i / 4) = nodes[n]["matrix"][i].get<double>();
+    } else {
+      local = (Eigen::Translation3d(translation[n]) * rotation[n].normalized() * Eigen::Scaling(scale[n])).matrix();
+    }
+    global[n] = parent * local;
+    for (const auto& c : nodes[n].value("children", nlohmann::json::array())) visit(c.get<std::size_t>(), global[n]);
+  };
+  for (const auto& root : g.j["scenes"][0]["nodes"]) visit(root.get<std::size_t>(), Eigen::Matrix4d::Identity());
+  const auto& skin = g.j["skins"][0];
+  const std::vector<double> ibm = g.read(skin["inverseBindMatrices"].get<int>());
+  std::vector<Eigen::Matrix4d> joint;
+  for (std::size_t i = 0; i < skin["joints"].size(); ++i) {
+    Eigen::Matrix4d m;
+    for (int e = 0; e < 16; ++e) m(e % 4, e / 4) = ibm[16 * i + static_cast<std::size_t>(e)];
+    joint.push_back(global[skin["joints"][i].get<std::size_t>()] * m);
+  }
+  const auto& attributes = g.j["meshes"][0]["primitives"][0]["attributes"];
+  const std::vector<double> pos = g.read(attributes["POSITION"].get<int>()),
+                            joints = g.read(attributes["JOINTS_0"].get<int>()),
+                            weights = g.read(attributes["WEIGHTS_0"].get<int>());
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t v = 0; v < pos.size() / 3; ++v) {
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    for (std::size_t i = 0; i < 4; ++i)
+      sum += weights[4 * v + i] * (joint[static_cast<std::size_t>(joints[4 * v + i])] *
+                                   Eigen::Vector4d(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], 1.0));
+    out.push_back(sum.head<3>());
+  }
+  return out;
+}
+
+TEST(GltfSkin, RiggedFigureAgainstAnIndependentEvaluation) {
+  SKIP_WITHOUT_GLTF();
+  const std::string path = FAMC_RIGGED_FIGURE;
+  ASSERT_TRUE(fs::exists(path)) << path;
+  const Glb g(path);
+  ASSERT_EQ(g.j["skins"][0]["joints"].size(), 19u);
+  for (const double rate : {0.0, 30.0, 7.0}) {
+    std::vector<std::string> warnings;
+    ReadOptions o = fps(rate);
+    o.warn = [&](const std::string& w) { warnings.push_back(w); };
+    const AnimatedMesh mesh = read_animation(path, "", o);
+    EXPECT_EQ(mesh.num_vertices, 370u);
+    EXPECT_EQ(mesh.triangles.size(), 256u);
+    // Every channel has keys at 0 and 1.25 s: 2 keyframe frames, floor(1.25 * fps) + 1 sampled ones.
+    ASSERT_EQ(mesh.frames.size(), rate == 0 ? 2u : static_cast<std::size_t>(1.25 * rate) + 1) << rate;
+    for (std::size_t f = 0; f < mesh.frames.size(); ++f) {
+      const double t = rate == 0 ? 1.25 * static_cast<double>(f) : static_cast<double>(f) / rate;
+      const std::vector<Eigen::Vector3d> want = reference_pose(g, t);
+      for (std::size_t v = 0; v < 370; ++v)
+        for (int c = 0; c < 3; ++c)
+          ASSERT_NEAR(mesh.frames[f][v][static_cast<std::size_t>(c)], want[v][c], 1e-9)
+              << "fps " << rate << " frame " << f << " vertex " << v;
+    }
+    // The normals and the material are dropped, each said once.
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_NE(warnings[0].find("attributes NORMAL dropped"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[1].find("material 0 dropped"), std::string::npos) << warnings[1];
+  }
+}
+
+// A property that needs no reference: the vertices bound to a single joint move rigidly, so their
+// distances to each other stay as in the first frame (the joints' scales are 1 within 1e-6).
+TEST(GltfSkin, RiggedFigureMovesSingleJointPartsRigidly) {
+  SKIP_WITHOUT_GLTF();
+  const std::string path = FAMC_RIGGED_FIGURE;
+  ASSERT_TRUE(fs::exists(path)) << path;
+  const Glb g(path);
+  const auto& attributes = g.j["meshes"][0]["primitives"][0]["attributes"];
+  const std::vector<double> joints = g.read(attributes["JOINTS_0"].get<int>()),
+                            weights = g.read(attributes["WEIGHTS_0"].get<int>());
+  std::map<int, std::vector<std::size_t>> parts;  // joint -> vertices bound to it alone
+  for (std::size_t v = 0; v < joints.size() / 4; ++v)
+    if (weights[4 * v] == 1.0) parts[static_cast<int>(joints[4 * v])].push_back(v);
+  ASSERT_GE(parts.size(), 4u);  // (4 joints have vertices of their own: 36 in all)
+  const AnimatedMesh mesh = read_animation(path, "", fps(24));
+  bool moved = false;
+  for (const auto& [joint, vs] : parts)
+    for (std::size_t f = 1; f < mesh.frames.size(); ++f)
+      for (std::size_t i = 1; i < vs.size(); ++i) {
+        auto dist = [&](std::size_t frame) {
+          const Position& a = mesh.frames[frame][vs[0]];
+          const Position& b = mesh.frames[frame][vs[i]];
+          return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+        };
+        EXPECT_NEAR(dist(f), dist(0), 1e-5 * (1 + dist(0))) << "joint " << joint << " frame " << f;
+        moved |= mesh.frames[f][vs[i]] != mesh.frames[0][vs[i]];
+      }
+  EXPECT_TRUE(moved);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -345,12 +727,6 @@ struct HorseRef {
   std::vector<float> weights;  // keys x T
   std::size_t triangles = 0;
 };
-
-uint32_t le32(const std::string& s, std::size_t at) {
-  uint32_t v;
-  std::memcpy(&v, s.data() + at, 4);
-  return v;
-}
 
 HorseRef read_horse_by_hand(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -419,7 +795,7 @@ TEST(Gltf, ThreeJsHorse) {
 
   // At 30 fps: 46 frames over 1.5 s; frame 3 (t = 0.1 s) is keyframe 1, frame 1 (t = 1/30 s) is a
   // third of the way from keyframe 0 to keyframe 1.
-  const AnimatedMesh at30 = read_animation(path, "", 30.0);
+  const AnimatedMesh at30 = read_animation(path, "", fps(30.0));
   ASSERT_EQ(at30.frames.size(), 46u);
   EXPECT_EQ(at30.triangles, mesh.triangles);
   for (std::size_t v = 0; v < 796; ++v)

@@ -1,6 +1,7 @@
 // read_animation and the writers: frame order, round trips through OBJ, OFF and PC2 on seeded random
-// data, one test per kind of bad input (each error must name the file, and the line where there is
-// one), and the real cow and chicken sequences.
+// data, the warnings for what is dropped or changed, OBJ objects read as frames, one test per kind of
+// bad input (each error must name the file, and the line where there is one), and the real cow and
+// chicken sequences.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -290,6 +291,109 @@ TEST(OffSyntax, CommentsCountsOnTheKeywordLineQuadsAndFaceColours) {
   EXPECT_EQ(mesh.frames[0][2], (Position{1.0, 1.0, 0.0}));
   const std::vector<Triangle> expected = {{0, 1, 2}, {0, 2, 3}, {3, 2, 1}};
   EXPECT_EQ(mesh.triangles, expected);
+}
+
+// ----- What is dropped or changed, said one line per kind ------------------------------------
+
+// Reads `path` and returns the warnings, one line each.
+std::vector<std::string> read_warnings(const std::string& path, ReadOptions options = {}) {
+  std::vector<std::string> warnings;
+  options.warn = [&](const std::string& w) { warnings.push_back(w); };
+  read_animation(path, "", options);
+  return warnings;
+}
+
+TEST(Warnings, EveryKindOfDroppedObjContentIsSaidOnceWithItsCount) {
+  TempDir dir;
+  // The file of ObjSyntax.IndexFormsNegativeIndicesAndIgnoredLines, with a quad and a second object.
+  write_text(dir.file("a.obj"),
+             "mtllib scene.mtl\no thing\nusemtl skin\n"
+             "v 0 0 0\nv 1 0 0\nv 4 5 6 0.5 0.5 0.5\nv 0 1 0\n"
+             "vt 0 0\nvt 1 0\nvn 0 0 1\nvn 0 1 0\nvn 1 0 0\nl 1 2\np 3\np 4\n"
+             "f 1/1/1 2/2/2 3/1/3\nf 1 2 3 4\no other\nv 9 9 9\nf 5 1 2\n");
+  const std::vector<std::string> w = read_warnings(dir.file("a.obj"));
+  const std::string p = dir.file("a.obj") + ": ";
+  const std::vector<std::string> expected = {
+      p + "3 normals (vn lines) dropped: famc codes positions and triangles only",
+      p + "2 texture coordinates (vt lines) dropped",
+      p + "2 material lines (mtllib, usemtl) dropped",
+      p + "1 vertex colours dropped",
+      p + "1 polylines (l lines) dropped",
+      p + "2 point elements (p lines) dropped",
+      p + "1 faces with more than 3 corners split into 2 triangles (fan triangulation)",
+      p + "2 objects (o lines, 'thing' .. 'other') merged into one mesh of 5 vertices (--objects-as-frames reads one "
+          "frame per object)"};
+  EXPECT_EQ(w, expected);
+  // A plain triangle mesh: nothing to say.
+  write_text(dir.file("b.obj"), triangle_obj(1));
+  EXPECT_TRUE(read_warnings(dir.file("b.obj")).empty());
+}
+
+TEST(Warnings, AFolderSumsItsFramesAndOffFaceColoursAreSaid) {
+  TempDir dir;
+  for (int f = 1; f <= 3; ++f) write_text(dir.file(std::to_string(f) + ".obj"), triangle_obj(f) + "vn 0 0 1\n");
+  EXPECT_EQ(read_warnings(dir.str()), std::vector<std::string>{
+                                          dir.str() + " (3 frame files): 3 normals (vn lines) dropped: famc codes "
+                                                      "positions and triangles only"});
+  TempDir off;
+  write_text(off.file("1.off"), "OFF 4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n3 3 2 1\n");
+  EXPECT_EQ(read_warnings(off.str()),
+            (std::vector<std::string>{off.str() + " (1 frame files): 1 face colours dropped",
+                                      off.str() + " (1 frame files): 1 faces with more than 3 corners split into 2 "
+                                                  "triangles (fan triangulation)"}));
+}
+
+// ----- One frame per object ------------------------------------------------------------------
+
+// An OBJ file of `objects` objects, each the triangle pair of frame k (vertices offset by 4 k,
+// faces in global 1-based indices, as exporters write them).
+std::string objects_obj(int objects) {
+  std::string t;
+  for (int k = 0; k < objects; ++k) {
+    t += "o frame" + std::to_string(k + 1) + "\n";
+    for (int v = 0; v < 4; ++v)
+      t += "v " + std::to_string(v % 2 + k) + " " + std::to_string(v / 2) + " " + std::to_string(0.5 * k) + "\n";
+    const int b = 4 * k;
+    t += "f " + std::to_string(b + 1) + " " + std::to_string(b + 2) + " " + std::to_string(b + 3) + "\n";
+    t += "f " + std::to_string(b + 2) + " " + std::to_string(b + 4) + " " + std::to_string(b + 3) + "\n";
+  }
+  return t;
+}
+
+TEST(ObjectsAsFrames, EachObjectIsAFrame) {
+  TempDir dir;
+  write_text(dir.file("anim.obj"), objects_obj(5));
+  ReadOptions o;
+  o.objects_as_frames = true;
+  std::vector<std::string> notes, warnings;
+  o.note = [&](const std::string& n) { notes.push_back(n); };
+  o.warn = [&](const std::string& w) { warnings.push_back(w); };
+  const AnimatedMesh mesh = read_animation(dir.file("anim.obj"), "", o);
+  ASSERT_EQ(mesh.frames.size(), 5u);
+  EXPECT_EQ(mesh.num_vertices, 4u);
+  EXPECT_EQ(mesh.triangles, (std::vector<Triangle>{{0, 1, 2}, {1, 3, 2}}));
+  for (std::size_t k = 0; k < 5; ++k)
+    for (std::size_t v = 0; v < 4; ++v)
+      EXPECT_EQ(mesh.frames[k][v], (Position{double(v % 2 + k), double(v / 2), 0.5 * double(k)})) << k << " " << v;
+  EXPECT_EQ(notes, std::vector<std::string>{dir.file("anim.obj") + ": read 5 objects as 5 frames of 4 vertices and 2 triangles"});
+  EXPECT_TRUE(warnings.empty());
+  // Without the option: one frame of 20 vertices, and a warning that says how to get the frames.
+  const AnimatedMesh merged = read_animation(dir.file("anim.obj"));
+  EXPECT_EQ(merged.frames.size(), 1u);
+  EXPECT_EQ(merged.num_vertices, 20u);
+}
+
+TEST(ObjectsAsFrames, ObjectsThatCannotBeFramesAreErrors) {
+  TempDir dir;
+  ReadOptions o;
+  o.objects_as_frames = true;
+  write_text(dir.file("count.obj"), objects_obj(2) + "o frame3\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 9 10 11\n");
+  expect_input_error([&] { read_animation(dir.file("count.obj"), "", o); },
+                     {dir.file("count.obj"), "object 2 'frame3' has 3 vertices and 1 triangles, the first object 4 and 2"});
+  write_text(dir.file("across.obj"), objects_obj(2) + "f 1 2 5\n");
+  expect_input_error([&] { read_animation(dir.file("across.obj"), "", o); },
+                     {dir.file("across.obj"), "object 1 'frame2': a face names vertex 1 of another object"});
+  expect_input_error([&] { read_animation(dir.str(), "", o); }, {dir.str(), "applies only to one OBJ file"});
 }
 
 // ----- Bad input ---------------------------------------------------------------------------
