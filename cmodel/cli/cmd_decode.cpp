@@ -75,7 +75,7 @@ int run_decode(const DecodeOptions& o, JsonReport& json) {
   DecodedAnimation decoded;
   const Status st = decode_stream_file(o.input, decoded);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  json.body()["stream"] = o.input;
+  json.body()["stream"] = {{"path", o.input}};
   json.body()["damage"] = damage_json(decoded.damage, decoded.header);
   if (!st.ok() && (!o.keep_going || decoded.grid.empty())) throw_stream_error(decoded.damage, decoded.header);
 

@@ -679,5 +679,33 @@ TEST_F(Cli, CompareSamplesAGltfLikeEncode) {
   EXPECT_EQ(famc("compare in s.famc --fps 30"), 2);  // no glTF to sample
 }
 
+// docs/cli.md documents every command famc --help lists and every option of each.
+TEST_F(Cli, DocsDescribeEveryCommandAndOption) {
+  const std::string docs = read_text(FAMC_DOCS_CLI);
+  ASSERT_FALSE(docs.empty());
+  ASSERT_EQ(famc("--help"), 0);
+  std::istringstream help(out_);
+  std::vector<std::string> commands;
+  for (std::string line; std::getline(help, line);)
+    if (line.rfind("  famc ", 0) == 0) commands.push_back(line.substr(7, line.find(' ', 7) - 7));
+  ASSERT_GE(commands.size(), 10u) << out_;
+  for (const std::string& command : commands) {
+    EXPECT_TRUE(contains(docs, "## famc " + command + "\n")) << command;
+    ASSERT_EQ(famc(command + " --help"), 0) << command;
+    // An option line: "  -o,--output OUT REQUIRED  ..." or "  --fps FLOAT ...".
+    std::istringstream options(out_.substr(out_.find("Options:")));
+    for (std::string line; std::getline(options, line);) {
+      const size_t at = line.find_first_not_of(' ');
+      if (at != 2 || line[at] != '-') continue;
+      const std::string names = line.substr(at, line.find(' ', at) - at);
+      const std::string option = names.substr(names.rfind("--"));
+      if (option == "--help") continue;
+      EXPECT_TRUE(contains(docs, "`" + option) || contains(docs, ", " + option + " ")) << command << " " << option;
+    }
+  }
+  for (const char* code : {"| 0 | `ok`", "| 1 | `check_failed`", "| 2 | `bad_input`", "| 3 | `decode_error`", "| 4 | `io_error`"})
+    EXPECT_TRUE(contains(docs, code)) << code;
+}
+
 }  // namespace
 }  // namespace famc
