@@ -1,6 +1,5 @@
 // `famc compare`: the distortion between two animations, each a mesh folder or file (optionally with a
 // PC2 point cache) or a famc stream, which is decoded first. The first is the reference.
-#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -26,10 +25,7 @@ struct CompareOptions {
   bool json = false;
 };
 
-bool ends_with_obj(std::string path) {
-  for (char& c : path) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".obj") == 0;
-}
+bool ends_with_obj(const std::string& path) { return ends_with_ignoring_case(path, ".obj"); }
 
 AnimatedMesh load(const char* name, const std::string& path, const std::string& pc2, const ReadOptions& read,
                   JsonReport& json) {

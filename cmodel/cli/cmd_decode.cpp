@@ -5,8 +5,6 @@
 // With --keep-going a damaged stream's frames before the damage are written (exit 3 all the same).
 // --md5 prints the fingerprint of the decoded positions in the conformance suite's layout, to compare
 // with another decoder's (famc_hls_run, an RTL testbench).
-#include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -31,15 +29,9 @@ struct DecodeOptions {
   bool md5 = false, keep_going = false, force = false, json = false;
 };
 
-bool ends_with(std::string path, const char* ext) {
-  std::transform(path.begin(), path.end(), path.begin(), [](unsigned char c) { return std::tolower(c); });
-  const std::string e = ext;
-  return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-}
-
 std::string output_format(const DecodeOptions& o) {
   if (!o.format.empty()) return o.format;
-  return ends_with(o.output, ".pc2") ? "pc2" : ends_with(o.output, ".bin") ? "raw" : "obj";
+  return ends_with_ignoring_case(o.output, ".pc2") ? "pc2" : ends_with_ignoring_case(o.output, ".bin") ? "raw" : "obj";
 }
 
 void write_output(const DecodedAnimation& d, const std::string& format, const std::string& path) {

@@ -1,7 +1,6 @@
 #include "io/gltf_reader.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -20,12 +19,7 @@
 namespace famc {
 
 bool is_gltf_path(const std::string& path) {
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of("/\\");
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return false;
-  std::string ext = path.substr(dot + 1);
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == "gltf" || ext == "glb";
+  return ends_with_ignoring_case(path, ".gltf") || ends_with_ignoring_case(path, ".glb");
 }
 
 #if !FAMC_HAVE_TINYGLTF

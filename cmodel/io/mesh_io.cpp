@@ -693,6 +693,12 @@ void warn_dropped(const ReadOptions& options, const std::string& where, const Dr
 
 }  // namespace
 
+bool ends_with_ignoring_case(const std::string& name, const std::string& suffix) {
+  if (name.size() < suffix.size()) return false;
+  return std::equal(suffix.begin(), suffix.end(), name.end() - static_cast<std::ptrdiff_t>(suffix.size()),
+                    [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b)); });
+}
+
 InputError::InputError(const std::string& path, std::size_t line, const std::string& what)
     : std::runtime_error(error_message(path, line, what)), path_(path), line_(line) {}
 

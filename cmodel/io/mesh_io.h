@@ -83,6 +83,9 @@ struct ReadOptions {
 };
 AnimatedMesh read_animation(const std::string& path, const std::string& pc2_path = "", const ReadOptions& options = {});
 
+// True when `name` ends with `suffix`, ignoring case: a file's kind by its extension (".obj", ".pc2").
+bool ends_with_ignoring_case(const std::string& name, const std::string& suffix);
+
 // The writers create the output folder if needed and replace existing files of the same name, each
 // file atomically (io/file_output.h: a failed write leaves the old file); other files in the folder
 // are left alone, so write into an empty folder (a StagedFolder, to replace an old output only once

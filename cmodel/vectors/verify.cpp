@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "io/mesh_io.h"
 #include "vectors/dumps.h"
 #include "vectors/suite.h"
 
@@ -171,15 +172,11 @@ std::string lower(std::string s) {
   return s;
 }
 
-bool ends_with(const std::string& s, const std::string& e) {
-  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
-
 // The golden file a candidate file name stands for: the one its name ends with (case-insensitive).
 std::string golden_name_of(const std::string& candidate_file) {
-  const std::string name = lower(fs::path(candidate_file).filename().string());
+  const std::string name = fs::path(candidate_file).filename().string();
   for (const std::string& g : golden_files())
-    if (ends_with(name, g)) return g;
+    if (ends_with_ignoring_case(name, g)) return g;
   return {};
 }
 
