@@ -108,7 +108,9 @@ TEST(Truncation, EveryPrefixFailsAndKeepsTheWholeSectionsBeforeIt) {
     for (const StreamDamage& damage : {d.damage, info.damage}) {
       EXPECT_EQ(static_cast<size_t>(damage.part), std::min<size_t>(damaged, 3)) << size << " bytes";
       EXPECT_EQ(damage.part_offset, starts[damaged]) << size << " bytes";
-      if (damaged >= 3) EXPECT_EQ(damage.segment, damaged - 3) << size << " bytes";
+      if (damaged >= 3) {
+        EXPECT_EQ(damage.segment, damaged - 3) << size << " bytes";
+      }
       EXPECT_EQ(damage.stop_offset, size) << size << " bytes";
     }
   }
