@@ -457,6 +457,19 @@ TEST_F(Cli, AKilledSuiteGenerationHasLoggedItsVectors) {
   EXPECT_TRUE(contains(log, "vector    enc_")) << "log: \"" << log << "\"";
 }
 
+// On a terminal (a pseudo-terminal from script(1), util-linux/bsdutils) progress is one bar redrawn in
+// place, erased before the report.
+TEST_F(Cli, ProgressIsABarOnATerminal) {
+  const std::string run = "cd '" + dir_.string() + "' && script -qec \"'" FAMC_CLI "' encode in -o s.famc\" /dev/null >tty.txt 2>&1";
+  ASSERT_EQ(std::system(run.c_str()), 0);
+  const std::string tty = read_text(dir_ / "tty.txt");
+  EXPECT_TRUE(contains(tty, "\r[......")) << tty;
+  EXPECT_TRUE(contains(tty, "%  segmentation, ") || contains(tty, "% segmentation, ")) << tty;
+  EXPECT_TRUE(contains(tty, "] 100% done")) << tty;
+  EXPECT_TRUE(contains(tty, "\r\033[Kinput") || contains(tty, "\r\033[Kcoding")) << tty;  // erased, then the report
+  EXPECT_FALSE(contains(tty, "famc encode:")) << tty;  // no plain lines
+}
+
 TEST_F(Cli, ProgressIsPlainLinesOffATerminalAndQuietSilencesIt) {
   ASSERT_EQ(famc("encode in -o s.famc"), 0) << err_;
   for (const char* line : {"famc encode:   0 % segmentation, ", "famc encode:  30 % skinning, ",
