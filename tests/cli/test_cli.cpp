@@ -89,6 +89,17 @@ class Cli : public ::testing::Test {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
+  // famc started in the background, in a process group of its own (to be killed with kill(-pid)).
+  pid_t start(const std::string& args) const {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      setpgid(0, 0);
+      execl("/bin/sh", "sh", "-c", command(args).c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return pid;
+  }
+
   bool exists(const std::string& name) const { return fs::exists(dir_ / name); }
 
   // Every file under `name` (a file or a folder) with its contents, to compare before and after.
@@ -406,12 +417,7 @@ TEST_F(Cli, DashIsStandardOutput) {
 // is line buffered (it was fully buffered, and such a log stayed empty).
 TEST_F(Cli, AKilledRunHasLoggedEveryLinePrinted) {
   write_obj_folder(test::synthetic_animation(60, 60, 40, 3), path("big"));
-  const pid_t pid = fork();
-  if (pid == 0) {
-    setpgid(0, 0);
-    execl("/bin/sh", "sh", "-c", command("encode big -o big.famc").c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = start("encode big -o big.famc");
   // The first progress line comes once the input is read and reported, before the encoding.
   bool progress_seen = false;
   int status = 0;
@@ -432,13 +438,7 @@ TEST_F(Cli, AKilledRunHasLoggedEveryLinePrinted) {
 // The same for a run that prints a line per step: killed after three vectors of the suite are written,
 // its log holds the lines of the vectors before.
 TEST_F(Cli, AKilledSuiteGenerationHasLoggedItsVectors) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    setpgid(0, 0);
-    execl("/bin/sh", "sh", "-c", command("vectors --out gen --sources '" FAMC_VECTORS_DIR "/sources'").c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = start("vectors --out gen --sources '" FAMC_VECTORS_DIR "/sources'");
   auto vector_folders = [&] {
     int n = 0;
     std::error_code ec;
