@@ -75,18 +75,52 @@ class SegmentPool {
   std::vector<std::thread> workers_;
 };
 
-}  // namespace
+// The stream offset decode_stream reaches after reading `section`: its byte count and its bytes.
+uint64_t section_end(const SectionBytes& section) { return section.count_offset + 4 + section.data.size(); }
 
-unsigned default_decode_threads() {
-  const unsigned n = std::thread::hardware_concurrency();
-  return n > 0 ? n : 1;
-}
+// Forwards the sink calls, setting `position` first to where decode_stream stands at that call: the
+// source's position for the calls made as the source is read (the stream start, or every call on one
+// thread), the end of its section for a segment decoded on a worker.
+class PositionSink final : public DecoderSink {
+ public:
+  PositionSink(DecoderSink& sink, const ByteSource& src, uint64_t& position)
+      : sink_(sink), src_(src), position_(position) {}
+  void on_header(const StreamHeader& h) override {
+    position_ = src_.position();
+    sink_.on_header(h);
+  }
+  void on_imesh(const ImeshOutput& im) override {
+    position_ = src_.position();
+    sink_.on_imesh(im);
+  }
+  void on_skinning(const SkinningOutput& sk) override {
+    position_ = src_.position();
+    sink_.on_skinning(sk);
+  }
+  void on_segment(const SegmentOutput& seg) override {
+    position_ = src_.position();
+    sink_.on_segment(seg);
+  }
+  void on_segment(const SegmentOutput& seg, const SectionBytes& section) {
+    position_ = section_end(section);
+    sink_.on_segment(seg);
+  }
 
-Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads) {
-  if (threads == 0) threads = default_decode_threads();
-  if (threads == 1) return decode_stream(src, sink);
+ private:
+  DecoderSink& sink_;
+  const ByteSource& src_;
+  uint64_t& position_;
+};
+
+Status decode_segments(ByteSource& src, PositionSink& sink, unsigned threads, uint64_t& position) {
+  if (threads == 1) {
+    const Status st = decode_stream(src, sink);
+    position = src.position();
+    return st;
+  }
   StreamStart start;
   const Status st = decode_stream_start(src, sink, start);
+  position = src.position();
   if (!st.ok()) return st;
   const uint32_t segments = start.header.num_segments();
   // Declared before the pool, so that a job outlives the worker decoding it.
@@ -106,13 +140,36 @@ Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threa
         readable = false;
     }
     Job& oldest = window.front();
-    if (!oldest.read) return Status::of(ErrorId::segment_truncated);
+    if (!oldest.read) {  // the data ended in its byte count: nothing was read after it
+      position = src.position();
+      return Status::of(ErrorId::segment_truncated);
+    }
     pool.wait(oldest);
-    if (!oldest.status.ok()) return oldest.status;
-    sink.on_segment(oldest.out);
+    if (!oldest.status.ok()) {
+      position = section_end(oldest.bytes);
+      return oldest.status;
+    }
+    sink.on_segment(oldest.out, oldest.bytes);
     window.pop_front();
   }
-  return check_stream_end(src);
+  const Status end = check_stream_end(src);
+  position = src.position();
+  return end;
+}
+
+}  // namespace
+
+unsigned default_decode_threads() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n > 0 ? n : 1;
+}
+
+Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads, uint64_t* position) {
+  if (threads == 0) threads = default_decode_threads();
+  uint64_t unused = 0;
+  uint64_t& where = position ? *position : unused;
+  PositionSink positioned(sink, src, where);
+  return decode_segments(src, positioned, threads, where);
 }
 
 }  // namespace famc

@@ -22,7 +22,10 @@ namespace famc {
 unsigned default_decode_threads();
 
 // Decodes a whole stream with `threads` worker threads (0: default_decode_threads(); 1: decode_stream
-// on the calling thread).
-Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads);
+// on the calling thread). The sections are read ahead of the sink calls, so src.position() does not
+// say where a call stands; `position` (optional) does: it is set, before every sink call and on
+// return, to the stream offset decode_stream reaches at that point (the end of the section just
+// decoded, or where reading stopped), for any thread count.
+Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads, uint64_t* position = nullptr);
 
 }  // namespace famc

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "enc/encoder.h"
+#include "io/file_output.h"
 #include "vectors/content.h"
 #include "vectors/errors.h"
 #include "vectors/md5.h"
@@ -26,15 +27,18 @@ std::vector<uint8_t> read_file_bytes(const std::string& path) {
 }
 
 void write_file_bytes(const std::string& path, const void* data, size_t size) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-  if (!out) throw std::runtime_error("cannot write " + path);
+  write_file_atomically(path, std::string_view(static_cast<const char*>(data), size));
 }
 
 namespace {
 
 void log_line(const SuiteOptions& o, const std::string& s) {
   if (o.log) o.log(s);
+}
+
+void report_progress(const std::function<void(double, const std::string&)>& progress, size_t done, size_t total,
+                     const std::string& stage) {
+  if (progress) progress(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, stage);
 }
 
 json header_json(const StreamHeader& h) {
@@ -93,19 +97,8 @@ json stats_json(const DecodeDump& d) {
 // Writes one vector's folder and returns its manifest entry.
 json write_vector(const std::string& dir, const std::string& name, const std::vector<uint8_t>& stream,
                   const DecodeDump& d, uint64_t& total_bytes) {
-  const std::string vdir = dir + "/" + name;
-  fs::create_directories(vdir);
-  json files = json::object();
-  auto put = [&](const std::string& file, const void* data, size_t size) {
-    write_file_bytes(vdir + "/" + file, data, size);
-    files[file] = {{"bytes", size}, {"md5", md5_hex(static_cast<const uint8_t*>(data), size)}};
-    total_bytes += size;
-  };
-  put("stream.famc", stream.data(), stream.size());
-  put("output.bin", d.output.data(), d.output.size());
-  const std::string md5_line = md5_hex(d.output) + "  output.bin\n";
-  put("output.md5", md5_line.data(), md5_line.size());
-  for (const auto& [file, text] : d.files) put(file, text.data(), text.size());
+  const json files = write_vector_files(dir + "/" + name, stream, d);
+  for (const auto& [file, info] : files.items()) total_bytes += info.at("bytes").get<uint64_t>();
   return {{"name", name},
           {"header", header_json(d.header)},
           {"profile", "famc-v1"},
@@ -118,10 +111,30 @@ json write_vector(const std::string& dir, const std::string& name, const std::ve
 }
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw std::runtime_error(what);
+  if (!ok) throw GenerationError(what);
 }
 
 }  // namespace
+
+json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stream, const DecodeDump& d) {
+  fs::create_directories(dir);
+  json files = json::object();
+  auto put = [&](const std::string& file, const void* data, size_t size) {
+    write_file_bytes(dir + "/" + file, data, size);
+    files[file] = {{"bytes", size}, {"md5", md5_hex(static_cast<const uint8_t*>(data), size)}};
+  };
+  put("stream.famc", stream.data(), stream.size());
+  if (!d.status.ok()) {
+    const std::string error = std::string(status_code_name(d.status.code)) + "\n" + d.status.message + "\n";
+    put("error.txt", error.data(), error.size());
+    return files;
+  }
+  put("output.bin", d.output.data(), d.output.size());
+  const std::string md5_line = md5_hex(d.output) + "  output.bin\n";
+  put("output.md5", md5_line.data(), md5_line.size());
+  for (const auto& [file, text] : d.files) put(file, text.data(), text.size());
+  return files;
+}
 
 SuiteSummary generate_suite(const SuiteOptions& o) {
   SuiteSummary sum;
@@ -158,8 +171,12 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
                            {"files", files}});
   }
 
+  // Progress counts vectors; the error vectors, found in one search, count as one step.
+  const size_t steps = encoder_suite().size() + stress_suite().size() + 1;
+  size_t step = 0;
   json vectors = json::array();
   for (const EncoderSpec& spec : encoder_suite()) {
+    report_progress(o.progress, step++, steps, "encoder vectors");
     if (!o.only.empty() && spec.name.find(o.only) == std::string::npos) continue;
     AnimatedMesh mesh = read_source(src_out, spec.source);
     require(spec.frames <= mesh.frames.size(), spec.name + ": the source has too few frames");
@@ -203,6 +220,7 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
       "stress_k2_eta_none"};
   std::vector<NamedStream> error_bases;
   for (const StressSpec& spec : stress_suite()) {
+    report_progress(o.progress, step++, steps, "stress vectors");
     const bool base = std::find_if(std::begin(kErrorBases), std::end(kErrorBases),
                                    [&](const char* n) { return spec.name == n; }) != std::end(kErrorBases);
     if (base && o.only.empty()) error_bases.push_back({spec.name, generate_stress_vector(spec).stream});
@@ -230,19 +248,12 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
 
   // Error vectors: streams to reject, each with the error code a decoder must report.
   json errors = json::array();
+  report_progress(o.progress, step++, steps, "error vectors");
   for (const ErrorVector& e : find_error_vectors(error_bases)) {
-    const std::string vdir = out + "/errors/" + e.name;
-    fs::create_directories(vdir);
     const DecodeDump d = decode_with_dumps(e.stream);
     require(d.status.code == e.code && e.message == d.status.message, e.name + ": the observer changes the error");
-    json files = json::object();
-    auto put = [&](const std::string& file, const std::string& data) {
-      write_file_bytes(vdir + "/" + file, data);
-      files[file] = {{"bytes", data.size()}, {"md5", md5_hex(reinterpret_cast<const uint8_t*>(data.data()), data.size())}};
-      sum.total_bytes += data.size();
-    };
-    put("stream.famc", std::string(e.stream.begin(), e.stream.end()));
-    put("error.txt", std::string(status_code_name(e.code)) + "\n" + e.message + "\n");
+    const json files = write_vector_files(out + "/errors/" + e.name, e.stream, d);
+    for (const auto& [file, info] : files.items()) sum.total_bytes += info.at("bytes").get<uint64_t>();
     errors.push_back({{"name", e.name},
                       {"folder", "errors/" + e.name},
                       {"expected_error", status_code_name(e.code)},
@@ -281,14 +292,18 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
   sum.total_bytes += text.size();
   // total_bytes of the manifest itself cannot be inside it; it is reported by the tool.
   write_file_bytes(out + "/manifest.json", text);
+  report_progress(o.progress, steps, steps, "done");
   return sum;
 }
 
-CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log) {
+CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log,
+                        const std::function<void(double, const std::string&)>& progress) {
   CheckResult r;
   const std::vector<uint8_t> mbytes = read_file_bytes(dir + "/manifest.json");
   const json manifest = json::parse(mbytes.begin(), mbytes.end());
+  const size_t total = manifest.at("vectors").size() + manifest.value("error_vectors", json::array()).size();
   for (const json& v : manifest.at("vectors")) {
+    report_progress(progress, r.vectors, total, "valid vectors");
     const std::string name = v.at("name").get<std::string>();
     const std::string vdir = dir + "/" + name;
     ++r.vectors;
@@ -339,6 +354,7 @@ CheckResult check_suite(const std::string& dir, bool dumps, const std::function<
   }
   if (manifest.contains("error_vectors"))
     for (const json& v : manifest.at("error_vectors")) {
+      report_progress(progress, r.vectors, total, "error vectors");
       const std::string name = v.at("name").get<std::string>();
       ++r.vectors;
       std::vector<uint8_t> stream, out;
@@ -360,6 +376,7 @@ CheckResult check_suite(const std::string& dir, bool dumps, const std::function<
       if (dumps) decode_with_dumps(stream);  // the observer on invalid streams (coverage of its error paths)
       if (log) log("ok        " + name + " (" + status_code_name(st.code) + ")");
     }
+  report_progress(progress, total, total, "done");
   return r;
 }
 

@@ -1,7 +1,9 @@
 // The segment-parallel decode (codec/parallel_decode.h) against decode_stream: the same sink calls in
 // the same order with the same data, and the same status (code and check), for every stream of the
 // conformance suite (valid and error vectors), every frozen stream, and seeded damage to multi-segment
-// streams (truncations, flipped bytes, changed byte counts), with 2, 3 and 8 threads.
+// streams (truncations, flipped bytes, changed byte counts), with 2, 3 and 8 threads; and
+// decode_animation on damaged streams: the same frames and the same damage (section and offsets) on
+// several threads as on one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/codec.h"
 #include "codec/parallel_decode.h"
 #include "dec/decoder.h"
 #include "suite_streams.h"
@@ -138,6 +141,49 @@ TEST(ParallelDecode, DamagedStreamsFailAtTheSamePlaceWithTheSameError) {
     }
   }
   EXPECT_GT(failed, 200u);
+}
+
+// decode_animation places the damage where a decode on one thread stops, although the workers' sections
+// are read ahead of the frames they hand over: the same status, frames, segment count, section and
+// offsets on 2, 3 and 8 threads as on one.
+TEST(ParallelDecode, DecodeAnimationPlacesTheDamageAsOnOneThread) {
+  const uint64_t seed = test::test_seed();
+  std::mt19937_64 rng(seed + 1);
+  const std::vector<uint8_t> clean = multi_segment_stream(9, seed);
+  const auto decode = [](const std::vector<uint8_t>& s, unsigned threads, DecodedAnimation& out) {
+    MemoryByteSource src(s.data(), s.size());
+    return decode_animation(src, out, threads);
+  };
+  size_t failed = 0, in_segments = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<uint8_t> s = clean;
+    switch (trial % 3) {
+      case 0: s.resize(rng() % s.size()); break;                                    // cut anywhere
+      case 1: s[rng() % s.size()] ^= static_cast<uint8_t>(1 + rng() % 255); break;  // one byte changed
+      case 2: s.push_back(static_cast<uint8_t>(rng())); break;                      // a trailing byte
+    }
+    DecodedAnimation want;
+    const Status st = decode(s, 1, want);
+    failed += !st.ok();
+    in_segments += !st.ok() && want.damage.part == StreamPart::segment;
+    for (unsigned threads : {2u, 3u, 8u}) {
+      DecodedAnimation got;
+      const Status gst = decode(s, threads, got);
+      const std::string where = "trial " + std::to_string(trial) + ", " + std::to_string(threads) + " threads " +
+                                test::seed_note(seed);
+      ASSERT_EQ(gst.code, st.code) << where;
+      ASSERT_EQ(gst.error, st.error) << where;
+      EXPECT_EQ(got.damage.status.code, want.damage.status.code) << where;
+      EXPECT_EQ(got.damage.part, want.damage.part) << where;
+      EXPECT_EQ(got.damage.segment, want.damage.segment) << where;
+      EXPECT_EQ(got.damage.part_offset, want.damage.part_offset) << where;
+      EXPECT_EQ(got.damage.stop_offset, want.damage.stop_offset) << where;
+      EXPECT_EQ(got.segments, want.segments) << where;
+      EXPECT_EQ(got.grid, want.grid) << where;
+    }
+  }
+  EXPECT_GT(failed, 150u);
+  EXPECT_GT(in_segments, 50u);
 }
 
 TEST(ParallelDecode, ZeroThreadsIsEveryCore) {

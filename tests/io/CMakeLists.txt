@@ -1,4 +1,4 @@
-# test_io: mesh readers/writers and metrics. The real-sequence tests read the shared cow and chicken
+# test_io: mesh readers/writers, atomic outputs (io/file_output.h) and metrics. The real-sequence tests read the shared cow and chicken
 # sequences (skipped when ../shared/data is absent) and the bundled chicken excerpt.
 famc_unpack_sequence(cow cow_dir)
 famc_unpack_sequence(chicken chicken_dir)
@@ -18,7 +18,7 @@ if(chicken_dir)
 endif()
 
 famc_add_test(test_io
-  SOURCES test_mesh_io.cpp test_metrics.cpp
+  SOURCES test_file_output.cpp test_mesh_io.cpp test_metrics.cpp
   LIBS famc_io
   LABELS io)
 target_compile_definitions(test_io PRIVATE
@@ -27,7 +27,8 @@ target_compile_definitions(test_io PRIVATE
   FAMC_CHICKEN_FRAMES="${chicken_frames}"
   FAMC_CHICKEN_EXCERPT_FRAMES="${excerpt_frames}")
 
-# test_gltf: glTF morph-target input (tiny glTF files written by the test; the three.js horse from
-# ../shared/data/threejs-horse-morph when present). Its tests skip when famc is built without tinygltf.
-famc_add_test(test_gltf SOURCES test_gltf.cpp LIBS famc_io nlohmann_json::nlohmann_json LABELS io)
-target_compile_definitions(test_gltf PRIVATE FAMC_HORSE_GLB="${FAMC_SHARED_DATA}/threejs-horse-morph/Horse.glb")
+# test_gltf: glTF morph-target and skinned input (tiny glTF files written by the test; the three.js horse
+# from ../shared/data/threejs-horse-morph when present; the RiggedFigure in data/rigged-figure). Its tests skip when famc is built without tinygltf.
+famc_add_test(test_gltf SOURCES test_gltf.cpp LIBS famc_io nlohmann_json::nlohmann_json Eigen3::Eigen LABELS io)
+target_compile_definitions(test_gltf PRIVATE FAMC_HORSE_GLB="${FAMC_SHARED_DATA}/threejs-horse-morph/Horse.glb"
+                                            FAMC_RIGGED_FIGURE="${PROJECT_SOURCE_DIR}/data/rigged-figure/RiggedFigure.glb")
