@@ -12,6 +12,7 @@ target_link_libraries(famc_motion PUBLIC Eigen3::Eigen)
 add_library(famc_enc
   dct_forward.cpp
   dct_array_encoder.cpp
+  row_rate.cpp
   section_writer.cpp
   encoder.cpp
 )

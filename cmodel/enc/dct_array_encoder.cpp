@@ -1,5 +1,6 @@
 #include "enc/dct_array_encoder.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <utility>
 
@@ -78,31 +79,39 @@ std::vector<RowPlan> plan_rows_sad(const std::vector<int32_t>& levels, uint32_t 
 
 RateRowPlanner::RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding)
     : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), max_p_(max_p), coding_(coding),
-      writer_(log2n, f_shift) {}
+      rate_(log2n, f_shift), writer_(log2n, f_shift) {}
 
 RowPlan RateRowPlanner::plan(const std::vector<int32_t>& levels, uint32_t row, DctContexts& ctx) {
   const int32_t* cur = &levels[size_t{row} * n_];
   int64_t tail[profile::kMaxDctLength + 1];
   suffix_abs_sums(cur, n_, tail);
   const uint32_t p_limit = row < max_p_ ? row : max_p_;
-  const uint32_t p_prev = writer_.p_prev(), f_pred = writer_.f_pred();
+  const RowSideState side_state{writer_.p_prev(), writer_.f_pred()};
 
   RowPlan best;
   uint64_t best_cost = UINT64_MAX;
+  int32_t residual[profile::kMaxDctLength];
+  // A candidate is kept only when strictly cheaper, so one whose side information alone costs as
+  // much as the best so far, or whose coefficients pass the rest of the budget, is dropped unseen.
   auto consider = [&](uint32_t p, uint32_t f) {
-    const RowPlan cand = make_row(cur, p > 0 ? cur - size_t{p} * n_ : nullptr, p, p > 0 ? f : f_pred, n_);
-    DctContexts trial_ctx = ctx;      // snapshot of the contexts ...
-    DctRowWriter trial = writer_;     // ... and of the side-information state
-    CabacRateEstimator est;
-    trial.write(est, trial_ctx, coding_, cand);
-    if (est.cost() < best_cost) best_cost = est.cost(), best = cand;
+    if (p == 0) f = side_state.f_pred;
+    const uint64_t side = rate_.side_info(ctx, side_state, p, f);
+    if (side >= best_cost) return;
+    const int32_t* ref = p > 0 ? cur - size_t{p} * n_ : nullptr;
+    for (uint32_t k = 0; k < n_; ++k) residual[k] = cur[k] - (ref && k < f ? ref[k] : 0);
+    const uint64_t cost = side + rate_.coefficients(ctx, coding_, residual, best_cost - side - 1);
+    if (cost >= best_cost) return;
+    best_cost = cost;
+    best.p = p;
+    best.f = f;
+    std::copy_n(residual, n_, best.residual);
   };
-  if (p_prev <= p_limit) consider(p_prev, f_pred);  // the skip candidate
-  consider(0, f_pred);
+  if (side_state.p_prev <= p_limit) consider(side_state.p_prev, side_state.f_pred);  // the skip candidate
+  consider(0, side_state.f_pred);
   for (uint32_t p = 1; p <= p_limit; ++p) {
-    consider(p, f_pred);
+    consider(p, side_state.f_pred);
     const uint32_t f_sad = best_f_by_sad(cur, cur - size_t{p} * n_, tail, f_max_, f_shift_).first;
-    if (f_sad != f_pred) consider(p, f_sad);
+    if (f_sad != side_state.f_pred) consider(p, f_sad);
   }
   CabacRateEstimator commit;  // code the chosen row: the contexts and the state move on
   writer_.write(commit, ctx, coding_, best);

@@ -8,6 +8,7 @@
 #include "common/cabac_encoder.h"
 #include "common/profile.h"
 #include "common/stream_format.h"
+#include "enc/row_rate.h"
 
 namespace famc {
 
@@ -52,9 +53,10 @@ class DctRowWriter {
 // information, coded_block_flag, significance map, levels, signs) under the current context states,
 // over a restricted candidate set: the skip candidate (previous row's p and f), p = 0, and for every
 // p in 1..min(row, max_p) two values of f: the predicted f_pred (dimRes = 0, the cheapest side
-// information) and the f with the smallest sum of absolute residuals for that p. The chosen row is
-// then "coded" into the estimator, so the contexts evolve exactly as the writer's will: rows must be
-// planned in the writer's order.
+// information) and the f with the smallest sum of absolute residuals for that p. Costs come from
+// RowRate (the estimator's exact figures); a candidate is abandoned as soon as it cannot be cheaper
+// than the best so far. The chosen row is then "coded" into the estimator, so the contexts evolve
+// exactly as the writer's will: rows must be planned in the writer's order.
 class RateRowPlanner {
  public:
   RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding);
@@ -67,6 +69,7 @@ class RateRowPlanner {
   uint32_t f_max_;
   uint32_t max_p_;
   LevelCoding coding_;
+  RowRate rate_;
   DctRowWriter writer_;  // the side-information state the writer will have
 };
 

@@ -12,3 +12,6 @@ famc_add_test(test_degenerate
   SOURCES test_degenerate.cpp
   LIBS famc_enc famc_codec
   LABELS robustness)
+
+# The table-driven row rate of the coder3 planner against the rate estimator running the row writer.
+famc_add_test(test_row_rate SOURCES test_row_rate.cpp LIBS famc_enc LABELS enc)
