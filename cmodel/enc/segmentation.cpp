@@ -4,28 +4,42 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 namespace famc {
 
-VertexAdjacency::VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles) {
+namespace {
+
+std::vector<std::pair<uint32_t, uint32_t>> triangle_edges(uint32_t vertex_count, const std::vector<Triangle>& triangles) {
   std::vector<std::pair<uint32_t, uint32_t>> edges;
-  edges.reserve(triangles.size() * 6);
+  edges.reserve(triangles.size() * 3);
   for (const Triangle& t : triangles) {
     for (int i = 0; i < 3; ++i) {
       const uint32_t a = t[static_cast<size_t>(i)];
       const uint32_t b = t[static_cast<size_t>((i + 1) % 3)];
       assert(a < vertex_count && b < vertex_count);
-      if (a == b) continue;
-      edges.emplace_back(a, b);
-      edges.emplace_back(b, a);
+      (void)vertex_count;
+      if (a != b) edges.emplace_back(a, b);
     }
   }
+  return edges;
+}
+
+}  // namespace
+
+VertexAdjacency::VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles)
+    : VertexAdjacency(vertex_count, triangle_edges(vertex_count, triangles)) {}
+
+VertexAdjacency::VertexAdjacency(uint32_t vertex_count, std::vector<std::pair<uint32_t, uint32_t>> edges) {
+  const size_t one_way = edges.size();
+  for (size_t i = 0; i < one_way; ++i) edges.emplace_back(edges[i].second, edges[i].first);
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   offsets_.assign(static_cast<size_t>(vertex_count) + 1, 0);
   neighbours_.reserve(edges.size());
   for (const auto& [a, b] : edges) {
+    assert(a < vertex_count && b < vertex_count && a != b);
     ++offsets_[a + 1];
     neighbours_.push_back(b);
   }
@@ -230,10 +244,9 @@ std::vector<uint32_t> two_means(const std::vector<double>& features, size_t dim,
 
 // What all stages of the segmentation of one sequence share.
 struct Problem {
-  Problem(const FrameSequence& frames, const std::vector<Triangle>& mesh, const SegmentationOptions& o)
+  Problem(const FrameSequence& frames, VertexAdjacency mesh_adjacency, const SegmentationOptions& o)
       : traj(frames),
-        adjacency(traj.vertices(), mesh),
-        triangles(mesh),
+        adjacency(std::move(mesh_adjacency)),
         options(o),
         vertex_moments(vertex_rest_moments(traj)),
         all_vertices(traj.vertices()) {
@@ -242,7 +255,6 @@ struct Problem {
 
   const Trajectories traj;
   const VertexAdjacency adjacency;
-  const std::vector<Triangle>& triangles;
   const SegmentationOptions& options;
   const std::vector<RestMoments> vertex_moments;  // per-vertex homogeneous outer products
   std::vector<uint32_t> all_vertices;             // 0..V-1
@@ -252,11 +264,13 @@ struct Problem {
 // splits can be tried on copies.
 class Segmenter {
  public:
-  explicit Segmenter(const Problem& problem)
-      : p_(&problem),
-        labels_(problem.traj.vertices(), 0),
-        counts_{problem.traj.vertices()},
-        moments_(problem.traj.frames(), 1) {
+  // One cluster holding every vertex.
+  explicit Segmenter(const Problem& problem) : Segmenter(problem, std::vector<uint32_t>(problem.traj.vertices(), 0), 1) {}
+
+  // The partition `labels` into `clusters` clusters. Precondition: every label < clusters.
+  Segmenter(const Problem& problem, std::vector<uint32_t> labels, uint32_t clusters)
+      : p_(&problem), labels_(std::move(labels)), counts_(clusters, 0), moments_(problem.traj.frames(), clusters) {
+    for (uint32_t k : labels_) ++counts_[k];
     rebuild_moments();
   }
 
@@ -592,10 +606,11 @@ std::vector<std::vector<Affine>> to_affines(const ClusterMotion& motion, uint32_
 }
 
 // The final partition: renumbered, with refitted affines, its exact error and its adjacency.
-Segmentation finish(const Problem& problem, const Segmenter& segmenter) {
+Segmentation finish(const Problem& problem, const std::vector<Triangle>& triangles, const Segmenter& segmenter,
+                    uint32_t iterations) {
   const Trajectories& traj = problem.traj;
   Segmentation seg;
-  seg.iterations = segmenter.iterations();
+  seg.iterations = iterations;
   seg.cluster_of_vertex = segmenter.labels();
   seg.cluster_count = renumber_by_first_appearance(seg.cluster_of_vertex, segmenter.clusters());
   ClusterMotion motion;
@@ -603,9 +618,95 @@ Segmentation finish(const Problem& problem, const Segmenter& segmenter) {
              problem.options.ridge, motion);
   for (uint32_t v = 0; v < traj.vertices(); ++v) seg.error += vertex_error(traj, motion, v, seg.cluster_of_vertex[v]);
   seg.affines = to_affines(motion, seg.cluster_count, traj.origin());
-  seg.adjacency = cluster_adjacency(seg.cluster_of_vertex, seg.cluster_count, problem.triangles);
+  seg.adjacency = cluster_adjacency(seg.cluster_of_vertex, seg.cluster_count, triangles);
   return seg;
 }
+
+// Connected patches of at most `size` vertices, each grown breadth first from the smallest vertex
+// not yet in a patch, which represents it.
+struct Patches {
+  std::vector<uint32_t> patch_of;        // per vertex
+  std::vector<uint32_t> representative;  // per patch
+};
+
+Patches grow_patches(const VertexAdjacency& adjacency, uint32_t size) {
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  Patches p;
+  p.patch_of.assign(adjacency.vertex_count(), kNone);
+  std::vector<uint32_t> members;
+  for (uint32_t seed = 0; seed < adjacency.vertex_count(); ++seed) {
+    if (p.patch_of[seed] != kNone) continue;
+    const uint32_t id = static_cast<uint32_t>(p.representative.size());
+    p.representative.push_back(seed);
+    members.assign(1, seed);
+    p.patch_of[seed] = id;
+    for (size_t head = 0; head < members.size() && members.size() < size; ++head)
+      for (uint32_t u : adjacency.neighbours(members[head])) {
+        if (p.patch_of[u] != kNone || members.size() >= size) continue;
+        p.patch_of[u] = id;
+        members.push_back(u);
+      }
+  }
+  return p;
+}
+
+// The split-and-refine sequence of one animation. A mesh of at most options.max_direct_vertices
+// vertices is split and refined as it is. A larger one is coarse to fine: it is cut into patches of
+// ceil(V / max_direct_vertices) vertices, the splits and their refinement run on one representative
+// vertex per patch (patches adjacent when a mesh edge joins them), and the full mesh is refined only
+// from the labels its patches carry down. The refinement moves cluster boundaries by about one ring
+// per sweep, so on the full mesh the sweeps that follow every split would grow with the clusters'
+// diameter in vertices, making the encoder superlinear in V; on the patches they do not.
+class SplitSequence {
+ public:
+  SplitSequence(const FrameSequence& frames, const std::vector<Triangle>& triangles, const SegmentationOptions& o)
+      : triangles_(triangles), fine_(frames, VertexAdjacency(static_cast<uint32_t>(frames[0].size()), triangles), o) {
+    const uint32_t V = fine_.traj.vertices();
+    if (V > o.max_direct_vertices) {
+      const uint32_t patch_size = (V + o.max_direct_vertices - 1) / o.max_direct_vertices;
+      patches_ = grow_patches(fine_.adjacency, patch_size);
+      // The regions that seed a split keep their extent on the mesh: fewer, larger vertices.
+      coarse_options_ = o;
+      coarse_options_.split_region = std::max(1u, o.split_region / patch_size);
+      const size_t P = patches_.representative.size();
+      FrameSequence coarse_frames(frames.size(), std::vector<Point3>(P));
+      for (size_t f = 0; f < frames.size(); ++f)
+        for (size_t i = 0; i < P; ++i) coarse_frames[f][i] = frames[f][patches_.representative[i]];
+      std::vector<std::pair<uint32_t, uint32_t>> edges;
+      for (uint32_t v = 0; v < V; ++v)
+        for (uint32_t u : fine_.adjacency.neighbours(v))
+          if (patches_.patch_of[u] != patches_.patch_of[v]) edges.emplace_back(patches_.patch_of[v], patches_.patch_of[u]);
+      coarse_ = std::make_unique<Problem>(coarse_frames, VertexAdjacency(static_cast<uint32_t>(P), std::move(edges)),
+                                          coarse_options_);
+    }
+    segmenter_ = std::make_unique<Segmenter>(coarse_ ? *coarse_ : fine_);
+    segmenter_->refine();
+  }
+  SplitSequence(const SplitSequence&) = delete;
+  SplitSequence& operator=(const SplitSequence&) = delete;
+
+  uint32_t clusters() const { return segmenter_->clusters(); }
+  // Adds one cluster (Segmenter::add_cluster); false when no cluster can be split.
+  bool add_cluster() { return segmenter_->add_cluster(); }
+
+  // The partition of the current cluster count on the full mesh.
+  Segmentation segmentation() const {
+    if (!coarse_) return finish(fine_, triangles_, *segmenter_, segmenter_->iterations());
+    std::vector<uint32_t> labels(fine_.traj.vertices());
+    for (uint32_t v = 0; v < labels.size(); ++v) labels[v] = segmenter_->labels()[patches_.patch_of[v]];
+    Segmenter fine(fine_, std::move(labels), segmenter_->clusters());
+    fine.refine();
+    return finish(fine_, triangles_, fine, segmenter_->iterations() + fine.iterations());
+  }
+
+ private:
+  const std::vector<Triangle>& triangles_;
+  const Problem fine_;
+  SegmentationOptions coarse_options_;
+  std::unique_ptr<const Problem> coarse_;
+  Patches patches_;
+  std::unique_ptr<Segmenter> segmenter_;
+};
 
 }  // namespace
 
@@ -613,12 +714,10 @@ Segmentation segment_motion(const FrameSequence& frames, const std::vector<Trian
                             uint32_t cluster_count, const SegmentationOptions& options) {
   assert(!frames.empty() && cluster_count >= 1);
   if (frames[0].empty()) return {};
-  const Problem problem(frames, triangles, options);
-  Segmenter segmenter(problem);
-  segmenter.refine();
-  while (segmenter.clusters() < cluster_count && segmenter.add_cluster()) {
+  SplitSequence sequence(frames, triangles, options);
+  while (sequence.clusters() < cluster_count && sequence.add_cluster()) {
   }
-  return finish(problem, segmenter);
+  return sequence.segmentation();
 }
 
 std::vector<std::vector<Affine>> fit_cluster_affines(const FrameSequence& frames,
@@ -688,13 +787,11 @@ ClusterCountChoice choose_cluster_count(const FrameSequence& frames,
   // visits every candidate count, and the chosen segmentation equals segment_motion(chosen K).
   ClusterCountChoice choice;
   if (frames[0].empty()) return choice;
-  const Problem problem(frames, triangles, options.segmentation);
-  Segmenter segmenter(problem);
-  segmenter.refine();
+  SplitSequence sequence(frames, triangles, options.segmentation);
   for (uint32_t k : counts) {
     bool exhausted = false;
-    while (segmenter.clusters() < k && !exhausted) exhausted = !segmenter.add_cluster();
-    Segmentation seg = finish(problem, segmenter);
+    while (sequence.clusters() < k && !exhausted) exhausted = !sequence.add_cluster();
+    Segmentation seg = sequence.segmentation();
     choice.trials.emplace_back(k, seg.error);
     if (choice.trials.size() > 1) {
       const double previous = choice.segmentation.error;

@@ -26,6 +26,11 @@
 //     no cluster can be split.
 //  4. Renumber the clusters 0..K'-1 in order of first appearance by increasing vertex index (long
 //     runs of small symbols for the (symbol, run) coding of the partition) and refit the affines.
+// A mesh of more than `max_direct_vertices` vertices is segmented coarse to fine: steps 1 to 3 run on
+// one representative vertex per connected patch of about V / max_direct_vertices vertices, then every
+// vertex takes its patch's cluster and the full mesh is refined (step 2). A boundary moves about one
+// ring per sweep, so on the full mesh the refinement after each split would take more sweeps the more
+// vertices a cluster spans, and the encoder would grow faster than V.
 // Growing K one split at a time avoids the poor local minima of a random k-way initialisation (the
 // error decreases steadily with K), needs no random numbers, and makes segment_motion(K) the
 // prefix of segment_motion(K + 1), which choose_cluster_count exploits. Everything is
@@ -60,6 +65,9 @@ class VertexAdjacency {
   // Precondition: every triangle index is < vertex_count. Degenerate triangles contribute only the
   // edges between distinct corners.
   VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles);
+  // From undirected edges (either direction, repeats allowed). Precondition: every edge joins two
+  // distinct vertices < vertex_count.
+  VertexAdjacency(uint32_t vertex_count, std::vector<std::pair<uint32_t, uint32_t>> edges);
 
   uint32_t vertex_count() const { return static_cast<uint32_t>(offsets_.size() - 1); }
   // The distinct neighbours of v (v excluded), in increasing order. Precondition: v < vertex_count().
@@ -79,6 +87,8 @@ struct SegmentationOptions {
   uint32_t split_region = 32;     // vertices of the regions that seed a split (>= 1)
   uint32_t split_iterations = 8;  // cap on the two-cluster Lloyd iterations of a split
   uint32_t split_candidates = 2;  // clusters tried (worst first) when adding a cluster (>= 1)
+  // Larger meshes are split and refined on patches first (coarse to fine, see the file comment) (>= 1).
+  uint32_t max_direct_vertices = 10000;
 };
 
 struct Segmentation {

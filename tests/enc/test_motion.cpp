@@ -205,13 +205,18 @@ void expect_first_appearance_order(const Segmentation& seg) {
   EXPECT_EQ(next, seg.cluster_count);
 }
 
+// The 864-vertex mesh is segmented directly, and coarse to fine on patches of 5 vertices.
 TEST(Segmentation, RecoversRigidPartsOfArticulatedMesh) {
+  for (uint32_t direct : {SegmentationOptions{}.max_direct_vertices, 200u})
   for (uint32_t parts : {2u, 3u, 4u}) {
     for (uint64_t seed = 1; seed <= 10; ++seed) {
       std::mt19937_64 rng(announce_seed(1000 * parts + seed));
       const Articulated m = make_articulated(parts, 20, rng);
-      const Segmentation seg = segment_motion(m.frames, m.triangles, parts);
-      SCOPED_TRACE("parts " + std::to_string(parts) + " seed " + std::to_string(seed));
+      SegmentationOptions options;
+      options.max_direct_vertices = direct;
+      const Segmentation seg = segment_motion(m.frames, m.triangles, parts, options);
+      SCOPED_TRACE("parts " + std::to_string(parts) + " seed " + std::to_string(seed) + " direct up to " +
+                   std::to_string(direct) + " vertices");
       EXPECT_EQ(seg.cluster_count, parts);
       EXPECT_GE(agreement(seg.cluster_of_vertex, m.part, parts), 0.95);
       expect_first_appearance_order(seg);
