@@ -174,6 +174,10 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(0u, profile::kMaxDeltaOffset));
   cmd->add_flag("--reorder", o->config.reorder_vertices, "Code the vertices in breadth-first order over the mesh");
+  cmd->add_option("--threads", o->config.threads,
+                  "Encoder threads (segments and segmentation trials in parallel; the stream is the same for any "
+                  "count); 0 uses every hardware thread")
+      ->capture_default_str();
   cmd->add_option("--coder", o->coder,
                   "Entropy-coding configuration (paper sec. 7), all decoding to the same positions: coder3 (sec. 6: "
                   "delta prediction chosen by estimated bits), coder2 (sec. 5, by sum of absolute residuals), "

@@ -3,17 +3,20 @@
 # uses famc_common's fixed-point code, the decoder's own.
 add_library(famc_motion
   affine_fit.cpp
+  parallel.cpp
   segmentation.cpp
   skinning.cpp
 )
 target_include_directories(famc_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(famc_motion PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(famc_motion PUBLIC Eigen3::Eigen Threads::Threads)
 
 add_library(famc_enc
   dct_forward.cpp
   dct_array_encoder.cpp
   row_rate.cpp
   section_writer.cpp
+  segment_encoder.cpp
   encoder.cpp
 )
 target_link_libraries(famc_enc PUBLIC famc_motion famc_common famc_io)

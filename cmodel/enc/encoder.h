@@ -29,6 +29,8 @@ struct EncoderConfig {
   int f_shift = 2;             // b
   uint32_t max_p = 16;         // delta prediction search range, 0..32
   bool reorder_vertices = false;  // code vertices in breadth-first order over the mesh (carried in the stream)
+  uint32_t threads = 0;        // worker threads (segments, segmentation trials); 0: every hardware thread. The
+                               // stream does not depend on it.
   // Called with the fraction done (0..1) and a stage name, for a progress display.
   std::function<void(double, const char*)> progress;
 };

@@ -7,6 +7,8 @@
 #include <memory>
 #include <numeric>
 
+#include "enc/parallel.h"
+
 namespace famc {
 
 namespace {
@@ -326,13 +328,16 @@ class Segmenter {
       if (distinct) trials.push_back(std::move(connected));
     }
     if (trials.empty()) return false;
+    std::vector<double> trial_error(trials.size());
+    parallel_for(static_cast<uint32_t>(trials.size()), p_->options.threads, [&](uint32_t i) {
+      trials[i].refine();
+      trial_error[i] = trials[i].total_error();
+    });
     size_t best = 0;
     double best_error = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < trials.size(); ++i) {
-      trials[i].refine();
       spent += trials[i].iterations_ - iterations_;
-      const double e = trials[i].total_error();
-      if (e < best_error) best_error = e, best = i;
+      if (trial_error[i] < best_error) best_error = trial_error[i], best = i;
     }
     const uint32_t iterations = iterations_ + spent;
     *this = std::move(trials[best]);

@@ -33,9 +33,10 @@
 // vertices a cluster spans, and the encoder would grow faster than V.
 // Growing K one split at a time avoids the poor local minima of a random k-way initialisation (the
 // error decreases steadily with K), needs no random numbers, and makes segment_motion(K) the
-// prefix of segment_motion(K + 1), which choose_cluster_count exploits. Everything is
-// single-threaded and uses no unordered containers, so the result is a pure function of the input
-// and the options.
+// prefix of segment_motion(K + 1), which choose_cluster_count exploits. The split trials are
+// refined in parallel (options.threads), each on its own copy of the state, and the best is chosen
+// in trial order; nothing uses unordered containers, so the result is a pure function of the input
+// and the options other than the thread count.
 #pragma once
 
 #include <array>
@@ -89,6 +90,7 @@ struct SegmentationOptions {
   uint32_t split_candidates = 2;  // clusters tried (worst first) when adding a cluster (>= 1)
   // Larger meshes are split and refined on patches first (coarse to fine, see the file comment) (>= 1).
   uint32_t max_direct_vertices = 10000;
+  uint32_t threads = 1;  // the split trials are refined on this many threads (>= 1; same result for any)
 };
 
 struct Segmentation {

@@ -15,3 +15,8 @@ famc_add_test(test_degenerate
 
 # The table-driven row rate of the coder3 planner against the rate estimator running the row writer.
 famc_add_test(test_row_rate SOURCES test_row_rate.cpp LIBS famc_enc LABELS enc)
+
+# The same stream for any encoder thread count (segments and split trials in parallel).
+famc_unpack_excerpt(enc_excerpt_frames)
+famc_add_test(test_threads SOURCES test_threads.cpp LIBS famc_enc famc_io LABELS enc)
+target_compile_definitions(test_threads PRIVATE FAMC_EXCERPT_FRAMES="${enc_excerpt_frames}")

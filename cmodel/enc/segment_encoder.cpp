@@ -1,0 +1,187 @@
+#include "enc/segment_encoder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/idct.h"
+#include "common/quantisation.h"
+#include "common/skinning_prediction.h"
+#include "enc/dct_array_encoder.h"
+#include "enc/dct_forward.h"
+
+namespace famc {
+namespace {
+
+// Quantises rows of real-valued series: forward DCT (padded to N), one step for all rows
+// (step = ceil(max |X| / (2^bits - 1)), the reference's "bit depth" rule), levels by rounding.
+struct QuantisedArray {
+  uint32_t step = 1;
+  std::vector<int32_t> levels;  // rows * N
+};
+
+QuantisedArray quantise_rows(const std::vector<double>& series, uint32_t rows, uint32_t n, int log2n, int bits) {
+  const uint32_t len = 1u << log2n;
+  std::vector<double> coeffs(size_t{rows} * len);
+  double max_abs = 0;
+  for (uint32_t r = 0; r < rows; ++r) {
+    forward_dct(&series[size_t{r} * n], n, log2n, &coeffs[size_t{r} * len]);
+    for (uint32_t k = 0; k < len; ++k) max_abs = std::max(max_abs, std::fabs(coeffs[size_t{r} * len + k]));
+  }
+  QuantisedArray q;
+  const double step = std::ceil(max_abs / ((1 << bits) - 1));
+  q.step = static_cast<uint32_t>(std::clamp(step, 1.0, double{profile::kMaxStep}));
+  q.levels.resize(coeffs.size());
+  const double max_level = std::min<double>(profile::kMaxAbsLevel, double(profile::kMaxAbsCoefficient) / q.step);
+  for (size_t i = 0; i < coeffs.size(); ++i)
+    q.levels[i] = static_cast<int32_t>(std::clamp(std::nearbyint(coeffs[i] / q.step), -max_level, max_level));
+  return q;
+}
+
+// The decoder's reconstruction of a quantised row: dequantise, inverse DCT, clip (shared code).
+void reconstruct_row(const IdctBasis& basis, const int32_t* levels, uint32_t n, uint32_t step, int64_t limit,
+                     int64_t* out) {
+  int32_t coeffs[profile::kMaxDctLength];
+  dequantise_row(levels, 1u << basis.log2n, step, coeffs);  // cannot overflow: quantise_rows bounds levels
+  inverse_dct(basis, coeffs, n, limit, out);
+}
+
+}  // namespace
+
+EncodedSegment encode_segment(const SegmentSource& src, uint32_t s) {
+  const StreamHeader& h = *src.header;
+  const EncoderConfig& cfg = *src.config;
+  const SkinningSyntax& sk = *src.skinning;
+  const GridFrames& target = *src.target;
+  const uint32_t V = h.num_vertices, F = h.num_p_frames, K = sk.num_clusters;
+  const auto& x0 = target[0];
+  const uint32_t first = 1 + s * cfg.segment_frames;
+  const uint32_t n = std::min(cfg.segment_frames, F + 1 - first);
+  int log2n = 0;
+  while ((1u << log2n) < n) ++log2n;
+  const uint32_t len = 1u << log2n;
+  const IdctBasis basis(log2n);
+
+  // Affine motion rows (param * K + k): D = A - I in Q24 and b = b_lin + D c in Q12.
+  std::vector<double> motion_series(size_t{K} * 12 * n);
+  for (uint32_t k = 0; k < K; ++k) {
+    for (uint32_t t = 0; t < n; ++t) {
+      const Affine& A = (*src.affines)[k][first + t];
+      const Eigen::Matrix3d D = A.A - Eigen::Matrix3d::Identity();
+      const Eigen::Vector3d c(sk.centres[k][0], sk.centres[k][1], sk.centres[k][2]);
+      const Eigen::Vector3d b = A.b + D * c;
+      for (int i = 0; i < 9; ++i)
+        motion_series[(size_t{uint32_t(i)} * K + k) * n + t] =
+            std::clamp(D(i / 3, i % 3) * 16777216.0, -double(kMaxAbsD), double(kMaxAbsD));
+      for (int i = 0; i < 3; ++i)
+        motion_series[(size_t{uint32_t(9 + i)} * K + k) * n + t] =
+            std::clamp(b(i) * 4096.0, -double(kMaxAbsB), double(kMaxAbsB));
+    }
+  }
+  const std::vector<double> d_series(motion_series.begin(), motion_series.begin() + size_t{K} * 9 * n);
+  const std::vector<double> b_series(motion_series.begin() + size_t{K} * 9 * n, motion_series.end());
+  const QuantisedArray qd = quantise_rows(d_series, K * 9, n, log2n, cfg.affine_bits);
+  const QuantisedArray qb = quantise_rows(b_series, K * 3, n, log2n, cfg.affine_bits);
+  std::vector<int32_t> motion_levels(qd.levels);
+  motion_levels.insert(motion_levels.end(), qb.levels.begin(), qb.levels.end());
+
+  // The decoder's motion (closed loop).
+  std::vector<ClusterMotion> motion(size_t{n} * K);
+  int64_t samples[profile::kMaxDctLength];
+  for (uint32_t r = 0; r < K * 12; ++r) {
+    const uint32_t param = r / K, k = r % K;
+    const bool is_b = param >= 9;
+    reconstruct_row(basis, &motion_levels[size_t{r} * len], n, is_b ? qb.step : qd.step, is_b ? kMaxAbsB : kMaxAbsD,
+                    samples);
+    for (uint32_t t = 0; t < n; ++t) (is_b ? motion[size_t{t} * K + k].b[param - 9] : motion[size_t{t} * K + k].d[param]) = samples[t];
+  }
+
+  // Per vertex: its clusters (own first, then its cluster's neighbours) and weights, as the decoder
+  // assembles them; then the predictions (Q24) and residual targets (Q8) per axis and frame.
+  std::vector<int64_t> pred(size_t{V} * 3 * n);
+  std::vector<double> residual_series(size_t{V} * 3 * n);
+  for (uint32_t v = 0; v < V; ++v) {
+    const int32_t xv[3] = {x0[v][0], x0[v][1], x0[v][2]};
+    const uint32_t own = sk.cluster_of_vertex[v];
+    uint32_t clusters[1 + profile::kMaxClusterNeighbours] = {own};
+    uint32_t weights[1 + profile::kMaxClusterNeighbours] = {1u << cfg.weight_bits};
+    uint32_t count = 1;
+    if (sk.eta[v]) {
+      for (size_t i = 0; i < sk.neighbours[own].size(); ++i, ++count) {
+        clusters[count] = sk.neighbours[own][i];
+        weights[count] = sk.weights[v][i];
+        weights[0] -= sk.weights[v][i];
+      }
+    }
+    const int32_t* centres[1 + profile::kMaxClusterNeighbours];
+    const ClusterMotion* motions[1 + profile::kMaxClusterNeighbours];
+    for (uint32_t j = 0; j < count; ++j) centres[j] = sk.centres[clusters[j]].data();
+    for (uint32_t t = 0; t < n; ++t) {
+      for (uint32_t j = 0; j < count; ++j) motions[j] = &motion[size_t{t} * K + clusters[j]];
+      int64_t p[3];
+      skinned_predict_q24(xv, centres, motions, weights, count, cfg.weight_bits, p);
+      for (int a = 0; a < 3; ++a) {
+        pred[(size_t{v} * 3 + a) * n + t] = p[a];
+        residual_series[(size_t{v} * 3 + a) * n + t] = target[first + t][v][a] * 256.0 - double(p[a]) / 65536.0;
+      }
+    }
+  }
+  // One step for the three axes; rows in coded order v * 3 + axis.
+  const QuantisedArray qr = quantise_rows(residual_series, V * 3, n, log2n, cfg.quant_bits);
+  EncodedSegment out;
+  out.reconstruction.assign(n, std::vector<std::array<uint16_t, 3>>(V));
+  for (uint32_t v = 0; v < V; ++v) {
+    for (int a = 0; a < 3; ++a) {
+      const size_t row = size_t{v} * 3 + a;
+      reconstruct_row(basis, &qr.levels[row * len], n, qr.step, kMaxAbsResidualQ8, samples);
+      for (uint32_t t = 0; t < n; ++t)
+        out.reconstruction[t][v][a] =
+            static_cast<uint16_t>(reconstruct_coordinate(pred[row * n + t], samples[t], cfg.grid_bits));
+    }
+  }
+
+  // Delta prediction plans and level coding per array: motion, then x, y, z. The level coding is
+  // chosen on the SAD plans; coder3 then replans every row by rate under that level coding. coder1
+  // and nary (the paper's first design and baseline) choose by SAD over unquantised f.
+  const bool cabac_sec5 = cfg.coder == EntropyCoder::coder2 || cfg.coder == EntropyCoder::coder3;
+  const int plan_f_shift = cabac_sec5 ? cfg.f_shift : 0;
+  std::vector<RowPlan> motion_plan = plan_rows_sad(motion_levels, K * 12, log2n, plan_f_shift, cfg.max_p);
+  std::vector<int32_t> axis_levels[3];
+  std::vector<RowPlan> axis_plan[3];
+  for (int a = 0; a < 3; ++a) {
+    axis_levels[a].resize(size_t{V} * len);
+    for (uint32_t v = 0; v < V; ++v)
+      std::copy_n(&qr.levels[(size_t{v} * 3 + a) * len], len, &axis_levels[a][size_t{v} * len]);
+    axis_plan[a] = plan_rows_sad(axis_levels[a], V, log2n, plan_f_shift, cfg.max_p);
+  }
+  LevelCoding coding[4];
+  if (cabac_sec5) {
+    coding[0] = choose_level_coding(motion_plan, log2n);
+    for (int a = 0; a < 3; ++a) coding[1 + a] = choose_level_coding(axis_plan[a], log2n);
+  }
+  if (cfg.coder == EntropyCoder::coder3) {
+    DctContexts motion_ctx, residual_ctx;  // the writer's contexts, evolving as it will code
+    motion_ctx.init();
+    residual_ctx.init();
+    RateRowPlanner motion_planner(log2n, cfg.f_shift, cfg.max_p, coding[0]);
+    for (uint32_t r = 0; r < K * 12; ++r) motion_plan[r] = motion_planner.plan(motion_levels, r, motion_ctx);
+    RateRowPlanner axis_planner[3] = {{log2n, cfg.f_shift, cfg.max_p, coding[1]},
+                                      {log2n, cfg.f_shift, cfg.max_p, coding[2]},
+                                      {log2n, cfg.f_shift, cfg.max_p, coding[3]}};
+    for (uint32_t v = 0; v < V; ++v)
+      for (int a = 0; a < 3; ++a) axis_plan[a][v] = axis_planner[a].plan(axis_levels[a], v, residual_ctx);
+  }
+
+  SegmentSyntax syntax;
+  syntax.num_frames = n;
+  syntax.log2_dct_length = log2n;
+  syntax.step[0] = qd.step, syntax.step[1] = qb.step, syntax.step[2] = qr.step;
+  for (int i = 0; i < 4; ++i) syntax.coding[i] = coding[i];
+  syntax.magnitude_planes[0] = magnitude_planes(motion_plan, len);
+  for (int a = 0; a < 3; ++a) syntax.magnitude_planes[1 + a] = magnitude_planes(axis_plan[a], len);
+  syntax.motion_rows = std::move(motion_plan);
+  for (int a = 0; a < 3; ++a) syntax.axis_rows[a] = std::move(axis_plan[a]);
+  out.payload = write_segment_section(h, syntax, out.bits);
+  return out;
+}
+
+}  // namespace famc
