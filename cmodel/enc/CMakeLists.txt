@@ -14,6 +14,7 @@ target_link_libraries(famc_motion PUBLIC Eigen3::Eigen Threads::Threads)
 add_library(famc_enc
   dct_forward.cpp
   dct_array_encoder.cpp
+  rdoq.cpp
   row_rate.cpp
   section_writer.cpp
   segment_encoder.cpp

@@ -20,3 +20,6 @@ famc_add_test(test_row_rate SOURCES test_row_rate.cpp LIBS famc_enc LABELS enc)
 famc_unpack_excerpt(enc_excerpt_frames)
 famc_add_test(test_threads SOURCES test_threads.cpp LIBS famc_enc famc_io LABELS enc)
 target_compile_definitions(test_threads PRIVATE FAMC_EXCERPT_FRAMES="${enc_excerpt_frames}")
+
+# Rate-distortion optimised quantisation of a row against an exhaustive search.
+famc_add_test(test_rdoq SOURCES test_rdoq.cpp LIBS famc_enc LABELS enc)
