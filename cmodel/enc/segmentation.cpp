@@ -284,10 +284,11 @@ class Segmenter {
   // Alternates refits and coherent reassignment sweeps until no vertex moves or max_iterations is
   // reached; a cluster that becomes empty is refilled by splitting the worst one (at most once per
   // cluster and call, so the loop terminates).
-  void refine() {
+  void refine() { refine(p_->options.max_iterations); }
+  void refine(uint32_t max_iterations) {
     rebuild_moments();  // drops the rounding drift of the incremental updates
     uint32_t refills_left = clusters();
-    for (uint32_t it = 0; it < p_->options.max_iterations; ++it) {
+    for (uint32_t it = 0; it < max_iterations; ++it) {
       ++iterations_;
       const std::vector<double> error = solve();
       const double total = std::accumulate(error.begin(), error.end(), 0.0);
@@ -328,9 +329,11 @@ class Segmenter {
       if (distinct) trials.push_back(std::move(connected));
     }
     if (trials.empty()) return false;
+    // Each trial refined (with trial_iterations, only that far: its rank is settled early), in parallel.
+    const uint32_t cap = p_->options.trial_iterations > 0 ? p_->options.trial_iterations : p_->options.max_iterations;
     std::vector<double> trial_error(trials.size());
     parallel_for(static_cast<uint32_t>(trials.size()), p_->options.threads, [&](uint32_t i) {
-      trials[i].refine();
+      trials[i].refine(cap);
       trial_error[i] = trials[i].total_error();
     });
     size_t best = 0;
@@ -342,6 +345,7 @@ class Segmenter {
     const uint32_t iterations = iterations_ + spent;
     *this = std::move(trials[best]);
     iterations_ = iterations;
+    if (cap < p_->options.max_iterations) refine(p_->options.max_iterations);
     return true;
   }
 
@@ -611,13 +615,13 @@ std::vector<std::vector<Affine>> to_affines(const ClusterMotion& motion, uint32_
 }
 
 // The final partition: renumbered, with refitted affines, its exact error and its adjacency.
-Segmentation finish(const Problem& problem, const std::vector<Triangle>& triangles, const Segmenter& segmenter,
-                    uint32_t iterations) {
+Segmentation finish(const Problem& problem, const std::vector<Triangle>& triangles, std::vector<uint32_t> labels,
+                    uint32_t clusters, uint32_t iterations) {
   const Trajectories& traj = problem.traj;
   Segmentation seg;
   seg.iterations = iterations;
-  seg.cluster_of_vertex = segmenter.labels();
-  seg.cluster_count = renumber_by_first_appearance(seg.cluster_of_vertex, segmenter.clusters());
+  seg.cluster_of_vertex = std::move(labels);
+  seg.cluster_count = renumber_by_first_appearance(seg.cluster_of_vertex, clusters);
   ClusterMotion motion;
   fit_motion(traj, problem.vertex_moments, problem.all_vertices, seg.cluster_of_vertex, seg.cluster_count,
              problem.options.ridge, motion);
@@ -658,33 +662,44 @@ Patches grow_patches(const VertexAdjacency& adjacency, uint32_t size) {
 // The split-and-refine sequence of one animation. A mesh of at most options.max_direct_vertices
 // vertices is split and refined as it is. A larger one is coarse to fine: it is cut into patches of
 // ceil(V / max_direct_vertices) vertices, the splits and their refinement run on one representative
-// vertex per patch (patches adjacent when a mesh edge joins them), and the full mesh is refined only
+// vertex per patch (patches adjacent when a mesh edge joins them), and the full mesh is only refined
 // from the labels its patches carry down. The refinement moves cluster boundaries by about one ring
 // per sweep, so on the full mesh the sweeps that follow every split would grow with the clusters'
-// diameter in vertices, making the encoder superlinear in V; on the patches they do not.
+// diameter in vertices, making the encoder superlinear in V; on the patches they do not. With
+// options.max_frames, both work on a subsample of the frames; the affines of the result are fitted
+// on all of them.
 class SplitSequence {
  public:
   SplitSequence(const FrameSequence& frames, const std::vector<Triangle>& triangles, const SegmentationOptions& o)
-      : triangles_(triangles), fine_(frames, VertexAdjacency(static_cast<uint32_t>(frames[0].size()), triangles), o) {
-    const uint32_t V = fine_.traj.vertices();
+      : triangles_(triangles), full_(frames, VertexAdjacency(static_cast<uint32_t>(frames[0].size()), triangles), o) {
+    const uint32_t V = full_.traj.vertices();
+    const FrameSequence* work_frames = &frames;
+    FrameSequence subsampled;
+    if (o.max_frames > 0 && frames.size() > o.max_frames) {
+      // Frame 0 (the rest pose) and every stride-th frame after it.
+      const size_t stride = (frames.size() + o.max_frames - 1) / o.max_frames;
+      for (size_t f = 0; f < frames.size(); f += stride) subsampled.push_back(frames[f]);
+      sub_ = std::make_unique<Problem>(subsampled, full_.adjacency, o);
+      work_frames = &subsampled;
+    }
     if (V > o.max_direct_vertices) {
       const uint32_t patch_size = (V + o.max_direct_vertices - 1) / o.max_direct_vertices;
-      patches_ = grow_patches(fine_.adjacency, patch_size);
+      patches_ = grow_patches(full_.adjacency, patch_size);
       // The regions that seed a split keep their extent on the mesh: fewer, larger vertices.
       coarse_options_ = o;
       coarse_options_.split_region = std::max(1u, o.split_region / patch_size);
       const size_t P = patches_.representative.size();
-      FrameSequence coarse_frames(frames.size(), std::vector<Point3>(P));
-      for (size_t f = 0; f < frames.size(); ++f)
-        for (size_t i = 0; i < P; ++i) coarse_frames[f][i] = frames[f][patches_.representative[i]];
+      FrameSequence coarse_frames(work_frames->size(), std::vector<Point3>(P));
+      for (size_t f = 0; f < work_frames->size(); ++f)
+        for (size_t i = 0; i < P; ++i) coarse_frames[f][i] = (*work_frames)[f][patches_.representative[i]];
       std::vector<std::pair<uint32_t, uint32_t>> edges;
       for (uint32_t v = 0; v < V; ++v)
-        for (uint32_t u : fine_.adjacency.neighbours(v))
+        for (uint32_t u : full_.adjacency.neighbours(v))
           if (patches_.patch_of[u] != patches_.patch_of[v]) edges.emplace_back(patches_.patch_of[v], patches_.patch_of[u]);
       coarse_ = std::make_unique<Problem>(coarse_frames, VertexAdjacency(static_cast<uint32_t>(P), std::move(edges)),
                                           coarse_options_);
     }
-    segmenter_ = std::make_unique<Segmenter>(coarse_ ? *coarse_ : fine_);
+    segmenter_ = std::make_unique<Segmenter>(coarse_ ? *coarse_ : fine());
     segmenter_->refine();
   }
   SplitSequence(const SplitSequence&) = delete;
@@ -696,32 +711,59 @@ class SplitSequence {
 
   // The partition of the current cluster count on the full mesh.
   Segmentation segmentation() const {
-    if (!coarse_) return finish(fine_, triangles_, *segmenter_, segmenter_->iterations());
-    std::vector<uint32_t> labels(fine_.traj.vertices());
+    if (!coarse_) return finish(full_, triangles_, segmenter_->labels(), clusters(), segmenter_->iterations());
+    std::vector<uint32_t> labels(full_.traj.vertices());
     for (uint32_t v = 0; v < labels.size(); ++v) labels[v] = segmenter_->labels()[patches_.patch_of[v]];
-    Segmenter fine(fine_, std::move(labels), segmenter_->clusters());
-    fine.refine();
-    return finish(fine_, triangles_, fine, segmenter_->iterations() + fine.iterations());
+    Segmenter refined(fine(), std::move(labels), clusters());
+    refined.refine();
+    return finish(full_, triangles_, refined.labels(), refined.clusters(),
+                  segmenter_->iterations() + refined.iterations());
   }
 
  private:
+  // Every vertex, on the frames the splits see.
+  const Problem& fine() const { return sub_ ? *sub_ : full_; }
+
   const std::vector<Triangle>& triangles_;
-  const Problem fine_;
+  const Problem full_;                  // every vertex, every frame
+  std::unique_ptr<const Problem> sub_;  // every vertex, subsampled frames
   SegmentationOptions coarse_options_;
-  std::unique_ptr<const Problem> coarse_;
+  std::unique_ptr<const Problem> coarse_;  // one vertex per patch
   Patches patches_;
   std::unique_ptr<Segmenter> segmenter_;
 };
 
 }  // namespace
 
+struct ClusterSequence::State {
+  State(const FrameSequence& frames, const std::vector<Triangle>& triangles, const SegmentationOptions& o)
+      : options(o), sequence(frames, triangles, options) {}
+  const SegmentationOptions options;
+  SplitSequence sequence;
+};
+
+ClusterSequence::ClusterSequence(const FrameSequence& frames, const std::vector<Triangle>& triangles,
+                                 const SegmentationOptions& options)
+    : state_(std::make_unique<State>(frames, triangles, options)) {}
+
+ClusterSequence::~ClusterSequence() = default;
+
+uint32_t ClusterSequence::clusters() const { return state_->sequence.clusters(); }
+
+bool ClusterSequence::grow_to(uint32_t cluster_count) {
+  while (state_->sequence.clusters() < cluster_count)
+    if (!state_->sequence.add_cluster()) return false;
+  return true;
+}
+
+Segmentation ClusterSequence::segmentation() const { return state_->sequence.segmentation(); }
+
 Segmentation segment_motion(const FrameSequence& frames, const std::vector<Triangle>& triangles,
                             uint32_t cluster_count, const SegmentationOptions& options) {
   assert(!frames.empty() && cluster_count >= 1);
   if (frames[0].empty()) return {};
-  SplitSequence sequence(frames, triangles, options);
-  while (sequence.clusters() < cluster_count && sequence.add_cluster()) {
-  }
+  ClusterSequence sequence(frames, triangles, options);
+  sequence.grow_to(cluster_count);
   return sequence.segmentation();
 }
 
@@ -792,10 +834,9 @@ ClusterCountChoice choose_cluster_count(const FrameSequence& frames,
   // visits every candidate count, and the chosen segmentation equals segment_motion(chosen K).
   ClusterCountChoice choice;
   if (frames[0].empty()) return choice;
-  SplitSequence sequence(frames, triangles, options.segmentation);
+  ClusterSequence sequence(frames, triangles, options.segmentation);
   for (uint32_t k : counts) {
-    bool exhausted = false;
-    while (sequence.clusters() < k && !exhausted) exhausted = !sequence.add_cluster();
+    const bool exhausted = !sequence.grow_to(k);
     Segmentation seg = sequence.segmentation();
     choice.trials.emplace_back(k, seg.error);
     if (choice.trials.size() > 1) {

@@ -41,6 +41,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -88,6 +89,13 @@ struct SegmentationOptions {
   uint32_t split_region = 32;     // vertices of the regions that seed a split (>= 1)
   uint32_t split_iterations = 8;  // cap on the two-cluster Lloyd iterations of a split
   uint32_t split_candidates = 2;  // clusters tried (worst first) when adding a cluster (>= 1)
+  // 0: every split trial is refined to convergence; else each only this many iterations, and the best
+  // of them is then refined to convergence (a fraction of the work, nearly the same choice).
+  uint32_t trial_iterations = 0;
+  // 0: the splits and their refinement see every frame; else frame 0 and every stride-th frame, at
+  // most this many (the motion that tells clusters apart shows in far fewer frames than long
+  // sequences have). The affines of the result are fitted on every frame.
+  uint32_t max_frames = 0;
   // Larger meshes are split and refined on patches first (coarse to fine, see the file comment) (>= 1).
   uint32_t max_direct_vertices = 10000;
   uint32_t threads = 1;  // the split trials are refined on this many threads (>= 1; same result for any)
@@ -100,6 +108,28 @@ struct Segmentation {
   std::vector<std::vector<uint32_t>> adjacency;  // adjacency[k]: adjacent clusters, increasing
   double error = 0;       // sum over frames and vertices of |A_k(v)(f) x0_v + b_k(v)(f) - x_f,v|^2
   uint32_t iterations = 0;  // refit/sweep iterations performed in total
+};
+
+// The split-and-refine sequence (see the file comment) as a state that grows one cluster at a time:
+// after grow_to(K), segmentation() equals segment_motion(frames, triangles, K, options).
+// Preconditions: as segment_motion, and V >= 1; `triangles` outlives the object.
+class ClusterSequence {
+ public:
+  ClusterSequence(const FrameSequence& frames, const std::vector<Triangle>& triangles,
+                  const SegmentationOptions& options = {});
+  ~ClusterSequence();
+  ClusterSequence(const ClusterSequence&) = delete;
+  ClusterSequence& operator=(const ClusterSequence&) = delete;
+
+  uint32_t clusters() const;
+  // Adds clusters up to cluster_count; false when no cluster can be split before it is reached.
+  bool grow_to(uint32_t cluster_count);
+  // The segmentation of the current cluster count (refined on the full mesh, renumbered).
+  Segmentation segmentation() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 // Segments the vertices into at most `cluster_count` clusters (see the file comment).
