@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     famc::vectors::EfficiencyReport seq;
     for (int q : {8, 12}) {
       famc::EncoderConfig cfg;
+      cfg.rate_distortion = false;  // the streams of docs/results.md (the entropy coder, not the encoder's choices)
       cfg.quant_bits = q;
       cfg.clusters = 16;
       cfg.coder = famc::EntropyCoder::coder3;

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
       famc::GridFrames decoded[4];
       for (int c = 0; c < 4; ++c) {
         famc::EncoderConfig cfg;
+        cfg.rate_distortion = false;  // the fixed rules: the four configurations code the same levels
         cfg.quant_bits = q;
         cfg.clusters = 16;
         cfg.coder = coders[c];

@@ -66,11 +66,12 @@ void print_summary(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
   const StreamHeader& h = r.header;
   std::printf("input     %s: %u vertices, %zu triangles, %zu frames (I mesh + %u P frames)\n", o.input.c_str(),
               mesh.num_vertices, mesh.triangles.size(), mesh.frames.size(), h.num_p_frames);
-  std::printf("coding    %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
+  std::printf("coding    %s, %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
               "max p %u, %s\n",
-              o.coder.c_str(), o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
-              o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, o.config.max_p,
-              o.config.reorder_vertices ? "vertices reordered breadth first" : "vertices in input order");
+              o.coder.c_str(), o.config.rate_distortion ? "rate-distortion decisions" : "fixed rules",
+              o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
+              o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, r.stats.max_p,
+              r.stats.reordered ? "vertices reordered breadth first" : "vertices in input order");
   std::printf("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
   print_stream_parts(info);
   std::printf("  in the segments: motion %llu bits, residuals %llu bits\n",
@@ -174,6 +175,9 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(0u, profile::kMaxDeltaOffset));
   cmd->add_flag("--reorder", o->config.reorder_vertices, "Code the vertices in breadth-first order over the mesh");
+  cmd->add_flag("!--fixed-rules", o->config.rate_distortion,
+                "No rate-distortion decisions: steps from the largest coefficient per segment (--bits, --affine-bits), "
+                "rounding, K by prediction error (the conformance suite's encoder)");
   cmd->add_option("--threads", o->config.threads,
                   "Encoder threads (segments and segmentation trials in parallel; the stream is the same for any "
                   "count); 0 uses every hardware thread")

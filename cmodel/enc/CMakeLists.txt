@@ -14,6 +14,8 @@ target_link_libraries(famc_motion PUBLIC Eigen3::Eigen Threads::Threads)
 add_library(famc_enc
   dct_forward.cpp
   dct_array_encoder.cpp
+  motion_model.cpp
+  rate_distortion.cpp
   rdoq.cpp
   row_rate.cpp
   section_writer.cpp

@@ -77,11 +77,23 @@ std::vector<RowPlan> plan_rows_sad(const std::vector<int32_t>& levels, uint32_t 
   return plan;
 }
 
-RateRowPlanner::RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding)
-    : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), max_p_(max_p), coding_(coding),
+RateRowPlanner::RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding, uint32_t p_candidates)
+    : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), max_p_(max_p),
+      p_candidates_(p_candidates), coding_(coding),
       rate_(log2n, f_shift), writer_(log2n, f_shift) {}
 
 RowPlan RateRowPlanner::plan(const std::vector<int32_t>& levels, uint32_t row, DctContexts& ctx) {
+  const RowPlan best = choose(levels, row, ctx);
+  commit(best, ctx);
+  return best;
+}
+
+void RateRowPlanner::commit(const RowPlan& row, DctContexts& ctx) {
+  CabacRateEstimator estimator;  // codes the row: the contexts and the state move on
+  writer_.write(estimator, ctx, coding_, row);
+}
+
+RowPlan RateRowPlanner::choose(const std::vector<int32_t>& levels, uint32_t row, const DctContexts& ctx) const {
   const int32_t* cur = &levels[size_t{row} * n_];
   int64_t tail[profile::kMaxDctLength + 1];
   suffix_abs_sums(cur, n_, tail);
@@ -108,13 +120,27 @@ RowPlan RateRowPlanner::plan(const std::vector<int32_t>& levels, uint32_t row, D
   };
   if (side_state.p_prev <= p_limit) consider(side_state.p_prev, side_state.f_pred);  // the skip candidate
   consider(0, side_state.f_pred);
+  // Every p, or the p_candidates with the smallest sums of absolute residuals (ties: smaller p).
+  struct ByP {
+    int64_t sad;
+    uint32_t p, f;
+  };
+  ByP by_p[profile::kMaxDeltaOffset];
   for (uint32_t p = 1; p <= p_limit; ++p) {
-    consider(p, side_state.f_pred);
-    const uint32_t f_sad = best_f_by_sad(cur, cur - size_t{p} * n_, tail, f_max_, f_shift_).first;
-    if (f_sad != side_state.f_pred) consider(p, f_sad);
+    const auto [f, sad] = best_f_by_sad(cur, cur - size_t{p} * n_, tail, f_max_, f_shift_);
+    by_p[p - 1] = {sad, p, f};
   }
-  CabacRateEstimator commit;  // code the chosen row: the contexts and the state move on
-  writer_.write(commit, ctx, coding_, best);
+  uint32_t tried = p_limit;
+  if (p_candidates_ > 0 && p_candidates_ < p_limit) {
+    std::partial_sort(by_p, by_p + p_candidates_, by_p + p_limit, [](const ByP& a, const ByP& b) {
+      return a.sad < b.sad || (a.sad == b.sad && a.p < b.p);
+    });
+    tried = p_candidates_;
+  }
+  for (uint32_t i = 0; i < tried; ++i) {
+    consider(by_p[i].p, side_state.f_pred);
+    if (by_p[i].f != side_state.f_pred) consider(by_p[i].p, by_p[i].f);
+  }
   return best;
 }
 

@@ -53,21 +53,30 @@ class DctRowWriter {
 // information, coded_block_flag, significance map, levels, signs) under the current context states,
 // over a restricted candidate set: the skip candidate (previous row's p and f), p = 0, and for every
 // p in 1..min(row, max_p) two values of f: the predicted f_pred (dimRes = 0, the cheapest side
-// information) and the f with the smallest sum of absolute residuals for that p. Costs come from
+// information) and the f with the smallest sum of absolute residuals for that p; with p_candidates
+// > 0 only for the p_candidates values of p with the smallest such sums. Costs come from
 // RowRate (the estimator's exact figures); a candidate is abandoned as soon as it cannot be cheaper
 // than the best so far. The chosen row is then "coded" into the estimator, so the contexts evolve
 // exactly as the writer's will: rows must be planned in the writer's order.
 class RateRowPlanner {
  public:
-  RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding);
-  // Plans row `row` of `levels` (rows * 2^log2n, row-major) and updates `ctx` as writing it would.
+  RateRowPlanner(int log2n, int f_shift, uint32_t max_p, LevelCoding coding, uint32_t p_candidates = 0);
+  // Plans row `row` of `levels` (rows * 2^log2n, row-major) and updates `ctx` as writing it would:
+  // choose() then commit().
   RowPlan plan(const std::vector<int32_t>& levels, uint32_t row, DctContexts& ctx);
+  // The cheapest candidate for row `row` (the contexts and the state unchanged). Precondition: the
+  // rows before it were committed in order.
+  RowPlan choose(const std::vector<int32_t>& levels, uint32_t row, const DctContexts& ctx) const;
+  // Codes `row` (a choice, possibly with its residual changed, e.g. by rdoq_row) into `ctx` and the
+  // side-information state.
+  void commit(const RowPlan& row, DctContexts& ctx);
 
  private:
   uint32_t n_;
   int f_shift_;
   uint32_t f_max_;
   uint32_t max_p_;
+  uint32_t p_candidates_;
   LevelCoding coding_;
   RowRate rate_;
   DctRowWriter writer_;  // the side-information state the writer will have

@@ -4,16 +4,16 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
 #include <mutex>
 #include <queue>
 #include <stdexcept>
 
+#include "enc/motion_model.h"
 #include "enc/parallel.h"
+#include "enc/rate_distortion.h"
 #include "enc/section_writer.h"
 #include "enc/segment_encoder.h"
 #include "enc/segmentation.h"
-#include "enc/skinning.h"
 
 namespace famc {
 namespace {
@@ -30,6 +30,7 @@ void require(bool ok, const std::string& what) {
 
 void validate(const AnimatedMesh& mesh, const EncoderConfig& c) {
   require(c.quant_bits >= 4 && c.quant_bits <= 16, "--bits must be in 4..16");
+  require(std::fabs(c.quant_offset) <= 1.0, "quant_offset must be in -1..1");
   require(c.affine_bits >= 4 && c.affine_bits <= 16, "--affine-bits must be in 4..16");
   require(c.clusters <= profile::kMaxClusters, "--clusters must be at most 64");
   require(c.max_auto_clusters >= 1 && c.max_auto_clusters <= profile::kMaxClusters, "max_auto_clusters must be in 1..64");
@@ -121,57 +122,6 @@ std::vector<uint32_t> breadth_first_order(uint32_t V, const std::vector<Triangle
   return order;
 }
 
-SkinningSyntax build_stream_skinning(const Segmentation& seg, const std::vector<SkinnedVertex>& skin,
-                                     const std::vector<std::array<uint16_t, 3>>& x0, int weight_bits) {
-  SkinningSyntax s;
-  const uint32_t V = static_cast<uint32_t>(seg.cluster_of_vertex.size());
-  s.num_clusters = seg.cluster_count;
-  s.cluster_of_vertex = seg.cluster_of_vertex;
-  s.centres.assign(s.num_clusters, {0, 0, 0});
-  std::vector<std::array<double, 3>> sum(s.num_clusters, {0, 0, 0});
-  std::vector<uint32_t> count(s.num_clusters, 0);
-  for (uint32_t v = 0; v < V; ++v) {
-    for (int a = 0; a < 3; ++a) sum[s.cluster_of_vertex[v]][a] += x0[v][a];
-    ++count[s.cluster_of_vertex[v]];
-  }
-  for (uint32_t k = 0; k < s.num_clusters; ++k)
-    for (int a = 0; a < 3; ++a)
-      s.centres[k][a] = count[k] ? static_cast<int32_t>(std::lround(sum[k][a] / count[k])) : 0;
-
-  // Neighbour lists: the clusters the eta = 1 vertices of k use, the 8 most used.
-  std::vector<std::map<uint32_t, uint32_t>> use(s.num_clusters);
-  for (uint32_t v = 0; v < V; ++v)
-    if (skin[v].eta)
-      for (const auto& w : skin[v].weights)
-        if (w.cluster != s.cluster_of_vertex[v] && w.weight > 0) ++use[s.cluster_of_vertex[v]][w.cluster];
-  s.neighbours.assign(s.num_clusters, {});
-  for (uint32_t k = 0; k < s.num_clusters; ++k) {
-    std::vector<std::pair<uint32_t, uint32_t>> ranked(use[k].begin(), use[k].end());
-    std::stable_sort(ranked.begin(), ranked.end(), [](auto& a, auto& b) { return a.second > b.second; });
-    if (ranked.size() > profile::kMaxClusterNeighbours) ranked.resize(profile::kMaxClusterNeighbours);
-    for (auto& r : ranked) s.neighbours[k].push_back(r.first);
-    std::sort(s.neighbours[k].begin(), s.neighbours[k].end());
-  }
-  s.eta.assign(V, 0);
-  s.weights.assign(V, {});
-  for (uint32_t v = 0; v < V; ++v) {
-    const auto& nb = s.neighbours[s.cluster_of_vertex[v]];
-    if (!skin[v].eta || nb.empty()) continue;
-    std::vector<uint32_t> w(nb.size(), 0);
-    uint32_t total = 0;
-    for (const auto& qw : skin[v].weights) {
-      auto it = std::find(nb.begin(), nb.end(), qw.cluster);
-      if (it == nb.end()) continue;  // own cluster, or a neighbour not listed: its weight stays with k(v)
-      w[static_cast<size_t>(it - nb.begin())] = qw.weight;
-      total += qw.weight;
-    }
-    if (total == 0 || total > (1u << weight_bits)) continue;
-    s.eta[v] = 1;
-    s.weights[v] = std::move(w);
-  }
-  return s;
-}
-
 void add_bits(const SectionBits& from, SectionBits& to) {
   to.motion_bits += from.motion_bits;
   to.residual_bits += from.residual_bits;
@@ -180,15 +130,171 @@ void add_bits(const SectionBits& from, SectionBits& to) {
   to.bins.terminate += from.bins.terminate;
 }
 
+// The animation in coded vertex order: what the I mesh section and the segments code.
+struct CodedAnimation {
+  bool order_present = false;
+  std::vector<uint32_t> order;      // coded_to_original
+  std::vector<Triangle> triangles;  // in coded indices
+  GridFrames target;                // the input on the grid, frames 0..F
+};
+
+std::vector<uint32_t> identity_order(uint32_t V) {
+  std::vector<uint32_t> id(V);
+  for (uint32_t v = 0; v < V; ++v) id[v] = v;
+  return id;
+}
+
+CodedAnimation in_coded_order(const GridFrames& input, const std::vector<Triangle>& triangles, bool reorder) {
+  const uint32_t V = static_cast<uint32_t>(input[0].size());
+  CodedAnimation c;
+  c.order_present = reorder;
+  c.order = reorder ? breadth_first_order(V, triangles) : identity_order(V);
+  std::vector<uint32_t> original_to_coded(V);
+  for (uint32_t i = 0; i < V; ++i) original_to_coded[c.order[i]] = i;
+  c.triangles.resize(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (int j = 0; j < 3; ++j) c.triangles[t][j] = original_to_coded[triangles[t][j]];
+  c.target.assign(input.size(), std::vector<std::array<uint16_t, 3>>(V));
+  for (size_t f = 0; f < input.size(); ++f)
+    for (uint32_t i = 0; i < V; ++i) c.target[f][i] = input[f][c.order[i]];
+  return c;
+}
+
+FrameSequence as_points(const GridFrames& grid) {
+  FrameSequence frames(grid.size(), std::vector<Point3>(grid[0].size()));
+  for (size_t f = 0; f < grid.size(); ++f)
+    for (size_t v = 0; v < grid[f].size(); ++v) frames[f][v] = {double(grid[f][v][0]), double(grid[f][v][1]), double(grid[f][v][2])};
+  return frames;
+}
+
+// The rate-distortion cost J = D + lambda R of coding an animation with a model, estimated on some of
+// its segments: the I mesh and skinning sections exactly, the segments `sampled` encoded and their J
+// scaled by F over the frames they hold.
+double sampled_cost(const StreamHeader& h, const EncoderConfig& cfg, const CodedAnimation& anim, const MotionModel& model,
+                    const std::vector<uint32_t>& sampled, uint32_t threads) {
+  const double lambda = rd_target(cfg).lambda;
+  SectionBits ignored;
+  const SkinningSyntax sk = stream_skinning(model, anim.target[0], cfg.weight_bits);
+  const size_t side_bytes = write_imesh_section(h, {anim.order_present, anim.order, anim.target[0], anim.triangles}, ignored).size() +
+                            write_skinning_section(h, sk, ignored).size();
+  const SegmentSource source{&h, &cfg, &sk, &model.segmentation.affines, &anim.target};
+  std::vector<double> cost(sampled.size());
+  std::vector<uint32_t> frames(sampled.size());
+  parallel_for(static_cast<uint32_t>(sampled.size()), threads, [&](uint32_t i) {
+    const EncodedSegment e = encode_segment(source, sampled[i]);
+    cost[i] = e.distortion + lambda * 8.0 * double(e.payload.size() + 4);
+    frames[i] = static_cast<uint32_t>(e.reconstruction.size());
+  });
+  double segments = 0;
+  uint32_t sampled_frames = 0;
+  for (size_t i = 0; i < sampled.size(); ++i) segments += cost[i], sampled_frames += frames[i];
+  return lambda * 8.0 * double(side_bytes) + segments * double(h.num_p_frames) / std::max(sampled_frames, 1u);
+}
+
+// The segmentation of the rate-distortion mode: split trials ranked after 3 refinement iterations,
+// and splits on at most 64 frames (on the shared sequences both cost nothing or gain a little, and
+// they cut the segmentation's time several times over on long sequences).
+SegmentationOptions rd_segmentation_options(uint32_t threads) {
+  SegmentationOptions o;
+  o.threads = threads;
+  o.trial_iterations = 3;
+  o.max_frames = 64;
+  return o;
+}
+
+// The segments the rate decisions are estimated on: all of up to two, else two spread over the
+// sequence (at a quarter and three quarters), so that the estimate sees motion from its parts.
+std::vector<uint32_t> sampled_segments(uint32_t num_segments) {
+  if (num_segments <= 2) return identity_order(num_segments);
+  return {num_segments / 4, (3 * num_segments) / 4};
+}
+
+// The cluster counts K may take by rate (the largest allowed added when it is not one of them).
+constexpr uint32_t kClusterCandidates[] = {1, 4, 8, 12, 16, 24, 32, 48, 64};
+
+// K by rate. One split-and-refine run passes the candidate counts in increasing order; a count is
+// costed (skinning fitted, J estimated on the sampled segments) only when the search needs it: from
+// K = 16, by steps of two candidates (16, 32, 64, or down 16, 8, 1) while J falls, then the two
+// candidates beside the best. J(K) falls while clusters pay for themselves and rises after, so this
+// finds the best candidate with 4 or 5 costings instead of 9, and the split-and-refine run goes no
+// further than the largest count costed.
+MotionModel choose_model_by_rate(const StreamHeader& h, const EncoderConfig& cfg, const CodedAnimation& anim,
+                                 const FrameSequence& frames, uint32_t threads, EncodeStats& stats) {
+  const uint32_t cap = std::min(cfg.max_auto_clusters, h.num_vertices);
+  std::vector<uint32_t> counts;
+  for (uint32_t k : kClusterCandidates)
+    if (k <= cap) counts.push_back(k);
+  if (counts.back() != cap) counts.push_back(cap);
+  const std::vector<uint32_t> sampled = sampled_segments(h.num_segments());
+  ClusterSequence sequence(frames, anim.triangles, rd_segmentation_options(threads));
+  std::vector<Segmentation> passed;  // the segmentation at counts[i], once the run has passed it
+  std::vector<double> cost(counts.size(), std::numeric_limits<double>::quiet_NaN());
+  MotionModel best;
+  size_t best_index = 0;
+  // Costs counts[i]; false when the run ends before it (no cluster can be split any further): the
+  // count it reached then becomes the last candidate.
+  auto costed = [&](size_t i) {
+    while (passed.size() <= i && passed.size() < counts.size()) {
+      const bool reached = sequence.grow_to(counts[passed.size()]);
+      if (!reached) {
+        counts.resize(passed.size());
+        if (passed.empty() || sequence.clusters() > counts.back()) counts.push_back(sequence.clusters());
+      }
+      if (passed.size() < counts.size()) passed.push_back(sequence.segmentation());
+      if (!reached) break;
+    }
+    if (i >= counts.size()) return false;
+    if (!std::isnan(cost[i])) return true;
+    MotionModel model = fit_motion_model(frames, anim.triangles, passed[i], cfg.weight_bits);
+    cost[i] = sampled_cost(h, cfg, anim, model, sampled, threads);
+    stats.cluster_trials.emplace_back(model.segmentation.cluster_count, cost[i]);
+    if (best.segmentation.cluster_count == 0 || cost[i] < cost[best_index]) best = std::move(model), best_index = i;
+    return true;
+  };
+  size_t start = 0;
+  while (start + 1 < counts.size() && counts[start + 1] <= 16) ++start;
+  if (!costed(start)) costed(start = counts.size() - 1);
+  for (int direction : {+2, -2}) {
+    for (size_t i = start; i + direction < counts.size() && best_index == i;) {  // size_t wraps below 0
+      i += direction;
+      if (!costed(i)) break;
+    }
+    if (best_index != start) break;  // climbing up paid off: no need to look down
+  }
+  const size_t centre = best_index;
+  if (centre > 0) costed(centre - 1);
+  if (centre + 1 < counts.size()) costed(centre + 1);
+  return best;
+}
+
+// Vertex order and max_p by rate: the input order and the breadth-first order at the configured
+// max_p, then the better of them at max_p 32.
+void choose_order_by_rate(const StreamHeader& h, EncoderConfig& cfg, const GridFrames& input,
+                          const std::vector<Triangle>& triangles, const MotionModel& model, uint32_t threads) {
+  const std::vector<uint32_t> sampled = sampled_segments(h.num_segments());
+  const CodedAnimation bfs = in_coded_order(input, triangles, true);
+  const double input_cost = sampled_cost(h, cfg, in_coded_order(input, triangles, false), model, sampled, threads);
+  const double bfs_cost = sampled_cost(h, cfg, bfs, permuted(model, bfs.order), sampled, threads);
+  cfg.reorder_vertices = bfs_cost < input_cost;
+  if (cfg.max_p >= profile::kMaxDeltaOffset) return;
+  EncoderConfig wide = cfg;
+  wide.max_p = profile::kMaxDeltaOffset;
+  const CodedAnimation anim = in_coded_order(input, triangles, cfg.reorder_vertices);
+  const double wide_cost = sampled_cost(h, wide, anim, cfg.reorder_vertices ? permuted(model, anim.order) : model, sampled, threads);
+  if (wide_cost < std::min(input_cost, bfs_cost)) cfg.max_p = wide.max_p;
+}
+
 }  // namespace
 
-EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg) {
-  validate(mesh, cfg);
+EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& config) {
+  validate(mesh, config);
+  EncoderConfig cfg = config;
   auto progress = [&](double f, const char* stage) {
     if (cfg.progress) cfg.progress(f, stage);
   };
   const uint32_t V = mesh.num_vertices;
   const uint32_t F = static_cast<uint32_t>(mesh.frames.size() - 1);
+  const uint32_t threads = resolve_threads(cfg.threads);
   EncodeResult res;
   StreamHeader& h = res.header;
   h.entropy_coder = cfg.coder;
@@ -202,74 +308,70 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
   const Grid grid = make_grid(mesh, cfg.grid_bits);
   for (int a = 0; a < 3; ++a) h.bbox_min_bits[a] = float_bits(grid.min[a]);
   h.grid_step_bits = float_bits(grid.step);
-
-  // Everything below works in coded vertex order.
-  const std::vector<uint32_t> order =
-      cfg.reorder_vertices ? breadth_first_order(V, mesh.triangles) : [&] {
-        std::vector<uint32_t> id(V);
-        for (uint32_t v = 0; v < V; ++v) id[v] = v;
-        return id;
-      }();
-  std::vector<uint32_t> original_to_coded(V);
-  for (uint32_t c = 0; c < V; ++c) original_to_coded[order[c]] = c;
-  std::vector<Triangle> triangles(mesh.triangles.size());
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int j = 0; j < 3; ++j) triangles[t][j] = original_to_coded[mesh.triangles[t][j]];
-
   res.input_on_grid.assign(F + 1, std::vector<std::array<uint16_t, 3>>(V));
-  std::vector<std::vector<std::array<uint16_t, 3>>> target(F + 1, std::vector<std::array<uint16_t, 3>>(V));
-  FrameSequence frames(F + 1, std::vector<Point3>(V));
   for (uint32_t f = 0; f <= F; ++f)
-    for (uint32_t c = 0; c < V; ++c) {
-      const auto q = to_grid(grid, mesh.frames[f][order[c]], cfg.grid_bits);
-      target[f][c] = q;
-      res.input_on_grid[f][order[c]] = q;
-      frames[f][c] = {double(q[0]), double(q[1]), double(q[2])};
-    }
-  const auto& x0 = target[0];
+    for (uint32_t v = 0; v < V; ++v) res.input_on_grid[f][v] = to_grid(grid, mesh.frames[f][v], cfg.grid_bits);
 
-  // Motion model: segmentation into K clusters with per-frame affines, then skinning weights.
+  // The motion model: segmentation into K clusters with per-frame affines, then skinning weights.
+  // The fixed rules segment the animation in coded order; the rate decisions segment it in input
+  // order and carry the model over to the order they choose.
   progress(0.0, "segmentation");
-  const uint32_t threads = resolve_threads(cfg.threads);
-  Segmentation seg;
-  if (cfg.clusters > 0) {
-    SegmentationOptions opt;
-    opt.threads = threads;
-    seg = segment_motion(frames, triangles, std::min(cfg.clusters, V), opt);
+  CodedAnimation anim;
+  MotionModel model;
+  SegmentationOptions options;
+  options.threads = threads;
+  if (!cfg.rate_distortion) {
+    anim = in_coded_order(res.input_on_grid, mesh.triangles, cfg.reorder_vertices);
+    const FrameSequence frames = as_points(anim.target);
+    Segmentation seg;
+    if (cfg.clusters > 0) {
+      seg = segment_motion(frames, anim.triangles, std::min(cfg.clusters, V), options);
+    } else {
+      ClusterCountOptions opt;
+      opt.max_clusters = std::min(cfg.max_auto_clusters, V);
+      opt.segmentation = options;
+      seg = choose_cluster_count(frames, anim.triangles, opt).segmentation;
+    }
+    progress(0.3, "skinning");
+    model = fit_motion_model(frames, anim.triangles, std::move(seg), cfg.weight_bits);
   } else {
-    ClusterCountOptions opt;
-    opt.max_clusters = std::min(cfg.max_auto_clusters, V);
-    opt.segmentation.threads = threads;
-    seg = choose_cluster_count(frames, triangles, opt).segmentation;
+    const CodedAnimation input_order = in_coded_order(res.input_on_grid, mesh.triangles, false);
+    const FrameSequence frames = as_points(input_order.target);
+    if (cfg.clusters > 0) {
+      model = fit_motion_model(frames, input_order.triangles, segment_motion(frames, input_order.triangles,
+                                                                              std::min(cfg.clusters, V),
+                                                                              rd_segmentation_options(threads)),
+                               cfg.weight_bits);
+    } else {
+      model = choose_model_by_rate(h, cfg, input_order, frames, threads, res.stats);
+    }
+    progress(0.3, "vertex order");
+    if (cfg.order_by_rate && F > 0) choose_order_by_rate(h, cfg, res.input_on_grid, mesh.triangles, model, threads);
+    anim = cfg.reorder_vertices ? in_coded_order(res.input_on_grid, mesh.triangles, true) : input_order;
+    if (cfg.reorder_vertices) model = permuted(model, anim.order);
   }
-  progress(0.3, "skinning");
-  std::vector<SkinnedVertex> skin;
-  if (seg.cluster_count > 1) {
-    skin = quantise_skinning(compute_skinning_weights(frames, triangles, seg), static_cast<uint32_t>(cfg.weight_bits));
-  } else {
-    skin.assign(V, SkinnedVertex{});
-  }
-  const SkinningSyntax sk = build_stream_skinning(seg, skin, x0, cfg.weight_bits);
-  const uint32_t K = sk.num_clusters;
-  res.stats.clusters = K;
+  const SkinningSyntax sk = stream_skinning(model, anim.target[0], cfg.weight_bits);
+  res.stats.clusters = sk.num_clusters;
+  res.stats.reordered = cfg.reorder_vertices;
+  res.stats.max_p = cfg.max_p;
   for (uint8_t e : sk.eta) res.stats.eta_vertices += e;
 
   SectionBits bits;
   write_stream_header(h, res.stream);
   res.stats.header_bytes = res.stream.size();
-  const std::vector<uint8_t> imesh = write_imesh_section(h, {cfg.reorder_vertices, order, x0, triangles}, bits);
+  const std::vector<uint8_t> imesh =
+      write_imesh_section(h, {anim.order_present, anim.order, anim.target[0], anim.triangles}, bits);
   append_section(imesh, res.stream);
   res.stats.imesh_bytes = 4 + imesh.size();
   const std::vector<uint8_t> skin_bytes = write_skinning_section(h, sk, bits);
   append_section(skin_bytes, res.stream);
   res.stats.skinning_bytes = 4 + skin_bytes.size();
 
-  GridFrames recon_coded(F + 1, std::vector<std::array<uint16_t, 3>>(V));
-  recon_coded[0] = x0;
-
+  GridFrames recon_coded(F + 1);
+  recon_coded[0] = anim.target[0];
   // The segments are independent: encoded in parallel, appended in order.
   const uint32_t num_segments = h.num_segments();
-  const SegmentSource source{&h, &cfg, &sk, &seg.affines, &target};
+  const SegmentSource source{&h, &cfg, &sk, &model.segmentation.affines, &anim.target};
   std::vector<EncodedSegment> segments(num_segments);
   std::mutex progress_mutex;  // the callback is called from one thread at a time
   uint32_t segments_done = 0;
@@ -294,7 +396,7 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& cfg
 
   res.reconstruction.assign(F + 1, std::vector<std::array<uint16_t, 3>>(V));
   for (uint32_t f = 0; f <= F; ++f)
-    for (uint32_t c = 0; c < V; ++c) res.reconstruction[f][order[c]] = recon_coded[f][c];
+    for (uint32_t c = 0; c < V; ++c) res.reconstruction[f][anim.order[c]] = recon_coded[f][c];
   return res;
 }
 

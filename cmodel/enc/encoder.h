@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/stream_format.h"
@@ -19,16 +20,25 @@ struct EncoderConfig {
   // delta-prediction parameters by the sum of absolute residuals (the original FAMC rule);
   // coder3: coder2's syntax with the parameters chosen by estimated bits (sec. 6).
   EntropyCoder coder = EntropyCoder::coder3;
-  int quant_bits = 8;          // Q, 4..16: residual levels use Q bits (step = ceil(max |coefficient| / (2^Q - 1)))
-  int affine_bits = 12;        // the same for the affine motion parameters, 4..16
+  // Rate-distortion decisions (docs/bitstream.md, "Non-normative encoder"): one residual step for the
+  // stream set by Q, the affine steps in proportion, RDOQ of the residuals (coder3), and (clusters = 0)
+  // K chosen by J = D + lambda R. false: the fixed rules, steps from the largest coefficient per segment
+  // (quant_bits, affine_bits), rounding, K by prediction error: the encoder of the conformance suite.
+  bool rate_distortion = true;
+  int quant_bits = 8;          // Q, 4..16: fixed rules, residual levels use Q bits (step = ceil(max |coefficient| /
+                               // (2^Q - 1))); rate-distortion, the step is 2^(G + 3 - Q) Q8 grid units (rate_distortion.h)
+  double quant_offset = 0.0;   // rate-distortion: added to Q, so that the quality is continuous (in -1..1)
+  int affine_bits = 12;        // fixed rules: the same for the affine motion parameters, 4..16
   uint32_t clusters = 0;       // K, 1..64; 0: chosen by the encoder (segmentation.h, choose_cluster_count)
-  uint32_t max_auto_clusters = 32;
+  uint32_t max_auto_clusters = 64;  // the largest K chosen by the encoder
   uint32_t segment_frames = 64;  // P frames per segment, 1..64
   int grid_bits = 16;          // G, 4..16
   int weight_bits = 8;         // Qw
   int f_shift = 2;             // b
   uint32_t max_p = 16;         // delta prediction search range, 0..32
   bool reorder_vertices = false;  // code vertices in breadth-first order over the mesh (carried in the stream)
+  // Rate-distortion mode: reorder_vertices and max_p (the given value or 32) are chosen by coded size.
+  bool order_by_rate = true;
   uint32_t threads = 0;        // worker threads (segments, segmentation trials); 0: every hardware thread. The
                                // stream does not depend on it.
   // Called with the fraction done (0..1) and a stage name, for a progress display.
@@ -39,6 +49,10 @@ struct EncodeStats {
   uint64_t header_bytes = 0, imesh_bytes = 0, skinning_bytes = 0, segment_bytes = 0;
   uint64_t motion_bits = 0, residual_bits = 0;  // inside the segments
   uint32_t clusters = 0, eta_vertices = 0;
+  bool reordered = false;  // the vertices are coded in breadth-first order
+  uint32_t max_p = 0;      // the delta prediction search range used
+  // Rate-distortion mode with K chosen: (K, estimated J = D + lambda R) of every count tried, in order.
+  std::vector<std::pair<uint32_t, double>> cluster_trials;
   uint64_t regular_bins = 0, bypass_bins = 0;
 };
 

@@ -27,6 +27,7 @@ struct EncodedSegment {
   std::vector<uint8_t> payload;  // the section, without its byte count
   SectionBits bits;
   GridFrames reconstruction;  // its n frames, as every decoder outputs them
+  double distortion = 0;      // squared error of the reconstruction against the target, grid units
 };
 
 // Encodes segment s. Preconditions: s < header->num_segments(); the source's pointers are set and

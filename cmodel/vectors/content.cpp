@@ -93,8 +93,12 @@ AnimatedMesh read_source(const std::string& dir, const std::string& name) {
 
 std::vector<EncoderSpec> encoder_suite() {
   std::vector<EncoderSpec> v;
+  // The suite's streams are those of the encoder's fixed rules (steps from the largest coefficient,
+  // rounding, K by prediction error), which produced them; the rate-distortion decisions are off.
   auto add = [&](const char* name, const char* source, uint32_t frames, const char* what) -> EncoderConfig& {
-    v.push_back({name, source, frames, EncoderConfig{}, what});
+    EncoderConfig fixed_rules;
+    fixed_rules.rate_distortion = false;
+    v.push_back({name, source, frames, fixed_rules, what});
     return v.back().config;
   };
   add("enc_chick_default", "chicken-excerpt-10v", 5, "default settings: Q 8, affine 12, K chosen, one segment of 4");

@@ -105,6 +105,7 @@ TEST(RealSequenceRate, RateBasedPredictorSelectionSavesBitsAtIdenticalReconstruc
     AnimatedMesh m = *full;
     if (m.frames.size() > 65) m.frames.resize(65);
     EncoderConfig cfg;
+    cfg.rate_distortion = false;  // the same levels for both (RDOQ is coder3's alone)
     cfg.clusters = 16;
     cfg.coder = EntropyCoder::coder2;
     const EncodeResult c2 = encode_animation(m, cfg);

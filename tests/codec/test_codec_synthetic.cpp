@@ -50,6 +50,7 @@ TEST(CodecSynthetic, TheFourConfigurationsDecodeToTheSamePositions) {
     GridFrames first;
     for (EntropyCoder coder : {EntropyCoder::nary, EntropyCoder::coder1, EntropyCoder::coder2, EntropyCoder::coder3}) {
       EncoderConfig cfg;
+      cfg.rate_distortion = false;  // RDOQ is coder3's alone: the fixed rules code the same levels in all four
       cfg.coder = coder;
       cfg.clusters = 3;
       cfg.segment_frames = seg;

@@ -23,13 +23,15 @@ struct FrozenCase {
 
 std::vector<FrozenCase> frozen_cases() {
   std::vector<FrozenCase> v;
-  EncoderConfig a;  // two full segments of 4 frames, coarse grid
+  EncoderConfig fixed_rules;  // the encoder that froze them: no rate-distortion decisions
+  fixed_rules.rate_distortion = false;
+  EncoderConfig a = fixed_rules;  // two full segments of 4 frames, coarse grid
   a.quant_bits = 6, a.clusters = 4, a.segment_frames = 4, a.grid_bits = 12;
   v.push_back({"chicken9_q6_k4_seg4_g12", 9, a});
-  EncoderConfig b;  // one cluster, a short last segment (3 frames in a DCT of 4), vertex permutation
+  EncoderConfig b = fixed_rules;  // one cluster, a short last segment (3 frames in a DCT of 4), vertex permutation
   b.quant_bits = 10, b.clusters = 1, b.segment_frames = 8, b.reorder_vertices = true;
   v.push_back({"chicken12_q10_k1_seg8_reorder", 12, b});
-  EncoderConfig c;  // one frame per segment (DCT length 1), finest quantisation, f - 1 unquantised
+  EncoderConfig c = fixed_rules;  // one frame per segment (DCT length 1), finest quantisation, f - 1 unquantised
   c.quant_bits = 16, c.affine_bits = 16, c.clusters = 8, c.segment_frames = 1, c.f_shift = 0, c.max_p = 32;
   v.push_back({"chicken6_q16_k8_seg1", 6, c});
   return v;
