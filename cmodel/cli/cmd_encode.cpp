@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "common/byte_source.h"
 #include "enc/encoder.h"
+#include "enc/target_quality.h"
 #include "errors.h"
 #include "io/mesh_io.h"
 #include "io/metrics.h"
@@ -28,21 +29,13 @@ struct EncodeOptions {
   EncoderConfig config;
   std::string coder = "coder3";
   bool check = false;
+  // An error target instead of Q (at most one is set, > 0).
+  double kg = 0, rmse = 0, max_error = 0;
+  bool grid_units = false;
 };
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// Grid positions as plain numbers, so that the metrics measure in grid steps.
-AnimatedMesh grid_units(const GridFrames& grid) {
-  AnimatedMesh mesh;
-  mesh.num_vertices = static_cast<uint32_t>(grid[0].size());
-  mesh.frames.resize(grid.size());
-  for (size_t f = 0; f < grid.size(); ++f)
-    for (const auto& q : grid[f])
-      mesh.frames[f].push_back({static_cast<double>(q[0]), static_cast<double>(q[1]), static_cast<double>(q[2])});
-  return mesh;
 }
 
 void print_rate(const StreamInfo& info) {
@@ -80,7 +73,7 @@ void print_summary(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
   print_rate(info);
   const AnimatedMesh decoded = grid_frames_to_mesh(h, r.reconstruction, mesh.triangles);
   print_distortion("error     input units: ", mesh, decoded);
-  print_distortion("          grid units:  ", grid_units(r.input_on_grid), grid_units(r.reconstruction));
+  print_distortion("          grid units:  ", grid_units_mesh(r.input_on_grid), grid_units_mesh(r.reconstruction));
 }
 
 // Decodes the file just written and compares it with what the encoder reconstructed.
@@ -111,6 +104,23 @@ int check_stream(const std::string& path, const EncodeResult& r, const AnimatedM
   return kExitOk;
 }
 
+// The encode the options ask for: at Q, or searched for an error target (then `note` says what it reached).
+EncodeResult encode_as_asked(const EncodeOptions& o, const AnimatedMesh& mesh, std::string& note) {
+  if (o.kg <= 0 && o.rmse <= 0 && o.max_error <= 0) return encode_animation(mesh, o.config);
+  QualityTarget t;
+  t.metric = o.kg > 0 ? QualityMetric::kg_percent : o.rmse > 0 ? QualityMetric::rmse : QualityMetric::max_error;
+  t.value = o.kg > 0 ? o.kg : o.rmse > 0 ? o.rmse : o.max_error;
+  t.grid_units = o.grid_units;
+  TargetResult r = encode_to_target(mesh, o.config, t);
+  const char* name = o.kg > 0 ? "KG error" : o.rmse > 0 ? "RMSE" : "max abs error";
+  const char* unit = o.kg > 0 ? " %" : o.grid_units ? " grid steps" : " input units";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "target    %s %g%s: %s %.6g%s at q %.3f (%u encodes)\n", name, t.value, unit,
+                r.met ? "reached" : "NOT MET, closest", r.reached, unit, r.quality, r.encodes);
+  note = buf;
+  return std::move(r.encoded);
+}
+
 int run_encode(EncodeOptions& o) {
   const Clock::time_point read_start = Clock::now();
   const AnimatedMesh mesh = read_animation(o.input, o.pc2, o.fps);
@@ -123,7 +133,8 @@ int run_encode(EncodeOptions& o) {
                    : o.coder == "coder1" ? EntropyCoder::coder1
                    : o.coder == "coder2" ? EntropyCoder::coder2
                                          : EntropyCoder::coder3;
-  const EncodeResult r = encode_animation(mesh, o.config);
+  std::string target_note;
+  const EncodeResult r = encode_as_asked(o, mesh, target_note);
   const double encode_seconds = seconds_since(encode_start);
   bar.finish();
 
@@ -135,6 +146,7 @@ int run_encode(EncodeOptions& o) {
   write_stream_file(o.output, r.stream);
 
   print_summary(o, mesh, r, info);
+  std::fputs(target_note.c_str(), stdout);
   std::printf("time      read %.2f s, encode %.2f s\n", read_seconds, encode_seconds);
   return o.check ? check_stream(o.output, r, mesh) : kExitOk;
 }
@@ -156,9 +168,28 @@ void add_encode_command(CLI::App& app, int& exit_code) {
                   "or cubic-spline interpolation as the file says); 0 takes one frame per keyframe")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--bits", o->config.quant_bits, "Q: quantisation bits of the residuals")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 16));
+  CLI::Option* bits = cmd->add_option("--bits", o->config.quant_bits,
+                                      "Q: the quality; rate-distortion encoder, residual step 2^(G + 3 - Q) grid steps/256 "
+                                      "in the orthonormal DCT domain; fixed rules, quantisation bits of the residuals")
+                          ->capture_default_str()
+                          ->check(CLI::Range(4, 16));
+  CLI::Option* kg = cmd->add_option("--kg", o->kg,
+                                    "Instead of --bits: the smallest stream whose KG error (percent) is at most this "
+                                    "(a search over the quality; reported with what it reached)")
+                        ->check(CLI::PositiveNumber);
+  CLI::Option* rmse = cmd->add_option("--rmse", o->rmse, "Instead of --bits: an RMSE target (input units, or --grid-units)")
+                          ->check(CLI::PositiveNumber);
+  CLI::Option* max_error =
+      cmd->add_option("--max-error", o->max_error,
+                      "Instead of --bits: a target for the largest coordinate error (input units, or --grid-units)")
+          ->check(CLI::PositiveNumber);
+  kg->excludes(bits)->excludes(rmse)->excludes(max_error);
+  rmse->excludes(bits)->excludes(max_error);
+  max_error->excludes(bits);
+  cmd->add_flag("--grid-units", o->grid_units, "--rmse and --max-error are in grid steps");
+  cmd->add_flag("!--no-rdoq", o->config.rdoq,
+                "Rate-distortion encoder: round the residual coefficients instead of choosing them by rate and "
+                "distortion (RDOQ)");
   cmd->add_option("--affine-bits", o->config.affine_bits, "Quantisation bits of the affine motion parameters")
       ->capture_default_str()
       ->check(CLI::Range(4, 16));

@@ -20,6 +20,7 @@ add_library(famc_enc
   row_rate.cpp
   section_writer.cpp
   segment_encoder.cpp
+  target_quality.cpp
   encoder.cpp
 )
-target_link_libraries(famc_enc PUBLIC famc_motion famc_common famc_io)
+target_link_libraries(famc_enc PUBLIC famc_motion famc_common famc_io famc_codec)

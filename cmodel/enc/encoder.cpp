@@ -30,7 +30,7 @@ void require(bool ok, const std::string& what) {
 
 void validate(const AnimatedMesh& mesh, const EncoderConfig& c) {
   require(c.quant_bits >= 4 && c.quant_bits <= 16, "--bits must be in 4..16");
-  require(std::fabs(c.quant_offset) <= 1.0, "quant_offset must be in -1..1");
+  require(std::fabs(c.quant_offset) <= 4.0, "quant_offset must be in -4..4");
   require(c.affine_bits >= 4 && c.affine_bits <= 16, "--affine-bits must be in 4..16");
   require(c.clusters <= profile::kMaxClusters, "--clusters must be at most 64");
   require(c.max_auto_clusters >= 1 && c.max_auto_clusters <= profile::kMaxClusters, "max_auto_clusters must be in 1..64");

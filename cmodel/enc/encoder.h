@@ -27,7 +27,8 @@ struct EncoderConfig {
   bool rate_distortion = true;
   int quant_bits = 8;          // Q, 4..16: fixed rules, residual levels use Q bits (step = ceil(max |coefficient| /
                                // (2^Q - 1))); rate-distortion, the step is 2^(G + 3 - Q) Q8 grid units (rate_distortion.h)
-  double quant_offset = 0.0;   // rate-distortion: added to Q, so that the quality is continuous (in -1..1)
+  double quant_offset = 0.0;   // rate-distortion: added to Q (in -4..4): a continuous quality, coarser than Q 4 too
+  bool rdoq = true;            // rate-distortion, coder3: residual coefficients by RDOQ (false: rounded)
   int affine_bits = 12;        // fixed rules: the same for the affine motion parameters, 4..16
   uint32_t clusters = 0;       // K, 1..64; 0: chosen by the encoder (segmentation.h, choose_cluster_count)
   uint32_t max_auto_clusters = 64;  // the largest K chosen by the encoder

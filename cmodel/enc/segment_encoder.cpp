@@ -226,7 +226,7 @@ EncodedSegment encode_segment(const SegmentSource& src, uint32_t s) {
       for (int a = 0; a < 3; ++a) {
         RowPlan& row = axis_plan[a][v];
         row = axis_planner[a].choose(axis_levels[a], v, residual_ctx);
-        if (cfg.rate_distortion) {
+        if (cfg.rate_distortion && cfg.rdoq) {
           int32_t* levels = &axis_levels[a][size_t{v} * len];
           const int32_t* ref = row.p > 0 ? levels - size_t{row.p} * len : nullptr;
           const double* x = &residual_coeffs[(size_t{v} * 3 + a) * len];

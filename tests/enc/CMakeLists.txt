@@ -23,3 +23,6 @@ target_compile_definitions(test_threads PRIVATE FAMC_EXCERPT_FRAMES="${enc_excer
 
 # Rate-distortion optimised quantisation of a row against an exhaustive search.
 famc_add_test(test_rdoq SOURCES test_rdoq.cpp LIBS famc_enc LABELS enc)
+
+# Target-quality encoding (famc encode --kg / --rmse / --max-error).
+famc_add_test(test_target_quality SOURCES test_target_quality.cpp LIBS famc_enc famc_codec LABELS enc)
