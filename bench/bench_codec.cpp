@@ -8,15 +8,22 @@
 //       Mbins    CABAC bins per second, in millions: EncodeResult::stats.regular_bins + bypass_bins
 //                (all sections: I mesh, skinning, segments) per iteration
 //       bytes, bins_total, bpvf: stream size, bins per stream, stream bits per vertex-frame (constants)
-//   BM_Encode/<seq>/Q<q>: one encode_animation of the whole sequence (Iterations(1): it is slow),
-//     with the same counters over encode time.
+//   BM_Encode/<seq>/Q<q>/threads:<n>: one encode_animation of the whole sequence with one thread, then
+//     one with n threads (Iterations(1): it is slow); the reported time is the n-thread wall time
+//     (UseManualTime), the counters give both runs' wall and CPU seconds (process CPU time) and their
+//     ratio (speedup = 1-thread wall / n-thread wall), measured in the same process one after the other
+//     so that a noisy shared machine still gives a comparable figure; the two streams must be equal.
+//     The rate counters are over the n-thread wall time. The machine (lscpu model name) is in the
+//     context printed above the results.
 //
 // The sequence folders come from compile definitions (bench/CMakeLists.txt unpacks them at configure
 // time) and can be overridden on the command line with --chicken=DIR and --dance=DIR; a sequence whose
 // folder is absent or empty is skipped with SkipWithError.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -27,6 +34,7 @@
 #include "dec/decoder.h"
 #include "enc/encoder.h"
 #include "io/mesh_io.h"
+#include "machine.h"
 #include "touch_sink.h"
 
 #ifndef FAMC_BENCH_CHICKEN_DIR
@@ -136,6 +144,23 @@ void BM_Decode(benchmark::State& state, const std::string& seq, int q) {
   set_counters(state, *e);
 }
 
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// One encode with `threads` threads: its wall and process CPU seconds.
+EncodeResult timed_encode(const AnimatedMesh& m, EncoderConfig cfg, uint32_t threads, double& wall, double& cpu) {
+  cfg.threads = threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = process_cpu_seconds();
+  EncodeResult r = encode_animation(m, cfg);
+  cpu = process_cpu_seconds() - c0;
+  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
 void BM_Encode(benchmark::State& state, const std::string& seq, int q) {
   std::string why;
   const AnimatedMesh* m = mesh_of(seq, why);
@@ -144,19 +169,31 @@ void BM_Encode(benchmark::State& state, const std::string& seq, int q) {
     for (auto _ : state) {}
     return;
   }
+  const uint32_t threads = static_cast<uint32_t>(state.range(0));
   const EncoderConfig cfg = config_for(q);
   Encoded e;
+  double wall1 = 0, cpu1 = 0, walln = 0, cpun = 0;
   for (auto _ : state) {
-    EncodeResult r = encode_animation(*m, cfg);
+    const EncodeResult one = timed_encode(*m, cfg, 1, wall1, cpu1);
+    EncodeResult r = timed_encode(*m, cfg, threads, walln, cpun);
     benchmark::DoNotOptimize(r.stream.data());
-    state.PauseTiming();
+    state.SetIterationTime(walln);
+    if (r.stream != one.stream) {
+      state.SkipWithError("the stream depends on the thread count");
+      break;
+    }
     e.stream = std::move(r.stream);
     e.stats = r.stats;
-    state.ResumeTiming();
   }
   e.vertices = m->num_vertices;
   e.frames = static_cast<uint32_t>(m->frames.size());
   set_counters(state, e);
+  state.counters["wall_1t_s"] = wall1;
+  state.counters["cpu_1t_s"] = cpu1;
+  state.counters["wall_s"] = walln;
+  state.counters["cpu_s"] = cpun;
+  state.counters["speedup"] = walln > 0 ? wall1 / walln : 0;
+  state.counters["K"] = e.stats.clusters;
 }
 
 }  // namespace
@@ -190,10 +227,14 @@ int main(int argc, char** argv) {
     for (int q : {8, 12}) {
       const std::string suffix = std::string(seq) + "/Q" + std::to_string(q);
       benchmark::RegisterBenchmark(("BM_Encode/" + suffix).c_str(), famc::BM_Encode, std::string(seq), q)
+          ->ArgName("threads")
+          ->Arg(2)
           ->Unit(benchmark::kMillisecond)
+          ->UseManualTime()
           ->Iterations(1);
     }
 
+  benchmark::AddCustomContext("famc_machine", famc::bench::machine_description());
   benchmark::Initialize(&rest_argc, rest.data());
   if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -8,8 +8,9 @@
 //              tiling k offset copies of the mesh side by side on a near-square grid in the x-z plane
 //              (copy j moved by (column * 1.1 * width_x, 0, row * 1.1 * width_z), bounding box over all
 //              frames), so that the copies do not overlap and the bounding box stays compact.
-// Every row is encoded (EncoderConfig: quant_bits 8, clusters K = 16 as in bench_codec, the rest at defaults)
-// and the stream decoded with decode_stream from memory into a sink that only touches the output.
+// Every row is encoded (EncoderConfig: quant_bits 8, clusters K = 16 as in bench_codec, threads from
+// --threads, default 1, the rest at defaults: the rate-distortion encoder) and the stream decoded with
+// decode_stream from memory into a sink that only touches the output.
 //
 // Isolation: every encode and every decode runs in its own forked child. The child builds what it
 // needs (the derived mesh, or it holds only the stream), releases the inherited dance mesh (and returns
@@ -21,13 +22,15 @@
 // child's ru_maxrss from wait4 is used instead (then the inherited memory is included; the table says
 // so). Times are wall-clock (steady_clock) around encode_animation / decode_stream only; the decode
 // time is the minimum of up to 3 runs within the same child (runs repeat until 1 s has been spent).
-// The process CPU time of the same calls is measured too; the last column gives the larger wall/CPU
-// ratio of the row's encode and decode (about 1.00 on a quiet machine; more means the run was
-// competing for a core and its wall times are inflated).
+// The process CPU time of the same calls is measured too (the encode's is printed: on a shared machine
+// it is the steadier figure, and the growth criterion, 10x the vertices in at most 11x the time, is
+// read from it); the last column gives the larger wall/CPU ratio of the row's encode and decode (about
+// 1.00 on a quiet machine with one encoder thread; more means the run was competing for a core and its
+// wall times are inflated). The machine (lscpu's model name) is printed above the table.
 // The decoded output is checked against the encoder's reconstruction (an order-independent xor).
 //
 // Usage: codec_scaling [--dance=DIR] [--clusters=K] [--quant=Q] [--tile-frames=N] [--factors=1,2,5,10]
-//                      [--only=frames|vertices]
+//                      [--only=frames|vertices] [--threads=N]
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/types.h>
@@ -51,6 +54,7 @@
 #include "dec/decoder.h"
 #include "enc/encoder.h"
 #include "io/mesh_io.h"
+#include "machine.h"
 #include "touch_sink.h"
 
 #ifndef FAMC_BENCH_DANCE_DIR
@@ -140,13 +144,14 @@ struct Options {
   uint32_t tile_frames = 65;
   std::vector<uint32_t> factors = {1, 2, 5, 10};
   std::string only;
+  uint32_t threads = 1;  // encoder threads
 };
 
 struct Row {
   std::string series;
   uint32_t factor = 1, frames = 0, vertices = 0;
   uint64_t bytes = 0;
-  double enc_s = 0, dec_s = 0;
+  double enc_s = 0, enc_cpu = 0, dec_s = 0;
   double contention = 0;  // max(wall / CPU) of the encode and the decode
   long enc_peak_kb = 0, enc_work_kb = 0, dec_peak_kb = 0, dec_work_kb = 0;
   bool ok = false;
@@ -259,6 +264,7 @@ Row measure(const std::string& series, uint32_t factor, AnimatedMesh& base, cons
           EncoderConfig cfg;
           cfg.quant_bits = opt.quant;
           cfg.clusters = opt.clusters;
+          cfg.threads = opt.threads;
           r.clear_refs_ok = reset_peak_rss();
           r.before_kb = status_kb("VmRSS");
           const auto t0 = Clock::now();
@@ -281,6 +287,7 @@ Row measure(const std::string& series, uint32_t factor, AnimatedMesh& base, cons
   row.vertices = enc.vertices;
   row.bytes = enc.stream_bytes;
   row.enc_s = enc.seconds;
+  row.enc_cpu = enc.cpu;
   row.contention = enc.cpu > 0 ? enc.seconds / enc.cpu : 0;
   if (!enc.clear_refs_ok) g_have_clear_refs = false;
   row.enc_peak_kb = g_have_clear_refs ? enc.peak_kb : ru_kb;
@@ -340,8 +347,8 @@ Row measure(const std::string& series, uint32_t factor, AnimatedMesh& base, cons
 }
 
 void print_header() {
-  std::printf("| series | k | frames | vertices | stream bytes | encode s | decode s | decode vertex-frames/s | "
-              "encode peak MiB (work) | decode peak MiB (work) | ratio to 1x: vf / enc s / dec s / enc MiB / dec MiB | check | wall/CPU |\n");
+  std::printf("| series | k | frames | vertices | stream bytes | encode s, wall / CPU | decode s | decode vertex-frames/s | "
+              "encode peak MiB (work) | decode peak MiB (work) | ratio to 1x: vf / enc CPU s / enc s / dec s / enc MiB / dec MiB | check | wall/CPU |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---:|\n");
 }
 
@@ -354,11 +361,12 @@ void print_row(const Row& r, const Row& ref) {
                 r.error.c_str());
     return;
   }
-  std::printf("| %s | %u | %u | %u | %llu | %.2f | %.3f | %.3g | %.1f (%.1f) | %.1f (%.1f) | "
-              "%.2f / %.2f / %.2f / %.2f / %.2f | ok | %.2f |\n",
+  std::printf("| %s | %u | %u | %u | %llu | %.2f / %.2f | %.3f | %.3g | %.1f (%.1f) | %.1f (%.1f) | "
+              "%.2f / %.2f / %.2f / %.2f / %.2f / %.2f | ok | %.2f |\n",
               r.series.c_str(), r.factor, r.frames, r.vertices, static_cast<unsigned long long>(r.bytes), r.enc_s,
-              r.dec_s, vf / r.dec_s, double(r.enc_peak_kb) * mib, double(r.enc_work_kb) * mib,
-              double(r.dec_peak_kb) * mib, double(r.dec_work_kb) * mib, vf / ref_vf, r.enc_s / ref.enc_s, r.dec_s / ref.dec_s,
+              r.enc_cpu, r.dec_s, vf / r.dec_s, double(r.enc_peak_kb) * mib, double(r.enc_work_kb) * mib,
+              double(r.dec_peak_kb) * mib, double(r.dec_work_kb) * mib, vf / ref_vf, r.enc_cpu / ref.enc_cpu,
+              r.enc_s / ref.enc_s, r.dec_s / ref.dec_s,
               double(r.enc_peak_kb) / double(ref.enc_peak_kb), double(r.dec_peak_kb) / double(ref.dec_peak_kb), r.contention);
   std::fflush(stdout);
 }
@@ -390,11 +398,12 @@ int main(int argc, char** argv) {
     else if (const char* v4 = val("--tile-frames=")) opt.tile_frames = static_cast<uint32_t>(std::atoi(v4));
     else if (const char* v5 = val("--factors=")) opt.factors = parse_list(v5);
     else if (const char* v6 = val("--only=")) opt.only = v6;
+    else if (const char* v7 = val("--threads=")) opt.threads = static_cast<uint32_t>(std::atoi(v7));
     else if (a.rfind("--", 0) != 0) opt.dance = a;
     else {
       std::fprintf(stderr,
                    "usage: codec_scaling [--dance=DIR] [--clusters=K] [--quant=Q] [--tile-frames=N] "
-                   "[--factors=1,2,5,10] [--only=frames|vertices]\n");
+                   "[--factors=1,2,5,10] [--only=frames|vertices] [--threads=N]\n");
       return 2;
     }
   }
@@ -410,10 +419,11 @@ int main(int argc, char** argv) {
     std::printf("codec_scaling: cannot read %s: %s; nothing measured\n", opt.dance.c_str(), e.what());
     return 0;
   }
-  std::printf("codec_scaling: dance %u vertices, %zu frames, %zu triangles; encoder Q = %d, K = %u clusters, "
-              "other EncoderConfig defaults; vertex series on %u frames\n\n",
-              base.num_vertices, base.frames.size(), base.triangles.size(), opt.quant, opt.clusters,
-              std::min<uint32_t>(opt.tile_frames, static_cast<uint32_t>(base.frames.size())));
+  std::printf("codec_scaling: dance %u vertices, %zu frames, %zu triangles; encoder Q = %d, K = %u clusters, %u "
+              "thread(s), other EncoderConfig defaults; vertex series on %u frames\nmachine: %s\n\n",
+              base.num_vertices, base.frames.size(), base.triangles.size(), opt.quant, opt.clusters, opt.threads,
+              std::min<uint32_t>(opt.tile_frames, static_cast<uint32_t>(base.frames.size())),
+              bench::machine_description().c_str());
   const auto t0 = Clock::now();
   bool all_ok = true;
   print_header();

@@ -1,15 +1,23 @@
 // rd_eval: rate-distortion of famc against what a user would otherwise do with an animated mesh
 // (each frame compressed on its own with Draco, or with meshoptimizer's vertex codec plus zstd), on the
-// shared sequences, all measured in the same run on the same input, and compared with the MPEG-4 AFX
-// FAMC reference anchors of ../shared/anchors/README.md. A plain program that prints Markdown tables;
-// not part of the test suite. bench/plot_rd.sh turns its output into one PNG per sequence.
+// shared sequences or any folder of frames, all measured in the same run on the same input, and
+// compared with the MPEG-4 AFX FAMC reference anchors of ../shared/anchors/README.md. A plain program
+// that prints Markdown tables; not part of the test suite. bench/plot_rd.sh turns its output into one
+// PNG per sequence.
 //
 // What is measured (docs/results.md, "Rate-distortion against per-frame Draco and meshoptimizer"):
-// * famc: encode_animation with the default EncoderConfig except quant_bits (Q) and clusters (K).
-//   Rate: the segments only (P frames, each segment with its 4-byte byte count) over V x P frames, as
-//   the anchors count the reference; and the whole stream over V x all frames. Distortion: KG error
-//   (io/metrics.h) of the reconstruction, mapped to floats with grid_frames_to_mesh, against the input,
-//   over all frames. The stream is also decoded with the golden decoder and checked bit for bit.
+// * famc: encode_animation, one curve per --curves entry, each over its Q list:
+//     default        the default EncoderConfig (rate-distortion decisions, K chosen by rate)
+//     K<k>           the same with K fixed to k
+//     K<k>-rounding  K fixed, RDOQ off (residual coefficients rounded): RDOQ's gain alone
+//     fixed-K<k>     the fixed rules (rate_distortion = false: steps from the largest coefficient,
+//                    rounding), the encoder of earlier results and of the conformance suite
+//   and, with --targets, the target-quality mode (encode_to_target, KG targets) on the default
+//   settings. Rate: the segments only (P frames, each segment with its 4-byte byte count) over V x P
+//   frames, as the anchors count the reference; and the whole stream over V x all frames. Distortion:
+//   KG error (io/metrics.h) of the reconstruction, mapped to floats with grid_frames_to_mesh, against
+//   the input, over all frames. Every stream is also decoded with the golden decoder and checked bit
+//   for bit.
 // * Draco 1.5.5 (libdraco): every frame a draco::Mesh of its own (positions and the triangle list),
 //   draco::Encoder with speed 0 (= draco_encoder -cl 10) and position quantization at b bits, in two
 //   variants: the frame's own bounding box (what draco_encoder -qp b does) and the sequence's bounding
@@ -51,6 +59,7 @@
 #include "codec/codec.h"
 #include "common/byte_source.h"
 #include "enc/encoder.h"
+#include "enc/target_quality.h"
 #include "io/mesh_io.h"
 #include "io/metrics.h"
 
@@ -219,6 +228,8 @@ struct Row {
   double kg = NAN, rmse = NAN;
   double encode_s = NAN, decode_s = NAN;
   std::string note;
+  uint32_t clusters = 0;  // famc: the K coded
+  double target = NAN;    // famc target mode: the KG target
 };
 
 std::string fmt(double v, const char* f = "%.4g") {
@@ -246,18 +257,45 @@ Box bounding_box(const std::vector<std::vector<Position>>& frames) {
   return b;
 }
 
-Row run_famc(const AnimatedMesh& mesh, int q, uint32_t k) {
+// One famc curve: a name (Row::config) and its encoder settings.
+struct FamcCurve {
+  std::string name;
   EncoderConfig config;
-  config.quant_bits = q;
-  config.clusters = k;
+  bool fixed_rules = false;
+};
+
+// "default", "K<k>", "K<k>-rounding", "fixed-K<k>" (see the file comment).
+FamcCurve parse_curve(const std::string& spec, uint32_t threads) {
+  FamcCurve c;
+  c.name = spec;
+  c.config.threads = threads;
+  std::string rest = spec;
+  if (rest == "default") return c;
+  if (rest.rfind("fixed-", 0) == 0) {
+    c.fixed_rules = true;
+    c.config.rate_distortion = false;
+    rest = rest.substr(6);
+  }
+  const std::string rounding = "-rounding";
+  if (rest.size() > rounding.size() && rest.compare(rest.size() - rounding.size(), rounding.size(), rounding) == 0) {
+    c.config.rdoq = false;
+    rest.resize(rest.size() - rounding.size());
+  }
+  if (rest.size() < 2 || rest[0] != 'K' || rest.find_first_not_of("0123456789", 1) != std::string::npos)
+    throw std::invalid_argument("--curves: '" + spec + "' is not default, K<k>, K<k>-rounding or fixed-K<k>");
+  c.config.clusters = static_cast<uint32_t>(std::stoul(rest.substr(1)));
+  return c;
+}
+
+// Rate, distortion and the golden decoder's check of one encoding.
+Row measure_famc(const AnimatedMesh& mesh, const EncodeResult& r, const std::string& config, const std::string& param,
+                 double encode_s) {
   Row row;
   row.codec = "famc";
-  row.config = "K" + std::to_string(k);
-  row.param = "Q" + std::to_string(q);
-  const Clock::time_point t0 = Clock::now();
-  const EncodeResult r = encode_animation(mesh, config);
-  row.encode_s = seconds_since(t0);
-
+  row.config = config;
+  row.param = param;
+  row.encode_s = encode_s;
+  row.clusters = r.stats.clusters;
   StreamInfo info;
   MemoryByteSource info_src(r.stream.data(), r.stream.size());
   if (!read_stream_info(info_src, info).ok()) throw std::runtime_error("famc: read_stream_info failed");
@@ -278,10 +316,38 @@ Row run_famc(const AnimatedMesh& mesh, int q, uint32_t k) {
   const Status st = decode_animation(src, out);
   row.decode_s = seconds_since(t1);
   if (!st.ok()) {
-    row.note = "DECODE FAILED";
+    row.note = "DECODE FAILED ";
   } else if (out.grid != r.reconstruction) {
-    row.note = "DECODE MISMATCH";
+    row.note = "DECODE MISMATCH ";
   }
+  row.note += "K" + std::to_string(r.stats.clusters) + (r.stats.reordered ? " bfs" : "") + " p" +
+              std::to_string(r.stats.max_p);
+  return row;
+}
+
+Row run_famc(const AnimatedMesh& mesh, const FamcCurve& curve, int q) {
+  EncoderConfig config = curve.config;
+  config.quant_bits = q;
+  const Clock::time_point t0 = Clock::now();
+  const EncodeResult r = encode_animation(mesh, config);
+  return measure_famc(mesh, r, curve.name, "Q" + std::to_string(q), seconds_since(t0));
+}
+
+// The target-quality mode at a KG target (default settings otherwise).
+Row run_famc_target(const AnimatedMesh& mesh, double kg, uint32_t threads) {
+  EncoderConfig config;
+  config.threads = threads;
+  QualityTarget target;
+  target.value = kg;
+  const Clock::time_point t0 = Clock::now();
+  const TargetResult t = encode_to_target(mesh, config, target);
+  char param[64];
+  std::snprintf(param, sizeof param, "KG<=%g", kg);
+  Row row = measure_famc(mesh, t.encoded, "target", param, seconds_since(t0));
+  char note[96];
+  std::snprintf(note, sizeof note, " q %.3f, %u encodes%s", t.quality, t.encodes, t.met ? "" : ", NOT MET");
+  row.note += note;
+  row.target = kg;
   return row;
 }
 
@@ -517,11 +583,24 @@ Envelope anchor_envelope(const std::string& sequence, const std::string& config 
   return e;
 }
 
-struct Summary {
-  std::string sequence;
-  double famc[2], famc_stream[2], draco[2], draco_seq[2], meshopt[2], ref[2];
-  std::optional<BdRate> bd_best, bd_k16;
-};
+// The K curves a user would search by hand ("K16", "K32", ... without a suffix).
+std::vector<std::string> hand_k_curves(const std::vector<FamcCurve>& curves) {
+  std::vector<std::string> names;
+  for (const FamcCurve& c : curves)
+    if (!c.fixed_rules && c.config.clusters > 0 && c.config.rdoq) names.push_back(c.name);
+  return names;
+}
+
+Envelope envelope_of_curves(const std::vector<Row>& rows, const std::vector<std::string>& names) {
+  Envelope e;
+  for (const std::string& n : names) {
+    std::vector<RdPoint> pts;
+    for (const Row& r : rows)
+      if (r.codec == "famc" && r.config == n) pts.push_back({r.bpvf, r.kg});
+    e.add(Curve(pts));
+  }
+  return e;
+}
 
 const double kTargets[2] = {0.1, 0.03};
 
@@ -537,8 +616,15 @@ double rate_or_nan(const Envelope& e, double kg) {
   return r ? *r : NAN;
 }
 
-Summary report_sequence(const std::string& name, const AnimatedMesh& mesh, const std::vector<Row>& rows,
-                        const std::vector<uint32_t>& ks) {
+struct Summary {
+  std::string sequence;
+  double famc[2], famc_stream[2], hand[2], draco[2], draco_seq[2], meshopt[2], ref[2];
+  std::optional<BdRate> bd_default, bd_hand, bd_k16, bd_default_vs_hand, bd_rdoq, bd_default_vs_fixed;
+  std::string rdoq_curves, fixed_curves, chosen_k;
+  std::vector<Row> targets;  // the target-quality rows
+};
+
+Summary report_sequence(const std::string& name, const std::vector<Row>& rows, const std::vector<FamcCurve>& curves) {
   std::printf("\n### %s: RD points\n\n", name.c_str());
   std::printf("| sequence | codec | config | param | bpvf | stream bpvf | KG %% | RMSE | encode s | decode s | note |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -556,32 +642,37 @@ Summary report_sequence(const std::string& name, const AnimatedMesh& mesh, const
 
   Summary s;
   s.sequence = name;
-  const Envelope famc_best = envelope_of(rows, "famc");
-  const Envelope famc_stream = envelope_of(rows, "famc", "", true);
+  const std::vector<std::string> hand = hand_k_curves(curves);
+  const Envelope famc_default = envelope_of(rows, "famc", "default");
+  const Envelope famc_stream = envelope_of(rows, "famc", "default", true);
+  const Envelope famc_hand = envelope_of_curves(rows, hand);
   const Envelope draco = envelope_of(rows, "draco", "cl10 frame-box");
   const Envelope draco_seq = envelope_of(rows, "draco", "cl10 seq-box");
   const Envelope meshopt = envelope_of(rows, "meshopt+zstd");
   const Envelope ref = anchor_envelope(name);
   for (int t = 0; t < 2; ++t) {
-    s.famc[t] = rate_or_nan(famc_best, kTargets[t]);
+    s.famc[t] = rate_or_nan(famc_default, kTargets[t]);
     s.famc_stream[t] = rate_or_nan(famc_stream, kTargets[t]);
+    s.hand[t] = rate_or_nan(famc_hand, kTargets[t]);
     s.draco[t] = rate_or_nan(draco, kTargets[t]);
     s.draco_seq[t] = rate_or_nan(draco_seq, kTargets[t]);
     s.meshopt[t] = rate_or_nan(meshopt, kTargets[t]);
     s.ref[t] = rate_or_nan(ref, kTargets[t]);
   }
+  for (const Row& r : rows)
+    if (r.codec == "famc" && r.config == "default") s.chosen_k += (s.chosen_k.empty() ? "" : " ") + r.param + ":K" + std::to_string(r.clusters);
 
   std::printf("\n### %s: bpvf at matched KG (log-log interpolation; '-' = outside the measured range)\n\n",
               name.c_str());
   std::printf("| codec | what is counted | bpvf @ KG 0.1 %% | bpvf @ KG 0.03 %% |\n|---|---|---|---|\n");
-  for (uint32_t k : ks) {
-    const Envelope e = envelope_of(rows, "famc", "K" + std::to_string(k));
-    std::printf("| famc K%u | segments / P frames | %s | %s |\n", k, fmt(rate_or_nan(e, 0.1), "%.2f").c_str(),
+  for (const FamcCurve& c : curves) {
+    const Envelope e = envelope_of(rows, "famc", c.name);
+    std::printf("| famc %s | segments / P frames | %s | %s |\n", c.name.c_str(), fmt(rate_or_nan(e, 0.1), "%.2f").c_str(),
                 fmt(rate_or_nan(e, 0.03), "%.2f").c_str());
   }
-  std::printf("| famc best K | segments / P frames | %s | %s |\n", fmt(s.famc[0], "%.2f").c_str(),
-              fmt(s.famc[1], "%.2f").c_str());
-  std::printf("| famc best K | whole stream / all frames | %s | %s |\n", fmt(s.famc_stream[0], "%.2f").c_str(),
+  std::printf("| famc best hand K | segments / P frames | %s | %s |\n", fmt(s.hand[0], "%.2f").c_str(),
+              fmt(s.hand[1], "%.2f").c_str());
+  std::printf("| famc default | whole stream / all frames | %s | %s |\n", fmt(s.famc_stream[0], "%.2f").c_str(),
               fmt(s.famc_stream[1], "%.2f").c_str());
   std::printf("| MPEG reference best of K1/K16 | P frames (anchors) | %s | %s |\n", fmt(s.ref[0], "%.2f").c_str(),
               fmt(s.ref[1], "%.2f").c_str());
@@ -595,97 +686,192 @@ Summary report_sequence(const std::string& name, const AnimatedMesh& mesh, const
     if (name == a.sequence)
       std::printf("| (anchors README: Draco / meshopt+zstd) | quoted | %.1f / %.1f | %.1f / %.1f |\n", a.draco_01,
                   a.meshopt_01, a.draco_003, a.meshopt_003);
-  std::printf("| Draco (frame box) / famc whole stream | ratio | %s | %s |\n",
+  std::printf("| Draco (frame box) / famc default whole stream | ratio | %s | %s |\n",
               fmt(s.draco[0] / s.famc_stream[0], "%.1fx").c_str(), fmt(s.draco[1] / s.famc_stream[1], "%.1fx").c_str());
-  std::printf("| meshopt+zstd / famc whole stream | ratio | %s | %s |\n",
+  std::printf("| meshopt+zstd / famc default whole stream | ratio | %s | %s |\n",
               fmt(s.meshopt[0] / s.famc_stream[0], "%.1fx").c_str(),
               fmt(s.meshopt[1] / s.famc_stream[1], "%.1fx").c_str());
 
-  s.bd_best = bd_rate(famc_best, ref);
+  s.bd_default = bd_rate(famc_default, ref);
+  s.bd_hand = bd_rate(famc_hand, ref);
   s.bd_k16 = bd_rate(envelope_of(rows, "famc", "K16"), anchor_envelope(name, "K16"));
-  std::printf("\n### %s: BD-rate of famc vs the MPEG reference (segments / P frames on both sides)\n\n", name.c_str());
-  std::printf("- famc best of K vs reference best of K1/K16: %s\n", bd_text(s.bd_best).c_str());
+  s.bd_default_vs_hand = bd_rate(famc_default, famc_hand);
+  std::printf("\n### %s: BD-rates (segments / P frames on both sides)\n\n", name.c_str());
+  std::printf("- famc default vs reference best of K1/K16: %s\n", bd_text(s.bd_default).c_str());
+  std::printf("- famc best hand K (%zu curves) vs reference best: %s\n", hand.size(), bd_text(s.bd_hand).c_str());
   std::printf("- famc K16 vs reference K16: %s\n", bd_text(s.bd_k16).c_str());
-  for (uint32_t k : ks)
-    std::printf("- famc K%u vs reference best: %s\n", k,
-                bd_text(bd_rate(envelope_of(rows, "famc", "K" + std::to_string(k)), ref)).c_str());
-  (void)mesh;
+  std::printf("- famc default vs famc best hand K: %s\n", bd_text(s.bd_default_vs_hand).c_str());
+  for (const FamcCurve& c : curves) {
+    const Envelope e = envelope_of(rows, "famc", c.name);
+    std::printf("- famc %s vs reference best: %s\n", c.name.c_str(), bd_text(bd_rate(e, ref)).c_str());
+    if (!c.config.rdoq && !c.fixed_rules) {  // RDOQ's gain: K<k> against K<k>-rounding
+      const std::string with = c.name.substr(0, c.name.size() - std::string("-rounding").size());
+      const auto bd = bd_rate(envelope_of(rows, "famc", with), e);
+      std::printf("- RDOQ alone: famc %s vs %s: %s\n", with.c_str(), c.name.c_str(), bd_text(bd).c_str());
+      if (!s.bd_rdoq) s.bd_rdoq = bd, s.rdoq_curves = with + " vs " + c.name;
+    }
+    if (c.fixed_rules) {
+      const auto bd = bd_rate(famc_default, e);
+      std::printf("- famc default vs %s: %s\n", c.name.c_str(), bd_text(bd).c_str());
+      if (!s.bd_default_vs_fixed) s.bd_default_vs_fixed = bd, s.fixed_curves = c.name;
+    }
+  }
+  std::printf("- K chosen by the default settings: %s\n", s.chosen_k.c_str());
+  for (const Row& r : rows)
+    if (r.codec == "famc" && std::isfinite(r.target)) s.targets.push_back(r);
+  if (!s.targets.empty()) {
+    std::printf("\n### %s: target quality (famc encode --kg)\n\n", name.c_str());
+    std::printf("| KG target %% | KG reached %% | reached / target | bpvf | stream bpvf | encode s | note |\n|---|---|---|---|---|---|---|\n");
+    for (const Row& r : s.targets)
+      std::printf("| %g | %.5g | %.4f | %.3f | %.3f | %.1f | %s |\n", r.target, r.kg, r.kg / r.target, r.bpvf,
+                  r.stream_bpvf, r.encode_s, r.note.c_str());
+  }
   return s;
+}
+
+// The frames folder of sequence `name` under `data`: <data>/<name>/<folder> for the shared sequences,
+// else <data>/<name>, or <data> itself when it is named `name`. Empty when none exists.
+std::string frames_folder(const std::string& data, const std::string& name) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates;
+  for (const Sequence& seq : kSequences)
+    if (name == seq.name) candidates.push_back(fs::path(data) / seq.name / seq.folder);
+  candidates.push_back(fs::path(data) / name);
+  if (fs::path(data).filename() == name) candidates.push_back(fs::path(data));
+  for (const fs::path& c : candidates)
+    if (fs::is_directory(c)) return c.string();
+  return {};
 }
 
 int run(int argc, char** argv) {
   CLI::App app{"famc rate-distortion evaluation against per-frame Draco and meshoptimizer+zstd"};
-  std::string data = FAMC_RD_DATA_DIR, only, q_list = "4,6,8,10,12,14", k_list = "16,32,64", b_list = "7-16";
-  bool skip_famc = false;
-  app.add_option("--data", data, "Folder holding NAME/FOLDER/ frame folders (the unpacked shared sequences)")
+  std::string data = FAMC_RD_DATA_DIR, only, b_list = "7-16", curve_list = "default,K16,K32,K64,K32-rounding";
+  std::string q_default = "4-12", q_curves = "4,6,8,10,12", target_list = "0.1,0.03";
+  uint32_t frames = 0, threads = 0;
+  bool skip_per_frame = false;
+  app.add_option("--data", data, "Folder holding the sequences (NAME/FOLDER/ for the shared ones, NAME/ for others)")
       ->capture_default_str();
-  app.add_option("--sequences", only, "Comma-separated subset of chicken,cow,dance,horse-gallop,horse-collapse");
-  app.add_option("--q", q_list, "famc quant_bits values (a,b or a-b)")->capture_default_str();
-  app.add_option("--k", k_list, "famc cluster counts")->capture_default_str();
+  app.add_option("--sequences", only,
+                 "Comma-separated names: chicken,cow,dance,horse-gallop,horse-collapse, or any frames folder "
+                 "<data>/NAME (default: the five shared ones present)");
+  app.add_option("--curves", curve_list, "famc curves: default, K<k>, K<k>-rounding, fixed-K<k>")->capture_default_str();
+  app.add_option("--q", q_default, "Q values of the default curve (a,b or a-b)")->capture_default_str();
+  app.add_option("--q-curves", q_curves, "Q values of the other famc curves")->capture_default_str();
+  app.add_option("--targets", target_list, "KG targets (percent) of the target-quality mode, or none")
+      ->capture_default_str();
   app.add_option("--bits", b_list, "per-frame codecs' quantization bits")->capture_default_str();
-  app.add_flag("--skip-famc", skip_famc, "Only the per-frame codecs");
+  app.add_option("--frames", frames, "Only the first N frames of each sequence (0: all)")->capture_default_str();
+  app.add_option("--threads", threads, "famc encoder threads (0: all)")->capture_default_str();
+  app.add_flag("--skip-per-frame", skip_per_frame, "famc only, no Draco or meshoptimizer");
   CLI11_PARSE(app, argc, argv);
-  const std::vector<int> qs = parse_list(q_list), bs = parse_list(b_list);
-  std::vector<uint32_t> ks;
-  for (int k : parse_list(k_list)) ks.push_back(static_cast<uint32_t>(k));
+  const std::vector<int> qd = parse_list(q_default), qc = parse_list(q_curves), bs = parse_list(b_list);
+  std::vector<FamcCurve> curves;
+  {
+    std::stringstream ss(curve_list);
+    for (std::string item; std::getline(ss, item, ',');)
+      if (!item.empty()) curves.push_back(parse_curve(item, threads));
+  }
+  std::vector<double> targets;
+  {
+    std::stringstream ss(target_list);
+    for (std::string item; std::getline(ss, item, ',');)
+      if (!item.empty() && item != "none") targets.push_back(std::stod(item));
+  }
   for (int b : bs)
     if (b < 1 || b > 16) throw std::invalid_argument("--bits values must be 1..16");
 
+  // The sequences: the shared ones present, or exactly the names asked for (each must be found).
+  std::vector<std::pair<std::string, std::string>> sequences;  // (name, frames folder)
+  if (only.empty()) {
+    for (const Sequence& seq : kSequences) {
+      const std::string dir = frames_folder(data, seq.name);
+      if (dir.empty()) std::printf("\n## %s: skipped (absent under %s)\n", seq.name, data.c_str());
+      else sequences.emplace_back(seq.name, dir);
+    }
+  } else {
+    std::stringstream ss(only);
+    for (std::string name; std::getline(ss, name, ',');) {
+      if (name.empty()) continue;
+      const std::string dir = frames_folder(data, name);
+      if (dir.empty()) throw std::invalid_argument("sequence '" + name + "': no frames folder under '" + data + "'");
+      sequences.emplace_back(name, dir);
+    }
+  }
+  if (sequences.empty()) throw std::invalid_argument("no sequence to evaluate under '" + data + "'");
+
   const Clock::time_point start = Clock::now();
   std::printf("# famc rate-distortion evaluation (bench/rd_eval)\n\n");
-  std::printf("famc: default EncoderConfig except Q in {%s}, K in {%s}; per-frame codecs at b in {%s} bits; "
-              "data %s\n",
-              q_list.c_str(), k_list.c_str(), b_list.c_str(), data.c_str());
+  std::printf("famc curves {%s}: default at Q {%s}, the others at Q {%s}; KG targets {%s}; per-frame codecs at b in "
+              "{%s} bits; data %s%s\n",
+              curve_list.c_str(), q_default.c_str(), q_curves.c_str(), target_list.c_str(), b_list.c_str(),
+              data.c_str(), frames ? (", first " + std::to_string(frames) + " frames").c_str() : "");
   std::printf("bpvf: famc = segments (with their byte counts) / (V x P frames), as the anchors count the "
               "reference; stream bpvf = whole stream / (V x all frames). Draco, meshopt: all bytes / (V x all "
               "frames). KG over all frames (I mesh included).\n");
 
   std::vector<Summary> summaries;
-  for (const Sequence& seq : kSequences) {
-    if (!only.empty() && ("," + only + ",").find("," + std::string(seq.name) + ",") == std::string::npos) continue;
-    const std::string dir = (std::filesystem::path(data) / seq.name / seq.folder).string();
-    if (data.empty() || !std::filesystem::is_directory(dir)) {
-      std::printf("\n## %s: skipped (%s absent)\n", seq.name, dir.c_str());
-      continue;
-    }
+  for (const auto& [name, dir] : sequences) {
     const Clock::time_point t_read = Clock::now();
-    const AnimatedMesh mesh = read_animation(dir);
+    AnimatedMesh mesh = read_animation(dir);
+    if (frames > 0 && mesh.frames.size() > frames) mesh.frames.resize(frames);
     const Box box = bounding_box(mesh.frames);
-    std::printf("\n## %s: %u vertices, %zu triangles, %zu frames (read in %.1f s)\n", seq.name, mesh.num_vertices,
-                mesh.triangles.size(), mesh.frames.size(), seconds_since(t_read));
+    std::printf("\n## %s: %u vertices, %zu triangles, %zu frames (%s, read in %.1f s)\n", name.c_str(),
+                mesh.num_vertices, mesh.triangles.size(), mesh.frames.size(), dir.c_str(), seconds_since(t_read));
     std::fflush(stdout);
     std::vector<Row> rows;
-    if (!skip_famc)
-      for (uint32_t k : ks)
-        for (int q : qs) {
-          rows.push_back(run_famc(mesh, q, k));
-          std::fprintf(stderr, "%s famc K%u Q%d: %.3f bpvf, KG %.4g %%, %.1f s\n", seq.name, k, q, rows.back().bpvf,
-                       rows.back().kg, rows.back().encode_s);
-        }
-    for (int b : bs) {
-      rows.push_back(run_draco(mesh, b, nullptr));
-      rows.push_back(run_draco(mesh, b, &box));
+    for (const FamcCurve& c : curves)
+      for (int q : c.name == "default" ? qd : qc) {
+        rows.push_back(run_famc(mesh, c, q));
+        std::fprintf(stderr, "%s famc %s Q%d: %.3f bpvf, KG %.4g %%, %s, %.1f s\n", name.c_str(), c.name.c_str(), q,
+                     rows.back().bpvf, rows.back().kg, rows.back().note.c_str(), rows.back().encode_s);
+      }
+    for (double t : targets) {
+      rows.push_back(run_famc_target(mesh, t, threads));
+      std::fprintf(stderr, "%s famc target KG %g: KG %.4g %%, %.3f bpvf, %s, %.1f s\n", name.c_str(), t, rows.back().kg,
+                   rows.back().bpvf, rows.back().note.c_str(), rows.back().encode_s);
     }
-    const uint64_t index_bytes = meshopt_index_bytes(mesh);
-    for (int b : bs) rows.push_back(run_meshopt(mesh, b, box, index_bytes));
-    std::fprintf(stderr, "%s per-frame codecs done (%.0f s so far)\n", seq.name, seconds_since(start));
-    summaries.push_back(report_sequence(seq.name, mesh, rows, ks));
+    if (!skip_per_frame) {
+      for (int b : bs) {
+        rows.push_back(run_draco(mesh, b, nullptr));
+        rows.push_back(run_draco(mesh, b, &box));
+      }
+      const uint64_t index_bytes = meshopt_index_bytes(mesh);
+      for (int b : bs) rows.push_back(run_meshopt(mesh, b, box, index_bytes));
+    }
+    std::fprintf(stderr, "%s done (%.0f s so far)\n", name.c_str(), seconds_since(start));
+    summaries.push_back(report_sequence(name, rows, curves));
     std::fflush(stdout);
   }
 
   std::printf("\n## Summary: bpvf at matched KG\n\n");
-  std::printf("famc = best K, segments / P frames (famc whole stream in parentheses); Draco = per frame, frame box "
-              "(sequence box in parentheses); ratio = Draco frame box / famc whole stream.\n\n");
-  std::printf("| sequence | KG %% | famc | MPEG ref | Draco | meshopt+zstd | Draco / famc |\n|---|---|---|---|---|---|---|\n");
+  std::printf("famc = default settings, segments / P frames (whole stream / all frames in parentheses); hand K = the "
+              "best of the fixed-K curves; Draco = per frame, frame box (sequence box in parentheses); ratio = Draco "
+              "frame box / famc default whole stream.\n\n");
+  std::printf("| sequence | KG %% | famc default | famc hand K | MPEG ref | Draco | meshopt+zstd | Draco / famc |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   for (const Summary& s : summaries)
     for (int t = 0; t < 2; ++t)
-      std::printf("| %s | %.2g | %s (%s) | %s | %s (%s) | %s | %s |\n", s.sequence.c_str(), kTargets[t],
-                  fmt(s.famc[t], "%.2f").c_str(), fmt(s.famc_stream[t], "%.2f").c_str(),
+      std::printf("| %s | %.2g | %s (%s) | %s | %s | %s (%s) | %s | %s |\n", s.sequence.c_str(), kTargets[t],
+                  fmt(s.famc[t], "%.2f").c_str(), fmt(s.famc_stream[t], "%.2f").c_str(), fmt(s.hand[t], "%.2f").c_str(),
                   fmt(s.ref[t], "%.2f").c_str(), fmt(s.draco[t], "%.2f").c_str(), fmt(s.draco_seq[t], "%.2f").c_str(),
                   fmt(s.meshopt[t], "%.2f").c_str(), fmt(s.draco[t] / s.famc_stream[t], "%.1fx").c_str());
-  std::printf("\n| sequence | BD-rate famc best K vs reference best | BD-rate famc K16 vs reference K16 |\n|---|---|---|\n");
+  std::printf("\n| sequence | default vs reference best | hand K vs reference best | K16 vs reference K16 | default vs "
+              "hand K | RDOQ alone | default vs fixed rules | K chosen (default) |\n|---|---|---|---|---|---|---|---|\n");
   for (const Summary& s : summaries)
-    std::printf("| %s | %s | %s |\n", s.sequence.c_str(), bd_text(s.bd_best).c_str(), bd_text(s.bd_k16).c_str());
+    std::printf("| %s | %s | %s | %s | %s | %s%s | %s%s | %s |\n", s.sequence.c_str(), bd_text(s.bd_default).c_str(),
+                bd_text(s.bd_hand).c_str(), bd_text(s.bd_k16).c_str(), bd_text(s.bd_default_vs_hand).c_str(),
+                bd_text(s.bd_rdoq).c_str(), s.rdoq_curves.empty() ? "" : (" " + s.rdoq_curves).c_str(),
+                bd_text(s.bd_default_vs_fixed).c_str(), s.fixed_curves.empty() ? "" : (" " + s.fixed_curves).c_str(),
+                s.chosen_k.c_str());
+  bool any_target = false;
+  for (const Summary& s : summaries) any_target |= !s.targets.empty();
+  if (any_target) {
+    std::printf("\n| sequence | KG target %% | KG reached %% | reached / target | bpvf | encode s | note |\n|---|---|---|---|---|---|---|\n");
+    for (const Summary& s : summaries)
+      for (const Row& r : s.targets)
+        std::printf("| %s | %g | %.5g | %.4f | %.3f | %.1f | %s |\n", s.sequence.c_str(), r.target, r.kg,
+                    r.kg / r.target, r.bpvf, r.encode_s, r.note.c_str());
+  }
   std::printf("\ntotal time %.0f s\n", seconds_since(start));
   return 0;
 }
