@@ -110,6 +110,26 @@ const std::vector<AnchorCurve>& reference_anchors() {
   return kAnchors;
 }
 
+// The anchors of the 11-frame cuts (the first 11 frames; "Short animations" in the anchors README):
+// the reference's K1 bytes at KG, as bpvf over V x 10 P frames.
+const std::vector<AnchorCurve>& cut_anchors() {
+  auto curve = [](const char* seq, double vertices, std::vector<std::array<double, 3>> q_bytes_kg) {
+    AnchorCurve c{seq, "K1", {}};
+    for (const auto& p : q_bytes_kg) c.points.push_back({int(p[0]), 8.0 * p[1] / (vertices * 10), p[2]});
+    return c;
+  };
+  static const std::vector<AnchorCurve> kCuts = {
+      curve("cow", 2904, {{4, 6401, 2.632}, {6, 15317, 0.8031}, {8, 31413, 0.2245}, {10, 53286, 0.05656},
+                          {12, 78112, 0.01404}, {14, 102929, 0.003519}}),
+      curve("horse-gallop", 8431, {{4, 17488, 3.638}, {6, 41492, 1.104}, {8, 80608, 0.2973}, {10, 137183, 0.07388},
+                                   {12, 205558, 0.01851}, {14, 276340, 0.004607}}),
+  };
+  return kCuts;
+}
+
+// The reference curves of a run: the 11-frame cuts' with --frames=11, else the whole sequences'.
+const std::vector<AnchorCurve>& anchors_for(uint32_t frames) { return frames == 11 ? cut_anchors() : reference_anchors(); }
+
 // The anchors' per-frame figures (bpvf at KG 0.1 % and 0.03 %: Draco, meshopt+zstd), for comparison.
 struct AnchorPerFrame {
   const char* sequence;
@@ -572,9 +592,10 @@ Envelope envelope_of(const std::vector<Row>& rows, const std::string& codec, con
   return e;
 }
 
-Envelope anchor_envelope(const std::string& sequence, const std::string& config = "") {
+Envelope anchor_envelope(const std::vector<AnchorCurve>& anchors, const std::string& sequence,
+                         const std::string& config = "") {
   Envelope e;
-  for (const AnchorCurve& c : reference_anchors()) {
+  for (const AnchorCurve& c : anchors) {
     if (sequence != c.sequence || (!config.empty() && config != c.config)) continue;
     std::vector<RdPoint> pts;
     for (const AnchorPoint& p : c.points) pts.push_back({p.bpvf, p.kg});
@@ -619,12 +640,13 @@ double rate_or_nan(const Envelope& e, double kg) {
 struct Summary {
   std::string sequence;
   double famc[2], famc_stream[2], hand[2], draco[2], draco_seq[2], meshopt[2], ref[2];
-  std::optional<BdRate> bd_default, bd_hand, bd_k16, bd_default_vs_hand, bd_rdoq, bd_default_vs_fixed;
+  std::optional<BdRate> bd_default, bd_hand, bd_k16, bd_k1, bd_default_vs_hand, bd_rdoq, bd_default_vs_fixed;
   std::string rdoq_curves, fixed_curves, chosen_k;
   std::vector<Row> targets;  // the target-quality rows
 };
 
-Summary report_sequence(const std::string& name, const std::vector<Row>& rows, const std::vector<FamcCurve>& curves) {
+Summary report_sequence(const std::string& name, const std::vector<Row>& rows, const std::vector<FamcCurve>& curves,
+                        const std::vector<AnchorCurve>& anchors) {
   std::printf("\n### %s: RD points\n\n", name.c_str());
   std::printf("| sequence | codec | config | param | bpvf | stream bpvf | KG %% | RMSE | encode s | decode s | note |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -633,7 +655,7 @@ Summary report_sequence(const std::string& name, const std::vector<Row>& rows, c
                 r.config.c_str(), r.param.c_str(), fmt(r.bpvf).c_str(), fmt(r.stream_bpvf).c_str(),
                 fmt(r.kg).c_str(), fmt(r.rmse).c_str(), fmt(r.encode_s, "%.2f").c_str(),
                 fmt(r.decode_s, "%.3f").c_str(), r.note.c_str());
-  for (const AnchorCurve& c : reference_anchors()) {
+  for (const AnchorCurve& c : anchors) {
     if (name != c.sequence) continue;
     for (const AnchorPoint& p : c.points)
       std::printf("| %s | mpeg-ref | %s | q%d | %s | - | %s | - | - | - | anchors README |\n", name.c_str(), c.config,
@@ -649,7 +671,7 @@ Summary report_sequence(const std::string& name, const std::vector<Row>& rows, c
   const Envelope draco = envelope_of(rows, "draco", "cl10 frame-box");
   const Envelope draco_seq = envelope_of(rows, "draco", "cl10 seq-box");
   const Envelope meshopt = envelope_of(rows, "meshopt+zstd");
-  const Envelope ref = anchor_envelope(name);
+  const Envelope ref = anchor_envelope(anchors, name);
   for (int t = 0; t < 2; ++t) {
     s.famc[t] = rate_or_nan(famc_default, kTargets[t]);
     s.famc_stream[t] = rate_or_nan(famc_stream, kTargets[t]);
@@ -694,12 +716,14 @@ Summary report_sequence(const std::string& name, const std::vector<Row>& rows, c
 
   s.bd_default = bd_rate(famc_default, ref);
   s.bd_hand = bd_rate(famc_hand, ref);
-  s.bd_k16 = bd_rate(envelope_of(rows, "famc", "K16"), anchor_envelope(name, "K16"));
+  s.bd_k16 = bd_rate(envelope_of(rows, "famc", "K16"), anchor_envelope(anchors, name, "K16"));
+  s.bd_k1 = bd_rate(envelope_of(rows, "famc", "K1"), anchor_envelope(anchors, name, "K1"));
   s.bd_default_vs_hand = bd_rate(famc_default, famc_hand);
   std::printf("\n### %s: BD-rates (segments / P frames on both sides)\n\n", name.c_str());
   std::printf("- famc default vs reference best of K1/K16: %s\n", bd_text(s.bd_default).c_str());
   std::printf("- famc best hand K (%zu curves) vs reference best: %s\n", hand.size(), bd_text(s.bd_hand).c_str());
   std::printf("- famc K16 vs reference K16: %s\n", bd_text(s.bd_k16).c_str());
+  std::printf("- famc K1 vs reference K1: %s\n", bd_text(s.bd_k1).c_str());
   std::printf("- famc default vs famc best hand K: %s\n", bd_text(s.bd_default_vs_hand).c_str());
   for (const FamcCurve& c : curves) {
     const Envelope e = envelope_of(rows, "famc", c.name);
@@ -760,7 +784,9 @@ int run(int argc, char** argv) {
   app.add_option("--targets", target_list, "KG targets (percent) of the target-quality mode, or none")
       ->capture_default_str();
   app.add_option("--bits", b_list, "per-frame codecs' quantization bits")->capture_default_str();
-  app.add_option("--frames", frames, "Only the first N frames of each sequence (0: all)")->capture_default_str();
+  app.add_option("--frames", frames,
+                 "Only the first N frames of each sequence (0: all); 11 compares with the anchors of the 11-frame cuts")
+      ->capture_default_str();
   app.add_option("--threads", threads, "famc encoder threads (0: all)")->capture_default_str();
   app.add_flag("--skip-per-frame", skip_per_frame, "famc only, no Draco or meshoptimizer");
   CLI11_PARSE(app, argc, argv);
@@ -839,7 +865,7 @@ int run(int argc, char** argv) {
       for (int b : bs) rows.push_back(run_meshopt(mesh, b, box, index_bytes));
     }
     std::fprintf(stderr, "%s done (%.0f s so far)\n", name.c_str(), seconds_since(start));
-    summaries.push_back(report_sequence(name, rows, curves));
+    summaries.push_back(report_sequence(name, rows, curves, anchors_for(frames)));
     std::fflush(stdout);
   }
 
@@ -855,11 +881,13 @@ int run(int argc, char** argv) {
                   fmt(s.famc[t], "%.2f").c_str(), fmt(s.famc_stream[t], "%.2f").c_str(), fmt(s.hand[t], "%.2f").c_str(),
                   fmt(s.ref[t], "%.2f").c_str(), fmt(s.draco[t], "%.2f").c_str(), fmt(s.draco_seq[t], "%.2f").c_str(),
                   fmt(s.meshopt[t], "%.2f").c_str(), fmt(s.draco[t] / s.famc_stream[t], "%.1fx").c_str());
-  std::printf("\n| sequence | default vs reference best | hand K vs reference best | K16 vs reference K16 | default vs "
-              "hand K | RDOQ alone | default vs fixed rules | K chosen (default) |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf("\n| sequence | default vs reference best | hand K vs reference best | K16 vs reference K16 | K1 vs "
+              "reference K1 | default vs hand K | RDOQ alone | default vs fixed rules | K chosen (default) |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
   for (const Summary& s : summaries)
-    std::printf("| %s | %s | %s | %s | %s | %s%s | %s%s | %s |\n", s.sequence.c_str(), bd_text(s.bd_default).c_str(),
-                bd_text(s.bd_hand).c_str(), bd_text(s.bd_k16).c_str(), bd_text(s.bd_default_vs_hand).c_str(),
+    std::printf("| %s | %s | %s | %s | %s | %s | %s%s | %s%s | %s |\n", s.sequence.c_str(), bd_text(s.bd_default).c_str(),
+                bd_text(s.bd_hand).c_str(), bd_text(s.bd_k16).c_str(), bd_text(s.bd_k1).c_str(),
+                bd_text(s.bd_default_vs_hand).c_str(),
                 bd_text(s.bd_rdoq).c_str(), s.rdoq_curves.empty() ? "" : (" " + s.rdoq_curves).c_str(),
                 bd_text(s.bd_default_vs_fixed).c_str(), s.fixed_curves.empty() ? "" : (" " + s.fixed_curves).c_str(),
                 s.chosen_k.c_str());

@@ -284,6 +284,47 @@ void choose_order_by_rate(const StreamHeader& h, EncoderConfig& cfg, const GridF
   if (wide_cost < std::min(input_cost, bfs_cost)) cfg.max_p = wide.max_p;
 }
 
+// The segment length by rate: the configured S (64 by default), S / 2 and S / 4 when they still
+// split the sequence (down to 8), and for a sequence shorter than S the largest power of two below its
+// length (no padded frames but in a last short segment), each costed on the segments that cover the
+// frames of the sampled segments of S. Short segments follow motion that changes over time and pad
+// less; long ones decorrelate longer.
+void choose_segment_length_by_rate(StreamHeader& h, EncoderConfig& cfg, const CodedAnimation& anim,
+                                   const MotionModel& model, uint32_t threads) {
+  const uint32_t S = cfg.segment_frames, F = h.num_p_frames;
+  std::vector<uint32_t> lengths;
+  for (uint32_t divisor : {2u, 4u})
+    if (S % divisor == 0 && S / divisor >= 8 && S / divisor < F) lengths.push_back(S / divisor);
+  if (F < S) {
+    uint32_t p2 = 1;
+    while (2 * p2 < F) p2 *= 2;
+    if (p2 >= 4 && std::find(lengths.begin(), lengths.end(), p2) == lengths.end()) lengths.push_back(p2);
+  }
+  if (lengths.empty()) return;
+  const std::vector<uint32_t> sampled = sampled_segments(h.num_segments());
+  double best_cost = sampled_cost(h, cfg, anim, model, sampled, threads);
+  uint32_t best = S;
+  for (uint32_t length : lengths) {
+    EncoderConfig c = cfg;
+    c.segment_frames = length;
+    StreamHeader hc = h;
+    hc.segment_frames = static_cast<uint8_t>(length);
+    std::vector<uint32_t> parts;  // the segments of `length` frames that overlap the sampled ones
+    for (uint32_t seg = 0; seg < hc.num_segments(); ++seg) {
+      const uint32_t first = seg * length, last = std::min(F, first + length) - 1;  // P frames, from 0
+      for (uint32_t s0 : sampled)
+        if (first < std::min(F, (s0 + 1) * S) && last >= s0 * S) {
+          parts.push_back(seg);
+          break;
+        }
+    }
+    const double cost = sampled_cost(hc, c, anim, model, parts, threads);
+    if (cost < best_cost) best_cost = cost, best = length;
+  }
+  cfg.segment_frames = best;
+  h.segment_frames = static_cast<uint8_t>(best);
+}
+
 }  // namespace
 
 EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& config) {
@@ -349,11 +390,13 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
     if (cfg.order_by_rate && F > 0) choose_order_by_rate(h, cfg, res.input_on_grid, mesh.triangles, model, threads);
     anim = cfg.reorder_vertices ? in_coded_order(res.input_on_grid, mesh.triangles, true) : input_order;
     if (cfg.reorder_vertices) model = permuted(model, anim.order);
+    if (cfg.segment_length_by_rate && F > 1) choose_segment_length_by_rate(h, cfg, anim, model, threads);
   }
   const SkinningSyntax sk = stream_skinning(model, anim.target[0], cfg.weight_bits);
   res.stats.clusters = sk.num_clusters;
   res.stats.reordered = cfg.reorder_vertices;
   res.stats.max_p = cfg.max_p;
+  res.stats.segment_frames = cfg.segment_frames;
   for (uint8_t e : sk.eta) res.stats.eta_vertices += e;
 
   SectionBits bits;

@@ -40,6 +40,9 @@ struct EncoderConfig {
   bool reorder_vertices = false;  // code vertices in breadth-first order over the mesh (carried in the stream)
   // Rate-distortion mode: reorder_vertices and max_p (the given value or 32) are chosen by coded size.
   bool order_by_rate = true;
+  // Rate-distortion mode: segment_frames is chosen by coded size among S, S / 2 and S / 4 (down to 8)
+  // and, for fewer P frames than S, the largest power of two below their count.
+  bool segment_length_by_rate = true;
   uint32_t threads = 0;        // worker threads (segments, segmentation trials); 0: every hardware thread. The
                                // stream does not depend on it.
   // Called with the fraction done (0..1) and a stage name, for a progress display.
@@ -52,6 +55,7 @@ struct EncodeStats {
   uint32_t clusters = 0, eta_vertices = 0;
   bool reordered = false;  // the vertices are coded in breadth-first order
   uint32_t max_p = 0;      // the delta prediction search range used
+  uint32_t segment_frames = 0;  // the P frames per segment used
   // Rate-distortion mode with K chosen: (K, estimated J = D + lambda R) of every count tried, in order.
   std::vector<std::pair<uint32_t, double>> cluster_trials;
   uint64_t regular_bins = 0, bypass_bins = 0;

@@ -70,6 +70,8 @@ TargetResult encode_to_target(const AnimatedMesh& mesh, const EncoderConfig& con
       cfg.reorder_vertices = r.encoded.stats.reordered;
       cfg.max_p = r.encoded.stats.max_p;
       cfg.order_by_rate = false;
+      cfg.segment_frames = r.encoded.stats.segment_frames;
+      cfg.segment_length_by_rate = false;
     }
     if (r.met && (!best.met || r.reached > best.reached)) best = r;
     if (!any || r.reached < closest.reached) closest = r;
@@ -81,7 +83,8 @@ TargetResult encode_to_target(const AnimatedMesh& mesh, const EncoderConfig& con
   // secant search in (q, log error), started with the slope of that halving.
   const double goal = std::log(kAim * target.value);
   double q = config.quant_bits + config.quant_offset;
-  TargetResult last = probe(q, config.clusters == 0 || config.order_by_rate);
+  const bool decides = config.clusters == 0 || config.order_by_rate || config.segment_length_by_rate;
+  TargetResult last = probe(q, decides);
   double slope = -std::log(2.0);
   double prev_q = q, prev_log = std::log(last.reached);
   while (encodes < kMaxEncodes) {
@@ -89,12 +92,14 @@ TargetResult encode_to_target(const AnimatedMesh& mesh, const EncoderConfig& con
     double next = q + (goal - std::log(last.reached)) / slope;
     next = std::clamp(next, kMinQuality, kMaxQuality);
     if (std::fabs(next - q) < 1e-3) break;  // at an end of the range, or the error no longer moves
-    const bool decide = std::fabs(next - decided_at) > 1.0 && (config.clusters == 0 || config.order_by_rate);
+    const bool decide = decides && std::fabs(next - decided_at) > 1.0;
     if (decide) {  // choose K and the order again, near where the search will end
       cfg.clusters = config.clusters;
       cfg.order_by_rate = config.order_by_rate;
       cfg.reorder_vertices = config.reorder_vertices;
       cfg.max_p = config.max_p;
+      cfg.segment_frames = config.segment_frames;
+      cfg.segment_length_by_rate = config.segment_length_by_rate;
     }
     prev_q = q, prev_log = std::log(last.reached);
     last = probe(next, decide);
