@@ -340,14 +340,15 @@ Row measure_famc(const AnimatedMesh& mesh, const EncodeResult& r, const std::str
   } else if (out.grid != r.reconstruction) {
     row.note = "DECODE MISMATCH ";
   }
-  row.note += "K" + std::to_string(r.stats.clusters) + (r.stats.reordered ? " bfs" : "") + " p" +
-              std::to_string(r.stats.max_p);
+  row.note += "K" + std::to_string(r.stats.clusters) + " S" + std::to_string(r.stats.segment_frames) +
+              (r.stats.reordered ? " bfs" : "") + " p" + std::to_string(r.stats.max_p);
   return row;
 }
 
 Row run_famc(const AnimatedMesh& mesh, const FamcCurve& curve, int q) {
   EncoderConfig config = curve.config;
   config.quant_bits = q;
+  if (q < 4 && config.rate_distortion) config.quant_bits = 4, config.quant_offset = q - 4;  // coarser than Q 4
   const Clock::time_point t0 = Clock::now();
   const EncodeResult r = encode_animation(mesh, config);
   return measure_famc(mesh, r, curve.name, "Q" + std::to_string(q), seconds_since(t0));
@@ -779,7 +780,8 @@ int run(int argc, char** argv) {
                  "Comma-separated names: chicken,cow,dance,horse-gallop,horse-collapse, or any frames folder "
                  "<data>/NAME (default: the five shared ones present)");
   app.add_option("--curves", curve_list, "famc curves: default, K<k>, K<k>-rounding, fixed-K<k>")->capture_default_str();
-  app.add_option("--q", q_default, "Q values of the default curve (a,b or a-b)")->capture_default_str();
+  app.add_option("--q", q_default, "Q values of the default curve (a,b or a-b; below 4 through quant_offset)")
+      ->capture_default_str();
   app.add_option("--q-curves", q_curves, "Q values of the other famc curves")->capture_default_str();
   app.add_option("--targets", target_list, "KG targets (percent) of the target-quality mode, or none")
       ->capture_default_str();

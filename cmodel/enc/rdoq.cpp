@@ -5,6 +5,7 @@
 
 #include "common/cabac_tables.h"
 #include "common/profile.h"
+#include "enc/row_rate.h"
 
 namespace famc {
 namespace {
@@ -101,6 +102,65 @@ RdoqResult rdoq_row(const DctContexts& ctx, const LevelCoding& coding, uint32_t 
     if (r != 0) res.bits += level_bits(static_cast<uint32_t>(r < 0 ? -r : r));
   }
   return res;
+}
+
+}  // namespace famc
+
+namespace famc {
+
+KeptSamples::KeptSamples(uint32_t n, uint32_t N) : n_(n), N_(N), basis_(size_t{n} * N) {
+  const double pi = std::acos(-1.0);
+  for (uint32_t t = 0; t < n; ++t)
+    for (uint32_t k = 0; k < N; ++k)
+      basis_[t * N + k] = (k == 0 ? std::sqrt(0.5) : 1.0) * std::cos(pi * (2.0 * t + 1.0) * k / (2.0 * N));
+}
+
+double refine_for_kept_samples(const DctContexts& ctx, const LevelCoding& coding, const KeptSamples& kept, double mu,
+                               const double* target, const int32_t* lower, const int32_t* upper, int32_t* residual) {
+  const uint32_t n = kept.n(), N = kept.N();
+  int log2n = 0;
+  while ((1u << log2n) < N) ++log2n;
+  const RowRate rate(log2n, 0);
+  const double scale = 2.0 / n;
+  double error[profile::kMaxDctLength];  // E_t = sum_k B[t][k] (target_k - residual_k)
+  for (uint32_t t = 0; t < n; ++t) {
+    error[t] = 0;
+    for (uint32_t k = 0; k < N; ++k) error[t] += kept.at(t, k) * (target[k] - residual[k]);
+  }
+  double distortion = 0;
+  for (uint32_t t = 0; t < n; ++t) distortion += error[t] * error[t];
+  distortion *= scale;
+  double bits = double(rate.coefficients(ctx, coding, residual)) * kQ15;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool moved = false;
+    for (uint32_t k = N; k-- > 0;) {
+      const int32_t r = residual[k];
+      double dot = 0, norm = 0;
+      for (uint32_t t = 0; t < n; ++t) dot += kept.at(t, k) * error[t], norm += kept.at(t, k) * kept.at(t, k);
+      double best_gain = 0;
+      int32_t best_r = r;
+      double best_bits = bits;
+      for (const int32_t c : {r - 1, r + 1, 0}) {
+        if (c == r || c < lower[k] || c > upper[k]) continue;
+        const double delta = c - r;  // the residual rises by delta: every E_t falls by B[t][k] delta
+        const double d_change = scale * (delta * delta * norm - 2.0 * delta * dot);
+        residual[k] = c;
+        const double b = double(rate.coefficients(ctx, coding, residual)) * kQ15;
+        residual[k] = r;
+        const double gain = -(d_change + mu * (b - bits));
+        if (gain > best_gain + 1e-12) best_gain = gain, best_r = c, best_bits = b;
+      }
+      if (best_r == r) continue;
+      const double delta = best_r - r;
+      for (uint32_t t = 0; t < n; ++t) error[t] -= kept.at(t, k) * delta;
+      residual[k] = best_r;
+      distortion -= best_gain + mu * (best_bits - bits);
+      bits = best_bits;
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  return distortion + mu * bits;
 }
 
 }  // namespace famc

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "common/stream_format.h"
 
@@ -24,5 +25,34 @@ struct RdoqResult {
 // |target[k]| < 2^30.
 RdoqResult rdoq_row(const DctContexts& ctx, const LevelCoding& coding, uint32_t n, double mu, const double* target,
                     const int32_t* lower, const int32_t* upper, int32_t* residual);
+
+}  // namespace famc
+
+namespace famc {
+
+// The first n rows of the inverse DCT of length N (x[t] = sum_k c_k X_k cos(pi (2t + 1) k / 2N),
+// c_0 = 1/sqrt(2), c_k = 1): how a coefficient error shows in the n samples a decoder keeps of a
+// segment of n < N frames (the other N - n are padding it drops).
+class KeptSamples {
+ public:
+  // Preconditions: 1 <= n <= N <= 64.
+  KeptSamples(uint32_t n, uint32_t N);
+  uint32_t n() const { return n_; }
+  uint32_t N() const { return N_; }
+  double at(uint32_t t, uint32_t k) const { return basis_[t * N_ + k]; }
+
+ private:
+  uint32_t n_, N_;
+  std::vector<double> basis_;
+};
+
+// For a padded segment: refines rdoq_row's residuals by coordinate descent on the exact J: the error
+// measured on the kept samples only, (2 / n) * sum_t (sum_k B[t][k] (target_k - residual_k))^2 (equal
+// to rdoq_row's distortion when n = N), plus mu times the row's exact coefficient bits (RowRate), so
+// that an error the padding absorbs costs nothing. Each coefficient in turn, from the highest, may move
+// by one up or down or to zero, while J falls (at most 4 passes). Returns the refined J.
+// Preconditions: as rdoq_row, with kept.N() = the row's length.
+double refine_for_kept_samples(const DctContexts& ctx, const LevelCoding& coding, const KeptSamples& kept, double mu,
+                               const double* target, const int32_t* lower, const int32_t* upper, int32_t* residual);
 
 }  // namespace famc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "common/idct.h"
 #include "common/quantisation.h"
@@ -222,6 +223,7 @@ EncodedSegment encode_segment(const SegmentSource& src, uint32_t s) {
     const double row_sigma = step.residual * std::sqrt(n / 2.0);
     const double row_mu = rd.mu * (rd.sigma_q8 / row_sigma) * (rd.sigma_q8 / row_sigma);
     const int32_t limit = max_level(step.residual);
+    const std::unique_ptr<const KeptSamples> kept = n < len ? std::make_unique<const KeptSamples>(n, len) : nullptr;
     for (uint32_t v = 0; v < V; ++v)
       for (int a = 0; a < 3; ++a) {
         RowPlan& row = axis_plan[a][v];
@@ -239,6 +241,7 @@ EncodedSegment encode_segment(const SegmentSource& src, uint32_t s) {
             upper[k] = limit - prediction;
           }
           rdoq_row(residual_ctx, coding[1 + a], len, row_mu, goal, lower, upper, row.residual);
+          if (kept) refine_for_kept_samples(residual_ctx, coding[1 + a], *kept, row_mu, goal, lower, upper, row.residual);
           for (uint32_t k = 0; k < len; ++k) levels[k] = row.residual[k] + (ref && k < row.f ? ref[k] : 0);
         }
         axis_planner[a].commit(row, residual_ctx);

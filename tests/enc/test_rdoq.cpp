@@ -10,6 +10,7 @@
 
 #include "enc/rdoq.h"
 #include "common/cabac_tables.h"
+#include "enc/row_rate.h"
 #include "test_seed.h"
 
 namespace famc {
@@ -126,6 +127,58 @@ TEST(Rdoq, RespectsTheResidualBounds) {
     for (uint32_t k = 0; k < n; ++k) {
       ASSERT_GE(chosen[k], lower[k]) << "trial " << trial << " k " << k << " " << test::seed_note(seed);
       ASSERT_LE(chosen[k], upper[k]) << "trial " << trial << " k " << k << " " << test::seed_note(seed);
+    }
+  }
+}
+
+// The exact J of a padded row: the error on the n kept samples, (2 / n) sum_t E_t^2, plus mu times
+// the row's exact bits.
+double kept_samples_j(const DctContexts& ctx, const LevelCoding& coding, const KeptSamples& kept, double mu,
+                      const double* target, const int32_t* residual) {
+  double d = 0;
+  for (uint32_t t = 0; t < kept.n(); ++t) {
+    double e = 0;
+    for (uint32_t k = 0; k < kept.N(); ++k) e += kept.at(t, k) * (target[k] - residual[k]);
+    d += e * e;
+  }
+  int log2n = 0;
+  while ((1u << log2n) < kept.N()) ++log2n;
+  return 2.0 / kept.n() * d + mu * double(RowRate(log2n, 0).coefficients(ctx, coding, residual)) / 32768.0;
+}
+
+TEST(Rdoq, RefinementForKeptSamplesLowersTheExactCostAndIsExactWithoutPadding) {
+  const uint64_t seed = test::test_seed(11);
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < 300; ++trial) {
+    const uint32_t N = 1u << (2 + rng() % 4);  // 4..32
+    const uint32_t n = 1 + static_cast<uint32_t>(rng() % N);
+    const DctContexts ctx = random_contexts(rng);
+    const LevelCoding coding{static_cast<uint8_t>(1 + rng() % 8), rng() % 2 == 1};
+    const double mu = std::uniform_real_distribution<double>(0.01, 0.3)(rng);
+    double target[64];
+    int32_t lower[64], upper[64], residual[64];
+    for (uint32_t k = 0; k < N; ++k) {
+      target[k] = std::uniform_real_distribution<double>(-6, 6)(rng) / (1.0 + k);
+      lower[k] = -(1 << 17), upper[k] = 1 << 17;
+    }
+    const KeptSamples kept(n, N);
+    rdoq_row(ctx, coding, N, mu, target, lower, upper, residual);
+    const double before = kept_samples_j(ctx, coding, kept, mu, target, residual);
+    const double after = refine_for_kept_samples(ctx, coding, kept, mu, target, lower, upper, residual);
+    const std::string where = "trial " + std::to_string(trial) + " n " + std::to_string(n) + " N " +
+                              std::to_string(N) + " " + test::seed_note(seed);
+    ASSERT_NEAR(after, kept_samples_j(ctx, coding, kept, mu, target, residual), 1e-6) << where;
+    ASSERT_LE(after, before + 1e-9) << where;
+    if (n == N) {  // no padding: the kept-sample error is the coefficient error (Parseval)
+      double d = 0;
+      for (uint32_t k = 0; k < N; ++k) d += (target[k] - residual[k]) * (target[k] - residual[k]);
+      double e = 0;
+      for (uint32_t t = 0; t < n; ++t) {
+        double s = 0;
+        for (uint32_t k = 0; k < N; ++k) s += kept.at(t, k) * (target[k] - residual[k]);
+        e += s * s;
+      }
+      ASSERT_NEAR(2.0 / n * e, d, 1e-9 * (1 + d)) << where;
     }
   }
 }
