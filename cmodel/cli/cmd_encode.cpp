@@ -77,7 +77,8 @@ void print_summary(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
 }
 
 // Decodes the file just written and compares it with what the encoder reconstructed.
-int check_stream(const std::string& path, const EncodeResult& r, const AnimatedMesh& mesh) {
+// triangles_reordered: the stream's triangles may come in another order (--reorder-triangles).
+int check_stream(const std::string& path, const EncodeResult& r, const AnimatedMesh& mesh, bool triangles_reordered) {
   const DecodedAnimation decoded = decode_stream_file(path);
   if (decoded.grid.size() != r.reconstruction.size()) {
     std::printf("C model decoder: MISMATCH: %zu frames decoded, the encoder reconstructed %zu\n",
@@ -95,7 +96,8 @@ int check_stream(const std::string& path, const EncodeResult& r, const AnimatedM
       }
     }
   }
-  if (decoded.mesh.triangles != mesh.triangles) {
+  if (triangles_reordered ? canonical_triangles(decoded.mesh.triangles) != canonical_triangles(mesh.triangles)
+                          : decoded.mesh.triangles != mesh.triangles) {
     std::printf("C model decoder: MISMATCH: the decoded triangle list differs from the input's\n");
     return kExitCheckFailed;
   }
@@ -148,7 +150,7 @@ int run_encode(EncodeOptions& o) {
   print_summary(o, mesh, r, info);
   std::fputs(target_note.c_str(), stdout);
   std::printf("time      read %.2f s, encode %.2f s\n", read_seconds, encode_seconds);
-  return o.check ? check_stream(o.output, r, mesh) : kExitOk;
+  return o.check ? check_stream(o.output, r, mesh, o.config.reorder_triangles) : kExitOk;
 }
 
 }  // namespace
@@ -206,6 +208,9 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(0u, profile::kMaxDeltaOffset));
   cmd->add_flag("--reorder", o->config.reorder_vertices, "Code the vertices in breadth-first order over the mesh");
+  cmd->add_flag("--reorder-triangles", o->config.reorder_triangles,
+                "Code the triangles sorted (the same triangles and windings; the decoder outputs them in that order): "
+                "a smaller I mesh");
   cmd->add_flag("!--fixed-rules", o->config.rate_distortion,
                 "No rate-distortion decisions: steps from the largest coefficient per segment (--bits, --affine-bits), "
                 "rounding, K by prediction error (the conformance suite's encoder)");

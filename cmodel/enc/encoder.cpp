@@ -144,7 +144,10 @@ std::vector<uint32_t> identity_order(uint32_t V) {
   return id;
 }
 
-CodedAnimation in_coded_order(const GridFrames& input, const std::vector<Triangle>& triangles, bool reorder) {
+// sort_triangles: each triangle rotated to start at its smallest coded index (the winding kept), the
+// triangles sorted, so that the corner deltas of the I mesh are small (EncoderConfig::reorder_triangles).
+CodedAnimation in_coded_order(const GridFrames& input, const std::vector<Triangle>& triangles, bool reorder,
+                              bool sort_triangles) {
   const uint32_t V = static_cast<uint32_t>(input[0].size());
   CodedAnimation c;
   c.order_present = reorder;
@@ -154,6 +157,7 @@ CodedAnimation in_coded_order(const GridFrames& input, const std::vector<Triangl
   c.triangles.resize(triangles.size());
   for (size_t t = 0; t < triangles.size(); ++t)
     for (int j = 0; j < 3; ++j) c.triangles[t][j] = original_to_coded[triangles[t][j]];
+  if (sort_triangles) c.triangles = canonical_triangles(std::move(c.triangles));
   c.target.assign(input.size(), std::vector<std::array<uint16_t, 3>>(V));
   for (size_t f = 0; f < input.size(); ++f)
     for (uint32_t i = 0; i < V; ++i) c.target[f][i] = input[f][c.order[i]];
@@ -272,14 +276,15 @@ MotionModel choose_model_by_rate(const StreamHeader& h, const EncoderConfig& cfg
 void choose_order_by_rate(const StreamHeader& h, EncoderConfig& cfg, const GridFrames& input,
                           const std::vector<Triangle>& triangles, const MotionModel& model, uint32_t threads) {
   const std::vector<uint32_t> sampled = sampled_segments(h.num_segments());
-  const CodedAnimation bfs = in_coded_order(input, triangles, true);
-  const double input_cost = sampled_cost(h, cfg, in_coded_order(input, triangles, false), model, sampled, threads);
+  const CodedAnimation bfs = in_coded_order(input, triangles, true, cfg.reorder_triangles);
+  const double input_cost =
+      sampled_cost(h, cfg, in_coded_order(input, triangles, false, cfg.reorder_triangles), model, sampled, threads);
   const double bfs_cost = sampled_cost(h, cfg, bfs, permuted(model, bfs.order), sampled, threads);
   cfg.reorder_vertices = bfs_cost < input_cost;
   if (cfg.max_p >= profile::kMaxDeltaOffset) return;
   EncoderConfig wide = cfg;
   wide.max_p = profile::kMaxDeltaOffset;
-  const CodedAnimation anim = in_coded_order(input, triangles, cfg.reorder_vertices);
+  const CodedAnimation anim = in_coded_order(input, triangles, cfg.reorder_vertices, cfg.reorder_triangles);
   const double wide_cost = sampled_cost(h, wide, anim, cfg.reorder_vertices ? permuted(model, anim.order) : model, sampled, threads);
   if (wide_cost < std::min(input_cost, bfs_cost)) cfg.max_p = wide.max_p;
 }
@@ -327,6 +332,12 @@ void choose_segment_length_by_rate(StreamHeader& h, EncoderConfig& cfg, const Co
 
 }  // namespace
 
+std::vector<Triangle> canonical_triangles(std::vector<Triangle> triangles) {
+  for (Triangle& t : triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(triangles.begin(), triangles.end());
+  return triangles;
+}
+
 EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& config) {
   validate(mesh, config);
   EncoderConfig cfg = config;
@@ -362,7 +373,7 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
   SegmentationOptions options;
   options.threads = threads;
   if (!cfg.rate_distortion) {
-    anim = in_coded_order(res.input_on_grid, mesh.triangles, cfg.reorder_vertices);
+    anim = in_coded_order(res.input_on_grid, mesh.triangles, cfg.reorder_vertices, cfg.reorder_triangles);
     const FrameSequence frames = as_points(anim.target);
     Segmentation seg;
     if (cfg.clusters > 0) {
@@ -376,7 +387,7 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
     progress(0.3, "skinning");
     model = fit_motion_model(frames, anim.triangles, std::move(seg), cfg.weight_bits);
   } else {
-    const CodedAnimation input_order = in_coded_order(res.input_on_grid, mesh.triangles, false);
+    const CodedAnimation input_order = in_coded_order(res.input_on_grid, mesh.triangles, false, cfg.reorder_triangles);
     const FrameSequence frames = as_points(input_order.target);
     if (cfg.clusters > 0) {
       model = fit_motion_model(frames, input_order.triangles, segment_motion(frames, input_order.triangles,
@@ -388,7 +399,8 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
     }
     progress(0.3, "vertex order");
     if (cfg.order_by_rate && F > 0) choose_order_by_rate(h, cfg, res.input_on_grid, mesh.triangles, model, threads);
-    anim = cfg.reorder_vertices ? in_coded_order(res.input_on_grid, mesh.triangles, true) : input_order;
+    anim = cfg.reorder_vertices ? in_coded_order(res.input_on_grid, mesh.triangles, true, cfg.reorder_triangles)
+                                : input_order;
     if (cfg.reorder_vertices) model = permuted(model, anim.order);
     if (cfg.segment_length_by_rate && F > 1) choose_segment_length_by_rate(h, cfg, anim, model, threads);
   }

@@ -38,6 +38,9 @@ struct EncoderConfig {
   int f_shift = 2;             // b
   uint32_t max_p = 16;         // delta prediction search range, 0..32
   bool reorder_vertices = false;  // code vertices in breadth-first order over the mesh (carried in the stream)
+  // Code the triangles sorted, each rotated to start at its smallest vertex (the same triangles with the
+  // same winding, in another order, which the decoder outputs): smaller corner deltas in the I mesh.
+  bool reorder_triangles = false;
   // Rate-distortion mode: reorder_vertices and max_p (the given value or 32) are chosen by coded size.
   bool order_by_rate = true;
   // Rate-distortion mode: segment_frames is chosen by coded size among S, S / 2 and S / 4 (down to 8)
@@ -68,6 +71,11 @@ struct EncodeResult {
   GridFrames input_on_grid;   // the input quantised to the grid
   EncodeStats stats;
 };
+
+// The triangles in a canonical order: each rotated to start at its smallest index (the winding
+// kept), then sorted. Two lists hold the same triangles with the same windings exactly when their
+// canonical forms are equal; with reorder_triangles the stream carries them in this order.
+std::vector<Triangle> canonical_triangles(std::vector<Triangle> triangles);
 
 // Throws std::invalid_argument for a configuration outside the profile or a mesh the stream cannot
 // hold (no frames, more than 2^20 vertices, non-finite coordinates, coordinates of magnitude above

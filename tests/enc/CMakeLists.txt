@@ -26,3 +26,6 @@ famc_add_test(test_rdoq SOURCES test_rdoq.cpp LIBS famc_enc LABELS enc)
 
 # Target-quality encoding (famc encode --kg / --rmse / --max-error).
 famc_add_test(test_target_quality SOURCES test_target_quality.cpp LIBS famc_enc famc_codec LABELS enc)
+
+# The triangles coded in canonical order (--reorder-triangles).
+famc_add_test(test_triangle_order SOURCES test_triangle_order.cpp LIBS famc_enc famc_codec LABELS enc)
