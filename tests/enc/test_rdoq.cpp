@@ -11,19 +11,11 @@
 #include "enc/rdoq.h"
 #include "common/cabac_tables.h"
 #include "enc/row_rate.h"
+#include "random_contexts.h"
 #include "test_seed.h"
 
 namespace famc {
 namespace {
-
-DctContexts random_contexts(std::mt19937_64& rng) {
-  DctContexts ctx;
-  ctx.init();
-  ContextModel* all = &ctx.skip_flag;
-  for (size_t i = 0; i < sizeof(DctContexts) / sizeof(ContextModel); ++i)
-    all[i] = {static_cast<uint8_t>(rng() % 63), static_cast<uint8_t>(rng() % 2)};
-  return ctx;
-}
 
 // The cost model of rdoq_row, written out for a whole row: every context priced at its state.
 double row_bits(const DctContexts& ctx, const LevelCoding& coding, const int32_t* r, uint32_t n) {
@@ -65,7 +57,7 @@ TEST(Rdoq, MatchesExhaustiveSearchAndBeatsRounding) {
   std::mt19937_64 rng(seed);
   for (int trial = 0; trial < 3000; ++trial) {
     const uint32_t n = 1u << (rng() % 3);  // 1, 2, 4: 3^4 combinations at most
-    const DctContexts ctx = random_contexts(rng);
+    const DctContexts ctx = test::random_contexts(rng);
     const LevelCoding coding{static_cast<uint8_t>(1 + rng() % 8), rng() % 2 == 1};
     const double mu = std::uniform_real_distribution<double>(0.0, 0.5)(rng);
     double target[4];
@@ -116,7 +108,7 @@ TEST(Rdoq, RespectsTheResidualBounds) {
   std::mt19937_64 rng(seed);
   for (int trial = 0; trial < 500; ++trial) {
     const uint32_t n = 16;
-    const DctContexts ctx = random_contexts(rng);
+    const DctContexts ctx = test::random_contexts(rng);
     double target[16];
     int32_t lower[16], upper[16], chosen[16];
     for (uint32_t k = 0; k < n; ++k) {
@@ -152,7 +144,7 @@ TEST(Rdoq, RefinementForKeptSamplesLowersTheExactCostAndIsExactWithoutPadding) {
   for (int trial = 0; trial < 300; ++trial) {
     const uint32_t N = 1u << (2 + rng() % 4);  // 4..32
     const uint32_t n = 1 + static_cast<uint32_t>(rng() % N);
-    const DctContexts ctx = random_contexts(rng);
+    const DctContexts ctx = test::random_contexts(rng);
     const LevelCoding coding{static_cast<uint8_t>(1 + rng() % 8), rng() % 2 == 1};
     const double mu = std::uniform_real_distribution<double>(0.01, 0.3)(rng);
     double target[64];

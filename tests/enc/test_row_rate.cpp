@@ -8,20 +8,11 @@
 #include "common/delta_prediction.h"
 #include "enc/dct_array_encoder.h"
 #include "enc/row_rate.h"
+#include "random_contexts.h"
 #include "test_seed.h"
 
 namespace famc {
 namespace {
-
-// Contexts in random states, as they are after some coding.
-DctContexts random_contexts(std::mt19937_64& rng) {
-  DctContexts ctx;
-  ctx.init();
-  ContextModel* all = &ctx.skip_flag;
-  for (size_t i = 0; i < sizeof(DctContexts) / sizeof(ContextModel); ++i)
-    all[i] = {static_cast<uint8_t>(rng() % 63), static_cast<uint8_t>(rng() % 2)};
-  return ctx;
-}
 
 // A residual row: mostly zeros and small values, sometimes large ones (the EGk suffix), sometimes empty.
 void random_residual(std::mt19937_64& rng, uint32_t n, int32_t* r) {
@@ -44,7 +35,7 @@ TEST(RowRate, EqualsTheEstimatorRunningTheWriter) {
     const uint32_t f_max = delta_f_max(n, f_shift);
     const uint32_t steps = (f_max - 1) >> f_shift;  // f = 1 + j * 2^b, j = 0..steps
     const auto random_f = [&] { return 1 + static_cast<uint32_t>(rng() % (steps + 1)) * (1u << f_shift); };
-    const DctContexts ctx = random_contexts(rng);
+    const DctContexts ctx = test::random_contexts(rng);
     const LevelCoding coding{static_cast<uint8_t>(1 + rng() % 8), rng() % 2 == 1};
 
     // The writer's state before the row: after a row with (p_prev, f_pred).
