@@ -5,14 +5,14 @@
 #   build-rd/bench/rd_eval | tee rd_eval.txt
 #   bash bench/plot_rd.sh rd_eval.txt docs/rd
 #
-# Curves: famc for each K (segments over P frames, as the MPEG anchors count), famc for one K over the
-# whole stream and all frames (FAMC_WHOLE_K, default 16, dotted), Draco per frame (frame's own box),
-# meshoptimizer+zstd per frame, and the MPEG reference anchors K1 and K16 (dashed). The vertical
-# lines mark KG 0.1 % and 0.03 %.
+# Curves: famc with its default settings (K chosen by rate; segments over P frames, as the MPEG anchors
+# count, thick, and the whole stream over all frames, dotted), famc at fixed K and fixed K without
+# RDOQ (thin), the target-quality points, Draco per frame (frame's own box), meshoptimizer+zstd per
+# frame, and the MPEG reference anchors K1 and K16 (dashed). The vertical lines mark KG 0.1 % and
+# 0.03 %.
 set -euo pipefail
 input=${1:?usage: plot_rd.sh RD_EVAL_OUTPUT OUTPUT_DIR}
 outdir=${2:?usage: plot_rd.sh RD_EVAL_OUTPUT OUTPUT_DIR}
-whole_k=${FAMC_WHOLE_K:-16}
 command -v gnuplot >/dev/null || { echo "plot_rd.sh: gnuplot not found (apt-get install gnuplot-nox)" >&2; exit 1; }
 mkdir -p "$outdir"
 work=$(mktemp -d)
@@ -41,16 +41,20 @@ for seq in $(sort "$work/sequences"); do
     [ -s "$work/$1" ] && plots+=("'$work/$1' using 1:2 title '$2' $3")
     return 0
   }
+  add "${seq}__famc_default.dat" "famc default (segments / P frames)" "with linespoints lw 3 pt 7 ps 0.8 lc rgb '#000080'"
+  add "${seq}__famc_default_whole.dat" "famc default (whole stream / all frames)" \
+      "with linespoints lw 2 dt 3 pt 6 ps 0.8 lc rgb '#000080'"
   colors=("#1f77b4" "#2ca02c" "#9467bd" "#17becf")
   i=0
   for f in $(cd "$work" && ls "${seq}"__famc_K*.dat 2>/dev/null | grep -v _whole | sort -V); do
-    k=${f#"${seq}__famc_K"}
-    k=${k%.dat}
-    add "$f" "famc K$k (segments / P frames)" "with linespoints lw 2 pt 7 ps 0.8 lc rgb '${colors[$((i % 4))]}'"
+    name=${f#"${seq}__famc_"}
+    name=${name%.dat}
+    style="lw 1 pt 7 ps 0.5"
+    case $name in *rounding*) style="lw 1 dt 4 pt 1 ps 0.5";; esac
+    add "$f" "famc $name" "with linespoints $style lc rgb '${colors[$((i % 4))]}'"
     i=$((i + 1))
   done
-  add "${seq}__famc_K${whole_k}_whole.dat" "famc K$whole_k (whole stream / all frames)" \
-      "with linespoints lw 2 dt 3 pt 6 ps 0.8 lc rgb '#1f77b4'"
+  add "${seq}__famc_target.dat" "famc --kg target points" "with points pt 3 ps 1.5 lc rgb '#e377c2'"
   add "${seq}__draco_cl10_frame-box.dat" "Draco per frame, cl 10" "with linespoints lw 2 pt 5 ps 0.8 lc rgb '#d62728'"
   add "${seq}__meshopt+zstd_zstd19_seq-box.dat" "meshopt + zstd -19 per frame" \
       "with linespoints lw 2 pt 9 ps 0.9 lc rgb '#ff7f0e'"
