@@ -1,5 +1,6 @@
-// `famc encode`: reads an animation, encodes it, writes the stream and reports its rate and the
-// reconstruction's distortion. With --check, decodes the written stream with the golden decoder and
+// `famc encode`: reads an animation, encodes it (at a quality Q, or searched for an error target with
+// --kg / --rmse / --max-error), writes the stream and reports its rate and the reconstruction's
+// distortion. With --check, decodes the written stream with the golden decoder and
 // requires its output to equal the encoder's reconstruction bit for bit. The stream never replaces
 // an input and appears complete or not at all (outputs.h).
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "common/byte_source.h"
 #include "console.h"
 #include "enc/encoder.h"
+#include "enc/target_quality.h"
 #include "errors.h"
 #include "io/mesh_io.h"
 #include "io/metrics.h"
@@ -33,21 +35,13 @@ struct EncodeOptions {
   EncoderConfig config;
   std::string coder = "coder3";
   bool check = false, json = false, quiet = false;
+  // An error target instead of Q (at most one is set, > 0).
+  double kg = 0, rmse = 0, max_error = 0;
+  bool grid_units = false;
 };
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// Grid positions as plain numbers, so that the metrics measure in grid steps.
-AnimatedMesh grid_units(const GridFrames& grid) {
-  AnimatedMesh mesh;
-  mesh.num_vertices = static_cast<uint32_t>(grid[0].size());
-  mesh.frames.resize(grid.size());
-  for (size_t f = 0; f < grid.size(); ++f)
-    for (const auto& q : grid[f])
-      mesh.frames[f].push_back({static_cast<double>(q[0]), static_cast<double>(q[1]), static_cast<double>(q[2])});
-  return mesh;
 }
 
 struct Rate {
@@ -91,11 +85,12 @@ void report_input(const EncodeOptions& o, const AnimatedMesh& mesh, double read_
 void report_result(const EncodeOptions& o, const AnimatedMesh& mesh, const EncodeResult& r, const StreamInfo& info,
                    JsonReport& json) {
   const StreamHeader& h = r.header;
-  report("coding    %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
+  report("coding    %s, %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
          "max p %u, %s\n",
-         o.coder.c_str(), o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
-         o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, o.config.max_p,
-         o.config.reorder_vertices ? "vertices reordered breadth first" : "vertices in input order");
+         o.coder.c_str(), o.config.rate_distortion ? "rate-distortion decisions" : "fixed rules",
+         o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
+         o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, r.stats.max_p,
+         r.stats.reordered ? "vertices reordered breadth first" : "vertices in input order");
   report("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
   print_stream_parts(info);
   report("  in the segments: motion %llu bits, residuals %llu bits\n",
@@ -104,19 +99,22 @@ void report_result(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
   print_rate(info, rate);
   const AnimatedMesh decoded = grid_frames_to_mesh(h, r.reconstruction, mesh.triangles);
   const Distortion input_units = measure_distortion(mesh, decoded);
-  const Distortion grid = measure_distortion(grid_units(r.input_on_grid), grid_units(r.reconstruction));
+  const Distortion grid = measure_distortion(grid_units_mesh(r.input_on_grid), grid_units_mesh(r.reconstruction));
   print_distortion("error     input units: ", input_units);
   print_distortion("          grid units:  ", grid);
 
   json.body()["coding"] = {{"coder", o.coder},
+                           {"rate_distortion", o.config.rate_distortion},
+                           {"rdoq", o.config.rate_distortion && o.config.rdoq},
                            {"quant_bits", o.config.quant_bits},
                            {"affine_bits", o.config.affine_bits},
                            {"grid_bits", h.grid_bits},
                            {"clusters", r.stats.clusters},
                            {"clusters_chosen_by_encoder", o.config.clusters == 0},
                            {"segment_frames", h.segment_frames},
-                           {"max_p", o.config.max_p},
-                           {"reorder_vertices", o.config.reorder_vertices}};
+                           {"max_p", r.stats.max_p},
+                           {"reorder_vertices", r.stats.reordered},
+                           {"reorder_triangles", o.config.reorder_triangles}};
   json.body()["stream"] = {{"path", o.output},
                            {"bytes", info.total_bytes},
                            {"parts", stream_parts_json(info)},
@@ -130,7 +128,8 @@ void report_result(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
 }
 
 // Decodes the stream as written (the file, or the bytes sent to standard output) and compares it with
-// what the encoder reconstructed; returns the mismatch, or empty.
+// what the encoder reconstructed; returns the mismatch, or empty. With --reorder-triangles the
+// stream's triangles come in another order: then the triangle sets are compared.
 std::string check_stream(const EncodeOptions& o, const EncodeResult& r, const AnimatedMesh& mesh) {
   DecodedAnimation decoded;
   if (is_stdout(o.output)) {
@@ -155,8 +154,36 @@ std::string check_stream(const EncodeOptions& o, const EncodeResult& r, const An
       }
     }
   }
-  if (decoded.mesh.triangles != mesh.triangles) return "the decoded triangle list differs from the input's";
+  const bool same_triangles = o.config.reorder_triangles
+                                  ? canonical_triangles(decoded.mesh.triangles) == canonical_triangles(mesh.triangles)
+                                  : decoded.mesh.triangles == mesh.triangles;
+  if (!same_triangles) return "the decoded triangle list differs from the input's";
   return {};
+}
+
+// The encode the options ask for: at Q, or searched for an error target (then `note` is the report's
+// line on what it reached, and the JSON document's "target" says the same).
+EncodeResult encode_as_asked(const EncodeOptions& o, const AnimatedMesh& mesh, std::string& note, JsonReport& json) {
+  if (o.kg <= 0 && o.rmse <= 0 && o.max_error <= 0) return encode_animation(mesh, o.config);
+  QualityTarget t;
+  t.metric = o.kg > 0 ? QualityMetric::kg_percent : o.rmse > 0 ? QualityMetric::rmse : QualityMetric::max_error;
+  t.value = o.kg > 0 ? o.kg : o.rmse > 0 ? o.rmse : o.max_error;
+  t.grid_units = o.grid_units;
+  TargetResult r = encode_to_target(mesh, o.config, t);
+  const char* name = o.kg > 0 ? "KG error" : o.rmse > 0 ? "RMSE" : "max abs error";
+  const char* unit = o.kg > 0 ? " %" : o.grid_units ? " grid steps" : " input units";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "target    %s %g%s: %s %.6g%s at q %.3f (%u encodes)\n", name, t.value, unit,
+                r.met ? "reached" : "NOT MET, closest", r.reached, unit, r.quality, r.encodes);
+  note = buf;
+  json.body()["target"] = {{"metric", o.kg > 0 ? "kg_error_percent" : o.rmse > 0 ? "rmse" : "max_abs_error"},
+                           {"value", t.value},
+                           {"grid_units", o.kg > 0 ? false : o.grid_units},
+                           {"reached", r.reached},
+                           {"met", r.met},
+                           {"quality", r.quality},
+                           {"encodes", r.encodes}};
+  return std::move(r.encoded);
 }
 
 int run_encode(EncodeOptions& o, JsonReport& json) {
@@ -178,7 +205,8 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
                    : o.coder == "coder1" ? EntropyCoder::coder1
                    : o.coder == "coder2" ? EntropyCoder::coder2
                                          : EntropyCoder::coder3;
-  const EncodeResult r = encode_animation(mesh, o.config);
+  std::string target_note;
+  const EncodeResult r = encode_as_asked(o, mesh, target_note, json);
   const double encode_seconds = seconds_since(encode_start);
   progress.finish();
 
@@ -190,6 +218,7 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
   write_stream_file(o.output, r.stream);
 
   report_result(o, mesh, r, info, json);
+  if (!target_note.empty()) report("%s", target_note.c_str());
   report("time      read %.2f s, encode %.2f s\n", read_seconds, encode_seconds);
   json.body()["encode_seconds"] = encode_seconds;
   if (!o.check) return kExitOk;
@@ -219,9 +248,29 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       ->type_name("OUT.famc");
   cmd->add_option("--pc2", o->pc2, "PC2 point cache holding all the frames; the input mesh gives the triangles");
   add_mesh_input_options(cmd, o->read);
-  cmd->add_option("--bits", o->config.quant_bits, "Q: quantisation bits of the residuals")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 16));
+  CLI::Option* bits = cmd->add_option("--bits", o->config.quant_bits,
+                                      "Q: the quality; rate-distortion encoder, residual step 2^(G + 3 - Q) grid steps/256 "
+                                      "in the orthonormal DCT domain; fixed rules, quantisation bits of the residuals")
+                          ->capture_default_str()
+                          ->check(CLI::Range(4, 16));
+  CLI::Option* kg = cmd->add_option("--kg", o->kg,
+                                    "Instead of --bits: the smallest stream whose KG error (percent) is at most this "
+                                    "(a search over the quality; reported with what it reached)")
+                        ->check(CLI::PositiveNumber);
+  CLI::Option* rmse = cmd->add_option("--rmse", o->rmse, "Instead of --bits: an RMSE target (input units, or --grid-units)")
+                          ->check(CLI::PositiveNumber);
+  CLI::Option* max_error =
+      cmd->add_option("--max-error", o->max_error,
+                      "Instead of --bits: a target for the largest coordinate error (input units, or --grid-units)")
+          ->check(CLI::PositiveNumber);
+  kg->excludes(bits)->excludes(rmse)->excludes(max_error);
+  rmse->excludes(bits)->excludes(max_error);
+  max_error->excludes(bits);
+  cmd->add_flag("--grid-units", o->grid_units, "--rmse and --max-error are in grid steps");
+  // Flags that clear a setting, by a callback: the help then names them plainly (no "{false}").
+  cmd->add_flag_callback("--no-rdoq", [o] { o->config.rdoq = false; },
+                         "Rate-distortion encoder: round the residual coefficients instead of choosing them by rate "
+                         "and distortion (RDOQ)");
   cmd->add_option("--affine-bits", o->config.affine_bits, "Quantisation bits of the affine motion parameters")
       ->capture_default_str()
       ->check(CLI::Range(4, 16));
@@ -238,6 +287,16 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(0u, profile::kMaxDeltaOffset));
   cmd->add_flag("--reorder", o->config.reorder_vertices, "Code the vertices in breadth-first order over the mesh");
+  cmd->add_flag("--reorder-triangles", o->config.reorder_triangles,
+                "Code the triangles sorted (the same triangles and windings; the decoder outputs them in that order): "
+                "a smaller I mesh");
+  cmd->add_flag_callback("--fixed-rules", [o] { o->config.rate_distortion = false; },
+                         "No rate-distortion decisions: steps from the largest coefficient per segment (--bits, "
+                         "--affine-bits), rounding, K by prediction error (the conformance suite's encoder)");
+  cmd->add_option("--threads", o->config.threads,
+                  "Encoder threads (segments and segmentation trials in parallel; the stream is the same for any "
+                  "count); 0 uses every hardware thread")
+      ->capture_default_str();
   cmd->add_option("--coder", o->coder,
                   "Entropy-coding configuration (paper sec. 7), all decoding to the same positions: coder3 (sec. 6: "
                   "delta prediction chosen by estimated bits), coder2 (sec. 5, by sum of absolute residuals), "

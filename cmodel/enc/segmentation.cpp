@@ -4,28 +4,44 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
+
+#include "enc/parallel.h"
 
 namespace famc {
 
-VertexAdjacency::VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles) {
+namespace {
+
+std::vector<std::pair<uint32_t, uint32_t>> triangle_edges(uint32_t vertex_count, const std::vector<Triangle>& triangles) {
   std::vector<std::pair<uint32_t, uint32_t>> edges;
-  edges.reserve(triangles.size() * 6);
+  edges.reserve(triangles.size() * 3);
   for (const Triangle& t : triangles) {
     for (int i = 0; i < 3; ++i) {
       const uint32_t a = t[static_cast<size_t>(i)];
       const uint32_t b = t[static_cast<size_t>((i + 1) % 3)];
       assert(a < vertex_count && b < vertex_count);
-      if (a == b) continue;
-      edges.emplace_back(a, b);
-      edges.emplace_back(b, a);
+      (void)vertex_count;
+      if (a != b) edges.emplace_back(a, b);
     }
   }
+  return edges;
+}
+
+}  // namespace
+
+VertexAdjacency::VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles)
+    : VertexAdjacency(vertex_count, triangle_edges(vertex_count, triangles)) {}
+
+VertexAdjacency::VertexAdjacency(uint32_t vertex_count, std::vector<std::pair<uint32_t, uint32_t>> edges) {
+  const size_t one_way = edges.size();
+  for (size_t i = 0; i < one_way; ++i) edges.emplace_back(edges[i].second, edges[i].first);
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   offsets_.assign(static_cast<size_t>(vertex_count) + 1, 0);
   neighbours_.reserve(edges.size());
   for (const auto& [a, b] : edges) {
+    assert(a < vertex_count && b < vertex_count && a != b);
     ++offsets_[a + 1];
     neighbours_.push_back(b);
   }
@@ -230,10 +246,9 @@ std::vector<uint32_t> two_means(const std::vector<double>& features, size_t dim,
 
 // What all stages of the segmentation of one sequence share.
 struct Problem {
-  Problem(const FrameSequence& frames, const std::vector<Triangle>& mesh, const SegmentationOptions& o)
+  Problem(const FrameSequence& frames, VertexAdjacency mesh_adjacency, const SegmentationOptions& o)
       : traj(frames),
-        adjacency(traj.vertices(), mesh),
-        triangles(mesh),
+        adjacency(std::move(mesh_adjacency)),
         options(o),
         vertex_moments(vertex_rest_moments(traj)),
         all_vertices(traj.vertices()) {
@@ -242,7 +257,6 @@ struct Problem {
 
   const Trajectories traj;
   const VertexAdjacency adjacency;
-  const std::vector<Triangle>& triangles;
   const SegmentationOptions& options;
   const std::vector<RestMoments> vertex_moments;  // per-vertex homogeneous outer products
   std::vector<uint32_t> all_vertices;             // 0..V-1
@@ -252,11 +266,13 @@ struct Problem {
 // splits can be tried on copies.
 class Segmenter {
  public:
-  explicit Segmenter(const Problem& problem)
-      : p_(&problem),
-        labels_(problem.traj.vertices(), 0),
-        counts_{problem.traj.vertices()},
-        moments_(problem.traj.frames(), 1) {
+  // One cluster holding every vertex.
+  explicit Segmenter(const Problem& problem) : Segmenter(problem, std::vector<uint32_t>(problem.traj.vertices(), 0), 1) {}
+
+  // The partition `labels` into `clusters` clusters. Precondition: every label < clusters.
+  Segmenter(const Problem& problem, std::vector<uint32_t> labels, uint32_t clusters)
+      : p_(&problem), labels_(std::move(labels)), counts_(clusters, 0), moments_(problem.traj.frames(), clusters) {
+    for (uint32_t k : labels_) ++counts_[k];
     rebuild_moments();
   }
 
@@ -268,10 +284,11 @@ class Segmenter {
   // Alternates refits and coherent reassignment sweeps until no vertex moves or max_iterations is
   // reached; a cluster that becomes empty is refilled by splitting the worst one (at most once per
   // cluster and call, so the loop terminates).
-  void refine() {
+  void refine() { refine(p_->options.max_iterations); }
+  void refine(uint32_t max_iterations) {
     rebuild_moments();  // drops the rounding drift of the incremental updates
     uint32_t refills_left = clusters();
-    for (uint32_t it = 0; it < p_->options.max_iterations; ++it) {
+    for (uint32_t it = 0; it < max_iterations; ++it) {
       ++iterations_;
       const std::vector<double> error = solve();
       const double total = std::accumulate(error.begin(), error.end(), 0.0);
@@ -312,17 +329,23 @@ class Segmenter {
       if (distinct) trials.push_back(std::move(connected));
     }
     if (trials.empty()) return false;
+    // Each trial refined (with trial_iterations, only that far: its rank is settled early), in parallel.
+    const uint32_t cap = p_->options.trial_iterations > 0 ? p_->options.trial_iterations : p_->options.max_iterations;
+    std::vector<double> trial_error(trials.size());
+    parallel_for(static_cast<uint32_t>(trials.size()), p_->options.threads, [&](uint32_t i) {
+      trials[i].refine(cap);
+      trial_error[i] = trials[i].total_error();
+    });
     size_t best = 0;
     double best_error = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < trials.size(); ++i) {
-      trials[i].refine();
       spent += trials[i].iterations_ - iterations_;
-      const double e = trials[i].total_error();
-      if (e < best_error) best_error = e, best = i;
+      if (trial_error[i] < best_error) best_error = trial_error[i], best = i;
     }
     const uint32_t iterations = iterations_ + spent;
     *this = std::move(trials[best]);
     iterations_ = iterations;
+    if (cap < p_->options.max_iterations) refine(p_->options.max_iterations);
     return true;
   }
 
@@ -592,33 +615,156 @@ std::vector<std::vector<Affine>> to_affines(const ClusterMotion& motion, uint32_
 }
 
 // The final partition: renumbered, with refitted affines, its exact error and its adjacency.
-Segmentation finish(const Problem& problem, const Segmenter& segmenter) {
+Segmentation finish(const Problem& problem, const std::vector<Triangle>& triangles, std::vector<uint32_t> labels,
+                    uint32_t clusters, uint32_t iterations) {
   const Trajectories& traj = problem.traj;
   Segmentation seg;
-  seg.iterations = segmenter.iterations();
-  seg.cluster_of_vertex = segmenter.labels();
-  seg.cluster_count = renumber_by_first_appearance(seg.cluster_of_vertex, segmenter.clusters());
+  seg.iterations = iterations;
+  seg.cluster_of_vertex = std::move(labels);
+  seg.cluster_count = renumber_by_first_appearance(seg.cluster_of_vertex, clusters);
   ClusterMotion motion;
   fit_motion(traj, problem.vertex_moments, problem.all_vertices, seg.cluster_of_vertex, seg.cluster_count,
              problem.options.ridge, motion);
   for (uint32_t v = 0; v < traj.vertices(); ++v) seg.error += vertex_error(traj, motion, v, seg.cluster_of_vertex[v]);
   seg.affines = to_affines(motion, seg.cluster_count, traj.origin());
-  seg.adjacency = cluster_adjacency(seg.cluster_of_vertex, seg.cluster_count, problem.triangles);
+  seg.adjacency = cluster_adjacency(seg.cluster_of_vertex, seg.cluster_count, triangles);
   return seg;
 }
 
+// Connected patches of at most `size` vertices, each grown breadth first from the smallest vertex
+// not yet in a patch, which represents it.
+struct Patches {
+  std::vector<uint32_t> patch_of;        // per vertex
+  std::vector<uint32_t> representative;  // per patch
+};
+
+Patches grow_patches(const VertexAdjacency& adjacency, uint32_t size) {
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  Patches p;
+  p.patch_of.assign(adjacency.vertex_count(), kNone);
+  std::vector<uint32_t> members;
+  for (uint32_t seed = 0; seed < adjacency.vertex_count(); ++seed) {
+    if (p.patch_of[seed] != kNone) continue;
+    const uint32_t id = static_cast<uint32_t>(p.representative.size());
+    p.representative.push_back(seed);
+    members.assign(1, seed);
+    p.patch_of[seed] = id;
+    for (size_t head = 0; head < members.size() && members.size() < size; ++head)
+      for (uint32_t u : adjacency.neighbours(members[head])) {
+        if (p.patch_of[u] != kNone || members.size() >= size) continue;
+        p.patch_of[u] = id;
+        members.push_back(u);
+      }
+  }
+  return p;
+}
+
+// The split-and-refine sequence of one animation. A mesh of at most options.max_direct_vertices
+// vertices is split and refined as it is. A larger one is coarse to fine: it is cut into patches of
+// ceil(V / max_direct_vertices) vertices, the splits and their refinement run on one representative
+// vertex per patch (patches adjacent when a mesh edge joins them), and the full mesh is only refined
+// from the labels its patches carry down. The refinement moves cluster boundaries by about one ring
+// per sweep, so on the full mesh the sweeps that follow every split would grow with the clusters'
+// diameter in vertices, making the encoder superlinear in V; on the patches they do not. With
+// options.max_frames, both work on a subsample of the frames; the affines of the result are fitted
+// on all of them.
+class SplitSequence {
+ public:
+  SplitSequence(const FrameSequence& frames, const std::vector<Triangle>& triangles, const SegmentationOptions& o)
+      : triangles_(triangles), full_(frames, VertexAdjacency(static_cast<uint32_t>(frames[0].size()), triangles), o) {
+    const uint32_t V = full_.traj.vertices();
+    const FrameSequence* work_frames = &frames;
+    FrameSequence subsampled;
+    if (o.max_frames > 0 && frames.size() > o.max_frames) {
+      // Frame 0 (the rest pose) and every stride-th frame after it.
+      const size_t stride = (frames.size() + o.max_frames - 1) / o.max_frames;
+      for (size_t f = 0; f < frames.size(); f += stride) subsampled.push_back(frames[f]);
+      sub_ = std::make_unique<Problem>(subsampled, full_.adjacency, o);
+      work_frames = &subsampled;
+    }
+    if (V > o.max_direct_vertices) {
+      const uint32_t patch_size = (V + o.max_direct_vertices - 1) / o.max_direct_vertices;
+      patches_ = grow_patches(full_.adjacency, patch_size);
+      // The regions that seed a split keep their extent on the mesh: fewer, larger vertices.
+      coarse_options_ = o;
+      coarse_options_.split_region = std::max(1u, o.split_region / patch_size);
+      const size_t P = patches_.representative.size();
+      FrameSequence coarse_frames(work_frames->size(), std::vector<Point3>(P));
+      for (size_t f = 0; f < work_frames->size(); ++f)
+        for (size_t i = 0; i < P; ++i) coarse_frames[f][i] = (*work_frames)[f][patches_.representative[i]];
+      std::vector<std::pair<uint32_t, uint32_t>> edges;
+      for (uint32_t v = 0; v < V; ++v)
+        for (uint32_t u : full_.adjacency.neighbours(v))
+          if (patches_.patch_of[u] != patches_.patch_of[v]) edges.emplace_back(patches_.patch_of[v], patches_.patch_of[u]);
+      coarse_ = std::make_unique<Problem>(coarse_frames, VertexAdjacency(static_cast<uint32_t>(P), std::move(edges)),
+                                          coarse_options_);
+    }
+    segmenter_ = std::make_unique<Segmenter>(coarse_ ? *coarse_ : fine());
+    segmenter_->refine();
+  }
+  SplitSequence(const SplitSequence&) = delete;
+  SplitSequence& operator=(const SplitSequence&) = delete;
+
+  uint32_t clusters() const { return segmenter_->clusters(); }
+  // Adds one cluster (Segmenter::add_cluster); false when no cluster can be split.
+  bool add_cluster() { return segmenter_->add_cluster(); }
+
+  // The partition of the current cluster count on the full mesh.
+  Segmentation segmentation() const {
+    if (!coarse_) return finish(full_, triangles_, segmenter_->labels(), clusters(), segmenter_->iterations());
+    std::vector<uint32_t> labels(full_.traj.vertices());
+    for (uint32_t v = 0; v < labels.size(); ++v) labels[v] = segmenter_->labels()[patches_.patch_of[v]];
+    Segmenter refined(fine(), std::move(labels), clusters());
+    refined.refine();
+    return finish(full_, triangles_, refined.labels(), refined.clusters(),
+                  segmenter_->iterations() + refined.iterations());
+  }
+
+ private:
+  // Every vertex, on the frames the splits see.
+  const Problem& fine() const { return sub_ ? *sub_ : full_; }
+
+  const std::vector<Triangle>& triangles_;
+  const Problem full_;                  // every vertex, every frame
+  std::unique_ptr<const Problem> sub_;  // every vertex, subsampled frames
+  SegmentationOptions coarse_options_;
+  std::unique_ptr<const Problem> coarse_;  // one vertex per patch
+  Patches patches_;
+  std::unique_ptr<Segmenter> segmenter_;
+};
+
 }  // namespace
+
+struct ClusterSequence::State {
+  State(const FrameSequence& frames, const std::vector<Triangle>& triangles, const SegmentationOptions& o)
+      : options(o), sequence(frames, triangles, options) {}
+  const SegmentationOptions options;
+  SplitSequence sequence;
+};
+
+ClusterSequence::ClusterSequence(const FrameSequence& frames, const std::vector<Triangle>& triangles,
+                                 const SegmentationOptions& options)
+    : state_(std::make_unique<State>(frames, triangles, options)) {}
+
+ClusterSequence::~ClusterSequence() = default;
+
+uint32_t ClusterSequence::clusters() const { return state_->sequence.clusters(); }
+
+bool ClusterSequence::grow_to(uint32_t cluster_count) {
+  while (state_->sequence.clusters() < cluster_count)
+    if (!state_->sequence.add_cluster()) return false;
+  return true;
+}
+
+Segmentation ClusterSequence::segmentation() const { return state_->sequence.segmentation(); }
 
 Segmentation segment_motion(const FrameSequence& frames, const std::vector<Triangle>& triangles,
                             uint32_t cluster_count, const SegmentationOptions& options) {
   assert(!frames.empty() && cluster_count >= 1);
   if (frames[0].empty()) return {};
-  const Problem problem(frames, triangles, options);
-  Segmenter segmenter(problem);
-  segmenter.refine();
-  while (segmenter.clusters() < cluster_count && segmenter.add_cluster()) {
-  }
-  return finish(problem, segmenter);
+  ClusterSequence sequence(frames, triangles, options);
+  sequence.grow_to(cluster_count);
+  return sequence.segmentation();
 }
 
 std::vector<std::vector<Affine>> fit_cluster_affines(const FrameSequence& frames,
@@ -688,13 +834,10 @@ ClusterCountChoice choose_cluster_count(const FrameSequence& frames,
   // visits every candidate count, and the chosen segmentation equals segment_motion(chosen K).
   ClusterCountChoice choice;
   if (frames[0].empty()) return choice;
-  const Problem problem(frames, triangles, options.segmentation);
-  Segmenter segmenter(problem);
-  segmenter.refine();
+  ClusterSequence sequence(frames, triangles, options.segmentation);
   for (uint32_t k : counts) {
-    bool exhausted = false;
-    while (segmenter.clusters() < k && !exhausted) exhausted = !segmenter.add_cluster();
-    Segmentation seg = finish(problem, segmenter);
+    const bool exhausted = !sequence.grow_to(k);
+    Segmentation seg = sequence.segmentation();
     choice.trials.emplace_back(k, seg.error);
     if (choice.trials.size() > 1) {
       const double previous = choice.segmentation.error;

@@ -26,15 +26,22 @@
 //     no cluster can be split.
 //  4. Renumber the clusters 0..K'-1 in order of first appearance by increasing vertex index (long
 //     runs of small symbols for the (symbol, run) coding of the partition) and refit the affines.
+// A mesh of more than `max_direct_vertices` vertices is segmented coarse to fine: steps 1 to 3 run on
+// one representative vertex per connected patch of about V / max_direct_vertices vertices, then every
+// vertex takes its patch's cluster and the full mesh is refined (step 2). A boundary moves about one
+// ring per sweep, so on the full mesh the refinement after each split would take more sweeps the more
+// vertices a cluster spans, and the encoder would grow faster than V.
 // Growing K one split at a time avoids the poor local minima of a random k-way initialisation (the
 // error decreases steadily with K), needs no random numbers, and makes segment_motion(K) the
-// prefix of segment_motion(K + 1), which choose_cluster_count exploits. Everything is
-// single-threaded and uses no unordered containers, so the result is a pure function of the input
-// and the options.
+// prefix of segment_motion(K + 1), which choose_cluster_count exploits. The split trials are
+// refined in parallel (options.threads), each on its own copy of the state, and the best is chosen
+// in trial order; nothing uses unordered containers, so the result is a pure function of the input
+// and the options other than the thread count.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -60,6 +67,9 @@ class VertexAdjacency {
   // Precondition: every triangle index is < vertex_count. Degenerate triangles contribute only the
   // edges between distinct corners.
   VertexAdjacency(uint32_t vertex_count, const std::vector<Triangle>& triangles);
+  // From undirected edges (either direction, repeats allowed). Precondition: every edge joins two
+  // distinct vertices < vertex_count.
+  VertexAdjacency(uint32_t vertex_count, std::vector<std::pair<uint32_t, uint32_t>> edges);
 
   uint32_t vertex_count() const { return static_cast<uint32_t>(offsets_.size() - 1); }
   // The distinct neighbours of v (v excluded), in increasing order. Precondition: v < vertex_count().
@@ -79,6 +89,16 @@ struct SegmentationOptions {
   uint32_t split_region = 32;     // vertices of the regions that seed a split (>= 1)
   uint32_t split_iterations = 8;  // cap on the two-cluster Lloyd iterations of a split
   uint32_t split_candidates = 2;  // clusters tried (worst first) when adding a cluster (>= 1)
+  // 0: every split trial is refined to convergence; else each only this many iterations, and the best
+  // of them is then refined to convergence (a fraction of the work, nearly the same choice).
+  uint32_t trial_iterations = 0;
+  // 0: the splits and their refinement see every frame; else frame 0 and every stride-th frame, at
+  // most this many (the motion that tells clusters apart shows in far fewer frames than long
+  // sequences have). The affines of the result are fitted on every frame.
+  uint32_t max_frames = 0;
+  // Larger meshes are split and refined on patches first (coarse to fine, see the file comment) (>= 1).
+  uint32_t max_direct_vertices = 10000;
+  uint32_t threads = 1;  // the split trials are refined on this many threads (>= 1; same result for any)
 };
 
 struct Segmentation {
@@ -88,6 +108,28 @@ struct Segmentation {
   std::vector<std::vector<uint32_t>> adjacency;  // adjacency[k]: adjacent clusters, increasing
   double error = 0;       // sum over frames and vertices of |A_k(v)(f) x0_v + b_k(v)(f) - x_f,v|^2
   uint32_t iterations = 0;  // refit/sweep iterations performed in total
+};
+
+// The split-and-refine sequence (see the file comment) as a state that grows one cluster at a time:
+// after grow_to(K), segmentation() equals segment_motion(frames, triangles, K, options).
+// Preconditions: as segment_motion, and V >= 1; `triangles` outlives the object.
+class ClusterSequence {
+ public:
+  ClusterSequence(const FrameSequence& frames, const std::vector<Triangle>& triangles,
+                  const SegmentationOptions& options = {});
+  ~ClusterSequence();
+  ClusterSequence(const ClusterSequence&) = delete;
+  ClusterSequence& operator=(const ClusterSequence&) = delete;
+
+  uint32_t clusters() const;
+  // Adds clusters up to cluster_count; false when no cluster can be split before it is reached.
+  bool grow_to(uint32_t cluster_count);
+  // The segmentation of the current cluster count (refined on the full mesh, renumbered).
+  Segmentation segmentation() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 // Segments the vertices into at most `cluster_count` clusters (see the file comment).

@@ -472,7 +472,8 @@ TEST_F(Cli, ProgressIsABarOnATerminal) {
 
 TEST_F(Cli, ProgressIsPlainLinesOffATerminalAndQuietSilencesIt) {
   ASSERT_EQ(famc("encode in -o s.famc"), 0) << err_;
-  for (const char* line : {"famc encode:   0 % segmentation, ", "famc encode:  30 % skinning, ",
+  // The stages of the default (rate-distortion) encoder.
+  for (const char* line : {"famc encode:   0 % segmentation, ", "famc encode:  30 % vertex order, ",
                            "famc encode:  35 % segments, ", "famc encode: 100 % done, "})
     EXPECT_TRUE(contains(err_, line)) << line << "\n" << err_;
   EXPECT_FALSE(contains(err_, "\r")) << "a bar on a log";
