@@ -1,7 +1,6 @@
 #include "cycles/cycle_model.h"
 
 #include <algorithm>
-#include <deque>
 #include <memory>
 
 #include "common/byte_source.h"
@@ -41,49 +40,60 @@ struct Word {
 
 // A FIFO between two processes: the words written and not yet read with their write edges, and the
 // read edges of the last `depth` words read (the slot rule: word j is written at the earliest edge
-// >= its step at which word j - depth has been read, the same edge included).
+// >= its step at which word j - depth has been read, the same edge included). A word is written only
+// once its slot is known, so at most `depth` words are in it: rings of a power of two >= depth.
 class Link {
  public:
-  explicit Link(int depth) : depth_(static_cast<uint64_t>(depth)), read_edges_(static_cast<size_t>(depth), 0) {}
-  bool empty() const { return words_.empty(); }
-  const Word& front() const { return words_.front(); }
-  uint64_t front_edge() const { return write_edges_.front(); }
+  explicit Link(int depth) : depth_(static_cast<uint64_t>(depth)) {
+    size_t n = 1;
+    while (n < depth_ + 1) n <<= 1;
+    mask_ = n - 1;
+    words_.resize(n);
+    write_edges_.resize(n);
+    read_edges_.resize(n);
+  }
+  bool empty() const { return read_ == written_; }
+  const Word& front() const { return words_[read_ & mask_]; }
+  uint64_t front_edge() const { return write_edges_[read_ & mask_]; }
   // Whether the edge of the next write's slot is known (the consumer has read word written - depth).
   bool slot_known() const { return written_ < depth_ || read_ > written_ - depth_; }
-  uint64_t slot_edge() const { return written_ < depth_ ? 0 : read_edges_[(written_ - depth_) % depth_]; }
+  uint64_t slot_edge() const { return written_ < depth_ ? 0 : read_edges_[(written_ - depth_) & mask_]; }
   void write(const Word& w, uint64_t edge) {
-    words_.push_back(w);
-    write_edges_.push_back(edge);
-    pending_.push_back({written_, edge});
+    words_[written_ & mask_] = w;
+    write_edges_[written_ & mask_] = edge;
     ++written_;
   }
   void read(uint64_t edge) {
-    // the occupancy after each write earlier than this read is now known
-    while (!pending_.empty() && pending_.front().second < edge) {
-      peak_ = std::max(peak_, pending_.front().first + 1 - read_);
-      pending_.pop_front();
-    }
-    read_edges_[read_ % depth_] = edge;
+    // the occupancy after each write earlier than this read is now final
+    while (settled_ < written_ && write_edges_[settled_ & mask_] < edge) settle();
+    read_edges_[read_ & mask_] = edge;
     ++read_;
-    words_.pop_front();
-    write_edges_.pop_front();
   }
-  FifoStats stats() const {
-    uint64_t peak = peak_;
-    for (const auto& p : pending_) peak = std::max(peak, p.first + 1 - read_);
-    return {static_cast<int>(depth_), written_, peak};
+  FifoStats stats() {
+    while (settled_ < written_) settle();
+    return {static_cast<int>(depth_), written_, peak_};
   }
 
  private:
-  uint64_t depth_;
-  std::deque<Word> words_;
-  std::deque<uint64_t> write_edges_;
-  std::vector<uint64_t> read_edges_;
-  std::deque<std::pair<uint64_t, uint64_t>> pending_;  // (word, write edge) whose occupancy is not final
-  uint64_t written_ = 0, read_ = 0, peak_ = 0;
+  // The occupancy after the edge of the write of word settled_: the words written up to it less those
+  // read at that edge or before (reads are recorded in edge order, but a consumer may have recorded
+  // reads at later edges before the producer's write was known: those do not count).
+  void settle() {
+    const uint64_t edge = write_edges_[settled_ & mask_];
+    uint64_t reads = read_;
+    while (reads > 0 && read_ - reads <= mask_ && read_edges_[(reads - 1) & mask_] > edge) --reads;
+    peak_ = std::max(peak_, settled_ + 1 - reads);
+    ++settled_;
+  }
+  uint64_t depth_, mask_ = 0;
+  std::vector<Word> words_;
+  std::vector<uint64_t> write_edges_, read_edges_;
+  uint64_t written_ = 0, read_ = 0, settled_ = 0, peak_ = 0;  // settled_: writes whose occupancy is final
 };
 
-// The timing of one process: the earliest edge of its next step, and its counters.
+// The timing of one process: the earliest edge of its next step, and its counters. A process works
+// on the phases in stream order, so the current phase's busy cycles and last edge are kept here and
+// stored when the next phase begins.
 struct Timing {
   uint64_t next = 1;
   ProcessCycles c;
@@ -95,8 +105,7 @@ struct Timing {
     c.stall_in += edge - next;
     ++c.steps;
     ++c.busy;
-    (*phase_busy)[phase] += 1;
-    (*phase_end)[phase] = std::max((*phase_end)[phase], edge);
+    account(phase, 1, edge);
     next = edge + 1;
   }
   // Steps without a link word in between: `n` steps from next on.
@@ -104,9 +113,8 @@ struct Timing {
     if (n == 0) return;
     c.steps += n;
     c.busy += n;
-    (*phase_busy)[phase] += n;
     next += n;
-    (*phase_end)[phase] = std::max((*phase_end)[phase], next - 1);
+    account(phase, n, next - 1);
   }
   // The step at edge `edge` wrote a word into `out` (its slot known): held until the slot frees.
   uint64_t write(Link& out, const Word& w, uint64_t edge) {
@@ -115,12 +123,30 @@ struct Timing {
     if (at > edge) {  // held: the cycles between are stalls, the write's cycle is busy
       c.stall_out += at - edge - 1;
       ++c.busy;
-      (*phase_busy)[w.phase] += 1;
-      (*phase_end)[w.phase] = std::max((*phase_end)[w.phase], at);
+      account(w.phase, 1, at);
     }
     next = at + 1;
     return at;
   }
+  // Stores the current phase's figures (at the end, and when a later phase begins).
+  void store() {
+    (*phase_busy)[phase_] += busy_;
+    (*phase_end)[phase_] = std::max((*phase_end)[phase_], end_);
+    busy_ = 0;
+    end_ = 0;
+  }
+
+ private:
+  void account(uint16_t phase, uint64_t busy, uint64_t end) {
+    if (phase != phase_) {
+      store();
+      phase_ = phase;
+    }
+    busy_ += busy;
+    end_ = std::max(end_, end);
+  }
+  uint16_t phase_ = 0;
+  uint64_t busy_ = 0, end_ = 0;
 };
 
 // ---- the processes (rtl_sim/famc_delta.sv, famc_dequant_idct.sv, famc_recon.sv) ----
@@ -315,6 +341,7 @@ class Pipeline {
   // The parser emits w at its step `step` (0 = its first step, at edge 2: the first byte is readable
   // the cycle after it entered the input FIFO).
   void emit(const Word& w, uint64_t step) { pending_.push_back({w, step}); }
+  size_t pending() const { return pending_.size() - next_pending_; }
   // The parser's last step (its total, for the counters).
   void set_parser_steps(uint64_t steps) { parser_steps_ = steps; }
   void run() {
@@ -331,7 +358,10 @@ class Pipeline {
     // the parser's steps after its last word (the drain of the stream's end)
     Timing& p = t_[0];
     if (parser_steps_ > steps_done_) p.steps(parser_steps_ - steps_done_, last_phase);
-    for (int i = 0; i < kProcesses; ++i) e.process[i] = t_[i].c;
+    for (int i = 0; i < kProcesses; ++i) {
+      t_[i].store();
+      e.process[i] = t_[i].c;
+    }
     e.parse = parse_.stats();
     e.levels = levels_.stats();
     e.samples = samples_.stats();
@@ -342,8 +372,8 @@ class Pipeline {
   bool run_parser() {
     bool progress = false;
     Timing& p = t_[0];
-    while (!pending_.empty() && parse_.slot_known()) {
-      const auto [w, step] = pending_.front();
+    while (next_pending_ < pending_.size() && parse_.slot_known()) {
+      const auto [w, step] = pending_[next_pending_];
       // the steps since the previous word, one per cycle (the first at edge 2)
       if (steps_done_ == 0) p.next = 2;
       p.steps(step - steps_done_, w.phase);
@@ -351,8 +381,12 @@ class Pipeline {
       p.step(edge, w.phase);
       steps_done_ = step + 1;
       p.write(parse_, w, edge);
-      pending_.pop_front();
+      ++next_pending_;
       progress = true;
+    }
+    if (next_pending_ == pending_.size()) {
+      pending_.clear();
+      next_pending_ = 0;
     }
     return progress;
   }
@@ -361,7 +395,8 @@ class Pipeline {
   Delta delta_;
   DequantIdct idct_;
   Recon recon_;
-  std::deque<std::pair<Word, uint64_t>> pending_;
+  std::vector<std::pair<Word, uint64_t>> pending_;  // from next_pending_ on: not yet written
+  size_t next_pending_ = 0;
   uint64_t steps_done_ = 0, parser_steps_ = 0;
 };
 
@@ -517,7 +552,6 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
       case SyntaxId::coeff_sign_flag: emit(kCoef, row_); break;
       case SyntaxId::end_of_section:
         steps_ += 2;  // alignment bits, byte count check
-        est_.phases.back().parser_steps = steps_ - phase_first_step_;
         flush_words();
         break;
       default: break;
@@ -527,9 +561,9 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   // After the last section: the trailing-bytes check, the end word, the drain of the stream's end.
   void finish() {
     new_phase("end", 0, 0, 0);
-    steps_ += 1;
+    steps_ += 2;  // the trailing-bytes check (it reads the end marker), then the end word's step
     emit(kEnd);
-    steps_ += 1;
+    steps_ += 1;  // the drain: the end marker was read already
     est_.phases.back().parser_steps = steps_ - phase_first_step_;
     pipeline_->set_parser_steps(steps_);
     flush_words();
@@ -586,6 +620,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   }
 
   void new_phase(const std::string& name, uint32_t segment, uint32_t first_frame, uint32_t frames) {
+    if (!est_.phases.empty()) est_.phases.back().parser_steps = steps_ - phase_first_step_;
     Phase ph;
     ph.name = name;
     ph.segment = segment;

@@ -85,7 +85,7 @@ RtlRun decode_rtl(const std::vector<uint8_t>& s, const std::string& config = "st
 
 // Empty when the RTL's counters equal the HLS model's, else every field that differs. With timing
 // (a configuration the HLS model models) also the cycles, busy counts and FIFO peaks; the work (bins,
-// bytes, levels, multiplications) is the same in every configuration.
+// bytes, levels, multiplications) is the same in every configuration, up to the parser's own errors.
 std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl::Report& rtl, bool timing = true) {
   std::ostringstream o;
   auto field = [&](const char* name, uint64_t h, uint64_t r) {
@@ -95,6 +95,12 @@ std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl
   field("status", static_cast<unsigned>(hls.status.code), static_cast<unsigned>(rtl.status.code));
   field("message", static_cast<unsigned>(hls.status.error), static_cast<unsigned>(rtl.status.error));
   field("source", static_cast<unsigned>(hls.status.process), static_cast<unsigned>(rtl.status.process));
+  // An error found after the parser (dequant_idct, recon) ends the stream when its end word leaves the
+  // decoder, and how far the parser has got by then is a matter of timing: the work is compared only
+  // where the timing is too.
+  if (!timing && static_cast<unsigned>(rtl.status.code) != 0 &&
+      static_cast<unsigned>(rtl.status.process) != static_cast<unsigned>(famc::ProcessId::parser))
+    return o.str();
   field("regular bins", hls.parser.bins_regular, rtl.parser.bins_regular);
   field("bypass bins", hls.parser.bins_bypass, rtl.parser.bins_bypass);
   field("terminating bins", hls.parser.bins_terminate, rtl.parser.bins_terminate);

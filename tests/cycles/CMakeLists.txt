@@ -1,0 +1,18 @@
+# famc cycles' estimator against the RTL decoder, cycle for cycle (label cycles). Built when the RTL
+# is (Verilator and SystemC found).
+if(NOT TARGET famc_rtl)
+  return()
+endif()
+
+famc_unpack_excerpt(cycles_excerpt_frames)
+famc_add_test(test_cycles
+  SOURCES test_cycles.cpp
+  LIBS famc_cycles famc_rtl famc_hls_fast famc_enc famc_dec famc_io
+  LABELS cycles)
+target_include_directories(test_cycles PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls)
+target_link_libraries(test_cycles PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(test_cycles PRIVATE -Wno-conversion)
+target_compile_definitions(test_cycles PRIVATE
+  FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen"
+  FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
+  FAMC_EXCERPT_FRAMES="${cycles_excerpt_frames}")
