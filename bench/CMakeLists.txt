@@ -90,3 +90,14 @@ add_custom_target(run_coder_efficiency
   COMMAND coder_efficiency chicken=${FAMC_BENCH_CHICKEN_DIR} cow=${FAMC_BENCH_COW_DIR} dance=${FAMC_BENCH_DANCE_DIR}
           horse-gallop=${FAMC_BENCH_HORSE_GALLOP_DIR} horse-collapse=${FAMC_BENCH_HORSE_COLLAPSE_DIR}
   DEPENDS coder_efficiency USES_TERMINAL)
+
+# bench_cycles: famc cycles' estimator against the RTL simulation (the speed ratio), and the estimate
+# of a 42 000-vertex stream (plain program, prints Markdown tables). Built when the RTL is.
+if(TARGET famc_rtl)
+  famc_unpack_excerpt(FAMC_BENCH_EXCERPT_FRAMES)
+  add_executable(bench_cycles bench_cycles.cpp)
+  target_link_libraries(bench_cycles PRIVATE famc_cycles famc_rtl famc_enc famc_dec famc_io famc_common)
+  target_compile_definitions(bench_cycles PRIVATE FAMC_BENCH_EXCERPT_FRAMES="${FAMC_BENCH_EXCERPT_FRAMES}"
+                                                  FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}"
+                                                  FAMC_BENCH_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen")
+endif()
