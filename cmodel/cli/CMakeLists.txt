@@ -2,6 +2,7 @@ add_executable(famc
   famc.cpp
   cabac_roundtrip.cpp
   cmd_compare.cpp
+  cmd_cycles.cpp
   cmd_decode.cpp
   cmd_dump.cpp
   cmd_efficiency.cpp
@@ -20,7 +21,7 @@ add_executable(famc
   stream_file.cpp
   version.cpp
 )
-target_link_libraries(famc PRIVATE famc_codec famc_enc famc_io famc_common famc_vectors CLI11::CLI11
+target_link_libraries(famc PRIVATE famc_codec famc_enc famc_io famc_common famc_vectors famc_cycles CLI11::CLI11
                                    nlohmann_json::nlohmann_json)
 target_include_directories(famc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 

@@ -15,6 +15,7 @@ void add_trace_command(CLI::App& app, int& exit_code);
 void add_verify_command(CLI::App& app, int& exit_code);
 void add_efficiency_command(CLI::App& app, int& exit_code);
 void add_dump_command(CLI::App& app, int& exit_code);
+void add_cycles_command(CLI::App& app, int& exit_code);
 
 // The options several commands share, with one wording: --json (json_report.h), --quiet (progress.h)
 // and --force (outputs.h, check_folder_output).

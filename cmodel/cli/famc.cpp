@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
   add_encode_command(app, exit_code);
   add_decode_command(app, exit_code);
   add_dump_command(app, exit_code);
+  add_cycles_command(app, exit_code);
   add_info_command(app, exit_code);
   add_compare_command(app, exit_code);
   add_trace_command(app, exit_code);

@@ -693,6 +693,69 @@ TEST_F(Cli, CompareSamplesAGltfLikeEncode) {
   EXPECT_EQ(famc("compare in s.famc --fps 30"), 2);  // no glTF to sample
 }
 
+// famc cycles: the estimate's report and JSON agree, the knobs and the config file act, the phases add
+// up, and what has no hardware decoder or does not decode is refused with its exit code (the estimate
+// itself is checked against the RTL cycle for cycle in tests/cycles).
+TEST_F(Cli, CyclesEstimatesTheHardwareDecoderAndRefusesWhatItCannot) {
+  ASSERT_EQ(famc("encode in -o s.famc --bits 10 --segment 4"), 0) << err_;
+  ASSERT_EQ(famc("cycles s.famc --json"), 0) << err_;
+  const nlohmann::json standard = parse_json(out_);
+  EXPECT_EQ(standard.at("command"), "cycles");
+  EXPECT_EQ(standard.at("config").at("name"), "standard");
+  const uint64_t cycles = standard.at("cycles");
+  ASSERT_GT(cycles, 0u);
+  uint64_t phase_cycles = 0;
+  for (const auto& ph : standard.at("phases")) phase_cycles += ph.at("cycles").get<uint64_t>();
+  EXPECT_EQ(phase_cycles + 1, cycles);
+  EXPECT_EQ(standard.at("processes").size(), 4u);
+  EXPECT_EQ(standard.at("clock"), nullptr);
+  ASSERT_EQ(famc("cycles s.famc"), 0) << err_;
+  EXPECT_TRUE(contains(out_, "cycles      " + std::to_string(cycles) + " ")) << out_;
+  EXPECT_TRUE(contains(out_, "segment 1")) << out_;
+
+  // a faster configuration takes fewer cycles; a file with its settings is the same configuration
+  ASSERT_EQ(famc("cycles s.famc --config fast --json"), 0) << err_;
+  const nlohmann::json fast = parse_json(out_);
+  EXPECT_LT(fast.at("cycles").get<uint64_t>(), cycles);
+  {
+    std::ofstream cfg(path("fast.cfg"));
+    cfg << "# the fast configuration\nbypass_per_cycle = 3\nidct_lanes = 32\n";
+  }
+  ASSERT_EQ(famc("cycles s.famc --config fast.cfg --json"), 0) << err_;
+  EXPECT_EQ(parse_json(out_).at("cycles"), fast.at("cycles"));
+  ASSERT_EQ(famc("cycles s.famc --bypass-per-cycle 3 --idct-lanes 32 --json"), 0) << err_;
+  EXPECT_EQ(parse_json(out_).at("config").at("name"), "fast");
+  EXPECT_EQ(parse_json(out_).at("cycles"), fast.at("cycles"));
+
+  // per frame: the I mesh frame and the 8 P frames; at a clock, the frame rate and whether it keeps up
+  ASSERT_EQ(famc("cycles s.famc --per frame --clock 250MHz --fps 30 --json"), 0) << err_;
+  const nlohmann::json timed = parse_json(out_);
+  EXPECT_EQ(timed.at("frames").size(), 9u);
+  EXPECT_DOUBLE_EQ(timed.at("clock").at("hz").get<double>(), 250e6);
+  EXPECT_EQ(timed.at("clock").at("fps").at("keeps_up"), true);
+  ASSERT_EQ(famc("cycles s.famc --clock 1kHz --fps 30"), 0) << err_;
+  EXPECT_TRUE(contains(out_, "does NOT keep up")) << out_;
+
+  EXPECT_EQ(famc("cycles s.famc --idct-lanes 3"), 2);
+  EXPECT_TRUE(contains(err_, "idct_lanes")) << err_;
+  EXPECT_EQ(famc("cycles s.famc --clock fast"), 2);
+  EXPECT_EQ(famc("cycles s.famc --fps 30"), 2);
+  EXPECT_EQ(famc("cycles s.famc --per hour"), 2);
+  EXPECT_EQ(famc("cycles s.famc --config nowhere"), 2);
+  EXPECT_TRUE(contains(err_, "standard, minimal")) << err_;
+
+  ASSERT_EQ(famc("encode in -o n.famc --coder nary"), 0) << err_;
+  EXPECT_EQ(famc("cycles n.famc"), 2);
+  EXPECT_TRUE(contains(err_, "coder2 and coder3 streams only")) << err_;
+  const std::string whole = read_text(dir_ / "s.famc");
+  {
+    std::ofstream cut(path("cut.famc"), std::ios::binary);
+    cut << whole.substr(0, whole.size() / 2);
+  }
+  EXPECT_EQ(famc("cycles cut.famc --json"), 3);
+  EXPECT_EQ(parse_json(out_).at("exit_status"), "decode_error");
+}
+
 // docs/cli.md documents every command famc --help lists and every option of each.
 TEST_F(Cli, DocsDescribeEveryCommandAndOption) {
   const std::string docs = read_text(FAMC_DOCS_CLI);

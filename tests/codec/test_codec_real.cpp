@@ -87,6 +87,7 @@ TEST(RealSequenceRate, ErrorFallsAsQuantisationBitsGrow) {
     double last = INFINITY;
     for (int q : {4, 8, 12}) {
       EncoderConfig cfg;
+      cfg.rate_distortion = false;  // the fixed rules: a property of the format, not of the RD search
       cfg.quant_bits = q;
       cfg.clusters = 8;
       const Point p = measure(*m, encode_animation(*m, cfg));
@@ -147,6 +148,9 @@ TEST(RealSequenceRate, SkinningWithSeveralClustersBeatsOneClusterAtMatchedError)
     std::vector<Point> one, many;
     for (int q : {6, 8, 10, 12, 14, 16}) {
       EncoderConfig cfg;
+      // the fixed rules (one step rule for both K): the rate-distortion search at Q 14 .. 16 takes
+      // minutes here, and tests/enc checks its choices
+      cfg.rate_distortion = false;
       cfg.quant_bits = q;
       cfg.clusters = 1;
       one.push_back(measure(m, encode_animation(m, cfg)));
