@@ -32,6 +32,7 @@
 
 #include "enc/encoder.h"
 #include "famc_hls_report.h"
+#include "famc_rtl_compare.h"
 #include "famc_rtl_decoder.h"
 #include "hls_test_util.h"
 #include "io/mesh_io.h"
@@ -41,6 +42,8 @@
 #include "vectors/dumps.h"
 
 using namespace famc_hls_test;
+using famc_rtl::budget_for;
+using famc_rtl::counter_difference;
 
 namespace {
 
@@ -81,48 +84,6 @@ RtlRun decode_rtl(const std::vector<uint8_t>& s, const std::string& config = "st
   r.out.error = static_cast<uint32_t>(r.report.status.error);
   r.out.process = static_cast<uint32_t>(r.report.status.process);
   return r;
-}
-
-// Empty when the RTL's counters equal the HLS model's, else every field that differs. With timing
-// (a configuration the HLS model models) also the cycles, busy counts and FIFO peaks; the work (bins,
-// bytes, levels, multiplications) is the same in every configuration, up to the parser's own errors.
-std::string counter_difference(const famc_hls::DecodeReport& hls, const famc_rtl::Report& rtl, bool timing = true) {
-  std::ostringstream o;
-  auto field = [&](const char* name, uint64_t h, uint64_t r) {
-    if (h != r) o << " " << name << " " << r << " (HLS " << h << ")";
-  };
-  using famc_hls::busy;
-  field("status", static_cast<unsigned>(hls.status.code), static_cast<unsigned>(rtl.status.code));
-  field("message", static_cast<unsigned>(hls.status.error), static_cast<unsigned>(rtl.status.error));
-  field("source", static_cast<unsigned>(hls.status.process), static_cast<unsigned>(rtl.status.process));
-  // An error found after the parser (dequant_idct, recon) ends the stream when its end word leaves the
-  // decoder, and how far the parser has got by then is a matter of timing: the work is compared only
-  // where the timing is too.
-  if (!timing && static_cast<unsigned>(rtl.status.code) != 0 &&
-      static_cast<unsigned>(rtl.status.process) != static_cast<unsigned>(famc::ProcessId::parser))
-    return o.str();
-  field("regular bins", hls.parser.bins_regular, rtl.parser.bins_regular);
-  field("bypass bins", hls.parser.bins_bypass, rtl.parser.bins_bypass);
-  field("terminating bins", hls.parser.bins_terminate, rtl.parser.bins_terminate);
-  field("section bytes", hls.parser.bytes, rtl.parser.bytes);
-  field("levels", hls.delta.levels, rtl.delta.levels);
-  field("predicted adds", hls.delta.adds, rtl.delta.adds);
-  field("dequant mults", hls.dequant_idct.dequant_mults, rtl.dequant_idct.dequant_mults);
-  field("IDCT MACs", hls.dequant_idct.idct_macs, rtl.dequant_idct.idct_macs);
-  field("recon MACs", hls.recon.macs, rtl.recon.macs);
-  field("assertion failures", 0, static_cast<uint64_t>(rtl.assertion_failures));
-  if (timing) {
-    field("cycles", hls.cycles, rtl.cycles);
-    field("parser busy", busy(hls.parser.steps, hls.parser.stall_in, hls.parser.stall_out), rtl.parser.steps);
-    field("delta busy", busy(hls.delta.steps, hls.delta.stall_in, hls.delta.stall_out), rtl.delta.steps);
-    field("dequant_idct busy", busy(hls.dequant_idct.steps, hls.dequant_idct.stall_in, hls.dequant_idct.stall_out), rtl.dequant_idct.steps);
-    field("recon busy", busy(hls.recon.steps, hls.recon.stall_in, hls.recon.stall_out), rtl.recon.steps);
-    field("parse FIFO peak", hls.fifo_parse.peak, rtl.fifo_parse.peak);
-    field("levels FIFO peak", hls.fifo_levels.peak, rtl.fifo_levels.peak);
-    field("samples FIFO peak", hls.fifo_samples.peak, rtl.fifo_samples.peak);
-    field("out FIFO peak", hls.fifo_out.peak, rtl.fifo_out.peak);
-  }
-  return o.str();
 }
 
 const std::vector<FrozenStream>& frozen() {
@@ -310,9 +271,6 @@ struct Tally {
   size_t cases = 0, rejected = 0;
   uint64_t max_cycles = 0;
 };
-
-// The budget of a damaged stream, as the HLS tests set it.
-uint64_t budget_for(uint64_t intact_cycles) { return 10 * intact_cycles + 100 * uint64_t{famc_hls::kMaxVertices}; }
 
 void check_damaged(const std::string& config, const std::vector<uint8_t>& s, uint64_t budget, Tally& tally,
                    const std::string& what) {
