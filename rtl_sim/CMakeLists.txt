@@ -155,3 +155,11 @@ endforeach()
 
 add_executable(famc_rtl_run tb/famc_rtl_run.cpp)
 target_link_libraries(famc_rtl_run PRIVATE famc_rtl famc_vectors)
+
+# famc_rtl_fuzz: the long differential run of the RTL against the C model and the HLS model on mutated
+# streams (scripts/fuzz --rtl SECONDS; docs/robustness.md, "RTL differential run"). It shares the
+# tests' helpers (tests/hls/hls_test_util.h: the C model's decode, expected_code, first_divergence).
+add_executable(famc_rtl_fuzz tb/famc_rtl_fuzz.cpp)
+target_link_libraries(famc_rtl_fuzz PRIVATE famc_rtl famc_hls_fast famc_dec famc_enc)
+target_include_directories(famc_rtl_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(famc_rtl_fuzz PRIVATE FAMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,592 @@
+// famc_rtl_fuzz: a long differential run of the RTL decoder (famc_dec_top, Verilated) against the
+// golden C model and the HLS model on mutated streams (docs/robustness.md, "RTL differential run").
+//
+// Seeds: every *.famc below 200 KiB under tests/codec/frozen and vectors/ (the conformance vectors
+// and their error streams), or the folders given with --corpus. Per iteration, from its own
+// splitmix64 state (the run's seed and the iteration number, so one iteration replays alone), it
+// picks a seed stream and one to four mutations (bit flips, byte replacements, insertions, deletions,
+// truncation, a splice of two streams, a random section byte count, a header byte), cycles through
+// the configurations, and decodes the mutant with
+//   - the C model (famc::decode_stream): the status code the hardware must give (tests/hls,
+//     expected_code: the C model's, or this hardware's documented refusal: V or T above the hardware
+//     profile -> hw_limit, entropy coder nary or coder1 -> unsupported_version);
+//   - the HLS model (famc_hls fast build; every FIFO of depth 1 for "minimal", else the standard
+//     depths), under a 50 M-cycle cap;
+//   - the RTL in that configuration, under a watchdog budget derived from the stream (test_rtl's
+//     budget_for: ten times the cycles of the intact seed stream, or of the mutant in the HLS model if
+//     more, plus 100 per vertex of the hardware profile; four times that with stalls).
+// Checks: no watchdog, no deadlock, no assertion failure (RTL and HLS model); the RTL's status code,
+// message and source and its counters equal the HLS model's (famc_rtl::counter_difference: with the
+// cycles, busy counts and FIFO peaks in the configurations the HLS model models); the RTL's output
+// words equal the HLS model's word by word, the words before an error included; the status code is the
+// expected one; when both decode, the output equals the C model's (first_divergence). With
+// --stall-share F (default 0.25) a share F of the iterations runs the RTL with random input gaps and output
+// back-pressure (10 .. 50 % of the cycles): the same checks, without the cycle comparison.
+//
+// A failure writes the mutant to OUT/rtl-fuzz-<seed>-<iteration>.famc, prints what differed and how to
+// replay it, and exits 1. At the end: the counts per configuration, the status codes, the mutations,
+// the largest cycle count and the throughput.
+//
+//   famc_rtl_fuzz [--seed S] [--seconds N] [--iterations N] [--start K] [--configs a,b,c]
+//                 [--corpus DIR]... [--out DIR] [--stall-share F] [--progress SECONDS]
+//   famc_rtl_fuzz --replay FILE [--configs a,b,c] [--stall P --stall-seed S]
+#include <algorithm>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "famc_rtl_compare.h"
+#include "famc_rtl_decoder.h"
+#include "hls_test_util.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using famc_hls_test::Decoded;
+using Clock = std::chrono::steady_clock;
+
+constexpr uint64_t kHlsCap = 50000000;       // the HLS model's cycle cap (fuzz_hls_differential's)
+constexpr size_t kMaxSeedBytes = 200 * 1024;  // seed streams below 200 KiB (scripts/fuzz's corpus)
+constexpr size_t kMaxMutantBytes = 1 << 20;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// ---- seeds ------------------------------------------------------------------------------------------
+
+struct Seed {
+  std::string name;
+  std::vector<uint8_t> bytes;
+  uint64_t cycles = 0;  // the HLS model's, standard FIFO depths (the watchdog budget's base)
+};
+
+std::vector<Seed> load_seeds(const std::vector<std::string>& dirs) {
+  std::vector<Seed> v;
+  for (const std::string& d : dirs) {
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(d, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+      if (it->is_regular_file() && it->path().extension() == ".famc" && it->file_size() < kMaxSeedBytes)
+        files.push_back(it->path());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& p : files) {
+      Seed s;
+      s.name = fs::relative(p, fs::path(d).parent_path()).string();
+      s.bytes = famc_hls_test::read_file(p.string());
+      famc_hls::Decoded out;
+      famc_hls::Collector sink(out);
+      s.cycles = famc_hls_test::shared_decoder().decode(s.bytes.data(), s.bytes.size(), sink,
+                                                         famc_hls::Depths::standard, kHlsCap).cycles;
+      v.push_back(std::move(s));
+    }
+  }
+  return v;
+}
+
+// The offsets of the section byte counts (a 32-bit little-endian count, then that many bytes, after
+// the 40-byte header), as far as the counts lead inside the stream.
+std::vector<size_t> section_counts(const std::vector<uint8_t>& s) {
+  std::vector<size_t> at;
+  size_t o = famc::kStreamHeaderBytes;
+  while (o + 4 <= s.size()) {
+    at.push_back(o);
+    const uint64_t n = uint64_t{s[o]} | uint64_t{s[o + 1]} << 8 | uint64_t{s[o + 2]} << 16 | uint64_t{s[o + 3]} << 24;
+    o += 4 + static_cast<size_t>(std::min<uint64_t>(n, s.size()));
+  }
+  return at;
+}
+
+// ---- mutations --------------------------------------------------------------------------------------
+
+enum Mutation { kBitFlip, kByteReplace, kInsert, kDelete, kTruncate, kSplice, kSectionCount, kHeaderByte, kNumMutations };
+const char* const kMutationNames[kNumMutations] = {"bit flips",  "byte replacements", "insertions",
+                                                   "deletions",  "truncation",        "splice",
+                                                   "section byte count", "header byte"};
+
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : r_(seed) {}
+  uint64_t next() { return r_.next(); }
+  size_t below(size_t n) { return n == 0 ? 0 : static_cast<size_t>(r_.next() % n); }
+  bool chance(double p) { return r_.chance(p); }
+  uint8_t byte() { return static_cast<uint8_t>(r_.next()); }
+  // 1 .. max, small counts more likely (each further one with probability 1/2)
+  size_t small(size_t max) {
+    size_t n = 1;
+    while (n < max && chance(0.5)) ++n;
+    return n;
+  }
+
+ private:
+  famc_rtl::Random r_;
+};
+
+struct Mutant {
+  std::vector<uint8_t> bytes;
+  std::string what;          // the seed and the mutations, for the report
+  uint64_t intact_cycles = 0;
+  std::vector<int> kinds;
+};
+
+void put_u32(std::vector<uint8_t>& s, size_t at, uint32_t v) {
+  for (size_t i = 0; i < 4 && at + i < s.size(); ++i) s[at + i] = static_cast<uint8_t>(v >> (8 * i));
+}
+
+// Applies one mutation of kind k to m (seeds: for a splice).
+void mutate(Rng& rng, int k, Mutant& m, const std::vector<Seed>& seeds) {
+  std::vector<uint8_t>& s = m.bytes;
+  std::ostringstream w;
+  if (s.empty() && k != kSplice) k = kInsert;
+  switch (k) {
+    case kBitFlip: {
+      const size_t n = rng.small(8);
+      w << "flip bits";
+      for (size_t i = 0; i < n; ++i) {
+        const size_t bit = rng.below(s.size() * 8);
+        s[bit / 8] ^= static_cast<uint8_t>(1u << (bit % 8));
+        w << " " << bit / 8 << "." << bit % 8;
+      }
+      break;
+    }
+    case kByteReplace: {
+      const size_t n = rng.small(4);
+      w << "replace bytes";
+      for (size_t i = 0; i < n; ++i) {
+        const size_t at = rng.below(s.size());
+        const uint8_t choices[5] = {0x00, 0xff, rng.byte(), static_cast<uint8_t>(s[at] + 1 + rng.below(8)),
+                                    static_cast<uint8_t>(s[at] ^ 0x80)};
+        s[at] = choices[rng.below(5)];
+        w << " [" << at << "]=" << unsigned{s[at]};
+      }
+      break;
+    }
+    case kInsert: {
+      const size_t at = rng.below(s.size() + 1), n = rng.small(16);
+      std::vector<uint8_t> ins(n);
+      const bool copy = !s.empty() && rng.chance(0.5);  // a copy of bytes of the stream, or random bytes
+      const size_t from = rng.below(s.size());
+      for (size_t i = 0; i < n; ++i) ins[i] = copy ? s[(from + i) % s.size()] : rng.byte();
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(at), ins.begin(), ins.end());
+      w << "insert " << n << (copy ? " copied" : " random") << " bytes at " << at;
+      break;
+    }
+    case kDelete: {
+      const size_t at = rng.below(s.size()), n = std::min(rng.small(16), s.size() - at);
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(at), s.begin() + static_cast<std::ptrdiff_t>(at + n));
+      w << "delete " << n << " bytes at " << at;
+      break;
+    }
+    case kTruncate: {
+      const size_t len = rng.below(s.size());
+      s.resize(len);
+      w << "truncate to " << len << " bytes";
+      break;
+    }
+    case kSplice: {
+      const Seed& b = seeds[rng.below(seeds.size())];
+      size_t cut_a, cut_b;
+      if (rng.chance(0.5)) {  // at section boundaries: sections of one stream in the place of another's
+        std::vector<size_t> sa = section_counts(s), sb = section_counts(b.bytes);
+        sa.push_back(s.size());
+        sb.push_back(b.bytes.size());
+        cut_a = std::min(sa[rng.below(sa.size())], s.size());
+        cut_b = std::min(sb[rng.below(sb.size())], b.bytes.size());
+      } else {
+        cut_a = rng.below(s.size() + 1);
+        cut_b = rng.below(b.bytes.size() + 1);
+      }
+      s.resize(cut_a);
+      s.insert(s.end(), b.bytes.begin() + static_cast<std::ptrdiff_t>(cut_b), b.bytes.end());
+      m.intact_cycles = std::max(m.intact_cycles, b.cycles);
+      w << "splice: first " << cut_a << " bytes, then " << b.name << " from byte " << cut_b;
+      break;
+    }
+    case kSectionCount: {
+      const std::vector<size_t> at = section_counts(s);
+      if (at.empty()) return mutate(rng, kByteReplace, m, seeds);
+      const size_t o = at[rng.below(at.size())];
+      const uint32_t old = static_cast<uint32_t>(s[o]) | static_cast<uint32_t>(s[o + 1]) << 8 |
+                           static_cast<uint32_t>(s[o + 2]) << 16 | static_cast<uint32_t>(s[o + 3]) << 24;
+      uint32_t v = 0;
+      switch (rng.below(6)) {
+        case 0: v = static_cast<uint32_t>(rng.next()); break;
+        case 1: v = static_cast<uint32_t>(rng.below(2 * s.size() + 1)); break;
+        case 2: v = old + static_cast<uint32_t>(rng.small(8)); break;
+        case 3: v = old - static_cast<uint32_t>(rng.small(8)); break;
+        case 4: v = rng.chance(0.5) ? 0u : 0xffffffffu; break;
+        default: {  // another section's count
+          const size_t p = at[rng.below(at.size())];
+          v = static_cast<uint32_t>(s[p]) | static_cast<uint32_t>(s[p + 1]) << 8 | static_cast<uint32_t>(s[p + 2]) << 16 |
+              static_cast<uint32_t>(s[p + 3]) << 24;
+        }
+      }
+      put_u32(s, o, v);
+      w << "section byte count at " << o << ": " << old << " -> " << v;
+      break;
+    }
+    case kHeaderByte: {
+      const size_t at = 4 + rng.below(std::min<size_t>(famc::kStreamHeaderBytes, s.size()) - std::min<size_t>(4, s.size()));
+      if (at >= s.size()) return mutate(rng, kBitFlip, m, seeds);
+      const uint8_t choices[4] = {0x00, 0xff, rng.byte(), static_cast<uint8_t>(s[at] + (rng.chance(0.5) ? 1 : 255))};
+      s[at] = choices[rng.below(4)];
+      w << "header byte [" << at << "]=" << unsigned{s[at]};
+      break;
+    }
+  }
+  if (s.size() > kMaxMutantBytes) s.resize(kMaxMutantBytes);
+  m.what += "; " + w.str();
+  m.kinds.push_back(k);
+}
+
+Mutant make_mutant(Rng& rng, const std::vector<Seed>& seeds) {
+  const Seed& a = seeds[rng.below(seeds.size())];
+  Mutant m{a.bytes, a.name, a.cycles, {}};
+  const size_t n = rng.chance(0.6) ? 1 : 1 + rng.small(3);
+  for (size_t i = 0; i < n; ++i) mutate(rng, static_cast<int>(rng.below(kNumMutations)), m, seeds);
+  return m;
+}
+
+// ---- one case -------------------------------------------------------------------------------------
+
+bool hls_models(const std::string& config) { return config == "standard" || config == "minimal"; }
+
+struct Outcome {
+  std::string failure;  // empty: every check held
+  uint32_t code = 0;    // the RTL's status code
+  uint32_t error = 0;
+  bool refusal = false;         // the hardware's documented refusal (the C model decodes or ends otherwise)
+  bool cmodel_message = false;  // the RTL's message (error id) is the C model's, or a refusal
+  uint64_t cycles = 0, budget = 0;
+  uint64_t words = 0, pos_words = 0;  // the RTL's output words (compared with the HLS model's), of them positions
+  double t_c = 0, t_hls = 0, t_rtl = 0;
+};
+
+struct CaseOptions {
+  std::string config;
+  famc::cycles::ArchConfig arch;
+  uint64_t intact_cycles = 0;
+  double stall = 0;
+  uint64_t stall_seed = 1;
+};
+
+Outcome check(famc_rtl::Decoder& rtl, const std::vector<uint8_t>& s, const CaseOptions& c) {
+  Outcome o;
+  auto t0 = Clock::now();
+  const famc_hls_test::Reference ref = famc_hls_test::decode_reference(s, false);
+  const uint32_t want = famc_hls_test::expected_code(s, ref);
+  o.t_c = seconds_since(t0);
+
+  t0 = Clock::now();
+  Decoded hls_out;
+  famc_hls::Collector hls_collect(hls_out);
+  famc_rtl::WordLog hls_words(hls_collect);
+  famc_hls::Decoder& hls = famc_hls_test::shared_decoder();
+  const famc_hls::DecodeReport h = hls.decode(s.data(), s.size(), hls_words,
+                                              c.config == "minimal" ? famc_hls::Depths::minimal : famc_hls::Depths::standard,
+                                              kHlsCap);
+  hls_out.code = static_cast<uint32_t>(h.status.code);
+  o.t_hls = seconds_since(t0);
+
+  t0 = Clock::now();
+  Decoded rtl_out;
+  famc_hls::Collector rtl_collect(rtl_out);
+  famc_rtl::WordLog rtl_words(rtl_collect);
+  famc_rtl::RunOptions opt;
+  opt.arch = c.arch;
+  opt.stall = c.stall;
+  opt.seed = c.stall_seed;
+  o.budget = famc_rtl::budget_for(std::max(c.intact_cycles, h.cycles)) * (c.stall > 0 ? 4 : 1);
+  opt.max_cycles = o.budget;
+  const famc_rtl::Report r = rtl.decode(s.data(), s.size(), rtl_words, opt);
+  rtl_out.code = static_cast<uint32_t>(r.status.code);
+  rtl_out.error = static_cast<uint32_t>(r.status.error);
+  o.t_rtl = seconds_since(t0);
+  o.code = rtl_out.code;
+  o.error = rtl_out.error;
+  o.cycles = r.cycles;
+  o.words = rtl_words.words.size();
+  o.pos_words = rtl_out.pos_words;
+  o.refusal = want != static_cast<uint32_t>(ref.status.code);
+  o.cmodel_message = o.refusal || rtl_out.error == static_cast<uint32_t>(ref.status.error);
+
+  std::ostringstream f;
+  const bool timing = hls_models(c.config) && c.stall == 0;
+  std::string d;
+  if (r.watchdog) {
+    f << "RTL watchdog: no end word within " << o.budget << " cycles";
+  } else if (r.deadlock) {
+    f << "RTL deadlock after " << r.cycles << " cycles";
+  } else if (r.assertion_failures) {
+    f << r.assertion_failures << " SystemVerilog assertion failures";
+  } else if (h.watchdog || h.deadlock) {
+    f << "the HLS model " << (h.watchdog ? "ran past its cap of " : "deadlocked within ") << kHlsCap << " cycles";
+  } else if (!(d = famc_rtl::counter_difference(h, r, timing)).empty()) {
+    f << "counters differ from the HLS model's:" << d;
+  } else if (!(d = famc_rtl::word_divergence(hls_words.words, rtl_words.words)).empty()) {
+    f << "output differs from the HLS model's: " << d;
+  } else if (!rtl_out.protocol_error.empty()) {
+    f << "output protocol: " << rtl_out.protocol_error;
+  } else if (rtl_out.code != want) {
+    f << "status " << famc_hls::status_code_name(rtl_out.code) << " (" << famc_hls::error_message(rtl_out.error)
+      << "; the HLS model's too), the C model " << famc_hls::status_code_name(static_cast<uint32_t>(ref.status.code))
+      << " (" << ref.status.message << "), expected " << famc_hls::status_code_name(want);
+  } else if (rtl_out.code == 0 && !(d = famc_hls_test::first_divergence(ref.out, rtl_out)).empty()) {
+    f << "output differs from the C model's: " << d;
+  }
+  o.failure = f.str();
+  return o;
+}
+
+// ---- the run --------------------------------------------------------------------------------------
+
+struct ConfigStats {
+  uint64_t iterations = 0, decoded = 0, rejected = 0, refusals = 0, stalled = 0, other_messages = 0;
+  uint64_t words = 0, rejected_after_positions = 0;
+  uint64_t max_cycles = 0, cycles = 0;
+  std::string max_cycles_what;
+  std::map<std::string, uint64_t> codes;
+  double t_rtl = 0;
+};
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> v;
+  std::stringstream in(s);
+  std::string x;
+  while (std::getline(in, x, sep))
+    if (!x.empty()) v.push_back(x);
+  return v;
+}
+
+uint64_t iteration_seed(uint64_t seed, uint64_t iteration) {
+  famc_rtl::Random r(seed ^ (iteration * 0xd1342543de82ef95ull));
+  r.next();
+  return r.next();
+}
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: famc_rtl_fuzz [--seed S] [--seconds N] [--iterations N] [--start K] [--configs a,b,c]\n"
+               "                     [--corpus DIR]... [--out DIR] [--stall-share F] [--progress SECONDS]\n"
+               "       famc_rtl_fuzz --replay FILE [--configs a,b,c] [--stall P --stall-seed S]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  uint64_t seed = static_cast<uint64_t>(std::chrono::system_clock::now().time_since_epoch().count()) % 1000000007ull;
+  double seconds = 0, stall_share = 0.25, replay_stall = 0, progress = 60;
+  uint64_t iterations = 0, start = 0, replay_stall_seed = 1;
+  std::vector<std::string> configs = {"standard", "minimal", "fast"}, corpus;
+  std::string out_dir = ".", replay;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has = i + 1 < argc;
+    if (a == "--seed" && has) seed = std::strtoull(argv[++i], nullptr, 0);
+    else if (a == "--seconds" && has) seconds = std::strtod(argv[++i], nullptr);
+    else if (a == "--iterations" && has) iterations = std::strtoull(argv[++i], nullptr, 0);
+    else if (a == "--start" && has) start = std::strtoull(argv[++i], nullptr, 0);
+    else if (a == "--configs" && has) configs = split(argv[++i], ',');
+    else if (a == "--corpus" && has) corpus.push_back(argv[++i]);
+    else if (a == "--out" && has) out_dir = argv[++i];
+    else if (a == "--stall-share" && has) stall_share = std::strtod(argv[++i], nullptr);
+    else if (a == "--progress" && has) progress = std::strtod(argv[++i], nullptr);
+    else if (a == "--replay" && has) replay = argv[++i];
+    else if (a == "--stall" && has) replay_stall = std::strtod(argv[++i], nullptr);
+    else if (a == "--stall-seed" && has) replay_stall_seed = std::strtoull(argv[++i], nullptr, 0);
+    else if (a == "--help" || a == "-h") {
+      usage();
+      return 0;
+    }
+    else {
+      std::fprintf(stderr, "famc_rtl_fuzz: unknown option or missing value: %s\n", a.c_str());
+      return usage();
+    }
+  }
+  const std::unique_ptr<famc_rtl::Decoder> rtl = famc_rtl::make_decoder("famc");
+  std::vector<famc::cycles::ArchConfig> archs;
+  for (const std::string& c : configs) {
+    famc::cycles::ArchConfig arch;
+    if (!famc::cycles::preset(c, arch)) {
+      std::fprintf(stderr, "famc_rtl_fuzz: %s is not a named configuration (famc_rtl_run --configs)\n", c.c_str());
+      return 2;
+    }
+    const std::string fits = famc::cycles::check_within(arch, rtl->hardware());
+    if (!fits.empty()) {
+      std::fprintf(stderr, "famc_rtl_fuzz: %s does not fit the build's hardware: %s\n", c.c_str(), fits.c_str());
+      return 2;
+    }
+    archs.push_back(arch);
+  }
+  if (configs.empty()) return usage();
+
+  if (!replay.empty()) {  // one stream through every check, in each configuration
+    const std::vector<uint8_t> s = famc_hls_test::read_file(replay);
+    famc_hls::Decoded out;
+    famc_hls::Collector sink(out);
+    CaseOptions c;
+    c.intact_cycles = famc_hls_test::shared_decoder().decode(s.data(), s.size(), sink, famc_hls::Depths::standard, kHlsCap).cycles;
+    c.stall = replay_stall;
+    c.stall_seed = replay_stall_seed;
+    int status = 0;
+    for (size_t k = 0; k < configs.size(); ++k) {
+      c.config = configs[k];
+      c.arch = archs[k];
+      const Outcome o = check(*rtl, s, c);
+      std::printf("%s (%zu bytes), %s%s: %s (%s), %" PRIu64 " cycles (budget %" PRIu64 "): %s\n", replay.c_str(),
+                  s.size(), c.config.c_str(), c.stall > 0 ? " with stalls" : "", famc_hls::status_code_name(o.code),
+                  famc_hls::error_message(o.error), o.cycles, o.budget,
+                  o.failure.empty() ? "as the HLS model and the C model" : o.failure.c_str());
+      if (!o.failure.empty()) status = 1;
+    }
+    return status;
+  }
+
+  if (corpus.empty()) corpus = {FAMC_SOURCE_DIR "/tests/codec/frozen", FAMC_SOURCE_DIR "/vectors"};
+  if (seconds == 0 && iterations == 0) seconds = 60;
+  const auto t_load = Clock::now();
+  const std::vector<Seed> seeds = load_seeds(corpus);
+  if (seeds.empty()) {
+    std::fprintf(stderr, "famc_rtl_fuzz: no *.famc below 200 KiB under the corpus folders\n");
+    return 2;
+  }
+  size_t seed_bytes = 0;
+  for (const Seed& s : seeds) seed_bytes += s.bytes.size();
+  std::printf("famc_rtl_fuzz: seed %" PRIu64 ", %zu seed streams (%zu bytes, loaded in %.1f s), configurations", seed,
+              seeds.size(), seed_bytes, seconds_since(t_load));
+  for (const std::string& c : configs) std::printf(" %s", c.c_str());
+  std::printf("; budget:");
+  if (seconds > 0) std::printf(" %.0f s", seconds);
+  if (iterations > 0) std::printf(" %" PRIu64 " iterations", iterations);
+  std::printf(" from iteration %" PRIu64 "; stall share %.2f\n", start, stall_share);
+  std::printf("RTL build %s: %s\n", rtl->name(), rtl->description());
+  std::fflush(stdout);
+
+  std::vector<ConfigStats> stats(configs.size());
+  uint64_t mutation_counts[kNumMutations] = {};
+  std::map<std::string, uint64_t> messages;
+  double t_c = 0, t_hls = 0;
+  const auto t_start = Clock::now();
+  auto t_progress = t_start;
+  uint64_t done = 0;
+  for (uint64_t it = start;; ++it) {
+    if (iterations > 0 && done >= iterations) break;
+    if (seconds > 0 && seconds_since(t_start) >= seconds) break;
+    Rng rng(iteration_seed(seed, it));
+    const size_t k = static_cast<size_t>(it % configs.size());
+    Mutant m = make_mutant(rng, seeds);
+    CaseOptions c;
+    c.config = configs[k];
+    c.arch = archs[k];
+    c.intact_cycles = m.intact_cycles;
+    if (stall_share > 0 && rng.chance(stall_share)) {
+      c.stall = 0.1 + 0.1 * static_cast<double>(rng.below(5));
+      c.stall_seed = rng.next();
+    }
+    const Outcome o = check(*rtl, m.bytes, c);
+    ++done;
+    for (int kind : m.kinds) ++mutation_counts[kind];
+    ConfigStats& st = stats[k];
+    ++st.iterations;
+    st.stalled += c.stall > 0;
+    st.t_rtl += o.t_rtl;
+    st.cycles += o.cycles;
+    st.words += o.words;
+    st.rejected_after_positions += o.code != 0 && o.pos_words > 0;
+    t_c += o.t_c;
+    t_hls += o.t_hls;
+    if (o.code == 0) {
+      ++st.decoded;
+    } else {
+      ++st.rejected;
+      ++messages[std::string(famc_hls::status_code_name(o.code)) + ": " + famc_hls::error_message(o.error)];
+    }
+    ++st.codes[famc_hls::status_code_name(o.code)];
+    st.refusals += o.refusal;
+    st.other_messages += !o.cmodel_message;
+    if (o.cycles > st.max_cycles) {
+      st.max_cycles = o.cycles;
+      st.max_cycles_what = m.what;
+    }
+    if (!o.failure.empty()) {
+      std::error_code ec;
+      fs::create_directories(out_dir, ec);
+      const std::string path = out_dir + "/rtl-fuzz-" + std::to_string(seed) + "-" + std::to_string(it) + ".famc";
+      std::ofstream(path, std::ios::binary)
+          .write(reinterpret_cast<const char*>(m.bytes.data()), static_cast<std::streamsize>(m.bytes.size()));
+      std::printf("\nFAILURE at iteration %" PRIu64 " (seed %" PRIu64 "), configuration %s%s:\n  %s\n", it, seed,
+                  c.config.c_str(), c.stall > 0 ? " with stalls" : "", o.failure.c_str());
+      std::printf("  mutant: %s (%zu bytes)\n  written to %s\n", m.what.c_str(), m.bytes.size(), path.c_str());
+      std::printf("  replay: %s --replay %s --configs %s", argv[0], path.c_str(), c.config.c_str());
+      if (c.stall > 0) std::printf(" --stall %.1f --stall-seed %" PRIu64, c.stall, c.stall_seed);
+      std::printf("\n      or: %s --seed %" PRIu64 " --start %" PRIu64 " --iterations 1 --configs %s --stall-share %g\n", argv[0],
+                  seed, it, c.config.c_str(), stall_share);
+      std::printf("  (and famc_rtl_run --config %s %s; famc_hls_run %s)\n", c.config.c_str(), path.c_str(), path.c_str());
+      return 1;
+    }
+    if (progress > 0 && seconds_since(t_progress) >= progress) {
+      t_progress = Clock::now();
+      uint64_t decoded = 0;
+      for (const ConfigStats& x : stats) decoded += x.decoded;
+      std::printf("  %.0f s: %" PRIu64 " iterations, %" PRIu64 " decoded, no failure\n", seconds_since(t_start), done,
+                  decoded);
+      std::fflush(stdout);
+    }
+  }
+
+  const double wall = seconds_since(t_start);
+  std::printf("\nfamc_rtl_fuzz: seed %" PRIu64 ", iterations %" PRIu64 " .. %" PRIu64 ": %" PRIu64
+              " iterations in %.1f s (%.2f per second), no failure\n",
+              seed, start, start + done - (done > 0), done, wall, static_cast<double>(done) / std::max(wall, 1e-9));
+  std::printf("time: C model %.1f s, HLS model %.1f s, RTL %.1f s\n\n", t_c, t_hls,
+              [&] {
+                double t = 0;
+                for (const ConfigStats& x : stats) t += x.t_rtl;
+                return t;
+              }());
+  std::printf("| configuration | iterations | decoded | rejected | of which hardware refusals | rejected after position words | output words compared | with stalls | message not the C model's | max cycles | RTL cycles/s |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (size_t k = 0; k < configs.size(); ++k) {
+    const ConfigStats& s = stats[k];
+    std::printf("| %s | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64
+                " | %" PRIu64 " | %" PRIu64 " | %.0f |\n",
+                configs[k].c_str(), s.iterations, s.decoded, s.rejected, s.refusals, s.rejected_after_positions, s.words,
+                s.stalled, s.other_messages,
+                s.max_cycles, static_cast<double>(s.cycles) / std::max(s.t_rtl, 1e-9));
+  }
+  std::printf("\nstatus codes (RTL = HLS model = expected):\n\n| configuration |");
+  std::map<std::string, bool> all_codes;
+  for (const ConfigStats& s : stats)
+    for (const auto& kv : s.codes) all_codes[kv.first] = true;
+  for (const auto& kv : all_codes) std::printf(" %s |", kv.first.c_str());
+  std::printf("\n|---|");
+  for (size_t i = 0; i < all_codes.size(); ++i) std::printf("---:|");
+  std::printf("\n");
+  for (size_t k = 0; k < configs.size(); ++k) {
+    std::printf("| %s |", configs[k].c_str());
+    for (const auto& kv : all_codes) {
+      const auto f = stats[k].codes.find(kv.first);
+      std::printf(" %" PRIu64 " |", f == stats[k].codes.end() ? uint64_t{0} : f->second);
+    }
+    std::printf("\n");
+  }
+  std::printf("\nmutations applied (one to four per iteration):");
+  for (int i = 0; i < kNumMutations; ++i) std::printf(" %s %" PRIu64 "%s", kMutationNames[i], mutation_counts[i], i + 1 < kNumMutations ? "," : "\n");
+  std::vector<std::pair<uint64_t, std::string>> top;
+  for (const auto& kv : messages) top.push_back({kv.second, kv.first});
+  std::sort(top.rbegin(), top.rend());
+  std::printf("\nthe most frequent errors (of %zu distinct messages):\n", top.size());
+  for (size_t i = 0; i < top.size() && i < 12; ++i) std::printf("  %8" PRIu64 "  %s\n", top[i].first, top[i].second.c_str());
+  for (size_t k = 0; k < configs.size(); ++k)
+    std::printf("largest cycle count in %s: %" PRIu64 " (%s)\n", configs[k].c_str(), stats[k].max_cycles,
+                stats[k].max_cycles_what.c_str());
+  return 0;
+}
