@@ -134,6 +134,7 @@ struct Mutant {
   std::string what;          // the seed and the mutations, for the report
   uint64_t intact_cycles = 0;
   std::vector<int> kinds;
+  bool unchanged = false;  // the mutations gave the seed's bytes back
 };
 
 void put_u32(std::vector<uint8_t>& s, size_t at, uint32_t v) {
@@ -251,6 +252,7 @@ Mutant make_mutant(Rng& rng, const std::vector<Seed>& seeds) {
   Mutant m{a.bytes, a.name, a.cycles, {}};
   const size_t n = rng.chance(0.6) ? 1 : 1 + rng.small(3);
   for (size_t i = 0; i < n; ++i) mutate(rng, static_cast<int>(rng.below(kNumMutations)), m, seeds);
+  m.unchanged = m.bytes == a.bytes;
   return m;
 }
 
@@ -349,7 +351,7 @@ Outcome check(famc_rtl::Decoder& rtl, const std::vector<uint8_t>& s, const CaseO
 
 struct ConfigStats {
   uint64_t iterations = 0, decoded = 0, rejected = 0, refusals = 0, stalled = 0, other_messages = 0;
-  uint64_t words = 0, rejected_after_positions = 0;
+  uint64_t words = 0, rejected_after_positions = 0, decoded_unchanged = 0;
   uint64_t max_cycles = 0, cycles = 0;
   std::string max_cycles_what;
   std::map<std::string, uint64_t> codes;
@@ -505,6 +507,7 @@ int main(int argc, char** argv) {
     t_hls += o.t_hls;
     if (o.code == 0) {
       ++st.decoded;
+      st.decoded_unchanged += m.unchanged;
     } else {
       ++st.rejected;
       ++messages[std::string(famc_hls::status_code_name(o.code)) + ": " + famc_hls::error_message(o.error)];
@@ -552,13 +555,13 @@ int main(int argc, char** argv) {
                 for (const ConfigStats& x : stats) t += x.t_rtl;
                 return t;
               }());
-  std::printf("| configuration | iterations | decoded | rejected | of which hardware refusals | rejected after position words | output words compared | with stalls | message not the C model's | max cycles | RTL cycles/s |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| configuration | iterations | decoded | of which the seed unchanged | rejected | of which hardware refusals | rejected after position words | output words compared | with stalls | message not the C model's | max cycles | RTL cycles/s |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (size_t k = 0; k < configs.size(); ++k) {
     const ConfigStats& s = stats[k];
     std::printf("| %s | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %" PRIu64
-                " | %" PRIu64 " | %" PRIu64 " | %.0f |\n",
-                configs[k].c_str(), s.iterations, s.decoded, s.rejected, s.refusals, s.rejected_after_positions, s.words,
+                " | %" PRIu64 " | %" PRIu64 " | %" PRIu64 " | %.0f |\n",
+                configs[k].c_str(), s.iterations, s.decoded, s.decoded_unchanged, s.rejected, s.refusals, s.rejected_after_positions, s.words,
                 s.stalled, s.other_messages,
                 s.max_cycles, static_cast<double>(s.cycles) / std::max(s.t_rtl, 1e-9));
   }
