@@ -158,7 +158,8 @@ Rates p_frame_rates(const cycles::Estimate& e) {
   return r;
 }
 
-const char* const kProcessNames[cycles::kProcesses] = {"parser", "delta", "dequant_idct", "recon"};
+// The process names of cycles/cycle_model.h, by index.
+const char* process_name(int p) { return cycles::process_name(static_cast<cycles::Process>(p)); }
 
 Json config_json(const cycles::ArchConfig& a, const std::string& name) {
   return {{"name", name.empty() ? Json(nullptr) : Json(name)},
@@ -173,7 +174,7 @@ Json config_json(const cycles::ArchConfig& a, const std::string& name) {
 
 Json phase_json(const cycles::Phase& ph) {
   Json busy = Json::object();
-  for (int p = 0; p < cycles::kProcesses; ++p) busy[kProcessNames[p]] = ph.busy[p];
+  for (int p = 0; p < cycles::kProcesses; ++p) busy[process_name(p)] = ph.busy[p];
   const uint64_t bins = ph.bins_regular + ph.bins_bypass + ph.bins_terminate;
   Json j = {{"name", ph.name},
             {"segment", is_segment(ph) ? Json(ph.segment) : Json(nullptr)},
@@ -185,7 +186,7 @@ Json phase_json(const cycles::Phase& ph) {
             {"cycles", ph.cycles},
             {"bins_per_cycle", ratio(bins, ph.cycles)},
             {"busy", busy},
-            {"bottleneck", kProcessNames[static_cast<int>(ph.bottleneck)]}};
+            {"bottleneck", cycles::process_name(ph.bottleneck)}};
   return j;
 }
 
@@ -197,7 +198,7 @@ void print_phase_rows(const cycles::Estimate& e, bool segments_only) {
     const uint64_t bins = ph.bins_regular + ph.bins_bypass + ph.bins_terminate;
     report("%-12s %7u %11llu %12llu %12llu %6.3f %11llu %11llu %11llu %11llu  %s\n", ph.name.c_str(), ph.frames,
            (ull)bins, (ull)ph.parser_steps, (ull)ph.cycles, ratio(bins, ph.cycles), (ull)ph.busy[0], (ull)ph.busy[1],
-           (ull)ph.busy[2], (ull)ph.busy[3], kProcessNames[static_cast<int>(ph.bottleneck)]);
+           (ull)ph.busy[2], (ull)ph.busy[3], cycles::process_name(ph.bottleneck));
   }
 }
 
@@ -232,9 +233,9 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   Json processes = Json::array();
   for (int p = 0; p < cycles::kProcesses; ++p) {
     const cycles::ProcessCycles& c = e.process[p];
-    report("%-12s %12llu %12llu %12llu %12llu\n", kProcessNames[p], (ull)c.steps, (ull)c.busy, (ull)c.stall_in,
+    report("%-12s %12llu %12llu %12llu %12llu\n", process_name(p), (ull)c.steps, (ull)c.busy, (ull)c.stall_in,
            (ull)c.stall_out);
-    processes.push_back({{"name", kProcessNames[p]},
+    processes.push_back({{"name", process_name(p)},
                          {"steps", c.steps},
                          {"busy", c.busy},
                          {"stall_in", c.stall_in},
