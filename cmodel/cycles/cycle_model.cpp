@@ -76,19 +76,22 @@ class Link {
 
  private:
   // The occupancy after the edge of the write of word settled_: the words written up to it less those
-  // read at that edge or before (reads are recorded in edge order, but a consumer may have recorded
-  // reads at later edges before the producer's write was known: those do not count).
+  // read at that edge or before. Reads are recorded in edge order, and so are writes, so the count of
+  // reads at or before a write's edge only grows from one write to the next: reads_by_write_ advances
+  // over the read edges once (a consumer may have recorded reads at later edges before the producer's
+  // write was known: those are not counted yet). The reads not counted are of words written before
+  // settled_ and still held after its edge, at most depth of them, so their edges are in the ring.
   void settle() {
     const uint64_t edge = write_edges_[settled_ & mask_];
-    uint64_t reads = read_;
-    while (reads > 0 && read_ - reads <= mask_ && read_edges_[(reads - 1) & mask_] > edge) --reads;
-    peak_ = std::max(peak_, settled_ + 1 - reads);
+    while (reads_by_write_ < read_ && read_edges_[reads_by_write_ & mask_] <= edge) ++reads_by_write_;
+    peak_ = std::max(peak_, settled_ + 1 - reads_by_write_);
     ++settled_;
   }
   uint64_t depth_, mask_ = 0;
   std::vector<Word> words_;
   std::vector<uint64_t> write_edges_, read_edges_;
-  uint64_t written_ = 0, read_ = 0, settled_ = 0, peak_ = 0;  // settled_: writes whose occupancy is final
+  // settled_: writes whose occupancy is final; reads_by_write_: reads at or before its edge
+  uint64_t written_ = 0, read_ = 0, settled_ = 0, reads_by_write_ = 0, peak_ = 0;
 };
 
 // The timing of one process: the earliest edge of its next step, and its counters. A process works
@@ -128,6 +131,17 @@ struct Timing {
     next = at + 1;
     return at;
   }
+  // A run of `n` steps on words of `phase` (the hot loops of the processes keep their edges in locals
+  // and account here once): `stall_in` cycles waited for input words, `held` written words held for
+  // `stall_out` cycles in all, and the next step's earliest edge `next_edge` (the run's last cycle + 1).
+  void run(uint64_t n, uint64_t stall_in, uint64_t held, uint64_t stall_out, uint64_t next_edge, uint16_t phase) {
+    c.steps += n;
+    c.busy += n + held;
+    c.stall_in += stall_in;
+    c.stall_out += stall_out;
+    next = next_edge;
+    account(phase, n + held, next_edge - 1);
+  }
   // Stores the current phase's figures (at the end, and when a later phase begins).
   void store() {
     (*phase_busy)[phase_] += busy_;
@@ -156,19 +170,28 @@ class Delta {
   bool run() {
     bool progress = false;
     for (;;) {
-      if (state_ == kLevels || state_ == kRowOut) {
+      if (state_ == kLevels) {  // one level per step, each written at its step or held for its slot
+        Word w = row_;
+        w.kind = kLevel;
+        uint64_t next = t_.next, n = 0, held = 0, stall_out = 0;
+        for (; left_ > 0 && out_.slot_known(); --left_, ++n) {
+          const uint64_t at = std::max(next, out_.slot_edge());
+          if (at > next) ++held, stall_out += at - next - 1;
+          out_.write(w, at);
+          next = at + 1;
+        }
+        if (n == 0) return progress;
+        t_.run(n, 0, held, stall_out, next, row_.phase);
+        if (left_ == 0) state_ = kWait;
+      } else if (state_ == kRowOut) {
         if (!out_.slot_known()) return progress;
         const uint64_t edge = t_.next;
         t_.step(edge, row_.phase);
         Word w = row_;
-        w.kind = state_ == kRowOut ? kLrow : kLevel;
+        w.kind = kLrow;
         t_.write(out_, w, edge);
-        if (state_ == kRowOut) {
-          state_ = kLevels;
-          left_ = length_;
-        } else if (--left_ == 0) {
-          state_ = kWait;
-        }
+        state_ = kLevels;
+        left_ = length_;
       } else {
         if (in_.empty()) return progress;
         const Word w = in_.front();
@@ -211,22 +234,40 @@ class DequantIdct {
     bool progress = false;
     for (;;) {
       if (state_ == kIdct) {
-        if (!out_.slot_known()) return progress;
-        // ceil(N / lanes) steps per output, the last one writes it
+        // ceil(N / lanes) steps per output, the last one writes it (or holds it for its slot)
         const uint64_t per_output = (length_ + lanes_ - 1) / lanes_;
-        t_.steps(per_output - 1, row_.phase);
-        const uint64_t edge = t_.next;
-        t_.step(edge, row_.phase);
         Word s = row_;
         s.kind = kSample;
-        s.flag = row_.flag == 3 && frame_ + 1 == frames_;
-        t_.write(out_, s, edge);
-        if (++frame_ == frames_) state_ = kWait;
+        uint64_t next = t_.next, n = 0, held = 0, stall_out = 0;
+        for (; frame_ < frames_ && out_.slot_known(); ++frame_, n += per_output) {
+          const uint64_t edge = next + per_output - 1;
+          const uint64_t at = std::max(edge, out_.slot_edge());
+          if (at > edge) ++held, stall_out += at - edge - 1;
+          s.flag = row_.flag == 3 && frame_ + 1 == frames_;
+          out_.write(s, at);
+          next = at + 1;
+        }
+        if (n == 0) return progress;
+        t_.run(n, 0, held, stall_out, next, row_.phase);
+        if (frame_ == frames_) state_ = kWait;
+      } else if (state_ == kLevels && !in_.empty() && in_.front().kind == kLevel) {
+        // the row's levels, one per step as they arrive
+        uint64_t next = t_.next, n = 0, stall_in = 0;
+        for (; levels_ < length_ && !in_.empty() && in_.front().kind == kLevel; ++levels_, ++n) {
+          const uint64_t edge = std::max(next, in_.front_edge() + 1);
+          in_.read(edge);
+          stall_in += edge - next;
+          next = edge + 1;
+        }
+        t_.run(n, stall_in, 0, 0, next, row_.phase);
+        if (levels_ == length_) {
+          state_ = kIdct;
+          frame_ = 0;
+        }
       } else {
         if (in_.empty()) return progress;
         const Word w = in_.front();
-        const bool level = state_ == kLevels && w.kind == kLevel;
-        const bool pass = w.kind == kEnd || (!level && w.kind != kLrow);
+        const bool pass = w.kind != kLrow;  // (levels: above)
         if (pass && !out_.slot_known()) return progress;
         const uint64_t edge = std::max(t_.next, in_.front_edge() + 1);
         in_.read(edge);
@@ -238,11 +279,6 @@ class DequantIdct {
           }
           t_.write(out_, w, edge);
           state_ = kWait;
-        } else if (level) {
-          if (++levels_ == length_) {
-            state_ = kIdct;
-            frame_ = 0;
-          }
         } else {  // lrow
           row_ = w;
           levels_ = 0;
@@ -264,20 +300,43 @@ class DequantIdct {
   uint32_t length_ = 1, frames_ = 0, frame_ = 0, levels_ = 0;
 };
 
+// The output FIFO: the testbench takes each word the cycle after it is written and recon writes at
+// most one word per cycle, so a word never waits for a slot and after every write's edge the FIFO
+// holds exactly that word (the one before was taken at that edge): its peak is 1 once a word is out.
+class OutputFifo {
+ public:
+  explicit OutputFifo(int depth) : depth_(depth) {}
+  void write(uint64_t words) { words_ += words; }
+  FifoStats stats() const { return {depth_, words_, words_ > 0 ? uint64_t{1} : 0}; }
+
+ private:
+  int depth_;
+  uint64_t words_ = 0;
+};
+
 class Recon {
  public:
-  Recon(Link& in, Link& out, Timing& t, const std::vector<uint8_t>& pairs) : in_(in), out_(out), t_(t), pairs_(pairs) {}
+  Recon(Link& in, OutputFifo& out, Timing& t, const std::vector<uint8_t>& pairs)
+      : in_(in), out_(out), t_(t), pairs_(pairs) {}
   bool run() {
     bool progress = false;
     for (;;) {
-      if (frames_left_ > 0) {  // one (frame, cluster pair) per step; a frame's last pair writes its position
-        t_.steps(pairs_of_vertex_ - 1, vertex_phase_);
-        const uint64_t edge = t_.next;
-        t_.step(edge, vertex_phase_);
-        Word pos;
-        pos.phase = vertex_phase_;
-        emit(pos, edge);
-        --frames_left_;
+      if (frames_left_ > 0) {
+        // one (frame, cluster pair) per step; a frame's last pair writes its position, never held
+        t_.steps(frames_left_ * pairs_of_vertex_, vertex_phase_);
+        out_.write(frames_left_);
+        frames_left_ = 0;
+      } else if (!in_.empty() && in_.front().kind == kSample && !in_.front().flag) {
+        // the samples before a vertex's last, one per step as they arrive
+        const uint16_t phase = in_.front().phase;
+        uint64_t next = t_.next, n = 0, stall_in = 0;
+        for (; !in_.empty() && in_.front().kind == kSample && !in_.front().flag && in_.front().phase == phase; ++n) {
+          const uint64_t edge = std::max(next, in_.front_edge() + 1);
+          in_.read(edge);
+          stall_in += edge - next;
+          next = edge + 1;
+        }
+        t_.run(n, stall_in, 0, 0, next, phase);
       } else {
         if (in_.empty()) return progress;
         const Word w = in_.front();
@@ -286,16 +345,14 @@ class Recon {
         t_.step(edge, w.phase);
         switch (w.kind) {
           case kStreamHdr: case kOrder: case kPerm: case kTri: case kX0: case kEnd:
-            emit(w, edge);
+            out_.write(1);
             if (w.kind == kEnd) end_edge_ = edge;
             break;
           case kSegHdr: frames_ = w.value; break;
-          case kSample:
-            if (w.flag) {
-              frames_left_ = frames_;
-              pairs_of_vertex_ = w.vertex < pairs_.size() ? pairs_[w.vertex] : 1;
-              vertex_phase_ = w.phase;
-            }
+          case kSample:  // a vertex's last (z, its last frame): its frames follow
+            frames_left_ = frames_;
+            pairs_of_vertex_ = w.vertex < pairs_.size() ? pairs_[w.vertex] : 1;
+            vertex_phase_ = w.phase;
             break;
           default: break;
         }
@@ -307,14 +364,8 @@ class Recon {
   uint64_t end_edge() const { return end_edge_; }
 
  private:
-  // The output FIFO: the testbench takes a word the cycle after it is written, so a slot is always
-  // free (a word is written at most every other... at most once per cycle, and read the next).
-  void emit(const Word& w, uint64_t edge) {
-    const uint64_t at = t_.write(out_, w, edge);
-    out_.read(at + 1);
-  }
   Link& in_;
-  Link& out_;
+  OutputFifo& out_;
   Timing& t_;
   const std::vector<uint8_t>& pairs_;
   uint32_t frames_ = 0, frames_left_ = 0;
@@ -390,7 +441,8 @@ class Pipeline {
     }
     return progress;
   }
-  Link parse_, levels_, samples_, out_;
+  Link parse_, levels_, samples_;
+  OutputFifo out_;
   Timing t_[kProcesses];
   Delta delta_;
   DequantIdct idct_;
