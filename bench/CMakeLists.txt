@@ -100,7 +100,7 @@ add_custom_target(run_coder_efficiency
 if(TARGET famc_rtl)
   famc_unpack_excerpt(FAMC_BENCH_EXCERPT_FRAMES)
   add_executable(bench_cycles bench_cycles.cpp)
-  target_link_libraries(bench_cycles PRIVATE famc_cycles famc_rtl famc_enc famc_dec famc_io famc_common)
+  target_link_libraries(bench_cycles PRIVATE famc_cycles famc_rtl famc_vectors famc_enc famc_dec famc_io famc_common)
   target_compile_definitions(bench_cycles PRIVATE FAMC_BENCH_EXCERPT_FRAMES="${FAMC_BENCH_EXCERPT_FRAMES}"
                                                   FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}"
                                                   FAMC_BENCH_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen")

@@ -4,8 +4,10 @@
 //
 //  1. The demo stream (the bundled chicken excerpt at Q 8, as scripts/demo encodes it) and the frozen
 //     streams, in the standard and the fast configuration: the RTL's cycles and the estimate's (they
-//     must be equal: the program fails otherwise), the RTL simulation's time (one run), the
-//     estimate's (the fastest of the runs in about a second) and their ratio.
+//     must be equal: the program fails otherwise), the RTL simulation's time (the faster of two runs),
+//     the estimate's (the fastest of the runs in about a second) and their ratio; beside them the
+//     golden decoder's plain decode of the stream (no observer), the floor of an estimate that is
+//     read off the golden decoder, and the ratio that floor allows.
 //  2. dance tiled 6 times (42 366 vertices), 48 frames, encoded at Q 8: the encode time, the
 //     estimate's time, its cycles and what a decoder would need (the RTL refuses it: hw_num_vertices).
 //
@@ -18,12 +20,15 @@
 #include <vector>
 
 #include "cycles/arch_config.h"
+#include "common/byte_source.h"
 #include "cycles/cycle_model.h"
+#include "dec/decoder.h"
 #include "enc/encoder.h"
 #include "famc_hls_output.h"
 #include "famc_rtl_decoder.h"
 #include "io/mesh_io.h"
 #include "tiling.h"
+#include "vectors/suite.h"
 
 namespace {
 
@@ -43,23 +48,13 @@ struct Stream {
   std::vector<uint8_t> bytes;
 };
 
-std::vector<uint8_t> read_file(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return {};
-  std::vector<uint8_t> b;
-  uint8_t buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) b.insert(b.end(), buf, buf + n);
-  std::fclose(f);
-  return b;
-}
-
-// The fastest of the estimates run in about a second (at least 3).
-double estimate_seconds(const Stream& s, const famc::cycles::ArchConfig& a, famc::cycles::Estimate& e) {
+// The fastest of `f`'s runs in about `budget` seconds (at least `min_runs`).
+template <class F>
+double fastest_seconds(F&& f, int min_runs, double budget) {
   double best = 1e300, spent = 0;
-  for (int run = 0; run < 3 || spent < 1.0; ++run) {
+  for (int run = 0; run < min_runs || spent < budget; ++run) {
     const Clock::time_point t0 = Clock::now();
-    e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a);
+    f();
     const double t = seconds_since(t0);
     best = std::min(best, t);
     spent += t;
@@ -86,35 +81,39 @@ int main(int argc, char** argv) {
     streams.push_back({"demo", famc::encode_animation(famc::read_animation(FAMC_BENCH_EXCERPT_FRAMES), cfg).stream});
   }
   for (const char* name : {"chicken6_q16_k8_seg1", "chicken9_q6_k4_seg4_g12", "chicken12_q10_k1_seg8_reorder"})
-    streams.push_back({name, read_file(std::string(FAMC_BENCH_FROZEN_DIR) + "/" + name + ".famc")});
+    streams.push_back({name, famc::vectors::read_file_bytes(std::string(FAMC_BENCH_FROZEN_DIR) + "/" + name + ".famc")});
 
   const std::unique_ptr<famc_rtl::Decoder> rtl = famc_rtl::make_decoder("famc");
   std::printf("## famc cycles against the RTL simulation (%s)\n\n", rtl->description());
-  std::printf("| stream | configuration | cycles (RTL = estimate) | RTL simulation | estimate | ratio |\n");
-  std::printf("|---|---|---:|---:|---:|---:|\n");
+  std::printf("| stream | configuration | cycles (RTL = estimate) | RTL simulation | estimate | ratio | golden decode "
+              "| RTL / decode |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
   bool exact = true;
   double worst_ratio = 1e300;
   for (const Stream& s : streams) {
-    if (s.bytes.empty()) {
-      std::printf("| %s | - | missing | | | |\n", s.name.c_str());
-      continue;
-    }
     for (const char* config : {"standard", "fast"}) {
       famc::cycles::ArchConfig a;
       famc::cycles::preset(config, a);
       famc_rtl::RunOptions opt;
       opt.arch = a;
       NullSink sink;
-      const Clock::time_point t0 = Clock::now();
-      const famc_rtl::Report r = rtl->decode(s.bytes.data(), s.bytes.size(), sink, opt);
-      const double rtl_s = seconds_since(t0);
+      famc_rtl::Report r;
+      const double rtl_s = fastest_seconds([&] { r = rtl->decode(s.bytes.data(), s.bytes.size(), sink, opt); }, 2, 0);
       famc::cycles::Estimate e;
-      const double est_s = estimate_seconds(s, a, e);
+      const double est_s =
+          fastest_seconds([&] { e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a); }, 3, 1.0);
+      const double decode_s = fastest_seconds(
+          [&] {
+            famc::MemoryByteSource src(s.bytes.data(), s.bytes.size());
+            famc::DecoderSink discard;
+            famc::decode_stream(src, discard);
+          },
+          3, 1.0);
       if (e.cycles != r.cycles) exact = false;
       worst_ratio = std::min(worst_ratio, rtl_s / est_s);
-      std::printf("| %s | %s | %llu%s | %.3f s | %.1f ms | %.0fx |\n", s.name.c_str(), config, (ull)r.cycles,
-                  e.cycles == r.cycles ? "" : (" (estimate " + std::to_string(e.cycles) + "!)").c_str(), rtl_s,
-                  1e3 * est_s, rtl_s / est_s);
+      std::printf("| %s | %s | %llu%s | %.3f s | %.1f ms | %.0fx | %.1f ms | %.0fx |\n", s.name.c_str(), config,
+                  (ull)r.cycles, e.cycles == r.cycles ? "" : (" (estimate " + std::to_string(e.cycles) + "!)").c_str(),
+                  rtl_s, 1e3 * est_s, rtl_s / est_s, 1e3 * decode_s, rtl_s / decode_s);
     }
   }
   std::printf("\nslowest ratio: the estimate is %.0fx faster than the RTL simulation\n", worst_ratio);

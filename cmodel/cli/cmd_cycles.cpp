@@ -5,7 +5,7 @@
 // the stream has to hold.
 //
 //   famc cycles STREAM [--config NAME|FILE] [--bypass-per-cycle N] [--idct-lanes N] [--depth-* N]
-//                      [--clock 250MHz] [--fps 30] [--per frame|segment|section] [--json]
+//                      [--clock 250MHz] [--fps 30] [--per frame|segment|section] [--threads N] [--json]
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -33,6 +33,7 @@ struct CyclesOptions {
   std::string stream, config, clock, per = "section";
   std::optional<int> bypass, lanes, depth_bytes, depth_parse, depth_levels, depth_samples, depth_out;
   std::optional<double> fps;
+  unsigned threads = 0;  // 0: every core
   bool json = false;
 };
 
@@ -214,7 +215,7 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   json.body()["stream"] = {{"path", o.stream}, {"bytes", stream.size()}};
   json.body()["config"] = config_json(arch, name);
 
-  const cycles::Estimate e = cycles::estimate(stream.data(), stream.size(), arch);
+  const cycles::Estimate e = cycles::estimate(stream.data(), stream.size(), arch, o.threads);
   if (e.status.error == ErrorId::hw_entropy_coder)
     throw UsageError(o.stream + ": an nary or coder1 stream; the hardware decoder, and so famc cycles, decodes "
                      "coder2 and coder3 streams only (famc encode --coder coder2|coder3)");
@@ -354,6 +355,9 @@ void add_cycles_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--clock", o->clock, "Clock frequency (250MHz, 1.2GHz, 250e6): decode time and frame rate");
   cmd->add_option("--fps", o->fps, "Frame rate to check the decoder keeps up with (needs --clock)");
   cmd->add_option("--per", o->per, "Rows of the table: section (default), segment or frame");
+  cmd->add_option("--threads", o->threads,
+                  "Decode the segments on N threads beside the pipeline (default: 0, every core; the same estimate "
+                  "for any N)");
   add_json_flag(cmd, o->json);
   cmd->callback([o, &exit_code] {
     JsonReport json("cycles", o->json);

@@ -16,6 +16,7 @@ struct Job {
   SectionBytes bytes;
   SegmentOutput out;
   Status status;
+  DecoderObserver* observer = nullptr;  // called by the worker alone while it decodes the segment
   bool done = false;
 };
 
@@ -59,7 +60,7 @@ class SegmentPool {
         job = queue_.front();
         queue_.pop_front();
       }
-      job->status = decoder.decode(job->bytes, job->index, job->out);
+      job->status = decoder.decode(job->bytes, job->index, job->out, job->observer);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         job->done = true;
@@ -112,14 +113,15 @@ class PositionSink final : public DecoderSink {
   uint64_t& position_;
 };
 
-Status decode_segments(ByteSource& src, PositionSink& sink, unsigned threads, uint64_t& position) {
-  if (threads == 1) {
+Status decode_segments(ByteSource& src, PositionSink& sink, unsigned threads, uint64_t& position,
+                       const SegmentObservers* observers) {
+  if (threads == 1 && !observers) {
     const Status st = decode_stream(src, sink);
     position = src.position();
     return st;
   }
   StreamStart start;
-  const Status st = decode_stream_start(src, sink, start);
+  const Status st = decode_stream_start(src, sink, start, observers ? observers->start : nullptr);
   position = src.position();
   if (!st.ok()) return st;
   const uint32_t segments = start.header.num_segments();
@@ -134,8 +136,10 @@ Status decode_segments(ByteSource& src, PositionSink& sink, unsigned threads, ui
       Job& job = window.emplace_back();
       job.index = next++;
       job.read = read_section(src, job.bytes);
-      if (job.read)
+      if (job.read) {
+        if (observers && observers->segment) job.observer = observers->segment(job.index);
         pool.submit(job);
+      }
       else
         readable = false;
     }
@@ -164,12 +168,13 @@ unsigned default_decode_threads() {
   return n > 0 ? n : 1;
 }
 
-Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads, uint64_t* position) {
+Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads, uint64_t* position,
+                              const SegmentObservers* observers) {
   if (threads == 0) threads = default_decode_threads();
   uint64_t unused = 0;
   uint64_t& where = position ? *position : unused;
   PositionSink positioned(sink, src, where);
-  return decode_segments(src, positioned, threads, where);
+  return decode_segments(src, positioned, threads, where, observers);
 }
 
 }  // namespace famc

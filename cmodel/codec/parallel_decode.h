@@ -12,6 +12,8 @@
 // segments (docs/results.md measures it).
 #pragma once
 
+#include <functional>
+
 #include "common/byte_source.h"
 #include "common/status.h"
 #include "dec/decoder.h"
@@ -26,6 +28,18 @@ unsigned default_decode_threads();
 // say where a call stands; `position` (optional) does: it is set, before every sink call and on
 // return, to the stream offset decode_stream reaches at that point (the end of the section just
 // decoded, or where reading stopped), for any thread count.
-Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads, uint64_t* position = nullptr);
+//
+// `observers` (optional) watches the decode (dec/decoder_observer.h) as decode_stream's observer
+// would, split by thread: `start` sees the header, the I mesh and the skinning section on the calling
+// thread; `segment(s)` is asked, on the calling thread, for segment s's observer before s is handed to
+// a worker, which calls that observer alone while it decodes s; the sink's on_segment for s follows
+// on the calling thread once s is done, in stream order, so the caller may merge and free it there.
+// With observers the segments are decoded on workers for any thread count (1: one worker).
+struct SegmentObservers {
+  DecoderObserver* start = nullptr;
+  std::function<DecoderObserver*(uint32_t segment)> segment;
+};
+Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads, uint64_t* position = nullptr,
+                              const SegmentObservers* observers = nullptr);
 
 }  // namespace famc

@@ -5,4 +5,4 @@ add_library(famc_cycles STATIC
   cycle_model.cpp
 )
 target_include_directories(famc_cycles PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
-target_link_libraries(famc_cycles PUBLIC famc_dec)
+target_link_libraries(famc_cycles PUBLIC famc_dec famc_codec)

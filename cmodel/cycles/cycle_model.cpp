@@ -1,11 +1,16 @@
 #include "cycles/cycle_model.h"
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "common/byte_source.h"
 #include "common/profile.h"
 #include "common/stream_format.h"
+#include "codec/parallel_decode.h"
 #include "dec/decoder.h"
 
 namespace famc::cycles {
@@ -468,9 +473,95 @@ bool binarizer_element(SyntaxId id) {
   }
 }
 
+// A word the parser emits and its step.
+struct RecordedWord {
+  Word word;
+  uint64_t step;
+};
+
+// The words of one segment, from the worker decoding it to the pipeline thread, in blocks; complete()
+// once the segment is decoded (or abandon() when the decode stopped before it).
+class WordQueue {
+ public:
+  // On the worker.
+  void add(const RecordedWord& w) {
+    filling_.push_back(w);
+    if (filling_.size() == kBlock) publish(false);
+  }
+  // On the thread that saw the segment's decode end (after the worker's last add).
+  void complete() { publish(true); }
+  void abandon() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    abandoned_ = true;
+    ready_.notify_all();
+  }
+  // On the pipeline thread: the next block (empty once the segment is complete); false if abandoned.
+  bool take(std::vector<RecordedWord>& block, bool& last) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait(lock, [&] { return !blocks_.empty() || abandoned_; });
+    if (blocks_.empty()) return false;
+    block = std::move(blocks_.front());
+    blocks_.pop_front();
+    last = complete_ && blocks_.empty();
+    return true;
+  }
+
+ private:
+  static constexpr size_t kBlock = 4096;
+  void publish(bool complete) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    blocks_.push_back(std::move(filling_));
+    filling_.clear();
+    filling_.reserve(kBlock);
+    complete_ = complete;
+    ready_.notify_all();
+  }
+  std::vector<RecordedWord> filling_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::vector<RecordedWord>> blocks_;
+  bool complete_ = false, abandoned_ = false;
+};
+
 class Scheduler final : public DecoderObserver, public DecoderSink {
  public:
   Scheduler(const ArchConfig& arch, Estimate& est) : arch_(arch), est_(est) {}
+
+  // A segment decoded on a worker thread (codec/parallel_decode.h) is watched by a scheduler of its
+  // own, a recorder (no pipeline): it counts the segment's parser steps from 0 and hands the words it
+  // emits, in blocks, to `out`, from which the pipeline thread feeds them to this scheduler's pipeline
+  // (begin_segment, segment_words, end_segment) while the worker decodes on. What a segment's steps
+  // depend on beyond the segment itself is the stream header and K, copied from here.
+  void start_recording(const Scheduler& main, WordQueue& out) {
+    header_ = main.header_;
+    num_clusters_ = main.num_clusters_;
+    queue_ = &out;
+  }
+  // Segment s's phase (as on_section makes it) and the first of its parser steps.
+  void begin_segment(uint32_t s) {
+    segment_phase(s);
+    segment_base_ = steps_;
+  }
+  // Words of the segment, with their steps counted from its first.
+  void segment_words(const std::vector<RecordedWord>& words) {
+    const auto phase = static_cast<uint16_t>(est_.phases.size() - 1);
+    for (RecordedWord r : words) {
+      r.word.phase = phase;
+      pipeline_->emit(r.word, segment_base_ + r.step);
+      if (++unrun_ == 4096) flush_words();
+    }
+  }
+  // The segment's recorder is done: its steps, bins and DCT lengths.
+  void end_segment(const Scheduler& recorder, const Estimate& recorded) {
+    const Phase& seg = recorded.phases.back();
+    Phase& ph = est_.phases.back();
+    ph.bins_regular = seg.bins_regular;
+    ph.bins_bypass = seg.bins_bypass;
+    ph.bins_terminate = seg.bins_terminate;
+    steps_ = segment_base_ + recorder.steps_;
+    max_log2_length_ = std::max(max_log2_length_, recorder.max_log2_length_);
+    flush_words();
+  }
 
   void on_header(const StreamHeader& h) override {
     header_ = h;
@@ -496,9 +587,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     if (e.section == SectionKind::imesh) new_phase("imesh", 0, 0, 0);
     if (e.section == SectionKind::skinning) new_phase("skinning", 0, 0, 0);
     if (e.section == SectionKind::segment) {
-      const uint32_t first = 1 + e.segment * header_.segment_frames;
-      const uint32_t frames = std::min<uint32_t>(header_.segment_frames, header_.num_p_frames - first + 1);
-      new_phase("segment " + std::to_string(e.segment), e.segment, first, frames);
+      segment_phase(e.segment);
       rows_ = 0;
       level_codings_ = 0;
     }
@@ -671,6 +760,12 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     bins_.clear();
   }
 
+  // Segment s's phase: its frames from the stream header.
+  void segment_phase(uint32_t s) {
+    const uint32_t first = 1 + s * header_.segment_frames;
+    new_phase("segment " + std::to_string(s), s, first,
+              std::min<uint32_t>(header_.segment_frames, header_.num_p_frames - first + 1));
+  }
   void new_phase(const std::string& name, uint32_t segment, uint32_t first_frame, uint32_t frames) {
     if (!est_.phases.empty()) est_.phases.back().parser_steps = steps_ - phase_first_step_;
     Phase ph;
@@ -703,21 +798,28 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
 
   // The word leaves the parser at its current step (the last one counted). The pipeline runs every
   // few thousand words, so that the words in flight stay few.
+  // A recorder (no pipeline) keeps the word instead.
   void emit(uint8_t kind, Word w = {}) {
     w.kind = kind;
     w.phase = static_cast<uint16_t>(est_.phases.size() - 1);
+    if (!pipeline_) {
+      queue_->add({w, steps_ - 1});
+      return;
+    }
     pipeline_->emit(w, steps_ - 1);
     if (++unrun_ == 4096) flush_words();
   }
   void flush_words() {
     unrun_ = 0;
-    pipeline_->run();
+    if (pipeline_) pipeline_->run();
   }
 
   const ArchConfig& arch_;
   Estimate& est_;
   StreamHeader header_;
-  std::unique_ptr<Pipeline> pipeline_;
+  std::unique_ptr<Pipeline> pipeline_;  // none in a recorder
+  WordQueue* queue_ = nullptr;           // a recorder's words go there
+  uint64_t segment_base_ = 0;            // the first parser step of the segment being appended
   std::vector<uint8_t> pairs_;
   std::vector<uint64_t> phase_busy_[kProcesses], phase_end_[kProcesses];
   std::vector<Bin> bins_;
@@ -727,6 +829,90 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   uint32_t num_clusters_ = 1, clusters_ = 1, max_neighbours_ = 0, rows_ = 0, level_codings_ = 0;
   uint32_t frames_ = 0, log2_length_ = 0, sig_ones_ = 0, max_frames_ = 0, max_log2_length_ = 0;
   Word row_;
+};
+
+// A segment's recorder, what it records into and where its words go.
+struct SegmentRecorder {
+  uint32_t segment;
+  Estimate recorded;  // its one phase: the segment
+  WordQueue words;
+  Scheduler scheduler;
+  SegmentRecorder(uint32_t s, const ArchConfig& arch, const Scheduler& main) : segment(s), scheduler(arch, recorded) {
+    scheduler.start_recording(main, words);
+  }
+};
+
+// The segment-parallel estimate: the golden decoder decodes the stream start on the calling thread
+// into the scheduler (as in the sequential estimate), then the segments on its workers, each into a
+// recorder of its own; a pipeline thread feeds the recorders' words to the scheduler's pipeline in
+// stream order as they come, so the pipeline runs while the workers decode. At most the decode's
+// window of recorders exists at a time, and a recorder holds the blocks the pipeline has not taken.
+class ParallelScheduler final : public DecoderSink {
+ public:
+  ParallelScheduler(const ArchConfig& arch, Scheduler& main) : arch_(arch), main_(main) {
+    observers_.start = &main;
+    observers_.segment = [this](uint32_t s) -> DecoderObserver* {
+      std::lock_guard<std::mutex> lock(mutex_);
+      recorders_.push_back(std::make_unique<SegmentRecorder>(s, arch_, main_));
+      added_.notify_all();
+      if (!pipeline_thread_.joinable()) pipeline_thread_ = std::thread([this] { feed_pipeline(); });
+      return &recorders_.back()->scheduler;
+    };
+  }
+  ~ParallelScheduler() { stop(); }
+  const SegmentObservers& observers() const { return observers_; }
+  void on_header(const StreamHeader& h) override { main_.on_header(h); }
+  void on_skinning(const SkinningOutput& s) override { main_.on_skinning(s); }
+  // Segments end in stream order: the oldest recorder not yet complete is this segment's.
+  void on_segment(const SegmentOutput&) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    recorders_[completed_++ - dropped_]->words.complete();
+  }
+  // After the decode: waits for the pipeline thread to take every complete segment (the decode ended
+  // without error: all of them), abandoning the rest.
+  void stop() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      decoding_ = false;
+      for (size_t i = completed_ - dropped_; i < recorders_.size(); ++i) recorders_[i]->words.abandon();
+      added_.notify_all();
+    }
+    if (pipeline_thread_.joinable()) pipeline_thread_.join();
+  }
+
+ private:
+  void feed_pipeline() {
+    std::vector<RecordedWord> block;
+    for (;;) {
+      SegmentRecorder* r;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        added_.wait(lock, [&] { return !recorders_.empty() || !decoding_; });
+        if (recorders_.empty()) return;
+        r = recorders_.front().get();
+      }
+      main_.begin_segment(r->segment);
+      bool last = false;
+      while (!last) {
+        if (!r->words.take(block, last)) return;  // abandoned: the decode failed
+        main_.segment_words(block);
+      }
+      main_.end_segment(r->scheduler, r->recorded);
+      std::lock_guard<std::mutex> lock(mutex_);
+      recorders_.pop_front();
+      ++dropped_;
+    }
+  }
+
+  const ArchConfig& arch_;
+  Scheduler& main_;
+  SegmentObservers observers_;
+  std::mutex mutex_;
+  std::condition_variable added_;
+  std::deque<std::unique_ptr<SegmentRecorder>> recorders_;  // from segment dropped_ on
+  size_t completed_ = 0, dropped_ = 0;                      // segments complete; recorders the pipeline took
+  bool decoding_ = true;
+  std::thread pipeline_thread_;
 };
 
 // Bins of UEGk(k, uCoff) for `value` (docs/bitstream.md, "Binarizations"): the truncated-unary prefix,
@@ -798,7 +984,7 @@ uint64_t worst_case_frame_cycles(const ArchConfig& arch) {
   return (parser + delta + idct + recon + n - 1) / n;
 }
 
-Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch) {
+Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads) {
   Estimate e;
   e.arch = arch;
   StreamHeader h;
@@ -819,8 +1005,19 @@ Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch) {
   e.segments = h.num_segments();
   Scheduler scheduler(arch, e);
   MemoryByteSource src(data, size);
-  e.status = decode_stream(src, scheduler, &scheduler);
-  if (!e.status.ok()) return e;
+  if (threads == 1) {
+    e.status = decode_stream(src, scheduler, &scheduler);
+  } else {
+    ParallelScheduler parallel(arch, scheduler);
+    e.status = decode_stream_parallel(src, parallel, threads, nullptr, &parallel.observers());
+    parallel.stop();
+  }
+  if (!e.status.ok()) {  // no estimate: nothing of what the decode reached before it stopped
+    Estimate failed;
+    failed.status = e.status;
+    failed.arch = arch;
+    return failed;
+  }
   scheduler.finish();
   fill_needs(e, h.num_triangles, scheduler.max_frames(), scheduler.max_log2_length(), e.needs);
   e.worst_case_frame_cycles = worst_case_frame_cycles(arch);

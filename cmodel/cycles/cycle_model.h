@@ -71,7 +71,8 @@ struct Needs {
 };
 
 struct Estimate {
-  Status status;               // ok, or why the stream cannot be estimated (it does not decode, nary)
+  Status status;               // ok, or why the stream cannot be estimated (it does not decode, nary):
+                               // then the other fields but arch are empty
   ArchConfig arch;
   uint32_t vertices = 0, frames = 0, segments = 0;  // V, F (P frames), S
   uint64_t cycles = 0;         // the RTL's cycle count (famc_rtl_run): the edge the end word leaves at
@@ -86,8 +87,10 @@ struct Estimate {
   uint64_t worst_case_frame_cycles = 0;
 };
 
-// Estimates the cycles of `data` in configuration `arch` (check(arch) must be empty).
-Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch);
+// Estimates the cycles of `data` in configuration `arch` (check(arch) must be empty). The golden
+// decoder decodes the segments on `threads` threads (0: every core; codec/parallel_decode.h) while
+// the calling thread runs the pipeline on the segments decoded; the estimate is the same for any count.
+Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads = 0);
 
 // The profile's worst case per frame (Estimate::worst_case_frame_cycles) for a configuration.
 uint64_t worst_case_frame_cycles(const ArchConfig& arch);

@@ -10,9 +10,12 @@
 //  - nary and coder1 streams are refused (hw_entropy_coder), streams that do not decode have no
 //    estimate, a stream above the hardware profile is estimated and its excess reported (the RTL
 //    refuses it with hw_limit);
-//  - the profile's worst-case bound per frame is not below any stream's segment cycles per frame.
+//  - the profile's worst-case bound per frame is not below any stream's segment cycles per frame;
+//  - the estimate is the same, field by field, on 1 thread (the sequential decode) and on several
+//    (the segment-parallel one), also for streams that do not decode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -105,6 +108,48 @@ void expect_exact(const Named& s, const ArchConfig& a, const std::string& what) 
   const Estimate e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a);
   ASSERT_TRUE(e.status.ok()) << s.name << ": " << e.status.message;
   EXPECT_EQ(difference(e, decode_rtl(s.bytes, a)), "") << s.name << " (" << what << ")";
+}
+
+// Empty when two estimates are the same in every field, else the fields that differ.
+std::string estimate_difference(const Estimate& a, const Estimate& b) {
+  std::ostringstream o;
+  auto field = [&](const std::string& name, uint64_t x, uint64_t y) {
+    if (x != y) o << " " << name << " " << x << " vs " << y;
+  };
+  field("status", static_cast<uint64_t>(a.status.error), static_cast<uint64_t>(b.status.error));
+  field("cycles", a.cycles, b.cycles);
+  field("regular bins", a.bins_regular, b.bins_regular);
+  field("bypass bins", a.bins_bypass, b.bins_bypass);
+  field("terminating bins", a.bins_terminate, b.bins_terminate);
+  for (int p = 0; p < famc::cycles::kProcesses; ++p) {
+    const std::string n = famc::cycles::process_name(static_cast<famc::cycles::Process>(p));
+    field(n + " steps", a.process[p].steps, b.process[p].steps);
+    field(n + " busy", a.process[p].busy, b.process[p].busy);
+    field(n + " stall in", a.process[p].stall_in, b.process[p].stall_in);
+    field(n + " stall out", a.process[p].stall_out, b.process[p].stall_out);
+  }
+  const famc::cycles::FifoStats* fa[] = {&a.parse, &a.levels, &a.samples, &a.out};
+  const famc::cycles::FifoStats* fb[] = {&b.parse, &b.levels, &b.samples, &b.out};
+  for (int f = 0; f < 4; ++f) {
+    field("FIFO " + std::to_string(f) + " words", fa[f]->words, fb[f]->words);
+    field("FIFO " + std::to_string(f) + " peak", fa[f]->peak, fb[f]->peak);
+  }
+  field("phases", a.phases.size(), b.phases.size());
+  for (size_t i = 0; i < std::min(a.phases.size(), b.phases.size()); ++i) {
+    const famc::cycles::Phase &x = a.phases[i], &y = b.phases[i];
+    if (x.name != y.name) o << " phase " << i << " name " << x.name << " vs " << y.name;
+    field(x.name + " frames", x.frames, y.frames);
+    field(x.name + " regular bins", x.bins_regular, y.bins_regular);
+    field(x.name + " bypass bins", x.bins_bypass, y.bins_bypass);
+    field(x.name + " parser steps", x.parser_steps, y.parser_steps);
+    field(x.name + " end", x.end, y.end);
+    for (int p = 0; p < famc::cycles::kProcesses; ++p) field(x.name + " busy " + std::to_string(p), x.busy[p], y.busy[p]);
+  }
+  field("memory bits", a.needs.memory_bits, b.needs.memory_bits);
+  field("max DCT length", a.needs.max_dct_length, b.needs.max_dct_length);
+  field("max segment frames", a.needs.max_segment_frames, b.needs.max_segment_frames);
+  field("weights", a.needs.weights, b.needs.weights);
+  return o.str();
 }
 
 class CiConfig : public ::testing::TestWithParam<std::string> {};
@@ -201,6 +246,24 @@ TEST(Cycles, NoStreamsSegmentTakesMoreCyclesPerFrameThanTheProfilesWorstCase) {
         EXPECT_LE(ph.cycles, bound * ph.frames) << s.name << " " << ph.name << " (" << name << ")";
       }
     }
+  }
+}
+
+TEST(Cycles, TheEstimateIsTheSameOnAnyNumberOfThreads) {
+  ArchConfig a;
+  ASSERT_TRUE(famc::cycles::preset("fast", a));
+  for (const Named& s : streams()) {
+    const Estimate one = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a, 1);
+    ASSERT_TRUE(one.status.ok()) << s.name;
+    for (unsigned threads : {2u, 5u})
+      EXPECT_EQ(estimate_difference(one, famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a, threads)), "")
+          << s.name << " on " << threads << " threads";
+  }
+  // streams that stop decoding in a segment (the parallel decode abandons the segments after it)
+  const std::vector<uint8_t> s = synthetic_stream(5, 4, 13, famc::EntropyCoder::coder3);
+  for (size_t len = 0; len < s.size(); len += 5) {
+    const Estimate one = famc::cycles::estimate(s.data(), len, a, 1);
+    EXPECT_EQ(estimate_difference(one, famc::cycles::estimate(s.data(), len, a, 3)), "") << "prefix of " << len;
   }
 }
 
