@@ -5,7 +5,8 @@
 //  1. The demo stream (the bundled chicken excerpt at Q 8, as scripts/demo encodes it) and the frozen
 //     streams, in the standard and the fast configuration: the RTL's cycles and the estimate's (they
 //     must be equal: the program fails otherwise), the RTL simulation's time (the faster of two runs),
-//     the estimate's (the fastest of the runs in about a second) and their ratio; beside them the
+//     the estimate's (the fastest of the runs in about a second; on every core, and on 1 thread) and
+//     their ratios; beside them the
 //     golden decoder's plain decode of the stream (no observer), the floor of an estimate that is
 //     read off the golden decoder, and the ratio that floor allows.
 //  2. dance tiled 6 times (42 366 vertices), 48 frames, encoded at Q 8: the encode time, the
@@ -21,6 +22,7 @@
 
 #include "cycles/arch_config.h"
 #include "common/byte_source.h"
+#include "codec/parallel_decode.h"
 #include "cycles/cycle_model.h"
 #include "dec/decoder.h"
 #include "enc/encoder.h"
@@ -85,9 +87,12 @@ int main(int argc, char** argv) {
 
   const std::unique_ptr<famc_rtl::Decoder> rtl = famc_rtl::make_decoder("famc");
   std::printf("## famc cycles against the RTL simulation (%s)\n\n", rtl->description());
-  std::printf("| stream | configuration | cycles (RTL = estimate) | RTL simulation | estimate | ratio | golden decode "
-              "| RTL / decode |\n");
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("estimate on %u threads (every core) and on 1 thread; golden decode: decode_stream without an observer, "
+              "1 thread\n\n",
+              famc::default_decode_threads());
+  std::printf("| stream | configuration | cycles (RTL = estimate) | RTL simulation | estimate | ratio | estimate, 1 thread "
+              "| ratio | golden decode | RTL / decode |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   bool exact = true;
   double worst_ratio = 1e300;
   for (const Stream& s : streams) {
@@ -99,9 +104,11 @@ int main(int argc, char** argv) {
       NullSink sink;
       famc_rtl::Report r;
       const double rtl_s = fastest_seconds([&] { r = rtl->decode(s.bytes.data(), s.bytes.size(), sink, opt); }, 2, 0);
-      famc::cycles::Estimate e;
+      famc::cycles::Estimate e, e1;
       const double est_s =
           fastest_seconds([&] { e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a); }, 3, 1.0);
+      const double est1_s =
+          fastest_seconds([&] { e1 = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a, 1); }, 3, 1.0);
       const double decode_s = fastest_seconds(
           [&] {
             famc::MemoryByteSource src(s.bytes.data(), s.bytes.size());
@@ -109,11 +116,12 @@ int main(int argc, char** argv) {
             famc::decode_stream(src, discard);
           },
           3, 1.0);
-      if (e.cycles != r.cycles) exact = false;
+      if (e.cycles != r.cycles || e1.cycles != r.cycles) exact = false;
       worst_ratio = std::min(worst_ratio, rtl_s / est_s);
-      std::printf("| %s | %s | %llu%s | %.3f s | %.1f ms | %.0fx | %.1f ms | %.0fx |\n", s.name.c_str(), config,
-                  (ull)r.cycles, e.cycles == r.cycles ? "" : (" (estimate " + std::to_string(e.cycles) + "!)").c_str(),
-                  rtl_s, 1e3 * est_s, rtl_s / est_s, 1e3 * decode_s, rtl_s / decode_s);
+      std::printf("| %s | %s | %llu%s | %.3f s | %.1f ms | %.0fx | %.1f ms | %.0fx | %.1f ms | %.0fx |\n", s.name.c_str(),
+                  config, (ull)r.cycles,
+                  e.cycles == r.cycles && e1.cycles == r.cycles ? "" : " (an estimate differs!)", rtl_s, 1e3 * est_s,
+                  rtl_s / est_s, 1e3 * est1_s, rtl_s / est1_s, 1e3 * decode_s, rtl_s / decode_s);
     }
   }
   std::printf("\nslowest ratio: the estimate is %.0fx faster than the RTL simulation\n", worst_ratio);
