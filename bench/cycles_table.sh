@@ -16,13 +16,13 @@ work=$build/cycles_table
 mkdir -p "$work"
 configs=(standard minimal lanes32 bypass1 bypass2 fast)
 
-frames_dir() {  # unpacks NAME once, prints the folder holding 1.obj
+frames_dir() {  # unpacks NAME once, prints the folder holding the most .obj files (its frames)
   local name=$1
   if [ ! -d "$work/$name" ]; then
     mkdir -p "$work/$name"
     tar -xJf "$data/$name/$name.tar.xz" -C "$work/$name"
   fi
-  dirname "$(find "$work/$name" -name 1.obj | head -1)"
+  find "$work/$name" -name '*.obj' -printf '%h\n' | sort | uniq -c | sort -rn | awk 'NR == 1 {print $2}'
 }
 
 printf '| sequence | V | frames | Q | bytes |'
