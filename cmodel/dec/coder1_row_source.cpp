@@ -110,5 +110,6 @@ void Coder1RowSource<S>::next_row(int array, int32_t* levels, RowSideInfo& info)
 
 template class Coder1RowSource<detail::NoTrace::Section>;
 template class Coder1RowSource<detail::Trace::Section>;
+template class Coder1RowSource<detail::ParseTrace::Section>;
 
 }  // namespace famc

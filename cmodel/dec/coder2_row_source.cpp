@@ -34,5 +34,6 @@ void Coder2RowSource<S>::read_header(SegmentHeaderFields& f, uint32_t expected_f
 
 template class Coder2RowSource<detail::NoTrace::Section>;
 template class Coder2RowSource<detail::Trace::Section>;
+template class Coder2RowSource<detail::ParseTrace::Section>;
 
 }  // namespace famc

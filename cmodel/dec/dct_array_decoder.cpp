@@ -102,5 +102,6 @@ FAMC_INLINE_CALLS void DctArrayDecoder::decode_row(S& s, DctContexts& ctx, int32
 
 template void DctArrayDecoder::decode_row(detail::NoTrace::Section&, DctContexts&, int32_t*, RowSideInfo&);
 template void DctArrayDecoder::decode_row(detail::Trace::Section&, DctContexts&, int32_t*, RowSideInfo&);
+template void DctArrayDecoder::decode_row(detail::ParseTrace::Section&, DctContexts&, int32_t*, RowSideInfo&);
 
 }  // namespace famc

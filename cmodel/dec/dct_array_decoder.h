@@ -17,8 +17,8 @@ class DctArrayDecoder {
   // Preconditions: log2n <= 6, f_shift <= 5. array_id (DctArrayId) names the array in reports.
   DctArrayDecoder(int log2n, int f_shift, LevelCoding coding, int32_t array_id);
 
-  // Parses row `rows_done()` from `section` (a section of dec/trace.h: NoTrace::Section or
-  // Trace::Section, which reports the row's syntax elements) and writes its quantised levels (after
+  // Parses row `rows_done()` from `section` (a section of dec/trace.h: NoTrace::Section, or
+  // Trace::Section or ParseTrace::Section, which report the row's syntax elements) and writes its quantised levels (after
   // inverse delta prediction) to `levels[0..N-1]` and its (p, f) to `info`. On a syntax error the
   // engine's status is set and the row is left zero.
   template <class S>

@@ -15,6 +15,7 @@ namespace famc {
 namespace {
 
 using detail::NoTrace;
+using detail::ParseTrace;
 using detail::Trace;
 
 // The tracer numbers contexts by their place in these structs: each must be a plain array of
@@ -48,7 +49,7 @@ class OpenSection {
  public:
   // Announces the section to the observer (before its first bin) and starts the engine.
   OpenSection(const SectionBytes& b, T& trace, SectionKind kind, uint32_t segment, ErrorId what_truncated)
-      : bytes_(b), engine_(b.data.data(), b.data.size()), hooks_(trace, kind, segment, b.count_offset + 4, engine_),
+      : bytes_(b), engine_(trace.engine(b.data.data(), b.data.size())), hooks_(trace, kind, segment, b.count_offset + 4, engine_),
         what_truncated_(what_truncated) {
     announce_section(trace, kind, segment, b);
   }
@@ -76,7 +77,7 @@ class OpenSection {
 
  private:
   const SectionBytes& bytes_;
-  CabacDecoder engine_;
+  typename T::Section::Engine engine_;
   typename T::Section hooks_;
   ErrorId what_truncated_;
 };
@@ -286,16 +287,21 @@ class SegmentReconstruction {
           trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, nullptr, nullptr});
           break;
         }
-        motion_transform.transform(info.p, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
-        trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, coeffs, samples});
-        set_motion_row(row, K, samples, n, motion_.data());
+        if constexpr (T::kReconstructs) {
+          motion_transform.transform(info.p, n, is_b ? kMaxAbsB : kMaxAbsD, samples);
+          trace_.row({index, kArrayMotion, row, info.p, info.f, len, n, levels, coeffs, samples});
+          set_motion_row(row, K, samples, n, motion_.data());
+        }
       }
     }
-    affine_.resize(motion_.size());
-    for (size_t i = 0; i < motion_.size(); ++i) affine_[i] = cluster_affine(motion_[i], sk_.centres[i % K].data());
+    if constexpr (T::kReconstructs) {
+      affine_.resize(motion_.size());
+      for (size_t i = 0; i < motion_.size(); ++i) affine_[i] = cluster_affine(motion_[i], sk_.centres[i % K].data());
+    }
 
     // Residuals: per coded vertex, rows x, y, z; then the skinned prediction and the reconstruction.
-    out.positions.assign(size_t{n} * V, {0, 0, 0});
+    if constexpr (T::kReconstructs) out.positions.assign(size_t{n} * V, {0, 0, 0});
+    else out.positions.clear();
     int64_t residual[3][profile::kMaxDctLength];
     for (uint32_t v = 0; v < V && rows.ok(); ++v) {
       for (int a = 0; a < 3 && rows.ok(); ++a) {
@@ -306,11 +312,13 @@ class SegmentReconstruction {
           trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, nullptr, nullptr});
           break;
         }
-        residual_transform[a].transform(info.p, n, kMaxAbsResidualQ8, residual[a]);
-        trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, coeffs, residual[a]});
+        if constexpr (T::kReconstructs) {
+          residual_transform[a].transform(info.p, n, kMaxAbsResidualQ8, residual[a]);
+          trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, coeffs, residual[a]});
+        }
       }
       if (!rows.ok()) break;
-      reconstruct_vertex(v, n, residual, out, first);
+      if constexpr (T::kReconstructs) reconstruct_vertex(v, n, residual, out, first);
     }
   }
 
@@ -426,8 +434,12 @@ bool read_section(ByteSource& src, SectionBytes& section) {
   return true;
 }
 
-// The only place where the observer is looked at: it picks the instantiation.
+// The only places where the observer is looked at: it picks the instantiation.
 Status decode_stream_start(ByteSource& src, DecoderSink& sink, StreamStart& start, DecoderObserver* observer) {
+  if (BinLog* log = observer ? observer->bin_log() : nullptr) {
+    ParseTrace trace{*observer, *log};
+    return decode_start(src, sink, start, trace);
+  }
   if (observer) {
     Trace trace{*observer};
     return decode_start(src, sink, start, trace);
@@ -437,6 +449,10 @@ Status decode_stream_start(ByteSource& src, DecoderSink& sink, StreamStart& star
 }
 
 Status SegmentDecoder::decode(const SectionBytes& section, uint32_t index, SegmentOutput& out, DecoderObserver* observer) {
+  if (BinLog* log = observer ? observer->bin_log() : nullptr) {
+    ParseTrace trace{*observer, *log};
+    return decode_segment(start_, buffers_, section, index, out, trace);
+  }
   if (observer) {
     Trace trace{*observer};
     return decode_segment(start_, buffers_, section, index, out, trace);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "common/status.h"
 
@@ -88,9 +89,23 @@ struct SectionEvent {
   uint32_t bytes;              // its byte count
 };
 
+// The bins of a parse trace (DecoderObserver::bin_log): one byte per bin, in decoding order.
+struct BinLog {
+  static constexpr uint8_t kKindMask = 3;    // bits 0..1: the BinKind
+  static constexpr uint8_t kReadsByte = 4;   // bit 2: the bin used a bit of a byte no earlier bin of its
+                                             // section used (the 9 bits of the engine start count as used)
+  std::vector<uint8_t> bins;                 // appended by the decoder; the observer empties it
+};
+
 class DecoderObserver {
  public:
   virtual ~DecoderObserver() = default;
+  // An observer that needs only the parse (the cycle estimator, cycles/cycle_model.h) returns a log
+  // here: the decoder then runs its parse trace (dec/trace.h, ParseTrace), which appends every bin to
+  // the log instead of calling on_bin, reports sections and syntax elements with bit_position 0, and
+  // neither reports nor computes rows and vertices (no inverse DCT, no reconstruction: the segments'
+  // positions are empty). The parse and every error found are those of the full decode.
+  virtual BinLog* bin_log() { return nullptr; }
   virtual void on_section(const SectionEvent&) {}  // before the section's first bin
   virtual void on_syntax(const SyntaxEvent&) {}
   virtual void on_bin(const BinEvent&) {}
