@@ -597,19 +597,13 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
                                                         : context_count(ContextSetId::motion) +
                                                               context_count(ContextSetId::residual);
     steps_ += 4 + 2 + static_cast<uint64_t>(contexts);
-    position_ = e.byte_offset * 8 + 9;
     eta_bins_ = 0;
     weights_ = 0;
   }
 
-  void on_bin(const BinEvent& e) override {
-    Phase& ph = est_.phases.back();
-    (e.kind == BinKind::regular ? ph.bins_regular : e.kind == BinKind::bypass ? ph.bins_bypass : ph.bins_terminate)++;
-    // the engine reads a byte exactly when the bin needs a bit the cache does not hold
-    const bool reads = (e.bit_position + 7) / 8 > (position_ + 7) / 8;
-    position_ = e.bit_position;
-    bins_.push_back({e.kind, reads});
-  }
+  // The golden decoder's parse trace: the bins in a log, each element's emptied by on_syntax. The
+  // engine reads a byte exactly when a bin needs a bit of a byte no bin before it used (BinLog).
+  BinLog* bin_log() override { return &log_; }
 
   void on_syntax(const SyntaxEvent& e) override {
     if (e.section == SectionKind::header) return;
@@ -627,14 +621,12 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     }
     // with bypass bins after a regular one, abs_level_minus1 and its coeff_sign_flag are one element
     if (id == SyntaxId::abs_level_minus1 && arch_.bypass_per_cycle > 0) return;
-    if (id == SyntaxId::coeff_sign_flag && arch_.bypass_per_cycle > 0) {
+    count_bins();
+    if (binarizer_element(id) || (id == SyntaxId::coeff_sign_flag && arch_.bypass_per_cycle > 0))
       element_steps();
-    } else if (binarizer_element(id)) {
-      element_steps();
-    } else {
-      steps_ += bins_.size();  // one bin per step
-      bins_.clear();
-    }
+    else
+      steps_ += log_.bins.size();  // one bin per step
+    log_.bins.clear();
     switch (id) {
       case SyntaxId::vertex_order_present:
         emit(kOrder);
@@ -732,32 +724,45 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   uint32_t max_log2_length() const { return max_log2_length_; }
 
  private:
-  struct Bin {
-    BinKind kind;
-    bool reads;
-  };
+  // The element's bins by kind, into its phase.
+  void count_bins() {
+    constexpr uint8_t kBypass = static_cast<uint8_t>(BinKind::bypass);
+    constexpr uint8_t kTerminate = static_cast<uint8_t>(BinKind::terminate);
+    uint64_t bypass = 0, terminate = 0;  // in registers: a counter array in memory would chain the bins
+    for (const uint8_t b : log_.bins) {
+      bypass += (b & BinLog::kKindMask) == kBypass;
+      terminate += (b & BinLog::kKindMask) == kTerminate;
+    }
+    Phase& ph = est_.phases.back();
+    ph.bins_regular += log_.bins.size() - bypass - terminate;
+    ph.bins_bypass += bypass;
+    ph.bins_terminate += terminate;
+  }
 
   // The steps of one binarizer element's bins: a bin, then (bypass_per_cycle B > 0) the bypass bins
   // after it, up to B bypass bins in the step, while at most one byte is read in the step
   // (famc_binarizer's slices). An element takes a step even without a bin (FL(0)).
   void element_steps() {
     const int B = arch_.bypass_per_cycle;
-    size_t i = 0;
-    uint64_t n = 0;
-    while (i < bins_.size()) {
-      bool read = bins_[i].reads;
-      int bypass = bins_[i].kind == BinKind::bypass;
-      ++i;
-      while (B > 0 && i < bins_.size() && bins_[i].kind == BinKind::bypass && bypass < B &&
-             !(read && bins_[i].reads)) {
-        read = read || bins_[i].reads;
-        ++bypass;
-        ++i;
+    constexpr uint8_t kBypass = static_cast<uint8_t>(BinKind::bypass);
+    uint64_t n = log_.bins.size();
+    if (B > 0) {  // a step per bin that does not join the step before
+      n = 0;
+      bool read = false;
+      int bypass = B;  // no step open
+      for (const uint8_t b : log_.bins) {
+        const bool reads = b & BinLog::kReadsByte;
+        if ((b & BinLog::kKindMask) == kBypass && bypass < B && !(read && reads)) {
+          read = read || reads;
+          ++bypass;
+        } else {
+          ++n;
+          read = reads;
+          bypass = (b & BinLog::kKindMask) == kBypass ? 1 : 0;
+        }
       }
-      ++n;
     }
     steps_ += std::max<uint64_t>(n, 1);
-    bins_.clear();
   }
 
   // Segment s's phase: its frames from the stream header.
@@ -822,10 +827,10 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   uint64_t segment_base_ = 0;            // the first parser step of the segment being appended
   std::vector<uint8_t> pairs_;
   std::vector<uint64_t> phase_busy_[kProcesses], phase_end_[kProcesses];
-  std::vector<Bin> bins_;
+  BinLog log_;
   uint32_t unrun_ = 0;
   SectionKind section_ = SectionKind::header;
-  uint64_t steps_ = 0, phase_first_step_ = 0, position_ = 0, eta_bins_ = 0, weights_ = 0;
+  uint64_t steps_ = 0, phase_first_step_ = 0, eta_bins_ = 0, weights_ = 0;
   uint32_t num_clusters_ = 1, clusters_ = 1, max_neighbours_ = 0, rows_ = 0, level_codings_ = 0;
   uint32_t frames_ = 0, log2_length_ = 0, sig_ones_ = 0, max_frames_ = 0, max_log2_length_ = 0;
   Word row_;
