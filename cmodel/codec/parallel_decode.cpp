@@ -113,17 +113,9 @@ class PositionSink final : public DecoderSink {
   uint64_t& position_;
 };
 
-Status decode_segments(ByteSource& src, PositionSink& sink, unsigned threads, uint64_t& position,
-                       const SegmentObservers* observers) {
-  if (threads == 1 && !observers) {
-    const Status st = decode_stream(src, sink);
-    position = src.position();
-    return st;
-  }
-  StreamStart start;
-  const Status st = decode_stream_start(src, sink, start, observers ? observers->start : nullptr);
-  position = src.position();
-  if (!st.ok()) return st;
+// The segments after the stream start, and the stream end.
+Status decode_segments_after(ByteSource& src, const StreamStart& start, PositionSink& sink, unsigned threads,
+                             uint64_t& position, const SegmentObservers* observers) {
   const uint32_t segments = start.header.num_segments();
   // Declared before the pool, so that a job outlives the worker decoding it.
   std::deque<Job> window;
@@ -161,6 +153,20 @@ Status decode_segments(ByteSource& src, PositionSink& sink, unsigned threads, ui
   return end;
 }
 
+Status decode_segments(ByteSource& src, PositionSink& sink, unsigned threads, uint64_t& position,
+                       const SegmentObservers* observers) {
+  if (threads == 1 && !observers) {
+    const Status st = decode_stream(src, sink);
+    position = src.position();
+    return st;
+  }
+  StreamStart start;
+  const Status st = decode_stream_start(src, sink, start, observers ? observers->start : nullptr);
+  position = src.position();
+  if (!st.ok()) return st;
+  return decode_segments_after(src, start, sink, threads, position, observers);
+}
+
 }  // namespace
 
 unsigned default_decode_threads() {
@@ -175,6 +181,14 @@ Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threa
   uint64_t& where = position ? *position : unused;
   PositionSink positioned(sink, src, where);
   return decode_segments(src, positioned, threads, where, observers);
+}
+
+Status decode_segments_parallel(ByteSource& src, const StreamStart& start, DecoderSink& sink, unsigned threads,
+                                const SegmentObservers* observers) {
+  if (threads == 0) threads = default_decode_threads();
+  uint64_t where = 0;
+  PositionSink positioned(sink, src, where);
+  return decode_segments_after(src, start, positioned, threads, where, observers);
 }
 
 }  // namespace famc

@@ -42,4 +42,10 @@ struct SegmentObservers {
 Status decode_stream_parallel(ByteSource& src, DecoderSink& sink, unsigned threads, uint64_t* position = nullptr,
                               const SegmentObservers* observers = nullptr);
 
+// The rest of a stream whose start is decoded (decode_stream_start or its parts, dec/decoder.h; src
+// stands after the skinning section): its segments as decode_stream_parallel decodes them (the sink
+// sees on_segment only; observers->start is not used), then the stream end.
+Status decode_segments_parallel(ByteSource& src, const StreamStart& start, DecoderSink& sink, unsigned threads,
+                                const SegmentObservers* observers = nullptr);
+
 }  // namespace famc

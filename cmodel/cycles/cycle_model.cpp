@@ -479,8 +479,10 @@ struct RecordedWord {
   uint64_t step;
 };
 
-// The words of one segment, from the worker decoding it to the pipeline thread, in blocks; complete()
-// once the segment is decoded (or abandon() when the decode stopped before it).
+// The words of one section, from the thread decoding it to the pipeline thread, in blocks; complete()
+// once the section is decoded (or abandon() when the decode stopped before it). The blocks the
+// pipeline thread is done with come back to be filled again: fresh memory for every block costs its
+// page faults, more than the words' recording.
 class WordQueue {
  public:
   // On the worker.
@@ -495,11 +497,15 @@ class WordQueue {
     abandoned_ = true;
     ready_.notify_all();
   }
-  // On the pipeline thread: the next block (empty once the segment is complete); false if abandoned.
+  // On the pipeline thread: the next block into `block` (whose words are done with); false if abandoned.
   bool take(std::vector<RecordedWord>& block, bool& last) {
     std::unique_lock<std::mutex> lock(mutex_);
     ready_.wait(lock, [&] { return !blocks_.empty() || abandoned_; });
     if (blocks_.empty()) return false;
+    if (block.capacity() > 0) {
+      block.clear();
+      done_.push_back(std::move(block));
+    }
     block = std::move(blocks_.front());
     blocks_.pop_front();
     last = complete_ && blocks_.empty();
@@ -512,6 +518,10 @@ class WordQueue {
     std::lock_guard<std::mutex> lock(mutex_);
     blocks_.push_back(std::move(filling_));
     filling_.clear();
+    if (!done_.empty()) {
+      filling_ = std::move(done_.back());
+      done_.pop_back();
+    }
     filling_.reserve(kBlock);
     complete_ = complete;
     ready_.notify_all();
@@ -520,6 +530,7 @@ class WordQueue {
   std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<std::vector<RecordedWord>> blocks_;
+  std::vector<std::vector<RecordedWord>> done_;  // taken and done with: filled again
   bool complete_ = false, abandoned_ = false;
 };
 
@@ -527,39 +538,41 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
  public:
   Scheduler(const ArchConfig& arch, Estimate& est) : arch_(arch), est_(est) {}
 
-  // A segment decoded on a worker thread (codec/parallel_decode.h) is watched by a scheduler of its
-  // own, a recorder (no pipeline): it counts the segment's parser steps from 0 and hands the words it
-  // emits, in blocks, to `out`, from which the pipeline thread feeds them to this scheduler's pipeline
-  // (begin_segment, segment_words, end_segment) while the worker decodes on. What a segment's steps
-  // depend on beyond the segment itself is the stream header and K, copied from here.
-  void start_recording(const Scheduler& main, WordQueue& out) {
-    header_ = main.header_;
-    num_clusters_ = main.num_clusters_;
+  // A section decoded on a thread of its own (the I mesh, the skinning section, a segment: see
+  // ParallelEstimate) is watched by a scheduler of its own, a recorder (no pipeline): it counts the
+  // section's parser steps from 0 and hands the words it emits, in blocks, to `out`, from which the
+  // pipeline thread feeds them to this scheduler's pipeline (begin_part, part_words, end_part) while
+  // the section decodes on. What a section's steps depend on beyond the section itself is the stream
+  // header and K (segments: the skinning section's).
+  void start_recording(const StreamHeader& header, uint32_t num_clusters, WordQueue& out) {
+    header_ = header;
+    num_clusters_ = num_clusters;
     queue_ = &out;
   }
-  // Segment s's phase (as on_section makes it) and the first of its parser steps.
-  void begin_segment(uint32_t s) {
-    segment_phase(s);
-    segment_base_ = steps_;
+  // The section's phase (as on_section makes it) and the first of its parser steps.
+  void begin_part(SectionKind section, uint32_t segment) {
+    section_phase(section, segment);
+    part_base_ = steps_;
   }
-  // Words of the segment, with their steps counted from its first.
-  void segment_words(const std::vector<RecordedWord>& words) {
+  // Words of the section, with their steps counted from its first.
+  void part_words(const std::vector<RecordedWord>& words) {
     const auto phase = static_cast<uint16_t>(est_.phases.size() - 1);
     for (RecordedWord r : words) {
       r.word.phase = phase;
-      pipeline_->emit(r.word, segment_base_ + r.step);
+      pipeline_->emit(r.word, part_base_ + r.step);
       if (++unrun_ == 4096) flush_words();
     }
   }
-  // The segment's recorder is done: its steps, bins and DCT lengths.
-  void end_segment(const Scheduler& recorder, const Estimate& recorded) {
-    const Phase& seg = recorded.phases.back();
+  // The section's recorder is done: its steps, bins, DCT lengths and weights.
+  void end_part(const Scheduler& recorder, const Estimate& recorded) {
+    const Phase& part = recorded.phases.back();
     Phase& ph = est_.phases.back();
-    ph.bins_regular = seg.bins_regular;
-    ph.bins_bypass = seg.bins_bypass;
-    ph.bins_terminate = seg.bins_terminate;
-    steps_ = segment_base_ + recorder.steps_;
+    ph.bins_regular = part.bins_regular;
+    ph.bins_bypass = part.bins_bypass;
+    ph.bins_terminate = part.bins_terminate;
+    steps_ = part_base_ + recorder.steps_;
     max_log2_length_ = std::max(max_log2_length_, recorder.max_log2_length_);
+    if (recorder.section_ == SectionKind::skinning) est_.needs.weights = recorded.needs.weights;
     flush_words();
   }
 
@@ -584,13 +597,9 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   void on_section(const SectionEvent& e) override {
     if (e.section == SectionKind::header) return;  // its 40 bytes: on_header
     section_ = e.section;
-    if (e.section == SectionKind::imesh) new_phase("imesh", 0, 0, 0);
-    if (e.section == SectionKind::skinning) new_phase("skinning", 0, 0, 0);
-    if (e.section == SectionKind::segment) {
-      segment_phase(e.segment);
-      rows_ = 0;
-      level_codings_ = 0;
-    }
+    section_phase(e.section, e.segment);
+    rows_ = 0;
+    level_codings_ = 0;
     // byte count (4 raw bytes), engine start (2 bytes), one context per step
     int contexts = e.section == SectionKind::imesh      ? context_count(ContextSetId::imesh)
                    : e.section == SectionKind::skinning ? context_count(ContextSetId::skinning)
@@ -765,6 +774,11 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     steps_ += std::max<uint64_t>(n, 1);
   }
 
+  void section_phase(SectionKind section, uint32_t segment) {
+    if (section == SectionKind::imesh) new_phase("imesh", 0, 0, 0);
+    if (section == SectionKind::skinning) new_phase("skinning", 0, 0, 0);
+    if (section == SectionKind::segment) segment_phase(segment);
+  }
   // Segment s's phase: its frames from the stream header.
   void segment_phase(uint32_t s) {
     const uint32_t first = 1 + s * header_.segment_frames;
@@ -824,7 +838,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   StreamHeader header_;
   std::unique_ptr<Pipeline> pipeline_;  // none in a recorder
   WordQueue* queue_ = nullptr;           // a recorder's words go there
-  uint64_t segment_base_ = 0;            // the first parser step of the segment being appended
+  uint64_t part_base_ = 0;               // the first parser step of the section being appended
   std::vector<uint8_t> pairs_;
   std::vector<uint64_t> phase_busy_[kProcesses], phase_end_[kProcesses];
   BinLog log_;
@@ -836,86 +850,146 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   Word row_;
 };
 
-// A segment's recorder, what it records into and where its words go.
-struct SegmentRecorder {
+// A section decoded into a recorder of its own: what it records into and where its words go.
+struct PartRecorder {
+  SectionKind section;
   uint32_t segment;
-  Estimate recorded;  // its one phase: the segment
+  Estimate recorded;  // its one phase: the section
   WordQueue words;
   Scheduler scheduler;
-  SegmentRecorder(uint32_t s, const ArchConfig& arch, const Scheduler& main) : segment(s), scheduler(arch, recorded) {
-    scheduler.start_recording(main, words);
+  const SkinningOutput* skinning = nullptr;  // the skinning section's output, once decoded
+  bool complete = false;
+  PartRecorder(SectionKind kind, uint32_t s, const ArchConfig& arch, const StreamHeader& h, uint32_t num_clusters)
+      : section(kind), segment(s), scheduler(arch, recorded) {
+    scheduler.start_recording(h, num_clusters, words);
   }
 };
 
-// The segment-parallel estimate: the golden decoder decodes the stream start on the calling thread
-// into the scheduler (as in the sequential estimate), then the segments on its workers, each into a
-// recorder of its own; a pipeline thread feeds the recorders' words to the scheduler's pipeline in
-// stream order as they come, so the pipeline runs while the workers decode. At most the decode's
-// window of recorders exists at a time, and a recorder holds the blocks the pipeline has not taken.
-class ParallelScheduler final : public DecoderSink {
+// The estimate on several threads. The golden decoder's parse of a section needs only the stream
+// header (and, for a segment, the skinning section: dec/decoder.h), so the I mesh decodes on a thread
+// of its own while the calling thread decodes the skinning section and hands the segments to the
+// workers of codec/parallel_decode.h; each section decodes into a recorder, and a pipeline thread
+// feeds the recorders' words to the scheduler's pipeline in stream order as they come. The status is
+// the first error in stream order, as the sequential decode reports it.
+class ParallelEstimate final : public DecoderSink {
  public:
-  ParallelScheduler(const ArchConfig& arch, Scheduler& main) : arch_(arch), main_(main) {
-    observers_.start = &main;
-    observers_.segment = [this](uint32_t s) -> DecoderObserver* {
-      std::lock_guard<std::mutex> lock(mutex_);
-      recorders_.push_back(std::make_unique<SegmentRecorder>(s, arch_, main_));
-      added_.notify_all();
-      if (!pipeline_thread_.joinable()) pipeline_thread_ = std::thread([this] { feed_pipeline(); });
-      return &recorders_.back()->scheduler;
-    };
+  ParallelEstimate(const ArchConfig& arch, Scheduler& main) : arch_(arch), main_(main) {}
+  ~ParallelEstimate() { stop(); }
+
+  Status run(ByteSource& src, unsigned threads) {
+    StreamStart start;
+    Status st = decode_stream_header(src, start.header, &main_);
+    if (!st.ok()) return st;
+    main_.on_header(start.header);
+    SectionBytes imesh_bytes, skinning_bytes;
+    if (!read_section(src, imesh_bytes)) return Status::of(ErrorId::imesh_truncated);
+    PartRecorder* imesh = add(SectionKind::imesh, 0, start.header, 1);
+    Status imesh_status;
+    ImeshOutput imesh_out;  // the segments' parse does not read it
+    std::thread imesh_thread([&] {
+      imesh_status = decode_imesh_section(imesh_bytes, start.header, imesh_out, &imesh->scheduler);
+      if (imesh_status.ok()) complete(*imesh);
+    });
+    if (!read_section(src, skinning_bytes)) {
+      st = Status::of(ErrorId::skinning_truncated);
+    } else {
+      PartRecorder* skinning = add(SectionKind::skinning, 0, start.header, 1);
+      st = decode_skinning_section(skinning_bytes, start.header, start.skinning, &skinning->scheduler);
+      if (st.ok()) {
+        skinning->skinning = &start.skinning;
+        complete(*skinning);
+        SegmentObservers observers;
+        observers.segment = [&](uint32_t s) -> DecoderObserver* {
+          PartRecorder* part = add(SectionKind::segment, s, start.header, start.skinning.num_clusters);
+          std::lock_guard<std::mutex> lock(mutex_);
+          segments_.push_back(part);
+          return &part->scheduler;
+        };
+        st = decode_segments_parallel(src, start, *this, threads, &observers);
+      }
+    }
+    imesh_thread.join();
+    const Status result = imesh_status.ok() ? st : imesh_status;
+    if (result.ok()) finish_pipeline();
+    stop();
+    return result;
   }
-  ~ParallelScheduler() { stop(); }
-  const SegmentObservers& observers() const { return observers_; }
-  void on_header(const StreamHeader& h) override { main_.on_header(h); }
-  void on_skinning(const SkinningOutput& s) override { main_.on_skinning(s); }
-  // Segments end in stream order: the oldest recorder not yet complete is this segment's.
+
+  // Segments end in stream order: the oldest segment not yet complete is this one.
   void on_segment(const SegmentOutput&) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    recorders_[completed_++ - dropped_]->words.complete();
+    PartRecorder* part;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      part = segments_[segments_done_++];
+    }
+    complete(*part);
   }
-  // After the decode: waits for the pipeline thread to take every complete segment (the decode ended
-  // without error: all of them), abandoning the rest.
+
+ private:
+  PartRecorder* add(SectionKind kind, uint32_t segment, const StreamHeader& h, uint32_t num_clusters) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    parts_.push_back(std::make_unique<PartRecorder>(kind, segment, arch_, h, num_clusters));
+    added_.notify_all();
+    if (!pipeline_thread_.joinable()) pipeline_thread_ = std::thread([this] { feed_pipeline(); });
+    return parts_.back().get();
+  }
+  // Called after the part's last word, on the thread that decoded it or saw its decode end.
+  void complete(PartRecorder& part) {
+    std::lock_guard<std::mutex> lock(mutex_);  // the pipeline thread drops a part under this lock
+    part.complete = true;
+    part.words.complete();
+  }
+  // Every part is complete: the pipeline thread takes them all, then ends.
+  void finish_pipeline() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      decoding_ = false;
+      added_.notify_all();
+    }
+    if (pipeline_thread_.joinable()) pipeline_thread_.join();
+  }
+  // Abandons the parts not complete (the decode failed) and waits for the pipeline thread.
   void stop() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       decoding_ = false;
-      for (size_t i = completed_ - dropped_; i < recorders_.size(); ++i) recorders_[i]->words.abandon();
+      for (auto& part : parts_)
+        if (!part->complete) part->words.abandon();
       added_.notify_all();
     }
     if (pipeline_thread_.joinable()) pipeline_thread_.join();
   }
 
- private:
   void feed_pipeline() {
     std::vector<RecordedWord> block;
     for (;;) {
-      SegmentRecorder* r;
+      PartRecorder* part;
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        added_.wait(lock, [&] { return !recorders_.empty() || !decoding_; });
-        if (recorders_.empty()) return;
-        r = recorders_.front().get();
+        added_.wait(lock, [&] { return !parts_.empty() || !decoding_; });
+        if (parts_.empty()) return;
+        part = parts_.front().get();
       }
-      main_.begin_segment(r->segment);
+      main_.begin_part(part->section, part->segment);
       bool last = false;
       while (!last) {
-        if (!r->words.take(block, last)) return;  // abandoned: the decode failed
-        main_.segment_words(block);
+        if (!part->words.take(block, last)) return;  // abandoned: the decode failed
+        main_.part_words(block);
       }
-      main_.end_segment(r->scheduler, r->recorded);
+      main_.end_part(part->scheduler, part->recorded);
+      if (part->skinning) main_.on_skinning(*part->skinning);  // before the segments' words
       std::lock_guard<std::mutex> lock(mutex_);
-      recorders_.pop_front();
-      ++dropped_;
+      parts_.pop_front();
     }
   }
 
   const ArchConfig& arch_;
   Scheduler& main_;
-  SegmentObservers observers_;
   std::mutex mutex_;
   std::condition_variable added_;
-  std::deque<std::unique_ptr<SegmentRecorder>> recorders_;  // from segment dropped_ on
-  size_t completed_ = 0, dropped_ = 0;                      // segments complete; recorders the pipeline took
+  std::deque<std::unique_ptr<PartRecorder>> parts_;  // in stream order, until the pipeline took them
+  std::vector<PartRecorder*> segments_;             // the segment parts, for on_segment
+  size_t segments_done_ = 0;
   bool decoding_ = true;
   std::thread pipeline_thread_;
 };
@@ -1013,9 +1087,8 @@ Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsi
   if (threads == 1) {
     e.status = decode_stream(src, scheduler, &scheduler);
   } else {
-    ParallelScheduler parallel(arch, scheduler);
-    e.status = decode_stream_parallel(src, parallel, threads, nullptr, &parallel.observers());
-    parallel.stop();
+    ParallelEstimate parallel(arch, scheduler);
+    e.status = parallel.run(src, threads);
   }
   if (!e.status.ok()) {  // no estimate: nothing of what the decode reached before it stopped
     Estimate failed;

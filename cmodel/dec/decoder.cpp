@@ -404,23 +404,19 @@ void report_header(T& trace, const StreamHeader& h, uint64_t start) {
   e(SyntaxId::grid_step, 36, h.grid_step_bits);
 }
 
-template <class T>
-Status decode_start(ByteSource& src, DecoderSink& sink, StreamStart& start, T& trace) {
-  const uint64_t begin = src.position();
-  Status st = read_stream_header(src, start.header);
-  if (!st.ok()) return st;
-  report_header(trace, start.header, begin);
-  sink.on_header(start.header);
-  SectionBytes b;
-  if (!read_section(src, b)) return Status::of(ErrorId::imesh_truncated);
-  st = decode_imesh(b, start.header, start.imesh, trace);
-  if (!st.ok()) return st;
-  sink.on_imesh(start.imesh);
-  if (!read_section(src, b)) return Status::of(ErrorId::skinning_truncated);
-  st = decode_skinning(b, start.header, start.skinning, trace);
-  if (!st.ok()) return st;
-  sink.on_skinning(start.skinning);
-  return st;
+// The only place where the observer is looked at: it picks the instantiation `decode` runs with.
+template <class Decode>
+Status with_trace(DecoderObserver* observer, Decode&& decode) {
+  if (BinLog* log = observer ? observer->bin_log() : nullptr) {
+    ParseTrace trace{*observer, *log};
+    return decode(trace);
+  }
+  if (observer) {
+    Trace trace{*observer};
+    return decode(trace);
+  }
+  NoTrace trace;
+  return decode(trace);
 }
 
 }  // namespace
@@ -434,33 +430,45 @@ bool read_section(ByteSource& src, SectionBytes& section) {
   return true;
 }
 
-// The only places where the observer is looked at: it picks the instantiation.
+Status decode_stream_header(ByteSource& src, StreamHeader& header, DecoderObserver* observer) {
+  const uint64_t begin = src.position();
+  const Status st = read_stream_header(src, header);
+  if (!st.ok()) return st;
+  return with_trace(observer, [&](auto& trace) {
+    report_header(trace, header, begin);
+    return Status::success();
+  });
+}
+
+Status decode_imesh_section(const SectionBytes& section, const StreamHeader& header, ImeshOutput& out,
+                            DecoderObserver* observer) {
+  return with_trace(observer, [&](auto& trace) { return decode_imesh(section, header, out, trace); });
+}
+
+Status decode_skinning_section(const SectionBytes& section, const StreamHeader& header, SkinningOutput& out,
+                               DecoderObserver* observer) {
+  return with_trace(observer, [&](auto& trace) { return decode_skinning(section, header, out, trace); });
+}
+
 Status decode_stream_start(ByteSource& src, DecoderSink& sink, StreamStart& start, DecoderObserver* observer) {
-  if (BinLog* log = observer ? observer->bin_log() : nullptr) {
-    ParseTrace trace{*observer, *log};
-    return decode_start(src, sink, start, trace);
-  }
-  if (observer) {
-    Trace trace{*observer};
-    return decode_start(src, sink, start, trace);
-  }
-  NoTrace trace;
-  return decode_start(src, sink, start, trace);
+  Status st = decode_stream_header(src, start.header, observer);
+  if (!st.ok()) return st;
+  sink.on_header(start.header);
+  SectionBytes b;
+  if (!read_section(src, b)) return Status::of(ErrorId::imesh_truncated);
+  st = decode_imesh_section(b, start.header, start.imesh, observer);
+  if (!st.ok()) return st;
+  sink.on_imesh(start.imesh);
+  if (!read_section(src, b)) return Status::of(ErrorId::skinning_truncated);
+  st = decode_skinning_section(b, start.header, start.skinning, observer);
+  if (!st.ok()) return st;
+  sink.on_skinning(start.skinning);
+  return st;
 }
 
 Status SegmentDecoder::decode(const SectionBytes& section, uint32_t index, SegmentOutput& out, DecoderObserver* observer) {
-  if (BinLog* log = observer ? observer->bin_log() : nullptr) {
-    ParseTrace trace{*observer, *log};
-    return decode_segment(start_, buffers_, section, index, out, trace);
-  }
-  if (observer) {
-    Trace trace{*observer};
-    return decode_segment(start_, buffers_, section, index, out, trace);
-  }
-  NoTrace trace;
-  return decode_segment(start_, buffers_, section, index, out, trace);
+  return with_trace(observer, [&](auto& trace) { return decode_segment(start_, buffers_, section, index, out, trace); });
 }
-
 Status check_stream_end(ByteSource& src) {
   uint8_t extra;
   if (src.next_byte(extra)) return Status::of(ErrorId::trailing_bytes);

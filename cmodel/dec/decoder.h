@@ -85,8 +85,18 @@ struct StreamStart {
   ImeshOutput imesh;
   SkinningOutput skinning;
 };
-// Decodes the header, the I mesh and the skinning section, telling the sink about each.
+// Decodes the header, the I mesh and the skinning section, telling the sink about each: the three
+// functions below, with read_section before each section.
 Status decode_stream_start(ByteSource& src, DecoderSink& sink, StreamStart& start, DecoderObserver* observer = nullptr);
+// The stream header (the observer is told its fields as syntax elements of SectionKind::header).
+Status decode_stream_header(ByteSource& src, StreamHeader& header, DecoderObserver* observer = nullptr);
+// The I mesh section and the skinning section; each needs only the header, so the two may be decoded
+// at the same time. A segment decoded with a parse observer (DecoderObserver::bin_log) reads only
+// start.header and start.skinning, so it may be decoded while the I mesh is.
+Status decode_imesh_section(const SectionBytes& section, const StreamHeader& header, ImeshOutput& out,
+                            DecoderObserver* observer = nullptr);
+Status decode_skinning_section(const SectionBytes& section, const StreamHeader& header, SkinningOutput& out,
+                               DecoderObserver* observer = nullptr);
 
 // Decodes segments. Segments are independent (docs/bitstream.md, "Random access"): decoders of
 // different segments may run at the same time on one StreamStart, which they only read.
