@@ -7,8 +7,8 @@
 //     must be equal: the program fails otherwise), the RTL simulation's time (the faster of two runs),
 //     the estimate's (the fastest of the runs in about a second; on every core, and on 1 thread) and
 //     their ratios; beside them the
-//     golden decoder's plain decode of the stream (no observer), the floor of an estimate that is
-//     read off the golden decoder, and the ratio that floor allows.
+//     golden decoder's plain decode of the stream (no observer, 1 thread), for scale: the estimate
+//     parses the stream with the golden decoder (its parse trace, without the output stage).
 //  2. dance tiled 6 times (42 366 vertices), 48 frames, encoded at Q 8: the encode time, the
 //     estimate's time, its cycles and what a decoder would need (the RTL refuses it: hw_num_vertices).
 //

@@ -2,7 +2,7 @@
 // RTL decoder (rtl_sim/famc_dec_top) takes for a stream in a configuration (cycles/arch_config.h), with
 // no input gaps and no output back-pressure, exactly.
 //
-// How: the golden decoder (dec/decoder.h) decodes the stream and reports every bin and syntax element;
+// How: the golden decoder (dec/decoder.h) parses the stream and reports every bin and syntax element;
 // from them the estimator derives the parser's steps (which bins share a cycle, the steps without a
 // bin, the step at which each link word leaves the parser), then runs the four processes of the
 // decoder as a max-plus system over their link words: a step of a process happens one cycle after
@@ -87,9 +87,11 @@ struct Estimate {
   uint64_t worst_case_frame_cycles = 0;
 };
 
-// Estimates the cycles of `data` in configuration `arch` (check(arch) must be empty). The golden
-// decoder decodes the segments on `threads` threads (0: every core; codec/parallel_decode.h) while
-// the calling thread runs the pipeline on the segments decoded; the estimate is the same for any count.
+// Estimates the cycles of `data` in configuration `arch` (check(arch) must be empty). threads 1: on
+// the calling thread. Else the golden decoder parses the I mesh on a thread of its own while the
+// calling thread parses the skinning section and the segments go to `threads` workers (0: every
+// core; codec/parallel_decode.h), and a pipeline thread runs the model on their words in stream
+// order; the estimate is the same for any count.
 Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads = 0);
 
 // The profile's worst case per frame (Estimate::worst_case_frame_cycles) for a configuration.
