@@ -20,12 +20,20 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "common/cabac_decoder.h"
 #include "common/cabac_encoder.h"
 #include "common/status.h"
 
 namespace famc {
+
+// Whether a bin decoder may run on copies of itself and of a context (Bins::kRunsOnCopies): the engine
+// may; a bin decoder that reports each bin's context by its address (the golden decoder's trace) may not.
+template <class Bins, class = void>
+struct runs_on_copies : std::false_type {};
+template <class Bins>
+struct runs_on_copies<Bins, std::void_t<decltype(Bins::kRunsOnCopies)>> : std::bool_constant<Bins::kRunsOnCopies> {};
 
 struct BinContexts {
   ContextModel* ctx = nullptr;
@@ -147,7 +155,24 @@ uint32_t decode_unary(Bins& dec, BinContexts ctxs, uint32_t max_value) {
 template <class Bins>
 uint32_t decode_tu(Bins& dec, BinContexts ctxs, uint32_t cmax) {
   uint32_t value = 0;
-  while (value < cmax && decode_bin(dec, ctxs.at(value))) ++value;
+  if (ctxs.count == 0) {
+    while (value < cmax && dec.decode_bypass()) ++value;
+    return value;
+  }
+  for (; value + 1 < ctxs.count; ++value)  // the bins with a context of their own
+    if (value == cmax || !dec.decode_decision(ctxs.ctx[value])) return value;
+  // The rest share the last context: on copies of it and of the engine where the bin decoder allows,
+  // so that no store and load of them lies between one bin and the next (the I mesh's prefixes).
+  ContextModel& last = ctxs.ctx[ctxs.count - 1];
+  if constexpr (runs_on_copies<Bins>::value) {
+    Bins engine = dec;
+    ContextModel ctx = last;
+    while (value < cmax && engine.decode_decision(ctx)) ++value;
+    last = ctx;
+    dec = engine;
+  } else {
+    while (value < cmax && dec.decode_decision(last)) ++value;
+  }
   return value;
 }
 

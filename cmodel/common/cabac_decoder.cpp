@@ -10,15 +10,14 @@ const detail::CabacDecodeTable& detail::cabac_decode_table() {
         const uint32_t lps = kRangeTabLps[s][q];
         uint32_t shift = 0;
         while ((lps << shift) < 256) ++shift;
-        t.lps[s] |= uint64_t{lps | shift << 8} << (16 * q);
+        t.row[s].lps |= uint64_t{lps | shift << 8} << (16 * q);
       }
       for (int mps = 0; mps < 2; ++mps) {
-        ContextModel c{static_cast<uint8_t>(s), static_cast<uint8_t>(mps)};
-        update_context(c, mps);  // an MPS
-        t.next[s][mps][0] = c;
-        c = {static_cast<uint8_t>(s), static_cast<uint8_t>(mps)};
-        update_context(c, 1 - mps);  // an LPS
-        t.next[s][mps][1] = c;
+        for (int is_lps = 0; is_lps < 2; ++is_lps) {
+          ContextModel c{static_cast<uint8_t>(s), static_cast<uint8_t>(mps)};
+          update_context(c, mps ^ is_lps);
+          t.row[s].next |= uint64_t{c.pStateIdx | uint32_t{c.valMPS} << 8} << (16 * (2 * mps + is_lps));
+        }
       }
     }
     return t;

@@ -5,7 +5,7 @@
 //
 // It decodes one CABAC segment held in memory. The bits of codIOffset and the next unread bits of
 // the segment share one 64-bit window, refilled six bytes at a time, so a bin costs a table lookup,
-// a compare and two shifts; the decision is branch free. It reads ahead only inside the segment's
+// a compare and two shifts. It reads ahead only inside the segment's
 // bytes and counts the bits it has consumed, so consumed_bytes() is the specification's count
 // (every byte of which the engine has used at least one bit: docs/bitstream.md, "CABAC segment
 // framing") whatever it has prefetched.
@@ -31,20 +31,26 @@
 // fit; the result is the same.
 #if defined(__GNUC__)
 #define FAMC_INLINE_CALLS __attribute__((flatten))
+#define FAMC_LIKELY(x) __builtin_expect(!!(x), 1)
 #else
 #define FAMC_INLINE_CALLS
+#define FAMC_LIKELY(x) (x)
 #endif
 
 namespace famc {
 
 namespace detail {
-// The tables of cabac_tables.h arranged for the decoder, per pStateIdx s: in bits 16q..16q+15 of
-// lps[s], rangeTabLPS[s][q] (low byte) and the renormalisation shift after it (the standard's RenormD
-// loop count), so that one load and one shift give both; and next[s][valMPS][bin is the LPS], the
-// context after the bin (transIdxMPS / transIdxLPS and the MPS switch of pStateIdx 0).
+// The tables of cabac_tables.h arranged for the decoder, one 16-byte row per pStateIdx s, so that one
+// load of the row gives everything a bin needs and no load waits for the bin's outcome: in bits
+// 16q..16q+15 of lps, rangeTabLPS[s][q] (low byte) and the renormalisation shift after it (the
+// standard's RenormD loop count); in bits 16(2 valMPS + lps)..+15 of next, the context after the bin
+// (transIdxMPS / transIdxLPS and the MPS switch of pStateIdx 0) as pStateIdx | valMPS << 8.
+struct CabacDecodeRow {
+  uint64_t lps;
+  uint64_t next;
+};
 struct CabacDecodeTable {
-  uint64_t lps[kNumCabacStates];
-  ContextModel next[kNumCabacStates][2][2];
+  CabacDecodeRow row[kNumCabacStates];
 };
 const CabacDecodeTable& cabac_decode_table();  // built on first use
 }  // namespace detail
@@ -65,6 +71,9 @@ class CabacDecoder {
   CabacDecoder(const uint8_t* data, size_t size);
 
   int decode_decision(ContextModel& ctx);  // regular bin
+  // The engine is a value: a syntax decoder may run a string of bins on a copy of it and of their
+  // context (in machine registers) and assign them back (common/binarization.h).
+  static constexpr bool kRunsOnCopies = true;
   int decode_bypass();                     // equiprobable bin
   int decode_terminate();                  // returns 1 at the end of the coded data
   // After decode_terminate() returned 1: consumes the remaining bits of the current byte, which must
@@ -134,27 +143,32 @@ inline void CabacDecoder::refill() {
 }
 
 inline int CabacDecoder::decode_decision(ContextModel& ctx) {
-  const uint32_t state = ctx.pStateIdx;
   const uint32_t mps = ctx.valMPS;
-  // rangeTabLPS[state][(codIRange >> 6) & 3] and its renormalisation shift: the row is loaded before
-  // codIRange is known, so only one shift depends on it.
-  const uint32_t entry = static_cast<uint32_t>(table_->lps[state] >> ((range_ >> 2) & 48));
+  const detail::CabacDecodeRow& row = table_->row[ctx.pStateIdx];
+  // rangeTabLPS[state][(codIRange >> 6) & 3] with its renormalisation shift, and the two contexts the
+  // bin can leave: all from the row, loaded before codIRange and the outcome are known.
+  const uint32_t entry = static_cast<uint32_t>(row.lps >> ((range_ >> 2) & 48));
+  const uint64_t next = row.next >> (32 * mps);
   const uint32_t lps = entry & 255;
-  const uint32_t lps_shift = (entry >> 8) & 7;
   const uint32_t mps_range = range_ - lps;
   const uint64_t scaled = uint64_t{mps_range} << kOffsetShift;
-  // All ones on the MPS path (codIOffset < codIRange - codIRangeLPS), zero on the LPS path: the
-  // outcome of a bin is unpredictable, so the paths are selected with this mask, not a branch.
-  const uint64_t mps_mask = static_cast<uint64_t>(static_cast<int64_t>(value_ - scaled) >> 63);
-  const uint32_t m = static_cast<uint32_t>(mps_mask);
-  const uint32_t is_lps = ~m & 1;
-  value_ -= scaled & ~mps_mask;
-  // After an MPS codIRange >= 128 needs at most one doubling.
-  const uint32_t mps_shift = (mps_range >> 8) ^ 1;
-  const uint32_t shift = lps_shift ^ ((lps_shift ^ mps_shift) & m);
-  const uint32_t range = lps ^ ((lps ^ mps_range) & m);
-  ctx = table_->next[state][mps][is_lps];
-  range_ = range << shift;
+  // A branch on the outcome (the MPS path is the likely one): when it is predicted, the next bin's
+  // context and codIRange are known before the compare that decides it, so consecutive bins overlap
+  // (a branch-free select would chain every bin to the one before it through the compare).
+  uint32_t shift, is_lps;
+  if (FAMC_LIKELY(value_ < scaled)) {
+    is_lps = 0;
+    shift = (mps_range >> 8) ^ 1;  // after an MPS codIRange >= 128 needs at most one doubling
+    range_ = mps_range << shift;
+  } else {
+    is_lps = 1;
+    value_ -= scaled;
+    shift = (entry >> 8) & 7;
+    range_ = lps << shift;
+  }
+  const uint32_t after = static_cast<uint32_t>(next >> (16 * is_lps));
+  ctx.pStateIdx = static_cast<uint8_t>(after);
+  ctx.valMPS = static_cast<uint8_t>(after >> 8);
   value_ <<= shift;
   bits_ -= static_cast<int>(shift);
   if (bits_ < 0) refill();
