@@ -2,6 +2,7 @@
 
 #include <condition_variable>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -20,10 +21,16 @@ struct Job {
   bool done = false;
 };
 
-// Worker threads decoding submitted jobs, each with its own SegmentDecoder on the shared stream start.
+// Worker threads decoding submitted jobs, each with its own SegmentDecoder on the shared stream start;
+// for 1 thread, the calling thread decodes each job as it is submitted (a worker would only take
+// turns with it).
 class SegmentPool {
  public:
   SegmentPool(const StreamStart& start, unsigned threads) {
+    if (threads <= 1) {
+      here_ = std::make_unique<SegmentDecoder>(start);
+      return;
+    }
     for (unsigned i = 0; i < threads; ++i) workers_.emplace_back([this, &start] { run(start); });
   }
   // Jobs not started are dropped (the decode has ended); jobs being decoded are finished first.
@@ -37,6 +44,10 @@ class SegmentPool {
     for (std::thread& t : workers_) t.join();
   }
   void submit(Job& job) {
+    if (here_) {
+      decode(*here_, job);
+      return;
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
       queue_.push_back(&job);
@@ -60,13 +71,16 @@ class SegmentPool {
         job = queue_.front();
         queue_.pop_front();
       }
-      job->status = decoder.decode(job->bytes, job->index, job->out, job->observer);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        job->done = true;
-      }
-      done_.notify_all();
+      decode(decoder, *job);
     }
+  }
+  void decode(SegmentDecoder& decoder, Job& job) {
+    job.status = decoder.decode(job.bytes, job.index, job.out, job.observer);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      job.done = true;
+    }
+    done_.notify_all();
   }
 
   std::mutex mutex_;
@@ -74,6 +88,7 @@ class SegmentPool {
   std::deque<Job*> queue_;
   bool stop_ = false;
   std::vector<std::thread> workers_;
+  std::unique_ptr<SegmentDecoder> here_;  // 1 thread: the calling thread's decoder
 };
 
 // The stream offset decode_stream reaches after reading `section`: its byte count and its bytes.

@@ -34,7 +34,7 @@ unsigned default_decode_threads();
 // thread; `segment(s)` is asked, on the calling thread, for segment s's observer before s is handed to
 // a worker, which calls that observer alone while it decodes s; the sink's on_segment for s follows
 // on the calling thread once s is done, in stream order, so the caller may merge and free it there.
-// With observers the segments are decoded on workers for any thread count (1: one worker).
+// With observers and 1 thread the segments are decoded on the calling thread, each when it is read.
 struct SegmentObservers {
   DecoderObserver* start = nullptr;
   std::function<DecoderObserver*(uint32_t segment)> segment;

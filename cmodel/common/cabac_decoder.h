@@ -28,12 +28,15 @@
 // A syntax decoder that holds the engine in a local variable (the DCT row decoder) is compiled with
 // every call in it inlined (GCC and Clang: flatten), so that no call takes the local's address and the
 // engine's registers stay in machine registers across its bins. Other compilers inline as they see
-// fit; the result is the same.
+// fit; the result is the same. The bin decoders themselves are always inlined (a call per bin would
+// cost more than the bin), and the likely path of a decision is marked for the compiler's layout.
 #if defined(__GNUC__)
 #define FAMC_INLINE_CALLS __attribute__((flatten))
+#define FAMC_ALWAYS_INLINE __attribute__((always_inline)) inline
 #define FAMC_LIKELY(x) __builtin_expect(!!(x), 1)
 #else
 #define FAMC_INLINE_CALLS
+#define FAMC_ALWAYS_INLINE inline
 #define FAMC_LIKELY(x) (x)
 #endif
 
@@ -142,7 +145,7 @@ inline void CabacDecoder::refill() {
   }
 }
 
-inline int CabacDecoder::decode_decision(ContextModel& ctx) {
+FAMC_ALWAYS_INLINE int CabacDecoder::decode_decision(ContextModel& ctx) {
   const uint32_t mps = ctx.valMPS;
   const detail::CabacDecodeRow& row = table_->row[ctx.pStateIdx];
   // rangeTabLPS[state][(codIRange >> 6) & 3] with its renormalisation shift, and the two contexts the
@@ -175,7 +178,7 @@ inline int CabacDecoder::decode_decision(ContextModel& ctx) {
   return static_cast<int>(mps ^ is_lps);
 }
 
-inline int CabacDecoder::decode_bypass() {
+FAMC_ALWAYS_INLINE int CabacDecoder::decode_bypass() {
   // (codIOffset << 1) | bit is the window read one bit lower: compare it with codIRange there. The
   // bit must be in the window.
   if (bits_ == 0) refill();
@@ -187,7 +190,7 @@ inline int CabacDecoder::decode_bypass() {
   return bin;
 }
 
-inline int CabacDecoder::decode_terminate() {
+FAMC_ALWAYS_INLINE int CabacDecoder::decode_terminate() {
   range_ -= 2;
   const uint64_t scaled = uint64_t{range_} << kOffsetShift;
   // No renormalisation after a terminating bin of 1 (clause 9.3.3.2.2.3): the last bit the engine

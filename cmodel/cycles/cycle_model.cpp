@@ -538,7 +538,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
  public:
   Scheduler(const ArchConfig& arch, Estimate& est) : arch_(arch), est_(est) {}
 
-  // A section decoded on a thread of its own (the I mesh, the skinning section, a segment: see
+  // A section decoded beside the pipeline (the skinning section, a segment: see
   // ParallelEstimate) is watched by a scheduler of its own, a recorder (no pipeline): it counts the
   // section's parser steps from 0 and hands the words it emits, in blocks, to `out`, from which the
   // pipeline thread feeds them to this scheduler's pipeline (begin_part, part_words, end_part) while
@@ -866,11 +866,12 @@ struct PartRecorder {
 };
 
 // The estimate on several threads. The golden decoder's parse of a section needs only the stream
-// header (and, for a segment, the skinning section: dec/decoder.h), so the I mesh decodes on a thread
-// of its own while the calling thread decodes the skinning section and hands the segments to the
-// workers of codec/parallel_decode.h; each section decodes into a recorder, and a pipeline thread
-// feeds the recorders' words to the scheduler's pipeline in stream order as they come. The status is
-// the first error in stream order, as the sequential decode reports it.
+// header (and, for a segment, the skinning section: dec/decoder.h), so the I mesh decodes on a
+// pipeline thread, watched by the scheduler itself, while the calling thread decodes the skinning
+// section and the segments (on `threads` - 1 workers; 1: on the calling thread), each into a recorder
+// of its own. Once the I mesh is decoded, the pipeline thread feeds the recorders' words to the
+// scheduler's pipeline in stream order as they come. On 2 cores that is one thread per core. The
+// status is the first error in stream order, as the sequential decode reports it.
 class ParallelEstimate final : public DecoderSink {
  public:
   ParallelEstimate(const ArchConfig& arch, Scheduler& main) : arch_(arch), main_(main) {}
@@ -883,12 +884,11 @@ class ParallelEstimate final : public DecoderSink {
     main_.on_header(start.header);
     SectionBytes imesh_bytes, skinning_bytes;
     if (!read_section(src, imesh_bytes)) return Status::of(ErrorId::imesh_truncated);
-    PartRecorder* imesh = add(SectionKind::imesh, 0, start.header, 1);
     Status imesh_status;
     ImeshOutput imesh_out;  // the segments' parse does not read it
-    std::thread imesh_thread([&] {
-      imesh_status = decode_imesh_section(imesh_bytes, start.header, imesh_out, &imesh->scheduler);
-      if (imesh_status.ok()) complete(*imesh);
+    pipeline_thread_ = std::thread([&] {
+      imesh_status = decode_imesh_section(imesh_bytes, start.header, imesh_out, &main_);
+      if (imesh_status.ok()) feed_pipeline();
     });
     if (!read_section(src, skinning_bytes)) {
       st = Status::of(ErrorId::skinning_truncated);
@@ -905,14 +905,15 @@ class ParallelEstimate final : public DecoderSink {
           segments_.push_back(part);
           return &part->scheduler;
         };
-        st = decode_segments_parallel(src, start, *this, threads, &observers);
+        st = decode_segments_parallel(src, start, *this, threads - 1, &observers);
       }
     }
-    imesh_thread.join();
-    const Status result = imesh_status.ok() ? st : imesh_status;
-    if (result.ok()) finish_pipeline();
-    stop();
-    return result;
+    if (st.ok()) {
+      finish_pipeline();  // the pipeline thread takes every part, then ends
+    } else {
+      stop();
+    }
+    return imesh_status.ok() ? st : imesh_status;
   }
 
   // Segments end in stream order: the oldest segment not yet complete is this one.
@@ -930,7 +931,6 @@ class ParallelEstimate final : public DecoderSink {
     std::lock_guard<std::mutex> lock(mutex_);
     parts_.push_back(std::make_unique<PartRecorder>(kind, segment, arch_, h, num_clusters));
     added_.notify_all();
-    if (!pipeline_thread_.joinable()) pipeline_thread_ = std::thread([this] { feed_pipeline(); });
     return parts_.back().get();
   }
   // Called after the part's last word, on the thread that decoded it or saw its decode end.
