@@ -479,16 +479,56 @@ struct RecordedWord {
   uint64_t step;
 };
 
-// The words of one section, from the thread decoding it to the pipeline thread, in blocks; complete()
-// once the section is decoded (or abandon() when the decode stopped before it). The blocks the
-// pipeline thread is done with come back to be filled again: fresh memory for every block costs its
-// page faults, more than the words' recording.
+// The blocks the recorded words travel in, for every estimate of the process. A block the pipeline
+// thread is done with is filled again, by any section of this or a later estimate: a section's words
+// are recorded while the pipeline is still busy with the sections before it, so without the pool an
+// estimate would take fresh memory for all of them, and fresh memory costs its page faults (on the
+// workplace VM more than recording the words: 300 faults per estimate of chicken9 on 2 threads). At
+// most kKept blocks (6 MiB) stay allocated between estimates.
+class BlockPool {
+ public:
+  static constexpr size_t kBlock = 4096;  // words
+  static BlockPool& instance() {
+    static BlockPool pool;
+    return pool;
+  }
+  std::vector<RecordedWord> get() {
+    std::vector<RecordedWord> block;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        block = std::move(free_.back());
+        free_.pop_back();
+      }
+    }
+    block.reserve(kBlock);
+    return block;
+  }
+  void put(std::vector<RecordedWord>&& block) {
+    block.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (block.capacity() > 0 && free_.size() < kKept) free_.push_back(std::move(block));
+  }
+
+ private:
+  static constexpr size_t kKept = 64;
+  std::mutex mutex_;
+  std::vector<std::vector<RecordedWord>> free_;
+};
+
+// The words of one section, from the thread decoding it to the pipeline thread, in blocks of the
+// pool; complete() once the section is decoded (or abandon() when the decode stopped before it).
 class WordQueue {
  public:
+  WordQueue() : filling_(BlockPool::instance().get()) {}
+  ~WordQueue() {
+    BlockPool::instance().put(std::move(filling_));
+    for (std::vector<RecordedWord>& block : blocks_) BlockPool::instance().put(std::move(block));
+  }
   // On the worker.
   void add(const RecordedWord& w) {
     filling_.push_back(w);
-    if (filling_.size() == kBlock) publish(false);
+    if (filling_.size() == BlockPool::kBlock) publish(false);
   }
   // On the thread that saw the segment's decode end (after the worker's last add).
   void complete() { publish(true); }
@@ -497,15 +537,13 @@ class WordQueue {
     abandoned_ = true;
     ready_.notify_all();
   }
-  // On the pipeline thread: the next block into `block` (whose words are done with); false if abandoned.
+  // On the pipeline thread: the next block into `block` (whose words are done with: back to the
+  // pool); false if abandoned.
   bool take(std::vector<RecordedWord>& block, bool& last) {
+    BlockPool::instance().put(std::move(block));
     std::unique_lock<std::mutex> lock(mutex_);
     ready_.wait(lock, [&] { return !blocks_.empty() || abandoned_; });
     if (blocks_.empty()) return false;
-    if (block.capacity() > 0) {
-      block.clear();
-      done_.push_back(std::move(block));
-    }
     block = std::move(blocks_.front());
     blocks_.pop_front();
     last = complete_ && blocks_.empty();
@@ -513,24 +551,21 @@ class WordQueue {
   }
 
  private:
-  static constexpr size_t kBlock = 4096;
   void publish(bool complete) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    blocks_.push_back(std::move(filling_));
-    filling_.clear();
-    if (!done_.empty()) {
-      filling_ = std::move(done_.back());
-      done_.pop_back();
+    std::vector<RecordedWord> next;  // none after the last block
+    if (!complete) next = BlockPool::instance().get();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      blocks_.push_back(std::move(filling_));
+      complete_ = complete;
+      ready_.notify_all();
     }
-    filling_.reserve(kBlock);
-    complete_ = complete;
-    ready_.notify_all();
+    filling_ = std::move(next);
   }
   std::vector<RecordedWord> filling_;
   std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<std::vector<RecordedWord>> blocks_;
-  std::vector<std::vector<RecordedWord>> done_;  // taken and done with: filled again
   bool complete_ = false, abandoned_ = false;
 };
 
@@ -962,6 +997,10 @@ class ParallelEstimate final : public DecoderSink {
 
   void feed_pipeline() {
     std::vector<RecordedWord> block;
+    feed_parts(block);
+    BlockPool::instance().put(std::move(block));
+  }
+  void feed_parts(std::vector<RecordedWord>& block) {
     for (;;) {
       PartRecorder* part;
       {
