@@ -457,6 +457,17 @@ class Pipeline {
   uint64_t steps_done_ = 0, parser_steps_ = 0;
 };
 
+// The index of the lowest set bit of x != 0.
+int lowest_set_bit(uint64_t x) {
+#if defined(__GNUC__)
+  return __builtin_ctzll(x);
+#else
+  int i = 0;
+  while (!(x & 1)) x >>= 1, ++i;
+  return i;
+#endif
+}
+
 // Which syntax elements the RTL decodes as one binarizer element (famc_parser's elem_state states):
 // their bins run in consecutive steps, the bypass bins among them can share a step.
 bool binarizer_element(SyntaxId id) {
@@ -665,7 +676,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     }
     // with bypass bins after a regular one, abs_level_minus1 and its coeff_sign_flag are one element
     if (id == SyntaxId::abs_level_minus1 && arch_.bypass_per_cycle > 0) return;
-    count_bins();
+    section_bins_ += log_.bins.size();
     if (binarizer_element(id) || (id == SyntaxId::coeff_sign_flag && arch_.bypass_per_cycle > 0))
       element_steps();
     else
@@ -729,6 +740,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
       case SyntaxId::coeff_sign_flag: emit(kCoef, row_); break;
       case SyntaxId::end_of_section:
         steps_ += 2;  // alignment bits, byte count check
+        count_bins();
         flush_words();
         break;
       default: break;
@@ -768,19 +780,13 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   uint32_t max_log2_length() const { return max_log2_length_; }
 
  private:
-  // The element's bins by kind, into its phase.
+  // The section's bins by kind, into its phase (at its end).
   void count_bins() {
-    constexpr uint8_t kBypass = static_cast<uint8_t>(BinKind::bypass);
-    constexpr uint8_t kTerminate = static_cast<uint8_t>(BinKind::terminate);
-    uint64_t bypass = 0, terminate = 0;  // in registers: a counter array in memory would chain the bins
-    for (const uint8_t b : log_.bins) {
-      bypass += (b & BinLog::kKindMask) == kBypass;
-      terminate += (b & BinLog::kKindMask) == kTerminate;
-    }
     Phase& ph = est_.phases.back();
-    ph.bins_regular += log_.bins.size() - bypass - terminate;
-    ph.bins_bypass += bypass;
-    ph.bins_terminate += terminate;
+    ph.bins_regular += section_bins_ - log_.bypass - log_.terminate;
+    ph.bins_bypass += log_.bypass;
+    ph.bins_terminate += log_.terminate;
+    section_bins_ = log_.bypass = log_.terminate = 0;
   }
 
   // The steps of one binarizer element's bins: a bin, then (bypass_per_cycle B > 0) the bypass bins
@@ -788,22 +794,38 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   // (famc_binarizer's slices). An element takes a step even without a bin (FL(0)).
   void element_steps() {
     const int B = arch_.bypass_per_cycle;
-    constexpr uint8_t kBypass = static_cast<uint8_t>(BinKind::bypass);
     uint64_t n = log_.bins.size();
     if (B > 0) {  // a step per bin that does not join the step before
       n = 0;
       bool read = false;
       int bypass = B;  // no step open
-      for (const uint8_t b : log_.bins) {
-        const bool reads = b & BinLog::kReadsByte;
-        if ((b & BinLog::kKindMask) == kBypass && bypass < B && !(read && reads)) {
-          read = read || reads;
-          ++bypass;
-        } else {
-          ++n;
-          read = reads;
-          bypass = (b & BinLog::kKindMask) == kBypass ? 1 : 0;
+      const uint8_t* p = log_.bins.data();
+      const uint8_t* const end = p + log_.bins.size();
+      while (p != end) {
+        if (end - p >= 8) {
+          // A regular or terminating bin opens a step of its own: the bins before the next bypass bin
+          // (among the next eight, tested at once: the I mesh's prefixes are long runs of them) are
+          // a step each, and the last one's byte read is the open step's.
+          uint64_t x = 0;  // bin i in byte i (one load on a little-endian machine)
+          for (int i = 0; i < 8; ++i) x |= uint64_t{p[i]} << (8 * i);
+          const uint64_t kind = x & 0x0303030303030303u;
+          const uint64_t is_bypass = kind & ~(kind >> 1) & 0x0101010101010101u;  // kind 1
+          const int before = is_bypass == 0 ? 8 : lowest_set_bit(is_bypass) / 8;
+          if (before > 0) {
+            n += static_cast<uint64_t>(before);
+            read = p[before - 1] & BinLog::kReadsByte;
+            bypass = 0;
+            p += before;
+            continue;
+          }
         }
+        const uint8_t b = *p++;
+        const bool reads = b & BinLog::kReadsByte;
+        const bool is_bypass = (b & BinLog::kKindMask) == static_cast<uint8_t>(BinKind::bypass);
+        const bool join = is_bypass & (bypass < B) & !(read & reads);
+        n += !join;
+        read = (join & read) | reads;
+        bypass = join ? bypass + 1 : is_bypass;
       }
     }
     steps_ += std::max<uint64_t>(n, 1);
@@ -880,6 +902,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   uint32_t unrun_ = 0;
   SectionKind section_ = SectionKind::header;
   uint64_t steps_ = 0, phase_first_step_ = 0, eta_bins_ = 0, weights_ = 0;
+  uint64_t section_bins_ = 0;  // the bins of the section so far (by kind: count_bins)
   uint32_t num_clusters_ = 1, clusters_ = 1, max_neighbours_ = 0, rows_ = 0, level_codings_ = 0;
   uint32_t frames_ = 0, log2_length_ = 0, sig_ones_ = 0, max_frames_ = 0, max_log2_length_ = 0;
   Word row_;

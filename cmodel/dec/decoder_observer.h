@@ -95,6 +95,7 @@ struct BinLog {
   static constexpr uint8_t kReadsByte = 4;   // bit 2: the bin used a bit of a byte no earlier bin of its
                                              // section used (the 9 bits of the engine start count as used)
   std::vector<uint8_t> bins;                 // appended by the decoder; the observer empties it
+  uint64_t bypass = 0, terminate = 0;        // bins of these kinds appended; the observer resets them
 };
 
 class DecoderObserver {

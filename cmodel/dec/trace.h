@@ -170,11 +170,13 @@ struct ParseTrace {
     int decode_bypass() {
       const int bin = CabacDecoder::decode_bypass();
       append(BinKind::bypass);
+      ++log_->bypass;
       return bin;
     }
     int decode_terminate() {
       const int bin = CabacDecoder::decode_terminate();
       append(BinKind::terminate);
+      ++log_->terminate;
       return bin;
     }
 
