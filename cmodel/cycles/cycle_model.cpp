@@ -924,54 +924,38 @@ struct PartRecorder {
 };
 
 // The estimate on several threads. The golden decoder's parse of a section needs only the stream
-// header (and, for a segment, the skinning section: dec/decoder.h), so the I mesh decodes on a
-// pipeline thread, watched by the scheduler itself, while the calling thread decodes the skinning
-// section and the segments (on `threads` - 1 workers; 1: on the calling thread), each into a recorder
-// of its own. Once the I mesh is decoded, the pipeline thread feeds the recorders' words to the
-// scheduler's pipeline in stream order as they come. On 2 cores that is one thread per core. The
-// status is the first error in stream order, as the sequential decode reports it.
+// header (and, for a segment, the skinning section: dec/decoder.h), so the calling thread decodes the
+// I mesh, watched by the scheduler itself, while a decoder thread decodes the skinning section and the
+// segments (on `threads` - 1 workers; 1: on the decoder thread), each into a recorder of its own.
+// Once the I mesh is decoded, the calling thread feeds the recorders' words to the scheduler's
+// pipeline in stream order as they come. On 2 cores that is one thread per core, and the longer
+// path (the I mesh, then the pipeline) does not wait for a thread to start. The status is the first
+// error in stream order, as the sequential decode reports it.
 class ParallelEstimate final : public DecoderSink {
  public:
   ParallelEstimate(const ArchConfig& arch, Scheduler& main) : arch_(arch), main_(main) {}
-  ~ParallelEstimate() { stop(); }
 
   Status run(ByteSource& src, unsigned threads) {
     StreamStart start;
-    Status st = decode_stream_header(src, start.header, &main_);
-    if (!st.ok()) return st;
-    main_.on_header(start.header);
     SectionBytes imesh_bytes, skinning_bytes;
+    const Status header = decode_stream_header(src, start.header, &main_);
+    if (!header.ok()) return header;
+    main_.on_header(start.header);
     if (!read_section(src, imesh_bytes)) return Status::of(ErrorId::imesh_truncated);
-    Status imesh_status;
-    ImeshOutput imesh_out;  // the segments' parse does not read it
-    pipeline_thread_ = std::thread([&] {
-      imesh_status = decode_imesh_section(imesh_bytes, start.header, imesh_out, &main_);
-      if (imesh_status.ok()) feed_pipeline();
-    });
-    if (!read_section(src, skinning_bytes)) {
-      st = Status::of(ErrorId::skinning_truncated);
-    } else {
-      PartRecorder* skinning = add(SectionKind::skinning, 0, start.header, 1);
-      st = decode_skinning_section(skinning_bytes, start.header, start.skinning, &skinning->scheduler);
-      if (st.ok()) {
-        skinning->skinning = &start.skinning;
-        complete(*skinning);
-        SegmentObservers observers;
-        observers.segment = [&](uint32_t s) -> DecoderObserver* {
-          PartRecorder* part = add(SectionKind::segment, s, start.header, start.skinning.num_clusters);
-          std::lock_guard<std::mutex> lock(mutex_);
-          segments_.push_back(part);
-          return &part->scheduler;
-        };
-        st = decode_segments_parallel(src, start, *this, threads - 1, &observers);
+    Status rest;  // the skinning section's and the segments' status
+    std::thread decoder([&] {
+      rest = decode_rest(src, start, skinning_bytes, threads);
+      if (rest.ok()) {
+        end_of_parts();
+      } else {
+        stop();
       }
-    }
-    if (st.ok()) {
-      finish_pipeline();  // the pipeline thread takes every part, then ends
-    } else {
-      stop();
-    }
-    return imesh_status.ok() ? st : imesh_status;
+    });
+    ImeshOutput imesh_out;  // the segments' parse does not read it
+    const Status imesh_status = decode_imesh_section(imesh_bytes, start.header, imesh_out, &main_);
+    if (imesh_status.ok()) feed_pipeline();
+    decoder.join();
+    return imesh_status.ok() ? rest : imesh_status;
   }
 
   // Segments end in stream order: the oldest segment not yet complete is this one.
@@ -985,6 +969,24 @@ class ParallelEstimate final : public DecoderSink {
   }
 
  private:
+  // On the decoder thread: the skinning section and the segments, each into a recorder.
+  Status decode_rest(ByteSource& src, StreamStart& start, SectionBytes& skinning_bytes, unsigned threads) {
+    if (!read_section(src, skinning_bytes)) return Status::of(ErrorId::skinning_truncated);
+    PartRecorder* skinning = add(SectionKind::skinning, 0, start.header, 1);
+    const Status st = decode_skinning_section(skinning_bytes, start.header, start.skinning, &skinning->scheduler);
+    if (!st.ok()) return st;
+    skinning->skinning = &start.skinning;
+    complete(*skinning);
+    SegmentObservers observers;
+    observers.segment = [&](uint32_t s) -> DecoderObserver* {
+      PartRecorder* part = add(SectionKind::segment, s, start.header, start.skinning.num_clusters);
+      std::lock_guard<std::mutex> lock(mutex_);
+      segments_.push_back(part);
+      return &part->scheduler;
+    };
+    return decode_segments_parallel(src, start, *this, threads - 1, &observers);
+  }
+
   PartRecorder* add(SectionKind kind, uint32_t segment, const StreamHeader& h, uint32_t num_clusters) {
     std::lock_guard<std::mutex> lock(mutex_);
     parts_.push_back(std::make_unique<PartRecorder>(kind, segment, arch_, h, num_clusters));
@@ -997,25 +999,19 @@ class ParallelEstimate final : public DecoderSink {
     part.complete = true;
     part.words.complete();
   }
-  // Every part is complete: the pipeline thread takes them all, then ends.
-  void finish_pipeline() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      decoding_ = false;
-      added_.notify_all();
-    }
-    if (pipeline_thread_.joinable()) pipeline_thread_.join();
+  // Every part is complete: the pipeline takes them all, then ends.
+  void end_of_parts() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    decoding_ = false;
+    added_.notify_all();
   }
-  // Abandons the parts not complete (the decode failed) and waits for the pipeline thread.
+  // Abandons the parts not complete (the decode failed): the pipeline ends.
   void stop() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      decoding_ = false;
-      for (auto& part : parts_)
-        if (!part->complete) part->words.abandon();
-      added_.notify_all();
-    }
-    if (pipeline_thread_.joinable()) pipeline_thread_.join();
+    std::lock_guard<std::mutex> lock(mutex_);
+    decoding_ = false;
+    for (auto& part : parts_)
+      if (!part->complete) part->words.abandon();
+    added_.notify_all();
   }
 
   void feed_pipeline() {
@@ -1053,7 +1049,6 @@ class ParallelEstimate final : public DecoderSink {
   std::vector<PartRecorder*> segments_;             // the segment parts, for on_segment
   size_t segments_done_ = 0;
   bool decoding_ = true;
-  std::thread pipeline_thread_;
 };
 
 // Bins of UEGk(k, uCoff) for `value` (docs/bitstream.md, "Binarizations"): the truncated-unary prefix,
