@@ -379,6 +379,12 @@ class Recon {
   uint64_t end_edge_ = 0;
 };
 
+// A word the parser emits and its step.
+struct RecordedWord {
+  Word word;
+  uint64_t step;
+};
+
 // ---- the parser's steps, from the golden decoder's bins and syntax elements ----
 // The parser emits the words of `words_` at its steps `steps_`; the pipeline turns them into edges.
 class Pipeline {
@@ -397,7 +403,23 @@ class Pipeline {
   // The parser emits w at its step `step` (0 = its first step, at edge 2: the first byte is readable
   // the cycle after it entered the input FIFO).
   void emit(const Word& w, uint64_t step) { pending_.push_back({w, step}); }
-  size_t pending() const { return pending_.size() - next_pending_; }
+  // A recorder's block of words (their steps counted from `base`, of phase `phase`) after the words
+  // emitted, then runs. The block's buffer becomes the pending one (no copy); `block` receives the
+  // emptied pending buffer.
+  void run_block(std::vector<RecordedWord>& block, uint64_t base, uint16_t phase) {
+    for (RecordedWord& r : block) {
+      r.word.phase = phase;
+      r.step += base;
+    }
+    run();
+    if (pending_.empty()) {
+      std::swap(pending_, block);
+    } else {
+      pending_.insert(pending_.end(), block.begin(), block.end());
+      block.clear();
+    }
+    run();
+  }
   // The parser's last step (its total, for the counters).
   void set_parser_steps(uint64_t steps) { parser_steps_ = steps; }
   void run() {
@@ -452,7 +474,7 @@ class Pipeline {
   Delta delta_;
   DequantIdct idct_;
   Recon recon_;
-  std::vector<std::pair<Word, uint64_t>> pending_;  // from next_pending_ on: not yet written
+  std::vector<RecordedWord> pending_;  // from next_pending_ on: not yet written
   size_t next_pending_ = 0;
   uint64_t steps_done_ = 0, parser_steps_ = 0;
 };
@@ -483,12 +505,6 @@ bool binarizer_element(SyntaxId id) {
       return false;
   }
 }
-
-// A word the parser emits and its step.
-struct RecordedWord {
-  Word word;
-  uint64_t step;
-};
 
 // The blocks the recorded words travel in, for every estimate of the process. A block the pipeline
 // thread is done with is filled again, by any section of this or a later estimate: a section's words
@@ -600,14 +616,10 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     section_phase(section, segment);
     part_base_ = steps_;
   }
-  // Words of the section, with their steps counted from its first.
-  void part_words(const std::vector<RecordedWord>& words) {
-    const auto phase = static_cast<uint16_t>(est_.phases.size() - 1);
-    for (RecordedWord r : words) {
-      r.word.phase = phase;
-      pipeline_->emit(r.word, part_base_ + r.step);
-      if (++unrun_ == 4096) flush_words();
-    }
+  // Words of the section, with their steps counted from its first (run; `words` comes back empty).
+  void part_words(std::vector<RecordedWord>& words) {
+    pipeline_->run_block(words, part_base_, static_cast<uint16_t>(est_.phases.size() - 1));
+    unrun_ = 0;
   }
   // The section's recorder is done: its steps, bins, DCT lengths and weights.
   void end_part(const Scheduler& recorder, const Estimate& recorded) {
