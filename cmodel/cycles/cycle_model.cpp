@@ -490,9 +490,11 @@ int lowest_set_bit(uint64_t x) {
 #endif
 }
 
+BinKind bin_kind(uint8_t logged) { return static_cast<BinKind>(logged & BinLog::kKindMask); }
+
 // Which syntax elements the RTL decodes as one binarizer element (famc_parser's elem_state states):
 // their bins run in consecutive steps, the bypass bins among them can share a step.
-bool binarizer_element(SyntaxId id) {
+constexpr bool binarizer_element(SyntaxId id) {
   switch (id) {
     case SyntaxId::coded_to_original: case SyntaxId::position_delta: case SyntaxId::corner0_delta:
     case SyntaxId::corner1_delta: case SyntaxId::corner2_delta: case SyntaxId::num_clusters_minus1:
@@ -505,6 +507,14 @@ bool binarizer_element(SyntaxId id) {
       return false;
   }
 }
+// The same as a table (a load where the switch would be an indirect jump per element).
+struct BinarizerTable {
+  bool element[kNumSyntaxIds];
+  constexpr BinarizerTable() : element() {
+    for (int i = 0; i < kNumSyntaxIds; ++i) element[i] = binarizer_element(static_cast<SyntaxId>(i));
+  }
+};
+constexpr BinarizerTable kBinarizer;
 
 // The blocks the recorded words travel in, for every estimate of the process. A block the pipeline
 // thread is done with is filled again, by any section of this or a later estimate: a section's words
@@ -689,11 +699,12 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     // with bypass bins after a regular one, abs_level_minus1 and its coeff_sign_flag are one element
     if (id == SyntaxId::abs_level_minus1 && arch_.bypass_per_cycle > 0) return;
     section_bins_ += log_.bins.size();
-    if (binarizer_element(id) || (id == SyntaxId::coeff_sign_flag && arch_.bypass_per_cycle > 0))
+    if (kBinarizer.element[static_cast<int>(id)] || (id == SyntaxId::coeff_sign_flag && arch_.bypass_per_cycle > 0))
       element_steps();
     else
       steps_ += log_.bins.size();  // one bin per step
     log_.bins.clear();
+    bypass_taken_ = log_.bypass;
     switch (id) {
       case SyntaxId::vertex_order_present:
         emit(kOrder);
@@ -798,7 +809,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
     ph.bins_regular += section_bins_ - log_.bypass - log_.terminate;
     ph.bins_bypass += log_.bypass;
     ph.bins_terminate += log_.terminate;
-    section_bins_ = log_.bypass = log_.terminate = 0;
+    section_bins_ = log_.bypass = log_.terminate = bypass_taken_ = 0;
   }
 
   // The steps of one binarizer element's bins: a bin, then (bypass_per_cycle B > 0) the bypass bins
@@ -806,8 +817,15 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   // (famc_binarizer's slices). An element takes a step even without a bin (FL(0)).
   void element_steps() {
     const int B = arch_.bypass_per_cycle;
-    uint64_t n = log_.bins.size();
-    if (B > 0) {  // a step per bin that does not join the step before
+    const size_t size = log_.bins.size();
+    const uint64_t bypass_bins = log_.bypass - bypass_taken_;  // the element's (the log counts them)
+    uint64_t n = size;
+    if (B > 0 && bypass_bins == 1 && size >= 2 && bin_kind(log_.bins[size - 1]) == BinKind::bypass) {
+      // the common case (a sign after regular bins): the sign joins the last regular bin's step
+      // unless both read a byte
+      const uint8_t both = log_.bins[size - 2] & log_.bins[size - 1] & BinLog::kReadsByte;
+      n = size - (both ? 0 : 1);
+    } else if (B > 0 && bypass_bins > 0) {  // a step per bin that does not join the step before
       n = 0;
       bool read = false;
       int bypass = B;  // no step open
@@ -915,6 +933,7 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   SectionKind section_ = SectionKind::header;
   uint64_t steps_ = 0, phase_first_step_ = 0, eta_bins_ = 0, weights_ = 0;
   uint64_t section_bins_ = 0;  // the bins of the section so far (by kind: count_bins)
+  uint64_t bypass_taken_ = 0;  // the log's bypass bins of the elements before
   uint32_t num_clusters_ = 1, clusters_ = 1, max_neighbours_ = 0, rows_ = 0, level_codings_ = 0;
   uint32_t frames_ = 0, log2_length_ = 0, sig_ones_ = 0, max_frames_ = 0, max_log2_length_ = 0;
   Word row_;

@@ -88,7 +88,8 @@ FAMC_INLINE_CALLS void DctArrayDecoder::decode_row(S& s, DctContexts& ctx, int32
   // The engine in a local variable for the row: its registers stay in machine registers (the context
   // stores through ctx could otherwise alias them).
   typename S::Bins dec = s.bins();
-  int32_t residual[profile::kMaxDctLength] = {};
+  int32_t residual[profile::kMaxDctLength];  // its first N entries are the row (N = n_ <= kMaxDctLength)
+  for (uint32_t k = 0; k < n_; ++k) residual[k] = 0;
   info = {};
   parse_side_info(s, dec, ctx, info);
   if (dec.ok()) parse_coefficients(s, dec, ctx, residual);
