@@ -356,8 +356,8 @@ void add_cycles_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps", o->fps, "Frame rate to check the decoder keeps up with (needs --clock)");
   cmd->add_option("--per", o->per, "Rows of the table: section (default), segment or frame");
   cmd->add_option("--threads", o->threads,
-                  "N > 1: parse the I mesh beside the segments (on N threads) and run the pipeline on another "
-                  "(default: 0, every core; 1: one thread; the same estimate for any N)");
+                  "N > 1: parse the skinning section and the segments (on N - 1 threads) beside the I mesh and "
+                  "the pipeline model (default: 0, every core; 1: one thread; the same estimate for any N)");
   add_json_flag(cmd, o->json);
   cmd->callback([o, &exit_code] {
     JsonReport json("cycles", o->json);

@@ -88,10 +88,10 @@ struct Estimate {
 };
 
 // Estimates the cycles of `data` in configuration `arch` (check(arch) must be empty). threads 1: on
-// the calling thread. Else the golden decoder parses the I mesh on a thread of its own while the
-// calling thread parses the skinning section and the segments go to `threads` workers (0: every
-// core; codec/parallel_decode.h), and a pipeline thread runs the model on their words in stream
-// order; the estimate is the same for any count.
+// the calling thread. Else (0: every core) the calling thread parses the I mesh and then runs the
+// model on the words of the rest in stream order, while a decoder thread parses the skinning section
+// and the segments (on `threads` - 1 workers; 1: on the decoder thread; codec/parallel_decode.h);
+// the estimate is the same for any count.
 Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads = 0);
 
 // The profile's worst case per frame (Estimate::worst_case_frame_cycles) for a configuration.
