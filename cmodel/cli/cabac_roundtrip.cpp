@@ -1,6 +1,8 @@
 #include "cabac_roundtrip.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -14,8 +16,8 @@ namespace famc::cli {
 int cabac_roundtrip(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    std::fprintf(stderr, "famc: cannot open %s\n", path.c_str());
-    return 2;
+    std::fprintf(stderr, "famc: cannot open %s: %s\n", path.c_str(), std::strerror(errno));
+    return 4;  // kExitIoError (errors.h)
   }
   const std::vector<uint8_t> input((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 

@@ -47,6 +47,8 @@ AnimatedMesh load(const char* name, const std::string& path, const std::string& 
 }
 
 int run_compare(const CompareOptions& o, JsonReport& json) {
+  for (const std::string* path : {&o.a, &o.b, &o.pc2_a, &o.pc2_b})
+    if (!path->empty()) check_input(*path);
   if (o.read.fps != 0 && !is_gltf_path(o.a) && !is_gltf_path(o.b)) throw UsageError("--fps applies to glTF input only");
   if (o.read.objects_as_frames && !(o.pc2_a.empty() && ends_with_obj(o.a)) && !(o.pc2_b.empty() && ends_with_obj(o.b)))
     throw UsageError("--objects-as-frames applies to an OBJ file (without --pc2-a / --pc2-b) only");
@@ -76,11 +78,9 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand("compare", "Measure the distortion of animation b against animation a");
   cmd->add_option("A", o->a, "Reference: mesh folder, OBJ/OFF/glTF file or famc stream")
-      ->required()
-      ->check(CLI::ExistingPath);
+      ->required();
   cmd->add_option("B", o->b, "Compared: mesh folder, OBJ/OFF/glTF file or famc stream")
-      ->required()
-      ->check(CLI::ExistingPath);
+      ->required();
   cmd->add_option("--pc2-a", o->pc2_a, "Read a as a base mesh with this PC2 point cache");
   cmd->add_option("--pc2-b", o->pc2_b, "Read b as a base mesh with this PC2 point cache");
   o->max_error_given = cmd->add_option("--max-error", o->max_error, "Exit 1 when the max abs error exceeds this")

@@ -37,12 +37,13 @@ struct CyclesOptions {
   bool json = false;
 };
 
-// "250MHz", "250 MHz", "1.2GHz", "800kHz", "250e6", "250000000Hz": the clock in Hz.
+// "250MHz", "250 MHz", "1.2GHz", "800kHz", "250e6Hz": the clock in Hz. The unit is required: a bare
+// "250" would be 250 Hz, almost never what was meant.
 double parse_clock(const std::string& text) {
   std::string s;
   for (char c : text)
     if (!std::isspace(static_cast<unsigned char>(c))) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  double scale = 1;
+  double scale = 0;
   for (const auto& [unit, f] : {std::pair<const char*, double>{"ghz", 1e9}, {"mhz", 1e6}, {"khz", 1e3}, {"hz", 1}}) {
     const std::string u = unit;
     if (s.size() > u.size() && s.compare(s.size() - u.size(), u.size(), u) == 0) {
@@ -59,7 +60,9 @@ double parse_clock(const std::string& text) {
     used = 0;
   }
   if (used == 0 || used != s.size() || !(v > 0) || !std::isfinite(v))
-    throw UsageError("--clock " + text + ": give a frequency such as 250MHz, 1.2GHz or 250e6");
+    throw UsageError("--clock " + text + ": give a frequency with its unit, such as 250MHz, 1.2GHz or 800kHz");
+  if (scale == 0)
+    throw UsageError("--clock " + text + ": give the unit (Hz, kHz, MHz or GHz), e.g. " + text + "MHz");
   return v * scale;
 }
 
@@ -209,6 +212,7 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   if (o.fps && !(*o.fps > 0)) throw UsageError("--fps: a frame rate above 0");
   const double clock_hz = o.clock.empty() ? 0.0 : parse_clock(o.clock);
   if (o.fps && clock_hz == 0) throw UsageError("--fps needs --clock (the frame rate is checked at a clock)");
+  check_input(o.stream);
   std::string name;
   const cycles::ArchConfig arch = configuration(o, name);
   const std::vector<uint8_t> stream = read_stream(o.stream);
@@ -305,13 +309,23 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
                                    {"mean", rates.mean_cycles_per_frame}};
   json.body()["clock"] = clock;
 
-  report("worst case  %llu cycles per frame for the profile's largest stream (V 16384, K 64, N 64, largest codes)",
-         (ull)e.worst_case_frame_cycles);
-  if (clock_hz > 0) report(": %.2f fps at %.6g MHz", clock_hz / static_cast<double>(e.worst_case_frame_cycles), clock_hz / 1e6);
-  report("\n");
-  json.body()["worst_case_frame_cycles"] = e.worst_case_frame_cycles;
-
+  // The profile's worst case bounds this stream only when the stream is within the profile.
   const cycles::Needs& n = e.needs;
+  const bool fits_profile = n.above_profile.empty();
+  if (fits_profile) {
+    report("worst case  %llu cycles per frame for the profile's largest stream (V 16384, K 64, N 64, largest "
+           "codes), which bounds this stream (within the profile)",
+           (ull)e.worst_case_frame_cycles);
+    if (clock_hz > 0)
+      report(": %.2f fps at %.6g MHz", clock_hz / static_cast<double>(e.worst_case_frame_cycles), clock_hz / 1e6);
+    report("\n");
+  } else {
+    report("worst case  none applies: the stream is above the hardware profile (below), so the profile's worst "
+           "case does not bound it\n");
+  }
+  json.body()["fits_profile"] = fits_profile;
+  json.body()["worst_case_frame_cycles"] = fits_profile ? Json(e.worst_case_frame_cycles) : Json(nullptr);
+
   report("needs       V %u, triangles %u, K %u, neighbours <= %u, W %llu, N <= %u, n <= %u: %llu memory bits\n",
          n.vertices, n.triangles, n.clusters, n.max_neighbours, (ull)n.weights, n.max_dct_length,
          n.max_segment_frames, (ull)n.memory_bits);
@@ -341,7 +355,7 @@ void add_cycles_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CyclesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "cycles", "Estimate the cycles of the famc hardware decoder (the RTL's count, exactly) for a stream and a configuration");
-  cmd->add_option("STREAM", o->stream, "famc stream (coder2 or coder3)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("STREAM", o->stream, "famc stream (coder2 or coder3)")->required();
   std::string presets;
   for (const std::string& n : cycles::preset_names()) presets += (presets.empty() ? "" : ", ") + n;
   cmd->add_option("--config", o->config, "A configuration: a preset (" + presets + ") or a key = value file (docs/cycles.md)");
@@ -352,7 +366,7 @@ void add_cycles_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--depth-levels", o->depth_levels, "Depth of the delta -> dequant_idct FIFO");
   cmd->add_option("--depth-samples", o->depth_samples, "Depth of the dequant_idct -> recon FIFO");
   cmd->add_option("--depth-out", o->depth_out, "Depth of the output FIFO");
-  cmd->add_option("--clock", o->clock, "Clock frequency (250MHz, 1.2GHz, 250e6): decode time and frame rate");
+  cmd->add_option("--clock", o->clock, "Clock frequency with its unit (250MHz, 1.2GHz, 800kHz): decode time and frame rate");
   cmd->add_option("--fps", o->fps, "Frame rate to check the decoder keeps up with (needs --clock)");
   cmd->add_option("--per", o->per, "Rows of the table: section (default), segment or frame");
   cmd->add_option("--threads", o->threads,

@@ -55,6 +55,7 @@ void write_output(const DecodedAnimation& d, const std::string& format, const st
 }
 
 int run_decode(const DecodeOptions& o, JsonReport& json) {
+  check_input(o.input);
   const std::string format = output_format(o);
   const bool folder = format == "obj" || format == "off";
   if (is_stdout(o.output)) {
@@ -104,7 +105,7 @@ int run_decode(const DecodeOptions& o, JsonReport& json) {
 void add_decode_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<DecodeOptions>();
   CLI::App* cmd = app.add_subcommand("decode", "Decode a famc stream with the C model (golden) decoder");
-  cmd->add_option("STREAM", o->input, "famc stream")->required()->check(CLI::ExistingFile);
+  cmd->add_option("STREAM", o->input, "famc stream")->required();
   cmd->add_option("-o,--output", o->output,
                   "Output folder (obj, off: 1.obj .. N.obj), .pc2 file, raw .bin file, or - (standard output; pc2 "
                   "and raw)")

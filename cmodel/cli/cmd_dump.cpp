@@ -24,6 +24,7 @@ struct DumpOptions {
 };
 
 int run_dump(const DumpOptions& o) {
+  check_input(o.stream);
   refuse_output_over_input(o.output, {o.stream});
   check_folder_output(o.output, o.force);
   std::vector<uint8_t> stream;
@@ -65,7 +66,7 @@ void add_dump_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<DumpOptions>();
   CLI::App* cmd = app.add_subcommand(
       "dump", "Write a stream's golden decoder output and stage dumps, as a conformance vector has them");
-  cmd->add_option("STREAM", o->stream, "famc stream (entropy_coder 2 or 3)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("STREAM", o->stream, "famc stream (entropy_coder 2 or 3)")->required();
   cmd->add_option("-o,--output", o->output, "Folder to write (new, empty, or replaced with --force)")
       ->required()
       ->type_name("DIR");

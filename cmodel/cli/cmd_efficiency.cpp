@@ -45,6 +45,7 @@ Json efficiency_json(const vectors::EfficiencyReport& r) {
 }
 
 int run_efficiency(const EfficiencyOptions& o, JsonReport& json) {
+  for (const std::string& path : o.streams) check_input(path);
   vectors::EfficiencyReport report_sum;
   for (const std::string& path : o.streams) {
     std::vector<uint8_t> stream;
@@ -68,7 +69,7 @@ void add_efficiency_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<EfficiencyOptions>();
   CLI::App* cmd = app.add_subcommand(
       "efficiency", "Coded bits against the ideal adaptive code length per syntax part (coder1/2/3 streams)");
-  cmd->add_option("STREAMS", o->streams, "famc streams (their tallies are summed)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("STREAMS", o->streams, "famc streams (their tallies are summed)")->required();
   add_json_flag(cmd, o->json);
   cmd->callback([o, &exit_code] {
     JsonReport json("efficiency", o->json);

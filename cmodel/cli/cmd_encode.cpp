@@ -3,6 +3,7 @@
 // distortion. With --check, decodes the written stream with the golden decoder and
 // requires its output to equal the encoder's reconstruction bit for bit. The stream never replaces
 // an input and appears complete or not at all (outputs.h).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -82,13 +83,22 @@ void report_input(const EncodeOptions& o, const AnimatedMesh& mesh, double read_
                           {"read_seconds", read_seconds}};
 }
 
+bool has_target(const EncodeOptions& o) { return o.kg > 0 || o.rmse > 0 || o.max_error > 0; }
+const char* target_option(const EncodeOptions& o) { return o.kg > 0 ? "--kg" : o.rmse > 0 ? "--rmse" : "--max-error"; }
+
+// `quality`: the q = Q + offset the stream was coded at (an error target's search chose it).
 void report_result(const EncodeOptions& o, const AnimatedMesh& mesh, const EncodeResult& r, const StreamInfo& info,
-                   JsonReport& json) {
+                   double quality, JsonReport& json) {
   const StreamHeader& h = r.header;
-  report("coding    %s, %s, Q %d, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
+  char q_text[64];
+  if (has_target(o))
+    std::snprintf(q_text, sizeof q_text, "Q %.3f (chosen by the %s search)", quality, target_option(o));
+  else
+    std::snprintf(q_text, sizeof q_text, "Q %d", o.config.quant_bits);
+  report("coding    %s, %s, %s, affine %d bits, grid %u bits, %u clusters%s, %u P frames per segment, "
          "max p %u, %s\n",
-         o.coder.c_str(), o.config.rate_distortion ? "rate-distortion decisions" : "fixed rules",
-         o.config.quant_bits, o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
+         o.coder.c_str(), o.config.rate_distortion ? "rate-distortion decisions" : "fixed rules", q_text,
+         o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
          o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, r.stats.max_p,
          r.stats.reordered ? "vertices reordered breadth first" : "vertices in input order");
   report("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
@@ -106,7 +116,10 @@ void report_result(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
   json.body()["coding"] = {{"coder", o.coder},
                            {"rate_distortion", o.config.rate_distortion},
                            {"rdoq", o.config.rate_distortion && o.config.rdoq},
-                           {"quant_bits", o.config.quant_bits},
+                           // with an error target the search's q is fractional: quality alone says it
+                           {"quant_bits", has_target(o) ? Json(nullptr) : Json(o.config.quant_bits)},
+                           {"quality", quality},
+                           {"quality_chosen_by", has_target(o) ? Json(target_option(o)) : Json(nullptr)},
                            {"affine_bits", o.config.affine_bits},
                            {"grid_bits", h.grid_bits},
                            {"clusters", r.stats.clusters},
@@ -161,15 +174,36 @@ std::string check_stream(const EncodeOptions& o, const EncodeResult& r, const An
   return {};
 }
 
+// The rate-distortion encoder's residual step is 2^(G + 3 - Q) / 256 grid steps: at Q = G - 3 it is a
+// quarter of a grid step, and a finer one leaves the reconstruction on the same grid points while
+// costing more bits (measured on the chicken excerpt: Q 13 and Q 14 on the 16-bit grid give the same
+// reconstruction, exactly the input on the grid, with 22 % more bits at 14). A higher --bits is clamped
+// to G - 3 with a warning, in the report and the JSON document's "warnings".
+void clamp_quality_to_grid(EncodeOptions& o, JsonReport& json) {
+  if (!o.config.rate_distortion || has_target(o)) return;
+  const int highest = std::max(4, o.config.grid_bits - 3);
+  if (o.config.quant_bits <= highest) return;
+  warn("--bits " + std::to_string(o.config.quant_bits) + " is finer than the " + std::to_string(o.config.grid_bits) +
+       "-bit grid can use: from Q " + std::to_string(highest) +
+       " the residual step is a quarter of a grid step or less, so a higher Q gives the same reconstruction with "
+       "more bits; coding at Q " + std::to_string(highest));
+  json.body()["requested_quant_bits"] = o.config.quant_bits;
+  o.config.quant_bits = highest;
+}
+
 // The encode the options ask for: at Q, or searched for an error target (then `note` is the report's
 // line on what it reached, and the JSON document's "target" says the same).
-EncodeResult encode_as_asked(const EncodeOptions& o, const AnimatedMesh& mesh, std::string& note, JsonReport& json) {
-  if (o.kg <= 0 && o.rmse <= 0 && o.max_error <= 0) return encode_animation(mesh, o.config);
+// `quality` is set to the q the stream is coded at.
+EncodeResult encode_as_asked(const EncodeOptions& o, const AnimatedMesh& mesh, std::string& note, double& quality,
+                             JsonReport& json) {
+  quality = o.config.quant_bits + o.config.quant_offset;
+  if (!has_target(o)) return encode_animation(mesh, o.config);
   QualityTarget t;
   t.metric = o.kg > 0 ? QualityMetric::kg_percent : o.rmse > 0 ? QualityMetric::rmse : QualityMetric::max_error;
   t.value = o.kg > 0 ? o.kg : o.rmse > 0 ? o.rmse : o.max_error;
   t.grid_units = o.grid_units;
   TargetResult r = encode_to_target(mesh, o.config, t);
+  quality = r.quality;
   const char* name = o.kg > 0 ? "KG error" : o.rmse > 0 ? "RMSE" : "max abs error";
   const char* unit = o.kg > 0 ? " %" : o.grid_units ? " grid steps" : " input units";
   char buf[256];
@@ -187,11 +221,14 @@ EncodeResult encode_as_asked(const EncodeOptions& o, const AnimatedMesh& mesh, s
 }
 
 int run_encode(EncodeOptions& o, JsonReport& json) {
+  check_input(o.input);
+  if (!o.pc2.empty()) check_input(o.pc2);
   if (is_stdout(o.output)) {
     if (o.json) throw UsageError("-o - and --json both want standard output: give -o a file name");
     set_report_stream(stderr);
   }
   refuse_output_over_input(o.output, {o.input, o.pc2});
+  clamp_quality_to_grid(o, json);
 
   const Clock::time_point read_start = Clock::now();
   const AnimatedMesh mesh = read_input(o.input, o.pc2, o.read);
@@ -206,7 +243,8 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
                    : o.coder == "coder2" ? EntropyCoder::coder2
                                          : EntropyCoder::coder3;
   std::string target_note;
-  const EncodeResult r = encode_as_asked(o, mesh, target_note, json);
+  double quality = 0;
+  const EncodeResult r = encode_as_asked(o, mesh, target_note, quality, json);
   const double encode_seconds = seconds_since(encode_start);
   progress.finish();
 
@@ -217,7 +255,7 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
   if (!st.ok()) throw StreamError(st);
   write_stream_file(o.output, r.stream);
 
-  report_result(o, mesh, r, info, json);
+  report_result(o, mesh, r, info, quality, json);
   if (!target_note.empty()) report("%s", target_note.c_str());
   report("time      read %.2f s, encode %.2f s\n", read_seconds, encode_seconds);
   json.body()["encode_seconds"] = encode_seconds;

@@ -90,6 +90,7 @@ Json segments_json(const StreamInfo& info) {
 }
 
 int run_info(const InfoOptions& o, JsonReport& json) {
+  check_input(o.stream);
   StreamInfo info;
   const Status st = read_stream_file_info(o.stream, info);
   const bool header_valid = st.ok() || info.damage.part != StreamPart::header;
@@ -117,7 +118,7 @@ int run_info(const InfoOptions& o, JsonReport& json) {
 void add_info_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Show a famc stream's header, the size of each part and where it is damaged");
-  cmd->add_option("STREAM", o->stream, "famc stream")->required()->check(CLI::ExistingFile);
+  cmd->add_option("STREAM", o->stream, "famc stream")->required();
   add_json_flag(cmd, o->json);
   cmd->callback([o, &exit_code] {
     JsonReport json("info", o->json);

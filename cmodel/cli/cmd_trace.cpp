@@ -20,6 +20,7 @@ struct TraceCliOptions {
 };
 
 int run_trace(const TraceCliOptions& o) {
+  check_input(o.input);
   refuse_output_over_input(o.output, {o.input});
   std::vector<uint8_t> stream;
   try {
@@ -41,7 +42,7 @@ int run_trace(const TraceCliOptions& o) {
 void add_trace_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TraceCliOptions>();
   CLI::App* cmd = app.add_subcommand("trace", "Print a readable syntax trace of a famc stream");
-  cmd->add_option("STREAM", o->input, "famc stream")->required()->check(CLI::ExistingFile);
+  cmd->add_option("STREAM", o->input, "famc stream")->required();
   cmd->add_option("-o,--output", o->output, "Write the trace to this file (default -: standard output)");
   cmd->add_flag("--bins", o->bins, "Every bin under its element: context, state, MPS, codIRange, codIOffset");
   cmd->add_flag("--no-rows", o->no_rows, "Leave out the per-row levels, coefficients and inverse DCT outputs");

@@ -1,6 +1,12 @@
 #include "errors.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <new>
 
 #include "io/mesh_io.h"
@@ -17,6 +23,16 @@ const char* exit_code_name(int code) {
     case kExitIoError: return "io_error";
   }
   return "unknown";
+}
+
+void check_input(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    if (::access(path.c_str(), R_OK | X_OK) != 0) throw IoError("cannot open " + path + ": " + std::strerror(errno));
+    return;
+  }
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw IoError("cannot open " + path + ": " + std::strerror(errno));
 }
 
 namespace {

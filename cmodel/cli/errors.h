@@ -44,6 +44,10 @@ class StreamError : public std::runtime_error {
   Status status_;
 };
 
+// Checks that an input (a file, or a folder where the command takes one) exists and can be read;
+// else IoError "cannot open PATH: why" (exit 4), the same on every command.
+void check_input(const std::string& path);
+
 class JsonReport;
 
 // Runs a command; whatever it throws becomes one "famc: ..." line on stderr and the exit code above.

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
 
   std::string roundtrip_path;
   auto* roundtrip = app.add_subcommand("cabac-roundtrip", "Code a file's bytes with CABAC and decode them again");
-  roundtrip->add_option("file", roundtrip_path, "Any file")->required()->check(CLI::ExistingFile);
+  roundtrip->add_option("file", roundtrip_path, "Any file")->required();
   roundtrip->callback([&] { exit_code = cabac_roundtrip(roundtrip_path); });
 
   if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {

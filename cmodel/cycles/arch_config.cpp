@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace famc::cycles {
@@ -109,6 +110,7 @@ std::string read_config_file(const std::string& path, ArchConfig& out) {
   ArchConfig c;
   std::string line;
   int n = 0;
+  std::map<std::string, int> first_line;  // key -> the line that set it
   while (std::getline(in, line)) {
     ++n;
     const size_t hash = line.find('#');
@@ -117,7 +119,13 @@ std::string read_config_file(const std::string& path, ArchConfig& out) {
     if (line.empty()) continue;
     const size_t eq = line.find('=');
     if (eq == std::string::npos) return path + ":" + std::to_string(n) + ": expected `key = value`";
-    const std::string e = set_field(c, trim(line.substr(0, eq)), trim(line.substr(eq + 1)));
+    const std::string key = trim(line.substr(0, eq));
+    // a repeated key is refused: which of the two values was meant cannot be told
+    const auto [first, fresh] = first_line.emplace(key, n);
+    if (!fresh)
+      return path + ":" + std::to_string(n) + ": `" + key + "` is set again (first on line " +
+             std::to_string(first->second) + ")";
+    const std::string e = set_field(c, key, trim(line.substr(eq + 1)));
     if (!e.empty()) return path + ":" + std::to_string(n) + ": " + e;
   }
   const std::string e = check(c);

@@ -217,8 +217,31 @@ TEST_F(Cli, BadOptionIsBadUsage) {
   EXPECT_EQ(famc("encode in -o s.famc --bits 3"), 2);
   EXPECT_TRUE(contains(err_, "--bits")) << err_;
   EXPECT_EQ(famc("encode in"), 2);  // no -o
-  EXPECT_EQ(famc("decode missing.famc -o x.pc2"), 2);
   EXPECT_FALSE(exists("s.famc"));
+}
+
+// A missing or unreadable input is an I/O error on every command, with the same message.
+TEST_F(Cli, MissingOrUnreadableInputIsIoErrorOnEveryCommand) {
+  ASSERT_EQ(famc("encode in -o s.famc"), 0) << err_;
+  for (const char* args : {"info nofile.famc", "info nofile.famc --json", "cycles nofile.famc", "decode nofile.famc -o x.pc2",
+                           "dump nofile.famc -o d", "trace nofile.famc -o t.txt", "efficiency s.famc nofile.famc",
+                           "compare in nofile.famc", "compare nofile in", "compare in in --pc2-b nofile.pc2",
+                           "encode nofile -o x.famc", "encode base/1.obj --pc2 nofile.pc2 -o x.famc",
+                           "cabac-roundtrip nofile"}) {
+    EXPECT_EQ(famc(args), 4) << args << ": " << err_;
+    EXPECT_TRUE(contains(err_, "famc: cannot open nofile")) << args << ": " << err_;
+    EXPECT_TRUE(contains(err_, "No such file")) << args << ": " << err_;
+  }
+  ASSERT_EQ(famc("info nofile.famc --json"), 4);
+  EXPECT_EQ(nlohmann::json::parse(out_).at("exit_status"), "io_error");
+  if (geteuid() != 0) {  // root reads any file
+    fs::copy_file(dir_ / "s.famc", dir_ / "locked.famc");
+    fs::permissions(dir_ / "locked.famc", fs::perms::none);
+    EXPECT_EQ(famc("info locked.famc"), 4);
+    EXPECT_TRUE(contains(err_, "famc: cannot open locked.famc: Permission denied")) << err_;
+    EXPECT_EQ(famc("cycles locked.famc"), 4);
+  }
+  EXPECT_FALSE(exists("x.pc2") || exists("d") || exists("t.txt") || exists("x.famc"));
 }
 
 TEST_F(Cli, TruncatedStreamIsDecodeErrorAndWritesNothing) {
@@ -359,7 +382,7 @@ TEST_F(Cli, AWriteErrorKeepsTheOldFolderOrLeavesNone) {
 TEST_F(Cli, AWriteErrorKeepsTheOldStream) {
   ASSERT_EQ(famc("encode in -o s.famc --bits 4"), 0) << err_;
   const auto before = snapshot("s.famc");
-  EXPECT_EQ(famc_limited("encode in -o s.famc --bits 16", fs::file_size(dir_ / "s.famc")), 4) << err_;
+  EXPECT_EQ(famc_limited("encode in -o s.famc --bits 13", fs::file_size(dir_ / "s.famc")), 4) << err_;
   EXPECT_EQ(snapshot("s.famc"), before);
   EXPECT_TRUE(temporaries().empty());
 }
@@ -739,6 +762,26 @@ TEST_F(Cli, CyclesEstimatesTheHardwareDecoderAndRefusesWhatItCannot) {
   EXPECT_EQ(famc("cycles s.famc --idct-lanes 3"), 2);
   EXPECT_TRUE(contains(err_, "idct_lanes")) << err_;
   EXPECT_EQ(famc("cycles s.famc --clock fast"), 2);
+  EXPECT_EQ(famc("cycles s.famc --clock 250"), 2);  // 250 Hz was almost never meant: the unit is required
+  EXPECT_TRUE(contains(err_, "give the unit (Hz, kHz, MHz or GHz)")) << err_;
+  EXPECT_EQ(famc("cycles s.famc --clock 250e6"), 2);
+  for (const auto& [clock, hz] : {std::pair<const char*, double>{"250MHz", 250e6}, {"1.2GHz", 1.2e9},
+                                  {"800kHz", 800e3}, {"'250 mhz'", 250e6}, {"5e8Hz", 5e8}}) {
+    ASSERT_EQ(famc(std::string("cycles s.famc --json --clock ") + clock), 0) << clock << ": " << err_;
+    EXPECT_DOUBLE_EQ(parse_json(out_).at("clock").at("hz").get<double>(), hz) << clock;
+  }
+  {  // a repeated key in a configuration file: refused with both lines
+    std::ofstream cfg(path("twice.cfg"));
+    cfg << "# lanes\nidct_lanes = 4\nbypass_per_cycle = 1\nidct_lanes = 8\n";
+  }
+  EXPECT_EQ(famc("cycles s.famc --config twice.cfg"), 2);
+  EXPECT_TRUE(contains(err_, "twice.cfg:4: `idct_lanes` is set again (first on line 2)")) << err_;
+  {
+    std::ofstream cfg(path("once.cfg"));
+    cfg << "idct_lanes = 8\nbypass_per_cycle = 1\n";
+  }
+  ASSERT_EQ(famc("cycles s.famc --config once.cfg --json"), 0) << err_;
+  EXPECT_EQ(parse_json(out_).at("config").at("idct_lanes"), 8);
   EXPECT_EQ(famc("cycles s.famc --fps 30"), 2);
   EXPECT_EQ(famc("cycles s.famc --per hour"), 2);
   EXPECT_EQ(famc("cycles s.famc --config nowhere"), 2);
@@ -754,6 +797,74 @@ TEST_F(Cli, CyclesEstimatesTheHardwareDecoderAndRefusesWhatItCannot) {
   }
   EXPECT_EQ(famc("cycles cut.famc --json"), 3);
   EXPECT_EQ(parse_json(out_).at("exit_status"), "decode_error");
+}
+
+// The profile's worst case per frame bounds a stream within the hardware profile; for a stream above
+// it (V 16 900 > 16 384) the line says that none applies, and the JSON has fits_profile false.
+TEST_F(Cli, CyclesWorstCaseSaysWhetherTheStreamFitsTheProfile) {
+  ASSERT_EQ(famc("encode in -o s.famc"), 0) << err_;
+  ASSERT_EQ(famc("cycles s.famc --json"), 0) << err_;
+  nlohmann::json j = parse_json(out_);
+  EXPECT_EQ(j.at("fits_profile"), true);
+  EXPECT_TRUE(j.at("needs").at("above_profile").empty());
+  EXPECT_GT(j.at("worst_case_frame_cycles").get<uint64_t>(), 0u);
+  ASSERT_EQ(famc("cycles s.famc"), 0) << err_;
+  EXPECT_TRUE(contains(out_, "which bounds this stream (within the profile)")) << out_;
+
+  write_obj_folder(test::synthetic_animation(130, 130, 2), path("big"));
+  ASSERT_EQ(famc("encode big -o big.famc --bits 4 --clusters 1"), 0) << err_;
+  ASSERT_EQ(famc("cycles big.famc --json"), 0) << err_;
+  j = parse_json(out_);
+  EXPECT_EQ(j.at("fits_profile"), false);
+  EXPECT_TRUE(j.at("worst_case_frame_cycles").is_null());
+  ASSERT_FALSE(j.at("needs").at("above_profile").empty());
+  EXPECT_TRUE(contains(j.at("needs").at("above_profile")[0], "num_vertices 16900 > 16384")) << j.at("needs");
+  ASSERT_EQ(famc("cycles big.famc --clock 250MHz"), 0) << err_;
+  EXPECT_TRUE(contains(out_, "worst case  none applies: the stream is above the hardware profile")) << out_;
+  EXPECT_FALSE(contains(out_, "profile's largest stream")) << out_;
+}
+
+// A quality finer than the grid can use (the rate-distortion encoder's step is a quarter of a grid
+// step at Q = G - 3) is clamped to G - 3 with a warning that says why, in the text and the JSON; the
+// fixed rules (where Q counts level bits) are not clamped. An error target reports the q its search
+// chose, the same number in the report's coding and target lines and in the JSON.
+TEST_F(Cli, QualityBeyondTheGridIsClampedAndTheChosenQualityIsReported) {
+  ASSERT_EQ(famc("encode in -o q13.famc --bits 13 --json"), 0) << err_;
+  nlohmann::json j = parse_json(out_);
+  EXPECT_TRUE(j.at("warnings").empty()) << j.at("warnings");
+  EXPECT_EQ(j.at("coding").at("quant_bits"), 13);
+  EXPECT_EQ(j.at("coding").at("quality"), 13.0);
+  EXPECT_FALSE(j.contains("requested_quant_bits"));
+  ASSERT_EQ(famc("encode in -o q15.famc --bits 15 --json"), 0) << err_;
+  j = parse_json(out_);
+  ASSERT_EQ(j.at("warnings").size(), 1u);
+  const std::string warning = j.at("warnings")[0];
+  EXPECT_TRUE(contains(warning, "--bits 15 is finer than the 16-bit grid can use")) << warning;
+  EXPECT_TRUE(contains(warning, "coding at Q 13")) << warning;
+  EXPECT_EQ(j.at("requested_quant_bits"), 15);
+  EXPECT_EQ(j.at("coding").at("quant_bits"), 13);
+  EXPECT_EQ(read_text(dir_ / "q15.famc"), read_text(dir_ / "q13.famc"));  // coded at Q 13, byte for byte
+  ASSERT_EQ(famc("encode in -o q15.famc --bits 15"), 0) << err_;
+  EXPECT_TRUE(contains(err_, "famc: warning: --bits 15 is finer")) << err_;
+  EXPECT_TRUE(contains(out_, ", Q 13, ")) << out_;
+  ASSERT_EQ(famc("encode in -o g12.famc --grid-bits 12 --bits 11 --json"), 0) << err_;
+  EXPECT_EQ(parse_json(out_).at("coding").at("quant_bits"), 9);
+  ASSERT_EQ(famc("encode in -o fixed.famc --fixed-rules --bits 16 --json"), 0) << err_;
+  j = parse_json(out_);
+  EXPECT_TRUE(j.at("warnings").empty()) << j.at("warnings");
+  EXPECT_EQ(j.at("coding").at("quant_bits"), 16);
+
+  ASSERT_EQ(famc("encode in -o kg.famc --kg 0.5 --json"), 0) << err_;
+  j = parse_json(out_);
+  const double q = j.at("target").at("quality");
+  EXPECT_EQ(j.at("coding").at("quality"), q);
+  EXPECT_TRUE(j.at("coding").at("quant_bits").is_null());
+  EXPECT_EQ(j.at("coding").at("quality_chosen_by"), "--kg");
+  ASSERT_EQ(famc("encode in -o kg.famc --kg 0.5"), 0) << err_;
+  char q_text[32];
+  std::snprintf(q_text, sizeof q_text, "%.3f", q);
+  EXPECT_TRUE(contains(out_, std::string("Q ") + q_text + " (chosen by the --kg search)")) << out_;
+  EXPECT_TRUE(contains(out_, std::string("at q ") + q_text)) << out_;
 }
 
 // docs/cli.md documents every command famc --help lists and every option of each.
