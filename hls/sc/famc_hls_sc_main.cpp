@@ -10,8 +10,10 @@
 // followed by its end-of-stream marker); a clocked sink thread collects the output words of each stream
 // and writes them as a dump (tb/famc_hls_output.h), then stops the simulation after the last one. A
 // watchdog stops it if no output word appears for --max-cycles cycles (default 50 000 000): a hang is
-// reported as an error, never waited out. Exit code: 0 when every stream was simulated to its end word
-// (whatever its status), 1 on a hang, 2 on a usage or file error.
+// reported as an error, never waited out. Options, inputs and the outputs' folders are checked before
+// the simulation starts. Exit codes, the famc CLI's (hls/README.md): 0 every stream decoded (status
+// ok); 1 a hang or an output protocol error; 2 bad usage; 3 a stream did not decode (refused,
+// truncated, above the profile: its dump holds the status); 4 a file could not be read or written.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -24,6 +26,7 @@
 #include "famc_hls_output.h"
 #include "famc_hls_sc.h"
 #include "famc_hls_stage_dump.h"
+#include "famc_tb_cli.h"
 
 using namespace famc_hls;
 
@@ -52,6 +55,8 @@ class Testbench : public sc_core::sc_module {
 
   bool hang = false;
   bool all_done = false;
+  famc_tb::Outcome outcome;
+  size_t write_errors = 0;
 
  private:
   void source() {
@@ -104,10 +109,21 @@ class Testbench : public sc_core::sc_module {
       std::printf("famc_hls_sc: %s: %s (%s, from %s), %llu cycles\n", jobs_[s].in.c_str(), status_code_name(d.code),
                   error_message(d.error), process_name(d.process), static_cast<unsigned long long>(d.cycles));
       if (d.code == 0) std::printf("famc_hls_sc: %s: output md5 %s\n", jobs_[s].in.c_str(), d.position_md5().c_str());
-      if (!d.protocol_error.empty()) std::printf("famc_hls_sc: %s: output protocol: %s\n", jobs_[s].in.c_str(), d.protocol_error.c_str());
-      if (!write_dump(jobs_[s].out, d)) std::fprintf(stderr, "famc_hls_sc: cannot write %s\n", jobs_[s].out.c_str());
-      if (jobs_[s].stages && !jobs_[s].stages->write(jobs_[s].out + "."))
+      std::string why = std::string(status_code_name(d.code)) + " (" + error_message(d.error) + ", from " +
+                        process_name(d.process) + ")";
+      if (!d.protocol_error.empty()) {
+        std::printf("famc_hls_sc: %s: output protocol: %s\n", jobs_[s].in.c_str(), d.protocol_error.c_str());
+        why += ", output protocol error: " + d.protocol_error;
+      }
+      outcome.add(jobs_[s].in, !d.protocol_error.empty(), d.code == 0, why);
+      if (!write_dump(jobs_[s].out, d)) {
+        std::fprintf(stderr, "famc_hls_sc: cannot write %s\n", jobs_[s].out.c_str());
+        ++write_errors;
+      }
+      if (jobs_[s].stages && !jobs_[s].stages->write(jobs_[s].out + ".")) {
         std::fprintf(stderr, "famc_hls_sc: cannot write the stage dumps of %s\n", jobs_[s].out.c_str());
+        ++write_errors;
+      }
     }
     all_done = true;
     sc_core::sc_stop();
@@ -118,6 +134,41 @@ class Testbench : public sc_core::sc_module {
   uint64_t max_idle_;
 };
 
+int run(int argc, char* argv[], bool& minimal, bool& stages, uint64_t& max_idle, std::vector<Job>& jobs) {
+  std::vector<std::string> files;
+  famc_tb::Args args(argc, argv);
+  while (args.more()) {
+    const std::string a = args.next();
+    if (a == "--minimal-depths") {
+      minimal = true;
+    } else if (a == "--stages") {
+      stages = true;
+    } else if (a == "--max-cycles") {
+      max_idle = famc_tb::parse_count(a, args.value(a), 1, UINT64_MAX, "the cycles without an output word that make a hang");
+    } else if (a == "--help" || a == "-h") {
+      std::printf("usage: famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] IN.famc OUT.hlsdump [...]\n"
+                  "Exit codes: 0 every stream decoded; 1 a hang or an output protocol error; 2 bad usage;\n"
+                  "3 a stream did not decode; 4 a file could not be read or written.\n");
+      return famc_tb::kExitOk;
+    } else if (!a.empty() && a[0] == '-') {
+      throw famc_tb::UsageError("unknown option " + a);
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.empty() || files.size() % 2 != 0) throw famc_tb::UsageError("give pairs IN.famc OUT.hlsdump");
+  for (size_t i = 0; i < files.size(); i += 2) {
+    Job j;
+    j.in = files[i];
+    j.out = files[i + 1];
+    j.bytes = famc_tb::read_input(j.in);
+    famc_tb::check_output_file(j.out, "dump");
+    if (stages) j.stages = std::make_unique<StageDumper>();
+    jobs.push_back(std::move(j));
+  }
+  return -1;  // go on: simulate
+}
+
 }  // namespace
 
 int sc_main(int argc, char* argv[]) {
@@ -125,39 +176,8 @@ int sc_main(int argc, char* argv[]) {
   bool minimal = false, stages = false;
   uint64_t max_idle = 50000000;
   std::vector<Job> jobs;
-  std::vector<std::string> files;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--minimal-depths") {
-      minimal = true;
-    } else if (a == "--stages") {
-      stages = true;
-    } else if (a == "--max-cycles" && i + 1 < argc) {
-      max_idle = std::strtoull(argv[++i], nullptr, 10);
-    } else if (a == "--help" || a == "-h") {
-      std::printf("usage: famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] IN.famc OUT.hlsdump [...]\n");
-      return 0;
-    } else {
-      files.push_back(a);
-    }
-  }
-  if (files.empty() || files.size() % 2 != 0) {
-    std::fprintf(stderr, "famc_hls_sc: give pairs IN.famc OUT.hlsdump (--help)\n");
-    return 2;
-  }
-  for (size_t i = 0; i < files.size(); i += 2) {
-    std::ifstream f(files[i], std::ios::binary);
-    if (!f) {
-      std::fprintf(stderr, "famc_hls_sc: cannot read %s\n", files[i].c_str());
-      return 2;
-    }
-    Job j;
-    j.in = files[i];
-    j.out = files[i + 1];
-    j.bytes.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-    if (stages) j.stages = std::make_unique<StageDumper>();
-    jobs.push_back(std::move(j));
-  }
+  const int early = famc_tb::run("famc_hls_sc", [&] { return run(argc, argv, minimal, stages, max_idle, jobs); });
+  if (early >= 0) return early;
 
   sc_core::sc_clock clk("clk", 10, sc_core::SC_NS);  // 100 MHz
   sc_core::sc_fifo<InByte> in_fifo("in_fifo", minimal ? 1 : kDepthBytes);
@@ -192,6 +212,7 @@ int sc_main(int argc, char* argv[]) {
               static_cast<unsigned long long>(dut->delta.busy_cycles),
               static_cast<unsigned long long>(dut->dequant_idct.busy_cycles),
               static_cast<unsigned long long>(dut->recon.busy_cycles));
-  if (tb->hang) return 1;
-  return tb->all_done ? 0 : 1;
+  if (tb->hang || !tb->all_done) return famc_tb::kExitCheckFailed;
+  if (tb->write_errors > 0 && tb->outcome.code() != famc_tb::kExitCheckFailed) return famc_tb::kExitIoError;
+  return famc_tb::finish("famc_hls_sc", tb->outcome);
 }

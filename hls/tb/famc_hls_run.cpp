@@ -4,72 +4,90 @@
 //
 //   famc_hls_run [--depths standard|minimal|deep] [--dump OUT.hlsdump] STREAM.famc
 //   famc_hls_run --table [--depths ...] STREAM.famc [STREAM.famc ...]
+//
+// Options, inputs and the --dump file's folder are checked before the first cycle. Exit codes, the
+// famc CLI's (hls/README.md): 0 every stream decoded; 1 the model misbehaved (a deadlock); 2 bad
+// usage; 3 a stream did not decode (another status than ok); 4 a file could not be read or written.
 #include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "famc_hls_output.h"
 #include "famc_hls_report.h"
+#include "famc_tb_cli.h"
 
 using namespace famc_hls;
+using famc_tb::IoError;
+using famc_tb::UsageError;
 
+namespace {
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::vector<std::string> inputs;
   std::string dump;
   bool table = false;
   Depths depths = Depths::standard;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--dump" && i + 1 < argc) {
-      dump = argv[++i];
+  famc_tb::Args args(argc, argv);
+  while (args.more()) {
+    const std::string a = args.next();
+    if (a == "--dump") {
+      dump = args.value(a);
     } else if (a == "--table") {
       table = true;
-    } else if (a == "--depths" && i + 1 < argc) {
-      const std::string d = argv[++i];
-      depths = d == "minimal" ? Depths::minimal : d == "deep" ? Depths::deep : Depths::standard;
+    } else if (a == "--depths") {
+      const std::string d = args.value(a);
+      if (d == "standard") depths = Depths::standard;
+      else if (d == "minimal") depths = Depths::minimal;
+      else if (d == "deep") depths = Depths::deep;
+      else throw UsageError("--depths " + d + ": standard, minimal or deep");
     } else if (a == "--help" || a == "-h") {
       std::printf("usage: famc_hls_run [--depths standard|minimal|deep] [--dump OUT] STREAM.famc\n"
-                  "       famc_hls_run --table [--depths ...] STREAM.famc...\n");
-      return 0;
+                  "       famc_hls_run --table [--depths ...] STREAM.famc...\n"
+                  "Exit codes: 0 every stream decoded; 1 a deadlock; 2 bad usage; 3 a stream did not decode;\n"
+                  "4 a file could not be read or written.\n");
+      return famc_tb::kExitOk;
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError("unknown option " + a);
     } else {
       inputs.push_back(a);
     }
   }
-  if (inputs.empty() || (!dump.empty() && inputs.size() != 1)) {
-    std::fprintf(stderr, "famc_hls_run: give one stream (or several with --table) (--help)\n");
-    return 2;
-  }
+  if (inputs.empty()) throw UsageError("no stream given");
+  if (!dump.empty() && inputs.size() != 1) throw UsageError("--dump takes one stream");
+  std::vector<std::vector<uint8_t>> streams;
+  for (const std::string& in : inputs) streams.push_back(famc_tb::read_input(in));
+  if (!dump.empty()) famc_tb::check_output_file(dump, "dump");
+
   auto dec = std::make_unique<Decoder>();
   if (table) print_table_header();
-  bool all_ok = true;
-  for (const std::string& in : inputs) {
-    std::ifstream f(in, std::ios::binary);
-    if (!f) {
-      std::fprintf(stderr, "famc_hls_run: cannot read %s\n", in.c_str());
-      return 2;
-    }
-    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  famc_tb::Outcome outcome;
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    const std::string& in = inputs[k];
+    const std::vector<uint8_t>& bytes = streams[k];
     Decoded out;
     Collector sink(out);
     const DecodeReport r = dec->decode(bytes.data(), bytes.size(), sink, depths);
     out.cycles = r.cycles;
-    all_ok = all_ok && r.ok();
+    std::string why = std::string(status_code_name(r.status.code)) + " (" + error_message(r.status.error) + ", from " +
+                      process_name(r.status.process) + ")";
+    if (!out.protocol_error.empty()) why += ", output protocol error: " + out.protocol_error;
+    outcome.add(in, r.deadlock || r.watchdog || !out.protocol_error.empty(), r.ok(), why);
     if (table) {
       print_table_row(short_name(in), out.V, out.F, r);
     } else {
       print_report(in, r, std::string("types ") + kTypeBuild + ", FIFO depths " + depths_name(depths));
+      if (!out.protocol_error.empty()) std::printf("  output protocol error: %s\n", out.protocol_error.c_str());
       if (r.ok()) std::printf("  output md5 %s (positions, frame-major, coded vertex order, u16 little-endian)\n",
                               out.position_md5().c_str());
     }
-    if (!dump.empty() && !write_dump(dump, out)) {
-      std::fprintf(stderr, "famc_hls_run: cannot write %s\n", dump.c_str());
-      return 2;
-    }
+    if (!dump.empty() && !write_dump(dump, out)) throw IoError("cannot write " + dump);
   }
-  return all_ok ? 0 : 1;
+  return famc_tb::finish("famc_hls_run", outcome);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return famc_tb::run("famc_hls_run", [&] { return run(argc, argv); });
 }

@@ -27,6 +27,10 @@
 // replay it, and exits 1. At the end: the counts per configuration, the status codes, the mutations,
 // the largest cycle count and the throughput.
 //
+// Every option is checked (numbers in their range, --stall at most 0.99, the --corpus folders, the
+// --out folder created and writable) before the first iteration. Exit codes, the famc CLI's: 0 no
+// failure; 1 a failure; 2 bad usage; 4 a file or folder that cannot be read or written.
+//
 //   famc_rtl_fuzz [--seed S] [--seconds N] [--iterations N] [--start K] [--configs a,b,c]
 //                 [--corpus DIR]... [--out DIR] [--stall-share F] [--progress SECONDS]
 //   famc_rtl_fuzz --replay FILE [--configs a,b,c] [--stall P --stall-seed S]
@@ -45,6 +49,7 @@
 
 #include "famc_rtl_compare.h"
 #include "famc_rtl_decoder.h"
+#include "famc_tb_cli.h"
 #include "hls_test_util.h"
 
 namespace {
@@ -373,65 +378,58 @@ uint64_t iteration_seed(uint64_t seed, uint64_t iteration) {
   return r.next();
 }
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: famc_rtl_fuzz [--seed S] [--seconds N] [--iterations N] [--start K] [--configs a,b,c]\n"
-               "                     [--corpus DIR]... [--out DIR] [--stall-share F] [--progress SECONDS]\n"
-               "       famc_rtl_fuzz --replay FILE [--configs a,b,c] [--stall P --stall-seed S]\n");
-  return 2;
-}
+constexpr const char* kUsage =
+    "usage: famc_rtl_fuzz [--seed S] [--seconds N] [--iterations N] [--start K] [--configs a,b,c]\n"
+    "                     [--corpus DIR]... [--out DIR] [--stall-share F] [--progress SECONDS]\n"
+    "       famc_rtl_fuzz --replay FILE [--configs a,b,c] [--stall P --stall-seed S]\n"
+    "Exit codes: 0 no failure; 1 a failure (the mutant is written to --out); 2 bad usage; 4 a file or\n"
+    "folder could not be read or written.\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
+  using famc_tb::parse_count;
+  using famc_tb::parse_number;
   uint64_t seed = static_cast<uint64_t>(std::chrono::system_clock::now().time_since_epoch().count()) % 1000000007ull;
   double seconds = 0, stall_share = 0.25, replay_stall = 0, progress = 60;
   uint64_t iterations = 0, start = 0, replay_stall_seed = 1;
   std::vector<std::string> configs = {"standard", "minimal", "fast"}, corpus;
   std::string out_dir = ".", replay;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has = i + 1 < argc;
-    if (a == "--seed" && has) seed = std::strtoull(argv[++i], nullptr, 0);
-    else if (a == "--seconds" && has) seconds = std::strtod(argv[++i], nullptr);
-    else if (a == "--iterations" && has) iterations = std::strtoull(argv[++i], nullptr, 0);
-    else if (a == "--start" && has) start = std::strtoull(argv[++i], nullptr, 0);
-    else if (a == "--configs" && has) configs = split(argv[++i], ',');
-    else if (a == "--corpus" && has) corpus.push_back(argv[++i]);
-    else if (a == "--out" && has) out_dir = argv[++i];
-    else if (a == "--stall-share" && has) stall_share = std::strtod(argv[++i], nullptr);
-    else if (a == "--progress" && has) progress = std::strtod(argv[++i], nullptr);
-    else if (a == "--replay" && has) replay = argv[++i];
-    else if (a == "--stall" && has) replay_stall = std::strtod(argv[++i], nullptr);
-    else if (a == "--stall-seed" && has) replay_stall_seed = std::strtoull(argv[++i], nullptr, 0);
+  famc_tb::Args args(argc, argv);
+  while (args.more()) {
+    const std::string a = args.next();
+    if (a == "--seed") seed = parse_count(a, args.value(a), "the run's seed");
+    else if (a == "--seconds") seconds = parse_number(a, args.value(a), 0, 1e9, "the run's length in seconds (0: none)");
+    else if (a == "--iterations") iterations = parse_count(a, args.value(a), "the number of iterations (0: no limit)");
+    else if (a == "--start") start = parse_count(a, args.value(a), "the first iteration");
+    else if (a == "--configs") configs = split(args.value(a), ',');
+    else if (a == "--corpus") corpus.push_back(args.value(a));
+    else if (a == "--out") out_dir = args.value(a);
+    else if (a == "--stall-share") stall_share = parse_number(a, args.value(a), 0, 1, "the share of the iterations run with stalls");
+    else if (a == "--progress") progress = parse_number(a, args.value(a), 0, 1e9, "the seconds between progress lines (0: none)");
+    else if (a == "--replay") replay = args.value(a);
+    else if (a == "--stall") replay_stall = famc_tb::parse_stall(a, args.value(a));
+    else if (a == "--stall-seed") replay_stall_seed = parse_count(a, args.value(a), "the seed of the stall pattern");
     else if (a == "--help" || a == "-h") {
-      usage();
-      return 0;
+      std::printf("%s", kUsage);
+      return famc_tb::kExitOk;
     }
-    else {
-      std::fprintf(stderr, "famc_rtl_fuzz: unknown option or missing value: %s\n", a.c_str());
-      return usage();
-    }
+    else throw famc_tb::UsageError("unknown option or argument " + a);
   }
+  if (configs.empty()) throw famc_tb::UsageError("--configs: no configuration given");
+  if (replay.empty() && (replay_stall > 0 || replay_stall_seed != 1))
+    throw famc_tb::UsageError("--stall and --stall-seed go with --replay (a run draws its own: --stall-share)");
   const std::unique_ptr<famc_rtl::Decoder> rtl = famc_rtl::make_decoder("famc");
   std::vector<famc::cycles::ArchConfig> archs;
   for (const std::string& c : configs) {
     famc::cycles::ArchConfig arch;
-    if (!famc::cycles::preset(c, arch)) {
-      std::fprintf(stderr, "famc_rtl_fuzz: %s is not a named configuration (famc_rtl_run --configs)\n", c.c_str());
-      return 2;
-    }
+    if (!famc::cycles::preset(c, arch))
+      throw famc_tb::UsageError("--configs: " + c + " is not a named configuration (famc_rtl_run --configs)");
     const std::string fits = famc::cycles::check_within(arch, rtl->hardware());
-    if (!fits.empty()) {
-      std::fprintf(stderr, "famc_rtl_fuzz: %s does not fit the build's hardware: %s\n", c.c_str(), fits.c_str());
-      return 2;
-    }
+    if (!fits.empty()) throw famc_tb::UsageError("--configs: " + c + " does not fit the build's hardware: " + fits);
     archs.push_back(arch);
   }
-  if (configs.empty()) return usage();
 
   if (!replay.empty()) {  // one stream through every check, in each configuration
-    const std::vector<uint8_t> s = famc_hls_test::read_file(replay);
+    const std::vector<uint8_t> s = famc_tb::read_input(replay);
     famc_hls::Decoded out;
     famc_hls::Collector sink(out);
     CaseOptions c;
@@ -453,13 +451,15 @@ int main(int argc, char** argv) {
   }
 
   if (corpus.empty()) corpus = {FAMC_SOURCE_DIR "/tests/codec/frozen", FAMC_SOURCE_DIR "/vectors"};
+  for (const std::string& d : corpus) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) throw famc_tb::IoError("--corpus " + d + ": no such folder");
+  }
+  famc_tb::prepare_output_folder(out_dir, "--out folder");
   if (seconds == 0 && iterations == 0) seconds = 60;
   const auto t_load = Clock::now();
   const std::vector<Seed> seeds = load_seeds(corpus);
-  if (seeds.empty()) {
-    std::fprintf(stderr, "famc_rtl_fuzz: no *.famc below 200 KiB under the corpus folders\n");
-    return 2;
-  }
+  if (seeds.empty()) throw famc_tb::UsageError("no *.famc below 200 KiB under the corpus folders");
   size_t seed_bytes = 0;
   for (const Seed& s : seeds) seed_bytes += s.bytes.size();
   std::printf("famc_rtl_fuzz: seed %" PRIu64 ", %zu seed streams (%zu bytes, loaded in %.1f s), configurations", seed,
@@ -520,8 +520,6 @@ int main(int argc, char** argv) {
       st.max_cycles_what = m.what;
     }
     if (!o.failure.empty()) {
-      std::error_code ec;
-      fs::create_directories(out_dir, ec);
       const std::string path = out_dir + "/rtl-fuzz-" + std::to_string(seed) + "-" + std::to_string(it) + ".famc";
       std::ofstream(path, std::ios::binary)
           .write(reinterpret_cast<const char*>(m.bytes.data()), static_cast<std::streamsize>(m.bytes.size()));
@@ -592,4 +590,10 @@ int main(int argc, char** argv) {
     std::printf("largest cycle count in %s: %" PRIu64 " (%s)\n", configs[k].c_str(), stats[k].max_cycles,
                 stats[k].max_cycles_what.c_str());
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return famc_tb::run("famc_rtl_fuzz", [&] { return run(argc, argv); });
 }

@@ -11,76 +11,75 @@
 // arch_config.h; default standard), then any of --bypass-per-cycle N, --idct-lanes N,
 // --depth-bytes N, --depth-parse N, --depth-levels N, --depth-samples N, --depth-out N.
 // --stall P: in every cycle the input has a gap and the output is not ready, each with probability P
-// (the output must not change; the cycles do).
+// (the output must not change; the cycles do); at most 0.99 (famc_tb_cli.h: at 1 the testbench would
+// never offer input).
+//
+// Every option, input and output (the --trace file's folder, the --dump folder, created first) is
+// checked before the first cycle. Exit codes, the famc CLI's (docs/rtl.md): 0 every stream decoded;
+// 1 the design misbehaved (an assertion failed, an output protocol error, a deadlock); 2 bad usage;
+// 3 a stream did not decode (the decoder ended it with another status than ok); 4 a file could not be
+// read, created or written.
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "famc_hls_report.h"
 #include "famc_rtl_decoder.h"
+#include "famc_tb_cli.h"
 #include "vectors/dumps.h"
 
 namespace {
 
-int usage() {
-  std::fprintf(stderr,
-               "usage: famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] "
-               "STREAM.famc\n"
-               "       famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc...\n"
-               "       famc_rtl_run --configs\n"
-               "CONFIG: --config NAME|FILE, --bypass-per-cycle N, --idct-lanes N, --depth-bytes N, --depth-parse N,\n"
-               "        --depth-levels N, --depth-samples N, --depth-out N\n");
-  return 2;
+using famc_tb::IoError;
+using famc_tb::UsageError;
+
+constexpr const char* kUsage =
+    "usage: famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] STREAM.famc\n"
+    "       famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc...\n"
+    "       famc_rtl_run --configs\n"
+    "CONFIG: --config NAME|FILE, --bypass-per-cycle N, --idct-lanes N, --depth-bytes N, --depth-parse N,\n"
+    "        --depth-levels N, --depth-samples N, --depth-out N\n"
+    "--stall P: 0 .. 0.99. Exit codes: 0 every stream decoded; 1 an assertion, output protocol error or\n"
+    "deadlock; 2 bad usage; 3 a stream did not decode; 4 a file could not be read or written.\n";
+
+void write_file(const std::string& path, const std::string& data) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw IoError("cannot create " + path + ": " + std::strerror(errno));
+  const bool written = std::fwrite(data.data(), 1, data.size(), f) == data.size();
+  if (std::fclose(f) != 0 || !written) throw IoError("cannot write " + path);
 }
 
-bool write_file(const std::string& path, const std::string& data) {
-  std::ofstream f(path, std::ios::binary);
-  f.write(data.data(), static_cast<std::streamsize>(data.size()));
-  return static_cast<bool>(f);
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::vector<std::string> inputs;
   std::string dump_dir, build = "famc";
   bool table = false;
   famc_rtl::RunOptions opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
+  famc_tb::Args args(argc, argv);
+  while (args.more()) {
+    const std::string a = args.next();
     if (a.rfind("--depth-", 0) == 0 || a == "--bypass-per-cycle" || a == "--idct-lanes") {
       std::string key = a.substr(2);
       for (char& c : key)
         if (c == '-') c = '_';
-      const std::string e = i + 1 < argc ? famc::cycles::set_field(opt.arch, key, argv[++i]) : "a value is missing";
-      if (!e.empty()) {
-        std::fprintf(stderr, "famc_rtl_run: %s: %s\n", a.c_str(), e.c_str());
-        return 2;
-      }
+      const std::string e = famc::cycles::set_field(opt.arch, key, args.value(a));
+      if (!e.empty()) throw UsageError(a + ": " + e);
     } else if (a == "--table") {
       table = true;
-    } else if (a == "--seed" && i + 1 < argc) {
-      opt.seed = std::strtoull(argv[++i], nullptr, 0);
-    } else if (a == "--stall" && i + 1 < argc) {
-      opt.stall = std::strtod(argv[++i], nullptr);
-    } else if (a == "--trace" && i + 1 < argc) {
-      opt.trace_path = argv[++i];
-    } else if (a == "--config" && i + 1 < argc) {
-      const std::string c = argv[++i];
+    } else if (a == "--seed") {
+      opt.seed = famc_tb::parse_count(a, args.value(a), "the seed of the stall pattern");
+    } else if (a == "--stall") {
+      opt.stall = famc_tb::parse_stall(a, args.value(a));
+    } else if (a == "--trace") {
+      opt.trace_path = args.value(a);
+    } else if (a == "--config") {
+      const std::string c = args.value(a);
       if (!famc::cycles::preset(c, opt.arch)) {
         const std::string e = famc::cycles::read_config_file(c, opt.arch);
-        if (!e.empty()) {
-          std::fprintf(stderr, "famc_rtl_run: --config %s: not a named configuration (--configs), and %s\n",
-                       c.c_str(), e.c_str());
-          return 2;
-        }
+        if (!e.empty()) throw UsageError("--config " + c + ": not a named configuration (--configs), and " + e);
       }
-    } else if (a == "--build" && i + 1 < argc) {
-      build = argv[++i];
+    } else if (a == "--build") {
+      build = args.value(a);
     } else if (a == "--configs") {
       for (const std::string& c : famc::cycles::preset_names()) {
         famc::cycles::ArchConfig arch;
@@ -89,45 +88,41 @@ int main(int argc, char** argv) {
       }
       for (const std::string& b : famc_rtl::build_names())
         std::printf("build %s: %s\n", b.c_str(), famc_rtl::make_decoder(b)->description());
-      return 0;
-    } else if (a == "--dump" && i + 1 < argc) {
-      dump_dir = argv[++i];
+      return famc_tb::kExitOk;
+    } else if (a == "--dump") {
+      dump_dir = args.value(a);
     } else if (a == "--help" || a == "-h") {
-      usage();
-      return 0;
+      std::printf("%s", kUsage);
+      return famc_tb::kExitOk;
     } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "famc_rtl_run: unknown option %s\n", a.c_str());
-      return usage();
+      throw UsageError("unknown option " + a);
     } else {
       inputs.push_back(a);
     }
   }
-  if (inputs.empty() || ((!dump_dir.empty() || !opt.trace_path.empty()) && inputs.size() != 1)) return usage();
+  if (inputs.empty()) throw UsageError("no stream given");
+  if ((!dump_dir.empty() || !opt.trace_path.empty()) && inputs.size() != 1)
+    throw UsageError("--dump and --trace take one stream");
+  if (table && (!dump_dir.empty() || !opt.trace_path.empty())) throw UsageError("--table takes no --dump or --trace");
 
   const std::unique_ptr<famc_rtl::Decoder> dec = famc_rtl::make_decoder(build);
-  if (!dec) {
-    std::fprintf(stderr, "famc_rtl_run: no build %s here (--configs)\n", build.c_str());
-    return 2;
-  }
-  if (!opt.trace_path.empty() && !dec->can_trace()) {
-    std::fprintf(stderr, "famc_rtl_run: build %s is built without waveform tracing\n", build.c_str());
-    return 2;
-  }
+  if (!dec) throw UsageError("no build " + build + " here (--configs)");
+  if (!opt.trace_path.empty() && !dec->can_trace())
+    throw UsageError("build " + build + " is built without waveform tracing");
   const std::string fits = famc::cycles::check_within(opt.arch, dec->hardware());
-  if (!fits.empty()) {
-    std::fprintf(stderr, "famc_rtl_run: the configuration does not fit build %s (%s): %s\n", build.c_str(),
-                 dec->description(), fits.c_str());
-    return 2;
-  }
+  if (!fits.empty())
+    throw UsageError("the configuration does not fit build " + build + " (" + dec->description() + "): " + fits);
+  // Every input and output is checked before the first cycle is simulated.
+  std::vector<std::vector<uint8_t>> streams;
+  for (const std::string& in : inputs) streams.push_back(famc_tb::read_input(in));
+  if (!opt.trace_path.empty()) famc_tb::check_output_file(opt.trace_path, "waveform");
+  if (!dump_dir.empty()) famc_tb::prepare_output_folder(dump_dir, "dump folder");
+
   if (table) famc_hls::print_table_header();
-  bool all_ok = true;
-  for (const std::string& in : inputs) {
-    std::ifstream f(in, std::ios::binary);
-    if (!f) {
-      std::fprintf(stderr, "famc_rtl_run: cannot read %s\n", in.c_str());
-      return 2;
-    }
-    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  famc_tb::Outcome outcome;
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    const std::string& in = inputs[k];
+    const std::vector<uint8_t>& bytes = streams[k];
     famc_hls::Decoded out;
     famc_hls::Collector sink(out);
     famc::vectors::DecodeDump dumps;
@@ -137,7 +132,12 @@ int main(int argc, char** argv) {
       opt.observer = &writer->observer();
     }
     const famc_rtl::Report r = dec->decode(bytes.data(), bytes.size(), sink, opt);
-    all_ok = all_ok && r.ok() && out.protocol_error.empty();
+    const bool misbehaved = r.deadlock || r.watchdog || r.assertion_failures > 0 || !out.protocol_error.empty();
+    std::string why = std::string(famc_hls::status_code_name(r.status.code)) + " (" +
+                      famc_hls::error_message(r.status.error) + ", from " + famc_hls::process_name(r.status.process) + ")";
+    if (r.assertion_failures) why += ", " + std::to_string(r.assertion_failures) + " assertion failures";
+    if (!out.protocol_error.empty()) why += ", output protocol error: " + out.protocol_error;
+    outcome.add(in, misbehaved, r.ok(), why);
     if (table) {
       famc_hls::print_table_row(famc_hls::short_name(in), out.V, out.F, r);
     } else {
@@ -150,17 +150,19 @@ int main(int argc, char** argv) {
     if (writer) {
       writer->finish();
       const std::vector<uint8_t> pos = out.position_bytes();
-      bool ok = write_file(dump_dir + "/output.bin", std::string(pos.begin(), pos.end()));
+      write_file(dump_dir + "/output.bin", std::string(pos.begin(), pos.end()));
       for (const char* stage : {"bins", "levels", "coeffs", "idct", "pred", "recon"})
         for (const char* ext : {".txt", ".hex"}) {
           const std::string name = std::string(stage) + ext;
-          ok = ok && write_file(dump_dir + "/" + name, dumps.files[name]);
+          write_file(dump_dir + "/" + name, dumps.files[name]);
         }
-      if (!ok) {
-        std::fprintf(stderr, "famc_rtl_run: cannot write the dumps into %s\n", dump_dir.c_str());
-        return 2;
-      }
     }
   }
-  return all_ok ? 0 : 1;
+  return famc_tb::finish("famc_rtl_run", outcome);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return famc_tb::run("famc_rtl_run", [&] { return run(argc, argv); });
 }

@@ -3,7 +3,10 @@
 // Probe), and report the first divergence field by field and stage by stage.
 #pragma once
 
+#include <sys/wait.h>
+
 #include <array>
+#include <cstdlib>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -367,6 +370,25 @@ inline std::vector<uint8_t> robustness_stream() {
   cfg.reorder_vertices = true;
   cfg.coder = famc::EntropyCoder::coder2;
   return famc::encode_animation(famc::test::synthetic_animation(7, 5, 14), cfg).stream;
+}
+
+// ---- the testbench tools ---------------------------------------------------------------------------
+
+// One run of a testbench tool (famc_hls_run, famc_hls_sc, famc_rtl_run, famc_rtl_fuzz): `command` is
+// run by the shell with stdout and stderr kept apart in files beside `log` (a path prefix).
+struct ToolRun {
+  int code = -1;  // the exit code, -1 when killed by a signal
+  std::string out, err;
+};
+
+inline ToolRun run_tool(const std::string& command, const std::string& log) {
+  const int status = std::system((command + " >" + log + ".out 2>" + log + ".err").c_str());
+  ToolRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const std::vector<uint8_t> out = read_file(log + ".out"), err = read_file(log + ".err");
+  r.out.assign(out.begin(), out.end());
+  r.err.assign(err.begin(), err.end());
+  return r;
 }
 
 }  // namespace famc_hls_test

@@ -77,7 +77,10 @@ void simulate(const std::vector<Case>& cs, bool minimal) {
   }
   cmd += " > " + (dir / "famc_hls_sc.log").string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
-  ASSERT_EQ(rc, 0) << "famc_hls_sc failed; see " << (dir / "famc_hls_sc.log").string();
+  // exit 3 when a stream does not decode (its dump holds the status), else 0
+  const bool all_ok = std::all_of(cs.begin(), cs.end(), [](const Case& c) { return c.expected_code == 0; });
+  ASSERT_TRUE(WIFEXITED(rc)) << "famc_hls_sc was killed; see " << (dir / "famc_hls_sc.log").string();
+  ASSERT_EQ(WEXITSTATUS(rc), all_ok ? 0 : 3) << "famc_hls_sc failed; see " << (dir / "famc_hls_sc.log").string();
   for (const Case& c : cs) {
     Decoded d;
     ASSERT_TRUE(famc_hls::read_dump((dir / (c.name + ".hlsdump")).string(), d)) << c.name << ": no dump";
@@ -160,7 +163,8 @@ TEST(HlsSystemC, EveryErrorVectorEndsWithItsError) {
     cmd += " " + dir + "/" + v.at("folder").get<std::string>() + "/stream.famc " + out.string();
   }
   cmd += " > " + (work / "famc_hls_sc.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << "famc_hls_sc failed; see " << (work / "famc_hls_sc.log").string();
+  const int rc = std::system(cmd.c_str());  // no error vector decodes: exit 3
+  ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 3) << "famc_hls_sc failed; see " << (work / "famc_hls_sc.log").string();
   size_t n = 0, adjusted = 0;
   for (const auto& v : m.at("error_vectors")) {
     const std::string name = v.at("name");
@@ -180,4 +184,63 @@ TEST(HlsSystemC, EveryErrorVectorEndsWithItsError) {
   }
   std::printf("[ result   ] %zu error vectors simulated back to back in SystemC: each ends with its error code and "
               "message (%zu above this decoder's limits: hw_limit / unsupported_version)\n", n, adjusted);
+}
+
+// The command lines of famc_hls_sc and famc_hls_run (hls/tb/famc_tb_cli.h): every option, input and
+// output checked before the first cycle; the famc CLI's exit codes (0 decoded, 2 usage, 3 a stream did
+// not decode, 4 I/O) with a line that says why.
+TEST(HlsTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(FAMC_HLS_WORK_DIR) / "tools";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<uint8_t> whole = famc_hls_test::robustness_stream();
+  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
+  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
+  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
+  const std::string log = (dir / "log").string(), out = (dir / "out.hlsdump").string();
+  auto sc = [&](const std::string& args) { return famc_hls_test::run_tool(std::string(FAMC_HLS_SC) + " " + args, log); };
+  auto run = [&](const std::string& args) { return famc_hls_test::run_tool(std::string(FAMC_HLS_RUN) + " " + args, log); };
+
+  famc_hls_test::ToolRun r = sc(good + " " + out);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("output md5"), std::string::npos) << r.out;
+  r = sc(cut + " " + out);  // truncated: simulated to its end word, which says so, then exit 3
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("1 of 1 stream(s) did not decode"), std::string::npos) << r.err;
+  Decoded d;
+  ASSERT_TRUE(famc_hls::read_dump(out, d));
+  EXPECT_NE(d.code, 0u);
+  r = sc(good + " " + out + " " + cut + " " + (dir / "out2.hlsdump").string());
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  for (const char* bad : {"--max-cycles abc", "--max-cycles 0", "--max-cycles -5", "--bogus", "--max-cycles"}) {
+    r = sc(std::string(bad) + " " + good + " " + out);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("famc_hls_sc: "), std::string::npos) << bad << ": " << r.err;
+    EXPECT_EQ(r.out, "") << bad;  // nothing simulated
+  }
+  r = sc((dir / "nothere.famc").string() + " " + out);
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
+  r = sc(good + " " + (dir / "no_folder" / "x.hlsdump").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("no folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+
+  r = run(good);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  r = run(cut);
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  r = run("--table " + good + " " + cut);
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  for (const char* bad : {"--depths shallow", "--depths", "--bogus"}) {
+    r = run(std::string(bad) + " " + good);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_EQ(r.out, "") << bad;
+  }
+  r = run((dir / "nothere.famc").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  r = run("--dump " + (dir / "no_folder" / "x.hlsdump").string() + " " + good);
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_EQ(r.out, "");
 }

@@ -17,8 +17,10 @@ target_compile_definitions(test_rtl PRIVATE
   FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
   FAMC_EXCERPT_FRAMES="${rtl_excerpt_frames}"
   FAMC_RTL_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
-  FAMC_CLI="$<TARGET_FILE:famc>")
-add_dependencies(test_rtl famc)
+  FAMC_CLI="$<TARGET_FILE:famc>"
+  FAMC_RTL_RUN="$<TARGET_FILE:famc_rtl_run>"
+  FAMC_RTL_FUZZ="$<TARGET_FILE:famc_rtl_fuzz>")
+add_dependencies(test_rtl famc famc_rtl_run famc_rtl_fuzz)
 
 # verilator --lint-only -Wall on every source, as the design's own check: no warning at all (the
 # waivers are in the sources, each with its reason; docs/rtl.md lists them).

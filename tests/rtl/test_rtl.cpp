@@ -486,3 +486,69 @@ TEST_P(RtlConfig, TheSuiteReachesEveryParserStateAndCodesEveryReachableContextBo
               "%d) decoded with both bin values\n",
               config.c_str(), reached, used_states, both, reachable, famc::kNumGlobalContexts);
 }
+
+// The command lines of famc_rtl_run and famc_rtl_fuzz (hls/tb/famc_tb_cli.h): every option, input and
+// output (the --trace file's folder, the --dump folder) checked before the first cycle; the famc
+// CLI's exit codes (0 decoded, 2 usage, 3 a stream did not decode, 4 I/O) with a line that says why; a
+// --stall at which the testbench could not make progress is a usage error, not a design deadlock.
+TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(FAMC_RTL_WORK_DIR) / "tools";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<uint8_t> whole = robustness_stream();
+  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
+  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
+  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
+  const std::string log = (dir / "log").string();
+  auto run = [&](const std::string& args) { return run_tool(std::string(FAMC_RTL_RUN) + " " + args, log); };
+
+  ToolRun r = run(good);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("output md5"), std::string::npos) << r.out;
+  r = run("--stall 0.3 --seed 0x2a " + good);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  r = run(cut);
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  r = run("--table " + good + " " + cut);
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  for (const char* bad : {"--stall abc", "--stall -0.2", "--stall 1.0", "--stall 0.995", "--stall", "--seed abc",
+                          "--seed -1", "--idct-lanes 3", "--config nowhere", "--build nowhere", "--bogus"}) {
+    r = run(std::string(bad) + " " + good);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("famc_rtl_run: ", 0), 0u) << bad << ": " << r.err;
+    EXPECT_EQ(r.out, "") << bad;  // nothing simulated
+  }
+  r = run("--stall 1.0 " + good);
+  EXPECT_NE(r.err.find("the testbench, not the design"), std::string::npos) << r.err;
+  r = run((dir / "nothere.famc").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
+  // outputs that cannot be made: refused before the first cycle
+  std::ofstream(dir / "a_file") << "x";
+  for (const std::string& bad : {"--trace " + (dir / "no_folder" / "w.fst").string(),
+                                 "--dump " + (dir / "a_file" / "d").string()}) {
+    r = run(bad + " " + good);
+    EXPECT_TRUE(r.code == 4 || (r.code == 2 && bad.rfind("--trace", 0) == 0 &&
+                                r.err.find("without waveform tracing") != std::string::npos))
+        << bad << ": " << r.code << " " << r.err;
+    EXPECT_EQ(r.out, "") << bad;
+  }
+  EXPECT_FALSE(fs::exists(dir / "no_folder"));
+
+  auto fuzz = [&](const std::string& args) { return run_tool(std::string(FAMC_RTL_FUZZ) + " " + args, log); };
+  for (const char* bad : {"--stall-share 2", "--seed abc", "--seconds -1", "--iterations x", "--configs nowhere",
+                          "--stall 1 --replay x.famc", "--stall 0.2", "--bogus"}) {
+    r = fuzz(bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("famc_rtl_fuzz: ", 0), 0u) << bad << ": " << r.err;
+  }
+  r = fuzz("--replay " + (dir / "nothere.famc").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  r = fuzz("--corpus " + (dir / "no_folder").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  r = fuzz("--iterations 1 --out " + (dir / "a_file" / "out").string());
+  EXPECT_EQ(r.code, 4) << r.err;
+  r = fuzz("--replay " + good + " --configs standard");
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+}
