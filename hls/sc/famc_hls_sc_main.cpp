@@ -1,6 +1,10 @@
 // famc_hls_sc: the SystemC simulation of the famc HLS decoder and its testbench.
 //
-//   famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] IN1.famc OUT1.hlsdump [IN2.famc OUT2.hlsdump ...]
+//   famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] [--json] IN1.famc OUT1.hlsdump [IN2.famc OUT2.hlsdump ...]
+//
+// --json prints one JSON document instead of the report (famc_tb_json.h's envelope): "streams", one
+// {"stream": {"path", "bytes", "vertices", "p_frames"}, "status", "cycles", "output_md5",
+// "protocol_error"} per stream, and "busy" {parser, delta, dequant_idct, recon} over the simulation.
 //
 // --stages also writes the stage dumps of each stream in the text format of the conformance vectors,
 // OUTi.hlsdump.<stage>.txt for the stages bins, levels, coeffs, idct, pred, recon (probes attached
@@ -27,6 +31,7 @@
 #include "famc_hls_sc.h"
 #include "famc_hls_stage_dump.h"
 #include "famc_tb_cli.h"
+#include "famc_tb_json.h"
 
 using namespace famc_hls;
 
@@ -47,8 +52,8 @@ class Testbench : public sc_core::sc_module {
   sc_core::sc_in<bool> status_valid;
 
   SC_HAS_PROCESS(Testbench);
-  Testbench(sc_core::sc_module_name nm, std::vector<Job>& jobs, uint64_t max_idle)
-      : sc_core::sc_module(nm), jobs_(jobs), max_idle_(max_idle) {
+  Testbench(sc_core::sc_module_name nm, std::vector<Job>& jobs, uint64_t max_idle, bool text)
+      : sc_core::sc_module(nm), jobs_(jobs), max_idle_(max_idle), text_(text) {
     SC_CTHREAD(source, clk.pos());
     SC_CTHREAD(sink, clk.pos());
   }
@@ -57,6 +62,7 @@ class Testbench : public sc_core::sc_module {
   bool all_done = false;
   famc_tb::Outcome outcome;
   size_t write_errors = 0;
+  famc_tb::Json streams = famc_tb::Json::array();  // for --json
 
  private:
   void source() {
@@ -106,13 +112,22 @@ class Testbench : public sc_core::sc_module {
       }
       d.cycles = cycle - stream_start;
       stream_start = cycle;
-      std::printf("famc_hls_sc: %s: %s (%s, from %s), %llu cycles\n", jobs_[s].in.c_str(), status_code_name(d.code),
-                  error_message(d.error), process_name(d.process), static_cast<unsigned long long>(d.cycles));
-      if (d.code == 0) std::printf("famc_hls_sc: %s: output md5 %s\n", jobs_[s].in.c_str(), d.position_md5().c_str());
+      if (text_) {
+        std::printf("famc_hls_sc: %s: %s (%s, from %s), %llu cycles\n", jobs_[s].in.c_str(), status_code_name(d.code),
+                    error_message(d.error), process_name(d.process), static_cast<unsigned long long>(d.cycles));
+        if (d.code == 0) std::printf("famc_hls_sc: %s: output md5 %s\n", jobs_[s].in.c_str(), d.position_md5().c_str());
+      }
+      streams.push_back(
+          {{"stream", {{"path", jobs_[s].in}, {"bytes", jobs_[s].bytes.size()}, {"vertices", d.V}, {"p_frames", d.F}}},
+           {"status",
+            {{"code", status_code_name(d.code)}, {"error", error_message(d.error)}, {"process", process_name(d.process)}}},
+           {"cycles", d.cycles},
+           {"output_md5", d.code == 0 ? famc_tb::Json(d.position_md5()) : famc_tb::Json(nullptr)},
+           {"protocol_error", d.protocol_error.empty() ? famc_tb::Json(nullptr) : famc_tb::Json(d.protocol_error)}});
       std::string why = std::string(status_code_name(d.code)) + " (" + error_message(d.error) + ", from " +
                         process_name(d.process) + ")";
       if (!d.protocol_error.empty()) {
-        std::printf("famc_hls_sc: %s: output protocol: %s\n", jobs_[s].in.c_str(), d.protocol_error.c_str());
+        if (text_) std::printf("famc_hls_sc: %s: output protocol: %s\n", jobs_[s].in.c_str(), d.protocol_error.c_str());
         why += ", output protocol error: " + d.protocol_error;
       }
       outcome.add(jobs_[s].in, !d.protocol_error.empty(), d.code == 0, why);
@@ -132,9 +147,10 @@ class Testbench : public sc_core::sc_module {
 
   std::vector<Job>& jobs_;
   uint64_t max_idle_;
+  bool text_;
 };
 
-int run(int argc, char* argv[], bool& minimal, bool& stages, uint64_t& max_idle, std::vector<Job>& jobs) {
+int run(int argc, char* argv[], bool& minimal, bool& stages, bool& json, uint64_t& max_idle, std::vector<Job>& jobs) {
   std::vector<std::string> files;
   famc_tb::Args args(argc, argv);
   while (args.more()) {
@@ -143,10 +159,12 @@ int run(int argc, char* argv[], bool& minimal, bool& stages, uint64_t& max_idle,
       minimal = true;
     } else if (a == "--stages") {
       stages = true;
+    } else if (a == "--json") {
+      json = true;
     } else if (a == "--max-cycles") {
       max_idle = famc_tb::parse_count(a, args.value(a), 1, UINT64_MAX, "the cycles without an output word that make a hang");
     } else if (a == "--help" || a == "-h") {
-      std::printf("usage: famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] IN.famc OUT.hlsdump [...]\n"
+      std::printf("usage: famc_hls_sc [--minimal-depths] [--stages] [--max-cycles N] [--json] IN.famc OUT.hlsdump [...]\n"
                   "Exit codes: 0 every stream decoded; 1 a hang or an output protocol error; 2 bad usage;\n"
                   "3 a stream did not decode; 4 a file could not be read or written.\n");
       return famc_tb::kExitOk;
@@ -173,11 +191,20 @@ int run(int argc, char* argv[], bool& minimal, bool& stages, uint64_t& max_idle,
 
 int sc_main(int argc, char* argv[]) {
   sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
-  bool minimal = false, stages = false;
+  bool minimal = false, stages = false, json = false;
   uint64_t max_idle = 50000000;
   std::vector<Job> jobs;
-  const int early = famc_tb::run("famc_hls_sc", [&] { return run(argc, argv, minimal, stages, max_idle, jobs); });
+  const famc_tb::Json envelope = {{"tool", "famc_hls_sc"}, {"schema_version", 1}};
+  const int early = famc_tb::run(
+      "famc_hls_sc", [&] { return run(argc, argv, minimal, stages, json, max_idle, jobs); },
+      [&](int code, const std::string& message) {
+        if (json) famc_tb::emit_json(envelope, code, message);
+      });
   if (early >= 0) return early;
+  if (json) {  // stdout carries the document alone: no banner, no "simulation stopped" line
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  }
 
   sc_core::sc_clock clk("clk", 10, sc_core::SC_NS);  // 100 MHz
   sc_core::sc_fifo<InByte> in_fifo("in_fifo", minimal ? 1 : kDepthBytes);
@@ -185,7 +212,7 @@ int sc_main(int argc, char* argv[]) {
   sc_core::sc_signal<sc_dt::sc_uint<16>> status("status");
   sc_core::sc_signal<bool> status_valid("status_valid");
   auto dut = std::make_unique<FamcHlsDecoder>("famc_hls_decoder", minimal);
-  auto tb = std::make_unique<Testbench>("testbench", jobs, max_idle);
+  auto tb = std::make_unique<Testbench>("testbench", jobs, max_idle, !json);
   std::vector<Probe*> probes;
   for (const Job& j : jobs) probes.push_back(j.stages.get());
   if (stages) {
@@ -206,12 +233,25 @@ int sc_main(int argc, char* argv[]) {
   tb->status_valid(status_valid);
 
   sc_core::sc_start();
-  std::printf("famc_hls_sc: %zu stream(s), %s, simulated %s; busy cycles parser %llu delta %llu dequant_idct %llu recon %llu\n",
+  if (json) {
+    int code = tb->hang || !tb->all_done ? famc_tb::kExitCheckFailed : tb->outcome.code();
+    if (tb->write_errors > 0 && code != famc_tb::kExitCheckFailed) code = famc_tb::kExitIoError;
+    famc_tb::Json doc = envelope;
+    doc["config"] = {{"depths", minimal ? "minimal" : "standard"}};
+    doc["streams"] = tb->streams;
+    doc["busy"] = {{"parser", dut->parser.busy_cycles},
+                   {"delta", dut->delta.busy_cycles},
+                   {"dequant_idct", dut->dequant_idct.busy_cycles},
+                   {"recon", dut->recon.busy_cycles}};
+    famc_tb::emit_json(doc, code, tb->hang ? "a hang (no output word for --max-cycles cycles)" : tb->outcome.message());
+  } else {
+    std::printf("famc_hls_sc: %zu stream(s), %s, simulated %s; busy cycles parser %llu delta %llu dequant_idct %llu recon %llu\n",
               jobs.size(), minimal ? "minimal FIFO depths" : "standard FIFO depths",
               sc_core::sc_time_stamp().to_string().c_str(), static_cast<unsigned long long>(dut->parser.busy_cycles),
               static_cast<unsigned long long>(dut->delta.busy_cycles),
               static_cast<unsigned long long>(dut->dequant_idct.busy_cycles),
               static_cast<unsigned long long>(dut->recon.busy_cycles));
+  }
   if (tb->hang || !tb->all_done) return famc_tb::kExitCheckFailed;
   if (tb->write_errors > 0 && tb->outcome.code() != famc_tb::kExitCheckFailed) return famc_tb::kExitIoError;
   return famc_tb::finish("famc_hls_sc", tb->outcome);

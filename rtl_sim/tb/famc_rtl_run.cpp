@@ -1,9 +1,10 @@
 // famc_rtl_run: decodes famc streams with the RTL decoder (famc_dec_top, Verilated) and prints the
 // status, the cycles and the per-process counters as famc_hls_run does; --table prints the same
 // markdown rows (docs/hls_counts.md), --dump writes the output and the stage dumps in the vectors'
-// formats, so that `famc verify` checks them.
+// formats, so that `famc verify` checks them; --json prints one JSON document instead of the report,
+// with the fields of `famc cycles --json` (hls/tb/famc_tb_json.h).
 //
-//   famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] STREAM.famc
+//   famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
 //   famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
 //   famc_rtl_run --configs      the named configurations and the builds
 //
@@ -27,6 +28,7 @@
 #include "famc_hls_report.h"
 #include "famc_rtl_decoder.h"
 #include "famc_tb_cli.h"
+#include "famc_tb_json.h"
 #include "vectors/dumps.h"
 
 namespace {
@@ -35,7 +37,8 @@ using famc_tb::IoError;
 using famc_tb::UsageError;
 
 constexpr const char* kUsage =
-    "usage: famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] STREAM.famc\n"
+    "usage: famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] [--json] "
+    "STREAM.famc\n"
     "       famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc...\n"
     "       famc_rtl_run --configs\n"
     "CONFIG: --config NAME|FILE, --bypass-per-cycle N, --idct-lanes N, --depth-bytes N, --depth-parse N,\n"
@@ -50,9 +53,27 @@ void write_file(const std::string& path, const std::string& data) {
   if (std::fclose(f) != 0 || !written) throw IoError("cannot write " + path);
 }
 
-int run(int argc, char** argv) {
+// The configuration's name: the named one it equals, else the --config file, else none.
+famc_tb::Json config_json(const famc::cycles::ArchConfig& a, const std::string& file) {
+  famc_tb::Json name = file.empty() ? famc_tb::Json(nullptr) : famc_tb::Json(file);
+  for (const std::string& n : famc::cycles::preset_names()) {
+    famc::cycles::ArchConfig p;
+    famc::cycles::preset(n, p);
+    if (p == a) name = n;
+  }
+  return {{"name", name},
+          {"bypass_per_cycle", a.bypass_per_cycle},
+          {"idct_lanes", a.idct_lanes},
+          {"depth_bytes", a.depth_bytes},
+          {"depth_parse", a.depth_parse},
+          {"depth_levels", a.depth_levels},
+          {"depth_samples", a.depth_samples},
+          {"depth_out", a.depth_out}};
+}
+
+int run(int argc, char** argv, bool& json) {
   std::vector<std::string> inputs;
-  std::string dump_dir, build = "famc";
+  std::string dump_dir, build = "famc", config_file;
   bool table = false;
   famc_rtl::RunOptions opt;
   famc_tb::Args args(argc, argv);
@@ -66,6 +87,8 @@ int run(int argc, char** argv) {
       if (!e.empty()) throw UsageError(a + ": " + e);
     } else if (a == "--table") {
       table = true;
+    } else if (a == "--json") {
+      json = true;
     } else if (a == "--seed") {
       opt.seed = famc_tb::parse_count(a, args.value(a), "the seed of the stall pattern");
     } else if (a == "--stall") {
@@ -77,6 +100,7 @@ int run(int argc, char** argv) {
       if (!famc::cycles::preset(c, opt.arch)) {
         const std::string e = famc::cycles::read_config_file(c, opt.arch);
         if (!e.empty()) throw UsageError("--config " + c + ": not a named configuration (--configs), and " + e);
+        config_file = c;
       }
     } else if (a == "--build") {
       build = args.value(a);
@@ -104,6 +128,7 @@ int run(int argc, char** argv) {
   if ((!dump_dir.empty() || !opt.trace_path.empty()) && inputs.size() != 1)
     throw UsageError("--dump and --trace take one stream");
   if (table && (!dump_dir.empty() || !opt.trace_path.empty())) throw UsageError("--table takes no --dump or --trace");
+  if (json && (table || inputs.size() != 1)) throw UsageError("--json takes one stream, without --table");
 
   const std::unique_ptr<famc_rtl::Decoder> dec = famc_rtl::make_decoder(build);
   if (!dec) throw UsageError("no build " + build + " here (--configs)");
@@ -120,6 +145,7 @@ int run(int argc, char** argv) {
 
   if (table) famc_hls::print_table_header();
   famc_tb::Outcome outcome;
+  std::vector<famc_tb::Json> documents;  // --json: the stream's
   for (size_t k = 0; k < inputs.size(); ++k) {
     const std::string& in = inputs[k];
     const std::vector<uint8_t>& bytes = streams[k];
@@ -138,7 +164,17 @@ int run(int argc, char** argv) {
     if (r.assertion_failures) why += ", " + std::to_string(r.assertion_failures) + " assertion failures";
     if (!out.protocol_error.empty()) why += ", output protocol error: " + out.protocol_error;
     outcome.add(in, misbehaved, r.ok(), why);
-    if (table) {
+    if (json) {
+      famc_tb::Json doc = famc_tb::report_json("famc_rtl_run", in, bytes.size(), out, r, false);
+      doc["config"] = config_json(opt.arch, config_file);
+      doc["build"] = build;
+      doc["stall"] = {{"probability", opt.stall}, {"seed", opt.seed}};
+      doc["deadlock"] = r.deadlock;
+      doc["watchdog"] = r.watchdog;
+      doc["assertion_failures"] = r.assertion_failures;
+      doc["protocol_error"] = out.protocol_error.empty() ? famc_tb::Json(nullptr) : famc_tb::Json(out.protocol_error);
+      documents.push_back(std::move(doc));
+    } else if (table) {
       famc_hls::print_table_row(famc_hls::short_name(in), out.V, out.F, r);
     } else {
       famc_hls::print_report(in, r, std::string("RTL ") + famc::cycles::describe(opt.arch));
@@ -158,11 +194,17 @@ int run(int argc, char** argv) {
         }
     }
   }
+  if (json) famc_tb::emit_json(documents.front(), outcome.code(), outcome.message());
   return famc_tb::finish("famc_rtl_run", outcome);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return famc_tb::run("famc_rtl_run", [&] { return run(argc, argv); });
+  bool json = false;
+  return famc_tb::run(
+      "famc_rtl_run", [&] { return run(argc, argv, json); },
+      [&](int code, const std::string& message) {
+        if (json) famc_tb::emit_json({{"tool", "famc_rtl_run"}, {"schema_version", 1}}, code, message);
+      });
 }

@@ -244,3 +244,71 @@ TEST(HlsTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_EQ(r.out, "");
 }
+
+// famc_hls_run --json and famc_hls_sc --json: one document each, with the HLS model's figures
+// (cycles, bins, busy and stall counts, FIFO peaks, output md5) as the model gives them in process.
+TEST(HlsTools, JsonDocumentsHoldTheModelsFigures) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(FAMC_HLS_WORK_DIR) / "tools_json";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<uint8_t> whole = famc_hls_test::robustness_stream();
+  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
+  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
+  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
+  const std::string log = (dir / "log").string();
+  for (famc_hls::Depths depths : {famc_hls::Depths::standard, famc_hls::Depths::minimal}) {
+    const famc_hls_test::HlsRun ref = famc_hls_test::decode_hls(whole, depths);
+    famc_hls_test::ToolRun r = famc_hls_test::run_tool(
+        std::string(FAMC_HLS_RUN) + " --json --depths " + famc_hls::depths_name(depths) + " " + good, log);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("tool"), "famc_hls_run");
+    EXPECT_EQ(j.at("exit_status"), "ok");
+    EXPECT_EQ(j.at("config").at("name"), famc_hls::depths_name(depths));
+    EXPECT_EQ(j.at("cycles"), ref.report.cycles);
+    EXPECT_EQ(j.at("bins").at("regular"), ref.report.parser.bins_regular);
+    EXPECT_EQ(j.at("bins").at("bypass"), ref.report.parser.bins_bypass);
+    EXPECT_EQ(j.at("bins").at("terminate"), ref.report.parser.bins_terminate);
+    const famc_hls::ProcessStats* stats[] = {&ref.report.parser, &ref.report.delta, &ref.report.dequant_idct,
+                                             &ref.report.recon};
+    ASSERT_EQ(j.at("processes").size(), 4u);
+    for (size_t p = 0; p < 4; ++p) {
+      const nlohmann::json& q = j.at("processes")[p];
+      EXPECT_EQ(q.at("busy"), stats[p]->steps - stats[p]->stall_in - stats[p]->stall_out) << q;
+      EXPECT_EQ(q.at("stall_in"), stats[p]->stall_in) << q;
+      EXPECT_EQ(q.at("stall_out"), stats[p]->stall_out) << q;
+    }
+    const famc_hls::FifoReport* fifos[] = {&ref.report.fifo_parse, &ref.report.fifo_levels, &ref.report.fifo_samples,
+                                           &ref.report.fifo_out};
+    ASSERT_EQ(j.at("fifos").size(), 4u);
+    for (size_t f = 0; f < 4; ++f) {
+      EXPECT_EQ(j.at("fifos")[f].at("peak"), fifos[f]->peak) << j.at("fifos")[f];
+      EXPECT_EQ(j.at("fifos")[f].at("depth"), fifos[f]->depth) << j.at("fifos")[f];
+    }
+    EXPECT_EQ(j.at("output_md5"), famc::test::md5_hex(ref.out.position_bytes()));
+  }
+  famc_hls_test::ToolRun r = famc_hls_test::run_tool(std::string(FAMC_HLS_RUN) + " --json " + cut, log);
+  EXPECT_EQ(r.code, 3);
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("exit_status"), "decode_error");
+  EXPECT_TRUE(j.at("output_md5").is_null());
+  r = famc_hls_test::run_tool(std::string(FAMC_HLS_RUN) + " --json --depths shallow " + good, log);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("exit_status"), "bad_input");
+
+  r = famc_hls_test::run_tool(std::string(FAMC_HLS_SC) + " --json " + good + " " + (dir / "a.hlsdump").string() + " " +
+                                  cut + " " + (dir / "b.hlsdump").string(),
+                              log);
+  EXPECT_EQ(r.code, 3) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("tool"), "famc_hls_sc");
+  EXPECT_EQ(j.at("exit_status"), "decode_error");
+  ASSERT_EQ(j.at("streams").size(), 2u);
+  EXPECT_EQ(j.at("streams")[0].at("status").at("code"), "ok");
+  EXPECT_EQ(j.at("streams")[0].at("output_md5"), famc::test::md5_hex(famc_hls_test::decode_hls(whole).out.position_bytes()));
+  EXPECT_GT(j.at("streams")[0].at("cycles").get<uint64_t>(), 0u);
+  EXPECT_EQ(j.at("streams")[1].at("status").at("code"), "truncated");
+  EXPECT_TRUE(j.at("streams")[1].at("output_md5").is_null());
+  EXPECT_GT(j.at("busy").at("parser").get<uint64_t>(), 0u);
+}

@@ -552,3 +552,67 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   r = fuzz("--replay " + good + " --configs standard");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
 }
+
+// famc_rtl_run --json: the fields of `famc cycles --json` under the same names, with the estimate's
+// values (cycle-exact: cycles, bins, each process's busy cycles, the FIFO peaks) in two
+// configurations; the output md5 is the text report's; a stream that does not decode and a bad
+// option still give one document, with the exit status.
+TEST(RtlTools, JsonHasTheFieldsAndValuesOfFamcCycles) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(FAMC_RTL_WORK_DIR) / "tools_json";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<uint8_t> whole = robustness_stream();
+  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
+  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
+  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
+  const std::string log = (dir / "log").string();
+  for (const char* config : {"standard", "fast"}) {
+    ToolRun r = run_tool(std::string(FAMC_RTL_RUN) + " --json --config " + config + " " + good, log);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json run = nlohmann::json::parse(r.out);
+    r = run_tool(std::string(FAMC_CLI) + " cycles --json --config " + config + " " + good, log);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json est = nlohmann::json::parse(r.out);
+    EXPECT_EQ(run.at("tool"), "famc_rtl_run");
+    EXPECT_EQ(run.at("exit_status"), "ok");
+    EXPECT_TRUE(run.at("error").is_null());
+    EXPECT_EQ(run.at("status").at("code"), "ok");
+    EXPECT_EQ(run.at("config"), est.at("config")) << config;
+    EXPECT_EQ(run.at("cycles"), est.at("cycles")) << config;
+    EXPECT_EQ(run.at("bins"), est.at("bins")) << config;
+    EXPECT_EQ(run.at("stream").at("vertices"), est.at("stream").at("vertices"));
+    EXPECT_EQ(run.at("stream").at("p_frames"), est.at("stream").at("p_frames"));
+    EXPECT_EQ(run.at("stream").at("bytes"), whole.size());
+    ASSERT_EQ(run.at("processes").size(), est.at("processes").size());
+    for (size_t p = 0; p < run.at("processes").size(); ++p) {
+      const nlohmann::json &a = run.at("processes")[p], &b = est.at("processes")[p];
+      EXPECT_EQ(a.at("name"), b.at("name"));
+      EXPECT_EQ(a.at("busy"), b.at("busy")) << config << " " << a.at("name");
+    }
+    ASSERT_EQ(run.at("fifos").size(), est.at("fifos").size());
+    for (size_t f = 0; f < run.at("fifos").size(); ++f) {
+      const nlohmann::json &a = run.at("fifos")[f], &b = est.at("fifos")[f];
+      EXPECT_EQ(a.at("name"), b.at("name"));
+      EXPECT_EQ(a.at("depth"), b.at("depth")) << config << " " << a.at("name");
+      EXPECT_EQ(a.at("peak"), b.at("peak")) << config << " " << a.at("name");
+      EXPECT_EQ(a.at("words"), b.at("words")) << config << " " << a.at("name");
+    }
+    r = run_tool(std::string(FAMC_RTL_RUN) + " --config " + config + " " + good, log);
+    EXPECT_NE(r.out.find("output md5 " + run.at("output_md5").get<std::string>()), std::string::npos) << r.out;
+  }
+  ToolRun r = run_tool(std::string(FAMC_RTL_RUN) + " --json " + cut, log);
+  EXPECT_EQ(r.code, 3);
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("exit_status"), "decode_error");
+  EXPECT_EQ(j.at("status").at("code"), "truncated");
+  EXPECT_TRUE(j.at("output_md5").is_null());
+  EXPECT_NE(j.at("error").at("message").get<std::string>().find("did not decode"), std::string::npos) << j;
+  r = run_tool(std::string(FAMC_RTL_RUN) + " --json --stall abc " + good, log);
+  EXPECT_EQ(r.code, 2);
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("exit_status"), "bad_input");
+  EXPECT_NE(j.at("error").at("message").get<std::string>().find("--stall abc"), std::string::npos) << j;
+  r = run_tool(std::string(FAMC_RTL_RUN) + " --json --table " + good, log);
+  EXPECT_EQ(r.code, 2);
+}
