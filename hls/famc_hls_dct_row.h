@@ -180,8 +180,8 @@ class DctRow {
   }
 
  private:
-  // abs_level_minus1 >= 2 (2^17 - 1) is profile_violation (docs/bitstream.md, "Coefficients").
-  static constexpr int64_t kMaxAbsLevelMinus1 = 2 * ((int64_t{1} << 17) - 1);
+  // abs_level_minus1 >= 2 kMaxAbsLevel is profile_violation (docs/bitstream.md, "Coefficients").
+  static constexpr int64_t kMaxAbsLevelMinus1 = 2 * int64_t{v1::kMaxAbsLevel};
 
   void start_row() {
     ctx_set = array == 0 ? 0 : kResidualContextOffset;

@@ -142,7 +142,7 @@ class Delta : public ChainProcess<Delta, DeltaStats> {
   }
 
  private:
-  static constexpr int64_t kMaxAbsLevel = (1 << 17) - 1;
+  static constexpr int64_t kMaxAbsLevel = v1::kMaxAbsLevel;
 
   uint_t<2> state;
   uint_t<7> dct_length;                             // N of the segment

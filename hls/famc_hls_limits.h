@@ -11,39 +11,42 @@
 
 #include <cstdint>
 
+#include "spec/famc_profile.h"
+
 namespace famc_hls {
 
-// ---- Normative v1 profile (the header checks) ---------------------------------------------------
-namespace v1 {
-constexpr uint32_t kMaxVertices = 1u << 20;
-constexpr uint32_t kMaxTriangles = 1u << 21;
-constexpr uint32_t kMaxFrames = 1u << 20;
-constexpr uint32_t kMaxSegmentFrames = 64;
-constexpr int kMinGridBits = 4, kMaxGridBits = 16;
-constexpr int kMinWeightBits = 1, kMaxWeightBits = 12;
-constexpr int kMaxFShift = 5;
-}  // namespace v1
+// ---- Normative v1 profile (the header checks): spec/profile.def ----------------------------------
+namespace v1 = famc::profile;
 
-// ---- Hardware profile of this decoder -------------------------------------------------------------
-constexpr uint32_t kMaxVertices = 16384;   // V (v1: 2^20): on-chip x0, cluster, eta, own weight
-constexpr int kVertexBits = 14;            // index 0 .. kMaxVertices - 1
-constexpr int kVertexCountBits = 15;       // 0 .. kMaxVertices
-constexpr uint32_t kMaxTriangles = 32768;  // T (v1: 2^21); triangles are streamed out, never stored
-constexpr int kTriangleCountBits = 16;
-constexpr uint32_t kMaxClusters = 64;      // K (= v1)
-constexpr int kClusterBits = 6;
-constexpr int kClusterCountBits = 7;
-constexpr uint32_t kMaxNeighbours = 8;     // adjacent clusters per cluster (= v1)
-constexpr int kMaxLog2Dct = 6;             // N = 2^log2N <= 64 (= v1)
-constexpr uint32_t kMaxDct = 1u << kMaxLog2Dct;
-constexpr uint32_t kMaxSegmentFrames = 64; // n (= v1)
-constexpr uint32_t kAffineParams = 12;     // D (9) then b (3)
-constexpr uint32_t kDParams = 9;           // params 0 .. 8: D (Q24); 9 .. 11: b (Q12)
-constexpr uint32_t kMaxWeights = kMaxNeighbours * kMaxVertices;  // W, neighbour weights in a stream
-constexpr int kWeightCountBits = 18;       // 0 .. 131072
-constexpr uint32_t kHistoryRows = 33;      // delta prediction: p <= 32 rows back, plus the current row
-constexpr uint32_t kMaxDeltaOffset = 32;
-constexpr int kFrameBits = 21;             // frame numbers 0 .. 2^20
+// Bits that hold the values 0 .. n - 1.
+constexpr int bits_below(uint64_t n) {
+  int w = 1;
+  while ((uint64_t{1} << w) < n) ++w;
+  return w;
+}
+
+// ---- Hardware profile of this decoder: its level of spec/profile.def -------------------------------
+constexpr famc::profile::Level kLevel = famc::profile::level(famc::profile::decoder_level::hls);
+static_assert(kLevel.vertex_memory == famc::profile::VertexMemory::on_chip, "the HLS model keeps every vertex on chip");
+constexpr uint32_t kMaxVertices = kLevel.max_vertices;    // V: on-chip x0, cluster, eta, own weight
+constexpr int kVertexBits = bits_below(kMaxVertices);       // index 0 .. kMaxVertices - 1
+constexpr int kVertexCountBits = bits_below(kMaxVertices + 1);  // 0 .. kMaxVertices
+constexpr uint32_t kMaxTriangles = kLevel.max_triangles;  // T: triangles are streamed out, never stored
+constexpr int kTriangleCountBits = bits_below(kMaxTriangles + 1);
+constexpr uint32_t kMaxClusters = v1::kMaxClusters;       // K
+constexpr int kClusterBits = bits_below(kMaxClusters);
+constexpr int kClusterCountBits = bits_below(kMaxClusters + 1);
+constexpr uint32_t kMaxNeighbours = v1::kMaxClusterNeighbours;  // adjacent clusters per cluster
+constexpr int kMaxLog2Dct = v1::kMaxLog2DctLength;        // N = 2^log2N
+constexpr uint32_t kMaxDct = v1::kMaxDctLength;
+constexpr uint32_t kMaxSegmentFrames = v1::kMaxSegmentFrames;  // n
+constexpr uint32_t kAffineParams = v1::kAffineParams;     // D (9) then b (3)
+constexpr uint32_t kDParams = 9;                          // params 0 .. 8: D (Q24); 9 .. 11: b (Q12)
+constexpr uint32_t kMaxWeights = kLevel.max_weights;      // W, neighbour weights in a stream
+constexpr int kWeightCountBits = bits_below(kMaxWeights + 1);
+constexpr uint32_t kMaxDeltaOffset = v1::kMaxDeltaOffset;
+constexpr uint32_t kHistoryRows = kMaxDeltaOffset + 1;    // delta prediction: p rows back, plus the current row
+constexpr int kFrameBits = bits_below(v1::kMaxFrames + 1);  // frame numbers 0 .. kMaxFrames
 
 // Inverse DCT datapath: multiply-accumulate lanes (coefficients per cycle). One output sample of a
 // row of length N takes ceil(N / kIdctLanes) cycles.

@@ -121,6 +121,7 @@ foreach(build IN LISTS FAMC_RTL_BUILDS)
     SOURCES ${build_sources}
     PREFIX V${FAMC_RTL_PREFIX}
     TOP_MODULE ${build_top}
+    INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}  # famc_profile.svh
     ${trace_arg} ${coverage_arg}
     VERILATOR_ARGS ${build_args}
     OPT_FAST -O2

@@ -250,6 +250,8 @@ module famc_dec_top #(
       $fatal(1, "famc_dec_top: famc_pkg::CTX_IDX_W cannot address a segment's contexts");
     if (BYPASS_BINS > 3 || IDCT_LANES > famc_pkg::MAX_DCT || (IDCT_LANES & (IDCT_LANES - 1)) != 0)
       $fatal(1, "famc_dec_top: BYPASS_BINS above 3, or IDCT_LANES not a power of two up to MAX_DCT");
+    if (!famc_pkg::RTL_VERTICES_ON_CHIP)
+      $fatal(1, "famc_dec_top: this decoder keeps every vertex on chip; spec/profile.def builds it for a level that does not");
   end
   // Without the registers the inputs must hold while the decoder runs (they are read at every step).
   if (!CFG_REGISTERED) begin : g_cfg_held

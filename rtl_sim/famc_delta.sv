@@ -24,7 +24,7 @@ module famc_delta (
   localparam int unsigned HW = famc_pkg::HIST_IDX_W;
   localparam int unsigned HIST_DEPTH = 4 * famc_pkg::HISTORY_ROWS * famc_pkg::MAX_DCT;
   localparam int unsigned HIST_ADDR_W = $clog2(HIST_DEPTH);
-  localparam logic signed [19:0] MAX_ABS_LEVEL = 20'sd131071;  // 2^17 - 1
+  localparam logic signed [19:0] MAX_ABS_LEVEL = 20'(famc_pkg::V1_MAX_ABS_LEVEL);
 
   typedef enum logic [2:0] {
     DELTA_WAIT,      // a row token, or a token to pass on

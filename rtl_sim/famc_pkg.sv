@@ -1,7 +1,7 @@
 // famc_pkg: the limits, widths and word layouts of the famc RTL decoder.
 //
-// The hardware profile (docs/hls.md, "Hardware profile") is a set of package parameters: rebuild with
-// other values for other limits (every memory and counter width follows). The normative numbers of
+// The hardware profile (docs/hls.md, "Hardware profile") is a level of spec/profile.def, whose numbers
+// famc_profile.svh (generated) brings in: every memory and counter width follows from it. The normative numbers of
 // the specification (status codes, error ids, context indices, binarization parameters, token kinds)
 // are in famc_spec_pkg, generated from spec/*.def; this package does not use them (yosys 0.23 reads no
 // package that refers to another), so the few widths here that must hold a value of those tables are
@@ -13,29 +13,22 @@ package famc_pkg;
   // The package holds every limit and layout; each module uses a part of them.
   /* verilator lint_off UNUSEDPARAM */
 
-  // ---- v1 profile: the header checks (docs/bitstream.md, "Profile") ----
-  localparam int unsigned V1_MAX_VERTICES = 32'd1 << 20;
-  localparam int unsigned V1_MAX_TRIANGLES = 32'd1 << 21;
-  localparam int unsigned V1_MAX_FRAMES = 32'd1 << 20;
-  localparam int unsigned V1_MAX_SEGMENT_FRAMES = 64;
-  localparam int unsigned V1_MIN_GRID_BITS = 4;
-  localparam int unsigned V1_MAX_GRID_BITS = 16;
-  localparam int unsigned V1_MIN_WEIGHT_BITS = 1;
-  localparam int unsigned V1_MAX_WEIGHT_BITS = 12;
-  localparam int unsigned V1_MAX_F_SHIFT = 5;
+  // The v1 profile (V1_*), the hardware levels (LEVEL<n>_*) and the RTL's level (RTL_*) of
+  // spec/profile.def.
+`include "famc_profile.svh"
   localparam int unsigned BITSTREAM_VERSION = 1;
 
-  // ---- hardware profile of this decoder ----
-  localparam int unsigned MAX_VERTICES = 16384;   // V: x0, cluster, eta, own weight per vertex on chip
-  localparam int unsigned MAX_TRIANGLES = 32768;  // T: streamed out, never stored
-  localparam int unsigned MAX_CLUSTERS = 64;      // K (= v1)
-  localparam int unsigned MAX_NEIGHBOURS = 8;     // adjacent clusters per cluster (= v1)
-  localparam int unsigned MAX_LOG2_DCT = 6;       // N = 2^log2N <= 64 (= v1)
-  localparam int unsigned MAX_DCT = 1 << MAX_LOG2_DCT;
-  localparam int unsigned MAX_WEIGHTS = MAX_NEIGHBOURS * MAX_VERTICES;  // W
-  localparam int unsigned HISTORY_ROWS = 33;      // delta prediction: p <= 32 rows back + the current row
-  localparam int unsigned MAX_DELTA_OFFSET = 32;
-  localparam int unsigned AFFINE_PARAMS = 12;     // D (9) then b (3)
+  // ---- hardware profile of this decoder: its level of spec/profile.def (RTL_LEVEL) ----
+  localparam int unsigned MAX_VERTICES = RTL_MAX_VERTICES;    // V: x0, cluster, eta, own weight per vertex on chip
+  localparam int unsigned MAX_TRIANGLES = RTL_MAX_TRIANGLES;  // T: streamed out, never stored
+  localparam int unsigned MAX_WEIGHTS = RTL_MAX_WEIGHTS;      // W
+  localparam int unsigned MAX_CLUSTERS = V1_MAX_CLUSTERS;        // K
+  localparam int unsigned MAX_NEIGHBOURS = V1_MAX_CLUSTER_NEIGHBOURS;  // adjacent clusters per cluster
+  localparam int unsigned MAX_LOG2_DCT = V1_MAX_LOG2_DCT_LENGTH;  // N = 2^log2N
+  localparam int unsigned MAX_DCT = V1_MAX_DCT_LENGTH;
+  localparam int unsigned MAX_DELTA_OFFSET = V1_MAX_DELTA_OFFSET;
+  localparam int unsigned HISTORY_ROWS = MAX_DELTA_OFFSET + 1;  // delta prediction: p rows back + the current row
+  localparam int unsigned AFFINE_PARAMS = V1_AFFINE_PARAMS;     // D (9) then b (3)
 
   localparam int unsigned VERTEX_W = $clog2(MAX_VERTICES);            // index 0 .. V - 1
   localparam int unsigned VERTEX_COUNT_W = $clog2(MAX_VERTICES + 1);  // 0 .. V
@@ -44,13 +37,13 @@ package famc_pkg;
   localparam int unsigned CLUSTER_COUNT_W = $clog2(MAX_CLUSTERS + 1);
   localparam int unsigned WEIGHT_IDX_W = $clog2(MAX_WEIGHTS);
   localparam int unsigned WEIGHT_COUNT_W = $clog2(MAX_WEIGHTS + 1);
-  localparam int unsigned FRAME_W = 21;           // frame numbers 0 .. 2^20
-  localparam int unsigned DCT_W = MAX_LOG2_DCT + 1;  // 0 .. 64
+  localparam int unsigned FRAME_W = $clog2(V1_MAX_FRAMES + 1);  // frame numbers 0 .. V1_MAX_FRAMES
+  localparam int unsigned DCT_W = MAX_LOG2_DCT + 1;  // 0 .. MAX_DCT
   localparam int unsigned HIST_IDX_W = $clog2(HISTORY_ROWS);
 
-  // Grid positions (G <= 16) and skinning weights (Qw + 1 <= 13 bits).
-  localparam int unsigned POS_W = 16;
-  localparam int unsigned WEIGHT_W = 13;
+  // Grid positions (G bits) and skinning weights (Qw + 1 bits).
+  localparam int unsigned POS_W = V1_MAX_GRID_BITS;
+  localparam int unsigned WEIGHT_W = V1_MAX_WEIGHT_BITS + 1;
 
   // ---- contexts: one memory for the sets of the current section (spec/contexts.def: a segment has
   // the largest, MotionCtx and ResidualCtx) ----
@@ -140,8 +133,8 @@ package famc_pkg;
     elem_level = {1'b1, 5'd0, 1'b0, ctx0, ctx1, k, ucoff, 1'b0, 1'b1};
   endfunction
 
-  // abs_level_minus1 >= 2 (2^17 - 1) is a profile violation (docs/bitstream.md, "Coefficients").
-  localparam logic [31:0] MAX_ABS_LEVEL_MINUS1 = 32'd2 * ((32'd1 << 17) - 32'd1);
+  // abs_level_minus1 >= 2 V1_MAX_ABS_LEVEL is a profile violation (docs/bitstream.md, "Coefficients").
+  localparam logic [31:0] MAX_ABS_LEVEL_MINUS1 = 32'd2 * V1_MAX_ABS_LEVEL;
 
   // The state of an element being decoded (famc_elem_step): {uegk, bypass, is_signed, level, ctx0,
   // ctx1, bits, bin_index, fl_value, phase, ucoff, prefix_ones, k, eg_k, suffix_left, eg_base, suffix,
