@@ -11,6 +11,7 @@
 
 #include <cstdint>
 
+#include "spec/famc_knobs.h"
 #include "spec/famc_profile.h"
 
 namespace famc_hls {
@@ -48,18 +49,22 @@ constexpr uint32_t kMaxDeltaOffset = v1::kMaxDeltaOffset;
 constexpr uint32_t kHistoryRows = kMaxDeltaOffset + 1;    // delta prediction: p rows back, plus the current row
 constexpr int kFrameBits = bits_below(v1::kMaxFrames + 1);  // frame numbers 0 .. kMaxFrames
 
+// ---- Architecture: the standard configuration of spec/knobs.def -----------------------------------
+constexpr famc::knobs::Values kArch{};
+static_assert(kArch.bypass_per_cycle == 0, "the HLS model's parser decodes one bin per cycle");
+
 // Inverse DCT datapath: multiply-accumulate lanes (coefficients per cycle). One output sample of a
 // row of length N takes ceil(N / kIdctLanes) cycles.
-constexpr uint32_t kIdctLanes = 8;
+constexpr uint32_t kIdctLanes = kArch.idct_lanes;
 
 // ---- FIFO depths (docs/hls.md, "FIFO depths") ------------------------------------------------------
 // The processes form a chain (bytes -> parser -> delta -> dequant/IDCT -> recon -> out) with no
 // reconvergent path, so any depth >= 1 is deadlock-free; these depths absorb the burstiness measured
 // on the test streams (peak occupancies in docs/hls.md).
-constexpr int kDepthBytes = 4;        // byte stream in
-constexpr int kDepthParse = 32;       // parser -> inverse delta prediction (syntax tokens)
-constexpr int kDepthLevels = 64;      // inverse delta prediction -> dequantisation + IDCT (one row)
-constexpr int kDepthSamples = 64;     // dequantisation + IDCT -> reconstruction (one row of samples)
-constexpr int kDepthOut = 4;          // vertex stream out
+constexpr int kDepthBytes = kArch.depth_bytes;      // byte stream in
+constexpr int kDepthParse = kArch.depth_parse;      // parser -> inverse delta prediction (syntax tokens)
+constexpr int kDepthLevels = kArch.depth_levels;    // inverse delta prediction -> dequantisation + IDCT (one row)
+constexpr int kDepthSamples = kArch.depth_samples;  // dequantisation + IDCT -> reconstruction (one row of samples)
+constexpr int kDepthOut = kArch.depth_out;          // vertex stream out
 
 }  // namespace famc_hls

@@ -10,7 +10,7 @@ module famc_dec_fixed #(
   parameter int unsigned DEPTH_SAMPLES = famc_pkg::DEPTH_SAMPLES,
   parameter int unsigned DEPTH_OUT = famc_pkg::DEPTH_OUT,
   parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES,
-  parameter int unsigned BYPASS_BINS = 0
+  parameter int unsigned BYPASS_BINS = famc_pkg::BYPASS_BINS
 ) (
   input  wire logic                                  clk_i,
   input  wire logic                                  rst_ni,

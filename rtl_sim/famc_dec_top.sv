@@ -25,7 +25,7 @@ module famc_dec_top #(
   parameter int unsigned DEPTH_SAMPLES = famc_pkg::DEPTH_SAMPLES,
   parameter int unsigned DEPTH_OUT = famc_pkg::DEPTH_OUT,
   parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES,
-  parameter int unsigned BYPASS_BINS = 0,
+  parameter int unsigned BYPASS_BINS = famc_pkg::BYPASS_BINS,
   parameter bit CFG_REGISTERED = 1'b1
 ) (
   input  wire logic                                  clk_i,
@@ -248,8 +248,9 @@ module famc_dec_top #(
       $fatal(1, "famc_dec_top: famc_pkg's token kind widths differ from famc_spec_pkg");
     if ((1 << famc_pkg::CTX_IDX_W) < famc_spec_pkg::CTX_SET_MOTION_COUNT + famc_spec_pkg::CTX_SET_RESIDUAL_COUNT)
       $fatal(1, "famc_dec_top: famc_pkg::CTX_IDX_W cannot address a segment's contexts");
-    if (BYPASS_BINS > 3 || IDCT_LANES > famc_pkg::MAX_DCT || (IDCT_LANES & (IDCT_LANES - 1)) != 0)
-      $fatal(1, "famc_dec_top: BYPASS_BINS above 3, or IDCT_LANES not a power of two up to MAX_DCT");
+    if (BYPASS_BINS > famc_pkg::BYPASS_BINS_MAX || IDCT_LANES > famc_pkg::IDCT_LANES_MAX ||
+        IDCT_LANES > famc_pkg::MAX_DCT || (IDCT_LANES & (IDCT_LANES - 1)) != 0)
+      $fatal(1, "famc_dec_top: BYPASS_BINS above BYPASS_BINS_MAX, or IDCT_LANES not a power of two up to IDCT_LANES_MAX and MAX_DCT");
     if (!famc_pkg::RTL_VERTICES_ON_CHIP)
       $fatal(1, "famc_dec_top: this decoder keeps every vertex on chip; spec/profile.def builds it for a level that does not");
   end

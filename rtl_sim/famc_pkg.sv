@@ -52,15 +52,10 @@ package famc_pkg;
   localparam int unsigned CTX_IDX_W = 9;    // the context memory's address
   localparam int unsigned CTX_STATE_W = 7;  // {pStateIdx, valMPS}
 
-  // ---- inverse DCT datapath ----
-  localparam int unsigned IDCT_LANES = 8;  // multiply-accumulates per cycle
-
-  // ---- FIFO depths (docs/hls.md, "FIFO depths"); famc_dec_top parameters default to these ----
-  localparam int unsigned DEPTH_BYTES = 4;
-  localparam int unsigned DEPTH_PARSE = 32;
-  localparam int unsigned DEPTH_LEVELS = 64;
-  localparam int unsigned DEPTH_SAMPLES = 64;
-  localparam int unsigned DEPTH_OUT = 4;
+  // ---- architecture knobs: the standard configuration and each knob's range (spec/knobs.def):
+  // bypass bins per cycle, IDCT lanes, FIFO depths (docs/hls.md, "FIFO depths"); famc_dec_top's
+  // parameters default to these ----
+`include "famc_knobs.svh"
 
   // ---- link words (spec/tokens.def) ----
   // Input word: a data byte, or the end-of-stream marker sent once after the last byte.

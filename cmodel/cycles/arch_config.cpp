@@ -10,19 +10,9 @@ namespace famc::cycles {
 
 namespace {
 
-struct Field {
-  const char* key;
-  int ArchConfig::*member;
-};
-
-constexpr Field kFields[] = {
-    {"bypass_per_cycle", &ArchConfig::bypass_per_cycle}, {"idct_lanes", &ArchConfig::idct_lanes},
-    {"depth_bytes", &ArchConfig::depth_bytes},           {"depth_parse", &ArchConfig::depth_parse},
-    {"depth_levels", &ArchConfig::depth_levels},         {"depth_samples", &ArchConfig::depth_samples},
-    {"depth_out", &ArchConfig::depth_out},
-};
-
-bool power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
+// The knobs of spec/knobs.def; a knob's name is its config file key.
+using Field = famc::knobs::Knob;
+constexpr const auto& kFields = famc::knobs::kKnobs;
 
 std::string trim(const std::string& s) {
   const size_t b = s.find_first_not_of(" \t\r");
@@ -47,33 +37,29 @@ bool ArchConfig::operator==(const ArchConfig& o) const {
 }
 
 const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> names = {"standard", "minimal", "lanes32", "bypass1", "bypass2", "fast"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const famc::knobs::Preset& p : famc::knobs::kPresets) n.push_back(p.name);
+    return n;
+  }();
   return names;
 }
 
 bool preset(const std::string& name, ArchConfig& out) {
-  ArchConfig c;
-  if (name == "standard") {
-  } else if (name == "minimal") {
-    c.depth_bytes = c.depth_parse = c.depth_levels = c.depth_samples = c.depth_out = 1;
-  } else if (name == "lanes32") {
-    c.idct_lanes = 32;
-  } else if (name == "bypass1" || name == "bypass2" || name == "fast") {
-    c.idct_lanes = 32;
-    c.bypass_per_cycle = name == "bypass1" ? 1 : name == "bypass2" ? 2 : 3;
-  } else {
-    return false;
+  for (const famc::knobs::Preset& p : famc::knobs::kPresets) {
+    if (name != p.name) continue;
+    out = ArchConfig{p.values};
+    return true;
   }
-  out = c;
-  return true;
+  return false;
 }
 
 std::string check(const ArchConfig& c) {
-  if (c.bypass_per_cycle < 0 || c.bypass_per_cycle > 3) return "bypass_per_cycle must be 0 .. 3";
-  if (!power_of_two(c.idct_lanes) || c.idct_lanes > 64) return "idct_lanes must be a power of two from 1 to 64";
   for (const Field& f : kFields) {
-    if (f.member == &ArchConfig::bypass_per_cycle || f.member == &ArchConfig::idct_lanes) continue;
-    if (c.*f.member < 1 || c.*f.member > 65536) return std::string(f.key) + " must be 1 .. 65536";
+    const int v = c.*f.member;
+    if (f.power_of_two && (v < f.min || v > f.max || (v & (v - 1)) != 0))
+      return std::string(f.name) + " must be a power of two from " + std::to_string(f.min) + " to " + std::to_string(f.max);
+    if (v < f.min || v > f.max) return std::string(f.name) + " must be " + std::to_string(f.min) + " .. " + std::to_string(f.max);
   }
   return "";
 }
@@ -83,14 +69,14 @@ std::string check_within(const ArchConfig& c, const ArchConfig& max) {
   if (!e.empty()) return e;
   for (const Field& f : kFields)
     if (c.*f.member > max.*f.member)
-      return std::string(f.key) + " " + std::to_string(c.*f.member) + " is above this hardware's " +
+      return std::string(f.name) + " " + std::to_string(c.*f.member) + " is above this hardware's " +
              std::to_string(max.*f.member);
   return "";
 }
 
 std::string set_field(ArchConfig& c, const std::string& key, const std::string& value) {
   for (const Field& f : kFields) {
-    if (key != f.key) continue;
+    if (key != f.name) continue;
     errno = 0;
     char* end = nullptr;
     const long v = std::strtol(value.c_str(), &end, 10);
@@ -100,7 +86,7 @@ std::string set_field(ArchConfig& c, const std::string& key, const std::string& 
     return "";
   }
   std::string keys;
-  for (const Field& f : kFields) keys += std::string(keys.empty() ? "" : ", ") + f.key;
+  for (const Field& f : kFields) keys += std::string(keys.empty() ? "" : ", ") + f.name;
   return "unknown setting `" + key + "` (the settings: " + keys + ")";
 }
 
@@ -136,7 +122,7 @@ std::string read_config_file(const std::string& path, ArchConfig& out) {
 
 std::string to_config_text(const ArchConfig& c) {
   std::ostringstream o;
-  for (const Field& f : kFields) o << f.key << " = " << c.*f.member << "\n";
+  for (const Field& f : kFields) o << f.name << " = " << c.*f.member << "\n";
   return o.str();
 }
 

@@ -7,33 +7,27 @@
 #include <string>
 #include <vector>
 
+#include "spec/famc_knobs.h"
+
 namespace famc::cycles {
 
-struct ArchConfig {
-  // Bypass bins the parser decodes per cycle: 0 = one bin per cycle (the HLS model's parser); B >= 1 =
-  // a bin and the bypass bins of the same syntax element that follow it, up to B bypass bins per
-  // cycle (abs_level_minus1 and its coeff_sign_flag count as one element).
-  int bypass_per_cycle = 0;
-  // Multiply-accumulates of the inverse DCT per cycle (a power of two): an output of an N-point row
-  // takes ceil(N / lanes) cycles.
-  int idct_lanes = 8;
-  // FIFO depths (words): byte stream in, parser -> delta, delta -> dequant_idct, dequant_idct ->
-  // recon, output.
-  int depth_bytes = 4, depth_parse = 32, depth_levels = 64, depth_samples = 64, depth_out = 4;
-
+// One value per knob of spec/knobs.def (bypass_per_cycle, idct_lanes, depth_bytes, depth_parse,
+// depth_levels, depth_samples, depth_out: what each means is there); the standard configuration by
+// default.
+struct ArchConfig : famc::knobs::Values {
   bool operator==(const ArchConfig& o) const;
   bool operator!=(const ArchConfig& o) const { return !(*this == o); }
 };
 
-// The named configurations (docs/rtl.md): standard (the HLS model's), minimal (every FIFO of depth
-// 1), lanes32 (32 IDCT lanes), bypass1 / bypass2 (32 lanes and 1 / 2 bypass bins per cycle), fast
-// (32 lanes, 3 bypass bins per cycle).
+// The named configurations (docs/rtl.md; spec/knobs.def): standard (the HLS model's), minimal (every
+// FIFO of depth 1), lanes32 (32 IDCT lanes), bypass1 / bypass2 (32 lanes and 1 / 2 bypass bins per
+// cycle), fast (32 lanes, 3 bypass bins per cycle).
 const std::vector<std::string>& preset_names();
 // false when `name` is not a preset.
 bool preset(const std::string& name, ArchConfig& out);
 
-// Empty when c is a configuration the model describes (bypass 0 .. 3, lanes a power of two 1 .. 64,
-// depths 1 .. 65536), else what is wrong.
+// Empty when c is a configuration the model describes (every knob in its range of spec/knobs.def:
+// bypass 0 .. 3, lanes a power of two 1 .. 64, depths 1 .. 65536), else what is wrong.
 std::string check(const ArchConfig& c);
 // Empty when c fits hardware with the maxima `max` (bypass, lanes and every depth at most max's).
 std::string check_within(const ArchConfig& c, const ArchConfig& max);
