@@ -249,6 +249,25 @@ package famc_spec_pkg;
   localparam logic [7:0] SYN_F_MINUS1 = 8'd59;  localparam int unsigned SYN_F_MINUS1_K = 0;  localparam int unsigned SYN_F_MINUS1_UCOFF = 16;
   localparam logic [7:0] SYN_END_OF_SECTION = 8'd60;
 
+  // The stream header's layout: each field's first byte and length (spec/syntax.def, raw fields in
+  // their order).
+  localparam int unsigned HDR_MAGIC_AT = 0;  localparam int unsigned HDR_MAGIC_BYTES = 4;
+  localparam int unsigned HDR_VERSION_AT = 4;  localparam int unsigned HDR_VERSION_BYTES = 1;
+  localparam int unsigned HDR_ENTROPY_CODER_AT = 5;  localparam int unsigned HDR_ENTROPY_CODER_BYTES = 1;
+  localparam int unsigned HDR_GRID_BITS_AT = 6;  localparam int unsigned HDR_GRID_BITS_BYTES = 1;
+  localparam int unsigned HDR_WEIGHT_BITS_AT = 7;  localparam int unsigned HDR_WEIGHT_BITS_BYTES = 1;
+  localparam int unsigned HDR_F_SHIFT_AT = 8;  localparam int unsigned HDR_F_SHIFT_BYTES = 1;
+  localparam int unsigned HDR_SEGMENT_FRAMES_AT = 9;  localparam int unsigned HDR_SEGMENT_FRAMES_BYTES = 1;
+  localparam int unsigned HDR_RESERVED_ZERO_16BITS_AT = 10;  localparam int unsigned HDR_RESERVED_ZERO_16BITS_BYTES = 2;
+  localparam int unsigned HDR_NUM_VERTICES_AT = 12;  localparam int unsigned HDR_NUM_VERTICES_BYTES = 4;
+  localparam int unsigned HDR_NUM_TRIANGLES_AT = 16;  localparam int unsigned HDR_NUM_TRIANGLES_BYTES = 4;
+  localparam int unsigned HDR_NUM_P_FRAMES_AT = 20;  localparam int unsigned HDR_NUM_P_FRAMES_BYTES = 4;
+  localparam int unsigned HDR_BBOX_MIN_X_AT = 24;  localparam int unsigned HDR_BBOX_MIN_X_BYTES = 4;
+  localparam int unsigned HDR_BBOX_MIN_Y_AT = 28;  localparam int unsigned HDR_BBOX_MIN_Y_BYTES = 4;
+  localparam int unsigned HDR_BBOX_MIN_Z_AT = 32;  localparam int unsigned HDR_BBOX_MIN_Z_BYTES = 4;
+  localparam int unsigned HDR_GRID_STEP_AT = 36;  localparam int unsigned HDR_GRID_STEP_BYTES = 4;
+  localparam int unsigned HDR_BYTES = 40;
+
   // Link words between the processes (spec/tokens.def).
   localparam int unsigned TOKEN_KIND_W = 5;
   localparam logic [TOKEN_KIND_W-1:0] TK_NONE = 5'd0;

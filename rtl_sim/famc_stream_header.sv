@@ -44,6 +44,29 @@ module famc_stream_header (
   logic header_ok;
   logic [famc_spec_pkg::ERROR_W-1:0] check_error;
 
+  // The first byte of each field (spec/syntax.def, through famc_spec_pkg).
+  localparam logic [5:0] MAGIC_BYTES = 6'(famc_spec_pkg::HDR_MAGIC_BYTES);
+  localparam logic [5:0] VERSION_AT = 6'(famc_spec_pkg::HDR_VERSION_AT);
+  localparam logic [5:0] CODER_AT = 6'(famc_spec_pkg::HDR_ENTROPY_CODER_AT);
+  localparam logic [5:0] GRID_BITS_AT = 6'(famc_spec_pkg::HDR_GRID_BITS_AT);
+  localparam logic [5:0] WEIGHT_BITS_AT = 6'(famc_spec_pkg::HDR_WEIGHT_BITS_AT);
+  localparam logic [5:0] F_SHIFT_AT = 6'(famc_spec_pkg::HDR_F_SHIFT_AT);
+  localparam logic [5:0] SEGMENT_FRAMES_AT = 6'(famc_spec_pkg::HDR_SEGMENT_FRAMES_AT);
+  localparam logic [5:0] RESERVED_AT = 6'(famc_spec_pkg::HDR_RESERVED_ZERO_16BITS_AT);
+  localparam logic [5:0] VERTICES_AT = 6'(famc_spec_pkg::HDR_NUM_VERTICES_AT);
+  localparam logic [5:0] TRIANGLES_AT = 6'(famc_spec_pkg::HDR_NUM_TRIANGLES_AT);
+  localparam logic [5:0] P_FRAMES_AT = 6'(famc_spec_pkg::HDR_NUM_P_FRAMES_AT);
+  localparam logic [5:0] HEADER_BYTES = 6'(famc_spec_pkg::HDR_BYTES);
+  initial begin
+    if (famc_spec_pkg::HDR_VERSION_BYTES != 1 || famc_spec_pkg::HDR_ENTROPY_CODER_BYTES != 1 ||
+        famc_spec_pkg::HDR_GRID_BITS_BYTES != 1 || famc_spec_pkg::HDR_WEIGHT_BITS_BYTES != 1 ||
+        famc_spec_pkg::HDR_F_SHIFT_BYTES != 1 || famc_spec_pkg::HDR_SEGMENT_FRAMES_BYTES != 1 ||
+        famc_spec_pkg::HDR_MAGIC_BYTES != 4 || famc_spec_pkg::HDR_RESERVED_ZERO_16BITS_BYTES != 2 ||
+        famc_spec_pkg::HDR_NUM_VERTICES_BYTES != 4 || famc_spec_pkg::HDR_NUM_TRIANGLES_BYTES != 4 ||
+        famc_spec_pkg::HDR_NUM_P_FRAMES_BYTES != 4)
+      $fatal(1, "famc_stream_header: a field's length in famc_spec_pkg is not the one this module assembles");
+  end
+
   always_comb begin
     unique case (byte_index_q[1:0])
       2'd0: magic = 8'h46;  // 'F'
@@ -54,7 +77,7 @@ module famc_stream_header (
   end
 
   // The checks of a complete header, in the order of docs/bitstream.md. They are made in the step of
-  // byte 39, which holds no checked field, so the registers already hold every checked value.
+  // the last byte (of grid_step), which holds no checked field, so the registers already hold every checked value.
   always_comb begin
     check_error = famc_spec_pkg::ERR_OK;
     if (version_q != 8'(famc_pkg::BITSTREAM_VERSION)) check_error = famc_spec_pkg::ERR_VERSION;
@@ -101,7 +124,7 @@ module famc_stream_header (
     if (state_i == famc_pkg::HDR_BYTE) begin
       if (raw_eos_i) begin
         fail_o = 1'b1;
-        fail_error_o = byte_index_q < 6'd4 ? famc_spec_pkg::ERR_SHORT_MAGIC : famc_spec_pkg::ERR_HEADER_TRUNCATED;
+        fail_error_o = byte_index_q < MAGIC_BYTES ? famc_spec_pkg::ERR_SHORT_MAGIC : famc_spec_pkg::ERR_HEADER_TRUNCATED;
       end else begin
         if (byte_index_q == 6'd0) begin
           num_vertices_d = '0;
@@ -110,37 +133,38 @@ module famc_stream_header (
           reserved_d = '0;
           stream_start_o = 1'b1;
         end
-        if (byte_index_q < 6'd4) begin
+        if (byte_index_q < MAGIC_BYTES) begin
           if (raw_byte_i != magic) begin
             fail_o = 1'b1;
             fail_error_o = famc_spec_pkg::ERR_BAD_MAGIC;
           end
         end else begin
           unique case (byte_index_q)
-            6'd4: version_d = raw_byte_i;
-            6'd5: coder_d = raw_byte_i;
-            6'd6: grid_bits_d = raw_byte_i;
-            6'd7: weight_bits_d = raw_byte_i;
-            6'd8: f_shift_d = raw_byte_i;
-            6'd9: segment_frames_d = raw_byte_i;
-            6'd10, 6'd11: reserved_d = reserved_d | raw_byte_i;
-            6'd12: num_vertices_d[7:0] = raw_byte_i;
-            6'd13: num_vertices_d[15:8] = raw_byte_i;
-            6'd14: num_vertices_d[23:16] = raw_byte_i;
-            6'd15: num_vertices_d[31:24] = raw_byte_i;
-            6'd16: num_triangles_d[7:0] = raw_byte_i;
-            6'd17: num_triangles_d[15:8] = raw_byte_i;
-            6'd18: num_triangles_d[23:16] = raw_byte_i;
-            6'd19: num_triangles_d[31:24] = raw_byte_i;
-            6'd20: num_p_frames_d[7:0] = raw_byte_i;
-            6'd21: num_p_frames_d[15:8] = raw_byte_i;
-            6'd22: num_p_frames_d[23:16] = raw_byte_i;
-            6'd23: num_p_frames_d[31:24] = raw_byte_i;
-            default: ;  // 24 .. 39: the grid's float mapping, not used by the decoding process
+            VERSION_AT: version_d = raw_byte_i;
+            CODER_AT: coder_d = raw_byte_i;
+            GRID_BITS_AT: grid_bits_d = raw_byte_i;
+            WEIGHT_BITS_AT: weight_bits_d = raw_byte_i;
+            F_SHIFT_AT: f_shift_d = raw_byte_i;
+            SEGMENT_FRAMES_AT: segment_frames_d = raw_byte_i;
+            RESERVED_AT, RESERVED_AT + 6'd1: reserved_d = reserved_d | raw_byte_i;  // u16le
+            // u32le fields, least significant byte first
+            VERTICES_AT: num_vertices_d[7:0] = raw_byte_i;
+            VERTICES_AT + 6'd1: num_vertices_d[15:8] = raw_byte_i;
+            VERTICES_AT + 6'd2: num_vertices_d[23:16] = raw_byte_i;
+            VERTICES_AT + 6'd3: num_vertices_d[31:24] = raw_byte_i;
+            TRIANGLES_AT: num_triangles_d[7:0] = raw_byte_i;
+            TRIANGLES_AT + 6'd1: num_triangles_d[15:8] = raw_byte_i;
+            TRIANGLES_AT + 6'd2: num_triangles_d[23:16] = raw_byte_i;
+            TRIANGLES_AT + 6'd3: num_triangles_d[31:24] = raw_byte_i;
+            P_FRAMES_AT: num_p_frames_d[7:0] = raw_byte_i;
+            P_FRAMES_AT + 6'd1: num_p_frames_d[15:8] = raw_byte_i;
+            P_FRAMES_AT + 6'd2: num_p_frames_d[23:16] = raw_byte_i;
+            P_FRAMES_AT + 6'd3: num_p_frames_d[31:24] = raw_byte_i;
+            default: ;  // the bounding box and grid step: the grid's float mapping, not used by the decoding process
           endcase
         end
         byte_index_d = byte_index_q + 6'd1;
-        if (!fail_o && byte_index_d == 6'd40) begin
+        if (!fail_o && byte_index_d == HEADER_BYTES) begin
           if (!header_ok) begin
             fail_o = 1'b1;
             fail_error_o = check_error;

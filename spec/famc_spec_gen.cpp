@@ -244,6 +244,20 @@ std::string sv_package() {
         << "_UCOFF = " << r.ucoff << ";";
     o << "\n";
   }
+  // The stream header: the raw header fields from magic to grid_step, in their order in syntax.def
+  // (the section byte counts that follow them open each section).
+  o << "\n  // The stream header's layout: each field's first byte and length (spec/syntax.def, raw fields in\n"
+       "  // their order).\n";
+  int at = 0;
+  for (const auto& r : kSyntaxRows) {
+    if (r.section != "header") continue;
+    const std::string n = "HDR_" + upper(r.name);
+    o << "  localparam int unsigned " << n << "_AT = " << at << ";  localparam int unsigned " << n
+      << "_BYTES = " << r.bits / 8 << ";\n";
+    at += r.bits / 8;
+    if (r.name == "grid_step") break;
+  }
+  o << "  localparam int unsigned HDR_BYTES = " << at << ";\n";
   o << "\n  // Link words between the processes (spec/tokens.def).\n  localparam int unsigned TOKEN_KIND_W = 5;\n";
   for (const auto& r : kTokenRows)
     o << "  localparam logic [TOKEN_KIND_W-1:0] TK_" << upper(r.kind) << " = 5'd" << r.value << ";\n";
