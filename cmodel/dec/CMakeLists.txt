@@ -1,10 +1,16 @@
 # famc_dec: the golden decoder. Fixed point only: built with -mgeneral-regs-only (GCC, x86-64), so a
 # floating-point operation anywhere in it is a compile error.
 add_library(famc_dec STATIC
-  dct_array_decoder.cpp
   decoder.cpp
-  coder1_row_source.cpp
+  stream_header.cpp
+  section_framer.cpp
+  imesh_section.cpp
+  skinning_section.cpp
+  segment_decoder.cpp
+  segment_header.cpp
   coder2_row_source.cpp
+  dct_row.cpp
+  coder1_row_source.cpp
   nary_row_source.cpp
   row_transform.cpp
 )

@@ -5,6 +5,10 @@
 
 namespace famc {
 
+// The tracer numbers contexts by their place in the struct (dec/trace.h): a plain array of
+// ContextModels in the order of docs/bitstream.md's index column.
+static_assert(sizeof(Coder1Contexts) == 4 * sizeof(ContextModel), "Coder1Contexts: 4 contexts");
+
 namespace {
 // |residual| <= 2^18 - 2, so |r| - 1 needs at most 18 bit planes.
 constexpr uint8_t kMaxMagnitudePlanes = 18;

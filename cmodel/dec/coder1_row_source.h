@@ -10,8 +10,8 @@
 
 #include <vector>
 
-#include "common/delta_prediction.h"
 #include "common/stream_format.h"
+#include "dec/delta.h"
 #include "dec/segment_row_source.h"
 
 namespace famc {

@@ -1,5 +1,5 @@
 // The segment syntax of coder2/coder3 (paper sec. 5; docs/bitstream.md, "Segment" and "DCT row"): the
-// header fields and four level codings in bypass, then the rows through one DctArrayDecoder per array,
+// segment header (dec/segment_header.h), then the rows through one DctRowDecoder (dec/dct_row.h) per array,
 // on two context sets (motion rows, residual rows). A row source (dec/segment_row_source.h) on a
 // section of dec/trace.h, which reports its syntax elements.
 #pragma once
@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "common/stream_format.h"
-#include "dec/dct_array_decoder.h"
+#include "dec/dct_row.h"
 #include "dec/segment_row_source.h"
 
 namespace famc {
@@ -27,7 +27,7 @@ class Coder2RowSource {
   S& section_;
   int f_shift_;
   DctContexts ctx_[2];  // motion, residual
-  std::unique_ptr<DctArrayDecoder> arrays_[4];
+  std::unique_ptr<DctRowDecoder> arrays_[4];
 };
 
 }  // namespace famc

@@ -76,7 +76,7 @@ struct SectionBytes {
   std::vector<uint8_t> data;   // the bytes present: `declared` of them unless the data ends early
 };
 // Reads a section's byte count and its bytes, stopping at the end of the data; returns false when the
-// data ends inside the byte count. Memory: the bytes present, whatever the count declares.
+// data ends inside the byte count (dec/section_framer.cpp). Memory: the bytes present, whatever the count declares.
 bool read_section(ByteSource& src, SectionBytes& section);
 
 // What the segments are decoded from: the stream header and the I mesh and skinning sections.

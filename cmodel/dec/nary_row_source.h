@@ -4,9 +4,9 @@
 // symbol of an adaptive model (one set of models for the motion rows, one for the residual rows).
 #pragma once
 
-#include "common/delta_prediction.h"
 #include "common/range_coder.h"
 #include "common/stream_format.h"
+#include "dec/delta.h"
 #include "dec/segment_row_source.h"
 
 namespace famc {

@@ -11,7 +11,7 @@
 //     Precondition: read_header was called. On an error the status is set and the row is zero.
 //   bool ok() const; void fail(ErrorId error);  // the first error wins
 //
-// and the segment decoder (dec/decoder.cpp) is a template on it: no virtual call per row.
+// and the segment decoder (dec/segment_decoder.cpp) is a template on it: no virtual call per row.
 #pragma once
 
 #include <cstdint>

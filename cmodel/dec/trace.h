@@ -1,5 +1,5 @@
 // Internal to the golden decoder: its three ways to run, as template arguments of every decoding
-// function (dec/decoder.cpp and the row decoders):
+// function (the stage files of dec/ and the row decoders):
 //
 //   NoTrace     the plain decode: every hook is an empty inline function;
 //   Trace       every section, syntax element, bin, DCT row and vertex goes to a DecoderObserver, with
@@ -100,6 +100,7 @@ struct Trace {
     // A context set of the section: `count` consecutive ContextModels starting at `first`, numbered
     // from `global_base` (the order of the index columns of docs/bitstream.md).
     void add_context_set(const void* first, size_t count, int global_base) {
+      static_assert(sizeof(ContextModel) == 2, "ContextModel is (pStateIdx, valMPS): a set is a plain array of them");
       sets_[num_sets_++] = {static_cast<const ContextModel*>(first), count, global_base};
     }
     // Bit position before the next bin.

@@ -1,5 +1,5 @@
 // The DCT stage of the encoder for one array of rows: delta-prediction choices (the plan) and the row
-// syntax writer (paper sec. 5, the mirror of dec/dct_array_decoder).
+// syntax writer (paper sec. 5, the mirror of dec/dct_row).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "dec/dct_array_decoder.h"
+#include "dec/dct_row.h"
 
 #include "common/binarization.h"
 #include "common/delta_prediction.h"
@@ -6,12 +6,12 @@
 
 namespace famc {
 
-DctArrayDecoder::DctArrayDecoder(int log2n, int f_shift, LevelCoding coding, int32_t array_id)
+DctRowDecoder::DctRowDecoder(int log2n, int f_shift, LevelCoding coding, int32_t array_id)
     : n_(1u << log2n), f_shift_(f_shift), f_max_(delta_f_max(1u << log2n, f_shift)), coding_(coding),
       array_id_(array_id), f_pred_(f_max_), history_(1u << log2n) {}
 
 template <class S>
-void DctArrayDecoder::parse_side_info(S& s, typename S::Bins& dec, DctContexts& ctx, RowSideInfo& info) {
+void DctRowDecoder::parse_side_info(S& s, typename S::Bins& dec, DctContexts& ctx, RowSideInfo& info) {
   const int32_t row = static_cast<int32_t>(history_.rows());
   auto element = [&](SyntaxId id, auto decode) { return detail::element(s, id, array_id_, row, -1, decode); };
   const bool skip = element(SyntaxId::skip_flag, [&] { return dec.decode_decision(ctx.skip_flag); });
@@ -52,7 +52,7 @@ void DctArrayDecoder::parse_side_info(S& s, typename S::Bins& dec, DctContexts& 
 }
 
 template <class S>
-void DctArrayDecoder::parse_coefficients(S& s, typename S::Bins& dec, DctContexts& ctx, int32_t* residual) {
+void DctRowDecoder::parse_coefficients(S& s, typename S::Bins& dec, DctContexts& ctx, int32_t* residual) {
   const int32_t row = static_cast<int32_t>(history_.rows());
   auto element = [&](SyntaxId id, int32_t k, auto decode) { return detail::element(s, id, array_id_, row, k, decode); };
   if (!element(SyntaxId::coded_block_flag, -1, [&] { return dec.decode_decision(ctx.coded_block_flag); })) return;
@@ -84,7 +84,7 @@ void DctArrayDecoder::parse_coefficients(S& s, typename S::Bins& dec, DctContext
 }
 
 template <class S>
-FAMC_INLINE_CALLS void DctArrayDecoder::decode_row(S& s, DctContexts& ctx, int32_t* levels, RowSideInfo& info) {
+FAMC_INLINE_CALLS void DctRowDecoder::decode_row(S& s, DctContexts& ctx, int32_t* levels, RowSideInfo& info) {
   // The engine in a local variable for the row: its registers stay in machine registers (the context
   // stores through ctx could otherwise alias them).
   typename S::Bins dec = s.bins();
@@ -101,8 +101,8 @@ FAMC_INLINE_CALLS void DctArrayDecoder::decode_row(S& s, DctContexts& ctx, int32
   s.bins() = dec;
 }
 
-template void DctArrayDecoder::decode_row(detail::NoTrace::Section&, DctContexts&, int32_t*, RowSideInfo&);
-template void DctArrayDecoder::decode_row(detail::Trace::Section&, DctContexts&, int32_t*, RowSideInfo&);
-template void DctArrayDecoder::decode_row(detail::ParseTrace::Section&, DctContexts&, int32_t*, RowSideInfo&);
+template void DctRowDecoder::decode_row(detail::NoTrace::Section&, DctContexts&, int32_t*, RowSideInfo&);
+template void DctRowDecoder::decode_row(detail::Trace::Section&, DctContexts&, int32_t*, RowSideInfo&);
+template void DctRowDecoder::decode_row(detail::ParseTrace::Section&, DctContexts&, int32_t*, RowSideInfo&);
 
 }  // namespace famc

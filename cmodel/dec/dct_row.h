@@ -1,21 +1,22 @@
-// The DCT stage of the decoder for one array of rows (the affine motion array, or one coordinate of
-// the residuals): parses a row's syntax (paper sec. 5: predictor side information as in Fig. 2,
-// coded_block_flag, significance map, UEGk levels, bypass signs) and inverts delta prediction.
+// The DCT row of coder2/coder3 (docs/bitstream.md, "DCT row"; paper sec. 5) for one array of rows (the
+// affine motion array, or one coordinate of the residuals): parses a row's syntax (the delta-prediction
+// side information as in Fig. 2, coded_block_flag, significance map, UEGk levels, bypass signs) and
+// hands its residual to the inverse delta prediction (dec/delta.h).
 #pragma once
 
 #include <cstdint>
 
-#include "common/delta_prediction.h"
 #include "common/profile.h"
 #include "common/stream_format.h"
+#include "dec/delta.h"
 #include "dec/segment_row_source.h"
 
 namespace famc {
 
-class DctArrayDecoder {
+class DctRowDecoder {
  public:
   // Preconditions: log2n <= 6, f_shift <= 5. array_id (DctArrayId) names the array in reports.
-  DctArrayDecoder(int log2n, int f_shift, LevelCoding coding, int32_t array_id);
+  DctRowDecoder(int log2n, int f_shift, LevelCoding coding, int32_t array_id);
 
   // Parses row `rows_done()` from `section` (a section of dec/trace.h: NoTrace::Section, or
   // Trace::Section or ParseTrace::Section, which report the row's syntax elements) and writes its quantised levels (after
