@@ -1,3 +1,4 @@
 # spec/: the tables are consistent, and the tables the docs quote agree with them (label spec).
 famc_add_test(test_spec SOURCES test_spec.cpp LIBS famc_spec LABELS spec)
-target_compile_definitions(test_spec PRIVATE FAMC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+target_compile_definitions(test_spec PRIVATE FAMC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+                                               FAMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

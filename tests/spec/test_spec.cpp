@@ -1,9 +1,12 @@
 // spec/*.def: the tables are consistent among themselves (context sets tile the global numbering,
 // contexts tile their sets, every element's context exists in its section's layout, messages are
-// unique), and the tables the docs quote by hand agree with them (docs/bitstream.md's context tables
-// and error messages).
+// unique), the tables the docs quote by hand agree with them (docs/bitstream.md's context tables
+// and error messages), and every column of the stage table (stages.def) names what exists: the
+// section of the docs, the C model's symbols in their files, the HLS model's file and process class,
+// the RTL module and the vectors' dump.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -166,6 +169,192 @@ TEST(SpecDocs, BitstreamQuotesTheTableMessages) {
     ++quoted;
   }
   EXPECT_GE(quoted, 10);
+}
+
+// ---- stages.def: every column against the files it names ----------------------------------------
+
+struct StageRow {
+  std::string name;
+  famc::ProcessId process;  // a process of the table: a misspelt one does not compile
+  std::string spec_section, cmodel, hls_file, rtl_module, dump;
+};
+struct ProcessRow {
+  std::string name, hls_class, rtl_module;
+};
+const std::vector<StageRow> kStages = {
+#define FAMC_STAGE(name, process, spec_section, cmodel, hls_file, rtl_module, dump) \
+  {#name, famc::ProcessId::process, spec_section, cmodel, hls_file, #rtl_module, #dump},
+#include "spec/stages.def"
+#undef FAMC_STAGE
+};
+const std::vector<ProcessRow> kProcesses = {
+#define FAMC_PROCESS(id, name, hls_class, rtl_module) {#name, #hls_class, #rtl_module},
+#include "spec/stages.def"
+#undef FAMC_PROCESS
+};
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The line (from `from` on) that declares or defines function or variable `name`: `name(` after a
+// type (`Status decode_imesh(`, `FAMC_INLINE_CALLS void A::f(`), not a call (`x = f(`, `return f(`,
+// `f(` alone); -1 if none.
+int declaring_line(const std::vector<std::string>& lines, const std::string& name, size_t from = 0) {
+  const std::regex decl("^\\s*(?:[\\w:<>,]+[\\s*&]+)+" + name + "\\s*\\(");
+  const std::regex call("^\\s*return\\b");
+  for (size_t i = from; i < lines.size(); ++i)
+    if (std::regex_search(lines[i], decl) && !std::regex_search(lines[i], call)) return static_cast<int>(i);
+  return -1;
+}
+
+// Whether `text` declares `symbol`: a function, a class (`class X`, `struct X`), or `Class::member`
+// (defined out of line, or declared after the class's head).
+bool declares(const std::string& text, const std::string& symbol) {
+  const std::vector<std::string> lines = lines_of(text);
+  const size_t sep = symbol.find("::");
+  if (sep == std::string::npos) {
+    const std::regex type("^\\s*(?:class|struct)\\s+" + symbol + "\\b");
+    for (const std::string& line : lines)
+      if (std::regex_search(line, type)) return true;
+    return declaring_line(lines, symbol) >= 0;
+  }
+  if (declaring_line(lines, symbol) >= 0) return true;
+  const std::regex head("^\\s*(?:class|struct)\\s+" + symbol.substr(0, sep) + "\\b");
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (std::regex_search(lines[i], head)) return declaring_line(lines, symbol.substr(sep + 2), i + 1) >= 0;
+  return false;
+}
+
+// The C model column: "a, b (dir/file); c (dir/file)" -> {file, symbols}.
+std::vector<std::pair<std::string, std::vector<std::string>>> cmodel_groups(const std::string& column) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  const std::regex group(R"(^([\w:, ]+) \(([\w/.]+)\)$)");
+  size_t at = 0;
+  while (at <= column.size()) {
+    const size_t end = std::min(column.find("; ", at), column.size());
+    const std::string g = column.substr(at, end - at);
+    std::smatch m;
+    if (!std::regex_match(g, m, group)) {
+      groups.push_back({"", {g}});  // reported as malformed
+    } else {
+      std::vector<std::string> symbols;
+      std::istringstream in{std::string(m[1])};
+      for (std::string sym; std::getline(in, sym, ',');) symbols.push_back(sym.substr(sym.find_first_not_of(' ')));
+      groups.push_back({m[2], symbols});
+    }
+    at = end + 2;
+  }
+  return groups;
+}
+
+TEST(SpecStages, CModelColumnNamesSymbolsDeclaredInTheirFiles) {
+  size_t checked = 0;
+  for (const StageRow& s : kStages) {
+    const auto groups = cmodel_groups(s.cmodel);
+    EXPECT_FALSE(groups.empty()) << s.name;
+    for (const auto& [file, symbols] : groups) {
+      ASSERT_FALSE(file.empty()) << "stage " << s.name << ": \"" << symbols.front() << "\" is not \"symbols (file)\"";
+      const std::string text = read_file(FAMC_SOURCE_DIR "/cmodel/" + file);
+      EXPECT_FALSE(text.empty()) << "stage " << s.name << ": cmodel/" << file << " does not exist";
+      for (const std::string& sym : symbols) {
+        EXPECT_TRUE(declares(text, sym)) << "stage " << s.name << ": cmodel/" << file << " declares no " << sym;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, kStages.size());
+}
+
+// The checker itself: it finds declarations and definitions, not calls, comments or other classes'
+// members.
+TEST(SpecStages, DeclarationSearchTellsDeclarationsFromUses) {
+  const std::string text =
+      "// decode_a(x) in a comment\n"
+      "template <class T>\n"
+      "Status decode_b(const T& t, int n);\n"
+      "  const int v = decode_c(dec, 3);\n"
+      "  return decode_d(dec);\n"
+      "  decode_e(dec);\n"
+      "FAMC_INLINE_CALLS void Rows::decode_row(S& s) {\n"
+      "class Other {\n"
+      "  void add_row(int);\n"
+      "};\n"
+      "struct History {\n"
+      "  bool push(const int32_t* r) {\n";
+  EXPECT_FALSE(declares(text, "decode_a"));
+  EXPECT_TRUE(declares(text, "decode_b"));
+  EXPECT_FALSE(declares(text, "decode_c"));
+  EXPECT_FALSE(declares(text, "decode_d"));
+  EXPECT_FALSE(declares(text, "decode_e"));
+  EXPECT_TRUE(declares(text, "Rows::decode_row"));
+  EXPECT_TRUE(declares(text, "Other"));
+  EXPECT_TRUE(declares(text, "History::push"));
+  EXPECT_FALSE(declares(text, "History::add_row"));
+  EXPECT_FALSE(declares(text, "Missing"));
+}
+
+// "Heading" (docs/bitstream.md), "Heading, step 3.2" (item 2 of item 3 of its numbered list),
+// "docs/file.md" or "docs/file.md, Heading".
+TEST(SpecStages, SpecSectionColumnNamesHeadingsOfTheDocs) {
+  const std::regex form(R"(^(?:(docs/[\w.]+\.md)(?:, (.+))?|([^,]+?)(?:, step (\d+)\.(\d+))?)$)");
+  for (const StageRow& s : kStages) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(s.spec_section, m, form)) << "stage " << s.name << ": " << s.spec_section;
+    const std::string file = m[1].matched ? std::string(m[1]) : "docs/bitstream.md";
+    const std::string heading = m[1].matched ? std::string(m[2]) : std::string(m[3]);
+    const std::vector<std::string> lines = lines_of(read_file(FAMC_SOURCE_DIR "/" + file));
+    ASSERT_FALSE(lines.empty()) << "stage " << s.name << ": " << file << " does not exist";
+    if (heading.empty()) continue;
+    size_t at = lines.size();
+    for (size_t i = 0; i < lines.size() && at == lines.size(); ++i) {
+      const size_t text = lines[i].find_first_not_of('#');
+      if (text >= 2 && text != std::string::npos && lines[i].substr(text) == " " + heading) at = i;
+    }
+    ASSERT_LT(at, lines.size()) << "stage " << s.name << ": " << file << " has no heading \"" << heading << "\"";
+    if (!m[4].matched) continue;
+    bool item = false, sub_item = false;  // the list's item m[4], then its sub-item m[5], before the next heading
+    for (size_t i = at + 1; i < lines.size() && lines[i].rfind("#", 0) != 0 && !sub_item; ++i) {
+      if (lines[i].rfind(std::string(m[4]) + ". ", 0) == 0) item = true;
+      else if (item && lines[i].rfind("   " + std::string(m[5]) + ". ", 0) == 0) sub_item = true;
+    }
+    EXPECT_TRUE(sub_item) << "stage " << s.name << ": \"" << heading << "\" has no step " << m[4] << "." << m[5];
+  }
+}
+
+TEST(SpecStages, HlsRtlAndDumpColumnsNameExistingFiles) {
+  for (const StageRow& s : kStages) {
+    EXPECT_FALSE(read_file(FAMC_SOURCE_DIR "/hls/" + s.hls_file).empty())
+        << "stage " << s.name << ": hls/" << s.hls_file << " does not exist";
+    const std::string rtl = read_file(FAMC_SOURCE_DIR "/rtl_sim/" + s.rtl_module + ".sv");
+    EXPECT_TRUE(std::regex_search(rtl, std::regex("(^|\\n)module " + s.rtl_module + "\\b")))
+        << "stage " << s.name << ": rtl_sim/" << s.rtl_module << ".sv has no module " << s.rtl_module;
+    size_t vectors_with_dump = 0;
+    for (const auto& v : std::filesystem::directory_iterator(FAMC_SOURCE_DIR "/vectors"))
+      vectors_with_dump += std::filesystem::exists(v.path() / (s.dump + ".txt"));
+    EXPECT_GT(vectors_with_dump, 0u) << "stage " << s.name << ": no vector has the dump " << s.dump << ".txt";
+  }
+}
+
+TEST(SpecStages, ProcessColumnsNameTheHlsClassAndTheRtlModule) {
+  std::string hls;  // every header of the model
+  for (const auto& f : std::filesystem::directory_iterator(FAMC_SOURCE_DIR "/hls"))
+    if (f.path().extension() == ".h") hls += read_file(f.path().string());
+  size_t hardware = 0;
+  for (const ProcessRow& p : kProcesses) {
+    EXPECT_EQ(p.hls_class == "-", p.rtl_module == "-") << "process " << p.name << ": in one hardware tier only";
+    if (p.hls_class == "-") continue;
+    EXPECT_TRUE(std::regex_search(hls, std::regex("\\nclass " + p.hls_class + " : public ")))
+        << "process " << p.name << ": no process class " << p.hls_class << " in hls/";
+    const std::string rtl = read_file(FAMC_SOURCE_DIR "/rtl_sim/" + p.rtl_module + ".sv");
+    EXPECT_TRUE(std::regex_search(rtl, std::regex("(^|\\n)module " + p.rtl_module + "\\b")))
+        << "process " << p.name << ": rtl_sim/" << p.rtl_module << ".sv has no module " << p.rtl_module;
+    ++hardware;
+  }
+  EXPECT_EQ(hardware, kProcesses.size() - 1);  // all but the testbench
 }
 
 }  // namespace
