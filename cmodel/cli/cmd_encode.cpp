@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "codec/codec.h"
@@ -236,7 +237,27 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
   report_input(o, mesh, read_seconds, json);
 
   Progress progress("famc encode", o.quiet);
-  o.config.progress = [&progress](double fraction, const char* stage) { progress.update(fraction, stage); };
+  if (has_target(o)) {
+    // The search runs up to kSearchEncodes encodes (enc/target_quality.h), each reporting 0 .. 1: the
+    // run's fraction is the encodes done over that bound (the search may end sooner, never later).
+    constexpr int kSearchEncodes = 12;
+    struct Search {
+      std::mutex mutex;  // the encoder reports from its worker threads
+      int encodes = 0;   // finished
+      bool started = false;
+    };
+    auto search = std::make_shared<Search>();
+    o.config.progress = [&progress, search](double fraction, const char* stage) {
+      std::lock_guard<std::mutex> lock(search->mutex);
+      if (fraction <= 0.0 && search->started) ++search->encodes;  // an encode starts at 0
+      search->started = true;
+      const std::string what = "search encode " + std::to_string(search->encodes + 1) + " (of at most " +
+                               std::to_string(kSearchEncodes) + "): " + stage;
+      progress.update((search->encodes + fraction) / kSearchEncodes, what);
+    };
+  } else {
+    o.config.progress = [&progress](double fraction, const char* stage) { progress.update(fraction, stage); };
+  }
   const Clock::time_point encode_start = Clock::now();
   o.config.coder = o.coder == "nary"     ? EntropyCoder::nary
                    : o.coder == "coder1" ? EntropyCoder::coder1
@@ -246,6 +267,7 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
   double quality = 0;
   const EncodeResult r = encode_as_asked(o, mesh, target_note, quality, json);
   const double encode_seconds = seconds_since(encode_start);
+  progress.update(1.0, "done");
   progress.finish();
 
   // Parsing the stream's own byte counts makes the report say what `famc info` will say.

@@ -504,6 +504,45 @@ TEST_F(Cli, ProgressIsPlainLinesOffATerminalAndQuietSilencesIt) {
   EXPECT_EQ(err_, "");
 }
 
+// The progress of a search that encodes several times (--kg): the percent never goes back (each
+// encode is one of at most 12), the time left never grows by more than the time that passed between
+// two lines (give or take the rounding of the printed figures), and the first line comes within
+// 2 s of the start.
+TEST_F(Cli, ProgressIsMonotonicAndItsTimeLeftGrowsNoFasterThanTime) {
+  write_obj_folder(test::synthetic_animation(24, 24, 24, 5), path("mid"));
+  ASSERT_EQ(famc("encode mid -o mid.famc --kg 0.02 --threads 1"), 0) << err_;
+  EXPECT_TRUE(contains(err_, "% search encode 2 (of at most 12): segmentation, ")) << err_;
+  std::istringstream lines(err_);
+  int percent_before = -1, n = 0, estimates = 0;
+  double t_before = -1, left_before = -1;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("famc encode: ", 0) != 0) continue;
+    int percent = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "famc encode: %d %%", &percent), 1) << line;
+    double t = 0;  // the stage names hold no ", "
+    ASSERT_EQ(std::sscanf(line.c_str() + line.find(", ") + 2, "%lf s", &t), 1) << line;
+    if (n++ == 0) EXPECT_LE(t, 2.0) << line;
+    EXPECT_GE(percent, percent_before) << line;
+    EXPECT_GE(t, t_before) << line;
+    const size_t about = line.find("about ");
+    if (about != std::string::npos) {
+      double left = 0;
+      char unit[8] = {};
+      ASSERT_EQ(std::sscanf(line.c_str() + about, "about %lf %7s", &left, unit), 2) << line;
+      const bool minutes = std::string(unit) == "min";
+      if (minutes) left *= 60;
+      if (left_before >= 0) EXPECT_LE(left, left_before + (t - t_before) + (minutes ? 60.0 : 1.0) + 0.1) << line;
+      left_before = left;
+      ++estimates;
+    }
+    percent_before = percent;
+    t_before = t;
+  }
+  EXPECT_GE(n, 3) << err_;
+  EXPECT_GE(estimates, 2) << err_;  // the bound was checked at least once
+  EXPECT_EQ(percent_before, 100) << err_;
+}
+
 // --- JSON documents ------------------------------------------------------------------------------
 
 nlohmann::json parse_json(const std::string& text) {
