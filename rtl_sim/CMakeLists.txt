@@ -5,9 +5,9 @@ if(NOT verilator_FOUND OR NOT TARGET famc_hls_fast)
   return()
 endif()
 
-# Packages first, then the modules (any order).
+# The assertion macros and the packages first, then the modules (any order).
 set(FAMC_RTL_SOURCES
-  famc_spec_pkg.sv famc_tables_pkg.sv famc_pkg.sv
+  famc_assert.svh famc_spec_pkg.sv famc_tables_pkg.sv famc_pkg.sv
   famc_fifo.sv famc_ram.sv famc_out_reg.sv
   famc_bypass_bin.sv famc_cabac_engine.sv famc_ctx_ram.sv famc_elem_step.sv famc_binarizer.sv
   famc_stream_header.sv famc_section_framer.sv famc_imesh_section.sv famc_skinning_section.sv

@@ -250,20 +250,35 @@ module famc_cabac_engine (
   end
 
 `ifndef SYNTHESIS
+  // The assertions (famc_assert.svh), proven by scripts/formal (rtl_sim/formal/famc_engine_formal.sv)
+  // and checked in every simulation. live_q: codIRange and codIOffset hold a decoding state, from the
+  // reset (510, 0) or an ENGINE_START whose codIOffset is below 510 to a terminating 1 (the section's
+  // end) or an ENGINE_START of 510 or 511 (a damaged stream: the parser stops).
+  logic live_q, decided, bin_op;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      live_q <= 1'b1;
+    end else if (commit_i) begin
+      if (op_i == famc_pkg::ENGINE_START && start_done_o) live_q <= !start_bad_o;
+      else if (op_i == famc_pkg::ENGINE_TERMINATE && bin_o) live_q <= 1'b0;
+    end
+  end
+  assign bin_op = op_i == famc_pkg::ENGINE_DECISION || op_i == famc_pkg::ENGINE_BYPASS || op_i == famc_pkg::ENGINE_TERMINATE;
+  assign decided = commit_i && bin_op && !(op_i == famc_pkg::ENGINE_TERMINATE && bin_o);
+  // What the parser guarantees (the engine's proof assumes it): no step completes while the byte it
+  // needs is missing, bins only in a decoding state, and bypass bins of the same cycle
+  // (famc_binarizer's slices) that keep codIOffset below codIRange.
+  `ASSERT(a_commit_not_stalled, !(commit_i && stall_o))
+  `ASSERT(a_bins_in_section, !(commit_i && bin_op) || live_q)
+  `ASSERT(a_merge_valid, !(commit_i && merge_i) || (merge_offset_i < range_d && merge_bits_i <= 5'd16))
   // docs/cabac.md: after each bin codIRange is renormalised into 256 .. 510 (except after a
-  // terminating 1, which ends the section) and codIOffset stays below codIRange.
-  logic decided;
-  assign decided = commit_i && (op_i == famc_pkg::ENGINE_DECISION || op_i == famc_pkg::ENGINE_BYPASS ||
-                                (op_i == famc_pkg::ENGINE_TERMINATE && !bin_o));
-  a_range_renormalised: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      decided |-> (range_d >= 9'd256 && range_d <= 9'd510))
-    else $error("famc_cabac_engine: codIRange %0d outside 256..510 after a bin", range_d);
-  a_offset_below_range: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      decided |-> offset_d < range_d)
-    else $error("famc_cabac_engine: codIOffset %0d not below codIRange %0d", offset_d, range_d);
+  // terminating 1, which ends the section) and codIOffset stays below codIRange ...
+  `ASSERT(a_range_renormalised, !decided || (range_d >= 9'd256 && range_d <= 9'd510))
+  `ASSERT(a_offset_below_range, !decided || offset_d < range_d)
+  // ... so that the registers hold such a state in every cycle of a section (the induction step).
+  `ASSERT(a_live_state, !live_q || (range_q >= 9'd256 && range_q <= 9'd510 && offset_q < range_q))
   // At most 16 bits are cached (a byte is fetched only when fewer than the 9 needed are there).
-  a_cache_bound: assert property (@(posedge clk_i) disable iff (!rst_ni) cache_bits_q <= 5'd16)
-    else $error("famc_cabac_engine: bit cache overflow");
+  `ASSERT(a_cache_bound, cache_bits_q <= 5'd16)
 `endif
 endmodule
 

@@ -69,17 +69,27 @@ module famc_fifo #(
   end
 
 `ifndef SYNTHESIS
-  // Valid/ready (docs/rtl.md, "Interfaces"): a word offered and not taken is offered again, unchanged.
-  property p_wdata_held;
-    @(posedge clk_i) disable iff (!rst_ni) (wvalid_i && !wready_o) |=> (wvalid_i && $stable(wdata_i));
-  endproperty
-  a_wdata_held: assert property (p_wdata_held) else $error("famc_fifo: write data dropped or changed while not ready");
-  // The occupancy never leaves 0 .. depth_i, and depth_i stays within 1 .. DEPTH.
-  a_count_bound: assert property (@(posedge clk_i) disable iff (!rst_ni) count_q <= depth_i)
-    else $error("famc_fifo: occupancy above the depth in use");
-  a_depth_range: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      depth_i >= COUNT_W'(1) && depth_i <= COUNT_W'(DEPTH))
-    else $error("famc_fifo: depth_i outside 1 .. DEPTH");
+  // The assertions (famc_assert.svh), proven by scripts/formal (rtl_sim/formal/famc_fifo_formal.sv,
+  // famc_link_formal.sv) and checked in every simulation.
+  // Valid/ready (docs/rtl.md, "Interfaces"), on both sides of every link of famc_dec_top: a word
+  // offered and not taken is offered again, unchanged. The write side checks the producer, the read
+  // side the FIFO itself.
+  `ASSERT(a_wdata_held, !($past(rst_ni) && $past(wvalid_i && !wready_o)) || (wvalid_i && wdata_i == $past(wdata_i)))
+  `ASSERT(a_rdata_held, !($past(rst_ni) && $past(rvalid_o && !rready_i)) || (rvalid_o && rdata_o == $past(rdata_o)))
+  `ASSERT_KNOWN(a_wready_known, wready_o)
+  `ASSERT_KNOWN(a_rvalid_known, rvalid_o)
+  // depth_i stays within 1 .. DEPTH, and the occupancy within 0 .. depth_i: a push into a full FIFO
+  // or a pop from an empty one would take it out (the counter wraps).
+  `ASSERT(a_depth_range, depth_i >= COUNT_W'(1) && depth_i <= COUNT_W'(DEPTH))
+  `ASSERT(a_count_bound, count_q <= depth_i)
+  // The words in the FIFO are the count_q slots from rd_q on, modulo DEPTH (words leave in order).
+  `ASSERT(a_ptr_range, 32'(rd_q) < DEPTH && 32'(wr_q) < DEPTH)
+  `ASSERT(a_pointers, 32'(wr_q) == (32'(rd_q) + 32'(count_q) >= DEPTH ? 32'(rd_q) + 32'(count_q) - DEPTH
+                                                                   : 32'(rd_q) + 32'(count_q)))
+  // A cycle without a handshake leaves the FIFO as it was: the testbench's deadlock watchdog, which
+  // counts cycles without a handshake or a step, sees a FIFO that stands still, not one that works.
+  `ASSERT(a_idle_frozen, !($past(rst_ni) && $past(!push && !pop)) ||
+      (count_q == $past(count_q) && rd_q == $past(rd_q) && wr_q == $past(wr_q) && rdata_o == $past(rdata_o)))
 `endif
 endmodule
 

@@ -7,7 +7,7 @@ function(famc_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(dir spec common dec enc io codec cli vectors hls rtl cycles)
+foreach(dir spec common dec enc io codec cli vectors hls rtl cycles formal)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

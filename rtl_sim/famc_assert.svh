@@ -1,0 +1,29 @@
+// famc_assert.svh: the assertion macros of the RTL, one text for the simulation and the proofs. It is
+// the first source of every tool that reads the RTL with its assertions (rtl_sim/CMakeLists.txt's
+// FAMC_RTL_SOURCES for Verilator and the lint, scripts/formal for yosys), so that the modules use the
+// macros without an include path. Synthesis (scripts/synth) skips the modules' `ifndef SYNTHESIS`
+// blocks and needs none of it.
+//
+// In a module with clk_i and rst_ni, PROP is a boolean of the cycle, checked at clk_i's rising edge
+// and not while rst_ni is low. yosys 0.23 parses no `|->`, `disable iff` or clocking inside a
+// property, so an implication is written `!(a) || (b)` and a rule over two cycles with $past, its
+// antecedent including $past(rst_ni) (the cycle after the reset does not look back into it).
+`ifndef FAMC_ASSERT_SVH
+`define FAMC_ASSERT_SVH
+
+`ifdef FORMAL
+// yosys -formal (scripts/formal): an immediate assertion in a clocked block, proven by yosys-smtbmc.
+`define ASSERT(name, prop) always @(posedge clk_i) if (rst_ni) name: assert (prop);
+// The proofs are two-valued: no X to look for.
+`define ASSERT_KNOWN(name, sig)
+`else
+// Simulation and lint (Verilator): a concurrent assertion; a failure is an $error, counted by the
+// testbench (the test that ran the stream names it).
+`define ASSERT(name, prop) \
+  name: assert property (@(posedge clk_i) disable iff (!rst_ni) (prop)) else $error("%m: %s failed", `"name`");
+// A signal that others act on is never X or Z out of reset (for four-state simulators; Verilator's
+// values are two-state, X-randomised in the xrand build, so there it always holds).
+`define ASSERT_KNOWN(name, sig) `ASSERT(name, !$isunknown(sig))
+`endif
+
+`endif
