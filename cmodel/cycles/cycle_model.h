@@ -82,7 +82,8 @@ struct Estimate {
   std::vector<Phase> phases;
   Needs needs;
   // An upper bound of the cycles of a frame in this configuration for the hardware profile's largest
-  // stream (V 16384, K 64 with 8 neighbours, N 64, every level at the profile's largest codes): the
+  // stream (the RTL level's most vertices, the v1 profile's most clusters each with the most
+  // neighbours, the longest DCT, every level at the profile's largest codes; spec/profile.def): the
   // sum of the processes' worst-case busy cycles per frame (docs/cycles.md, "Worst case").
   uint64_t worst_case_frame_cycles = 0;
 };

@@ -8,11 +8,12 @@
 namespace famc::cycles {
 namespace {
 
-// shared limit: to come from the spec/ levels table
-// The RTL's hardware profile (rtl_sim/famc_pkg.sv): its vertex, triangle and neighbour-weight limits.
-constexpr uint64_t kHwMaxVertices = 16384;
-constexpr uint64_t kHwMaxTriangles = 32768;
-constexpr uint64_t kHwMaxWeights = 8 * 16384;
+// The hardware level the RTL decoder is built for, which the estimator models (spec/profile.def):
+// its vertex, triangle and neighbour-weight limits; its other limits are the v1 profile's.
+constexpr const profile::Level& kRtlLevel = profile::level(profile::decoder_level::rtl);
+constexpr uint64_t kHwMaxVertices = kRtlLevel.max_vertices;
+constexpr uint64_t kHwMaxTriangles = kRtlLevel.max_triangles;
+constexpr uint64_t kHwMaxWeights = kRtlLevel.max_weights;
 
 // Bins of UEGk(k, uCoff) for `value` (docs/bitstream.md, "Binarizations"): the truncated-unary prefix,
 // then the Exp-Golomb prefix and suffix; `regular` receives the prefix bins (on contexts).
@@ -41,18 +42,22 @@ void fill_needs(const Estimate& e, uint32_t triangles, uint32_t max_frames, uint
   n.max_segment_frames = max_frames;
   n.max_dct_length = 1u << max_log2_length;
   const uint64_t V = n.vertices, W = n.weights, K = n.clusters, N = n.max_dct_length, F = max_frames;
+  // the RTL's sizes from the profile: a row's positions, the neighbours of a cluster, the delta
+  // prediction's history rows (p rows back and the current one)
+  const uint64_t kRow = profile::kMaxDctLength, kNeighbours = profile::kMaxClusterNeighbours,
+                 kHistoryRows = profile::kMaxDeltaOffset + 1;
   // the memories of rtl_sim/, sized for the stream (widths as there)
   n.memories = {
       {"vertex order seen map (imesh)", V},
       {"cluster and eta per vertex (skinning)", V * (6 + 1)},
       {"neighbour weight list (skinning)", W * 13},
       {"context states", 512 * 7},
-      {"significant positions (DCT row)", 64 * 6},
-      {"residuals and level history (delta)", 64 * 19 + 4 * 33 * N * 18},
-      {"coefficients of a row (dequant_idct)", 64 * 32},
+      {"significant positions (DCT row)", kRow * 6},
+      {"residuals and level history (delta)", kRow * 19 + 4 * kHistoryRows * N * 18},
+      {"coefficients of a row (dequant_idct)", kRow * 32},
       {"x0, cluster, eta, own weight per vertex (recon)", V * (48 + 6 + 1 + 13)},
       {"neighbour weights (recon)", W * 13},
-      {"centres and neighbour lists (recon)", K * 48 + K * 8 * 6},
+      {"centres and neighbour lists (recon)", K * 48 + K * kNeighbours * 6},
       {"segment motion D, b (recon)", F * K * (9 * 28 + 3 * 32)},
       {"residual rows of a vertex (recon)", 3 * N * 27},
   };
@@ -69,11 +74,12 @@ void fill_needs(const Estimate& e, uint32_t triangles, uint32_t max_frames, uint
 }  // namespace detail
 
 uint64_t worst_case_frame_cycles(const ArchConfig& arch) {
-  // The hardware profile's largest segment: V 16384, K 64 with 8 neighbours, N = n = 64, every row at
-  // the largest code of each element. At every clock edge but the first some process does a step (a process waits only for
-  // its input, and the parser never does), so a stream's cycles are at most 1 + the sum of the
-  // processes' busy cycles; per frame, that sum per segment over its frames. The parser is bounded by
-  // one step per bin (bins that share a cycle only make it shorter).
+  // The hardware level's largest segment: its most vertices, the profile's most clusters each with
+  // the most neighbours, N = n at the longest DCT, every row at the largest code of each element. At
+  // every clock edge but the first some process does a step (a process waits only for its input,
+  // and the parser never does), so a stream's cycles are at most 1 + the sum of the processes' busy
+  // cycles; per frame, that sum per segment over its frames. The parser is bounded by one step per
+  // bin (bins that share a cycle only make it shorter).
   const uint64_t V = kHwMaxVertices, K = profile::kMaxClusters, N = profile::kMaxDctLength,
                  n = profile::kMaxSegmentFrames, rows = uint64_t{profile::kAffineParams} * K + 3 * V;
   uint64_t reg = 0;
