@@ -83,8 +83,10 @@ uint64_t worst_case_frame_cycles(const ArchConfig& arch) {
   const uint64_t V = kHwMaxVertices, K = profile::kMaxClusters, N = profile::kMaxDctLength,
                  n = profile::kMaxSegmentFrames, rows = uint64_t{profile::kAffineParams} * K + 3 * V;
   uint64_t reg = 0;
-  const uint64_t p_bins = 1 + uegk_bins(profile::kMaxDeltaOffset, 0, 16, reg);  // skip_flag, p <= 32
-  const uint64_t dimres_bins = uegk_bins(N, 0, 16, reg) + 1;                       // |dim res| <= f_max, sign
+  const SyntaxSpec& p = syntax_spec(SyntaxId::p);
+  const SyntaxSpec& dimres = syntax_spec(SyntaxId::abs_dim_res);
+  const uint64_t p_bins = 1 + uegk_bins(profile::kMaxDeltaOffset, p.k, p.ucoff, reg);  // skip_flag, p
+  const uint64_t dimres_bins = uegk_bins(N, dimres.k, dimres.ucoff, reg) + 1;  // |dim res| <= f_max, sign
   uint64_t level_bins = 0;
   for (int k = profile::kMinLevelK; k <= profile::kMaxLevelK; ++k)
     level_bins = std::max(level_bins, uegk_bins(2 * uint64_t{profile::kMaxAbsLevel} - 1, static_cast<unsigned>(k),

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "common/profile.h"
 #include "common/stream_format.h"
 #include "dec/decoder_observer.h"
 
@@ -76,9 +77,9 @@ constexpr uint64_t kSkWeightCheckStepsPerWord = 1;
 constexpr uint32_t kSegLevelCodings = 4;
 constexpr uint64_t kSegHeaderOutSteps = 1;
 
-// famc_dct_row's rows in stream order: the 12 K motion rows (9 of D and 3 of b per cluster), then
-// x, y, z of every coded vertex (their word's array flag 1 .. 3).
-constexpr uint32_t kMotionRowsPerCluster = 12;
+// famc_dct_row's rows in stream order: the 12 K motion rows (per cluster its affine parameters, 9 of
+// D and 3 of b), then x, y, z of every coded vertex (their word's array flag 1 .. 3).
+constexpr uint32_t kMotionRowsPerCluster = profile::kAffineParams;
 constexpr uint32_t kResidualArrays = 3;
 
 // ---- steps of the bins ----
