@@ -61,4 +61,4 @@ add_test(NAME hls_operation_counts_current
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:famc_hls_run> -DSC=$<TARGET_FILE:famc_hls_sc> -DSRC=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hls_counts.md -DCOMMITTED=${FAMC_HLS_COUNTS}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/operation_counts.cmake)
-set_tests_properties(hls_operation_counts_current PROPERTIES LABELS hls)
+set_tests_properties(hls_operation_counts_current PROPERTIES LABELS hls_quick)

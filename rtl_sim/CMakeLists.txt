@@ -163,4 +163,7 @@ target_link_libraries(famc_rtl_run PRIVATE famc_rtl famc_vectors)
 add_executable(famc_rtl_fuzz tb/famc_rtl_fuzz.cpp)
 target_link_libraries(famc_rtl_fuzz PRIVATE famc_rtl famc_hls_fast famc_dec famc_enc)
 target_include_directories(famc_rtl_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(famc_rtl_fuzz PRIVATE FAMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(famc_rtl_fuzz PRIVATE FAMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           FAMC_CORPUS_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
+                           FAMC_CORPUS_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen")
+target_link_libraries(famc_rtl_fuzz PRIVATE nlohmann_json::nlohmann_json)

@@ -23,7 +23,7 @@ foreach(kind sv sv-tables sv-profile sv-knobs hls-tables hls-tokens markdown)
   add_test(NAME spec_generated_file_current.${name}
            COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:famc_spec_gen> -DFLAG=--${kind} -DCOMMITTED=${file}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
-  set_tests_properties(spec_generated_file_current.${name} PROPERTIES LABELS spec)
+  set_tests_properties(spec_generated_file_current.${name} PROPERTIES LABELS spec_quick)
 endforeach()
 add_custom_target(famc_spec_files ${spec_regen_commands}
                   COMMENT "famc: regenerating rtl_sim/famc_spec_pkg.sv, famc_tables_pkg.sv, famc_profile.svh, famc_knobs.svh, hls/famc_hls_tables.h, famc_hls_token_fields.h and docs/spec_tables.md")

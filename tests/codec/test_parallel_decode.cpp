@@ -16,7 +16,7 @@
 #include "codec/codec.h"
 #include "codec/parallel_decode.h"
 #include "dec/decoder.h"
-#include "suite_streams.h"
+#include "test_corpus.h"
 #include "md5.h"
 #include "test_seed.h"
 #include "vectors/stress.h"
@@ -90,11 +90,11 @@ std::string compare(const std::vector<uint8_t>& stream, unsigned threads) {
 }
 
 TEST(ParallelDecode, EveryVectorAndFrozenStreamDecodesAsWithDecodeStream) {
-  const std::vector<fs::path> streams = test::suite_streams(FAMC_VECTORS_DIR, FAMC_FROZEN_DIR);
+  const std::vector<fs::path> streams = test::suite_stream_paths();
   ASSERT_GT(streams.size(), 140u) << "the suite's 46 valid and 105 error vectors and the frozen streams";
   size_t multi_segment = 0, failing = 0;
   for (const fs::path& p : streams) {
-    const std::vector<uint8_t> s = vectors::read_file_bytes(p.string());
+    const std::vector<uint8_t> s = test::read_file(p);
     const Decoded plain = run(s, 0);
     multi_segment += std::count_if(plain.calls.begin(), plain.calls.end(),
                                    [](const std::string& c) { return c.compare(0, 7, "segment") == 0; }) > 1;

@@ -54,13 +54,8 @@ struct Named {
 const std::vector<Named>& streams() {
   static const std::vector<Named> v = [] {
     std::vector<Named> r;
-    for (const FrozenStream& f : frozen_streams(FAMC_FROZEN_DIR)) r.push_back({f.name, f.bytes});
-    std::ifstream mf(std::string(FAMC_VECTORS_DIR) + "/manifest.json");
-    const nlohmann::json manifest = nlohmann::json::parse(mf);
-    for (const auto& e : manifest.at("vectors")) {
-      const std::string name = e.at("name");
-      r.push_back({name, read_file(std::string(FAMC_VECTORS_DIR) + "/" + name + "/stream.famc")});
-    }
+    for (const FrozenStream& f : frozen_streams()) r.push_back({f.name, f.bytes});
+    for (const famc::test::NamedStream& s : famc::test::vector_streams()) r.push_back({s.name, s.bytes});
     for (const SyntheticCase& c : synthetic_cases()) r.push_back({c.name, encode(c)});
     if (!std::string(FAMC_EXCERPT_FRAMES).empty()) {
       famc::EncoderConfig cfg;

@@ -1,16 +1,16 @@
-// Frozen streams of bitstream version 1 (tests/famc/frozen): each decodes to the md5 recorded when it
+// Frozen streams of bitstream version 1 (tests/codec/frozen): each decodes to the md5 recorded when it
 // was frozen, so any change of the bitstream or of the decoding process is visible. When the
 // bitstream changes on purpose, regenerate them in the same commit:
 //   build/tests/famc/test_frozen --gtest_also_run_disabled_tests --gtest_filter='*Regenerate*'
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "codec_util.h"
 #include "io/mesh_io.h"
 #include "md5.h"
+#include "test_corpus.h"
 
 namespace famc {
 namespace {
@@ -39,27 +39,17 @@ std::vector<FrozenCase> frozen_cases() {
 
 std::string path_of(const std::string& name) { return std::string(FAMC_FROZEN_DIR) + "/" + name + ".famc"; }
 
-std::vector<uint8_t> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 TEST(Frozen, EveryFrozenStreamDecodesToItsMd5) {
-  std::ifstream list(std::string(FAMC_FROZEN_DIR) + "/md5.txt");
-  ASSERT_TRUE(list) << "frozen/md5.txt missing";
-  std::string name, output_md5, stream_md5;
-  int count = 0;
-  while (list >> name >> output_md5 >> stream_md5) {
-    const std::vector<uint8_t> stream = read_file(path_of(name));
-    ASSERT_FALSE(stream.empty()) << name;
-    EXPECT_EQ(test::md5_hex(stream), stream_md5) << name << ": the frozen file itself changed";
+  const std::vector<test::NamedStream> frozen = test::frozen_streams();
+  for (const test::NamedStream& f : frozen) {
+    ASSERT_FALSE(f.bytes.empty()) << f.name;
+    EXPECT_EQ(test::md5_hex(f.bytes), f.stream_md5) << f.name << ": the frozen file itself changed";
     test::GridCollector g;
-    const Status st = test::decode_grid(stream, g);
-    ASSERT_TRUE(st.ok()) << name << ": " << st.message;
-    EXPECT_EQ(test::md5_hex(test::output_bytes(g.coded)), output_md5) << name;
-    ++count;
+    const Status st = test::decode_grid(f.bytes, g);
+    ASSERT_TRUE(st.ok()) << f.name << ": " << st.message;
+    EXPECT_EQ(test::md5_hex(test::output_bytes(g.coded)), f.output_md5) << f.name;
   }
-  EXPECT_EQ(count, static_cast<int>(frozen_cases().size()));
+  EXPECT_EQ(frozen.size(), frozen_cases().size());
 }
 
 TEST(Frozen, Md5MatchesTheRfcTestSuite) {

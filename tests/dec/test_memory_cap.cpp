@@ -34,6 +34,7 @@
 #include "common/stream_format.h"
 #include "dec/decoder.h"
 #include "vectors/stress.h"
+#include "test_corpus.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define FAMC_ASAN 1
@@ -81,8 +82,7 @@ uint64_t proc_status_bytes(const char* field) {
 // exits with the status code (or kOutOfMemory). One malloc arena for every thread: glibc would reserve
 // 64 MiB of address space for each thread's own.
 int capped_decode_main(const char* path, uint64_t budget, unsigned threads) {
-  std::ifstream in(path, std::ios::binary);
-  const std::vector<uint8_t> stream{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::vector<uint8_t> stream = test::read_file(path);
   mallopt(M_ARENA_MAX, 1);
   const uint64_t rss_before = proc_status_bytes("VmRSS");
   const uint64_t cap = proc_status_bytes("VmSize") + budget;

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "dec/decoder.h"
-#include "suite_streams.h"
+#include "test_corpus.h"
 
 namespace {
 std::unordered_map<void*, uint64_t>* g_counts = nullptr;  // calls per function, while a decode is counted
@@ -177,18 +177,13 @@ std::string call_difference(const Counted& plain, const Counted& traced) {
   return "";
 }
 
-std::vector<uint8_t> read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 TEST(OneDecodingPath, ThePlainAndTheObservedDecodeCallTheSameFunctionsAndGiveTheSameOutput) {
-  const std::vector<fs::path> streams = test::suite_streams(FAMC_VECTORS_DIR, FAMC_FROZEN_DIR);
+  const std::vector<fs::path> streams = test::suite_stream_paths();
   ASSERT_GT(streams.size(), 140u);
-  decode_counted(read_file(streams.front()), false);  // builds the engine's tables, once per process
+  decode_counted(test::read_file(streams.front()), false);  // builds the engine's tables, once per process
   size_t decoded = 0, regular_bins = 0;
   for (const fs::path& p : streams) {
-    const std::vector<uint8_t> s = read_file(p);
+    const std::vector<uint8_t> s = test::read_file(p);
     const Counted plain = decode_counted(s, false), traced = decode_counted(s, true);
     ASSERT_EQ(plain.unnamed + traced.unnamed, 0u) << p << ": functions without a symbol";
     // The probe counts what it should: every regular bin the observer saw is a decode_decision call.

@@ -17,11 +17,11 @@ separate_arguments(formal_mutants UNIX_COMMAND "${CMAKE_MATCH_1}")
 foreach(proof ${formal_proofs})
   add_test(NAME formal_${proof}
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/formal --out ${CMAKE_CURRENT_BINARY_DIR}/${proof} ${proof})
-  set_tests_properties(formal_${proof} PROPERTIES LABELS "formal;slow" TIMEOUT 600)
+  set_tests_properties(formal_${proof} PROPERTIES LABELS formal_slow TIMEOUT 600)
 endforeach()
 
 foreach(mutant ${formal_mutants})
   add_test(NAME formal_catches_${mutant}
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/formal --out ${CMAKE_CURRENT_BINARY_DIR}/break --break ${mutant})
-  set_tests_properties(formal_catches_${mutant} PROPERTIES LABELS "formal;slow" TIMEOUT 300)
+  set_tests_properties(formal_catches_${mutant} PROPERTIES LABELS formal_slow TIMEOUT 300)
 endforeach()

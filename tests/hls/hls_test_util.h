@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "synthetic.h"
+#include "test_corpus.h"
 #include "common/stream_format.h"
 #include "dec/decoder.h"
 #include "enc/encoder.h"
@@ -301,23 +302,9 @@ inline std::string first_divergence(const Decoded& cm, const Decoded& hls) {
 
 // ---- streams -----------------------------------------------------------------------------------------
 
-inline std::vector<uint8_t> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct FrozenStream {
-  std::string name, output_md5;
-  std::vector<uint8_t> bytes;
-};
-
-inline std::vector<FrozenStream> frozen_streams(const std::string& dir) {
-  std::vector<FrozenStream> v;
-  std::ifstream list(dir + "/md5.txt");
-  std::string name, out_md5, stream_md5;
-  while (list >> name >> out_md5 >> stream_md5) v.push_back({name, out_md5, read_file(dir + "/" + name + ".famc")});
-  return v;
-}
+using famc::test::frozen_streams;
+using famc::test::read_file;
+using FrozenStream = famc::test::NamedStream;
 
 struct SyntheticCase {
   const char* name;

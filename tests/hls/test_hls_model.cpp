@@ -88,7 +88,7 @@ using famc_hls::Depths;
 namespace {
 
 const std::vector<FrozenStream>& frozen() {
-  static const std::vector<FrozenStream> v = frozen_streams(FAMC_FROZEN_DIR);
+  static const std::vector<FrozenStream> v = frozen_streams();
   return v;
 }
 
@@ -460,9 +460,7 @@ TEST(HLS_SUITE(Differential), FreshStressStreamsAndTheirMutationsEndLikeTheCMode
 
 TEST(HLS_SUITE(Differential), MutatedConformanceVectorsEndLikeTheCModel) {
   const std::string dir = FAMC_VECTORS_DIR;
-  std::ifstream mf(dir + "/manifest.json");
-  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
-  const nlohmann::json m = nlohmann::json::parse(mf);
+  const nlohmann::json m = famc::test::suite_manifest();
   const uint64_t seed = famc::test::test_seed();
   std::mt19937_64 rng(seed);
   RobustnessTally tally;
@@ -528,9 +526,7 @@ TEST(HLS_SUITE(Top), TheSynthesisTopDecodesInHlsCSimulationOrder) {
 
 TEST(HLS_SUITE(Vectors), EveryVectorReproducesItsOutputAndStageDumps) {
   const std::string dir = FAMC_VECTORS_DIR;
-  std::ifstream mf(dir + "/manifest.json");
-  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
-  const nlohmann::json m = nlohmann::json::parse(mf);
+  const nlohmann::json m = famc::test::suite_manifest();
   size_t vectors = 0, stage_files = 0;
   for (const auto& v : m.at("vectors")) {
     const std::string name = v.at("name");
@@ -571,10 +567,7 @@ TEST(HLS_SUITE(Vectors), EveryVectorReproducesItsOutputAndStageDumps) {
 
 TEST(HLS_SUITE(Vectors), EveryErrorVectorEndsWithItsErrorAndMessage) {
   const std::string dir = FAMC_VECTORS_DIR;
-  std::ifstream mf(dir + "/manifest.json");
-  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
-  const nlohmann::json m = nlohmann::json::parse(mf);
-  if (!m.contains("error_vectors")) GTEST_SKIP() << "the suite has no error vectors";
+  const nlohmann::json m = famc::test::suite_manifest();
   size_t n = 0, adjusted = 0;
   uint64_t max_cycles = 0;
   for (const auto& v : m.at("error_vectors")) {

@@ -34,7 +34,7 @@ struct Case {
 
 std::vector<Case> cases() {
   std::vector<Case> v;
-  for (const FrozenStream& f : frozen_streams(FAMC_FROZEN_DIR)) v.push_back({f.name, f.bytes, 0, true, f.output_md5});
+  for (const FrozenStream& f : frozen_streams()) v.push_back({f.name, f.bytes, 0, true, f.output_md5});
   for (const SyntheticCase& c : synthetic_cases()) v.push_back({c.name, encode(c), 0, true, ""});
   const std::vector<uint8_t> small = robustness_stream();
   auto damaged = [&](const std::string& name, std::vector<uint8_t> b) {
@@ -107,9 +107,7 @@ TEST(HlsSystemC, EveryStreamSimulatesBitExactlyWithFifosOfDepthOne) { simulate(c
 TEST(HlsSystemC, EveryVectorReproducesItsOutputAndStageDumps) {
   namespace fs = std::filesystem;
   const std::string dir = FAMC_VECTORS_DIR;
-  std::ifstream mf(dir + "/manifest.json");
-  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
-  const nlohmann::json m = nlohmann::json::parse(mf);
+  const nlohmann::json m = famc::test::suite_manifest();
   const fs::path work = fs::path(FAMC_HLS_WORK_DIR) / "vectors";
   fs::create_directories(work);
   std::vector<std::string> names;
@@ -150,10 +148,7 @@ TEST(HlsSystemC, EveryVectorReproducesItsOutputAndStageDumps) {
 TEST(HlsSystemC, EveryErrorVectorEndsWithItsError) {
   namespace fs = std::filesystem;
   const std::string dir = FAMC_VECTORS_DIR;
-  std::ifstream mf(dir + "/manifest.json");
-  if (!mf) GTEST_SKIP() << "no conformance vectors at " << dir;
-  const nlohmann::json m = nlohmann::json::parse(mf);
-  if (!m.contains("error_vectors")) GTEST_SKIP() << "the suite has no error vectors";
+  const nlohmann::json m = famc::test::suite_manifest();
   const fs::path work = fs::path(FAMC_HLS_WORK_DIR) / "error_vectors";
   fs::create_directories(work);
   std::string cmd = std::string(FAMC_HLS_SC);

@@ -27,6 +27,7 @@
 
 #include "io/gltf_reader.h"
 #include "io/mesh_io.h"
+#include "test_corpus.h"
 
 namespace fs = std::filesystem;
 
@@ -542,8 +543,7 @@ struct Glb {
   nlohmann::json j;
   std::string bin;
   explicit Glb(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string data = test::read_text(path);
     const uint32_t json_len = le32(data, 12);
     j = nlohmann::json::parse(data.substr(20, json_len));
     bin = data.substr(20 + json_len + 8);
@@ -729,8 +729,7 @@ struct HorseRef {
 };
 
 HorseRef read_horse_by_hand(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string data = test::read_text(path);
   if (data.size() < 20 || data.compare(0, 4, "glTF") != 0) throw std::runtime_error("not a GLB");
   const uint32_t json_len = le32(data, 12);
   const nlohmann::json j = nlohmann::json::parse(data.substr(20, json_len));

@@ -17,6 +17,7 @@
 
 #include "io/mesh_io.h"
 #include "test_seed.h"
+#include "test_corpus.h"
 
 namespace fs = std::filesystem;
 
@@ -524,8 +525,7 @@ class Pc2Input : public ::testing::Test {
     mesh.num_vertices = 3;
     mesh.frames.assign(2, std::vector<Position>(3, Position{1.0, 2.0, 3.0}));
     write_pc2(mesh, pc2_);
-    std::ifstream in(pc2_, std::ios::binary);
-    valid_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    valid_ = test::read_text(pc2_);
     ASSERT_EQ(valid_.size(), 32u + 2 * 3 * 12);
   }
 

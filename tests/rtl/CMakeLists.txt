@@ -27,7 +27,7 @@ add_dependencies(test_rtl famc famc_rtl_run famc_rtl_fuzz)
 add_test(NAME rtl_lint_clean
          COMMAND ${CMAKE_COMMAND} -DVERILATOR=${VERILATOR_BIN} "-DSOURCES=${FAMC_RTL_SOURCES}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/lint.cmake)
-set_tests_properties(rtl_lint_clean PROPERTIES LABELS rtl)
+set_tests_properties(rtl_lint_clean PROPERTIES LABELS rtl_quick)
 
 # Every module and the top synthesise with yosys (scripts/synth --check: generic synth, the memories
 # as black boxes). Skipped when yosys is absent (scripts/setup installs it).
@@ -35,5 +35,5 @@ find_program(FAMC_YOSYS yosys)
 if(FAMC_YOSYS)
   add_test(NAME rtl_every_module_synthesises
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/synth --check --out ${CMAKE_CURRENT_BINARY_DIR}/synth_check)
-  set_tests_properties(rtl_every_module_synthesises PROPERTIES LABELS rtl TIMEOUT 3000)
+  set_tests_properties(rtl_every_module_synthesises PROPERTIES LABELS rtl_slow TIMEOUT 3000)
 endif()

@@ -87,13 +87,12 @@ RtlRun decode_rtl(const std::vector<uint8_t>& s, const std::string& config = "st
 }
 
 const std::vector<FrozenStream>& frozen() {
-  static const std::vector<FrozenStream> v = frozen_streams(FAMC_FROZEN_DIR);
+  static const std::vector<FrozenStream> v = frozen_streams();
   return v;
 }
 
 nlohmann::json manifest() {
-  std::ifstream mf(std::string(FAMC_VECTORS_DIR) + "/manifest.json");
-  return nlohmann::json::parse(mf);
+  return famc::test::suite_manifest();
 }
 
 struct Named {
@@ -104,11 +103,7 @@ struct Named {
 const std::vector<Named>& vectors() {
   static const std::vector<Named> v = [] {
     std::vector<Named> r;
-    const nlohmann::json m = manifest();
-    for (const auto& e : m.at("vectors")) {
-      const std::string name = e.at("name");
-      r.push_back({name, read_file(std::string(FAMC_VECTORS_DIR) + "/" + name + "/stream.famc")});
-    }
+    for (const famc::test::NamedStream& s : famc::test::vector_streams()) r.push_back({s.name, s.bytes});
     return r;
   }();
   return v;

@@ -22,7 +22,7 @@
 namespace famc {
 namespace {
 namespace fs = std::filesystem;
-using vectors::read_file_bytes;
+using test::read_file;
 
 const std::string& kDir = test::kVectorsDir;
 using test::run_famc;
@@ -51,7 +51,7 @@ TEST(Vectors, RegeneratingTheSuiteIsByteIdentical) {
   ASSERT_EQ(got, want) << "the regenerated suite has other files than vectors/";
   int differ = 0;
   for (const std::string& f : want)
-    if (read_file_bytes(kDir + "/" + f) != read_file_bytes((out / f).string())) {
+    if (read_file(kDir + "/" + f) != read_file((out / f).string())) {
       ADD_FAILURE() << f << " differs when regenerated (famc vectors --out vectors is not deterministic, or the "
                     << "suite was not regenerated after a change)";
       if (++differ > 10) break;
@@ -65,7 +65,7 @@ TEST(Vectors, CuttingTheSourcesAgainIsByteIdentical) {
   for (const vectors::SourceCut& cut : vectors::source_cuts()) {
     vectors::write_source(vectors::cut_source(FAMC_DATA_DIR, cut), out.string(), cut.name);
     for (const char* ext : {".obj", ".pc2"})
-      EXPECT_EQ(read_file_bytes((out / (cut.name + ext)).string()), read_file_bytes(kDir + "/sources/" + cut.name + ext))
+      EXPECT_EQ(read_file((out / (cut.name + ext)).string()), read_file(kDir + "/sources/" + cut.name + ext))
           << cut.name << ext;
   }
   fs::remove_all(out);
@@ -76,16 +76,16 @@ TEST(Vectors, TheGoldenDecoderDecodesEveryVectorToItsMd5) {
   ASSERT_GE(m.at("vectors").size(), 40u);
   for (const auto& v : m.at("vectors")) {
     const std::string name = v.at("name").get<std::string>();
-    const std::vector<uint8_t> stream = read_file_bytes(kDir + "/" + name + "/stream.famc");
+    const std::vector<uint8_t> stream = read_file(kDir + "/" + name + "/stream.famc");
     test::GridCollector g;
     const Status st = test::decode_grid(stream, g);
     ASSERT_TRUE(st.ok()) << name << ": " << st.message;
     const std::string md5 = test::md5_hex(test::output_bytes(g.coded));
     EXPECT_EQ(md5, v.at("output_md5").get<std::string>()) << name;
     // output.md5 (md5sum format) and output.bin agree with the manifest
-    const std::vector<uint8_t> line = read_file_bytes(kDir + "/" + name + "/output.md5");
+    const std::vector<uint8_t> line = read_file(kDir + "/" + name + "/output.md5");
     EXPECT_EQ(std::string(line.begin(), line.end()), md5 + "  output.bin\n") << name;
-    EXPECT_EQ(test::md5_hex(read_file_bytes(kDir + "/" + name + "/output.bin")), md5) << name;
+    EXPECT_EQ(test::md5_hex(read_file(kDir + "/" + name + "/output.bin")), md5) << name;
   }
 }
 
@@ -109,7 +109,7 @@ TEST(Vectors, EveryErrorVectorIsRejectedWithItsCode) {
   std::set<std::string> codes;
   for (const auto& v : m.at("error_vectors")) {
     const std::string name = v.at("name").get<std::string>();
-    const std::vector<uint8_t> stream = read_file_bytes(kDir + "/" + v.at("folder").get<std::string>() + "/stream.famc");
+    const std::vector<uint8_t> stream = read_file(kDir + "/" + v.at("folder").get<std::string>() + "/stream.famc");
     test::GridCollector g;
     const Status st = test::decode_grid(stream, g);
     EXPECT_EQ(status_code_name(st.code), v.at("expected_error").get<std::string>()) << name;
@@ -121,7 +121,7 @@ TEST(Vectors, EveryErrorVectorIsRejectedWithItsCode) {
 
 TEST(Vectors, TheObserverDoesNotChangeTheFrozenStreams) {
   for (const char* name : {"chicken9_q6_k4_seg4_g12", "chicken12_q10_k1_seg8_reorder", "chicken6_q16_k8_seg1"}) {
-    const std::vector<uint8_t> stream = read_file_bytes(std::string(FAMC_FROZEN_DIR) + "/" + name + ".famc");
+    const std::vector<uint8_t> stream = read_file(std::string(FAMC_FROZEN_DIR) + "/" + name + ".famc");
     std::vector<uint8_t> plain;
     ASSERT_TRUE(vectors::decode_output(stream, plain).ok()) << name;
     const vectors::DecodeDump d = vectors::decode_with_dumps(stream);
@@ -141,7 +141,7 @@ TEST(Vectors, TheManifestDescribesEveryVector) {
       EXPECT_TRUE(v.contains("seed")) << name;
     }
     for (const auto& [file, info] : v.at("files").items()) {
-      const std::vector<uint8_t> b = read_file_bytes(kDir + "/" + name + "/" + file);
+      const std::vector<uint8_t> b = read_file(kDir + "/" + name + "/" + file);
       EXPECT_EQ(info.at("bytes").get<size_t>(), b.size()) << name << "/" << file;
       EXPECT_EQ(info.at("md5").get<std::string>(), test::md5_hex(b)) << name << "/" << file;
     }

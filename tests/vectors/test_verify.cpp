@@ -23,12 +23,12 @@ namespace {
 namespace fs = std::filesystem;
 using test::run_famc;
 using test::temp_dir;
-using vectors::read_file_bytes;
+using test::read_file;
 
 const std::string& kDir = test::kVectorsDir;
 
 std::string read_text(const fs::path& p) {
-  const std::vector<uint8_t> b = read_file_bytes(p.string());
+  const std::vector<uint8_t> b = read_file(p.string());
   return {b.begin(), b.end()};
 }
 
@@ -99,8 +99,8 @@ TEST(Verify, NamesAnInjectedLevel) {
 
 TEST(Verify, NamesAnInjectedOutputCoordinate) {
   const Injected c = copy_vector();
-  std::vector<uint8_t> out = read_file_bytes((c.dir / "output.bin").string());
-  const vectors::DecodeDump d = vectors::decode_with_dumps(read_file_bytes((c.dir / "stream.famc").string()), false);
+  std::vector<uint8_t> out = read_file((c.dir / "output.bin").string());
+  const vectors::DecodeDump d = vectors::decode_with_dumps(read_file((c.dir / "stream.famc").string()), false);
   const uint32_t V = d.header.num_vertices;
   // frame 2, coded vertex 1, coordinate z
   const size_t at = ((size_t{2} * V + 1) * 3 + 2) * 2;
@@ -450,14 +450,14 @@ TEST(Dump, TheManifestAndTheFrameZeroDumpsAgreeWithTheFiles) {
         EXPECT_EQ(w.size(), f.at("hex_digits").get<size_t>()) << dir / file;
     }
     // Frame 0: the first 3 V words of output.bin.
-    const std::vector<uint8_t> out = read_file_bytes((dir / "output.bin").string());
+    const std::vector<uint8_t> out = read_file((dir / "output.bin").string());
     const std::vector<std::string> imesh = data_lines(dir / "imesh.hex");
     ASSERT_EQ(imesh.size(), 3u * v.at("header").at("num_vertices").get<size_t>()) << dir;
     for (size_t i = 0; i < imesh.size(); ++i)
       ASSERT_EQ(std::stoul(imesh[i], nullptr, 16), out[2 * i] | out[2 * i + 1] << 8u) << dir << " word " << i;
     // Triangles: mapped to the user's order they are the decoder's triangles.
     test::GridCollector g;
-    ASSERT_TRUE(test::decode_grid(read_file_bytes((dir / "stream.famc").string()), g).ok());
+    ASSERT_TRUE(test::decode_grid(read_file((dir / "stream.famc").string()), g).ok());
     const std::vector<std::string> tri = data_lines(dir / "triangles.hex");
     ASSERT_EQ(tri.size(), 3 * g.triangles.size()) << dir;
     for (size_t i = 0; i < tri.size(); ++i)

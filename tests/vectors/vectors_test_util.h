@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "test_corpus.h"
 #include "vectors/suite.h"
 
 namespace famc::test {
@@ -25,10 +26,6 @@ inline std::filesystem::path temp_dir(const std::string& name) {
   return p;
 }
 
-inline nlohmann::json suite_manifest() {
-  const std::vector<uint8_t> m = vectors::read_file_bytes(kVectorsDir + "/manifest.json");
-  return nlohmann::json::parse(m.begin(), m.end());
-}
 
 // Runs the famc tool with `args`; returns its exit code, and its stdout (and stderr, unless
 // `separate_stderr`) in `output`.
@@ -38,7 +35,7 @@ inline int run_famc(const std::string& args, std::string* output = nullptr, bool
   const std::string redirect = separate_stderr ? " 2>/dev/null" : " 2>&1";
   const int rc = std::system((std::string(FAMC_CLI) + " " + args + " >" + out_file + redirect).c_str());
   if (output) {
-    const std::vector<uint8_t> b = vectors::read_file_bytes(out_file);
+    const std::vector<uint8_t> b = read_file(out_file);
     output->assign(b.begin(), b.end());
   }
   fs::remove(out_file);
