@@ -166,14 +166,7 @@ Rates p_frame_rates(const cycles::Estimate& e) {
 const char* process_name(int p) { return cycles::process_name(static_cast<cycles::Process>(p)); }
 
 Json config_json(const cycles::ArchConfig& a, const std::string& name) {
-  return {{"name", name.empty() ? Json(nullptr) : Json(name)},
-          {"bypass_per_cycle", a.bypass_per_cycle},
-          {"idct_lanes", a.idct_lanes},
-          {"depth_bytes", a.depth_bytes},
-          {"depth_parse", a.depth_parse},
-          {"depth_levels", a.depth_levels},
-          {"depth_samples", a.depth_samples},
-          {"depth_out", a.depth_out}};
+  return cycles::arch_config_json(a, name.empty() ? Json(nullptr) : Json(name));
 }
 
 Json phase_json(const cycles::Phase& ph) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spec/famc_knobs.h"
@@ -41,6 +42,19 @@ std::string set_field(ArchConfig& c, const std::string& key, const std::string& 
 // The settings as a config file's lines, and as one line ("bypass 3, 32 lanes, depths 4 32 64 64 4").
 std::string to_config_text(const ArchConfig& c);
 std::string describe(const ArchConfig& c);
+
+// The configuration as a JSON object (famc cycles --json, famc_rtl_run --json): "name" (the
+// configuration's name, or null), then every knob under its spec/knobs.def name. A template on the
+// JSON type (nlohmann::ordered_json in both), so that this library needs no JSON library.
+template <class Json>
+Json arch_config_json(const ArchConfig& c, Json name) {
+  Json j = Json::object();
+  j["name"] = std::move(name);
+#define FAMC_KNOB(knob, ...) j[#knob] = c.knob;
+#include "spec/knobs.def"
+#undef FAMC_KNOB
+  return j;
+}
 
 // A random configuration within `max` (for the exactness tests: bypass 0 .. max, lanes 2^k, depths
 // 1 .. max each, small depths more likely). `state` is a splitmix64 state, advanced.

@@ -61,14 +61,7 @@ famc_tb::Json config_json(const famc::cycles::ArchConfig& a, const std::string& 
     famc::cycles::preset(n, p);
     if (p == a) name = n;
   }
-  return {{"name", name},
-          {"bypass_per_cycle", a.bypass_per_cycle},
-          {"idct_lanes", a.idct_lanes},
-          {"depth_bytes", a.depth_bytes},
-          {"depth_parse", a.depth_parse},
-          {"depth_levels", a.depth_levels},
-          {"depth_samples", a.depth_samples},
-          {"depth_out", a.depth_out}};
+  return famc::cycles::arch_config_json(a, name);
 }
 
 int run(int argc, char** argv, bool& json) {

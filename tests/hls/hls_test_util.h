@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdlib>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -367,6 +368,23 @@ struct ToolRun {
   int code = -1;  // the exit code, -1 when killed by a signal
   std::string out, err;
 };
+
+// The tool tests' inputs in the fresh folder `dir`: good.famc (robustness_stream()), cut.famc (its
+// first half, which does not decode) and the log prefix for run_tool.
+struct ToolInputs {
+  std::vector<uint8_t> whole;
+  std::string good, cut, log;
+};
+
+inline ToolInputs tool_inputs(const std::filesystem::path& dir) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ToolInputs t{robustness_stream(), (dir / "good.famc").string(), (dir / "cut.famc").string(), (dir / "log").string()};
+  const auto* bytes = reinterpret_cast<const char*>(t.whole.data());
+  std::ofstream(t.good, std::ios::binary).write(bytes, static_cast<std::streamsize>(t.whole.size()));
+  std::ofstream(t.cut, std::ios::binary).write(bytes, static_cast<std::streamsize>(t.whole.size() / 2));
+  return t;
+}
 
 inline ToolRun run_tool(const std::string& command, const std::string& log) {
   const int status = std::system((command + " >" + log + ".out 2>" + log + ".err").c_str());

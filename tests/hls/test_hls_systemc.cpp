@@ -187,13 +187,9 @@ TEST(HlsSystemC, EveryErrorVectorEndsWithItsError) {
 TEST(HlsTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(FAMC_HLS_WORK_DIR) / "tools";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::vector<uint8_t> whole = famc_hls_test::robustness_stream();
-  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
-  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
-  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
-  const std::string log = (dir / "log").string(), out = (dir / "out.hlsdump").string();
+  const famc_hls_test::ToolInputs in = famc_hls_test::tool_inputs(dir);
+  const std::string &good = in.good, &cut = in.cut, &log = in.log;
+  const std::string out = (dir / "out.hlsdump").string();
   auto sc = [&](const std::string& args) { return famc_hls_test::run_tool(std::string(FAMC_HLS_SC) + " " + args, log); };
   auto run = [&](const std::string& args) { return famc_hls_test::run_tool(std::string(FAMC_HLS_RUN) + " " + args, log); };
 
@@ -245,13 +241,9 @@ TEST(HlsTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
 TEST(HlsTools, JsonDocumentsHoldTheModelsFigures) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(FAMC_HLS_WORK_DIR) / "tools_json";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::vector<uint8_t> whole = famc_hls_test::robustness_stream();
-  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
-  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
-  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
-  const std::string log = (dir / "log").string();
+  const famc_hls_test::ToolInputs in = famc_hls_test::tool_inputs(dir);
+  const std::vector<uint8_t>& whole = in.whole;
+  const std::string &good = in.good, &cut = in.cut, &log = in.log;
   for (famc_hls::Depths depths : {famc_hls::Depths::standard, famc_hls::Depths::minimal}) {
     const famc_hls_test::HlsRun ref = famc_hls_test::decode_hls(whole, depths);
     famc_hls_test::ToolRun r = famc_hls_test::run_tool(

@@ -489,13 +489,8 @@ TEST_P(RtlConfig, TheSuiteReachesEveryParserStateAndCodesEveryReachableContextBo
 TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(FAMC_RTL_WORK_DIR) / "tools";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::vector<uint8_t> whole = robustness_stream();
-  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
-  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
-  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
-  const std::string log = (dir / "log").string();
+  const ToolInputs in = tool_inputs(dir);
+  const std::string &good = in.good, &cut = in.cut, &log = in.log;
   auto run = [&](const std::string& args) { return run_tool(std::string(FAMC_RTL_RUN) + " " + args, log); };
 
   ToolRun r = run(good);
@@ -555,13 +550,9 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
 TEST(RtlTools, JsonHasTheFieldsAndValuesOfFamcCycles) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(FAMC_RTL_WORK_DIR) / "tools_json";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::vector<uint8_t> whole = robustness_stream();
-  const std::string good = (dir / "good.famc").string(), cut = (dir / "cut.famc").string();
-  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size()));
-  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole.data()), static_cast<std::streamsize>(whole.size() / 2));
-  const std::string log = (dir / "log").string();
+  const ToolInputs in = tool_inputs(dir);
+  const std::vector<uint8_t>& whole = in.whole;
+  const std::string &good = in.good, &cut = in.cut, &log = in.log;
   for (const char* config : {"standard", "fast"}) {
     ToolRun r = run_tool(std::string(FAMC_RTL_RUN) + " --json --config " + config + " " + good, log);
     ASSERT_EQ(r.code, 0) << r.err;
