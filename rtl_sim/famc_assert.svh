@@ -22,7 +22,7 @@
 `define ASSERT(name, prop) \
   name: assert property (@(posedge clk_i) disable iff (!rst_ni) (prop)) else $error("%m: %s failed", `"name`");
 // A signal that others act on is never X or Z out of reset (for four-state simulators; Verilator's
-// values are two-state, X-randomised in the xrand build, so there it always holds).
+// values are two-state, so there it always holds).
 `define ASSERT_KNOWN(name, sig) `ASSERT(name, !$isunknown(sig))
 `endif
 
