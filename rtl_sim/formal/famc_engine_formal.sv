@@ -63,9 +63,7 @@ module famc_engine_formal (
   );
 
   // The run starts in reset.
-  logic first_q = 1'b1;
-  always_ff @(posedge clk_i) first_q <= 1'b0;
-  always_comb if (first_q) assume (!rst_ni);
+  `FORMAL_STARTS_IN_RESET
 endmodule
 
 `default_nettype wire

@@ -59,9 +59,7 @@ module famc_link_formal #(
   );
 
   // The run starts in reset; depth_i is held (famc_dec_top loads it in reset).
-  logic first_q = 1'b1;
-  always_ff @(posedge clk_i) first_q <= 1'b0;
-  always_comb if (first_q) assume (!rst_ni);
+  `FORMAL_STARTS_IN_RESET
   always_ff @(posedge clk_i) if (!first_q) assume (depth_i == $past(depth_i));
 
   // The watchdog's idle cycle: neither process works (the consumer's read is its work).
