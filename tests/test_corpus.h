@@ -50,15 +50,23 @@ struct NamedStream {
   std::string output_md5, stream_md5;  // as recorded where the corpus records them (frozen streams)
 };
 
-inline std::vector<NamedStream> frozen_streams() {
+// tests/codec/frozen/md5.txt: a line per stream, "name output_md5 stream_md5" (the bytes not read).
+inline std::vector<NamedStream> frozen_list() {
   const std::string list_path = kCorpusFrozenDir + "/md5.txt";
   std::ifstream list(list_path);
   if (!list) throw std::runtime_error("famc test: cannot read " + list_path);
   std::vector<NamedStream> v;
   std::string name, output_md5, stream_md5;
-  while (list >> name >> output_md5 >> stream_md5)
-    v.push_back({name, read_file(kCorpusFrozenDir + "/" + name + ".famc"), output_md5, stream_md5});
+  while (list >> name >> output_md5 >> stream_md5) v.push_back({name, {}, output_md5, stream_md5});
   if (v.empty()) throw std::runtime_error("famc test: " + list_path + " lists no stream");
+  return v;
+}
+
+inline std::string frozen_path(const NamedStream& f) { return kCorpusFrozenDir + "/" + f.name + ".famc"; }
+
+inline std::vector<NamedStream> frozen_streams() {
+  std::vector<NamedStream> v = frozen_list();
+  for (NamedStream& f : v) f.bytes = read_file(frozen_path(f));
   return v;
 }
 
@@ -85,7 +93,7 @@ inline std::vector<std::filesystem::path> suite_stream_paths() {
   const nlohmann::json m = suite_manifest();
   for (const char* list : {"vectors", "error_vectors"})
     for (const nlohmann::json& e : m.at(list)) out.emplace_back(vector_folder(e) + "/stream.famc");
-  for (const NamedStream& f : frozen_streams()) out.emplace_back(kCorpusFrozenDir + "/" + f.name + ".famc");
+  for (const NamedStream& f : frozen_list()) out.emplace_back(frozen_path(f));
   std::sort(out.begin(), out.end());
   for (const auto& p : out)
     if (!std::filesystem::is_regular_file(p)) throw std::runtime_error("famc test: missing " + p.string());
