@@ -16,12 +16,6 @@
 `define ASSERT(name, prop) always @(posedge clk_i) if (rst_ni) name: assert (prop);
 // The proofs are two-valued: no X to look for.
 `define ASSERT_KNOWN(name, sig)
-// A proof harness's first cycle is in reset (first_q: high in that cycle only, for the harness's own
-// assumptions about the cycles after it).
-`define FORMAL_STARTS_IN_RESET \
-  logic first_q = 1'b1; \
-  always_ff @(posedge clk_i) first_q <= 1'b0; \
-  always_comb if (first_q) assume (!rst_ni);
 `else
 // Simulation and lint (Verilator): a concurrent assertion; a failure is an $error, counted by the
 // testbench (the test that ran the stream names it).
@@ -31,5 +25,13 @@
 // values are two-state, so there it always holds).
 `define ASSERT_KNOWN(name, sig) `ASSERT(name, !$isunknown(sig))
 `endif
+
+// A proof harness's first cycle is in reset (rtl_sim/formal/ only; first_q is high in that cycle
+// only, for the harness's own assumptions about the cycles after it). Defined for every tool, so that
+// a lint of the whole folder reads the harnesses too.
+`define FORMAL_STARTS_IN_RESET \
+  logic first_q = 1'b1; \
+  always_ff @(posedge clk_i) first_q <= 1'b0; \
+  always_comb if (first_q) assume (!rst_ni);
 
 `endif
