@@ -1,0 +1,44 @@
+#!/bin/bash
+# Makes the reference streams of vectors/mpeg/ with the MPEG-4 AFX reference software (openFAMC built
+# as docs/mpeg_reference.md describes, its decoder instrumented to write NAME_dec.f32).
+# usage: make_vectors.sh REF_BIN_DIR DATA_DIR OUT_DIR
+#   REF_BIN_DIR holds FAMCEncoder and FAMCDecoder; DATA_DIR holds the unpacked shared sequences
+#   (pcow/, chicken/ ...). Each vector gets NAME.mp4 (the stream), NAME_key.wrl (the key frame the
+#   reference encoder saved), NAME_ref.f32.xz (the reference decoder's float32 output, xz) and
+#   NAME.txt (how it was made).
+set -euo pipefail
+bin=$(realpath "$1"); data=$(realpath "$2"); out=$(realpath "$3")
+here=$(dirname "$(realpath "$0")")
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+mkdir -p "$out"
+
+# encode NAME FRAMES_DIR VERTICES K QAT QCOORD SNR_L "FIRST:COUNT ..." : one AU per FIRST:COUNT, all
+# predicted from frame 0 (the reference encoder's own multi-segment mode crashes: docs/mpeg_reference.md)
+encode() {
+  local name=$1 frames=$2 verts=$3 k=$4 qat=$5 qcoord=$6 snr=$7 aus=$8
+  local dir=$work/$name; mkdir -p "$dir"; : > "$dir/$name.mp4"
+  local au=0
+  for span in $aus; do
+    local first=${span%:*} count=${span#*:}
+    local part=(); [ "$k" -gt 1 ] && part=(--partition "$k" "$dir/au${au}_partition.txt")
+    python3 "$here/frames_to_vrml.py" "$data/$frames" "$dir/au$au.wrl" --key 0 --first "$first" --count "$count" \
+      --vertices "$verts" "${part[@]}"
+    local rmse=0; [ "$k" -gt 1 ] && rmse=-1
+    (cd "$dir" && "$bin/FAMCEncoder" "au$au" -1 1 $rmse 0.05 "$qat" "$qcoord" 8 8 8 0 1 1 -1 3 1 "$snr" "$snr" 1 stat.txt > "au$au.log" 2>&1)
+    cat "$dir/au$au.mp4" >> "$dir/$name.mp4"
+    au=$((au + 1))
+  done
+  cp "$dir/au0FF.wrl" "$dir/${name}FF.wrl"
+  (cd "$dir" && "$bin/FAMCDecoder" "$name" 0 > dec.log 2>&1)
+  cp "$dir/$name.mp4" "$out/$name.mp4"
+  cp "$dir/${name}FF.wrl" "$out/${name}_key.wrl"
+  xz -9e -c "$dir/${name}_dec.f32" > "$out/${name}_ref.f32.xz"
+  printf 'sequence %s, cut of %s vertices, K %s, qAT %s, qCoord %s, SNR layers %s, access units (first:count) %s\n' \
+    "$frames" "$verts" "$k" "$qat" "$qcoord" "$snr" "$aus" > "$out/$name.txt"
+  echo "$name: $(stat -c %s "$out/$name.mp4") bytes"
+}
+
+encode cow_k1_q8     pcow    200 1 12  8 1 "0:20"
+encode cow_k4_q10    pcow    200 4 12 10 1 "0:24"
+encode chicken_k3_3au chicken/chickenCrossing 200 3 10 12 1 "0:8 8:8 16:8"
+encode dance_k1_snr3 dance/pdance 200 1 12 10 3 "0:21"
