@@ -10,6 +10,7 @@
 #include "dec/decoder.h"
 #include "famc_hls_decoder.h"
 #include "famc_hls_output.h"
+#include "stream_mutator.h"
 
 namespace {
 

@@ -1,8 +1,10 @@
-// The container walk and the header parser on arbitrary bytes.
+// The container walk and the header parser on arbitrary bytes (structure-aware mutations:
+// stream_mutator.h).
 #include <cstddef>
 #include <cstdint>
 
 #include "codec/codec.h"
+#include "stream_mutator.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   famc::MemoryByteSource src(data, size);
