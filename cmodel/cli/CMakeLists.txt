@@ -15,13 +15,14 @@ add_executable(famc
   errors.cpp
   json_report.cpp
   mesh_input.cpp
+  mpeg_ref.cpp
   outputs.cpp
   progress.cpp
   report.cpp
   stream_file.cpp
   version.cpp
 )
-target_link_libraries(famc PRIVATE famc_codec famc_enc famc_io famc_common famc_vectors famc_cycles CLI11::CLI11
+target_link_libraries(famc PRIVATE famc_codec famc_enc famc_io famc_common famc_vectors famc_cycles famc_mpeg CLI11::CLI11
                                    nlohmann_json::nlohmann_json)
 target_include_directories(famc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 

@@ -17,6 +17,7 @@
 #include "io/file_output.h"
 #include "io/mesh_io.h"
 #include "json_report.h"
+#include "mpeg_ref.h"
 #include "outputs.h"
 #include "report.h"
 #include "stream_file.h"
@@ -26,7 +27,7 @@ namespace famc::cli {
 namespace {
 
 struct DecodeOptions {
-  std::string input, output, format;
+  std::string input, output, format, key_frame, reconstruction = "fixed";
   bool md5 = false, keep_going = false, force = false, json = false;
   unsigned threads = 0;  // 0: every core
 };
@@ -56,6 +57,8 @@ void write_output(const DecodedAnimation& d, const std::string& format, const st
 
 int run_decode(const DecodeOptions& o, JsonReport& json) {
   check_input(o.input);
+  if (is_mpeg_ref_file(o.input))
+    return run_mpeg_decode({o.input, o.key_frame, o.output, o.format, o.reconstruction, o.force}, json);
   const std::string format = output_format(o);
   const bool folder = format == "obj" || format == "off";
   if (is_stdout(o.output)) {
@@ -114,7 +117,14 @@ void add_decode_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", o->format,
                   "obj, off, pc2 or raw (output.bin of the conformance suite); default: pc2 for an output ending in "
                   ".pc2, raw for .bin, else obj")
-      ->check(CLI::IsMember({"obj", "off", "pc2", "raw"}));
+      ->check(CLI::IsMember({"obj", "off", "pc2", "raw", "f32"}));
+  cmd->add_option("--key-frame", o->key_frame,
+                  "A reference (MPEG-4 AFX) stream's key frame, VRML (docs/mpeg_reference.md); such a stream decodes to "
+                  "obj, off, pc2 or f32 (float32 x y z)");
+  cmd->add_option("--reconstruction", o->reconstruction,
+                  "A reference stream's arithmetic: fixed (default, integer) or reference (the reference decoder's "
+                  "float operations)")
+      ->check(CLI::IsMember({"fixed", "reference"}));
   cmd->add_option("--threads", o->threads, "Decode the segments on N threads (default: 0, every core)");
   cmd->add_flag("--md5", o->md5,
                 "Also print the md5 of the decoded positions as the conformance suite's output.md5 takes it "

@@ -12,6 +12,7 @@
 #include "console.h"
 #include "errors.h"
 #include "json_report.h"
+#include "mpeg_ref.h"
 #include "report.h"
 #include "stream_file.h"
 
@@ -19,7 +20,7 @@ namespace famc::cli {
 namespace {
 
 struct InfoOptions {
-  std::string stream;
+  std::string stream, key_frame;
   bool json = false;
 };
 
@@ -91,6 +92,7 @@ Json segments_json(const StreamInfo& info) {
 
 int run_info(const InfoOptions& o, JsonReport& json) {
   check_input(o.stream);
+  if (is_mpeg_ref_file(o.stream)) return run_mpeg_info(o.stream, o.key_frame, json);
   StreamInfo info;
   const Status st = read_stream_file_info(o.stream, info);
   const bool header_valid = st.ok() || info.damage.part != StreamPart::header;
@@ -119,6 +121,8 @@ void add_info_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Show a famc stream's header, the size of each part and where it is damaged");
   cmd->add_option("STREAM", o->stream, "famc stream")->required();
+  cmd->add_option("--key-frame", o->key_frame,
+                  "A reference (MPEG-4 AFX) stream's key frame, VRML: also decode its CABAC sections (docs/mpeg_reference.md)");
   add_json_flag(cmd, o->json);
   cmd->callback([o, &exit_code] {
     JsonReport json("info", o->json);
