@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "codec/output_files.h"
 #include "commands.h"
 #include "console.h"
 #include "errors.h"
@@ -37,21 +38,22 @@ std::string output_format(const DecodeOptions& o) {
   return ends_with_ignoring_case(o.output, ".pc2") ? "pc2" : ends_with_ignoring_case(o.output, ".bin") ? "raw" : "obj";
 }
 
-void write_output(const DecodedAnimation& d, const std::string& format, const std::string& path) {
+void write_output(const DecodedFrames& d, const std::string& format, const std::string& path, unsigned threads) {
   if (format == "obj" || format == "off") {
     StagedFolder staged(path);
-    (format == "off" ? write_off_folder : write_obj_folder)(d.mesh, staged.path());
+    write_text_frames(d, format == "off" ? TextFormat::off : TextFormat::obj, staged.path(), threads);
     staged.commit();
-    report("wrote     %s: 1.%s .. %zu.%s\n", path.c_str(), format.c_str(), d.mesh.frames.size(), format.c_str());
+    report("wrote     %s: 1.%s .. %u.%s\n", path.c_str(), format.c_str(), d.frames, format.c_str());
   } else if (format == "pc2") {
-    write_output_file(path, pc2_bytes(d.mesh), true);
-    report("wrote     %s: %zu PC2 samples (positions only: PC2 holds no triangles)\n", path.c_str(), d.mesh.frames.size());
+    write_output_file(path, pc2_file_bytes(d, threads).view(), true);
+    report("wrote     %s: %u PC2 samples (positions only: PC2 holds no triangles)\n", path.c_str(), d.frames);
   } else {
-    const std::vector<uint8_t> raw = output_bytes(d);
-    write_output_file(path, std::string_view(reinterpret_cast<const char*>(raw.data()), raw.size()), true);
-    report("wrote     %s: %zu bytes, the conformance suite's output.bin layout (frames 0..%zu, coded vertex order, "
+    std::vector<uint8_t> scratch;
+    const std::string_view raw = raw_output_bytes(d, scratch);
+    write_output_file(path, raw, true);
+    report("wrote     %s: %zu bytes, the conformance suite's output.bin layout (frames 0..%u, coded vertex order, "
            "x y z u16 little-endian)\n",
-           path.c_str(), raw.size(), d.grid.size() - 1);
+           path.c_str(), raw.size(), d.frames - 1);
   }
 }
 
@@ -70,35 +72,36 @@ int run_decode(const DecodeOptions& o, JsonReport& json) {
   if (folder) check_folder_output(o.output, o.force);
 
   const auto start = std::chrono::steady_clock::now();
-  DecodedAnimation decoded;
+  DecodedFrames decoded;
   const Status st = decode_stream_file(o.input, decoded, o.threads);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   json.body()["stream"] = {{"path", o.input}};
   json.body()["damage"] = damage_json(decoded.damage, decoded.header);
-  if (!st.ok() && (!o.keep_going || decoded.grid.empty())) throw_stream_error(decoded.damage, decoded.header);
+  if (!st.ok() && (!o.keep_going || decoded.frames == 0)) throw_stream_error(decoded.damage, decoded.header);
 
-  report("decoded   %s: %u vertices, %zu triangles, %zu frames in %.2f s\n", o.input.c_str(),
-         decoded.mesh.num_vertices, decoded.mesh.triangles.size(), decoded.mesh.frames.size(), seconds);
-  json.body()["decoded"] = {{"vertices", decoded.mesh.num_vertices},
-                            {"triangles", decoded.mesh.triangles.size()},
-                            {"frames", decoded.mesh.frames.size()},
+  report("decoded   %s: %u vertices, %zu triangles, %u frames in %.2f s\n", o.input.c_str(), decoded.num_vertices(),
+         decoded.triangles.size(), decoded.frames, seconds);
+  json.body()["decoded"] = {{"vertices", decoded.num_vertices()},
+                            {"triangles", decoded.triangles.size()},
+                            {"frames", decoded.frames},
                             {"segments", decoded.segments},
                             {"seconds", seconds}};
   json.body()["partial"] = !st.ok();
   if (o.md5) {
-    const std::vector<uint8_t> bytes = output_bytes(decoded);
-    const std::string md5 = vectors::md5_hex(bytes);
+    std::vector<uint8_t> scratch;
+    const std::string_view bytes = raw_output_bytes(decoded, scratch);
+    const std::string md5 = vectors::md5_hex(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
     report("md5       %s (positions, frame-major, coded vertex order, u16 little-endian)\n", md5.c_str());
     json.body()["output_md5"] = md5;
   }
-  write_output(decoded, format, o.output);
-  json.body()["output"] = {{"path", o.output}, {"format", format}, {"frames", decoded.grid.size()}};
+  write_output(decoded, format, o.output, o.threads);
+  json.body()["output"] = {{"path", o.output}, {"format", format}, {"frames", decoded.frames}};
   if (!st.ok()) {
-    report("partial   frames 0..%zu of %llu: decoding stopped in %s\n", decoded.grid.size() - 1,
+    report("partial   frames 0..%u of %llu: decoding stopped in %s\n", decoded.frames - 1,
            static_cast<unsigned long long>(decoded.header.num_p_frames),
            describe_damage(decoded.damage, decoded.header).c_str());
     throw StreamError(st, describe_damage(decoded.damage, decoded.header) + "; --keep-going wrote the " +
-                              std::to_string(decoded.grid.size()) + " frames decoded before it to " + o.output);
+                              std::to_string(decoded.frames) + " frames decoded before it to " + o.output);
   }
   return kExitOk;
 }

@@ -12,6 +12,16 @@ void throw_if_unreadable(const FileByteSource& src) {
   if (!src.error().empty()) throw IoError(src.error());
 }
 
+// decode(src) on the file, an I/O error thrown as IoError.
+template <class Decode>
+Status decode_file(const std::string& path, Decode&& decode) {
+  FileByteSource src(path);
+  throw_if_unreadable(src);
+  const Status st = decode(src);
+  throw_if_unreadable(src);
+  return st;
+}
+
 }  // namespace
 
 void write_stream_file(const std::string& path, const std::vector<uint8_t>& bytes) {
@@ -28,11 +38,11 @@ bool is_stream_file(const std::string& path) {
 }
 
 Status decode_stream_file(const std::string& path, DecodedAnimation& out, unsigned threads) {
-  FileByteSource src(path);
-  throw_if_unreadable(src);
-  const Status st = decode_animation(src, out, threads);
-  throw_if_unreadable(src);
-  return st;
+  return decode_file(path, [&](ByteSource& src) { return decode_animation(src, out, threads); });
+}
+
+Status decode_stream_file(const std::string& path, DecodedFrames& out, unsigned threads) {
+  return decode_file(path, [&](ByteSource& src) { return decode_frames(src, out, threads); });
 }
 
 DecodedAnimation decode_whole_stream_file(const std::string& path) {

@@ -21,6 +21,8 @@ bool is_stream_file(const std::string& path);
 // (decode_animation: on a stream error, `out` keeps the frames decoded before it and out.damage says
 // where, for any thread count). Throws IoError when the file cannot be opened or read.
 Status decode_stream_file(const std::string& path, DecodedAnimation& out, unsigned threads = 1);
+// The same into the decoder's frames (decode_frames), for writing them out without a float copy.
+Status decode_stream_file(const std::string& path, DecodedFrames& out, unsigned threads);
 
 // The same for a stream that must decode whole: throws StreamError, naming where it failed, otherwise.
 DecodedAnimation decode_whole_stream_file(const std::string& path);

@@ -7,6 +7,7 @@ find_package(Threads REQUIRED)
 add_library(famc_codec STATIC
   codec.cpp
   file_byte_source.cpp
+  output_files.cpp
   parallel_decode.cpp
 )
 target_include_directories(famc_codec PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)

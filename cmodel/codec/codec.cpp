@@ -16,12 +16,12 @@ double float_from_bits(uint32_t bits) {
   return value;
 }
 
-// Collects the decoder's output in the user's vertex order, and follows which section comes next and
-// where it starts, so that an error can be placed. `position` is where decode_stream stands in the
-// stream at each call (decode_stream_parallel keeps it so: its reading runs ahead of the calls).
-class AnimationSink final : public DecoderSink {
+// Collects the decoder's output in one buffer in coded vertex order, and follows which section comes
+// next and where it starts, so that an error can be placed. `position` is where decode_stream stands
+// in the stream at each call (decode_stream_parallel keeps it so: its reading runs ahead of the calls).
+class FramesSink final : public DecoderSink {
  public:
-  AnimationSink(DecodedAnimation& out, const uint64_t& position) : out_(out), position_(position) {}
+  FramesSink(DecodedFrames& out, const uint64_t& position) : out_(out), position_(position) {}
 
   void on_header(const StreamHeader& h) override {
     out_.header = h;
@@ -31,30 +31,31 @@ class AnimationSink final : public DecoderSink {
   void on_imesh(const ImeshOutput& im) override {
     out_.coded_to_original = im.coded_to_original;
     const std::vector<uint32_t>& order = out_.coded_to_original;
-    out_.grid.assign(1, std::vector<std::array<uint16_t, 3>>(order.size()));
-    for (size_t c = 0; c < im.positions.size(); ++c) out_.grid[0][order[c]] = im.positions[c];
-    triangles_.resize(im.triangles.size());
+    out_.coded.assign(im.positions.begin(), im.positions.end());
+    out_.frames = 1;
+    out_.triangles.resize(im.triangles.size());
     for (size_t t = 0; t < im.triangles.size(); ++t)
-      for (int j = 0; j < 3; ++j) triangles_[t][j] = order[im.triangles[t][j]];
+      for (int j = 0; j < 3; ++j) out_.triangles[t][j] = order[im.triangles[t][j]];
     next(StreamPart::skinning);
   }
 
   void on_skinning(const SkinningOutput&) override { next(out_.header.num_segments() ? StreamPart::segment : StreamPart::trailer); }
 
-  // Segments arrive in order (frames 1, 1 + segment_frames, ...), so appending keeps frames[f] at f.
+  // Segments arrive in order (frames 1, 1 + segment_frames, ...), so appending keeps frame f at f. The
+  // buffer at most doubles at a time up to the frames the header declares, so that it grows with the
+  // frames decoded and is copied O(log) times.
   void on_segment(const SegmentOutput& seg) override {
-    const std::vector<uint32_t>& order = out_.coded_to_original;
-    const size_t V = order.size();
-    for (uint32_t t = 0; t < seg.num_frames; ++t) {
-      std::vector<std::array<uint16_t, 3>>& frame = out_.grid.emplace_back(V);
-      for (size_t c = 0; c < V; ++c) frame[order[c]] = seg.positions[t * V + c];
+    const size_t needed = out_.coded.size() + seg.positions.size();
+    if (needed > out_.coded.capacity()) {
+      const size_t declared = size_t{out_.header.num_p_frames + 1} * out_.num_vertices();
+      out_.coded.reserve(std::max(needed, std::min(declared, 2 * out_.coded.capacity())));
     }
+    out_.coded.insert(out_.coded.end(), seg.positions.begin(), seg.positions.end());
+    out_.frames += seg.num_frames;
     ++out_.segments;
     next(out_.segments < out_.header.num_segments() ? StreamPart::segment : StreamPart::trailer);
     out_.damage.segment = out_.segments;
   }
-
-  std::vector<Triangle>& triangles() { return triangles_; }
 
  private:
   // The section that follows starts where the decode stands now.
@@ -63,9 +64,8 @@ class AnimationSink final : public DecoderSink {
     out_.damage.part_offset = position_;
   }
 
-  DecodedAnimation& out_;
+  DecodedFrames& out_;
   const uint64_t& position_;
-  std::vector<Triangle> triangles_;
 };
 
 // Reads a section's byte count and skips that many bytes.
@@ -130,15 +130,38 @@ AnimatedMesh grid_frames_to_mesh(const StreamHeader& h, const GridFrames& grid, 
   return mesh;
 }
 
-Status decode_animation(ByteSource& src, DecodedAnimation& out, unsigned threads) {
-  out = DecodedAnimation{};
+Status decode_frames(ByteSource& src, DecodedFrames& out, unsigned threads) {
+  out = DecodedFrames{};
   uint64_t position = src.position();
   out.damage.part_offset = position;
-  AnimationSink sink(out, position);
+  FramesSink sink(out, position);
   const Status st = decode_stream_parallel(src, sink, threads, &position);
   out.damage.status = st;
   out.damage.stop_offset = position;
-  out.mesh = grid_frames_to_mesh(out.header, out.grid, std::move(sink.triangles()));
+  return st;
+}
+
+GridFrames user_order_frames(const DecodedFrames& d) {
+  const std::vector<uint32_t>& order = d.coded_to_original;
+  GridFrames grid(d.frames);
+  for (uint32_t f = 0; f < d.frames; ++f) {
+    const std::array<uint16_t, 3>* coded = d.frame(f);
+    grid[f].resize(order.size());
+    for (size_t c = 0; c < order.size(); ++c) grid[f][order[c]] = coded[c];
+  }
+  return grid;
+}
+
+Status decode_animation(ByteSource& src, DecodedAnimation& out, unsigned threads) {
+  DecodedFrames frames;
+  const Status st = decode_frames(src, frames, threads);
+  out = DecodedAnimation{};
+  out.header = frames.header;
+  out.grid = user_order_frames(frames);
+  out.mesh = grid_frames_to_mesh(out.header, out.grid, std::move(frames.triangles));
+  out.coded_to_original = std::move(frames.coded_to_original);
+  out.segments = frames.segments;
+  out.damage = frames.damage;
   return st;
 }
 

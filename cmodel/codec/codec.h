@@ -35,6 +35,26 @@ struct StreamDamage {
 // section, the offset of its byte count, and the bytes read); `h` gives the frame numbers.
 std::string describe_damage(const StreamDamage& d, const StreamHeader& h);
 
+// A decoded stream as the decoder gives it: every frame's grid positions in one buffer, in coded
+// vertex order (what the raw output and the conformance suite's output.bin hold), with the
+// permutation to the user's order and the triangles in user indices.
+struct DecodedFrames {
+  StreamHeader header;
+  std::vector<uint32_t> coded_to_original;  // from the I mesh section: user index of coded vertex c
+  std::vector<Triangle> triangles;          // user vertex indices
+  std::vector<std::array<uint16_t, 3>> coded;  // coded[f * V + c]: frame f (0: the I mesh), coded vertex c
+  uint32_t frames = 0;                      // frames decoded: coded.size() / V
+  uint32_t segments = 0;                    // segments decoded
+  StreamDamage damage;                      // status ok when the whole stream decoded
+
+  uint32_t num_vertices() const { return static_cast<uint32_t>(coded_to_original.size()); }
+  const std::array<uint16_t, 3>* frame(uint32_t f) const { return coded.data() + size_t{f} * num_vertices(); }
+};
+
+// Decodes a whole stream into `out` as decode_animation does (the same threads, status, damage and
+// frames kept on failure), without the copies in the user's order and in floats.
+Status decode_frames(ByteSource& src, DecodedFrames& out, unsigned threads = 1);
+
 struct DecodedAnimation {
   StreamHeader header;
   GridFrames grid;    // frames[f][v] in the user's vertex order; f = 0 is the I mesh
@@ -48,6 +68,9 @@ struct DecodedAnimation {
 // from the binary32 bit patterns in the header (exact: a 16-bit integer times a float32 fits a double's
 // mantissa, so only the final addition rounds).
 std::array<double, 3> grid_position_to_float(const StreamHeader& h, const std::array<uint16_t, 3>& q);
+
+// The frames of `d` in the user's vertex order: frames[f][coded_to_original[c]] = coded position c.
+GridFrames user_order_frames(const DecodedFrames& d);
 
 // Maps every frame of `grid` to floats; the result has `triangles` as its connectivity.
 AnimatedMesh grid_frames_to_mesh(const StreamHeader& h, const GridFrames& grid, std::vector<Triangle> triangles);

@@ -4,6 +4,9 @@ famc_add_test(test_codec SOURCES test_codec.cpp LIBS famc_codec famc_enc LABELS 
 famc_add_test(test_parallel_decode SOURCES test_parallel_decode.cpp LIBS famc_codec famc_vectors LABELS codec)
 target_compile_definitions(test_parallel_decode PRIVATE FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
                                                         FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen")
+# famc decode's output files (codec/output_files.h) against the io writers, byte for byte.
+famc_add_test(test_output_files SOURCES test_output_files.cpp LIBS famc_codec famc_enc LABELS codec)
+target_compile_definitions(test_output_files PRIVATE FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen")
 
 famc_unpack_sequence(chicken chicken_dir)
 famc_unpack_sequence(cow cow_dir)
