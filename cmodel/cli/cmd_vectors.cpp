@@ -3,6 +3,7 @@
 //
 //   famc vectors --out vectors/ [--sources DIR] [--data DIR] [--only NAME]
 //   famc vectors --check vectors/ [--no-dumps] [--contexts] [--json]
+//   famc vectors --coverage-table vectors/   (the boundary coverage table of docs/conformance.md)
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -19,7 +20,7 @@ namespace famc::cli {
 namespace {
 
 struct VectorsOptions {
-  std::string out, sources, data, only, check;
+  std::string out, sources, data, only, check, coverage;
   bool no_dumps = false, contexts = false, json = false, quiet = false;
 };
 
@@ -68,7 +69,23 @@ int run_generate(const VectorsOptions& o) {
   return kExitOk;
 }
 
+// Prints the table; exit 1 when a target lacks a side.
+int run_coverage(const VectorsOptions& o) {
+  const std::vector<uint8_t> m = vectors::read_file_bytes(o.coverage + "/manifest.json");
+  std::vector<std::string> missing;
+  report("%s", vectors::boundary_coverage_table(nlohmann::json::parse(m.begin(), m.end()), &missing).c_str());
+  for (const std::string& t : missing) std::fprintf(stderr, "famc: no vector for %s\n", t.c_str());
+  return missing.empty() ? kExitOk : kExitCheckFailed;
+}
+
 int run_vectors(const VectorsOptions& o, JsonReport& json) {
+  if (!o.coverage.empty()) {
+    try {
+      return run_coverage(o);
+    } catch (const std::runtime_error& e) {
+      throw IoError(e.what());
+    }
+  }
   if (!o.check.empty() && !o.out.empty()) throw UsageError("give either --out DIR (generate) or --check DIR, not both");
   if (!o.check.empty()) {
     try {
@@ -93,6 +110,8 @@ void add_vectors_command(CLI::App& app, int& exit_code) {
                   "Cut the sources anew from the unpacked sequences in this folder (e.g. build/data)");
   cmd->add_option("--only", o->only, "Only the vectors whose name contains this (the manifest lists only them)");
   cmd->add_option("--check", o->check, "Check the suite in this folder: every vector decodes to its md5 and dumps");
+  cmd->add_option("--coverage-table", o->coverage,
+                  "Print the boundary coverage table of the suite in this folder (exit 1 when a target has no vector)");
   cmd->add_flag("--no-dumps", o->no_dumps, "With --check: compare the decoded output only");
   cmd->add_flag("--contexts", o->contexts, "With --check: print the coverage of every context");
   add_json_flag(cmd, o->json);

@@ -36,6 +36,7 @@ Json result_json(const vectors::VerifyResult& r) {
   return {{"name", r.name},
           {"golden", r.golden},
           {"expected_error", r.expected_error.empty() ? Json(nullptr) : Json(r.expected_error)},
+          {"expected_check", r.expected_check.empty() ? Json(nullptr) : Json(r.expected_check)},
           {"match", r.match()},
           {"files", files},
           {"problems", r.problems},

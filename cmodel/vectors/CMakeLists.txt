@@ -4,9 +4,11 @@
 # the entropy coder's efficiency per syntax part (famc efficiency; docs/results.md).
 # Not part of the golden decoder: it may use floating point (it drives the encoder).
 add_library(famc_vectors STATIC
+  boundaries.cpp
   content.cpp
   dumps.cpp
   efficiency.cpp
+  error_site.cpp
   errors.cpp
   stress.cpp
   suite.cpp

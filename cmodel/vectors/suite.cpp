@@ -6,12 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "enc/encoder.h"
 #include "io/file_output.h"
+#include "vectors/boundaries.h"
 #include "vectors/content.h"
+#include "vectors/error_site.h"
 #include "vectors/errors.h"
 #include "vectors/md5.h"
 #include "vectors/stress.h"
@@ -125,7 +128,8 @@ json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stre
   };
   put("stream.famc", stream.data(), stream.size());
   if (!d.status.ok()) {
-    const std::string error = std::string(status_code_name(d.status.code)) + "\n" + d.status.message + "\n";
+    const std::string error = std::string(status_code_name(d.status.code)) + "\n" + d.status.message + "\n" +
+                              error_site_line(find_error_site(stream)) + "\n";
     put("error.txt", error.data(), error.size());
     return files;
   }
@@ -171,8 +175,8 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
                            {"files", files}});
   }
 
-  // Progress counts vectors; the error vectors, found in one search, count as one step.
-  const size_t steps = encoder_suite().size() + stress_suite().size() + 1;
+  // Progress counts vectors; the boundary and the error vectors count as one step each.
+  const size_t steps = encoder_suite().size() + stress_suite().size() + 2;
   size_t step = 0;
   json vectors = json::array();
   for (const EncoderSpec& spec : encoder_suite()) {
@@ -246,6 +250,41 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
                     std::to_string(d.num_bins) + " bins");
   }
 
+  // Boundary vectors: valid ones join the vectors, rejected ones the error vectors (after the found ones).
+  report_progress(o.progress, step++, steps, "boundary vectors");
+  std::vector<std::pair<BoundaryVector, DecodeDump>> rejected;
+  for (BoundaryVector& bv : boundary_vectors()) {
+    if (!o.only.empty() && bv.name.find(o.only) == std::string::npos) continue;
+    DecodeDump d = decode_with_dumps(bv.stream);
+    for (const std::string& t : bv.targets) {
+      const std::string name = t.substr(0, t.find(':')), side = t.substr(t.find(':') + 1);
+      const auto& all = targets();
+      const auto it = std::find_if(all.begin(), all.end(), [&](const Target& x) { return name == x.name; });
+      require(it != all.end(), bv.name + ": no target " + name + " in spec/checks.def");
+      const std::vector<std::string> sides = target_sides(*it);
+      require(std::find(sides.begin(), sides.end(), side) != sides.end(), bv.name + ": " + name + " has no side " + side);
+      const bool fires = !d.status.ok() && it->check == std::string(error_name(d.status.error));
+      if (side == "past" && std::string(it->kind) != "clip")
+        require(fires, bv.name + ": " + t + " must fail check " + it->check + ", not " + error_name(d.status.error));
+      else if (side == "at" && std::string(it->kind) == "bound")
+        require(!fires, bv.name + ": " + t + " must pass check " + it->check);
+      else
+        require(d.status.ok(), bv.name + ": " + t + " must decode, not fail " + error_name(d.status.error));
+    }
+    if (!d.status.ok()) {
+      rejected.push_back({std::move(bv), std::move(d)});
+      continue;
+    }
+    json e = write_vector(out, bv.name, bv.stream, d, sum.total_bytes);
+    e["kind"] = "boundary";
+    e["description"] = bv.description;
+    e["targets"] = bv.targets;
+    vectors.push_back(e);
+    sum.contexts.add(d.contexts);
+    ++sum.vectors;
+    log_line(o, "boundary  " + bv.name + ": " + std::to_string(bv.stream.size()) + " bytes");
+  }
+
   // Error vectors: streams to reject, each with the error code a decoder must report.
   json errors = json::array();
   report_progress(o.progress, step++, steps, "error vectors");
@@ -258,6 +297,8 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
                       {"folder", "errors/" + e.name},
                       {"expected_error", status_code_name(e.code)},
                       {"check", e.message},
+                      {"check_id", error_name(d.status.error)},
+                      {"position", error_site_line(find_error_site(e.stream))},
                       {"made_from", e.base},
                       {"mutation", e.mutation},
                       {"last_element_before_the_error", e.last_element},
@@ -265,6 +306,26 @@ SuiteSummary generate_suite(const SuiteOptions& o) {
                       {"stream_bytes", e.stream.size()},
                       {"files", files}});
     log_line(o, "error     " + e.name + ": " + e.mutation + " of " + e.base);
+    ++sum.error_vectors;
+  }
+
+  for (const auto& [bv, d] : rejected) {
+    const std::string name = std::string("err_") + status_code_name(d.status.code) + "_" + bv.name;
+    const json files = write_vector_files(out + "/errors/" + name, bv.stream, d);
+    for (const auto& [file, info] : files.items()) sum.total_bytes += info.at("bytes").get<uint64_t>();
+    errors.push_back({{"name", name},
+                      {"folder", "errors/" + name},
+                      {"expected_error", status_code_name(d.status.code)},
+                      {"check", d.status.message},
+                      {"check_id", error_name(d.status.error)},
+                      {"position", error_site_line(find_error_site(bv.stream))},
+                      {"made_from", "boundary"},
+                      {"mutation", bv.description},
+                      {"targets", bv.targets},
+                      {"stream_md5", md5_hex(bv.stream)},
+                      {"stream_bytes", bv.stream.size()},
+                      {"files", files}});
+    log_line(o, "error     " + name + ": " + bv.description);
     ++sum.error_vectors;
   }
 
@@ -373,11 +434,54 @@ CheckResult check_suite(const std::string& dir, bool dumps, const std::function<
         if (log) log("FAIL      " + r.messages.back());
         continue;
       }
+      // the check and the position it fired at, as error.txt records them
+      const std::string folder = dir + "/" + v.at("folder").get<std::string>();
+      std::string recorded;
+      try {
+        const std::vector<uint8_t> t = read_file_bytes(folder + "/error.txt");
+        recorded.assign(t.begin(), t.end());
+      } catch (const std::exception& e) {
+        recorded.clear();
+      }
+      const std::string site = error_site_line(find_error_site(stream));
+      if (recorded.find("\n" + site + "\n") == std::string::npos) {
+        ++r.failures;
+        r.messages.push_back(name + ": error.txt does not record \"" + site + "\"");
+        if (log) log("FAIL      " + r.messages.back());
+        continue;
+      }
       if (dumps) decode_with_dumps(stream);  // the observer on invalid streams (coverage of its error paths)
       if (log) log("ok        " + name + " (" + status_code_name(st.code) + ")");
     }
   report_progress(progress, total, total, "done");
   return r;
+}
+
+std::string boundary_coverage_table(const json& manifest, std::vector<std::string>* missing) {
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> by;  // target -> side -> vectors
+  for (const char* list : {"vectors", "error_vectors"})
+    for (const json& v : manifest.value(list, json::array()))
+      for (const json& t : v.value("targets", json::array())) {
+        const std::string s = t.get<std::string>();
+        by[s.substr(0, s.find(':'))][s.substr(s.find(':') + 1)].push_back(
+            (std::string(list) == "error_vectors" ? "errors/" : "") + v.at("name").get<std::string>());
+      }
+  std::string out =
+      "| target | check | kind | at (or the tie) | past | vectors |\n|---|---|---|---|---|---|\n";
+  for (const Target& t : targets()) {
+    std::string cell;
+    for (const std::string& side : target_sides(t)) {
+      const std::vector<std::string>& names = by[t.name][side];
+      if (names.empty() && missing) missing->push_back(std::string(t.name) + ":" + side);
+      cell += (cell.empty() ? "" : "; ") + side + ": ";
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "`" : ", `") + n + "`";
+      cell += names.empty() ? "**none**" : list;
+    }
+    out += std::string("| ") + t.name + " | " + (std::string(t.check) == "none" ? "-" : "`" + std::string(t.check) + "`") +
+           " | " + t.kind + " | " + t.at + " | " + t.past + " | " + cell + " |\n";
+  }
+  return out;
 }
 
 std::pair<int, int> context_coverage_count(const ContextCoverage& c) {

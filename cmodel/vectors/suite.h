@@ -53,6 +53,11 @@ struct CheckResult {
 CheckResult check_suite(const std::string& dir, bool dumps, const std::function<void(const std::string&)>& log = {},
                         const std::function<void(double, const std::string&)>& progress = {});
 
+// The coverage table of docs/conformance.md ("Boundary vectors"): every target of spec/checks.def with
+// the vectors of `manifest` that name it, per side; `missing` (if given) gets each "target:side" that
+// has none.
+std::string boundary_coverage_table(const nlohmann::json& manifest, std::vector<std::string>* missing = nullptr);
+
 // A table of the contexts: how often each was coded with 0 and with 1; the unreachable ones marked.
 std::string context_coverage_report(const ContextCoverage& c, bool only_missing);
 // Number of reachable contexts coded with both bin values, and the number of reachable contexts.

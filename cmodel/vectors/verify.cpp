@@ -11,6 +11,7 @@
 
 #include "io/mesh_io.h"
 #include "vectors/dumps.h"
+#include "vectors/error_site.h"
 #include "vectors/suite.h"
 
 namespace famc::vectors {
@@ -118,10 +119,13 @@ class Golden {
       const std::string text(e.begin(), e.end());
       expected_error = text.substr(0, text.find('\n'));
       check = text.find('\n') == std::string::npos ? "" : text.substr(text.find('\n') + 1);
-      while (!check.empty() && (check.back() == '\n' || check.back() == '\r')) check.pop_back();
+      check = check.substr(0, check.find('\n'));
+      while (!check.empty() && check.back() == '\r') check.pop_back();
+      if (!parse_check_line(text, site)) parse_check_line(error_site_line(find_error_site(stream)), site);
     } else if (!st.ok()) {
       expected_error = status_code_name(st.code);
       check = st.message;
+      parse_check_line(error_site_line(find_error_site(stream)), site);
     }
   }
 
@@ -142,6 +146,7 @@ class Golden {
   }
 
   std::string name, expected_error, check;
+  ReportedCheck site;  // error vectors: the check that fires first and where
   std::vector<uint8_t> stream;
   MapObserver map;
   StreamHeader header;
@@ -496,6 +501,37 @@ std::string first_line(const std::string& text) {
   return l.substr(b);
 }
 
+std::string describe(const ReportedCheck& c) {
+  std::string s = c.id;
+  if (!c.section.empty()) s += " at " + c.section;
+  if (c.byte >= 0) s += " byte " + std::to_string(c.byte);
+  if (c.bin >= 0) s += " bin " + std::to_string(c.bin);
+  return s;
+}
+
+// The candidate's check line against the golden one (docs/conformance.md, "What conformant means"): the
+// check id and the section always, the byte unless the code is `truncated`, the bin when the candidate
+// reports one. A different check at a later position is a later check than the first failing one.
+std::string compare_check(const std::string& candidate, const Golden& g) {
+  const ReportedCheck& want = g.site;
+  ReportedCheck got;
+  if (!parse_check_line(candidate, got))
+    return "the candidate's error.txt has no line \"check ID at SECTION byte B [bin N]\"; the golden decoder's is "
+           "\"check " + describe(want) + "\"";
+  const bool truncated = g.expected_error == status_code_name(StatusCode::truncated);
+  const bool same_place = got.section == want.section && (truncated || got.byte == want.byte) &&
+                          (truncated || got.bin < 0 || got.bin == want.bin);
+  if (got.id == want.id && same_place) return "";
+  if (got.section.empty() || (!truncated && got.byte < 0))
+    return "the candidate reports check \"" + describe(got) + "\" without its section and byte; the golden decoder's is \"" +
+           describe(want) + "\"";
+  const bool later = got.section == want.section ? got.byte > want.byte || (got.byte == want.byte && got.bin > want.bin)
+                                                 : got.byte > want.byte;
+  std::string what = got.id != want.id ? "the candidate fires check " + describe(got) : "the candidate fires the check at " + describe(got);
+  what += later ? ", later than the first failing check in stream order, " : ", not the first failing check, ";
+  return what + describe(want) + " (" + g.check + ")";
+}
+
 FileVerdict compare_file(const std::string& file, const std::string& cand_path, Golden& g) {
   FileVerdict v;
   v.file = file;
@@ -504,12 +540,14 @@ FileVerdict compare_file(const std::string& file, const std::string& cand_path, 
   const std::string k(kb.begin(), kb.end());
   if (file == kErrorFile) {
     const std::string code = first_line(k);
-    v.match = code == g.expected_error;
     if (g.expected_error.empty())
       v.divergence = "the candidate rejected a valid stream (error.txt: " + code + ")";
-    else if (!v.match)
+    else if (code != g.expected_error)
       v.divergence = "the candidate reports \"" + code + "\"; the stream must be rejected with " + g.expected_error +
                      " (the golden decoder's check: " + g.check + ")";
+    else
+      v.divergence = compare_check(k, g);
+    v.match = v.divergence.empty();
     return v;
   }
   const std::string& golden = g.file(file);
@@ -575,6 +613,7 @@ VerifyResult verify_vector(const std::string& golden_path, const std::string& ca
   r.name = g.name;
   r.golden = golden_path;
   r.expected_error = g.expected_error;
+  if (!g.expected_error.empty()) r.expected_check = "check " + describe(g.site);
   const bool error_vector = !g.expected_error.empty();
   bool reported_error = false;
   for (const auto& [file, path] : pairs) {
@@ -629,7 +668,8 @@ SuiteVerifyResult verify_suite(const std::string& golden_dir, const std::string&
 
 std::string format_verify_result(const VerifyResult& r) {
   std::ostringstream o;
-  o << "vector    " << r.golden << (r.expected_error.empty() ? "" : " (error vector: " + r.expected_error + ")") << "\n";
+  o << "vector    " << r.golden
+    << (r.expected_error.empty() ? "" : " (error vector: " + r.expected_error + ", " + r.expected_check + ")") << "\n";
   for (const std::string& p : r.problems) o << "problem   " << p << "\n";
   for (const FileVerdict& f : r.files)
     o << (f.match ? "match     " : "DIFFERS   ") << f.file << (f.match ? "" : ": " + f.divergence) << "\n";

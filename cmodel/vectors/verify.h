@@ -35,6 +35,7 @@ struct VerifyResult {
   std::string name;                    // the vector's name (its folder name, or the stream's file name)
   std::string golden;                  // the golden folder or stream
   std::string expected_error;          // error vectors: the code the candidate must report; else empty
+  std::string expected_check;          // error vectors: "check ID at SECTION byte B bin N" (error_site.h)
   std::vector<FileVerdict> files;      // in pipeline order
   std::vector<std::string> problems;   // what could not be compared (e.g. a candidate folder of none of the files)
   bool match() const;

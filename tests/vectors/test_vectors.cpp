@@ -114,6 +114,7 @@ TEST(Vectors, EveryErrorVectorIsRejectedWithItsCode) {
     const Status st = test::decode_grid(stream, g);
     EXPECT_EQ(status_code_name(st.code), v.at("expected_error").get<std::string>()) << name;
     EXPECT_EQ(st.message, v.at("check").get<std::string>()) << name;
+    EXPECT_EQ(error_name(st.error), v.at("check_id").get<std::string>()) << name;
     codes.insert(status_code_name(st.code));
   }
   EXPECT_EQ(codes, (std::set<std::string>{"truncated", "bad_magic", "unsupported_version", "profile_violation", "corrupt"}));
@@ -133,10 +134,13 @@ TEST(Vectors, TheObserverDoesNotChangeTheFrozenStreams) {
 
 TEST(Vectors, TheManifestDescribesEveryVector) {
   const nlohmann::json m = manifest();
-  int stress = 0, encoder = 0;
+  int stress = 0, encoder = 0, boundary = 0;
   for (const auto& v : m.at("vectors")) {
     const std::string name = v.at("name").get<std::string>();
-    (v.at("kind") == "stress" ? stress : encoder)++;
+    (v.at("kind") == "stress" ? stress : v.at("kind") == "boundary" ? boundary : encoder)++;
+    if (v.at("kind") == "boundary") {
+      EXPECT_FALSE(v.at("targets").empty()) << name;
+    }
     if (v.at("kind") == "stress") {
       EXPECT_TRUE(v.contains("seed")) << name;
     }
@@ -148,6 +152,22 @@ TEST(Vectors, TheManifestDescribesEveryVector) {
   }
   EXPECT_GE(stress, 25);
   EXPECT_GE(encoder, 10);
+  EXPECT_GE(boundary, 8);
+}
+
+// Every boundary, rounding and clip of spec/checks.def has a vector for each side its kind needs, and
+// the coverage table of docs/conformance.md is the one the manifest gives.
+TEST(Vectors, EveryBoundaryHasItsVectorsAndTheDocsListThem) {
+  std::vector<std::string> missing;
+  const std::string table = vectors::boundary_coverage_table(manifest(), &missing);
+  EXPECT_TRUE(missing.empty()) << "targets without a vector: " << ::testing::PrintToString(missing);
+  const std::vector<uint8_t> d = read_file(kDir + "/../docs/conformance.md");
+  const std::string doc(d.begin(), d.end());
+  const std::string begin = "<!-- coverage table: famc vectors --coverage-table vectors -->\n", end = "<!-- end of the coverage table -->";
+  const size_t b = doc.find(begin), e = doc.find(end);
+  ASSERT_TRUE(b != std::string::npos && e != std::string::npos) << "docs/conformance.md has no coverage table markers";
+  EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), table)
+      << "regenerate it: famc vectors --coverage-table vectors";
 }
 
 // --- the command-line tool ---------------------------------------------------------------------

@@ -14,6 +14,7 @@
 
 #include "codec_util.h"
 #include "vectors/dumps.h"
+#include "vectors/error_site.h"
 #include "vectors/suite.h"
 #include "vectors/verify.h"
 #include "vectors_test_util.h"
@@ -304,8 +305,9 @@ TEST(Verify, ChecksTheErrorCodeAnErrorVectorMustBeRejectedWith) {
   const nlohmann::json e = test::suite_manifest().at("error_vectors").at(0);
   const std::string golden = kDir + "/" + e.at("folder").get<std::string>();
   const std::string code = e.at("expected_error").get<std::string>();
+  const std::string check = e.at("position").get<std::string>();  // "check ID at SECTION byte B bin N"
   const fs::path cand = temp_dir("error");
-  write_text(cand / "error.txt", code + "\nmy decoder's own words\n");
+  write_text(cand / "error.txt", code + "\nmy decoder's own words\n" + check + "\n");
   vectors::VerifyResult r = vectors::verify_vector(golden, cand.string());
   EXPECT_TRUE(r.match()) << vectors::format_verify_result(r);
   EXPECT_EQ(r.expected_error, code);
@@ -340,6 +342,56 @@ TEST(Verify, ChecksTheErrorCodeAnErrorVectorMustBeRejectedWith) {
   fs::remove_all(cand);
 }
 
+// The check that fires and where: a candidate with the right code but another check, or the right check
+// at another byte, fails; a position given only to the byte passes; a truncation is held only to its
+// check and section. The golden check line comes from the golden decoder (find_error_site), the
+// candidate's from the manifest's fields of another error vector.
+TEST(Verify, HoldsTheCandidateToTheFirstFailingCheckAndItsPosition) {
+  const nlohmann::json list = test::suite_manifest().at("error_vectors");
+  auto find = [&](const std::string& id, const std::string& code) {
+    for (const nlohmann::json& e : list)
+      if (e.at("check_id") == id && e.at("expected_error") == code) return e;
+    ADD_FAILURE() << "no error vector of check " << id;
+    return list.at(0);
+  };
+  const nlohmann::json e = find("delta_offset", "corrupt");
+  const std::string golden = kDir + "/" + e.at("folder").get<std::string>();
+  const std::vector<uint8_t> stream = read_file(golden + "/stream.famc");
+  const vectors::ErrorSite site = vectors::find_error_site(stream);
+  ASSERT_EQ(std::string(error_name(site.status.error)), "delta_offset");
+  EXPECT_EQ(vectors::error_site_line(site), e.at("position").get<std::string>());
+  const std::string at = " at " + site.section + " byte ";
+  const fs::path cand = temp_dir("check");
+  auto verdict = [&](const std::string& line) {
+    write_text(cand / "error.txt", "corrupt\n" + line + "\n");
+    const vectors::VerifyResult r = vectors::verify_vector(golden, cand.string());
+    return r.match() ? std::string() : r.files.at(0).divergence;
+  };
+  EXPECT_EQ(verdict("check delta_offset" + at + std::to_string(site.byte) + " bin " + std::to_string(site.bin)), "");
+  EXPECT_EQ(verdict("check delta_offset" + at + std::to_string(site.byte)), "");  // to the byte only
+  // the hardware tiers' message number of the same check
+  EXPECT_EQ(verdict("check " + std::to_string(static_cast<int>(ErrorId::delta_offset)) + at + std::to_string(site.byte)), "");
+  // a decoder whose p bound is relaxed fires a later check with the same code
+  std::string d = verdict("check dimres_sign" + at + std::to_string(site.byte + 3) + " bin " + std::to_string(site.bin + 17));
+  EXPECT_TRUE(contains(d, "fires check dimres_sign")) << d;
+  EXPECT_TRUE(contains(d, "later than the first failing check in stream order, delta_offset")) << d;
+  d = verdict("check delta_offset" + at + std::to_string(site.byte + 1));
+  EXPECT_TRUE(contains(d, "fires the check at delta_offset")) << d;
+  d = verdict("check delta_offset" + at + std::to_string(site.byte) + " bin " + std::to_string(site.bin + 1));
+  EXPECT_TRUE(contains(d, "later than the first failing check")) << d;
+  d = verdict("check delta_offset at imesh byte " + std::to_string(site.byte));
+  EXPECT_TRUE(contains(d, "not the first failing check")) << d;
+  EXPECT_TRUE(contains(verdict("check delta_offset"), "without its section and byte"));
+  EXPECT_TRUE(contains(verdict("my decoder's own words"), "has no line \"check ID"));
+
+  // truncated: the check and the section, not the byte
+  const nlohmann::json t = find("segment_truncated", "truncated");
+  const vectors::ErrorSite ts = vectors::find_error_site(read_file(kDir + "/" + t.at("folder").get<std::string>() + "/stream.famc"));
+  write_text(cand / "error.txt", "truncated\ncheck segment_truncated at " + ts.section + " byte " + std::to_string(ts.byte + 9) + "\n");
+  EXPECT_TRUE(vectors::verify_vector(kDir + "/" + t.at("folder").get<std::string>(), cand.string()).match());
+  fs::remove_all(cand);
+}
+
 // --- the suite -----------------------------------------------------------------------------------
 
 // Only the vectors the candidate supplies are verified: two valid ones (one with an injected
@@ -355,7 +407,8 @@ TEST(Verify, TheSuiteModeVerifiesOnlyWhatTheCandidateSupplies) {
   }
   replace_record(cand / b / "imesh.hex", 1, "1");
   fs::create_directories(cand / e.at("folder").get<std::string>());
-  write_text(cand / e.at("folder").get<std::string>() / "error.txt", e.at("expected_error").get<std::string>() + "\n");
+  write_text(cand / e.at("folder").get<std::string>() / "error.txt",
+             e.at("expected_error").get<std::string>() + "\n" + e.at("position").get<std::string>() + "\n");
   const vectors::SuiteVerifyResult s = vectors::verify_suite(kDir, cand.string());
   ASSERT_EQ(s.supplied.size(), 3u);
   EXPECT_EQ(s.passed(), 2u);
