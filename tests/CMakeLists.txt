@@ -9,7 +9,8 @@
 set(famc_slow_cases
   # the real sequences of ../shared/data, whole (minutes of encoding each)
   "test_codec_real=*"
-  "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles"
+  "test_imesh_v2=Shared/ImeshV2Real.*"
+  "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles:CyclesLevel2.*"
   # every truncated prefix and the bit flips through the RTL: quick in the standard configuration
   "test_rtl=Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/minimal:Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/fast:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/minimal:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/fast")
 
@@ -42,7 +43,7 @@ function(famc_add_test name)
   endif()
 endfunction()
 
-foreach(dir spec common dec enc io codec cli vectors hls rtl cycles formal)
+foreach(dir spec common dec enc io codec cli vectors hls rtl cycles formal mpeg)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

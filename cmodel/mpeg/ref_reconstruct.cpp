@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 
 namespace famc::mpeg {
 namespace {
@@ -141,6 +143,167 @@ void reconstruct_au_reference(const AccessUnit& au, const KeyFrame& key, std::ve
   }
 }
 
+// --- fixed point -------------------------------------------------------------------------------------
+// Every quantity is an int64 in Q32 (2^-32 units); products go through __int128 and are rounded to
+// nearest (ties away from zero). The stream's floats (fMax, the weight range) and the key frame are
+// converted to Q32 once, from their bits; only the DCT basis is computed with the C library's cos,
+// once per DCT length, and stored as Q30 constants (a hardware decoder holds it as a table).
+
+constexpr int kFrac = 32;
+constexpr int kBasisFrac = 30;
+constexpr int64_t kOne = int64_t{1} << kFrac;
+
+using Wide = __int128;
+
+int64_t saturate(Wide v) {
+  const Wide hi = INT64_MAX, lo = INT64_MIN;
+  return static_cast<int64_t>(v > hi ? hi : v < lo ? lo : v);
+}
+// round(n / d) for d > 0, ties away from zero.
+int64_t round_div(Wide n, Wide d) { return saturate(n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d)); }
+int64_t round_shift(Wide n, int s) { return round_div(n, Wide{1} << s); }
+
+// A float's value in Q32 from its bits (|f| < 2^31; larger values saturate, NaN reads as 0).
+int64_t to_q(float f) {
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  const int exponent = static_cast<int>((bits >> 23) & 255);
+  if (exponent == 255) return 0;
+  const int64_t mantissa = exponent ? (bits & 0x7FFFFF) | 0x800000 : (bits & 0x7FFFFF);
+  const int shift = (exponent ? exponent : 1) - 150 + kFrac;  // value = mantissa * 2^(shift - kFrac)
+  int64_t q;
+  if (shift >= 0)
+    q = shift >= 62 - 24 ? INT64_MAX : mantissa << shift;
+  else
+    q = shift <= -63 ? 0 : round_shift(mantissa, -shift);
+  return (bits >> 31) ? -q : q;
+}
+float from_q(int64_t q) { return std::ldexp(static_cast<float>(q), -kFrac); }
+
+std::vector<int64_t> dct_basis_q(uint32_t L) {
+  std::vector<int64_t> base(size_t{L} * L);
+  for (uint32_t n = 0; n < L; ++n)
+    for (uint32_t k = 0; k < L; ++k)
+      base[size_t{n} * L + k] = std::llround(std::ldexp((n == 0 ? std::sqrt(1.0 / L) : std::sqrt(2.0 / L)) *
+                                                            std::cos(kRefPi * (2 * k + 1.0) * n / (2.0 * L)),
+                                                        kBasisFrac));
+  return base;
+}
+
+// Dequantisation round(level * fMax / (2^nbits - 1)) and the inverse DCT, [(row * 3 + axis) * L + k].
+std::vector<int64_t> inverse_dct_q(const ResidualBlock& b, const std::vector<int64_t>& base) {
+  const uint32_t L = b.len;
+  std::vector<int64_t> out(size_t{b.rows} * 3 * L, 0), coef(L);
+  if (b.nbits == 0) return out;
+  const Wide den = (Wide{1} << b.nbits) - 1;
+  for (int c = 0; c < 3; ++c) {
+    const int64_t fmax = to_q(b.fmax[c]);
+    for (uint32_t v = 0; v < b.rows; ++v) {
+      for (uint32_t k = 0; k < L; ++k)
+        coef[k] = fmax == 0 ? kOne * b.level[(size_t{v} * L + k) * 3 + c]  // the reference's delta = 1
+                            : round_div(Wide{b.level[(size_t{v} * L + k) * 3 + c]} * fmax, den);
+      int64_t* f = &out[(size_t{v} * 3 + c) * L];
+      for (uint32_t k = 0; k < L; ++k) {
+        Wide acc = 0;
+        for (uint32_t n = 0; n < L; ++n) acc += Wide{coef[n]} * base[size_t{n} * L + k];
+        f[k] = round_shift(acc, kBasisFrac);
+      }
+    }
+  }
+  return out;
+}
+
+void reconstruct_au_fixed(const AccessUnit& au, const KeyFrame& key, std::vector<float>& xyz) {
+  const uint32_t V = key.num_vertices(), F = au.frames(), K = static_cast<uint32_t>(au.clusters);
+  const std::vector<int64_t> base = dct_basis_q(F);
+  std::vector<int64_t> frame0(key.xyz.size());
+  for (size_t i = 0; i < frame0.size(); ++i) frame0[i] = to_q(key.xyz[i]);
+  int64_t g0[3];
+  for (int c = 0; c < 3; ++c) {
+    Wide sum = 0;
+    for (uint32_t v = 0; v < V; ++v) sum += frame0[size_t{v} * 3 + c];
+    g0[c] = round_div(sum, V);
+  }
+  for (uint32_t v = 0; v < V; ++v)
+    for (int c = 0; c < 3; ++c) frame0[size_t{v} * 3 + c] -= g0[c];
+  const std::vector<int64_t> gm = inverse_dct_q(au.global_motion, base);
+  const std::vector<int64_t> cp = inverse_dct_q(au.affine, base);
+
+  // Per cluster: barycentre o, extents d (at least the reference's TOL), transforms per frame as
+  // [a b c tx; d e f ty; g h i tz] in Q32.
+  const int64_t tol = to_q(static_cast<float>(kRefTol));
+  std::vector<Wide> sum(size_t{K} * 3, 0);
+  std::vector<uint32_t> count(K, 0);
+  for (uint32_t v = 0; v < V; ++v) {
+    ++count[au.partition[v]];
+    for (int c = 0; c < 3; ++c) sum[size_t{au.partition[v]} * 3 + c] += frame0[size_t{v} * 3 + c];
+  }
+  std::vector<int64_t> o(size_t{K} * 3, 0), d(size_t{K} * 3, 0);
+  for (uint32_t k = 0; k < K; ++k)
+    for (int c = 0; c < 3; ++c) o[size_t{k} * 3 + c] = count[k] ? round_div(sum[size_t{k} * 3 + c], count[k]) : 0;
+  for (uint32_t v = 0; v < V; ++v)
+    for (int c = 0; c < 3; ++c) {
+      const size_t i = size_t{au.partition[v]} * 3 + c;
+      const int64_t e = frame0[size_t{v} * 3 + c] - o[i];
+      d[i] = std::max(d[i], e < 0 ? -e : e);
+    }
+  for (int64_t& e : d) e = std::max(e, tol);
+  std::vector<int64_t> at(size_t{F} * K * 12);  // [((f - 1) * K + k) * 12 + row * 4 + column]
+  for (uint32_t k = 0; k < K; ++k)
+    for (uint32_t f = 0; f < F; ++f) {
+      int64_t* t = &at[(size_t{f} * K + k) * 12];
+      for (int r = 0; r < 3; ++r) {
+        auto p = [&](uint32_t point) { return cp[((size_t{k} * 4 + point) * 3 + r) * F + f]; };
+        Wide offset = 0;
+        for (int c = 0; c < 3; ++c) {
+          t[r * 4 + c] = round_div(Wide{p(c + 1) - p(0)} << kFrac, d[size_t{k} * 3 + c]);
+          offset += Wide{t[r * 4 + c]} * o[size_t{k} * 3 + c];
+        }
+        t[r * 4 + 3] = p(0) - round_shift(offset, kFrac);
+      }
+    }
+
+  std::vector<int64_t> w(size_t{V} * K, 0);
+  for (uint32_t v = 0; v < V; ++v) w[size_t{v} * K + au.partition[v]] = kOne;
+  const int64_t wmin = to_q(au.weight_min), wrange = to_q(au.weight_max) - wmin;
+  size_t pos = 0;
+  for (uint32_t v = 0; v < V; ++v) {
+    if (!au.weighted[v]) continue;
+    for (uint32_t cluster : au.adjacent[au.partition[v]]) {
+      const Wide q = au.weight_levels[pos++];
+      w[size_t{v} * K + cluster] =
+          (wrange != 0 ? round_shift(q * wrange, au.weight_bits - 1) : saturate(q * kOne)) + wmin;
+    }
+  }
+
+  const std::vector<int64_t> res = inverse_dct_q(au.coords, base);
+  const std::vector<uint32_t> order = vertex_traversal(key, au.partition);
+  const size_t out0 = xyz.size();
+  xyz.resize(out0 + size_t{F} * V * 3);
+  for (uint32_t row = 0; row < V; ++row) {
+    const uint32_t v = order[row];
+    const int64_t* p = &frame0[size_t{v} * 3];
+    for (uint32_t f = 1; f <= F; ++f) {
+      Wide pred[3] = {0, 0, 0};
+      for (uint32_t k = 0; k < K; ++k) {
+        const int64_t wk = w[size_t{v} * K + k];
+        if (wk == 0) continue;
+        const int64_t* t = &at[(size_t{f - 1} * K + k) * 12];
+        for (int r = 0; r < 3; ++r) {
+          const int64_t moved =
+              round_shift(Wide{t[r * 4]} * p[0] + Wide{t[r * 4 + 1]} * p[1] + Wide{t[r * 4 + 2]} * p[2], kFrac) +
+              t[r * 4 + 3];
+          pred[r] += round_shift(Wide{moved} * wk, kFrac);
+        }
+      }
+      float* out = &xyz[out0 + (size_t{f - 1} * V + v) * 3];
+      for (int c = 0; c < 3; ++c)
+        out[c] = from_q(saturate(pred[c] + res[(size_t{row} * 3 + c) * F + f - 1] +
+                                 gm[static_cast<size_t>(c) * F + f - 1]));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<uint32_t> vertex_traversal(const KeyFrame& key, const std::vector<uint32_t>& partition) {
@@ -168,10 +331,8 @@ std::vector<uint32_t> vertex_traversal(const KeyFrame& key, const std::vector<ui
 void reconstruct_ref_stream(const RefStream& stream, const KeyFrame& key, RefReconstruction mode,
                             std::vector<float>& xyz) {
   xyz.clear();
-  for (const AccessUnit& au : stream.aus) {
-    (void)mode;
-    reconstruct_au_reference(au, key, xyz);
-  }
+  for (const AccessUnit& au : stream.aus)
+    (mode == RefReconstruction::reference ? reconstruct_au_reference : reconstruct_au_fixed)(au, key, xyz);
 }
 
 }  // namespace famc::mpeg

@@ -182,18 +182,6 @@ void read_block_header(Reader& r, ResidualBlock& b, uint32_t len, uint32_t rows,
   if (b.layers > b.max_layers) r.fail(StatusCode::corrupt, "reference stream: more coded SNR bands than bands", at + 1);
 }
 
-// The bands' sections: `coded` of them (the motion blocks decode band 0 only, as the reference does).
-void read_block_sections(Reader& r, ResidualBlock& b, unsigned coded, const char* name) {
-  if (!r.ok() || b.nbits == 0) return;
-  const uint32_t band = b.len / b.max_layers;
-  for (unsigned l = 0; l < std::min<unsigned>(coded, b.layers) && r.ok(); ++l) {
-    ResidualLayer layer;
-    layer.first = band * l;
-    layer.len = l + 1 == b.max_layers ? b.len - layer.first : band;
-    layer.section = r.section(idx((std::string(name) + ".band_bytes").c_str(), {l}).c_str());
-    b.band.push_back(layer);
-  }
-}
 
 // ResidualDecoder::decode on one band: planar significance map, level parameters, levels, signs,
 // then the delta prediction of every row from a row above.
@@ -327,9 +315,20 @@ void decode_band(Reader& r, ResidualBlock& b, ResidualLayer& layer, unsigned ban
         b.level[(size_t{v} * b.len + layer.first + k) * 3 + c] = static_cast<int32_t>(at(v, k, c));
 }
 
-void decode_block(Reader& r, ResidualBlock& b, const char* name) {
-  b.level.assign(size_t{b.len} * b.rows * 3, 0);
-  for (unsigned l = 0; l < b.band.size() && r.ok(); ++l) decode_band(r, b, b.band[l], l, name);
+// The bands' sections, each decoded (with `entropy`) before the next is read, as the reference's
+// DecodeLayer does: `coded` of them (the motion blocks decode band 0 only, as the reference does).
+void read_block_sections(Reader& r, ResidualBlock& b, unsigned coded, const char* name, bool entropy) {
+  if (entropy) b.level.assign(size_t{b.len} * b.rows * 3, 0);
+  if (!r.ok() || b.nbits == 0) return;
+  const uint32_t band = b.len / b.max_layers;
+  for (unsigned l = 0; l < std::min<unsigned>(coded, b.layers) && r.ok(); ++l) {
+    ResidualLayer layer;
+    layer.first = band * l;
+    layer.len = l + 1 == b.max_layers ? b.len - layer.first : band;
+    layer.section = r.section(idx((std::string(name) + ".band_bytes").c_str(), {l}).c_str());
+    b.band.push_back(layer);
+    if (entropy && r.ok()) decode_band(r, b, b.band.back(), l, name);
+  }
 }
 
 // --- motion ---------------------------------------------------------------------------------------
@@ -465,8 +464,7 @@ void read_au(Reader& r, AccessUnit& au, uint32_t V, bool entropy) {
   // global motion: a 1-row residual block of F frequencies
   r.set_where("AU at byte " + std::to_string(au.offset) + ", global motion");
   read_block_header(r, au.global_motion, F, 1, "global_motion");
-  read_block_sections(r, au.global_motion, 1, "global_motion");
-  if (entropy && r.ok()) decode_block(r, au.global_motion, "global_motion");
+  read_block_sections(r, au.global_motion, 1, "global_motion", entropy);
 
   r.set_where("AU at byte " + std::to_string(au.offset) + ", partition");
   const uint64_t k_at = r.pos();
@@ -480,8 +478,7 @@ void read_au(Reader& r, AccessUnit& au, uint32_t V, bool entropy) {
   r.set_where("AU at byte " + std::to_string(au.offset) + ", affine motion");
   const uint32_t K = static_cast<uint32_t>(au.clusters);
   read_block_header(r, au.affine, F, 4 * K, "affine");
-  read_block_sections(r, au.affine, 1, "affine");
-  if (entropy && r.ok()) decode_block(r, au.affine, "affine");
+  read_block_sections(r, au.affine, 1, "affine", entropy);
 
   r.set_where("AU at byte " + std::to_string(au.offset) + ", weights");
   const uint64_t wb_at = r.pos();
@@ -496,8 +493,7 @@ void read_au(Reader& r, AccessUnit& au, uint32_t V, bool entropy) {
 
   r.set_where("AU at byte " + std::to_string(au.offset) + ", coordinate residuals");
   read_block_header(r, au.coords, F, V, "coords");
-  read_block_sections(r, au.coords, au.coords.layers, "coords");
-  if (entropy && r.ok()) decode_block(r, au.coords, "coords");
+  read_block_sections(r, au.coords, au.coords.layers, "coords", entropy);
   if (r.ok() && r.pos() - au.offset != au.au_size)
     r.fail(StatusCode::corrupt, "reference stream: au_size does not match the access unit's data", size_at);
 }

@@ -1,0 +1,300 @@
+// The reference stream reader against the reference decoder's own output (ref_streams/README.md).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "mpeg/ref_reconstruct.h"
+#include "mpeg/ref_stream.h"
+#include "mpeg/vrml_key_frame.h"
+#include "test_seed.h"
+
+namespace famc::mpeg {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kDir = FAMC_MPEG_REF_DIR;
+
+std::vector<uint8_t> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string temp_path(const std::string& name) {
+  return (fs::temp_directory_path() / ("famc_test_mpeg_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+int run(const std::string& command, std::string* out = nullptr) {
+  const std::string file = temp_path("out.txt");
+  const int rc = std::system((command + " >" + file + " 2>&1").c_str());
+  if (out) {
+    const std::vector<uint8_t> b = read_file(file);
+    out->assign(b.begin(), b.end());
+  }
+  fs::remove(file);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::vector<float> floats(const std::vector<uint8_t>& bytes) {
+  std::vector<float> f(bytes.size() / sizeof(float));
+  std::memcpy(f.data(), bytes.data(), f.size() * sizeof(float));
+  return f;
+}
+
+struct Vector {
+  std::string name;
+  std::vector<uint8_t> stream;
+  KeyFrame key;
+  std::vector<float> ref;  // the reference decoder's output
+};
+
+// Every stream of ref_streams/, with its key frame and the reference decoder's output (xz).
+const std::vector<Vector>& vectors() {
+  static const std::vector<Vector> all = [] {
+    std::vector<Vector> v;
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(kDir))
+      if (e.path().extension() == ".mp4") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    for (const std::string& n : names) {
+      Vector x;
+      x.name = n;
+      x.stream = read_file(kDir + "/" + n + ".mp4");
+      std::string error;
+      EXPECT_TRUE(read_vrml_key_frame(kDir + "/" + n + "_key.wrl", x.key, error)) << error;
+      const std::string raw = temp_path(n + ".f32");
+      EXPECT_EQ(std::system(("xz -dc '" + kDir + "/" + n + "_ref.f32.xz' > '" + raw + "'").c_str()), 0);
+      x.ref = floats(read_file(raw));
+      fs::remove(raw);
+      v.push_back(std::move(x));
+    }
+    return v;
+  }();
+  return all;
+}
+
+struct Diff {
+  double max_abs = 0;
+  size_t at = 0, differing = 0;
+};
+Diff compare(const std::vector<float>& got, const std::vector<float>& want) {
+  Diff d;
+  for (size_t i = 0; i < std::min(got.size(), want.size()); ++i) {
+    const double e = std::fabs(double{got[i]} - double{want[i]});
+    if (got[i] != want[i]) ++d.differing;
+    if (e > d.max_abs || std::isnan(e)) d.max_abs = std::isnan(e) ? INFINITY : e, d.at = i;
+  }
+  return d;
+}
+
+std::string where(const Vector& v, size_t i) {
+  const size_t V = v.key.num_vertices();
+  return "frame " + std::to_string(i / (3 * V)) + " vertex " + std::to_string(i / 3 % V) + " axis " +
+         std::to_string(i % 3);
+}
+
+TEST(MpegRef, TheCorpusIsThere) {
+  ASSERT_GE(vectors().size(), 4u) << "ref_streams/ holds the reference streams";
+  size_t aus = 0, clustered = 0;
+  for (const Vector& v : vectors()) {
+    RefStream s;
+    ASSERT_TRUE(decode_ref_stream(v.stream.data(), v.stream.size(), v.key.num_vertices(), s).ok()) << v.name;
+    aus = std::max(aus, s.aus.size());
+    clustered += s.aus[0].clusters > 1;
+  }
+  EXPECT_GE(aus, 2u) << "no stream of several AUs";
+  EXPECT_GE(clustered, 1u) << "no stream with a partition";
+}
+
+// --reconstruction reference: within 1e-5 of the key frame's bounding-box diagonal on every frame,
+// vertex and axis (on g++/x86-64 every float is equal; the count of differing floats is reported).
+TEST(MpegRef, ReferenceReconstructionIsTheReferenceDecodersOutput) {
+  for (const Vector& v : vectors()) {
+    RefStream s;
+    const RefStatus st = decode_ref_stream(v.stream.data(), v.stream.size(), v.key.num_vertices(), s);
+    ASSERT_TRUE(st.ok()) << v.name << ": " << st.message << " at byte " << st.offset;
+    std::vector<float> xyz;
+    reconstruct_ref_stream(s, v.key, RefReconstruction::reference, xyz);
+    ASSERT_EQ(xyz.size(), v.ref.size()) << v.name << ": frames or vertices differ from the reference decoder's";
+    const Diff d = compare(xyz, v.ref);
+    EXPECT_LE(d.max_abs, 1e-5 * v.key.bbox_diagonal())
+        << v.name << ": " << where(v, d.at) << ": famc " << xyz[d.at] << ", reference " << v.ref[d.at];
+    std::printf("%-16s reference mode: max |diff| %.3g, %zu of %zu floats differ\n", v.name.c_str(), d.max_abs,
+                d.differing, xyz.size());
+  }
+}
+
+// The fixed-point mode's bound (docs/mpeg_reference.md): 16 ulps of float at the largest coordinate
+// magnitude of the output (the reference's own float rounding is what separates the two).
+TEST(MpegRef, FixedReconstructionIsWithinItsBound) {
+  for (const Vector& v : vectors()) {
+    RefStream s;
+    ASSERT_TRUE(decode_ref_stream(v.stream.data(), v.stream.size(), v.key.num_vertices(), s).ok()) << v.name;
+    std::vector<float> xyz;
+    reconstruct_ref_stream(s, v.key, RefReconstruction::fixed, xyz);
+    ASSERT_EQ(xyz.size(), v.ref.size()) << v.name;
+    float mag = 0;
+    for (float f : v.ref) mag = std::max(mag, std::fabs(f));
+    const double ulp = std::ldexp(1.0, std::ilogb(mag) - 23);
+    const Diff d = compare(xyz, v.ref);
+    EXPECT_LE(d.max_abs, 16 * ulp) << v.name << ": " << where(v, d.at) << ": famc " << xyz[d.at] << ", reference "
+                                   << v.ref[d.at];
+    std::printf("%-16s fixed mode: max |diff| %.3g = %.2f ulp(%g)\n", v.name.c_str(), d.max_abs, d.max_abs / ulp,
+                double{mag});
+  }
+}
+
+// The syntax seen by a sink: every section ends with its terminating bin, and the elements agree
+// with the decoded structure.
+class CountingSink : public RefSyntaxSink {
+ public:
+  void element(uint64_t bit, const std::string& name, int64_t value) override {
+    EXPECT_GE(bit, last_bit) << name;  // bit positions never go back
+    last_bit = bit;
+    if (name.size() > 15 && name.compare(name.size() - 15, 15, ".end_of_section") == 0) {
+      ++sections;
+      EXPECT_EQ(value, 1) << name;
+    }
+    if (name == "partition.K") ks.push_back(value);
+    if (name.rfind("coords", 0) == 0 && name.find("sign[") != std::string::npos)
+      ++coord_signs;
+  }
+  bool wants_bins() const override { return true; }
+  void bin(uint64_t, const ContextModel*, int, uint16_t range, uint16_t offset) override {
+    ++bins;
+    EXPECT_TRUE(range >= 256 && range <= 510 && offset < range);
+  }
+  uint64_t last_bit = 0, sections = 0, coord_signs = 0, bins = 0;
+  std::vector<int64_t> ks;
+};
+
+TEST(MpegRef, SyntaxTrace) {
+  for (const Vector& v : vectors()) {
+    CountingSink sink;
+    RefStream s;
+    ASSERT_TRUE(decode_ref_stream(v.stream.data(), v.stream.size(), v.key.num_vertices(), s, &sink).ok()) << v.name;
+    uint64_t sections = 0;
+    for (const AccessUnit& au : s.aus) {
+      sections += 2 + au.global_motion.band.size() + au.affine.band.size() + au.coords.band.size();
+      EXPECT_EQ(au.partition.size(), v.key.num_vertices());
+    }
+    EXPECT_EQ(sink.sections, sections) << v.name;
+    ASSERT_EQ(sink.ks.size(), s.aus.size()) << v.name;
+    for (size_t i = 0; i < s.aus.size(); ++i) EXPECT_EQ(sink.ks[i], s.aus[i].clusters) << v.name;
+    EXPECT_GT(sink.bins, 8 * v.stream.size() / 2) << v.name;
+    EXPECT_GT(sink.coord_signs, 0u) << v.name;
+  }
+}
+
+// Every cut of a stream (the whole AUs before it still decode) and random bit flips: a clean status
+// or a clean error, never a crash (the test runs under ASan in CI).
+TEST(MpegRef, TruncatedStreamsFailCleanly) {
+  const Vector& v = vectors().front();
+  for (size_t n = 0; n < v.stream.size(); n += n < 128 ? 1 : 41) {
+    RefStream s;
+    const RefStatus st = decode_ref_stream(v.stream.data(), n, v.key.num_vertices(), s);
+    ASSERT_FALSE(st.ok()) << v.name << " cut at " << n << " bytes decoded";
+    EXPECT_TRUE(st.code == StatusCode::truncated || st.code == StatusCode::corrupt)
+        << "cut at " << n << ": " << st.message;
+    EXPECT_LE(st.offset, n) << "cut at " << n;
+  }
+}
+
+TEST(MpegRef, BitFlippedStreamsFailCleanly) {
+  std::mt19937 rng(static_cast<uint32_t>(test::test_seed()));
+  int decoded = 0, failed = 0;
+  for (const Vector& v : vectors())
+    for (int trial = 0; trial < 100; ++trial) {
+      std::vector<uint8_t> bad = v.stream;
+      const int flips = 1 + static_cast<int>(rng() % 3);
+      for (int i = 0; i < flips; ++i) bad[rng() % bad.size()] ^= static_cast<uint8_t>(1u << (rng() % 8));
+      RefStream s;
+      const RefStatus st = decode_ref_stream(bad.data(), bad.size(), v.key.num_vertices(), s);
+      if (!st.ok()) {
+        ++failed;
+        EXPECT_NE(std::string(st.message), "ok");
+        continue;
+      }
+      ++decoded;  // a flip the syntax cannot see (a level, a float): the reconstructions must still run
+      std::vector<float> xyz;
+      reconstruct_ref_stream(s, v.key, RefReconstruction::reference, xyz);
+      reconstruct_ref_stream(s, v.key, RefReconstruction::fixed, xyz);
+      EXPECT_EQ(xyz.size(), v.ref.size());
+    }
+  std::printf("bit flips: %d decoded, %d refused\n", decoded, failed);
+  EXPECT_GT(failed, 0);
+}
+
+TEST(MpegRef, KeyFrameReader) {
+  KeyFrame k;
+  std::string e;
+  EXPECT_TRUE(parse_vrml_key_frame("#VRML V2.0 utf8\nCoordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] }\ncoordIndex [ 0, 1, 2, -1 ]",
+                                   "t", k, e)) << e;
+  EXPECT_EQ(k.num_vertices(), 3u);
+  ASSERT_EQ(k.triangles.size(), 1u);
+  EXPECT_FALSE(parse_vrml_key_frame("#VRML V2.0 utf8\nCoordinate { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] }\n"
+                                    "coordIndex [ 0, 1, 2, 3, -1 ]", "t", k, e));
+  EXPECT_NE(e.find("a face of 4 vertices"), std::string::npos) << e;
+  EXPECT_FALSE(parse_vrml_key_frame("#VRML V2.0 utf8\nCoordinate { point [ 0 0 0 ] }\ncoordIndex [ 0, 1, 2, -1 ]", "t", k, e));
+  EXPECT_FALSE(parse_vrml_key_frame("solid x", "t", k, e));
+  EXPECT_FALSE(parse_vrml_key_frame("#VRML V2.0 utf8\nCoordinate { point [ 0 0 nan ] }", "t", k, e));
+}
+
+// The command line: info, trace, decode in both modes, and the refusals.
+TEST(MpegRef, CommandLine) {
+  const Vector& v = vectors().back();
+  const std::string famc = FAMC_CLI, stream = kDir + "/" + v.name + ".mp4", key = kDir + "/" + v.name + "_key.wrl";
+  std::string out;
+  EXPECT_EQ(run(famc + " info " + stream, &out), 0) << out;
+  EXPECT_NE(out.find("transform DCT"), std::string::npos) << out;
+  EXPECT_EQ(run(famc + " info --json " + stream + " --key-frame " + key, &out), 0) << out;
+  EXPECT_NE(out.find("\"access_units\""), std::string::npos) << out;
+  EXPECT_EQ(run(famc + " trace " + stream + " --key-frame " + key + " --bins", &out), 0);
+  EXPECT_NE(out.find("partition.K"), std::string::npos);
+  EXPECT_NE(out.find("bypass"), std::string::npos);
+  EXPECT_EQ(run(famc + " trace " + stream, &out), 2) << "trace without a key frame";
+  EXPECT_NE(out.find("--key-frame"), std::string::npos) << out;
+
+  const std::string f32 = temp_path("out.f32");
+  EXPECT_EQ(run(famc + " decode " + stream + " --key-frame " + key + " --reconstruction reference -o " + f32, &out), 0) << out;
+  EXPECT_EQ(compare(floats(read_file(f32)), v.ref).max_abs, 0.0);
+  EXPECT_EQ(floats(read_file(f32)).size(), v.ref.size());
+  fs::remove(f32);
+  const std::string objs = temp_path("objs");
+  EXPECT_EQ(run(famc + " decode " + stream + " --key-frame " + key + " -o " + objs, &out), 0) << out;
+  EXPECT_TRUE(fs::exists(objs + "/1.obj"));
+  fs::remove_all(objs);
+
+  // An unsupported feature in the mask byte (byte 9): exit 2, naming it.
+  for (const auto& [mask, feature] : std::vector<std::pair<uint8_t, std::string>>{
+           {0x13, "normals"}, {0x15, "colours"}, {0x01, "lifting"}, {0x21, "layered decomposition"}}) {
+    std::vector<uint8_t> bad = v.stream;
+    bad[9] = mask;
+    const std::string path = temp_path("bad.mp4");
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bad.data()), static_cast<std::streamsize>(bad.size()));
+    EXPECT_EQ(run(famc + " decode " + path + " --key-frame " + key + " -o " + f32, &out), 2) << out;
+    EXPECT_NE(out.find(feature), std::string::npos) << out;
+    fs::remove(path);
+  }
+  // A truncated stream: exit 3, at a byte offset; nothing written.
+  const std::string cut = temp_path("cut.mp4");
+  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(v.stream.data()), 1000);
+  EXPECT_EQ(run(famc + " decode " + cut + " --key-frame " + key + " -o " + f32, &out), 3) << out;
+  EXPECT_NE(out.find("byte"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(f32));
+  fs::remove(cut);
+}
+
+}  // namespace
+}  // namespace famc::mpeg
