@@ -9,8 +9,7 @@
 set(famc_slow_cases
   # the real sequences of ../shared/data, whole (minutes of encoding each)
   "test_codec_real=*"
-  "test_imesh_v2=Shared/ImeshV2Real.*"
-  "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles:CyclesLevel2.*"
+  "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles"
   # every truncated prefix and the bit flips through the RTL: quick in the standard configuration
   "test_rtl=Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/minimal:Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/fast:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/minimal:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/fast")
 
