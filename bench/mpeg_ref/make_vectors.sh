@@ -31,7 +31,9 @@ encode() {
   cp "$dir/au0FF.wrl" "$dir/${name}FF.wrl"
   (cd "$dir" && "$bin/FAMCDecoder" "$name" 0 > dec.log 2>&1)
   cp "$dir/$name.mp4" "$out/$name.mp4"
-  cp "$dir/${name}FF.wrl" "$out/${name}_key.wrl"
+  # the key frame without the encoder's "Produced by ... <time> <date>" comment, so that the corpus
+  # regenerates byte for byte
+  grep -v '^# Produced by' "$dir/${name}FF.wrl" > "$out/${name}_key.wrl"
   xz -9e -c "$dir/${name}_dec.f32" > "$out/${name}_ref.f32.xz"
   printf 'sequence %s, cut of %s vertices, K %s, qAT %s, qCoord %s, SNR layers %s, access units (first:count) %s\n' \
     "$frames" "$verts" "$k" "$qat" "$qcoord" "$snr" "$aus" > "$out/$name.txt"

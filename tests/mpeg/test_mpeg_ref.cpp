@@ -1,4 +1,5 @@
-// The reference stream reader against the reference decoder's own output (ref_streams/README.md).
+// The reference stream reader against the reference decoder's own output (docs/mpeg_reference.md, "The
+// reference corpus").
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
