@@ -4,6 +4,7 @@
 #include <cstring>
 #include <utility>
 
+#include "codec/huge_pages.h"
 #include "codec/parallel_decode.h"
 #include "dec/decoder.h"
 
@@ -31,6 +32,10 @@ class FramesSink final : public DecoderSink {
   void on_imesh(const ImeshOutput& im) override {
     out_.coded_to_original = im.coded_to_original;
     const std::vector<uint32_t>& order = out_.coded_to_original;
+    // Address space for the frames the header declares, up to 2^25 positions (192 MiB): pages are
+    // touched only as frames arrive, and the buffer is not copied as it fills.
+    out_.coded.reserve(std::min(declared_positions(), size_t{1} << 25));
+    advise_huge_pages(out_.coded.data(), out_.coded.capacity() * sizeof out_.coded[0]);
     out_.coded.assign(im.positions.begin(), im.positions.end());
     out_.frames = 1;
     out_.triangles.resize(im.triangles.size());
@@ -41,14 +46,14 @@ class FramesSink final : public DecoderSink {
 
   void on_skinning(const SkinningOutput&) override { next(out_.header.num_segments() ? StreamPart::segment : StreamPart::trailer); }
 
-  // Segments arrive in order (frames 1, 1 + segment_frames, ...), so appending keeps frame f at f. The
-  // buffer at most doubles at a time up to the frames the header declares, so that it grows with the
-  // frames decoded and is copied O(log) times.
+  // Segments arrive in order (frames 1, 1 + segment_frames, ...), so appending keeps frame f at f. Past
+  // the reservation made with the I mesh, the buffer at most doubles at a time up to the frames the
+  // header declares, so that the memory used grows with the frames decoded.
   void on_segment(const SegmentOutput& seg) override {
     const size_t needed = out_.coded.size() + seg.positions.size();
     if (needed > out_.coded.capacity()) {
-      const size_t declared = size_t{out_.header.num_p_frames + 1} * out_.num_vertices();
-      out_.coded.reserve(std::max(needed, std::min(declared, 2 * out_.coded.capacity())));
+      out_.coded.reserve(std::max(needed, std::min(declared_positions(), 2 * out_.coded.capacity())));
+      advise_huge_pages(out_.coded.data(), out_.coded.capacity() * sizeof out_.coded[0]);
     }
     out_.coded.insert(out_.coded.end(), seg.positions.begin(), seg.positions.end());
     out_.frames += seg.num_frames;
@@ -58,6 +63,8 @@ class FramesSink final : public DecoderSink {
   }
 
  private:
+  size_t declared_positions() const { return size_t{out_.header.num_p_frames + 1} * out_.num_vertices(); }
+
   // The section that follows starts where the decode stands now.
   void next(StreamPart part) {
     out_.damage.part = part;

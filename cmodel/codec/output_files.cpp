@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "codec/huge_pages.h"
 #include "codec/parallel_decode.h"
 #include "io/file_output.h"
 #include "io/mesh_io.h"
@@ -220,6 +221,7 @@ OutputBytes pc2_file_bytes(const DecodedFrames& d, unsigned threads) {
   OutputBytes out;
   out.size = kHeader + size_t{d.frames} * V * 12;
   out.data.reset(new char[out.size]);
+  advise_huge_pages(out.data.get(), out.size);
   std::memcpy(out.data.get(), "POINTCACHE2\0", 12);
   store_le32(out.data.get() + 12, 1);
   store_le32(out.data.get() + 16, V);

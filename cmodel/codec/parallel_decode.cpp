@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include "codec/huge_pages.h"
+
 namespace famc {
 namespace {
 
@@ -134,6 +136,9 @@ Status decode_segments_after(ByteSource& src, const StreamStart& start, Position
   const uint32_t segments = start.header.num_segments();
   // Declared before the pool, so that a job outlives the worker decoding it.
   std::deque<Job> window;
+  // The position buffers of delivered segments, handed to the next jobs: no segment after the first
+  // `threads` allocates (and faults in) its output; those first ones ask for huge pages.
+  std::vector<std::vector<std::array<uint16_t, 3>>> spare;
   SegmentPool pool(start, threads < segments ? threads : segments);
   uint32_t next = 0;
   bool readable = true;
@@ -142,6 +147,14 @@ Status decode_segments_after(ByteSource& src, const StreamStart& start, Position
     while (window.size() < threads && next < segments && readable) {
       Job& job = window.emplace_back();
       job.index = next++;
+      if (!spare.empty()) {
+        job.out.positions = std::move(spare.back());
+        spare.pop_back();
+      } else {
+        std::vector<std::array<uint16_t, 3>>& p = job.out.positions;
+        p.reserve(size_t{start.header.segment_frames} * start.header.num_vertices);
+        advise_huge_pages(p.data(), p.capacity() * sizeof p[0]);
+      }
       job.read = read_section(src, job.bytes);
       if (job.read) {
         if (observers && observers->segment) job.observer = observers->segment(job.index);
@@ -161,6 +174,7 @@ Status decode_segments_after(ByteSource& src, const StreamStart& start, Position
       return oldest.status;
     }
     sink.on_segment(oldest.out, oldest.bytes);
+    spare.push_back(std::move(oldest.out.positions));
     window.pop_front();
   }
   const Status end = check_stream_end(src);
