@@ -34,6 +34,13 @@ add_executable(codec_scaling codec_scaling.cpp)
 target_link_libraries(codec_scaling PRIVATE famc_enc famc_dec famc_io famc_common)
 target_compile_definitions(codec_scaling PRIVATE FAMC_BENCH_DANCE_DIR="${FAMC_BENCH_DANCE_DIR}")
 
+# side_by_side: the famc command's decode and encode times against the MPEG reference software's
+# (recorded figures, or --reference DIR to run a build of it). Run: build/bench/side_by_side
+add_executable(side_by_side side_by_side.cpp)
+add_dependencies(side_by_side famc)
+target_compile_definitions(side_by_side PRIVATE FAMC_BIN="$<TARGET_FILE:famc>" FAMC_DATA_DIR="${CMAKE_BINARY_DIR}/data"
+                                                FAMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # rd_eval: rate-distortion of famc against each frame on its own with Draco and with meshoptimizer's
 # vertex codec + zstd, on all five shared sequences (plain program, prints Markdown tables; see
 # docs/results.md). Needs libdraco-dev, libmeshoptimizer-dev and libzstd-dev; without one of them the
