@@ -44,6 +44,16 @@ set(FAMC_RTL_BUILDS famc)
 set(FAMC_RTL_famc_DESCRIPTION "${hw_description}")
 set(FAMC_RTL_famc_TRACE ON)
 
+# The same decoder at hardware level 2 of spec/profile.def (famc_dec_top's LEVEL; docs/rtl.md, "Levels"):
+# every per-vertex memory and counter sized for a million vertices (build "level2", no tracing).
+option(FAMC_RTL_LEVEL2 "Also verilate the RTL at hardware level 2 (famc_rtl_run --build level2)" ON)
+if(FAMC_RTL_LEVEL2)
+  list(APPEND FAMC_RTL_BUILDS level2)
+  set(FAMC_RTL_level2_DESCRIPTION "${hw_description}, hardware level 2")
+  set(FAMC_RTL_level2_TRACE OFF)
+  set(FAMC_RTL_level2_LEVEL 2)
+endif()
+
 # scripts/rtl_coverage: the same decoder with line and toggle coverage (build "coverage").
 option(FAMC_RTL_COVERAGE "Also verilate the RTL with --coverage (scripts/rtl_coverage)" OFF)
 if(FAMC_RTL_COVERAGE)
@@ -78,6 +88,9 @@ foreach(build IN LISTS FAMC_RTL_BUILDS)
   set(build_sources ${FAMC_RTL_SOURCES})
   set(build_top famc_dec_top)
   set(build_args ${FAMC_VERILATOR_ARGS} ${FAMC_RTL_HW_PARAMS})
+  if(DEFINED FAMC_RTL_${build}_LEVEL)
+    list(APPEND build_args -GLEVEL=${FAMC_RTL_${build}_LEVEL})
+  endif()
   if(DEFINED FAMC_RTL_${build}_PROBES AND NOT FAMC_RTL_${build}_PROBES)
     set(FAMC_RTL_PROBES false)
     set(build_sources ${FAMC_RTL_${build}_SOURCES})

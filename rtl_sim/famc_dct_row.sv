@@ -6,7 +6,9 @@
 // as a row token (array, p, f, number of coefficients) and its non-zero residuals as coef tokens.
 `default_nettype none
 
-module famc_dct_row (
+module famc_dct_row #(
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V
+) (
   input  wire logic                                  clk_i,
   input  wire logic                                  rst_ni,
   input  wire famc_pkg::parser_state_e               state_i,
@@ -14,7 +16,7 @@ module famc_dct_row (
   input  wire logic                                  run_i,
   // the stream and the segment
   input  wire logic [2:0]                            f_shift_i,          // b
-  input  wire logic [famc_pkg::VERTEX_COUNT_W-1:0]   num_vertices_i,     // V
+  input  wire logic [famc_pkg::vertex_count_w(LEVEL)-1:0]   num_vertices_i,     // V
   input  wire logic [famc_pkg::CLUSTER_COUNT_W-1:0]  num_clusters_i,     // K
   input  wire logic                                  segment_start_i,
   input  wire logic [famc_pkg::DCT_W-1:0]            dct_length_i,       // N
@@ -54,7 +56,7 @@ module famc_dct_row (
   logic [CW-1:0] ctx_base_q, ctx_base_d;
   logic [3:0] param_q, param_d;                               // motion rows: parameter, cluster
   logic [famc_pkg::CLUSTER_COUNT_W-1:0] cluster_q, cluster_d;
-  logic [famc_pkg::VERTEX_COUNT_W-1:0] vertex_q, vertex_d;   // residual rows: the coded vertex
+  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] vertex_q, vertex_d;   // residual rows: the coded vertex
   // the delta-prediction state of each array: p_prev, min(rows so far, 32), f_pred
   logic [5:0] p_prev_q [4];
   logic [5:0] p_prev_d [4];

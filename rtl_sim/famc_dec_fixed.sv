@@ -10,7 +10,8 @@ module famc_dec_fixed #(
   parameter int unsigned DEPTH_SAMPLES = famc_pkg::DEPTH_SAMPLES,
   parameter int unsigned DEPTH_OUT = famc_pkg::DEPTH_OUT,
   parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES,
-  parameter int unsigned BYPASS_BINS = famc_pkg::BYPASS_BINS
+  parameter int unsigned BYPASS_BINS = famc_pkg::BYPASS_BINS,
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL
 ) (
   input  wire logic                                  clk_i,
   input  wire logic                                  rst_ni,
@@ -38,6 +39,7 @@ module famc_dec_fixed #(
     .DEPTH_OUT    (DEPTH_OUT),
     .IDCT_LANES   (IDCT_LANES),
     .BYPASS_BINS  (BYPASS_BINS),
+    .LEVEL        (LEVEL),
     .CFG_REGISTERED(1'b0)
   ) u_dec (
     .clk_i                (clk_i),

@@ -8,7 +8,8 @@
 // vertex by vertex, and an end word with the status (spec/tokens.def, "FAMC_OUT"). After a stream's
 // end every process is ready for the next one without a reset.
 //
-// The parameters are what the hardware has: the FIFOs' depths, the inverse DCT's multiply-accumulate
+// The parameters are what the hardware has: its level of spec/profile.def (LEVEL: the most vertices,
+// triangles and neighbour weights, which size every per-vertex memory and counter), the FIFOs' depths, the inverse DCT's multiply-accumulate
 // lanes (a power of two) and the bypass bins the parser decodes per cycle. The cfg_*_i inputs choose
 // what the decoder uses: any depth from 1 to the FIFO's, 2^n lanes up to IDCT_LANES, up to
 // BYPASS_BINS bypass bins. With CFG_REGISTERED (the default) they are configuration registers, loaded
@@ -26,6 +27,7 @@ module famc_dec_top #(
   parameter int unsigned DEPTH_OUT = famc_pkg::DEPTH_OUT,
   parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES,
   parameter int unsigned BYPASS_BINS = famc_pkg::BYPASS_BINS,
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL,
   parameter bit CFG_REGISTERED = 1'b1
 ) (
   input  wire logic                                  clk_i,
@@ -132,7 +134,7 @@ module famc_dec_top #(
     .count_o (probe_count_in)
   );
 
-  famc_parser #(.BYPASS_BINS(BYPASS_BINS)) u_parser (
+  famc_parser #(.BYPASS_BINS(BYPASS_BINS), .LEVEL(LEVEL)) u_parser (
     .clk_i        (clk_i),
     .rst_ni       (rst_ni),
     .bypass_bins_i(bypass_bins),
@@ -157,7 +159,7 @@ module famc_dec_top #(
     .count_o (probe_count_parse)
   );
 
-  famc_delta u_delta (
+  famc_delta #(.LEVEL(LEVEL)) u_delta (
     .clk_i      (clk_i),
     .rst_ni     (rst_ni),
     .in_valid_i (parse_r_valid),
@@ -181,7 +183,7 @@ module famc_dec_top #(
     .count_o (probe_count_levels)
   );
 
-  famc_dequant_idct #(.LANES(IDCT_LANES)) u_dequant_idct (
+  famc_dequant_idct #(.LANES(IDCT_LANES), .LEVEL(LEVEL)) u_dequant_idct (
     .clk_i       (clk_i),
     .rst_ni      (rst_ni),
     .lanes_log2_i(idct_lanes_log2),
@@ -206,7 +208,7 @@ module famc_dec_top #(
     .count_o (probe_count_samples)
   );
 
-  famc_recon u_recon (
+  famc_recon #(.LEVEL(LEVEL)) u_recon (
     .clk_i           (clk_i),
     .rst_ni          (rst_ni),
     .in_valid_i      (samples_r_valid),
@@ -251,8 +253,8 @@ module famc_dec_top #(
     if (BYPASS_BINS > famc_pkg::BYPASS_BINS_MAX || IDCT_LANES > famc_pkg::IDCT_LANES_MAX ||
         IDCT_LANES > famc_pkg::MAX_DCT || (IDCT_LANES & (IDCT_LANES - 1)) != 0)
       $fatal(1, "famc_dec_top: BYPASS_BINS above BYPASS_BINS_MAX, or IDCT_LANES not a power of two up to IDCT_LANES_MAX and MAX_DCT");
-    if (!famc_pkg::RTL_VERTICES_ON_CHIP)
-      $fatal(1, "famc_dec_top: this decoder keeps every vertex on chip; spec/profile.def builds it for a level that does not");
+    if (LEVEL < 1 || LEVEL > famc_pkg::NUM_LEVELS)
+      $fatal(1, "famc_dec_top: LEVEL is not a level of spec/profile.def");
   end
   // Without the registers the inputs must hold while the decoder runs (they are read at every step).
   if (!CFG_REGISTERED) begin : g_cfg_held

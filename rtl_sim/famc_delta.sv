@@ -10,7 +10,9 @@
 // violation: the process sends its own end token and discards its input up to the parser's.
 `default_nettype none
 
-module famc_delta (
+module famc_delta #(
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V
+) (
   input  wire logic                         clk_i,
   input  wire logic                         rst_ni,
   input  wire logic                         in_valid_i,
@@ -43,10 +45,10 @@ module famc_delta (
   logic [HW-1:0] ref_row_q, ref_row_d;               // row r - p in the ring of 33
   logic [HW-1:0] write_row_q [4];                    // ring position of each array's next row
   logic [HW-1:0] write_row_d [4];
-  logic [famc_pkg::VERTEX_COUNT_W-1:0] rows_q [4];   // rows of each array in this segment
-  logic [famc_pkg::VERTEX_COUNT_W-1:0] rows_d [4];
+  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] rows_q [4];   // rows of each array in this segment
+  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] rows_d [4];
   logic [HW-1:0] write_row;
-  logic [famc_pkg::VERTEX_COUNT_W-1:0] rows;
+  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] rows;
   // The link word carries the fields of every token kind; a process reads the bits its kinds use.
   /* verilator lint_off UNUSEDSIGNAL */
   logic [famc_pkg::TK_KIND_W-1:0] in_kind;
@@ -252,7 +254,7 @@ module famc_delta (
   logic probe_level_valid /* verilator public_flat_rd */;  // a level of the current row goes out
   logic [19:0] probe_level /* verilator public_flat_rd */;
   logic [1:0] probe_array /* verilator public_flat_rd */;
-  logic [famc_pkg::VERTEX_COUNT_W-1:0] probe_row /* verilator public_flat_rd */;
+  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] probe_row /* verilator public_flat_rd */;
   logic [5:0] probe_p /* verilator public_flat_rd */;
   logic [DW-1:0] probe_f /* verilator public_flat_rd */;
   logic [DW-1:0] probe_length /* verilator public_flat_rd */;

@@ -13,7 +13,8 @@
 `default_nettype none
 
 module famc_dequant_idct #(
-  parameter int unsigned LANES = famc_pkg::IDCT_LANES
+  parameter int unsigned LANES = famc_pkg::IDCT_LANES,
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V
 ) (
   input  wire logic                         clk_i,
   input  wire logic                         rst_ni,
@@ -48,7 +49,7 @@ module famc_dequant_idct #(
   logic [1:0] array_q, array_d;
   logic [3:0] param_q, param_d;
   logic [famc_pkg::CLUSTER_COUNT_W-1:0] cluster_q, cluster_d;
-  logic [famc_pkg::VERTEX_W-1:0] vertex_q, vertex_d;
+  logic [famc_pkg::vertex_w(LEVEL)-1:0] vertex_q, vertex_d;
   logic overflow_q, overflow_d;
   logic signed [51:0] acc_q, acc_d;
   logic signed [31:0] coeff_q [famc_pkg::MAX_DCT];                     // X of the row
@@ -201,7 +202,7 @@ module famc_dequant_idct #(
           end else begin
             row_step_d = step_q[2];
             limit_d = 32'd1 << 25;
-            vertex_d = in_idx[famc_pkg::VERTEX_W-1:0];
+            vertex_d = in_idx[famc_pkg::vertex_w(LEVEL)-1:0];
           end
           overflow_d = 1'b0;
           state_d = DQ_LEVELS;

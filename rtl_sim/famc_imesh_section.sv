@@ -4,7 +4,9 @@
 // (sUEG1), with their checks. Frame 0, the order and the triangles go down the chain as tokens.
 `default_nettype none
 
-module famc_imesh_section (
+module famc_imesh_section #(
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V and T
+) (
   input  wire logic                                  clk_i,
   input  wire logic                                  rst_ni,
   input  wire famc_pkg::parser_state_e               state_i,
@@ -12,8 +14,8 @@ module famc_imesh_section (
   input  wire logic                                  run_i,        // the state's code runs in this step
   // from the stream header
   input  wire logic [4:0]                            grid_bits_i,
-  input  wire logic [famc_pkg::VERTEX_COUNT_W-1:0]   num_vertices_i,
-  input  wire logic [famc_pkg::TRIANGLE_COUNT_W-1:0] num_triangles_i,
+  input  wire logic [famc_pkg::vertex_count_w(LEVEL)-1:0]   num_vertices_i,
+  input  wire logic [famc_pkg::triangle_count_w(LEVEL)-1:0] num_triangles_i,
   input  wire logic [4:0]                            vertex_bits_i,
   // the element decoded in this step, and this state's own bin
   input  wire logic signed [31:0]                    value_i,
@@ -29,15 +31,15 @@ module famc_imesh_section (
   output logic                                       start_o,
   output logic      [famc_pkg::ELEM_W-1:0]           start_elem_o
 );
-  localparam int unsigned VW = famc_pkg::VERTEX_W;
+  localparam int unsigned VW = famc_pkg::vertex_w(LEVEL);
   localparam int unsigned CW = famc_pkg::CTX_IDX_W;
 
-  logic [famc_pkg::VERTEX_COUNT_W-1:0] vertex_q, vertex_d;   // c: the coded vertex
+  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] vertex_q, vertex_d;   // c: the coded vertex
   logic [1:0] axis_q, axis_d;                                // axis, or triangle corner
   // position[c - 1][a], then [c][a], for a = x, y, z
   logic [famc_pkg::POS_W-1:0] position_x_q, position_x_d, position_y_q, position_y_d, position_z_q, position_z_d;
   logic [famc_pkg::POS_W-1:0] position_prev;
-  logic [famc_pkg::TRIANGLE_COUNT_W-1:0] triangle_q, triangle_d;
+  logic [famc_pkg::triangle_count_w(LEVEL)-1:0] triangle_q, triangle_d;
   logic signed [31:0] corner0_delta_q, corner0_delta_d, corner1_delta_q, corner1_delta_d;  // of triangle t
   logic [VW-1:0] prev_corner0_q, prev_corner0_d;             // idx0 of triangle t - 1
   // map of the permutation's values seen so far
@@ -50,7 +52,7 @@ module famc_imesh_section (
 
   famc_ram #(
     .WIDTH(1),
-    .DEPTH(famc_pkg::MAX_VERTICES)
+    .DEPTH(famc_pkg::level_max_vertices(LEVEL))
   ) u_seen (
     .clk_i  (clk_i),
     .we_i   (seen_we && commit_i),
@@ -214,7 +216,7 @@ module famc_imesh_section (
           start_elem_o = corner_elem(axis_d);
         end else begin
           // idx0 = prev0 + corner0_delta, idx1 = idx0 + corner1_delta, idx2 = idx0 + corner2_delta
-          corner0 = $signed({22'd0, prev_corner0_q}) + 36'(corner0_delta_q);
+          corner0 = $signed(36'(prev_corner0_q)) + 36'(corner0_delta_q);
           corner1 = corner0 + 36'(corner1_delta_q);
           corner2 = corner0 + 36'(value_i);
           if (corner0 < 0 || corner0 >= $signed(36'(num_vertices_i)) || corner1 < 0 ||

@@ -13,7 +13,8 @@
 `default_nettype none
 
 module famc_parser #(
-  parameter int unsigned BYPASS_BINS = 0  // the most bypass bins per step (famc_binarizer)
+  parameter int unsigned BYPASS_BINS = 0,  // the most bypass bins per step (famc_binarizer)
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V, T and W
 ) (
   input  wire logic                         clk_i,
   input  wire logic                         rst_ni,
@@ -92,8 +93,8 @@ module famc_parser #(
   logic [3:0] weight_bits;
   logic [2:0] f_shift;
   logic [6:0] segment_frames;
-  logic [famc_pkg::VERTEX_COUNT_W-1:0] num_vertices;
-  logic [famc_pkg::TRIANGLE_COUNT_W-1:0] num_triangles;
+  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] num_vertices;
+  logic [famc_pkg::triangle_count_w(LEVEL)-1:0] num_triangles;
   logic [famc_pkg::FRAME_W-1:0] num_p_frames;
   // framer
   logic fr_raw, fr_ctx_we, fr_state_valid, fr_emit, fr_fail, fr_start, fr_finished, section_room;
@@ -430,7 +431,7 @@ module famc_parser #(
   );
 
   // ---- the syntax ----
-  famc_stream_header u_stream_header (
+  famc_stream_header #(.LEVEL(LEVEL)) u_stream_header (
     .clk_i           (clk_i),
     .rst_ni          (rst_ni),
     .state_i         (state_q),
@@ -493,7 +494,7 @@ module famc_parser #(
     .frames_done_o   (frames_done)
   );
 
-  famc_imesh_section u_imesh_section (
+  famc_imesh_section #(.LEVEL(LEVEL)) u_imesh_section (
     .clk_i          (clk_i),
     .rst_ni         (rst_ni),
     .state_i        (state_q),
@@ -516,7 +517,7 @@ module famc_parser #(
     .start_elem_o   (im_start_elem)
   );
 
-  famc_skinning_section u_skinning_section (
+  famc_skinning_section #(.LEVEL(LEVEL)) u_skinning_section (
     .clk_i         (clk_i),
     .rst_ni        (rst_ni),
     .state_i       (state_q),
@@ -568,7 +569,7 @@ module famc_parser #(
     .level_two_ctx_o (level_two_ctx)
   );
 
-  famc_dct_row u_dct_row (
+  famc_dct_row #(.LEVEL(LEVEL)) u_dct_row (
     .clk_i          (clk_i),
     .rst_ni         (rst_ni),
     .state_i        (state_q),

@@ -13,15 +13,14 @@ package famc_pkg;
   // The package holds every limit and layout; each module uses a part of them.
   /* verilator lint_off UNUSEDPARAM */
 
-  // The v1 profile (V1_*), the hardware levels (LEVEL<n>_*) and the RTL's level (RTL_*) of
-  // spec/profile.def.
+  // The v1 profile (V1_*), the hardware levels (LEVEL<n>_*, level_*()) and the RTL's default level
+  // (RTL_LEVEL) of spec/profile.def.
 `include "famc_profile.svh"
   localparam int unsigned BITSTREAM_VERSION = 1;
 
-  // ---- hardware profile of this decoder: its level of spec/profile.def (RTL_LEVEL) ----
-  localparam int unsigned MAX_VERTICES = RTL_MAX_VERTICES;    // V: x0, cluster, eta, own weight per vertex on chip
-  localparam int unsigned MAX_TRIANGLES = RTL_MAX_TRIANGLES;  // T: streamed out, never stored
-  localparam int unsigned MAX_WEIGHTS = RTL_MAX_WEIGHTS;      // W
+  // ---- hardware profile: the limits of the decoder's level (famc_dec_top's LEVEL parameter) are
+  // the level_*() functions of famc_profile.svh; the widths below follow from them. The other limits
+  // are the v1 profile's, the same at every level. ----
   localparam int unsigned MAX_CLUSTERS = V1_MAX_CLUSTERS;        // K
   localparam int unsigned MAX_NEIGHBOURS = V1_MAX_CLUSTER_NEIGHBOURS;  // adjacent clusters per cluster
   localparam int unsigned MAX_LOG2_DCT = V1_MAX_LOG2_DCT_LENGTH;  // N = 2^log2N
@@ -30,13 +29,26 @@ package famc_pkg;
   localparam int unsigned HISTORY_ROWS = MAX_DELTA_OFFSET + 1;  // delta prediction: p rows back + the current row
   localparam int unsigned AFFINE_PARAMS = V1_AFFINE_PARAMS;     // D (9) then b (3)
 
-  localparam int unsigned VERTEX_W = $clog2(MAX_VERTICES);            // index 0 .. V - 1
-  localparam int unsigned VERTEX_COUNT_W = $clog2(MAX_VERTICES + 1);  // 0 .. V
-  localparam int unsigned TRIANGLE_COUNT_W = $clog2(MAX_TRIANGLES + 1);
+  // Widths at a level: a vertex index 0 .. V - 1, a vertex count 0 .. V, a triangle count 0 .. T,
+  // a neighbour weight index 0 .. W - 1 and count 0 .. W.
+  function automatic int unsigned vertex_w(input int unsigned level);
+    vertex_w = $clog2(level_max_vertices(level));
+  endfunction
+  function automatic int unsigned vertex_count_w(input int unsigned level);
+    vertex_count_w = $clog2(level_max_vertices(level) + 1);
+  endfunction
+  function automatic int unsigned triangle_count_w(input int unsigned level);
+    triangle_count_w = $clog2(level_max_triangles(level) + 1);
+  endfunction
+  function automatic int unsigned weight_idx_w(input int unsigned level);
+    weight_idx_w = $clog2(level_max_weights(level));
+  endfunction
+  function automatic int unsigned weight_count_w(input int unsigned level);
+    weight_count_w = $clog2(level_max_weights(level) + 1);
+  endfunction
+
   localparam int unsigned CLUSTER_W = $clog2(MAX_CLUSTERS);
   localparam int unsigned CLUSTER_COUNT_W = $clog2(MAX_CLUSTERS + 1);
-  localparam int unsigned WEIGHT_IDX_W = $clog2(MAX_WEIGHTS);
-  localparam int unsigned WEIGHT_COUNT_W = $clog2(MAX_WEIGHTS + 1);
   localparam int unsigned FRAME_W = $clog2(V1_MAX_FRAMES + 1);  // frame numbers 0 .. V1_MAX_FRAMES
   localparam int unsigned DCT_W = MAX_LOG2_DCT + 1;  // 0 .. MAX_DCT
   localparam int unsigned HIST_IDX_W = $clog2(HISTORY_ROWS);
@@ -146,11 +158,11 @@ package famc_pkg;
                         6'd0, 6'd0, 32'd0, 31'd0, 31'd0};
   endfunction
 
-  // ceil(log2(x)) for 1 <= x <= 2^16: the FL length of an index below x.
-  function automatic logic [4:0] index_bits(input logic [16:0] x);
+  // ceil(log2(x)) for 1 <= x <= 2^20 (V1_MAX_VERTICES): the FL length of an index below x.
+  function automatic logic [4:0] index_bits(input logic [20:0] x);
     index_bits = 5'd0;
-    for (int i = 0; i < 16; i++) begin
-      if ((17'd1 << i) < x) index_bits = 5'(i + 1);
+    for (int i = 0; i < 20; i++) begin
+      if ((21'd1 << i) < x) index_bits = 5'(i + 1);
     end
   endfunction
 

@@ -26,16 +26,47 @@
   localparam int unsigned V1_AFFINE_PARAMS = 12;  // parameters of a cluster's motion: D (3x3, row-major) then b (3)
 
   // ---- hardware levels: LEVEL<n>_<limit> (the limits a level does not name are the v1 profile's) ----
-  localparam int unsigned NUM_LEVELS = 1;
+  localparam int unsigned NUM_LEVELS = 2;
   // level 1: the on-chip decoder: x0, cluster, eta and own weight of every vertex and every neighbour weight in RAMs; triangles are streamed out, never stored
   localparam int unsigned LEVEL1_MAX_VERTICES = 16384;
   localparam int unsigned LEVEL1_MAX_TRIANGLES = 32768;
   localparam int unsigned LEVEL1_MAX_WEIGHTS = 131072;
   localparam bit LEVEL1_VERTICES_ON_CHIP = 1'b1;
+  // level 2: every v1 stream with a hardware decoder: the per-vertex state (x0, cluster, eta, own weight, neighbour weights) outside the decoder; W = 8 V, the most a stream of V vertices can have
+  localparam int unsigned LEVEL2_MAX_VERTICES = 1048576;
+  localparam int unsigned LEVEL2_MAX_TRIANGLES = 2097152;
+  localparam int unsigned LEVEL2_MAX_WEIGHTS = 8388608;
+  localparam bit LEVEL2_VERTICES_ON_CHIP = 1'b0;
 
-  // ---- the level the RTL decoder is built for, and its limits ----
+  // ---- the limits of level n (1 .. NUM_LEVELS; 0 outside), for a decoder's LEVEL parameter ----
+  function automatic int unsigned level_max_vertices(input int unsigned level);
+    case (level)
+      1: level_max_vertices = 16384;
+      2: level_max_vertices = 1048576;
+      default: level_max_vertices = '0;
+    endcase
+  endfunction
+  function automatic int unsigned level_max_triangles(input int unsigned level);
+    case (level)
+      1: level_max_triangles = 32768;
+      2: level_max_triangles = 2097152;
+      default: level_max_triangles = '0;
+    endcase
+  endfunction
+  function automatic int unsigned level_max_weights(input int unsigned level);
+    case (level)
+      1: level_max_weights = 131072;
+      2: level_max_weights = 8388608;
+      default: level_max_weights = '0;
+    endcase
+  endfunction
+  function automatic bit level_vertices_on_chip(input int unsigned level);
+    case (level)
+      1: level_vertices_on_chip = 1'b1;
+      2: level_vertices_on_chip = 1'b0;
+      default: level_vertices_on_chip = '0;
+    endcase
+  endfunction
+
+  // ---- the level the RTL decoder is built for by default (famc_dec_top's LEVEL) ----
   localparam int unsigned RTL_LEVEL = 1;
-  localparam int unsigned RTL_MAX_VERTICES = 16384;
-  localparam int unsigned RTL_MAX_TRIANGLES = 32768;
-  localparam int unsigned RTL_MAX_WEIGHTS = 131072;
-  localparam bit RTL_VERTICES_ON_CHIP = 1'b1;

@@ -13,7 +13,9 @@
 // arrive; the end token becomes the end word and the status.
 `default_nettype none
 
-module famc_recon (
+module famc_recon #(
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V and W
+) (
   input  wire logic                              clk_i,
   input  wire logic                              rst_ni,
   input  wire logic                              in_valid_i,
@@ -27,10 +29,10 @@ module famc_recon (
   output logic      [famc_spec_pkg::ERROR_W-1:0]   status_error_o,
   output logic      [famc_spec_pkg::PROCESS_W-1:0] status_process_o
 );
-  localparam int unsigned VW = famc_pkg::VERTEX_W;
+  localparam int unsigned VW = famc_pkg::vertex_w(LEVEL);
   localparam int unsigned KW = famc_pkg::CLUSTER_W;
-  localparam int unsigned WIW = famc_pkg::WEIGHT_IDX_W;
-  localparam int unsigned WCW = famc_pkg::WEIGHT_COUNT_W;
+  localparam int unsigned WIW = famc_pkg::weight_idx_w(LEVEL);
+  localparam int unsigned WCW = famc_pkg::weight_count_w(LEVEL);
   localparam int unsigned DW = famc_pkg::DCT_W;
   localparam int unsigned MOTION_DEPTH = famc_pkg::MAX_DCT * famc_pkg::MAX_CLUSTERS;  // [t][k]
   localparam int unsigned MW = $clog2(MOTION_DEPTH);
@@ -100,19 +102,19 @@ module famc_recon (
   // The vertex of a residual token (to count its pairs), then the vertex being reconstructed.
   assign vertex_raddr = state_q == RECON_WAIT ? in_idx[VW-1:0] : vertex_q;
 
-  famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::MAX_VERTICES)) u_x0 (
+  famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_x0 (
     .clk_i(clk_i), .we_i(x0_we && commit), .waddr_i(in_idx[VW-1:0]),
     .wdata_i({in_v2[15:0], in_v1[15:0], in_v0[15:0]}), .raddr_i(vertex_q), .rdata_o(x0_rdata));
-  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::MAX_VERTICES)) u_cluster (
+  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_cluster (
     .clk_i(clk_i), .we_i(cluster_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_a[KW-1:0]),
     .raddr_i(vertex_raddr), .rdata_o(cluster_rdata));
-  famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::MAX_VERTICES)) u_eta (
+  famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_eta (
     .clk_i(clk_i), .we_i(eta_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v0 != 32'd0),
     .raddr_i(vertex_raddr), .rdata_o(eta_rdata));
-  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::MAX_VERTICES)) u_own_weight (
+  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_own_weight (
     .clk_i(clk_i), .we_i(own_weight_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v1[12:0]),
     .raddr_i(vertex_q), .rdata_o(own_weight_rdata));
-  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::MAX_WEIGHTS)) u_weights (
+  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::level_max_weights(LEVEL))) u_weights (
     .clk_i(clk_i), .we_i(weights_we && commit), .waddr_i(weight_count_q[WIW-1:0]), .wdata_i(in_v0[12:0]),
     .raddr_i(weights_raddr), .rdata_o(weights_rdata));
   famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::MAX_CLUSTERS)) u_centre (

@@ -6,7 +6,9 @@
 // reconstruction needs goes down the chain as tokens.
 `default_nettype none
 
-module famc_skinning_section (
+module famc_skinning_section #(
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V and W
+) (
   input  wire logic                                  clk_i,
   input  wire logic                                  rst_ni,
   input  wire famc_pkg::parser_state_e               state_i,
@@ -15,7 +17,7 @@ module famc_skinning_section (
   // from the stream header
   input  wire logic [4:0]                            grid_bits_i,
   input  wire logic [3:0]                            weight_bits_i,
-  input  wire logic [famc_pkg::VERTEX_COUNT_W-1:0]   num_vertices_i,
+  input  wire logic [famc_pkg::vertex_count_w(LEVEL)-1:0]   num_vertices_i,
   // the element decoded in this step, and this state's own bins
   input  wire logic signed [31:0]                    value_i,
   output famc_pkg::engine_op_e                       op_o,
@@ -33,12 +35,12 @@ module famc_skinning_section (
   // K, for the segments
   output logic      [famc_pkg::CLUSTER_COUNT_W-1:0]  num_clusters_o
 );
-  localparam int unsigned VW = famc_pkg::VERTEX_W;
-  localparam int unsigned VCW = famc_pkg::VERTEX_COUNT_W;
+  localparam int unsigned VW = famc_pkg::vertex_w(LEVEL);
+  localparam int unsigned VCW = famc_pkg::vertex_count_w(LEVEL);
   localparam int unsigned KW = famc_pkg::CLUSTER_W;
   localparam int unsigned KCW = famc_pkg::CLUSTER_COUNT_W;
-  localparam int unsigned WIW = famc_pkg::WEIGHT_IDX_W;
-  localparam int unsigned WCW = famc_pkg::WEIGHT_COUNT_W;
+  localparam int unsigned WIW = famc_pkg::weight_idx_w(LEVEL);
+  localparam int unsigned WCW = famc_pkg::weight_count_w(LEVEL);
   localparam int unsigned CW = famc_pkg::CTX_IDX_W;
   localparam logic [CW-1:0] CTX_PARTITION_SYMBOL = CW'(famc_spec_pkg::CTX_SKINNING_PARTITION_SYMBOL);
   localparam logic [CW-1:0] CTX_PARTITION_RUN = CW'(famc_spec_pkg::CTX_SKINNING_PARTITION_RUN);
@@ -78,7 +80,7 @@ module famc_skinning_section (
   logic [15:0] own_weight;    // 2^Qw minus the neighbour weights
   logic [31:0] value_u;
 
-  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::MAX_VERTICES)) u_cluster (
+  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_cluster (
     .clk_i  (clk_i),
     .we_i   (cluster_we && commit_i),
     .waddr_i(vertex_q[VW-1:0]),
@@ -86,7 +88,7 @@ module famc_skinning_section (
     .raddr_i(vertex_q[VW-1:0]),
     .rdata_o(cluster_rdata)
   );
-  famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::MAX_VERTICES)) u_eta (
+  famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_eta (
     .clk_i  (clk_i),
     .we_i   (eta_we && commit_i),
     .waddr_i(vertex_q[VW-1:0]),
@@ -94,7 +96,7 @@ module famc_skinning_section (
     .raddr_i(vertex_q[VW-1:0]),
     .rdata_o(eta_rdata)
   );
-  famc_ram #(.WIDTH(famc_pkg::WEIGHT_W), .DEPTH(famc_pkg::MAX_WEIGHTS)) u_weights (
+  famc_ram #(.WIDTH(famc_pkg::WEIGHT_W), .DEPTH(famc_pkg::level_max_weights(LEVEL))) u_weights (
     .clk_i  (clk_i),
     .we_i   (weights_we && commit_i),
     .waddr_i(weight_index_q[WIW-1:0]),
@@ -162,7 +164,7 @@ module famc_skinning_section (
     unique case (state_i)
       famc_pkg::SK_NUM_CLUSTERS_MINUS1: if (run_i) begin
         num_clusters_d = KCW'(value_u) + 1'b1;
-        cluster_bits_d = famc_pkg::index_bits(17'(num_clusters_d));
+        cluster_bits_d = famc_pkg::index_bits(21'(num_clusters_d));
         emit_o = 1'b1;
         token_o = famc_pkg::token(famc_spec_pkg::TK_SKIN_K, '0, '0, 32'(num_clusters_d), '0, '0, '0);
         start_o = 1'b1;

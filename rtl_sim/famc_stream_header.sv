@@ -5,7 +5,9 @@
 // stream_hdr token and the I mesh section opens.
 `default_nettype none
 
-module famc_stream_header (
+module famc_stream_header #(
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V and T
+) (
   input  wire logic                                 clk_i,
   input  wire logic                                 rst_ni,
   input  wire famc_pkg::parser_state_e              state_i,
@@ -29,8 +31,8 @@ module famc_stream_header (
   output logic      [3:0]                           weight_bits_o,   // Qw
   output logic      [2:0]                           f_shift_o,       // b
   output logic      [6:0]                           segment_frames_o,  // S
-  output logic      [famc_pkg::VERTEX_COUNT_W-1:0]  num_vertices_o,    // V
-  output logic      [famc_pkg::TRIANGLE_COUNT_W-1:0] num_triangles_o,  // T
+  output logic      [famc_pkg::vertex_count_w(LEVEL)-1:0] num_vertices_o,    // V
+  output logic      [famc_pkg::triangle_count_w(LEVEL)-1:0] num_triangles_o,  // T
   output logic      [famc_pkg::FRAME_W-1:0]         num_p_frames_o,    // F
   output logic      [4:0]                           vertex_bits_o      // index_bits(V)
 );
@@ -94,8 +96,8 @@ module famc_stream_header (
     else if (num_vertices_q < 32'd1 || num_vertices_q > famc_pkg::V1_MAX_VERTICES) check_error = famc_spec_pkg::ERR_NUM_VERTICES;
     else if (num_triangles_q > famc_pkg::V1_MAX_TRIANGLES) check_error = famc_spec_pkg::ERR_NUM_TRIANGLES;
     else if (num_p_frames_q > famc_pkg::V1_MAX_FRAMES) check_error = famc_spec_pkg::ERR_NUM_P_FRAMES;
-    else if (num_vertices_q > famc_pkg::MAX_VERTICES) check_error = famc_spec_pkg::ERR_HW_NUM_VERTICES;
-    else if (num_triangles_q > famc_pkg::MAX_TRIANGLES) check_error = famc_spec_pkg::ERR_HW_NUM_TRIANGLES;
+    else if (num_vertices_q > famc_pkg::level_max_vertices(LEVEL)) check_error = famc_spec_pkg::ERR_HW_NUM_VERTICES;
+    else if (num_triangles_q > famc_pkg::level_max_triangles(LEVEL)) check_error = famc_spec_pkg::ERR_HW_NUM_TRIANGLES;
     header_ok = check_error == famc_spec_pkg::ERR_OK;
   end
 
@@ -169,7 +171,7 @@ module famc_stream_header (
             fail_o = 1'b1;
             fail_error_o = check_error;
           end else begin
-            vertex_bits_d = famc_pkg::index_bits(17'(num_vertices_d));
+            vertex_bits_d = famc_pkg::index_bits(21'(num_vertices_d));
             emit_o = 1'b1;
             token_o = famc_pkg::token(famc_spec_pkg::TK_STREAM_HDR, grid_bits_d, 21'(num_vertices_d), 32'(weight_bits_d),
                             32'(f_shift_d), num_p_frames_d, num_triangles_d);
@@ -189,8 +191,8 @@ module famc_stream_header (
   assign weight_bits_o = weight_bits_q[3:0];
   assign f_shift_o = f_shift_q[2:0];
   assign segment_frames_o = segment_frames_q[6:0];
-  assign num_vertices_o = num_vertices_q[famc_pkg::VERTEX_COUNT_W-1:0];
-  assign num_triangles_o = num_triangles_q[famc_pkg::TRIANGLE_COUNT_W-1:0];
+  assign num_vertices_o = num_vertices_q[famc_pkg::vertex_count_w(LEVEL)-1:0];
+  assign num_triangles_o = num_triangles_q[famc_pkg::triangle_count_w(LEVEL)-1:0];
   assign num_p_frames_o = num_p_frames_q[famc_pkg::FRAME_W-1:0];
   assign vertex_bits_o = vertex_bits_q;
 

@@ -331,14 +331,22 @@ std::string sv_profile() {
       << "  localparam int unsigned " << n << "MAX_WEIGHTS = " << r.limits.max_weights << ";\n"
       << "  localparam bit " << n << "VERTICES_ON_CHIP = 1'b" << (r.limits.vertex_memory == famc::profile::VertexMemory::on_chip ? 1 : 0) << ";\n";
   }
-  const famc::profile::Level& rtl = famc::profile::level(famc::profile::decoder_level::rtl);
-  o << "\n  // ---- the level the RTL decoder is built for, and its limits ----\n"
-    << "  localparam int unsigned RTL_LEVEL = " << rtl.level << ";\n"
-    << "  localparam int unsigned RTL_MAX_VERTICES = " << rtl.max_vertices << ";\n"
-    << "  localparam int unsigned RTL_MAX_TRIANGLES = " << rtl.max_triangles << ";\n"
-    << "  localparam int unsigned RTL_MAX_WEIGHTS = " << rtl.max_weights << ";\n"
-    << "  localparam bit RTL_VERTICES_ON_CHIP = 1'b" << (rtl.vertex_memory == famc::profile::VertexMemory::on_chip ? 1 : 0)
-    << ";\n";
+  // A decoder's limits are functions of its LEVEL parameter (famc_dec_top), not constants of the
+  // package: one set of sources elaborates for every level.
+  const auto level_function = [&](const char* name, const char* type, auto value) {
+    o << "  function automatic " << type << " level_" << name << "(input int unsigned level);\n    case (level)\n";
+    for (const auto& r : kLevelRows) o << "      " << r.limits.level << ": level_" << name << " = " << value(r.limits) << ";\n";
+    o << "      default: level_" << name << " = '0;\n    endcase\n  endfunction\n";
+  };
+  o << "\n  // ---- the limits of level n (1 .. NUM_LEVELS; 0 outside), for a decoder's LEVEL parameter ----\n";
+  level_function("max_vertices", "int unsigned", [](const famc::profile::Level& l) { return std::to_string(l.max_vertices); });
+  level_function("max_triangles", "int unsigned", [](const famc::profile::Level& l) { return std::to_string(l.max_triangles); });
+  level_function("max_weights", "int unsigned", [](const famc::profile::Level& l) { return std::to_string(l.max_weights); });
+  level_function("vertices_on_chip", "bit", [](const famc::profile::Level& l) {
+    return std::string(l.vertex_memory == famc::profile::VertexMemory::on_chip ? "1'b1" : "1'b0");
+  });
+  o << "\n  // ---- the level the RTL decoder is built for by default (famc_dec_top's LEVEL) ----\n"
+    << "  localparam int unsigned RTL_LEVEL = " << famc::profile::decoder_level::rtl << ";\n";
   return o.str();
 }
 

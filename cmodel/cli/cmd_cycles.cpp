@@ -34,6 +34,7 @@ struct CyclesOptions {
   std::optional<int> bypass, lanes, depth_bytes, depth_parse, depth_levels, depth_samples, depth_out;
   std::optional<double> fps;
   unsigned threads = 0;  // 0: every core
+  int level = profile::decoder_level::rtl;  // the hardware level of the decoder estimated
   bool json = false;
 };
 
@@ -205,14 +206,18 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   if (o.fps && !(*o.fps > 0)) throw UsageError("--fps: a frame rate above 0");
   const double clock_hz = o.clock.empty() ? 0.0 : parse_clock(o.clock);
   if (o.fps && clock_hz == 0) throw UsageError("--fps needs --clock (the frame rate is checked at a clock)");
+  if (o.level < 1 || o.level > profile::kNumLevels)
+    throw UsageError("--level " + std::to_string(o.level) + ": a hardware level of spec/profile.def, 1 .. " +
+                     std::to_string(profile::kNumLevels));
   check_input(o.stream);
   std::string name;
   const cycles::ArchConfig arch = configuration(o, name);
   const std::vector<uint8_t> stream = read_stream(o.stream);
   json.body()["stream"] = {{"path", o.stream}, {"bytes", stream.size()}};
   json.body()["config"] = config_json(arch, name);
+  json.body()["level"] = o.level;
 
-  const cycles::Estimate e = cycles::estimate(stream.data(), stream.size(), arch, o.threads);
+  const cycles::Estimate e = cycles::estimate(stream.data(), stream.size(), arch, o.threads, o.level);
   if (e.status.error == ErrorId::hw_entropy_coder)
     throw UsageError(o.stream + ": an nary or coder1 stream; the hardware decoder, and so famc cycles, decodes "
                      "coder2 and coder3 streams only (famc encode --coder coder2|coder3)");
@@ -221,8 +226,8 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   const uint64_t bins = e.bins_regular + e.bins_bypass + e.bins_terminate;
   report("stream      %s: %u vertices, 1 + %u frames, %u segment%s\n", o.stream.c_str(), e.vertices, e.frames,
          e.segments, e.segments == 1 ? "" : "s");
-  report("config      %s%s%s\n", name.empty() ? "" : name.c_str(), name.empty() ? "" : ": ",
-         cycles::describe(arch).c_str());
+  report("config      %s%s%s; hardware level %d\n", name.empty() ? "" : name.c_str(), name.empty() ? "" : ": ",
+         cycles::describe(arch).c_str(), o.level);
   report("cycles      %llu (famc_dec_top from reset to the end word; no input gaps, no output back-pressure)\n",
          (ull)e.cycles);
   report("bins        %llu (%llu regular + %llu bypass + %llu terminate): %.3f bins per cycle\n", (ull)bins,
@@ -302,13 +307,14 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
                                    {"mean", rates.mean_cycles_per_frame}};
   json.body()["clock"] = clock;
 
-  // The profile's worst case bounds this stream only when the stream is within the profile.
+  // The level's worst case bounds this stream only when the stream is within the level's limits.
   const cycles::Needs& n = e.needs;
   const bool fits_profile = n.above_profile.empty();
   if (fits_profile) {
-    report("worst case  %llu cycles per frame for the profile's largest stream (V 16384, K 64, N 64, largest "
+    report("worst case  %llu cycles per frame for the profile's largest stream (V %u, K %u, N %u, largest "
            "codes), which bounds this stream (within the profile)",
-           (ull)e.worst_case_frame_cycles);
+           (ull)e.worst_case_frame_cycles, profile::level(o.level).max_vertices, profile::kMaxClusters,
+           profile::kMaxDctLength);
     if (clock_hz > 0)
       report(": %.2f fps at %.6g MHz", clock_hz / static_cast<double>(e.worst_case_frame_cycles), clock_hz / 1e6);
     report("\n");
@@ -327,8 +333,14 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   if (!n.above_profile.empty()) {
     std::string list;
     for (const std::string& s : n.above_profile) list += (list.empty() ? "" : "; ") + s;
-    report("profile     above the RTL's hardware profile (the RTL refuses it with hw_limit): %s\n", list.c_str());
+    report("profile     above hardware level %d (its RTL decoder refuses it with hw_limit): %s\n", o.level,
+           list.c_str());
   }
+  if (n.level == 0)
+    report("level       above every hardware level of spec/profile.def (1 .. %d): no hardware decoder takes it\n",
+           profile::kNumLevels);
+  else
+    report("level       the stream needs hardware level %d (famc cycles --level %d)\n", n.level, n.level);
   json.body()["needs"] = {{"vertices", n.vertices},
                           {"triangles", n.triangles},
                           {"clusters", n.clusters},
@@ -338,7 +350,8 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
                           {"max_segment_frames", n.max_segment_frames},
                           {"memory_bits", n.memory_bits},
                           {"memories", memories},
-                          {"above_profile", n.above_profile}};
+                          {"above_profile", n.above_profile},
+                          {"level", n.level == 0 ? Json(nullptr) : Json(n.level)}};
   return kExitOk;
 }
 
@@ -361,6 +374,9 @@ void add_cycles_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--depth-out", o->depth_out, "Depth of the output FIFO");
   cmd->add_option("--clock", o->clock, "Clock frequency with its unit (250MHz, 1.2GHz, 800kHz): decode time and frame rate");
   cmd->add_option("--fps", o->fps, "Frame rate to check the decoder keeps up with (needs --clock)");
+  cmd->add_option("--level", o->level,
+                  "The hardware level of the decoder (spec/profile.def; default " +
+                      std::to_string(profile::decoder_level::rtl) + "): its limits and worst case");
   cmd->add_option("--per", o->per, "Rows of the table: section (default), segment or frame");
   cmd->add_option("--threads", o->threads,
                   "N > 1: parse the skinning section and the segments (on N - 1 threads) beside the I mesh and "

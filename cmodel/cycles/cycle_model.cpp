@@ -25,9 +25,10 @@ const char* process_name(Process p) {
   return "?";
 }
 
-Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads) {
+Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads, int level) {
   Estimate e;
   e.arch = arch;
+  e.level = level;
   StreamHeader h;
   {
     MemoryByteSource peek(data, size);
@@ -55,11 +56,12 @@ Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsi
     Estimate failed;
     failed.status = e.status;
     failed.arch = arch;
+    failed.level = level;
     return failed;
   }
   scheduler.finish();
   detail::fill_needs(e, h.num_triangles, scheduler.max_frames(), scheduler.max_log2_length(), e.needs);
-  e.worst_case_frame_cycles = worst_case_frame_cycles(arch);
+  e.worst_case_frame_cycles = worst_case_frame_cycles(arch, level);
   return e;
 }
 

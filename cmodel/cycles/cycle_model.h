@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "common/profile.h"
 #include "common/status.h"
 #include "cycles/arch_config.h"
 
@@ -67,13 +68,15 @@ struct Needs {
     uint64_t bits;
   };
   std::vector<Memory> memories;
-  std::vector<std::string> above_profile;  // the limits of the RTL's hardware profile it exceeds
+  std::vector<std::string> above_profile;  // the limits of the estimate's hardware level it exceeds
+  int level = 0;  // the lowest hardware level (spec/profile.def) whose limits the stream is within; 0: none
 };
 
 struct Estimate {
   Status status;               // ok, or why the stream cannot be estimated (it does not decode, nary):
                                // then the other fields but arch are empty
   ArchConfig arch;
+  int level = 0;               // the hardware level of the decoder estimated (spec/profile.def)
   uint32_t vertices = 0, frames = 0, segments = 0;  // V, F (P frames), S
   uint64_t cycles = 0;         // the RTL's cycle count (famc_rtl_run): the edge the end word leaves at
   uint64_t bins_regular = 0, bins_bypass = 0, bins_terminate = 0;
@@ -81,21 +84,24 @@ struct Estimate {
   FifoStats parse, levels, samples, out;  // the links parser -> delta -> dequant_idct -> recon -> out
   std::vector<Phase> phases;
   Needs needs;
-  // An upper bound of the cycles of a frame in this configuration for the hardware profile's largest
-  // stream (the RTL level's most vertices, the v1 profile's most clusters each with the most
+  // An upper bound of the cycles of a frame in this configuration for the hardware level's largest
+  // stream (the level's most vertices, the v1 profile's most clusters each with the most
   // neighbours, the longest DCT, every level at the profile's largest codes; spec/profile.def): the
   // sum of the processes' worst-case busy cycles per frame (docs/cycles.md, "Worst case").
   uint64_t worst_case_frame_cycles = 0;
 };
 
-// Estimates the cycles of `data` in configuration `arch` (check(arch) must be empty). threads 1: on
+// Estimates the cycles of `data` in configuration `arch` (check(arch) must be empty) for a decoder of
+// hardware level `level` (1 .. profile::kNumLevels; the limits it checks, the worst case; the cycles
+// do not depend on it: every level's decoder has the same processes and memories' timing). threads 1: on
 // the calling thread. Else (0: every core) the calling thread parses the I mesh and then runs the
 // model on the words of the rest in stream order, while a decoder thread parses the skinning section
 // and the segments (on `threads` - 1 workers; 1: on the decoder thread; codec/parallel_decode.h);
 // the estimate is the same for any count.
-Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads = 0);
+Estimate estimate(const uint8_t* data, size_t size, const ArchConfig& arch, unsigned threads = 0,
+                  int level = profile::decoder_level::rtl);
 
-// The profile's worst case per frame (Estimate::worst_case_frame_cycles) for a configuration.
-uint64_t worst_case_frame_cycles(const ArchConfig& arch);
+// The worst case per frame (Estimate::worst_case_frame_cycles) for a configuration and a hardware level.
+uint64_t worst_case_frame_cycles(const ArchConfig& arch, int level = profile::decoder_level::rtl);
 
 }  // namespace famc::cycles

@@ -8,13 +8,6 @@
 namespace famc::cycles {
 namespace {
 
-// The hardware level the RTL decoder is built for, which the estimator models (spec/profile.def):
-// its vertex, triangle and neighbour-weight limits; its other limits are the v1 profile's.
-constexpr const profile::Level& kRtlLevel = profile::level(profile::decoder_level::rtl);
-constexpr uint64_t kHwMaxVertices = kRtlLevel.max_vertices;
-constexpr uint64_t kHwMaxTriangles = kRtlLevel.max_triangles;
-constexpr uint64_t kHwMaxWeights = kRtlLevel.max_weights;
-
 // Bins of UEGk(k, uCoff) for `value` (docs/bitstream.md, "Binarizations"): the truncated-unary prefix,
 // then the Exp-Golomb prefix and suffix; `regular` receives the prefix bins (on contexts).
 uint64_t uegk_bins(uint64_t value, unsigned k, unsigned ucoff, uint64_t& regular) {
@@ -63,24 +56,32 @@ void fill_needs(const Estimate& e, uint32_t triangles, uint32_t max_frames, uint
   };
   n.memory_bits = 0;
   for (const auto& m : n.memories) n.memory_bits += m.bits;
-  if (V > kHwMaxVertices)
-    n.above_profile.push_back("num_vertices " + std::to_string(V) + " > " + std::to_string(kHwMaxVertices));
-  if (triangles > kHwMaxTriangles)
-    n.above_profile.push_back("num_triangles " + std::to_string(triangles) + " > " + std::to_string(kHwMaxTriangles));
-  if (W > kHwMaxWeights)
-    n.above_profile.push_back("neighbour weights " + std::to_string(W) + " > " + std::to_string(kHwMaxWeights));
+  // the limits of the estimate's level (its vertex, triangle and neighbour-weight limits; the other
+  // limits are the v1 profile's, which every decoded stream is within)
+  const profile::Level& l = profile::level(e.level);
+  if (V > l.max_vertices)
+    n.above_profile.push_back("num_vertices " + std::to_string(V) + " > " + std::to_string(l.max_vertices));
+  if (triangles > l.max_triangles)
+    n.above_profile.push_back("num_triangles " + std::to_string(triangles) + " > " + std::to_string(l.max_triangles));
+  if (W > l.max_weights)
+    n.above_profile.push_back("neighbour weights " + std::to_string(W) + " > " + std::to_string(l.max_weights));
+  n.level = 0;
+  for (int i = profile::kNumLevels; i >= 1; --i) {
+    const profile::Level& li = profile::level(i);
+    if (V <= li.max_vertices && triangles <= li.max_triangles && W <= li.max_weights) n.level = i;
+  }
 }
 
 }  // namespace detail
 
-uint64_t worst_case_frame_cycles(const ArchConfig& arch) {
+uint64_t worst_case_frame_cycles(const ArchConfig& arch, int level) {
   // The hardware level's largest segment: its most vertices, the profile's most clusters each with
   // the most neighbours, N = n at the longest DCT, every row at the largest code of each element. At
   // every clock edge but the first some process does a step (a process waits only for its input,
   // and the parser never does), so a stream's cycles are at most 1 + the sum of the processes' busy
   // cycles; per frame, that sum per segment over its frames. The parser is bounded by one step per
   // bin (bins that share a cycle only make it shorter).
-  const uint64_t V = kHwMaxVertices, K = profile::kMaxClusters, N = profile::kMaxDctLength,
+  const uint64_t V = profile::level(level).max_vertices, K = profile::kMaxClusters, N = profile::kMaxDctLength,
                  n = profile::kMaxSegmentFrames, rows = uint64_t{profile::kAffineParams} * K + 3 * V;
   uint64_t reg = 0;
   const SyntaxSpec& p = syntax_spec(SyntaxId::p);

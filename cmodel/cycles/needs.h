@@ -9,8 +9,8 @@
 namespace famc::cycles::detail {
 
 // Fills in `n` (its clusters, max_neighbours and weights already set by the parse) from the estimate
-// `e`'s stream figures and the parse's maxima: the RTL's memories sized for the stream, and the
-// limits of the RTL's hardware profile it exceeds.
+// `e`'s stream figures and the parse's maxima: the RTL's memories sized for the stream, the limits of
+// e.level it exceeds and the lowest level it fits.
 void fill_needs(const Estimate& e, uint32_t triangles, uint32_t max_frames, uint32_t max_log2_length, Needs& n);
 
 }  // namespace famc::cycles::detail

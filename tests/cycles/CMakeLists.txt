@@ -5,14 +5,21 @@ if(NOT TARGET famc_rtl)
 endif()
 
 famc_unpack_excerpt(cycles_excerpt_frames)
+famc_unpack_sequence(horse-gallop cycles_gallop_dir)  # level 2's tiled mesh (empty when absent: skipped)
+if(cycles_gallop_dir)
+  set(cycles_gallop_frames "${cycles_gallop_dir}/horse-gallop")
+else()
+  set(cycles_gallop_frames "")
+endif()
 famc_add_test(test_cycles
   SOURCES test_cycles.cpp
   LIBS famc_cycles famc_rtl famc_hls_fast famc_enc famc_dec famc_io
   LABELS cycles)
-target_include_directories(test_cycles PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls)
+target_include_directories(test_cycles PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls ${PROJECT_SOURCE_DIR}/bench)  # tiling.h
 target_link_libraries(test_cycles PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(test_cycles PRIVATE -Wno-conversion)
 target_compile_definitions(test_cycles PRIVATE
   FAMC_FROZEN_DIR="${PROJECT_SOURCE_DIR}/tests/codec/frozen"
   FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
-  FAMC_EXCERPT_FRAMES="${cycles_excerpt_frames}")
+  FAMC_EXCERPT_FRAMES="${cycles_excerpt_frames}"
+  FAMC_GALLOP_FRAMES="${cycles_gallop_frames}")

@@ -12,7 +12,11 @@
 //    refuses it with hw_limit);
 //  - the profile's worst-case bound per frame is not below any stream's segment cycles per frame;
 //  - the estimate is the same, field by field, on 1 thread (the sequential decode) and on several
-//    (the segment-parallel one), also for streams that do not decode.
+//    (the segment-parallel one), also for streams that do not decode;
+//  - level 2 (slow tier; skipped without the shared sequences): a shared sequence tiled to more than
+//    40 000 vertices takes famc cycles --level 2's counts on the RTL built for level 2 (the build
+//    "level2") in each CI configuration and decodes as the C model (its md5 too), also under random
+//    input gaps and output back-pressure; the level-1 RTL refuses it (hw_num_vertices).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,6 +35,7 @@
 #include "nlohmann/json.hpp"
 #include "synthetic.h"
 #include "test_seed.h"
+#include "tiling.h"
 
 using namespace famc_hls_test;
 using famc::cycles::ArchConfig;
@@ -73,6 +78,40 @@ famc_rtl::Report decode_rtl(const std::vector<uint8_t>& s, const ArchConfig& a) 
   famc_rtl::RunOptions opt;
   opt.arch = a;
   return rtl().decode(s.data(), s.size(), sink, opt);
+}
+
+// The RTL built for hardware level 2 (famc_dec_top's LEVEL; rtl_sim/CMakeLists.txt, FAMC_RTL_LEVEL2),
+// or null when this build tree has none.
+famc_rtl::Decoder* rtl_level2() {
+  static const std::unique_ptr<famc_rtl::Decoder> d = famc_rtl::make_decoder("level2");
+  return d.get();
+}
+
+// A decode of `s` by decoder `d` in `a` with its output.
+struct RtlRun {
+  Decoded out;
+  famc_rtl::Report report;
+};
+RtlRun run_rtl(famc_rtl::Decoder& d, const std::vector<uint8_t>& s, const ArchConfig& a, famc_rtl::RunOptions opt = {}) {
+  RtlRun r;
+  famc_hls::Collector sink(r.out);
+  opt.arch = a;
+  r.report = d.decode(s.data(), s.size(), sink, opt);
+  r.out.code = static_cast<uint32_t>(r.report.status.code);
+  r.out.error = static_cast<uint32_t>(r.report.status.error);
+  return r;
+}
+
+// horse-gallop (8431 vertices) tiled 5 times side by side: 42 155 vertices, its first 5 frames (one
+// segment of 4 P frames) at Q 8 with the encoder's defaults; empty without the shared sequence.
+const std::vector<uint8_t>& gallop_x5() {
+  static const std::vector<uint8_t> s = [] {
+    if (std::string(FAMC_GALLOP_FRAMES).empty()) return std::vector<uint8_t>{};
+    famc::EncoderConfig cfg;
+    cfg.quant_bits = 8;
+    return famc::encode_animation(famc::tiled(famc::read_animation(FAMC_GALLOP_FRAMES), 5, 5), cfg).stream;
+  }();
+  return s;
 }
 
 // Empty when the estimate equals the RTL's counts, else every field that differs.
@@ -225,6 +264,33 @@ TEST(Cycles, AStreamAboveTheHardwareProfileIsEstimatedAndItsExcessReported) {
   EXPECT_NE(e.needs.above_profile[0].find("num_vertices 16506"), std::string::npos) << e.needs.above_profile[0];
   EXPECT_EQ(static_cast<unsigned>(decode_rtl(s, ArchConfig{}).status.error),
             static_cast<unsigned>(famc::ErrorId::hw_num_vertices));
+
+  // The level it needs: above level 1's vertices, within level 2's (spec/profile.def). Estimated for a
+  // level-2 decoder, nothing is above its limits and the cycles are the same (the level sizes memories
+  // and counters, not steps); its worst case is that of level 2's largest stream.
+  namespace profile = famc::profile;
+  ASSERT_GT(e.vertices, profile::level(1).max_vertices);
+  ASSERT_LE(e.vertices, profile::level(2).max_vertices);
+  EXPECT_EQ(e.level, profile::decoder_level::rtl);
+  EXPECT_EQ(e.needs.level, 2);
+  const Estimate e2 = famc::cycles::estimate(s.data(), s.size(), ArchConfig{}, 0, 2);
+  ASSERT_TRUE(e2.status.ok()) << e2.status.message;
+  EXPECT_EQ(e2.level, 2);
+  EXPECT_TRUE(e2.needs.above_profile.empty()) << e2.needs.above_profile[0];
+  EXPECT_EQ(e2.needs.level, 2);
+  EXPECT_EQ(estimate_difference(e, e2), "");
+  EXPECT_EQ(e2.worst_case_frame_cycles, famc::cycles::worst_case_frame_cycles(ArchConfig{}, 2));
+  EXPECT_GT(e2.worst_case_frame_cycles, e.worst_case_frame_cycles);
+}
+
+TEST(Cycles, EveryStreamOfTheSuiteNeedsLevelOne) {
+  for (const Named& s : streams()) {
+    const Estimate e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), ArchConfig{});
+    ASSERT_TRUE(e.status.ok()) << s.name;
+    ASSERT_LE(e.vertices, famc::profile::level(1).max_vertices) << s.name;
+    EXPECT_EQ(e.needs.level, 1) << s.name;
+    EXPECT_TRUE(e.needs.above_profile.empty()) << s.name << ": " << e.needs.above_profile[0];
+  }
 }
 
 TEST(Cycles, NoStreamsSegmentTakesMoreCyclesPerFrameThanTheProfilesWorstCase) {
@@ -277,5 +343,52 @@ TEST(Cycles, ThePhasesAddUpToTheStream) {
     EXPECT_EQ(cycles + 1, e.cycles) << s.name;
     EXPECT_EQ(regular, e.bins_regular) << s.name;
     EXPECT_EQ(parser, e.process[0].steps) << s.name;
+  }
+}
+
+TEST(CyclesLevel2, ATiledMeshAboveLevelOneTakesTheEstimatesCyclesAndDecodesAsTheCModel) {
+  const std::vector<uint8_t>& s = gallop_x5();
+  if (s.empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
+  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=OFF)";
+  const Reference ref = decode_reference(s, false);
+  ASSERT_TRUE(ref.status.ok()) << ref.status.message;
+  ASSERT_GT(ref.out.V, famc::profile::level(1).max_vertices);
+  ASSERT_LE(ref.out.V, famc::profile::level(2).max_vertices);
+  for (const char* config : {"standard", "minimal", "fast"}) {
+    ArchConfig a;
+    ASSERT_TRUE(famc::cycles::preset(config, a));
+    const Estimate e = famc::cycles::estimate(s.data(), s.size(), a, 0, 2);
+    ASSERT_TRUE(e.status.ok()) << e.status.message;
+    EXPECT_TRUE(e.needs.above_profile.empty()) << e.needs.above_profile[0];
+    EXPECT_EQ(e.needs.level, 2);
+    const RtlRun r = run_rtl(*rtl_level2(), s, a);
+    EXPECT_EQ(difference(e, r.report), "") << config;
+    EXPECT_EQ(first_divergence(ref.out, r.out), "") << config;
+    EXPECT_EQ(r.out.position_md5(), ref.out.position_md5()) << config;
+    std::printf("horse-gallop x 5 (%u vertices, 1 + %u frames), %s: %llu cycles, output md5 %s\n", ref.out.V,
+                ref.out.F, config, static_cast<unsigned long long>(r.report.cycles), r.out.position_md5().c_str());
+  }
+  // the level-1 RTL refuses it after the header, as the estimate for level 1 says
+  const Estimate e1 = famc::cycles::estimate(s.data(), s.size(), ArchConfig{});
+  ASSERT_TRUE(e1.status.ok());
+  EXPECT_FALSE(e1.needs.above_profile.empty());
+  EXPECT_EQ(static_cast<unsigned>(decode_rtl(s, ArchConfig{}).status.error),
+            static_cast<unsigned>(famc::ErrorId::hw_num_vertices));
+}
+
+TEST(CyclesLevel2, RandomGapsAndBackPressureChangeNoOutput) {
+  const std::vector<uint8_t>& s = gallop_x5();
+  if (s.empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
+  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=OFF)";
+  const RtlRun plain = run_rtl(*rtl_level2(), s, ArchConfig{});
+  ASSERT_TRUE(plain.report.ok());
+  const uint64_t base = famc::test::test_seed();
+  for (uint64_t k = 0; k < 3; ++k) {
+    famc_rtl::RunOptions opt;
+    opt.seed = base + k;
+    opt.stall = 0.1 + 0.2 * static_cast<double>(k);
+    const RtlRun r = run_rtl(*rtl_level2(), s, ArchConfig{}, opt);
+    EXPECT_EQ(r.report.assertion_failures, 0) << famc::test::seed_note(opt.seed);
+    EXPECT_EQ(first_divergence(plain.out, r.out), "") << "stall " << opt.stall << " " << famc::test::seed_note(opt.seed);
   }
 }
