@@ -3,13 +3,15 @@
 # with g++ on Linux, outside famc: docs/mpeg_reference.md, "Rebuilding the reference".
 # usage: build_reference.sh OPENFAMC_SOURCE_DIR BUILD_DIR
 #   OPENFAMC_SOURCE_DIR: an unpacked openFAMC tree (it is patched in place: a copy is best)
-#   BUILD_DIR: receives FAMCEncoder and FAMCDecoder (the decoder writes NAME_dec.f32, its float output)
+#   BUILD_DIR: receives FAMCEncoder and FAMCDecoder (the decoder also writes NAME_dec.f32, its float
+#   output, and NAME_trace.txt, its syntax trace)
 set -euo pipefail
 src=$(realpath "$1"); mkdir -p "$2"; out=$(realpath "$2")
 here=$(dirname "$(realpath "$0")")
 # 1. the source fixes: two-phase lookup in ContextModels.h, inline explicit specialisations in cabac.h;
-#    then the instrumentation: the decoded coordinates as raw float32
-(cd "$src" && patch -p1 --forward < "$here/openfamc-gcc12.patch" && patch -p1 --forward < "$here/openfamc-dump-f32.patch")
+#    then the instrumentation: the decoded coordinates as raw float32 (NAME_dec.f32) and a syntax
+#    trace in famc's format (NAME_trace.txt)
+(cd "$src" && patch -p1 --forward < "$here/openfamc-gcc12.patch" && patch -p1 --forward < "$here/openfamc-instrument.patch")
 # 2. a shim folder instead of renaming files: the include names as the sources spell them on a
 #    case-insensitive file system, and the MSVC-only functions
 shim=$out/shim; mkdir -p "$shim"

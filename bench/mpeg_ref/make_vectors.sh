@@ -1,11 +1,12 @@
 #!/bin/bash
-# Makes the reference streams of vectors/mpeg/ with the MPEG-4 AFX reference software (openFAMC built
-# as docs/mpeg_reference.md describes, its decoder instrumented to write NAME_dec.f32).
+# Makes the reference streams of tests/mpeg/ref_streams/ with the MPEG-4 AFX reference software (openFAMC
+# built as docs/mpeg_reference.md describes, its decoder instrumented to write NAME_dec.f32 and
+# NAME_trace.txt).
 # usage: make_vectors.sh REF_BIN_DIR DATA_DIR OUT_DIR
 #   REF_BIN_DIR holds FAMCEncoder and FAMCDecoder; DATA_DIR holds the unpacked shared sequences
 #   (pcow/, chicken/ ...). Each vector gets NAME.mp4 (the stream), NAME_key.wrl (the key frame the
-#   reference encoder saved), NAME_ref.f32.xz (the reference decoder's float32 output, xz) and
-#   NAME.txt (how it was made).
+#   reference encoder saved), NAME_ref.f32.xz (the reference decoder's float32 output, xz),
+#   NAME_ref_trace.txt.xz (its syntax trace, xz) and NAME.txt (how it was made).
 set -euo pipefail
 bin=$(realpath "$1"); data=$(realpath "$2"); out=$(realpath "$3")
 here=$(dirname "$(realpath "$0")")
@@ -35,6 +36,7 @@ encode() {
   # regenerates byte for byte
   grep -v '^# Produced by' "$dir/${name}FF.wrl" > "$out/${name}_key.wrl"
   xz -9e -c "$dir/${name}_dec.f32" > "$out/${name}_ref.f32.xz"
+  xz -9e -c "$dir/${name}_trace.txt" > "$out/${name}_ref_trace.txt.xz"
   printf 'sequence %s, cut of %s vertices, K %s, qAT %s, qCoord %s, SNR layers %s, access units (first:count) %s\n' \
     "$frames" "$verts" "$k" "$qat" "$qcoord" "$snr" "$aus" > "$out/$name.txt"
   echo "$name: $(stat -c %s "$out/$name.mp4") bytes"

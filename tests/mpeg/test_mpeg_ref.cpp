@@ -198,6 +198,37 @@ TEST(MpegRef, SyntaxTrace) {
   }
 }
 
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  size_t at = 0;
+  for (size_t nl; (nl = text.find('\n', at)) != std::string::npos; at = nl + 1) out.push_back(text.substr(at, nl - at));
+  return out;
+}
+
+// famc trace against the instrumented reference decoder's trace (NAME_ref_trace.txt.xz): the same
+// elements, values and bit positions, line by line.
+TEST(MpegRef, TraceIsTheReferenceDecodersTrace) {
+  for (const Vector& v : vectors()) {
+    const std::string want_file = temp_path(v.name + "_ref_trace.txt"), got_file = temp_path(v.name + "_trace.txt");
+    ASSERT_EQ(std::system(("xz -dc '" + kDir + "/" + v.name + "_ref_trace.txt.xz' > '" + want_file + "'").c_str()), 0);
+    std::string out;
+    ASSERT_EQ(run(std::string(FAMC_CLI) + " trace " + kDir + "/" + v.name + ".mp4 --key-frame " + kDir + "/" + v.name +
+                      "_key.wrl -o " + got_file, &out),
+              0)
+        << out;
+    const std::vector<uint8_t> w = read_file(want_file), g = read_file(got_file);
+    std::vector<std::string> want = lines(std::string(w.begin(), w.end())), got = lines(std::string(g.begin(), g.end()));
+    fs::remove(want_file);
+    fs::remove(got_file);
+    ASSERT_FALSE(got.empty());
+    got.erase(got.begin());  // famc's header line
+    ASSERT_GT(want.size(), 1000u) << v.name;
+    for (size_t i = 0; i < std::min(want.size(), got.size()); ++i)
+      ASSERT_EQ(got[i], want[i]) << v.name << ": element " << i << " differs (famc, then the reference)";
+    EXPECT_EQ(got.size(), want.size()) << v.name;
+  }
+}
+
 // Every cut of a stream (the whole AUs before it still decode) and random bit flips: a clean status
 // or a clean error, never a crash (the test runs under ASan in CI).
 TEST(MpegRef, TruncatedStreamsFailCleanly) {
