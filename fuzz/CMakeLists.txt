@@ -5,6 +5,7 @@
 #   fuzz_stream_info  the container walk (read_stream_info) and the header parser
 #   fuzz_mesh_reader  the OBJ, OFF, PC2 and glTF readers (the first byte picks the format)
 #   fuzz_hls_differential  the HLS model against the C model: same status, same positions
+#   fuzz_mpeg_ref     the reader of the MPEG-4 AFX reference software's streams, and its reconstructions
 foreach(target fuzz_decoder fuzz_parallel_decode fuzz_stream_info fuzz_mesh_reader)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -13,6 +14,9 @@ target_link_libraries(fuzz_decoder PRIVATE famc_codec famc_dec)
 target_link_libraries(fuzz_parallel_decode PRIVATE famc_codec famc_dec)
 target_link_libraries(fuzz_stream_info PRIVATE famc_codec)
 target_link_libraries(fuzz_mesh_reader PRIVATE famc_io)
+add_executable(fuzz_mpeg_ref fuzz_mpeg_ref.cpp)
+target_link_options(fuzz_mpeg_ref PRIVATE -fsanitize=fuzzer)
+target_link_libraries(fuzz_mpeg_ref PRIVATE famc_mpeg)
 if(TARGET famc_hls_fast)
   add_executable(fuzz_hls_differential fuzz_hls_differential.cpp)
   target_link_options(fuzz_hls_differential PRIVATE -fsanitize=fuzzer)

@@ -256,7 +256,7 @@ void reconstruct_au_fixed(const AccessUnit& au, const KeyFrame& key, std::vector
         auto p = [&](uint32_t point) { return cp[((size_t{k} * 4 + point) * 3 + r) * F + f]; };
         Wide offset = 0;
         for (int c = 0; c < 3; ++c) {
-          t[r * 4 + c] = round_div(Wide{p(c + 1) - p(0)} << kFrac, d[size_t{k} * 3 + c]);
+          t[r * 4 + c] = round_div(Wide{p(c + 1) - p(0)} * kOne, d[size_t{k} * 3 + c]);
           offset += Wide{t[r * 4 + c]} * o[size_t{k} * 3 + c];
         }
         t[r * 4 + 3] = p(0) - round_shift(offset, kFrac);
