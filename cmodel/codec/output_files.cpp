@@ -104,22 +104,25 @@ void store_le32(char* out, uint32_t v) {
 // --- Text frames
 
 // The text of each grid value of one axis, "%.9g" of its coordinate as io/mesh_io.cpp prints it
-// (to_chars, general format, precision 9), printed the first time it is asked for.
+// (to_chars, general format, precision 9), printed the first time its length is asked for. Each text
+// sits in a slot of kSlot bytes, so that it can be copied as a fixed kCopy bytes.
 class AxisNumbers {
  public:
-  static constexpr size_t kSlot = 24;  // "-1.23456789e-308" is the longest: 16 characters
+  static constexpr size_t kSlot = 24, kCopy = 16;  // "-1.23456789e-308", the longest, has 16 characters
   AxisNumbers(const StreamHeader& h, int axis, uint16_t lo, uint32_t count)
       : h_(h), axis_(axis), lo_(lo), length_(count, 0), text_(new char[size_t{count} * kSlot]) {}
-  std::string_view operator()(uint16_t q) {
+  size_t length(uint16_t q) {
     const uint32_t i = q - lo_;
-    char* slot = text_.get() + size_t{i} * kSlot;
     if (length_[i] == 0) {
-      const auto r = std::to_chars(slot, slot + kSlot, coordinate(h_, axis_, q), std::chars_format::general, 9);
+      char* slot = text_.get() + size_t{i} * kSlot;
+      const auto r = std::to_chars(slot, slot + kCopy, coordinate(h_, axis_, q), std::chars_format::general, 9);
       if (r.ec != std::errc()) throw std::logic_error("a coordinate longer than its slot");
       length_[i] = static_cast<uint8_t>(r.ptr - slot);
     }
-    return {slot, length_[i]};
+    return length_[i];
   }
+  // Precondition: length(q) was asked for.
+  const char* text(uint16_t q) const { return text_.get() + size_t{q - lo_} * kSlot; }
 
  private:
   const StreamHeader& h_;
@@ -183,20 +186,24 @@ void write_text_run(const DecodedFrames& d, TextFormat format, const std::string
     size_t bytes = 0;
     for (uint32_t u = 0; u < V; ++u) {
       const std::array<uint16_t, 3>& q = coded[inverse[u]];
-      bytes += prefix.size() + numbers[0](q[0]).size() + numbers[1](q[1]).size() + numbers[2](q[2]).size() + 3;
+      bytes += prefix.size() + numbers[0].length(q[0]) + numbers[1].length(q[1]) + numbers[2].length(q[2]) + 3;
     }
     char* const start = buffer.get() + positions_at - bytes - header.size();
     char* p = start;
     std::memcpy(p, header.data(), header.size());
     p += header.size();
+    // A number is copied as kCopy bytes, the bytes past its end overwritten by what follows, unless
+    // that would write past the positions (into the triangle lines).
+    const char* const limit = buffer.get() + positions_at;
     for (uint32_t u = 0; u < V; ++u) {
       const std::array<uint16_t, 3>& q = coded[inverse[u]];
       std::memcpy(p, prefix.data(), prefix.size());
       p += prefix.size();
       for (int a = 0; a < 3; ++a) {
-        const std::string_view n = numbers[a](q[a]);
-        std::memcpy(p, n.data(), n.size());
-        p += n.size();
+        const size_t n = numbers[a].length(q[a]);
+        if (limit - p >= static_cast<ptrdiff_t>(AxisNumbers::kCopy)) std::memcpy(p, numbers[a].text(q[a]), AxisNumbers::kCopy);
+        else std::memcpy(p, numbers[a].text(q[a]), n);
+        p += n;
         *p++ = a < 2 ? ' ' : '\n';
       }
     }
