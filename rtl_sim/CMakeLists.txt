@@ -63,6 +63,20 @@ if(FAMC_RTL_COVERAGE)
   set(FAMC_RTL_coverage_COVERAGE ON)
 endif()
 
+# The same decoder with every X random (build "xrand"; docs/robustness.md, "X-randomised RTL"):
+# registers and memories start from seeded random values and each X assignment draws one, so that a
+# register read before it is written or a missing reset changes the output or the cycles
+# (famc_rtl_run --build xrand --x-seed S; tests/rtl/test_rtl_xrand.cpp). scripts/test turns it on.
+option(FAMC_RTL_XRAND "Also verilate the RTL with --x-assign unique --x-initial unique" OFF)
+set(FAMC_RTL_XRAND_ARGS --x-assign unique --x-initial unique)
+set(FAMC_RTL_XRAND_ARGS ${FAMC_RTL_XRAND_ARGS} PARENT_SCOPE)
+if(FAMC_RTL_XRAND)
+  list(APPEND FAMC_RTL_BUILDS xrand)
+  set(FAMC_RTL_xrand_DESCRIPTION "${hw_description}, X random (--x-assign unique --x-initial unique)")
+  set(FAMC_RTL_xrand_TRACE OFF)
+  set(FAMC_RTL_xrand_XRAND ON)
+endif()
+
 # A decoder of your own behind the same harness (docs/rtl.md, "Your own RTL"): its sources and top
 # module, with famc_dec_top's ports less the cfg_*_i inputs (famc_dec_fixed's), become the build
 # "user" (no probes: output, status and cycles only; the standard configuration).
@@ -96,6 +110,10 @@ foreach(build IN LISTS FAMC_RTL_BUILDS)
     set(build_sources ${FAMC_RTL_${build}_SOURCES})
     set(build_top ${FAMC_RTL_${build}_TOP})
     set(build_args --assert -O3 --x-assign fast --x-initial fast)  # your code, your lint rules
+  endif()
+  if(FAMC_RTL_${build}_XRAND)
+    list(REMOVE_ITEM build_args --x-assign --x-initial fast)
+    list(APPEND build_args ${FAMC_RTL_XRAND_ARGS})
   endif()
   if(FAMC_RTL_${build}_TRACE)
     set(FAMC_RTL_TRACE true)

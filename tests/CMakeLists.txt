@@ -10,6 +10,8 @@ set(famc_slow_cases
   # the real sequences of ../shared/data, whole (minutes of encoding each)
   "test_codec_real=*"
   "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles:CyclesLevel2.*"
+  # every stream of the suite through the X-randomised RTL under 20 seeds
+  "test_rtl_xrand=RtlXrand.Every*"
   # every truncated prefix and the bit flips through the RTL: quick in the standard configuration
   "test_rtl=Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/minimal:Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/fast:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/minimal:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/fast")
 

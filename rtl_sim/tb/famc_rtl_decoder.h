@@ -90,7 +90,11 @@ class Decoder {
   // The famc RTL's probes: per-process counters, FIFO peaks, stage dumps, coverage. Without them
   // (a user's decoder behind famc_dec_top's ports) a report holds the status, the cycles and the
   // output only.
-  virtual bool has_probes() const = 0;
+  virtual bool has_probes() const = 0;  // Rebuilds the model with every register, memory and X assignment drawn from seed (Verilator's
+  // randReset 2, randSeed): reset bugs and registers read before they are written then change the
+  // output or the cycles. Only a build verilated with --x-assign unique --x-initial unique (xrand)
+  // draws anything; the others start from zeros whatever the seed. The next decode starts from reset.
+  virtual void randomise_initial_state(uint32_t seed) = 0;
 };
 
 // The builds (rtl_sim/CMakeLists.txt, FAMC_RTL_BUILDS), in their order: "famc" first.

@@ -100,16 +100,27 @@ class VerilatedDecoder final : public Decoder {
   }
 
   Report decode(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) override {
+    errors_at_start_ = ctx_->errorCount();  // an assertion failing during the reset counts too
     configure(opt.arch);
     reset();
     return run(data, size, sink, opt);
   }
   Report decode_next(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) override {
+    errors_at_start_ = ctx_->errorCount();
     if (edges_ == 0 || opt.arch != arch_) {
       configure(opt.arch);
       reset();
     }
     return run(data, size, sink, opt);
+  }
+  void randomise_initial_state(uint32_t seed) override {
+    Verilated::threadContextp(ctx_.get());
+    top_->final();
+    top_.reset();
+    ctx_->randReset(2);
+    ctx_->randSeed(static_cast<int>(seed & 0x7fffffff));
+    top_ = std::make_unique<Top>(ctx_.get());
+    edges_ = 0;  // decode_next starts from reset
   }
   const char* name() const override { return name_; }
   const char* description() const override { return description_; }
@@ -146,9 +157,15 @@ class VerilatedDecoder final : public Decoder {
   }
   void reset() {
     top_->clk_i = 0;
-    top_->rst_ni = 0;
     top_->in_valid_i = 0;
     top_->out_ready_i = 0;
+    // A falling edge of rst_ni, so that the asynchronous reset acts before the first clock edge as it
+    // does in hardware (reset held low at power-on): Verilator runs an always_ff block on an edge, and
+    // in the xrand build rst_ni itself starts random, so a model that starts with rst_ni 0 would keep
+    // its random registers until that first edge, whose RAM writes would use them.
+    top_->rst_ni = 1;
+    top_->eval();
+    top_->rst_ni = 0;
     top_->eval();
     tick();
     top_->rst_ni = 1;
@@ -171,7 +188,6 @@ class VerilatedDecoder final : public Decoder {
     Report rep;
     size_t src = 0;
     bool eos_sent = false, done = false, refused = false;
-    const int errors_before = ctx_->errorCount();
     uint64_t cycle = 0, idle = 0, abs_bytes = 0;
     while (!done) {
       if (opt.max_cycles != 0 && cycle >= opt.max_cycles) {
@@ -233,7 +249,7 @@ class VerilatedDecoder final : public Decoder {
       }
     }
     rep.cycles = cycle;
-    rep.assertion_failures = ctx_->errorCount() - errors_before;
+    rep.assertion_failures = ctx_->errorCount() - errors_at_start_;
     if constexpr (kProbes) {
       auto* r = top_->rootp;
       rep.fifo_in.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_bytes);
@@ -378,6 +394,7 @@ class VerilatedDecoder final : public Decoder {
   const char* description_;
   famc::cycles::ArchConfig hardware_, arch_;
   std::unique_ptr<VerilatedContext> ctx_;
+  int errors_at_start_ = 0;  // the context's error count when the decode began
   std::unique_ptr<Top> top_;
   std::unique_ptr<VerilatedFstC> trace_;
   uint64_t edges_ = 0;

@@ -4,7 +4,7 @@
 // formats, so that `famc verify` checks them; --json prints one JSON document instead of the report,
 // with the fields of `famc cycles --json` (hls/tb/famc_tb_json.h).
 //
-//   famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
+//   famc_rtl_run [CONFIG] [--build B] [--x-seed S] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
 //   famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
 //   famc_rtl_run --configs      the named configurations and the builds
 //
@@ -14,6 +14,9 @@
 // --stall P: in every cycle the input has a gap and the output is not ready, each with probability P
 // (the output must not change; the cycles do); at most 0.99 (famc_tb_cli.h: at 1 the testbench would
 // never offer input).
+// --x-seed S: every register, memory and X assignment of the model drawn from seed S before the
+// decode (Decoder::randomise_initial_state); only the xrand build (-DFAMC_RTL_XRAND=ON) draws
+// anything, so it needs --build xrand.
 //
 // Every option, input and output (the --trace file's folder, the --dump folder, created first) is
 // checked before the first cycle. Exit codes, the famc CLI's (docs/rtl.md): 0 every stream decoded;
@@ -37,7 +40,7 @@ using famc_tb::IoError;
 using famc_tb::UsageError;
 
 constexpr const char* kUsage =
-    "usage: famc_rtl_run [CONFIG] [--build B] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] [--json] "
+    "usage: famc_rtl_run [CONFIG] [--build B] [--x-seed S] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] [--json] "
     "STREAM.famc\n"
     "       famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc...\n"
     "       famc_rtl_run --configs\n"
@@ -69,6 +72,8 @@ int run(int argc, char** argv, bool& json) {
   std::string dump_dir, build = "famc", config_file;
   bool table = false;
   famc_rtl::RunOptions opt;
+  uint64_t x_seed = 0;
+  bool x_seeded = false;
   famc_tb::Args args(argc, argv);
   while (args.more()) {
     const std::string a = args.next();
@@ -84,6 +89,9 @@ int run(int argc, char** argv, bool& json) {
       json = true;
     } else if (a == "--seed") {
       opt.seed = famc_tb::parse_count(a, args.value(a), "the seed of the stall pattern");
+    } else if (a == "--x-seed") {
+      x_seed = famc_tb::parse_count(a, args.value(a), "the seed of the initial state");
+      x_seeded = true;
     } else if (a == "--stall") {
       opt.stall = famc_tb::parse_stall(a, args.value(a));
     } else if (a == "--trace") {
@@ -125,6 +133,10 @@ int run(int argc, char** argv, bool& json) {
 
   const std::unique_ptr<famc_rtl::Decoder> dec = famc_rtl::make_decoder(build);
   if (!dec) throw UsageError("no build " + build + " here (--configs)");
+  if (x_seeded) {
+    if (build != "xrand") throw UsageError("--x-seed needs --build xrand (the other builds start from zeros)");
+    dec->randomise_initial_state(static_cast<uint32_t>(x_seed));
+  }
   if (!opt.trace_path.empty() && !dec->can_trace())
     throw UsageError("build " + build + " is built without waveform tracing");
   const std::string fits = famc::cycles::check_within(opt.arch, dec->hardware());
@@ -162,6 +174,7 @@ int run(int argc, char** argv, bool& json) {
       doc["config"] = config_json(opt.arch, config_file);
       doc["build"] = build;
       doc["stall"] = {{"probability", opt.stall}, {"seed", opt.seed}};
+      if (x_seeded) doc["x_seed"] = x_seed;
       doc["deadlock"] = r.deadlock;
       doc["watchdog"] = r.watchdog;
       doc["assertion_failures"] = r.assertion_failures;

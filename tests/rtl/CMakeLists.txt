@@ -22,6 +22,22 @@ target_compile_definitions(test_rtl PRIVATE
   FAMC_RTL_FUZZ="$<TARGET_FILE:famc_rtl_fuzz>")
 add_dependencies(test_rtl famc famc_rtl_run famc_rtl_fuzz)
 
+# The X-randomised build against the one started from zeros (rtl_sim/CMakeLists.txt, FAMC_RTL_XRAND;
+# scripts/test turns it on), with its control: a never-reset register verilated with the same flags.
+if(FAMC_RTL_XRAND)
+  famc_add_test(test_rtl_xrand
+    SOURCES test_rtl_xrand.cpp
+    LIBS famc_rtl famc_hls_fast famc_dec
+    LABELS rtl)
+  target_include_directories(test_rtl_xrand PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls)
+  target_compile_options(test_rtl_xrand PRIVATE -Wno-conversion)
+  verilate(test_rtl_xrand
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/xrand_probe.sv
+    PREFIX Vxrand_probe
+    TOP_MODULE xrand_probe
+    VERILATOR_ARGS -Wall ${FAMC_RTL_XRAND_ARGS})
+endif()
+
 # verilator --lint-only -Wall on every source, as the design's own check: no warning at all (the
 # waivers are in the sources, each with its reason; docs/rtl.md lists them).
 add_test(NAME rtl_lint_clean
