@@ -13,10 +13,10 @@ here=$(dirname "$(realpath "$0")")
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 
-# encode NAME FRAMES_DIR VERTICES K QAT QCOORD SNR_L "FIRST:COUNT ..." : one AU per FIRST:COUNT, all
+# encode NAME FRAMES_DIR VERTICES K QAT QCOORD SNR_L "FIRST:COUNT ..." [TRANSFORM]: one AU per FIRST:COUNT, all
 # predicted from frame 0 (the reference encoder's own multi-segment mode crashes: docs/mpeg_reference.md)
 encode() {
-  local name=$1 frames=$2 verts=$3 k=$4 qat=$5 qcoord=$6 snr=$7 aus=$8
+  local name=$1 frames=$2 verts=$3 k=$4 qat=$5 qcoord=$6 snr=$7 aus=$8 transform=${9:-1}  # 1 DCT, 0 lifting
   local dir=$work/$name; mkdir -p "$dir"; : > "$dir/$name.mp4"
   local au=0
   for span in $aus; do
@@ -25,7 +25,7 @@ encode() {
     python3 "$here/frames_to_vrml.py" "$data/$frames" "$dir/au$au.wrl" --key 0 --first "$first" --count "$count" \
       --vertices "$verts" "${part[@]}"
     local rmse=0; [ "$k" -gt 1 ] && rmse=-1
-    (cd "$dir" && "$bin/FAMCEncoder" "au$au" -1 1 $rmse 0.05 "$qat" "$qcoord" 8 8 8 0 1 1 -1 3 1 "$snr" "$snr" 1 stat.txt > "au$au.log" 2>&1)
+    (cd "$dir" && "$bin/FAMCEncoder" "au$au" -1 "$transform" $rmse 0.05 "$qat" "$qcoord" 8 8 8 0 1 1 -1 3 1 "$snr" "$snr" 1 stat.txt > "au$au.log" 2>&1)
     cat "$dir/au$au.mp4" >> "$dir/$name.mp4"
     au=$((au + 1))
   done
@@ -37,8 +37,8 @@ encode() {
   grep -v '^# Produced by' "$dir/${name}FF.wrl" > "$out/${name}_key.wrl"
   xz -9e -c "$dir/${name}_dec.f32" > "$out/${name}_ref.f32.xz"
   xz -9e -c "$dir/${name}_trace.txt" > "$out/${name}_ref_trace.txt.xz"
-  printf 'sequence %s, cut of %s vertices, K %s, qAT %s, qCoord %s, SNR layers %s, access units (first:count) %s\n' \
-    "$frames" "$verts" "$k" "$qat" "$qcoord" "$snr" "$aus" > "$out/$name.txt"
+  printf 'sequence %s, cut of %s vertices, K %s, qAT %s, qCoord %s, SNR layers %s, access units (first:count) %s, transform %s\n' \
+    "$frames" "$verts" "$k" "$qat" "$qcoord" "$snr" "$aus" "$transform" > "$out/$name.txt"
   echo "$name: $(stat -c %s "$out/$name.mp4") bytes"
 }
 
@@ -46,3 +46,4 @@ encode cow_k1_q8     pcow    200 1 12  8 1 "0:20"
 encode cow_k4_q10    pcow    200 4 12 10 1 "0:24"
 encode chicken_k3_3au chicken/chickenCrossing 200 3 10 12 1 "0:8 8:8 16:8"
 encode dance_k1_snr3 dance/pdance 200 1 12 10 3 "0:21"
+encode cow_k2_lifting pcow 200 2 12 10 1 "0:10 10:10" 0

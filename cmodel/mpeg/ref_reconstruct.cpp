@@ -49,6 +49,49 @@ std::vector<float> inverse_dct(const ResidualBlock& b, const std::vector<float>&
   return out;
 }
 
+// LiftScheme::LiftLS(false), the inverse integer lifting of the lifting mode: on integer values its
+// double arithmetic is exact (dyadic weights), so it is done here in int64. Round() of the reference:
+// halves away from zero.
+int64_t round_over(int64_t n, int64_t d) { return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d); }
+
+void inverse_lift(int64_t* x, uint32_t dim, std::vector<int64_t>& tmp) {
+  std::vector<uint32_t> sizes;
+  for (uint32_t n = dim; n >= 7; n = (n + 1) / 2) sizes.push_back(n);
+  for (size_t i = sizes.size(); i-- > 0;) {
+    const uint32_t n = sizes[i], posd = (n + 1) / 2;
+    for (uint32_t k = 1; k + 1 < posd; ++k) x[k] -= round_over(x[posd + k - 1] + x[posd + k], 4);  // Update2LS
+    for (uint32_t k = 0; k < n / 2; ++k) {                                                          // Predict4LS
+      int64_t pv16;  // 16 times the prediction
+      if (k == posd - 2)
+        pv16 = x[posd - 4] - 5 * x[posd - 3] + 15 * x[posd - 2] + 5 * x[posd - 1];
+      else if (k == posd - 1)
+        pv16 = -5 * x[posd - 4] + 21 * x[posd - 3] - 35 * x[posd - 2] + 35 * x[posd - 1];
+      else if (k == 0)
+        pv16 = 5 * x[0] + 15 * x[1] - 5 * x[2] + x[3];
+      else
+        pv16 = -x[k - 1] + 9 * x[k] + 9 * x[k + 1] - x[k + 2];
+      x[posd + k] += round_over(pv16, 16);
+    }
+    tmp.assign(x, x + n);  // Merge: the low band to the even positions, the high band to the odd ones
+    for (uint32_t k = 0; k < n; ++k) x[k] = k % 2 == 0 ? tmp[k / 2] : tmp[posd + k / 2];
+  }
+}
+
+// The lifting mode's rows: the decoded integers through the inverse lifting, [(row * 3 + axis) * L + k].
+std::vector<int64_t> inverse_lifting(const ResidualBlock& b) {
+  const uint32_t L = b.len;
+  std::vector<int64_t> out(size_t{b.rows} * 3 * L, 0), tmp;
+  for (uint32_t v = 0; v < b.rows; ++v)
+    for (int c = 0; c < 3; ++c) {
+      int64_t* x = &out[(size_t{v} * 3 + c) * L];
+      for (uint32_t k = 0; k < L; ++k) x[k] = b.level[(size_t{v} * L + k) * 3 + c];
+      inverse_lift(x, L, tmp);
+    }
+  return out;
+}
+
+bool is_lifting(const AccessUnit& au) { return au.transform() == static_cast<uint8_t>(RefTransform::lifting); }
+
 struct Affine {
   float a = 1, b = 0, c = 0, tx = 0, d = 0, e = 1, f = 0, ty = 0, g = 0, h = 0, i = 1, tz = 0;
   void apply(const float* p, float* q) const {
@@ -122,7 +165,15 @@ void reconstruct_au_reference(const AccessUnit& au, const KeyFrame& key, std::ve
 
   // SetCoordResidualErrorsDCT: skinned prediction of the centred key frame plus the residual, then
   // the global motion.
-  const std::vector<float> res = inverse_dct(au.coords, base);  // row pos = traversal position
+  // SetCoordResidualErrorsDCT (a float residual) or SetCoordResidualErrorsLift (LiftCodec::Unquantize:
+  // value / delta + fMin in double, delta = (2^nbits - 1) / (fMax - fMin) with the difference in float).
+  const bool lifting = is_lifting(au);
+  const std::vector<float> res = lifting ? std::vector<float>() : inverse_dct(au.coords, base);
+  const std::vector<int64_t> lifted = lifting ? inverse_lifting(au.coords) : std::vector<int64_t>();
+  double lift_delta[3] = {1, 1, 1};
+  for (int c = 0; c < 3; ++c)
+    if (au.coords.fmax[c] - au.coords.fmin[c] != 0.0f)
+      lift_delta[c] = static_cast<double>((1 << au.coords.nbits) - 1) / (au.coords.fmax[c] - au.coords.fmin[c]);
   const std::vector<uint32_t> order = vertex_traversal(key, au.partition);
   const size_t out0 = xyz.size();
   xyz.resize(out0 + size_t{F} * V * 3);
@@ -136,7 +187,15 @@ void reconstruct_au_reference(const AccessUnit& au, const KeyFrame& key, std::ve
       }
       float* out = &xyz[out0 + (size_t{f - 1} * V + v) * 3];
       for (int c = 0; c < 3; ++c) {
-        const float coord = res[(size_t{row} * 3 + c) * F + f - 1] + pred[c];
+        const size_t i = (size_t{row} * 3 + c) * F + f - 1;
+        float coord;
+        if (!lifting) {
+          coord = res[i] + pred[c];
+        } else {
+          const double value =
+              au.coords.nbits > 0 ? static_cast<double>(lifted[i]) / lift_delta[c] + au.coords.fmin[c] : 0.0;
+          coord = static_cast<float>(value + pred[c]);
+        }
         out[c] = coord + gm[static_cast<size_t>(c) * F + f - 1];
       }
     }
@@ -276,7 +335,20 @@ void reconstruct_au_fixed(const AccessUnit& au, const KeyFrame& key, std::vector
     }
   }
 
-  const std::vector<int64_t> res = inverse_dct_q(au.coords, base);
+  std::vector<int64_t> res;
+  if (!is_lifting(au)) {
+    res = inverse_dct_q(au.coords, base);
+  } else {  // value * (fMax - fMin) / (2^nbits - 1) + fMin
+    res = inverse_lifting(au.coords);
+    const Wide den = (Wide{1} << au.coords.nbits) - 1;
+    for (uint32_t row = 0; row < V; ++row)
+      for (int c = 0; c < 3; ++c) {
+        const int64_t lo = to_q(au.coords.fmin[c]), range = to_q(au.coords.fmax[c]) - lo;
+        int64_t* x = &res[(size_t{row} * 3 + c) * F];
+        for (uint32_t k = 0; k < F; ++k)
+          x[k] = au.coords.nbits == 0 ? 0 : (range != 0 ? round_div(Wide{x[k]} * range, den) : saturate(Wide{x[k]} * kOne)) + lo;
+      }
+  }
   const std::vector<uint32_t> order = vertex_traversal(key, au.partition);
   const size_t out0 = xyz.size();
   xyz.resize(out0 + size_t{F} * V * 3);

@@ -1,10 +1,11 @@
 // Reconstruction of a decoded reference stream (ref_stream.h) into vertex positions.
 //
 // reference: the reference decoder's float arithmetic operation for operation (FAMCDecoder.cpp,
-//   DCTEncoder.cpp, MotionModel.cpp): dequantisation level / ((2^nbits - 1) / fMax) in double cast to
+//   DCTEncoder.cpp, LiftCodec.cpp, MotionModel.cpp): dequantisation level / ((2^nbits - 1) / fMax) in double cast to
 //   float, the orthonormal float DCT-II basis (cos in double with the reference's PI, cast to float),
 //   inverse DCT as a float dot product, affine transforms from the control points by float division,
-//   float skinning weights, global motion. Compiled without floating-point contraction, it matches the
+//   float skinning weights, global motion; in the lifting mode the inverse integer lifting and a double
+//   dequantisation instead of the coordinates' DCT. Compiled without floating-point contraction, it matches the
 //   reference decoder built with g++ on x86-64 (docs/mpeg_reference.md, "Reconstruction").
 // fixed: the same reconstruction in integer arithmetic (Q-format fixed point, no float operations in
 //   the loop), for a hardware decoder; its error against the reference mode is bounded as

@@ -445,8 +445,8 @@ void read_au(Reader& r, AccessUnit& au, uint32_t V, bool entropy) {
   if (au.mask & kMaskColor) return r.fail(StatusCode::unsupported_version, "unsupported feature: colours", mask_at);
   if (au.mask & kMaskOther) return r.fail(StatusCode::unsupported_version, "unsupported feature: other attributes", mask_at);
   if (!(au.mask & kMaskCoord)) return r.fail(StatusCode::unsupported_version, "unsupported feature: an AU without coordinates", mask_at);
-  if (au.transform() != static_cast<uint8_t>(RefTransform::dct)) {
-    static const char* const names[8] = {"unsupported feature: the lifting transform", nullptr,
+  if (au.transform() > static_cast<uint8_t>(RefTransform::dct)) {
+    static const char* const names[8] = {nullptr, nullptr,
                                          "unsupported feature: layered decomposition (LD)",
                                          "unsupported feature: lifting + layered decomposition (LD)",
                                          "unsupported feature: DCT + layered decomposition (LD)",

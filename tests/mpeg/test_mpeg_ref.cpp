@@ -107,15 +107,17 @@ std::string where(const Vector& v, size_t i) {
 
 TEST(MpegRef, TheCorpusIsThere) {
   ASSERT_GE(vectors().size(), 4u) << "ref_streams/ holds the reference streams";
-  size_t aus = 0, clustered = 0;
+  size_t aus = 0, clustered = 0, lifting = 0;
   for (const Vector& v : vectors()) {
     RefStream s;
     ASSERT_TRUE(decode_ref_stream(v.stream.data(), v.stream.size(), v.key.num_vertices(), s).ok()) << v.name;
     aus = std::max(aus, s.aus.size());
     clustered += s.aus[0].clusters > 1;
+    lifting += s.aus[0].transform() == static_cast<uint8_t>(RefTransform::lifting);
   }
   EXPECT_GE(aus, 2u) << "no stream of several AUs";
   EXPECT_GE(clustered, 1u) << "no stream with a partition";
+  EXPECT_GE(lifting, 1u) << "no stream of the lifting mode";
 }
 
 // --reconstruction reference: within 1e-5 of the key frame's bounding-box diagonal on every frame,
@@ -310,7 +312,8 @@ TEST(MpegRef, CommandLine) {
 
   // An unsupported feature in the mask byte (byte 9): exit 2, naming it.
   for (const auto& [mask, feature] : std::vector<std::pair<uint8_t, std::string>>{
-           {0x13, "normals"}, {0x15, "colours"}, {0x01, "lifting"}, {0x21, "layered decomposition"}}) {
+           {0x13, "normals"}, {0x15, "colours"}, {0x09, "other attributes"}, {0x21, "layered decomposition"},
+           {0x41, "DCT + layered decomposition"}}) {
     std::vector<uint8_t> bad = v.stream;
     bad[9] = mask;
     const std::string path = temp_path("bad.mp4");
