@@ -12,6 +12,9 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cabac_roundtrip.h"
 #include "commands.h"
@@ -82,6 +85,14 @@ int main(int argc, char** argv) {
   // Reports are read from logs and pipes: each line is written when it is complete, not when a 4 KiB
   // buffer fills, so that a run killed or still running has printed everything so far.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
+#ifdef __GLIBC__
+  // Large buffers from the heap, not a fresh mmap each: the encoder allocates per-segment buffers for
+  // every rate-distortion candidate, and each fresh mapping is page-faulted and zeroed again (dance,
+  // 20 frames, --bits 8: 60 000 page faults and 14 % of the CPU time otherwise). Allocation only: the
+  // outputs are the same.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
 
   CLI::App app{"famc: frame-based animated mesh compression with CABAC (reference implementation)"};
   app.formatter(std::make_shared<CommandListFormatter>());
