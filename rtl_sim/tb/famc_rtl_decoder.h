@@ -86,6 +86,8 @@ class Decoder {
   virtual const char* description() const = 0;  // its hardware
   // The most the build has of each knob (a user's decoder: the standard configuration only).
   virtual const famc::cycles::ArchConfig& hardware() const = 0;
+  // Its hardware level of spec/profile.def (famc_dec_top's LEVEL; a user's decoder: the RTL's default).
+  virtual int level() const = 0;
   virtual bool can_trace() const = 0;
   // The famc RTL's probes: per-process counters, FIFO peaks, stage dumps, coverage. Without them
   // (a user's decoder behind famc_dec_top's ports) a report holds the status, the cycles and the

@@ -80,8 +80,9 @@ inline int64_t sign_extend(uint64_t v, int bits) {
 template <class Top, bool kTrace, bool kProbes, int kSlices>
 class VerilatedDecoder final : public Decoder {
  public:
-  VerilatedDecoder(const char* name, const char* description, const famc::cycles::ArchConfig& hardware)
-      : name_(name), description_(description), hardware_(hardware), ctx_(std::make_unique<VerilatedContext>()) {
+  VerilatedDecoder(const char* name, const char* description, const famc::cycles::ArchConfig& hardware, int level)
+      : name_(name), description_(description), hardware_(hardware), level_(level),
+        ctx_(std::make_unique<VerilatedContext>()) {
     ctx_->traceEverOn(kTrace);
     // A failing assertion is counted (Report::assertion_failures), not fatal: the test names the stream.
     ctx_->fatalOnError(false);
@@ -127,6 +128,7 @@ class VerilatedDecoder final : public Decoder {
   bool can_trace() const override { return kTrace; }
   bool has_probes() const override { return kProbes; }
   const famc::cycles::ArchConfig& hardware() const override { return hardware_; }
+  int level() const override { return level_; }
 
  private:
   // The configuration inputs, held from the reset on (famc_dec_top's a_cfg_stable).
@@ -393,6 +395,7 @@ class VerilatedDecoder final : public Decoder {
   const char* name_;
   const char* description_;
   famc::cycles::ArchConfig hardware_, arch_;
+  int level_;
   std::unique_ptr<VerilatedContext> ctx_;
   int errors_at_start_ = 0;  // the context's error count when the decode began
   std::unique_ptr<Top> top_;

@@ -4,9 +4,12 @@
 // formats, so that `famc verify` checks them; --json prints one JSON document instead of the report,
 // with the fields of `famc cycles --json` (hls/tb/famc_tb_json.h).
 //
-//   famc_rtl_run [CONFIG] [--build B] [--x-seed S] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
-//   famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
+//   famc_rtl_run [CONFIG] [--build B | --level N] [--x-seed S] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
+//   famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
 //   famc_rtl_run --configs      the named configurations and the builds
+//
+// --level N: the first build of hardware level N of spec/profile.def (famc_dec_top's LEVEL: "famc" is
+// level 1, "level2" level 2); with --build, the build must be of that level.
 //
 // CONFIG: --config NAME|FILE (a named configuration or a `key = value` file, cmodel/cycles/
 // arch_config.h; default standard), then any of --bypass-per-cycle N, --idct-lanes N,
@@ -32,6 +35,7 @@
 #include "famc_rtl_decoder.h"
 #include "famc_tb_cli.h"
 #include "famc_tb_json.h"
+#include "spec/famc_profile.h"
 #include "vectors/dumps.h"
 
 namespace {
@@ -40,9 +44,9 @@ using famc_tb::IoError;
 using famc_tb::UsageError;
 
 constexpr const char* kUsage =
-    "usage: famc_rtl_run [CONFIG] [--build B] [--x-seed S] [--seed S] [--stall P] [--trace OUT.fst] [--dump DIR] [--json] "
-    "STREAM.famc\n"
-    "       famc_rtl_run --table [CONFIG] [--build B] [--seed S] [--stall P] STREAM.famc...\n"
+    "usage: famc_rtl_run [CONFIG] [--build B | --level N] [--x-seed S] [--seed S] [--stall P] [--trace OUT.fst] "
+    "[--dump DIR] [--json] STREAM.famc\n"
+    "       famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] STREAM.famc...\n"
     "       famc_rtl_run --configs\n"
     "CONFIG: --config NAME|FILE, --bypass-per-cycle N, --idct-lanes N, --depth-bytes N, --depth-parse N,\n"
     "        --depth-levels N, --depth-samples N, --depth-out N\n"
@@ -70,7 +74,8 @@ famc_tb::Json config_json(const famc::cycles::ArchConfig& a, const std::string& 
 int run(int argc, char** argv, bool& json) {
   std::vector<std::string> inputs;
   std::string dump_dir, build = "famc", config_file;
-  bool table = false;
+  bool table = false, build_given = false;
+  uint64_t level = 0;  // --level: 0 = any
   famc_rtl::RunOptions opt;
   uint64_t x_seed = 0;
   bool x_seeded = false;
@@ -105,6 +110,9 @@ int run(int argc, char** argv, bool& json) {
       }
     } else if (a == "--build") {
       build = args.value(a);
+      build_given = true;
+    } else if (a == "--level") {
+      level = famc_tb::parse_count(a, args.value(a), 1, famc::profile::kNumLevels, "a hardware level of spec/profile.def");
     } else if (a == "--configs") {
       for (const std::string& c : famc::cycles::preset_names()) {
         famc::cycles::ArchConfig arch;
@@ -112,7 +120,8 @@ int run(int argc, char** argv, bool& json) {
         std::printf("configuration %s: %s\n", c.c_str(), famc::cycles::describe(arch).c_str());
       }
       for (const std::string& b : famc_rtl::build_names())
-        std::printf("build %s: %s\n", b.c_str(), famc_rtl::make_decoder(b)->description());
+        std::printf("build %s: %s (hardware level %d)\n", b.c_str(), famc_rtl::make_decoder(b)->description(),
+                    famc_rtl::make_decoder(b)->level());
       return famc_tb::kExitOk;
     } else if (a == "--dump") {
       dump_dir = args.value(a);
@@ -131,8 +140,17 @@ int run(int argc, char** argv, bool& json) {
   if (table && (!dump_dir.empty() || !opt.trace_path.empty())) throw UsageError("--table takes no --dump or --trace");
   if (json && (table || inputs.size() != 1)) throw UsageError("--json takes one stream, without --table");
 
+  if (level != 0 && !build_given) {
+    build.clear();
+    for (const std::string& b : famc_rtl::build_names())
+      if (build.empty() && static_cast<uint64_t>(famc_rtl::make_decoder(b)->level()) == level) build = b;
+    if (build.empty()) throw UsageError("--level " + std::to_string(level) + ": no build of that hardware level here (--configs)");
+  }
   const std::unique_ptr<famc_rtl::Decoder> dec = famc_rtl::make_decoder(build);
   if (!dec) throw UsageError("no build " + build + " here (--configs)");
+  if (level != 0 && static_cast<uint64_t>(dec->level()) != level)
+    throw UsageError("build " + build + " is of hardware level " + std::to_string(dec->level()) + ", not " +
+                     std::to_string(level));
   if (x_seeded) {
     if (build != "xrand") throw UsageError("--x-seed needs --build xrand (the other builds start from zeros)");
     dec->randomise_initial_state(static_cast<uint32_t>(x_seed));
@@ -173,6 +191,7 @@ int run(int argc, char** argv, bool& json) {
       famc_tb::Json doc = famc_tb::report_json("famc_rtl_run", in, bytes.size(), out, r, false);
       doc["config"] = config_json(opt.arch, config_file);
       doc["build"] = build;
+      doc["level"] = dec->level();
       doc["stall"] = {{"probability", opt.stall}, {"seed", opt.seed}};
       if (x_seeded) doc["x_seed"] = x_seed;
       doc["deadlock"] = r.deadlock;

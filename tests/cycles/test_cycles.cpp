@@ -16,7 +16,8 @@
 //  - level 2 (slow tier; skipped without the shared sequences): a shared sequence tiled to more than
 //    40 000 vertices takes famc cycles --level 2's counts on the RTL built for level 2 (the build
 //    "level2") in each CI configuration and decodes as the C model (its md5 too), also under random
-//    input gaps and output back-pressure; the level-1 RTL refuses it (hw_num_vertices).
+//    input gaps and output back-pressure, and the level-1 RTL refuses it (hw_num_vertices); one
+//    tiled to more than 100 000 vertices the same in standard and fast.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -102,15 +103,18 @@ RtlRun run_rtl(famc_rtl::Decoder& d, const std::vector<uint8_t>& s, const ArchCo
   return r;
 }
 
-// horse-gallop (8431 vertices) tiled 5 times side by side: 42 155 vertices, its first 5 frames (one
-// segment of 4 P frames) at Q 8 with the encoder's defaults; empty without the shared sequence.
+// horse-gallop (8431 vertices) tiled `copies` times side by side, its first `frames` frames (one
+// segment) at Q 8 with the encoder's defaults; empty without the shared sequence.
+std::vector<uint8_t> tiled_gallop(uint32_t copies, uint32_t frames) {
+  if (std::string(FAMC_GALLOP_FRAMES).empty()) return {};
+  famc::EncoderConfig cfg;
+  cfg.quant_bits = 8;
+  return famc::encode_animation(famc::tiled(famc::read_animation(FAMC_GALLOP_FRAMES), copies, frames), cfg).stream;
+}
+
+// 5 copies, 5 frames: 42 155 vertices, 1 + 4 frames.
 const std::vector<uint8_t>& gallop_x5() {
-  static const std::vector<uint8_t> s = [] {
-    if (std::string(FAMC_GALLOP_FRAMES).empty()) return std::vector<uint8_t>{};
-    famc::EncoderConfig cfg;
-    cfg.quant_bits = 8;
-    return famc::encode_animation(famc::tiled(famc::read_animation(FAMC_GALLOP_FRAMES), 5, 5), cfg).stream;
-  }();
+  static const std::vector<uint8_t> s = tiled_gallop(5, 5);
   return s;
 }
 
@@ -136,6 +140,30 @@ std::string difference(const Estimate& e, const famc_rtl::Report& r) {
   field("out FIFO peak", e.out.peak, static_cast<uint64_t>(r.fifo_out.peak));
   field("assertion failures", 0, static_cast<uint64_t>(r.assertion_failures));
   return o.str();
+}
+
+// The level-2 RTL's counts equal famc cycles --level 2's and its output the C model's (and so its md5)
+// in each configuration of `configs`; `name` for the messages.
+void expect_level2_exact(const std::vector<uint8_t>& s, const std::string& name, const std::vector<std::string>& configs) {
+  const Reference ref = decode_reference(s, false);
+  ASSERT_TRUE(ref.status.ok()) << name << ": " << ref.status.message;
+  ASSERT_GT(ref.out.V, famc::profile::level(1).max_vertices) << name;
+  ASSERT_LE(ref.out.V, famc::profile::level(2).max_vertices) << name;
+  for (const std::string& config : configs) {
+    ArchConfig a;
+    ASSERT_TRUE(famc::cycles::preset(config, a));
+    const Estimate e = famc::cycles::estimate(s.data(), s.size(), a, 0, 2);
+    ASSERT_TRUE(e.status.ok()) << e.status.message;
+    EXPECT_TRUE(e.needs.above_profile.empty()) << e.needs.above_profile[0];
+    EXPECT_EQ(e.needs.level, 2);
+    const RtlRun r = run_rtl(*rtl_level2(), s, a);
+    EXPECT_EQ(difference(e, r.report), "") << name << " (" << config << ")";
+    EXPECT_EQ(first_divergence(ref.out, r.out), "") << name << " (" << config << ")";
+    EXPECT_EQ(r.out.position_md5(), ref.out.position_md5()) << name << " (" << config << ")";
+    std::printf("%s (%u vertices, 1 + %u frames), %s: %llu cycles, output md5 %s\n", name.c_str(), ref.out.V,
+                ref.out.F, config.c_str(), static_cast<unsigned long long>(r.report.cycles),
+                r.out.position_md5().c_str());
+  }
 }
 
 void expect_exact(const Named& s, const ArchConfig& a, const std::string& what) {
@@ -350,30 +378,20 @@ TEST(CyclesLevel2, ATiledMeshAboveLevelOneTakesTheEstimatesCyclesAndDecodesAsThe
   const std::vector<uint8_t>& s = gallop_x5();
   if (s.empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
   if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=OFF)";
-  const Reference ref = decode_reference(s, false);
-  ASSERT_TRUE(ref.status.ok()) << ref.status.message;
-  ASSERT_GT(ref.out.V, famc::profile::level(1).max_vertices);
-  ASSERT_LE(ref.out.V, famc::profile::level(2).max_vertices);
-  for (const char* config : {"standard", "minimal", "fast"}) {
-    ArchConfig a;
-    ASSERT_TRUE(famc::cycles::preset(config, a));
-    const Estimate e = famc::cycles::estimate(s.data(), s.size(), a, 0, 2);
-    ASSERT_TRUE(e.status.ok()) << e.status.message;
-    EXPECT_TRUE(e.needs.above_profile.empty()) << e.needs.above_profile[0];
-    EXPECT_EQ(e.needs.level, 2);
-    const RtlRun r = run_rtl(*rtl_level2(), s, a);
-    EXPECT_EQ(difference(e, r.report), "") << config;
-    EXPECT_EQ(first_divergence(ref.out, r.out), "") << config;
-    EXPECT_EQ(r.out.position_md5(), ref.out.position_md5()) << config;
-    std::printf("horse-gallop x 5 (%u vertices, 1 + %u frames), %s: %llu cycles, output md5 %s\n", ref.out.V,
-                ref.out.F, config, static_cast<unsigned long long>(r.report.cycles), r.out.position_md5().c_str());
-  }
+  expect_level2_exact(s, "horse-gallop x 5", {"standard", "minimal", "fast"});
   // the level-1 RTL refuses it after the header, as the estimate for level 1 says
   const Estimate e1 = famc::cycles::estimate(s.data(), s.size(), ArchConfig{});
   ASSERT_TRUE(e1.status.ok());
   EXPECT_FALSE(e1.needs.above_profile.empty());
   EXPECT_EQ(static_cast<unsigned>(decode_rtl(s, ArchConfig{}).status.error),
             static_cast<unsigned>(famc::ErrorId::hw_num_vertices));
+}
+
+// Above 100 000 vertices: horse-gallop tiled 12 times (101 172 vertices), 1 + 2 frames.
+TEST(CyclesLevel2, AMeshOfMoreThan100000VerticesTakesTheEstimatesCyclesAndDecodesAsTheCModel) {
+  if (std::string(FAMC_GALLOP_FRAMES).empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
+  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=OFF)";
+  expect_level2_exact(tiled_gallop(12, 3), "horse-gallop x 12", {"standard", "fast"});
 }
 
 TEST(CyclesLevel2, RandomGapsAndBackPressureChangeNoOutput) {

@@ -503,7 +503,8 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   r = run("--table " + good + " " + cut);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   for (const char* bad : {"--stall abc", "--stall -0.2", "--stall 1.0", "--stall 0.995", "--stall", "--seed abc",
-                          "--seed -1", "--idct-lanes 3", "--config nowhere", "--build nowhere", "--bogus"}) {
+                          "--seed -1", "--idct-lanes 3", "--config nowhere", "--build nowhere", "--bogus",
+                          "--level 0", "--level 3", "--level 2 --build famc"}) {
     r = run(std::string(bad) + " " + good);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_EQ(r.err.rfind("famc_rtl_run: ", 0), 0u) << bad << ": " << r.err;
@@ -511,6 +512,16 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   }
   r = run("--stall 1.0 " + good);
   EXPECT_NE(r.err.find("the testbench, not the design"), std::string::npos) << r.err;
+  // --level picks the build of that hardware level (famc: 1; level2: 2, when built)
+  for (int level : {1, 2}) {
+    const std::string build = level == 1 ? "famc" : "level2";
+    if (!famc_rtl::make_decoder(build)) continue;
+    r = run("--level " + std::to_string(level) + " --json " + good);
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("build"), build);
+    EXPECT_EQ(j.at("level"), level);
+  }
   r = run((dir / "nothere.famc").string());
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
