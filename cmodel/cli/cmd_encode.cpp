@@ -20,6 +20,7 @@
 #include "io/mesh_io.h"
 #include "io/metrics.h"
 #include "json_report.h"
+#include "mpeg_ref.h"
 #include "mesh_input.h"
 #include "outputs.h"
 #include "progress.h"
@@ -32,7 +33,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct EncodeOptions {
-  std::string input, output, pc2;
+  std::string input, output, pc2, format = "famc", key_frame;
   ReadOptions read;
   EncoderConfig config;
   std::string coder = "coder3";
@@ -235,6 +236,10 @@ int run_encode(EncodeOptions& o, JsonReport& json) {
   const AnimatedMesh mesh = read_input(o.input, o.pc2, o.read);
   const double read_seconds = seconds_since(read_start);
   report_input(o, mesh, read_seconds, json);
+  if (o.format == "mpeg-ref") {
+    if (has_target(o)) throw UsageError("--format mpeg-ref takes --bits (qCoord), not an error target");
+    return run_mpeg_encode(mesh, o.output, o.key_frame, o.config.segment_frames, o.config.quant_bits, json);
+  }
 
   Progress progress("famc encode", o.quiet);
   if (has_target(o)) {
@@ -307,6 +312,13 @@ void add_encode_command(CLI::App& app, int& exit_code) {
       ->required()
       ->type_name("OUT.famc");
   cmd->add_option("--pc2", o->pc2, "PC2 point cache holding all the frames; the input mesh gives the triangles");
+  cmd->add_option("--format", o->format,
+                  "famc (default) or mpeg-ref: a stream of the MPEG-4 AFX reference software's syntax, DCT mode "
+                  "(docs/mpeg_reference.md); --bits is then qCoord and --segment the frames per AU")
+      ->check(CLI::IsMember({"famc", "mpeg-ref"}));
+  cmd->add_option("--key-frame", o->key_frame,
+                  "With --format mpeg-ref: where to write the key frame (VRML; default OUT without its extension + "
+                  "FF.wrl)");
   add_mesh_input_options(cmd, o->read);
   CLI::Option* bits = cmd->add_option("--bits", o->config.quant_bits,
                                       "Q: the quality; rate-distortion encoder, residual step 2^(G + 3 - Q) grid steps/256 "

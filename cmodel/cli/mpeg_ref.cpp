@@ -13,6 +13,7 @@
 #include "json_report.h"
 #include "mpeg/ref_reconstruct.h"
 #include "mpeg/ref_stream.h"
+#include "mpeg/ref_writer.h"
 #include "console.h"
 #include "outputs.h"
 #include "report.h"
@@ -235,6 +236,41 @@ int run_mpeg_decode(const MpegDecodeOptions& o, JsonReport& json) {
     report("wrote     %s (%s)\n", o.output.c_str(), format.c_str());
   }
   json.body()["output"] = {{"path", o.output}, {"format", format}, {"frames", frames}};
+  return kExitOk;
+}
+
+int run_mpeg_encode(const AnimatedMesh& mesh, const std::string& output, const std::string& key_frame,
+                    uint32_t frames_per_au, int coord_bits, JsonReport& json) {
+  if (mesh.frames.size() < 2) throw UsageError("a reference stream needs a key frame and at least one more frame");
+  if (coord_bits < 1 || coord_bits > 30) throw UsageError("--bits: a reference stream's qCoord is 1..30");
+  if (is_stdout(output)) throw UsageError("--format mpeg-ref writes a stream and its key frame: give -o a file name");
+  std::string key_path = key_frame;
+  if (key_path.empty()) {
+    const size_t dot = output.find_last_of('.'), slash = output.find_last_of('/');
+    key_path = (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? output.substr(0, dot) : output) +
+               "FF.wrl";
+  }
+  mpeg::KeyFrame key;
+  for (const Position& p : mesh.frames[0])
+    for (double x : p) key.xyz.push_back(static_cast<float>(x));
+  for (const Triangle& t : mesh.triangles) key.triangles.push_back({t[0], t[1], t[2]});
+  std::vector<std::vector<float>> frames;
+  for (size_t f = 1; f < mesh.frames.size(); ++f) {
+    frames.emplace_back();
+    for (const Position& p : mesh.frames[f])
+      for (double x : p) frames.back().push_back(static_cast<float>(x));
+  }
+  mpeg::RefWriterOptions o;
+  o.frames_per_au = frames_per_au;
+  o.coord_bits = static_cast<uint8_t>(coord_bits);
+  const std::vector<uint8_t> stream = mpeg::write_ref_stream(key, frames, o);
+  write_output_file(key_path, mpeg::vrml_key_frame_text(key), false);
+  write_output_file(output, std::string_view(reinterpret_cast<const char*>(stream.data()), stream.size()), true);
+  const size_t aus = (frames.size() + frames_per_au - 1) / frames_per_au;
+  report("wrote     %s: %zu bytes, a reference (MPEG-4 AFX) FAMC stream: %zu frames in %zu AUs, qCoord %d; key frame %s\n",
+         output.c_str(), stream.size(), frames.size(), aus, coord_bits, key_path.c_str());
+  json.body()["output"] = {{"path", output}, {"bytes", stream.size()}, {"format", "mpeg-ref"},
+                           {"frames", frames.size()}, {"access_units", aus}, {"key_frame", key_path}};
   return kExitOk;
 }
 

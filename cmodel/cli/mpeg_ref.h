@@ -3,7 +3,10 @@
 // the AU start code 0x000001F0 to these.
 #pragma once
 
+#include <cstdint>
 #include <string>
+
+#include "io/mesh.h"
 
 namespace famc::cli {
 
@@ -27,5 +30,11 @@ struct MpegDecodeOptions {
 // `famc decode STREAM --key-frame KEY.wrl -o OUT`: obj/off folders, pc2, or f32 (raw float32, the
 // layout of the instrumented reference decoder's NAME_dec.f32).
 int run_mpeg_decode(const MpegDecodeOptions& o, JsonReport& json);
+
+// `famc encode INPUT -o OUT --format mpeg-ref [--key-frame KEY.wrl]`: the animation as a reference
+// stream (mpeg/ref_writer.h; frame 0 is the key frame, written as VRML to `key_frame`, default OUT
+// without its extension + "FF.wrl"), `frames_per_au` frames per AU, `coord_bits` as qCoord.
+int run_mpeg_encode(const AnimatedMesh& mesh, const std::string& output, const std::string& key_frame,
+                    uint32_t frames_per_au, int coord_bits, JsonReport& json);
 
 }  // namespace famc::cli

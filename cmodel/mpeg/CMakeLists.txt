@@ -5,6 +5,7 @@
 add_library(famc_mpeg STATIC
   ref_stream.cpp
   ref_reconstruct.cpp
+  ref_writer.cpp
   vrml_key_frame.cpp
 )
 target_include_directories(famc_mpeg PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)

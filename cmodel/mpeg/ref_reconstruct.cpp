@@ -16,8 +16,9 @@ constexpr double kRefTol = 0.00001;        // FAMCDecoder.cpp's TOL: the least c
 
 // --- reference (float) -------------------------------------------------------------------------------
 
-// DCTEncoder's basis: base[n][k] = (float)(sqrt(c_n / L) cos(PI (2k + 1) n / (2L))).
-std::vector<float> dct_basis(uint32_t L) {
+}  // namespace
+
+std::vector<float> ref_dct_basis(uint32_t L) {
   std::vector<float> base(size_t{L} * L);
   for (uint32_t n = 0; n < L; ++n)
     for (uint32_t k = 0; k < L; ++k)
@@ -25,6 +26,8 @@ std::vector<float> dct_basis(uint32_t L) {
                                                    std::cos(kRefPi * (2 * k + 1.0) * n / (2.0 * L)));
   return base;
 }
+
+namespace {
 
 // SetData + IDCT: the block's rows as functions of time, [(row * 3 + axis) * L + k].
 std::vector<float> inverse_dct(const ResidualBlock& b, const std::vector<float>& base) {
@@ -103,7 +106,7 @@ struct Affine {
 
 void reconstruct_au_reference(const AccessUnit& au, const KeyFrame& key, std::vector<float>& xyz) {
   const uint32_t V = key.num_vertices(), F = au.frames(), K = static_cast<uint32_t>(au.clusters);
-  const std::vector<float> base = dct_basis(F);
+  const std::vector<float> base = ref_dct_basis(F);
 
   // DecodeGolobalMotion: the barycentre of the key frame, accumulated in float in vertex order, and
   // the key frame centred on it.

@@ -32,6 +32,10 @@ void reconstruct_ref_stream(const RefStream& stream, const KeyFrame& key, RefRec
 // (IndexedFaceSet::ComputeVerticesTraversal): breadth first inside each cluster, over the directed
 // edges v0->v1, v1->v2, v2->v0 of the triangles in order, starting from each unvisited vertex in
 // index order.
+// DCTEncoder's basis of length L: base[n * L + k] = (float)(sqrt(c_n / L) cos(PI (2k + 1) n / (2L))),
+// c_0 = 1, c_n = 2, computed in double with the reference's PI (3.141592653589).
+std::vector<float> ref_dct_basis(uint32_t L);
+
 std::vector<uint32_t> vertex_traversal(const KeyFrame& key, const std::vector<uint32_t>& partition);
 
 }  // namespace famc::mpeg

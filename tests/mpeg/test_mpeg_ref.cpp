@@ -18,6 +18,7 @@
 
 #include "mpeg/ref_reconstruct.h"
 #include "mpeg/ref_stream.h"
+#include "mpeg/ref_writer.h"
 #include "mpeg/vrml_key_frame.h"
 #include "test_seed.h"
 
@@ -270,6 +271,56 @@ TEST(MpegRef, BitFlippedStreamsFailCleanly) {
   EXPECT_GT(failed, 0);
 }
 
+// The quantisation error bound of a written AU: a coefficient is off by at most half a step
+// (fMax / (2^nbits - 1)), an inverse DCT sample by sqrt(2F)/2 steps (every |basis| <= sqrt(2/F)); the
+// control points' error moves a point of the cluster's box by at most 7 of theirs (P0, and P1..P3 - P0
+// scaled by |p - o| / d <= 1); plus float rounding at the coordinates' magnitude.
+double written_error_bound(const AccessUnit& au, float magnitude) {
+  auto step = [](const ResidualBlock& b) {
+    float m = 0;
+    for (float f : b.fmax) m = std::max(m, f);
+    return b.nbits ? double{m} / ((1 << b.nbits) - 1) : 0.0;
+  };
+  return std::sqrt(2.0 * au.frames()) / 2 * (step(au.global_motion) + step(au.coords) + 7 * step(au.affine)) +
+         8 * std::ldexp(1.0, std::ilogb(magnitude) - 23);
+}
+
+// famc's writer of reference streams (the reference decoder reads them too: docs/mpeg_reference.md):
+// the reference decoder's output of each corpus stream, written again (qCoord 12, AUs of 8 frames),
+// decodes to it within the quantisation bound, and its trace covers every AU.
+TEST(MpegRef, WrittenStreamsDecodeToTheirSource) {
+  for (const Vector& v : vectors()) {
+    const size_t V = v.key.num_vertices(), n = v.ref.size() / (3 * V);
+    std::vector<std::vector<float>> frames(n);
+    for (size_t f = 0; f < n; ++f) frames[f].assign(v.ref.begin() + f * 3 * V, v.ref.begin() + (f + 1) * 3 * V);
+    RefWriterOptions o;
+    o.frames_per_au = 8;
+    o.coord_bits = 12;
+    const std::vector<uint8_t> stream = write_ref_stream(v.key, frames, o);
+    KeyFrame key;
+    std::string error;
+    ASSERT_TRUE(parse_vrml_key_frame(vrml_key_frame_text(v.key), "written", key, error)) << error;
+    EXPECT_EQ(key.xyz, v.key.xyz) << "the written key frame does not read back as the same floats";
+    RefStream s;
+    CountingSink sink;
+    const RefStatus st = decode_ref_stream(stream.data(), stream.size(), key.num_vertices(), s, &sink);
+    ASSERT_TRUE(st.ok()) << v.name << ": " << st.message << " at byte " << st.offset;
+    EXPECT_EQ(s.aus.size(), (n + 7) / 8) << v.name;
+    EXPECT_EQ(sink.sections, 5 * s.aus.size()) << v.name;
+    std::vector<float> xyz;
+    reconstruct_ref_stream(s, key, RefReconstruction::reference, xyz);
+    ASSERT_EQ(xyz.size(), v.ref.size()) << v.name;
+    float magnitude = 0;
+    for (float f : v.ref) magnitude = std::max(magnitude, std::fabs(f));
+    double bound = 0;
+    for (const AccessUnit& au : s.aus) bound = std::max(bound, written_error_bound(au, magnitude));
+    const Diff d = compare(xyz, v.ref);
+    EXPECT_LE(d.max_abs, bound) << v.name << ": " << where(v, d.at);
+    std::printf("%-16s written: %zu bytes, max |diff| %.3g, bound %.3g\n", v.name.c_str(), stream.size(), d.max_abs,
+                bound);
+  }
+}
+
 TEST(MpegRef, KeyFrameReader) {
   KeyFrame k;
   std::string e;
@@ -329,6 +380,32 @@ TEST(MpegRef, CommandLine) {
   EXPECT_NE(out.find("byte"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(f32));
   fs::remove(cut);
+
+  // famc encode --format mpeg-ref: OBJ frames (the key frame, then the reference output) to a stream
+  // and its key frame, decoded back within 10^-3 of the diagonal (this stream's coordinates are near
+  // the origin, where the quantisation bound above is below it).
+  const std::string frames = temp_path("frames"), mp4 = temp_path("enc.mp4"), wrl = temp_path("encFF.wrl");
+  fs::create_directories(frames);
+  const size_t V = v.key.num_vertices(), n = std::min<size_t>(9, v.ref.size() / (3 * V));
+  for (size_t f = 0; f <= n; ++f) {
+    std::ofstream obj(frames + "/" + std::to_string(f + 1) + ".obj");
+    obj.precision(9);
+    for (size_t i = 0; i < V; ++i)
+      for (int c = 0; c < 3; ++c)
+        obj << (c == 0 ? "v " : " ") << (f == 0 ? v.key.xyz[3 * i + c] : v.ref[((f - 1) * V + i) * 3 + c]) << (c == 2 ? "\n" : "");
+    for (const auto& t : v.key.triangles) obj << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  EXPECT_EQ(run(famc + " encode " + frames + " -o " + mp4 + " --format mpeg-ref --bits 12 --segment 4", &out), 0) << out;
+  EXPECT_NE(out.find("3 AUs"), std::string::npos) << out;
+  EXPECT_EQ(run(famc + " decode " + mp4 + " --key-frame " + wrl + " --reconstruction reference -o " + f32, &out), 0) << out;
+  const std::vector<float> back = floats(read_file(f32));
+  ASSERT_EQ(back.size(), n * V * 3);
+  EXPECT_LE(compare(back, std::vector<float>(v.ref.begin(), v.ref.begin() + static_cast<std::ptrdiff_t>(n * V * 3))).max_abs,
+            1e-3 * v.key.bbox_diagonal());
+  fs::remove_all(frames);
+  fs::remove(mp4);
+  fs::remove(wrl);
+  fs::remove(f32);
 }
 
 }  // namespace
