@@ -6,6 +6,7 @@
 #   fuzz_mesh_reader  the OBJ, OFF, PC2 and glTF readers (the first byte picks the format)
 #   fuzz_hls_differential  the HLS model against the C model: same status, same positions
 #   fuzz_mpeg_ref     the reader of the MPEG-4 AFX reference software's streams, and its reconstructions
+#   fuzz_imesh_v2     the version 2 I mesh parser on arbitrary bytes, and its writer on arbitrary soups
 foreach(target fuzz_decoder fuzz_parallel_decode fuzz_stream_info fuzz_mesh_reader)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -17,6 +18,9 @@ target_link_libraries(fuzz_mesh_reader PRIVATE famc_io)
 add_executable(fuzz_mpeg_ref fuzz_mpeg_ref.cpp)
 target_link_options(fuzz_mpeg_ref PRIVATE -fsanitize=fuzzer)
 target_link_libraries(fuzz_mpeg_ref PRIVATE famc_mpeg)
+add_executable(fuzz_imesh_v2 fuzz_imesh_v2.cpp)
+target_link_options(fuzz_imesh_v2 PRIVATE -fsanitize=fuzzer)
+target_link_libraries(fuzz_imesh_v2 PRIVATE famc_enc famc_dec)
 if(TARGET famc_hls_fast)
   add_executable(fuzz_hls_differential fuzz_hls_differential.cpp)
   target_link_options(fuzz_hls_differential PRIVATE -fsanitize=fuzzer)

@@ -174,6 +174,8 @@ package famc_spec_pkg;
   localparam int unsigned CTX_SET_CODER1_MOTION_COUNT = 4;
   localparam int unsigned CTX_SET_CODER1_RESIDUAL_BASE = 294;
   localparam int unsigned CTX_SET_CODER1_RESIDUAL_COUNT = 4;
+  localparam int unsigned CTX_SET_IMESH_V2_BASE = 298;
+  localparam int unsigned CTX_SET_IMESH_V2_COUNT = 316;
 
   // Contexts: index within the set of their layout; entry [r][c] = index + r * COLS + c.
   localparam int unsigned CTX_IMESH_POSITION_PREFIX = 0;  localparam int unsigned CTX_IMESH_POSITION_PREFIX_COLS = 2;
@@ -195,6 +197,19 @@ package famc_spec_pkg;
   localparam int unsigned CTX_CODER1_F_PREFIX = 1;
   localparam int unsigned CTX_CODER1_SIGNIFICANT = 2;
   localparam int unsigned CTX_CODER1_MAGNITUDE = 3;
+  localparam int unsigned CTX_IMESH_V2_GATE_SYMBOL = 0;  localparam int unsigned CTX_IMESH_V2_GATE_SYMBOL_COLS = 4;
+  localparam int unsigned CTX_IMESH_V2_TRIANGLE_FLIPPED = 20;
+  localparam int unsigned CTX_IMESH_V2_START_VERTEX_NEW = 21;
+  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_EQ = 22;  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_EQ_COLS = 21;
+  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_UP = 43;  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_UP_COLS = 21;
+  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_MORE_UP = 64;  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_MORE_UP_COLS = 2;
+  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_MORE_DOWN = 106;  localparam int unsigned CTX_IMESH_V2_POSITION_CLASS_MORE_DOWN_COLS = 2;
+  localparam int unsigned CTX_IMESH_V2_POSITION_MANTISSA = 148;  localparam int unsigned CTX_IMESH_V2_POSITION_MANTISSA_COLS = 21;
+  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_EQ = 169;  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_EQ_COLS = 21;
+  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_UP = 190;  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_UP_COLS = 21;
+  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_MORE_UP = 211;  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_MORE_UP_COLS = 2;
+  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_MORE_DOWN = 253;  localparam int unsigned CTX_IMESH_V2_ORDER_CLASS_MORE_DOWN_COLS = 2;
+  localparam int unsigned CTX_IMESH_V2_ORDER_MANTISSA = 295;  localparam int unsigned CTX_IMESH_V2_ORDER_MANTISSA_COLS = 21;
 
   // Syntax elements: id (syntax dumps) and fixed binarization parameters (spec/syntax.def).
   localparam logic [7:0] SYN_MAGIC = 8'd0;  localparam int unsigned SYN_MAGIC_BITS = 32;
@@ -248,6 +263,12 @@ package famc_spec_pkg;
   localparam logic [7:0] SYN_COEFF_SIGN_FLAG = 8'd58;
   localparam logic [7:0] SYN_F_MINUS1 = 8'd59;  localparam int unsigned SYN_F_MINUS1_K = 0;  localparam int unsigned SYN_F_MINUS1_UCOFF = 16;
   localparam logic [7:0] SYN_END_OF_SECTION = 8'd60;
+  localparam logic [7:0] SYN_GATE_SYMBOL = 8'd61;
+  localparam logic [7:0] SYN_TRIANGLE_FLIPPED = 8'd62;
+  localparam logic [7:0] SYN_START_VERTEX_NEW = 8'd63;
+  localparam logic [7:0] SYN_VERTEX_INDEX = 8'd64;
+  localparam logic [7:0] SYN_POSITION_RESIDUAL = 8'd65;
+  localparam logic [7:0] SYN_ORDER_DELTA = 8'd66;
 
   // The stream header's layout: each field's first byte and length (spec/syntax.def, raw fields in
   // their order).

@@ -55,10 +55,10 @@ enum class SyntaxId : uint8_t {
 #include "spec/syntax.def"
 #undef FAMC_SYNTAX
 };
-constexpr int kNumSyntaxIds = 1 + static_cast<int>(SyntaxId::end_of_section);
+constexpr int kNumSyntaxIds = 1 + static_cast<int>(SyntaxId::order_delta);  // the largest id (syntax.def)
 
 enum class SyntaxSection : uint8_t { header, imesh, skinning, segment, any };
-enum class Binarization : uint8_t { raw, bypass, decision, terminate, fl_bypass, fl_ctx, uegk, suegk, bitplanes };
+enum class Binarization : uint8_t { raw, bypass, decision, terminate, fl_bypass, fl_ctx, uegk, suegk, bitplanes, tu, adaptive_class };
 
 struct SyntaxSpec {
   bool defined = false;  // false for the unused ids between the groups

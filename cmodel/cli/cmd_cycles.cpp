@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "common/stream_format.h"
 #include "console.h"
 #include "cycles/arch_config.h"
 #include "cycles/cycle_model.h"
@@ -213,6 +214,12 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   std::string name;
   const cycles::ArchConfig arch = configuration(o, name);
   const std::vector<uint8_t> stream = read_stream(o.stream);
+  // A version the C model decodes but the hardware does not: refused at its header (byte 4, "version").
+  if (stream.size() > 4 && std::equal(kMagic, kMagic + 4, stream.begin()) && stream[4] != kBitstreamVersion &&
+      stream[4] <= kBitstreamVersionMax)
+    throw UsageError(o.stream + ": bitstream version " + std::to_string(stream[4]) +
+                     "; the hardware decoder, and so famc cycles, decodes version 1 only (famc decode decodes it; "
+                     "famc encode --bitstream-version 1 writes version 1)");
   json.body()["stream"] = {{"path", o.stream}, {"bytes", stream.size()}};
   json.body()["config"] = config_json(arch, name);
   json.body()["level"] = o.level;

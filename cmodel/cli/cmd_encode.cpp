@@ -102,7 +102,9 @@ void report_result(const EncodeOptions& o, const AnimatedMesh& mesh, const Encod
          o.coder.c_str(), o.config.rate_distortion ? "rate-distortion decisions" : "fixed rules", q_text,
          o.config.affine_bits, unsigned{h.grid_bits}, r.stats.clusters,
          o.config.clusters == 0 ? " (chosen by the encoder)" : "", unsigned{h.segment_frames}, r.stats.max_p,
-         r.stats.reordered ? "vertices reordered breadth first" : "vertices in input order");
+         h.version == 2        ? "vertices in the I mesh traversal's order (bitstream version 2)"
+         : r.stats.reordered ? "vertices reordered breadth first"
+                             : "vertices in input order");
   report("stream    %s: %llu bytes\n", o.output.c_str(), static_cast<unsigned long long>(info.total_bytes));
   print_stream_parts(info);
   report("  in the segments: motion %llu bits, residuals %llu bits\n",
@@ -169,7 +171,7 @@ std::string check_stream(const EncodeOptions& o, const EncodeResult& r, const An
       }
     }
   }
-  const bool same_triangles = o.config.reorder_triangles
+  const bool same_triangles = o.config.reorder_triangles || o.config.bitstream_version == 2
                                   ? canonical_triangles(decoded.mesh.triangles) == canonical_triangles(mesh.triangles)
                                   : decoded.mesh.triangles == mesh.triangles;
   if (!same_triangles) return "the decoded triangle list differs from the input's";
@@ -358,6 +360,11 @@ void add_encode_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-p", o->config.max_p, "Delta prediction search range")
       ->capture_default_str()
       ->check(CLI::Range(0u, profile::kMaxDeltaOffset));
+  cmd->add_option_function<int>(
+         "--bitstream-version", [o](int v) { o->config.bitstream_version = static_cast<uint8_t>(v); },
+         "1 (default, every tier decodes it) or 2 (the C model only: the traversal-coded I mesh, "
+         "docs/bitstream.md \"Version 2\")")
+      ->check(CLI::Range(1, 2));
   cmd->add_flag("--reorder", o->config.reorder_vertices, "Code the vertices in breadth-first order over the mesh");
   cmd->add_flag("--reorder-triangles", o->config.reorder_triangles,
                 "Code the triangles sorted (the same triangles and windings; the decoder outputs them in that order): "

@@ -10,6 +10,7 @@ add_library(famc_common STATIC
   idct.cpp
   skinning_prediction.cpp
   stream_format.cpp
+  imesh_v2_coding.cpp
   range_coder.cpp
 )
 target_include_directories(famc_common PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)

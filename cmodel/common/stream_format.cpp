@@ -88,7 +88,7 @@ Status read_stream_header(ByteSource& src, StreamHeader& h) {
     return uint32_t{b[at]} | uint32_t{b[at + 1]} << 8 | uint32_t{b[at + 2]} << 16 | uint32_t{b[at + 3]} << 24;
   };
   h.version = b[4];
-  if (h.version != kBitstreamVersion) return Status::of(ErrorId::version);
+  if (h.version < kBitstreamVersion || h.version > kBitstreamVersionMax) return Status::of(ErrorId::version);
   if (b[5] > static_cast<uint8_t>(EntropyCoder::coder3))
     return Status::of(ErrorId::entropy_coder);
   h.entropy_coder = static_cast<EntropyCoder>(b[5]);

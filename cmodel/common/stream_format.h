@@ -13,6 +13,7 @@
 
 #include "common/byte_source.h"
 #include "common/context_model.h"
+#include "common/imesh_v2_contexts.h"
 #include "common/profile.h"
 #include "common/range_coder.h"
 #include "common/status.h"
@@ -21,6 +22,9 @@ namespace famc {
 
 constexpr uint8_t kMagic[4] = {'F', 'A', 'M', 'C'};
 constexpr uint8_t kBitstreamVersion = 1;
+// The newest version the C model decodes and writes (docs/bitstream.md, "Version 2"); the hardware
+// tiers decode kBitstreamVersion only.
+constexpr uint8_t kBitstreamVersionMax = 2;
 constexpr uint32_t kStreamHeaderBytes = 40;
 
 // entropy_coder: how the segments are coded (paper sec. 7). coder2 and coder3 share the syntax of
@@ -129,12 +133,14 @@ using ContextLayout_imesh = ImeshContexts;
 using ContextLayout_skinning = SkinningContexts;
 using ContextLayout_dct = DctContexts;
 using ContextLayout_coder1 = Coder1Contexts;
+using ContextLayout_imesh_v2 = ImeshV2Contexts;
 #include "spec/contexts.def"
 #undef FAMC_CTX
 static_assert(sizeof(ImeshContexts) == ctx::imesh_count * sizeof(ContextModel) &&
                   sizeof(SkinningContexts) == ctx::skinning_count * sizeof(ContextModel) &&
                   sizeof(DctContexts) == ctx::motion_count * sizeof(ContextModel) &&
-                  sizeof(Coder1Contexts) == ctx::coder1_motion_count * sizeof(ContextModel),
+                  sizeof(Coder1Contexts) == ctx::coder1_motion_count * sizeof(ContextModel) &&
+                  sizeof(ImeshV2Contexts) == ctx::imesh_v2_count * sizeof(ContextModel),
               "context sets differ from spec/contexts.def");
 
 // UEGk parameters of the fixed-parameter syntax elements (spec/syntax.def).

@@ -5,6 +5,7 @@ add_library(famc_dec STATIC
   stream_header.cpp
   section_framer.cpp
   imesh_section.cpp
+  imesh_section_v2.cpp
   skinning_section.cpp
   segment_decoder.cpp
   segment_header.cpp

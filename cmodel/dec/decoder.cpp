@@ -6,6 +6,7 @@
 #include "dec/decoder.h"
 
 #include "dec/imesh_section.h"
+#include "dec/imesh_section_v2.h"
 #include "dec/segment_decoder.h"
 #include "dec/skinning_section.h"
 #include "dec/stream_header.h"
@@ -48,7 +49,10 @@ Status decode_stream_header(ByteSource& src, StreamHeader& header, DecoderObserv
 
 Status decode_imesh_section(const SectionBytes& section, const StreamHeader& header, ImeshOutput& out,
                             DecoderObserver* observer) {
-  return with_trace(observer, [&](auto& trace) { return detail::decode_imesh(section, header, out, trace); });
+  return with_trace(observer, [&](auto& trace) {
+    return header.version == 2 ? detail::decode_imesh_v2(section, header, out, trace)
+                               : detail::decode_imesh(section, header, out, trace);
+  });
 }
 
 Status decode_skinning_section(const SectionBytes& section, const StreamHeader& header, SkinningOutput& out,

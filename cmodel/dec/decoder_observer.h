@@ -45,10 +45,11 @@ constexpr int kMotionCtxBase = context_base(ContextSetId::motion);
 constexpr int kResidualCtxBase = context_base(ContextSetId::residual);
 // The coder2 / coder3 syntax: what the conformance suite covers.
 constexpr int kNumGlobalContexts = kResidualCtxBase + ctx::residual_count;
-// coder1 segments (software only, docs/bitstream.md "Segments of coder1 and nary").
+// coder1 segments (software only, docs/bitstream.md "Segments of coder1 and nary") and the version 2
+// I mesh (C model only, "Version 2") after them.
 constexpr int kCoder1MotionCtxBase = context_base(ContextSetId::coder1_motion);
 constexpr int kCoder1ResidualCtxBase = context_base(ContextSetId::coder1_residual);
-constexpr int kNumTracedContexts = kCoder1ResidualCtxBase + ctx::coder1_residual_count;
+constexpr int kNumTracedContexts = context_base(ContextSetId::imesh_v2) + ctx::imesh_v2_count;
 
 struct BinEvent {
   SectionKind section;

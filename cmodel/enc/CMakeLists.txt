@@ -19,6 +19,7 @@ add_library(famc_enc
   rdoq.cpp
   row_rate.cpp
   section_writer.cpp
+  imesh_writer_v2.cpp
   segment_encoder.cpp
   target_quality.cpp
   encoder.cpp

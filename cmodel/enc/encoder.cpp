@@ -8,6 +8,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "enc/imesh_writer_v2.h"
 #include "enc/motion_model.h"
 #include "enc/parallel.h"
 #include "enc/rate_distortion.h"
@@ -29,6 +30,8 @@ void require(bool ok, const std::string& what) {
 }
 
 void validate(const AnimatedMesh& mesh, const EncoderConfig& c) {
+  require(c.bitstream_version >= kBitstreamVersion && c.bitstream_version <= kBitstreamVersionMax,
+          "--bitstream-version must be 1 or 2");
   require(c.quant_bits >= 4 && c.quant_bits <= 16, "--bits must be in 4..16");
   require(std::fabs(c.quant_offset) <= 4.0, "quant_offset must be in -4..4");
   require(c.affine_bits >= 4 && c.affine_bits <= 16, "--affine-bits must be in 4..16");
@@ -146,18 +149,20 @@ std::vector<uint32_t> identity_order(uint32_t V) {
 
 // sort_triangles: each triangle rotated to start at its smallest coded index (the winding kept), the
 // triangles sorted, so that the corner deltas of the I mesh are small (EncoderConfig::reorder_triangles).
+// traversal: the order of the version 2 I mesh's traversal (enc/imesh_writer_v2.h), the triangles kept
+// in their order (the traversal's order depends on it).
 CodedAnimation in_coded_order(const GridFrames& input, const std::vector<Triangle>& triangles, bool reorder,
-                              bool sort_triangles) {
+                              bool sort_triangles, bool traversal = false) {
   const uint32_t V = static_cast<uint32_t>(input[0].size());
   CodedAnimation c;
-  c.order_present = reorder;
-  c.order = reorder ? breadth_first_order(V, triangles) : identity_order(V);
+  c.order_present = reorder || traversal;
+  c.order = traversal ? imesh_v2_vertex_order(V, triangles) : reorder ? breadth_first_order(V, triangles) : identity_order(V);
   std::vector<uint32_t> original_to_coded(V);
   for (uint32_t i = 0; i < V; ++i) original_to_coded[c.order[i]] = i;
   c.triangles.resize(triangles.size());
   for (size_t t = 0; t < triangles.size(); ++t)
     for (int j = 0; j < 3; ++j) c.triangles[t][j] = original_to_coded[triangles[t][j]];
-  if (sort_triangles) c.triangles = canonical_triangles(std::move(c.triangles));
+  if (sort_triangles && !traversal) c.triangles = canonical_triangles(std::move(c.triangles));
   c.target.assign(input.size(), std::vector<std::array<uint16_t, 3>>(V));
   for (size_t f = 0; f < input.size(); ++f)
     for (uint32_t i = 0; i < V; ++i) c.target[f][i] = input[f][c.order[i]];
@@ -349,6 +354,13 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
   const uint32_t threads = resolve_threads(cfg.threads);
   EncodeResult res;
   StreamHeader& h = res.header;
+  h.version = cfg.bitstream_version;
+  if (h.version == 2) {
+    // The version 2 I mesh codes the vertices in its traversal's order, the permutation to the input's
+    // order in the stream.
+    cfg.reorder_vertices = true;
+    cfg.order_by_rate = false;
+  }
   h.entropy_coder = cfg.coder;
   h.grid_bits = static_cast<uint8_t>(cfg.grid_bits);
   h.weight_bits = static_cast<uint8_t>(cfg.weight_bits);
@@ -373,7 +385,7 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
   SegmentationOptions options;
   options.threads = threads;
   if (!cfg.rate_distortion) {
-    anim = in_coded_order(res.input_on_grid, mesh.triangles, cfg.reorder_vertices, cfg.reorder_triangles);
+    anim = in_coded_order(res.input_on_grid, mesh.triangles, cfg.reorder_vertices, cfg.reorder_triangles, h.version == 2);
     const FrameSequence frames = as_points(anim.target);
     Segmentation seg;
     if (cfg.clusters > 0) {
@@ -399,7 +411,7 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
     }
     progress(0.3, "vertex order");
     if (cfg.order_by_rate && F > 0) choose_order_by_rate(h, cfg, res.input_on_grid, mesh.triangles, model, threads);
-    anim = cfg.reorder_vertices ? in_coded_order(res.input_on_grid, mesh.triangles, true, cfg.reorder_triangles)
+    anim = cfg.reorder_vertices ? in_coded_order(res.input_on_grid, mesh.triangles, true, cfg.reorder_triangles, h.version == 2)
                                 : input_order;
     if (cfg.reorder_vertices) model = permuted(model, anim.order);
     if (cfg.segment_length_by_rate && F > 1) choose_segment_length_by_rate(h, cfg, anim, model, threads);
@@ -414,8 +426,9 @@ EncodeResult encode_animation(const AnimatedMesh& mesh, const EncoderConfig& con
   SectionBits bits;
   write_stream_header(h, res.stream);
   res.stats.header_bytes = res.stream.size();
+  const ImeshSyntax imesh_syntax{anim.order_present, anim.order, anim.target[0], anim.triangles};
   const std::vector<uint8_t> imesh =
-      write_imesh_section(h, {anim.order_present, anim.order, anim.target[0], anim.triangles}, bits);
+      h.version == 2 ? write_imesh_section_v2(h, imesh_syntax, bits) : write_imesh_section(h, imesh_syntax, bits);
   append_section(imesh, res.stream);
   res.stats.imesh_bytes = 4 + imesh.size();
   const std::vector<uint8_t> skin_bytes = write_skinning_section(h, sk, bits);

@@ -20,6 +20,10 @@ struct EncoderConfig {
   // delta-prediction parameters by the sum of absolute residuals (the original FAMC rule);
   // coder3: coder2's syntax with the parameters chosen by estimated bits (sec. 6).
   EntropyCoder coder = EntropyCoder::coder3;
+  // The stream header's version: 1 (every tier decodes it) or 2 (docs/bitstream.md, "Version 2": the C
+  // model only; the vertices are coded in the I mesh traversal's order, reorder_vertices and
+  // order_by_rate do not apply).
+  uint8_t bitstream_version = kBitstreamVersion;
   // Rate-distortion decisions (docs/bitstream.md, "Non-normative encoder"): one residual step for the
   // stream set by Q, the affine steps in proportion, RDOQ of the residuals (coder3), and (clusters = 0)
   // K chosen by J = D + lambda R. false: the fixed rules, steps from the largest coefficient per segment

@@ -236,7 +236,7 @@ void header_vectors(Builder& b) {
     const char* target;
   };
   const Field fields[] = {
-      {"version_2", 4, 1, 2, "version:past"},
+      {"version_3", 4, 1, kBitstreamVersionMax + 1, "version:past"},  // the first version no tier decodes
       {"version_0", 4, 1, 0, "version:past"},
       {"entropy_coder_4", 5, 1, 4, "entropy_coder:past"},
       {"grid_bits_3", 6, 1, 3, "grid_bits_min:past"},

@@ -19,11 +19,17 @@ int part_of(const SyntaxEvent& e) {
   const int rows = e.idx[0] == kArrayMotion ? kPartMotionSide : kPartResidualSide;
   switch (e.id) {
     case SyntaxId::vertex_order_present:
-    case SyntaxId::coded_to_original: return kPartImeshOrder;
-    case SyntaxId::position_delta: return kPartImeshPositions;
+    case SyntaxId::coded_to_original:
+    case SyntaxId::order_delta: return kPartImeshOrder;
+    case SyntaxId::position_delta:
+    case SyntaxId::position_residual: return kPartImeshPositions;
     case SyntaxId::corner0_delta:
     case SyntaxId::corner1_delta:
-    case SyntaxId::corner2_delta: return kPartImeshConnectivity;
+    case SyntaxId::corner2_delta:
+    case SyntaxId::gate_symbol:
+    case SyntaxId::triangle_flipped:
+    case SyntaxId::start_vertex_new:
+    case SyntaxId::vertex_index: return kPartImeshConnectivity;
     case SyntaxId::num_clusters_minus1:
     case SyntaxId::partition_symbol:
     case SyntaxId::partition_run_minus1: return kPartSkinPartition;

@@ -37,3 +37,10 @@ famc_add_test(test_codec_real
   LIBS famc_enc famc_codec
   LABELS codec)
 target_compile_definitions(test_codec_real PRIVATE ${real_defs})
+
+# The version 2 I mesh: crafted and random meshes, the excerpt, truncation, bit flips, frozen version 2
+# streams; its ImeshV2Real cases (the shared sequences) are slow.
+famc_unpack_excerpt(v2_excerpt_frames)
+famc_add_test(test_imesh_v2 SOURCES test_imesh_v2.cpp LIBS famc_enc famc_codec LABELS codec)
+target_compile_definitions(test_imesh_v2 PRIVATE ${real_defs} FAMC_EXCERPT_FRAMES="${v2_excerpt_frames}"
+                                                 FAMC_FROZEN_V2_DIR="${CMAKE_CURRENT_SOURCE_DIR}/frozen_v2")

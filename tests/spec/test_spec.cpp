@@ -63,7 +63,7 @@ TEST(SpecTables, ContextSetsTileTheGlobalNumbering) {
     EXPECT_EQ(s.base, next) << "set " << s.set << " does not start where the previous one ends";
     next = s.base + s.count;
   }
-  EXPECT_EQ(next, 298);  // 12 + 6 + 2 x 136 + 2 x 4, docs/bitstream.md "Contexts"
+  EXPECT_EQ(next, 614);  // 12 + 6 + 2 x 136 + 2 x 4, docs/bitstream.md "Contexts"; + 316 of version 2's I mesh
 }
 
 TEST(SpecTables, ContextsTileTheirLayout) {
@@ -82,10 +82,11 @@ TEST(SpecTables, ContextsTileTheirLayout) {
 
 TEST(SpecTables, EveryElementContextExistsInItsLayout) {
   const std::map<std::string, std::vector<std::string>> layouts = {
-      {"imesh", {"imesh"}}, {"skinning", {"skinning"}}, {"segment", {"dct", "coder1"}}, {"any", {}}, {"header", {}}};
+      {"imesh", {"imesh", "imesh_v2"}}, {"skinning", {"skinning"}}, {"segment", {"dct", "coder1"}}, {"any", {}}, {"header", {}}};
   for (const auto& e : kSyntax) {
     const bool has_ctx = e.binarization == "decision" || e.binarization == "fl_ctx" || e.binarization == "uegk" ||
-                         e.binarization == "suegk" || e.binarization == "bitplanes";
+                         e.binarization == "suegk" || e.binarization == "bitplanes" || e.binarization == "tu" ||
+                         e.binarization == "adaptive_class";
     EXPECT_EQ(e.ctx != "none", has_ctx) << e.name << ": context column and binarization disagree";
     if (e.ctx == "none") continue;
     bool found = false;
