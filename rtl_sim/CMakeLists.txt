@@ -45,8 +45,9 @@ set(FAMC_RTL_famc_DESCRIPTION "${hw_description}")
 set(FAMC_RTL_famc_TRACE ON)
 
 # The same decoder at hardware level 2 of spec/profile.def (famc_dec_top's LEVEL; docs/rtl.md, "Levels"):
-# every per-vertex memory and counter sized for a million vertices (build "level2", no tracing).
-option(FAMC_RTL_LEVEL2 "Also verilate the RTL at hardware level 2 (famc_rtl_run --build level2)" ON)
+# every per-vertex memory and counter sized for a million vertices (build "level2", no tracing; its
+# tests: tests/cycles, CyclesLevel2). scripts/test turns it on.
+option(FAMC_RTL_LEVEL2 "Also verilate the RTL at hardware level 2 (famc_rtl_run --level 2)" OFF)
 if(FAMC_RTL_LEVEL2)
   list(APPEND FAMC_RTL_BUILDS level2)
   set(FAMC_RTL_level2_DESCRIPTION "${hw_description}")

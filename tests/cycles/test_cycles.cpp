@@ -377,7 +377,7 @@ TEST(Cycles, ThePhasesAddUpToTheStream) {
 TEST(CyclesLevel2, ATiledMeshAboveLevelOneTakesTheEstimatesCyclesAndDecodesAsTheCModel) {
   const std::vector<uint8_t>& s = gallop_x5();
   if (s.empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
-  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=OFF)";
+  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
   expect_level2_exact(s, "horse-gallop x 5", {"standard", "minimal", "fast"});
   // the level-1 RTL refuses it after the header, as the estimate for level 1 says
   const Estimate e1 = famc::cycles::estimate(s.data(), s.size(), ArchConfig{});
@@ -390,14 +390,14 @@ TEST(CyclesLevel2, ATiledMeshAboveLevelOneTakesTheEstimatesCyclesAndDecodesAsThe
 // Above 100 000 vertices: horse-gallop tiled 12 times (101 172 vertices), 1 + 2 frames.
 TEST(CyclesLevel2, AMeshOfMoreThan100000VerticesTakesTheEstimatesCyclesAndDecodesAsTheCModel) {
   if (std::string(FAMC_GALLOP_FRAMES).empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
-  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=OFF)";
+  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
   expect_level2_exact(tiled_gallop(12, 3), "horse-gallop x 12", {"standard", "fast"});
 }
 
 TEST(CyclesLevel2, RandomGapsAndBackPressureChangeNoOutput) {
   const std::vector<uint8_t>& s = gallop_x5();
   if (s.empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
-  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=OFF)";
+  if (!rtl_level2()) GTEST_SKIP() << "no level-2 RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
   const RtlRun plain = run_rtl(*rtl_level2(), s, ArchConfig{});
   ASSERT_TRUE(plain.report.ok());
   const uint64_t base = famc::test::test_seed();
