@@ -266,7 +266,8 @@ TEST(ImeshV2, EveryTruncatedPrefixIsRejected) {
 
 // Every single bit flip of the header and the I mesh section is rejected or changes the output, but
 // for at most one: the section's stop bit (the terminating bin is 1 whatever its value, and the framing
-// does not check it, docs/bitstream.md "CABAC segment framing"). None crashes (ASan runs this too).
+// does not check it, docs/bitstream.md "CABAC segment framing"). None crashes (fuzz/fuzz_imesh_v2 runs
+// the parser under ASan and UBSan).
 TEST(ImeshV2, EveryBitFlipIsRejectedOrChangesTheOutput) {
   const std::vector<uint8_t> s = small_stream();
   test::GridCollector whole;
