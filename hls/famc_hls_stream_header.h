@@ -76,7 +76,7 @@ class StreamHeader {
   StreamParams params;
 
  private:
-  static constexpr unsigned kVersion = 1;                 // the bitstream version this decoder reads
+  static constexpr unsigned kVersion = famc::kBitstreamVersion;  // the bitstream version this decoder reads
   static constexpr unsigned kCoder2 = 2, kLastCoder = 3;  // entropy_coder: nary 0, coder1 1, coder2 2, coder3 3
 
   static bool in_field(unsigned i, unsigned at, famc::SyntaxId id) {

@@ -12,6 +12,12 @@
 
 namespace famc {
 
+// ---- bitstream versions (docs/bitstream.md, "Version 2") -------------------------------------------
+// Every tier decodes kBitstreamVersion; the C model also decodes and writes the versions up to
+// kBitstreamVersionMax, which the hardware tiers (the HLS model, the RTL, famc cycles) refuse.
+constexpr uint8_t kBitstreamVersion = 1;
+constexpr uint8_t kBitstreamVersionMax = 2;
+
 // ---- status codes and errors (status_codes.def, errors.def) --------------------------------------
 enum class StatusCode : uint8_t {
 #define FAMC_STATUS(name, value, meaning) name = value,

@@ -123,7 +123,7 @@ class AxisNumbers {
     return length_[i];
   }
   // Precondition: length(q) was asked for.
-  const char* text(uint16_t q) const { return text_.get() + size_t{q - lo_} * kSlot; }
+  const char* text(uint16_t q) const { return text_.get() + static_cast<size_t>(q - lo_) * kSlot; }
 
  private:
   const StreamHeader& h_;

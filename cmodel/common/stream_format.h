@@ -21,10 +21,7 @@
 namespace famc {
 
 constexpr uint8_t kMagic[4] = {'F', 'A', 'M', 'C'};
-constexpr uint8_t kBitstreamVersion = 1;
-// The newest version the C model decodes and writes (docs/bitstream.md, "Version 2"); the hardware
-// tiers decode kBitstreamVersion only.
-constexpr uint8_t kBitstreamVersionMax = 2;
+// kBitstreamVersion, kBitstreamVersionMax: spec/famc_spec.h (every tier reads them).
 constexpr uint32_t kStreamHeaderBytes = 40;
 
 // entropy_coder: how the segments are coded (paper sec. 7). coder2 and coder3 share the syntax of

@@ -179,7 +179,7 @@ int run(int argc, char* argv[], bool& minimal, bool& stages, bool& json, uint64_
     Job j;
     j.in = files[i];
     j.out = files[i + 1];
-    j.bytes = famc_tb::read_input(j.in);
+    j.bytes = famc_tb::read_stream_input(j.in);
     famc_tb::check_output_file(j.out, "dump");
     if (stages) j.stages = std::make_unique<StageDumper>();
     jobs.push_back(std::move(j));

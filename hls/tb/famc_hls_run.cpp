@@ -61,7 +61,7 @@ int run(int argc, char** argv, bool& json) {
   if (!dump.empty() && inputs.size() != 1) throw UsageError("--dump takes one stream");
   if (json && (table || inputs.size() != 1)) throw UsageError("--json takes one stream, without --table");
   std::vector<std::vector<uint8_t>> streams;
-  for (const std::string& in : inputs) streams.push_back(famc_tb::read_input(in));
+  for (const std::string& in : inputs) streams.push_back(famc_tb::read_stream_input(in));
   if (!dump.empty()) famc_tb::check_output_file(dump, "dump");
 
   auto dec = std::make_unique<Decoder>();

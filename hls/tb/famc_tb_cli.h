@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "spec/famc_spec.h"
+
 namespace famc_tb {
 
 // The famc CLI's exit codes (cmodel/cli/errors.h), as the testbenches use them.
@@ -142,6 +144,19 @@ inline std::vector<uint8_t> read_input(const std::string& path) {
   std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
   if (f.bad()) throw IoError("cannot read " + path);
   return bytes;
+}
+
+// A famc stream to decode: read_input, then a stream of a bitstream version that the C model decodes
+// and the hardware tiers do not (docs/bitstream.md, "Versions") is refused as bad input (exit 2) before
+// any cycle, naming the version. Other versions and a wrong magic go to the decoder: refusing them is
+// its own check (unsupported_version, bad_magic), which the error vectors test.
+inline std::vector<uint8_t> read_stream_input(const std::string& path) {
+  std::vector<uint8_t> s = read_input(path);
+  constexpr unsigned kHardwareVersion = famc::kBitstreamVersion, kCModelVersionMax = famc::kBitstreamVersionMax;
+  if (s.size() > 4 && std::memcmp(s.data(), "FAMC", 4) == 0 && s[4] > kHardwareVersion && s[4] <= kCModelVersionMax)
+    throw UsageError(path + ": bitstream version " + std::to_string(s[4]) + ", which only the C model decodes (famc decode); " +
+                     "the HLS model, the RTL and famc cycles decode version " + std::to_string(kHardwareVersion));
+  return s;
 }
 
 // Checks, before a run, that `path` can be created or replaced (its folder exists and is writable,

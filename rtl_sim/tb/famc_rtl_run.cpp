@@ -162,7 +162,7 @@ int run(int argc, char** argv, bool& json) {
     throw UsageError("the configuration does not fit build " + build + " (" + dec->description() + "): " + fits);
   // Every input and output is checked before the first cycle is simulated.
   std::vector<std::vector<uint8_t>> streams;
-  for (const std::string& in : inputs) streams.push_back(famc_tb::read_input(in));
+  for (const std::string& in : inputs) streams.push_back(famc_tb::read_stream_input(in));
   if (!opt.trace_path.empty()) famc_tb::check_output_file(opt.trace_path, "waveform");
   if (!dump_dir.empty()) famc_tb::prepare_output_folder(dump_dir, "dump folder");
 

@@ -222,6 +222,13 @@ TEST(HlsTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   r = run(cut);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
+  // a stream of bitstream version 2, which only the C model decodes: bad input, before any cycle
+  const std::string v2 = FAMC_FROZEN_DIR "/../frozen_v2/chicken4_v2_k4.famc";
+  for (const famc_hls_test::ToolRun& refused : {run(v2), sc(v2 + " " + out)}) {
+    EXPECT_EQ(refused.code, 2) << refused.out << refused.err;
+    EXPECT_NE(refused.err.find("bitstream version 2, which only the C model decodes"), std::string::npos) << refused.err;
+    EXPECT_EQ(refused.out, "");
+  }
   r = run("--table " + good + " " + cut);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   for (const char* bad : {"--depths shallow", "--depths", "--bogus"}) {

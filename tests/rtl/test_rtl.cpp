@@ -500,11 +500,16 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   r = run(cut);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
+  // a stream of bitstream version 2, which only the C model decodes: bad input, before any cycle
+  r = run(FAMC_FROZEN_DIR "/../frozen_v2/chicken4_v2_k4.famc");
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("bitstream version 2, which only the C model decodes"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
   r = run("--table " + good + " " + cut);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   for (const char* bad : {"--stall abc", "--stall -0.2", "--stall 1.0", "--stall 0.995", "--stall", "--seed abc",
                           "--seed -1", "--idct-lanes 3", "--config nowhere", "--build nowhere", "--bogus",
-                          "--level 0", "--level 3", "--level 2 --build famc"}) {
+                          "--level 0", "--level 3", "--level 2 --build famc", "--x-seed 3", "--x-seed abc"}) {
     r = run(std::string(bad) + " " + good);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_EQ(r.err.rfind("famc_rtl_run: ", 0), 0u) << bad << ": " << r.err;
