@@ -10,6 +10,7 @@
 #include "common/profile.h"
 #include "common/skinning_prediction.h"
 #include "enc/section_writer.h"
+#include "vectors/crafted_sections.h"
 
 namespace famc::vectors {
 
@@ -73,12 +74,6 @@ void size_rows(Scene& c) {
   }
 }
 
-std::vector<uint8_t> header_bytes(const StreamHeader& h) {
-  std::vector<uint8_t> s;
-  write_stream_header(h, s);
-  return s;
-}
-
 std::vector<uint8_t> build(Scene c) {
   size_rows(c);
   SectionBits bits;
@@ -104,16 +99,7 @@ void put_u32(std::vector<uint8_t>& s, size_t at, uint32_t v) {
   for (int i = 0; i < 4; ++i) s[at + static_cast<size_t>(i)] = static_cast<uint8_t>(v >> (8 * i));
 }
 
-// --- sections written bin by bin, for the values no writer writes ---------------------------------
-
-template <class Body>
-void raw_section(std::vector<uint8_t>& stream, Body&& body) {
-  std::vector<uint8_t> payload;
-  CabacWriter w(payload);
-  body(w);
-  w.encode_terminate(1);
-  append_section(payload, stream);
-}
+// --- sections written bin by bin, for the values no writer writes (crafted_sections.h) ------------
 
 // An I mesh of V vertices at (1, 1, 1) apart from `first`, the first vertex's x.
 void imesh_payload(BinEncoder& w, uint32_t V, int64_t first = 1) {
@@ -137,17 +123,7 @@ template <class Lists>
 std::vector<uint8_t> skinning_stream(uint32_t K, Lists&& lists) {
   std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
   raw_section(s, [](BinEncoder& w) { imesh_payload(w, 1); });
-  raw_section(s, [&](BinEncoder& w) {
-    SkinningContexts c;
-    c.init();
-    encode_fl(w, BinContexts::bypass(), K - 1, 6);
-    const uint32_t sym = 0;
-    encode_symbol_runs(w, BinContexts::one(c.partition_symbol), BinContexts::one(c.partition_run), &sym, 1,
-                       index_bits(K));
-    for (uint32_t k = 0; k < K; ++k)
-      for (int a = 0; a < 3; ++a) encode_fl(w, BinContexts::bypass(), 1, 8);
-    lists(w, c);
-  });
+  raw_section(s, [&](BinEncoder& w) { skinning_payload(w, K, 1, lists); });
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include "common/binarization.h"
 #include "common/cabac_encoder.h"
 #include "enc/section_writer.h"
+#include "vectors/crafted_sections.h"
 #include "vectors/dumps.h"
 
 namespace famc::vectors {
@@ -81,16 +82,10 @@ StreamHeader small_header(uint32_t V, uint32_t T, uint32_t F, uint8_t S = 4) {
   return h;
 }
 
-std::vector<uint8_t> header(const StreamHeader& h) {
-  std::vector<uint8_t> s;
-  write_stream_header(h, s);
-  return s;
-}
-
 // The header, I mesh and skinning section of a stream of one vertex at (10, 10, 10) and one cluster:
 // what the crafted segment cases start from.
 std::vector<uint8_t> one_vertex_prefix(const StreamHeader& h, SectionBits& bits) {
-  std::vector<uint8_t> s = header(h);
+  std::vector<uint8_t> s = header_bytes(h);
   ImeshSyntax im;
   im.positions = {{10, 10, 10}};
   append_section(write_imesh_section(h, im, bits), s);
@@ -98,16 +93,6 @@ std::vector<uint8_t> one_vertex_prefix(const StreamHeader& h, SectionBits& bits)
   sk.cluster_of_vertex = {0}, sk.centres = {{10, 10, 10}}, sk.neighbours = {{}}, sk.eta = {0}, sk.weights = {{}};
   append_section(write_skinning_section(h, sk, bits), s);
   return s;
-}
-
-// One section written bin by bin: `body` codes the payload into the writer, then end_of_section.
-template <class Body>
-void raw_section(std::vector<uint8_t>& stream, Body&& body) {
-  std::vector<uint8_t> payload;
-  CabacWriter w(payload);
-  body(w);
-  w.encode_terminate(1);
-  append_section(payload, stream);
 }
 
 // An I mesh payload of two vertices (position deltas 1) and one triangle with the corner deltas d.
@@ -140,7 +125,7 @@ struct Crafted {
 std::vector<Crafted> crafted_streams() {
   std::vector<Crafted> v;
   {  // a repeated entry in the vertex order
-    std::vector<uint8_t> s = header(small_header(3, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(3, 0, 0));
     raw_section(s, [](BinEncoder& w) {
       w.encode_bypass(1);
       for (int i = 0; i < 2; ++i) encode_fl(w, BinContexts::bypass(), 1, 2);
@@ -148,7 +133,7 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({"vertex order repeats an index", s});
   }
   {  // a position below 0
-    std::vector<uint8_t> s = header(small_header(1, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
     raw_section(s, [](BinEncoder& w) {
       ImeshContexts c;
       c.init();
@@ -158,14 +143,14 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({"first position -1", s});
   }
   {  // a triangle index below 0
-    std::vector<uint8_t> s = header(small_header(2, 1, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(2, 1, 0));
     raw_section(s, [](BinEncoder& w) {
       two_vertices_one_triangle(w, {-1, 0, 0});
     });
     v.push_back({"first triangle corner -1", s});
   }
   {  // an Exp-Golomb prefix of 29 ones after k = 3 (k reaches 32)
-    std::vector<uint8_t> s = header(small_header(1, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
     raw_section(s, [](BinEncoder& w) {
       ImeshContexts c;
       c.init();
@@ -176,7 +161,7 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({"position delta with an EG3 prefix of 29 ones", s});
   }
   {  // a UEGk magnitude of exactly 2^31
-    std::vector<uint8_t> s = header(small_header(1, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
     raw_section(s, [](BinEncoder& w) {
       ImeshContexts c;
       c.init();
@@ -188,19 +173,9 @@ std::vector<Crafted> crafted_streams() {
   }
   // skinning: K = 12 and K = 3 with broken neighbour lists
   auto skinning_case = [&](const char* what, uint32_t K, auto&& lists) {
-    std::vector<uint8_t> s = header(small_header(1, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
     raw_section(s, [](BinEncoder& w) { imesh_positions(w, 1); });
-    raw_section(s, [&](BinEncoder& w) {
-      SkinningContexts c;
-      c.init();
-      encode_fl(w, BinContexts::bypass(), K - 1, 6);
-      const uint32_t sym = 0;
-      encode_symbol_runs(w, BinContexts::one(c.partition_symbol), BinContexts::one(c.partition_run), &sym, 1,
-                         index_bits(K));
-      for (uint32_t k = 0; k < K; ++k)
-        for (int a = 0; a < 3; ++a) encode_fl(w, BinContexts::bypass(), 10, 8);
-      lists(w, c);
-    });
+    raw_section(s, [&](BinEncoder& w) { skinning_payload(w, K, 10, lists); });
     v.push_back({what, s});
   };
   skinning_case("9 neighbours with K = 12", 12, [](BinEncoder& w, SkinningContexts& c) {
@@ -217,7 +192,7 @@ std::vector<Crafted> crafted_streams() {
   });
   // segment headers the header of the stream contradicts
   auto segment_case = [&](const char* what, uint32_t F, uint32_t n, uint32_t log2n) {
-    std::vector<uint8_t> s = header(small_header(1, 0, F));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, F));
     raw_section(s, [](BinEncoder& w) { imesh_positions(w, 1); });
     raw_section(s, [](BinEncoder& w) { skinning_k1(w); });
     raw_section(s, [&](BinEncoder& w) {
@@ -241,7 +216,7 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({"residual level 129 at step 2^24 - 1", s});
   }
   {  // a position of 2^G, a triangle corner of V
-    std::vector<uint8_t> s = header(small_header(1, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
     raw_section(s, [](BinEncoder& w) {
       ImeshContexts c;
       c.init();
@@ -249,7 +224,7 @@ std::vector<Crafted> crafted_streams() {
       encode_uegk(w, {c.position_prefix[0], 2}, {kPositionK, 16, true}, 256);
     });
     v.push_back({"first position 2^G", s});
-    std::vector<uint8_t> t = header(small_header(2, 1, 0));
+    std::vector<uint8_t> t = header_bytes(small_header(2, 1, 0));
     raw_section(t, [](BinEncoder& w) {
       two_vertices_one_triangle(w, {0, 2, 0});
     });
@@ -261,7 +236,7 @@ std::vector<Crafted> crafted_streams() {
   });
   segment_case("2 frames in a segment of 1", 1, 2, 1);
   {  // a segment whose data ends inside n_frames_minus1 / log2_dct_length (its byte count says 2)
-    std::vector<uint8_t> s = header(small_header(1, 0, 1));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 1));
     raw_section(s, [](BinEncoder& w) { imesh_positions(w, 1); });
     raw_section(s, [](BinEncoder& w) { skinning_k1(w); });
     const uint8_t two[6] = {2, 0, 0, 0, 0x00, 0x00};
@@ -315,7 +290,7 @@ std::vector<Crafted> crafted_streams() {
     v.push_back({sign > 0 ? "motion level 129 at step 2^24 - 1" : "motion level -129 at step 2^24 - 1", s});
   }
   {  // the I mesh byte count one short (the file goes on) and a section of one byte
-    std::vector<uint8_t> s = header(small_header(1, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
     raw_section(s, [](BinEncoder& w) { imesh_positions(w, 1); });
     raw_section(s, [](BinEncoder& w) { skinning_k1(w); });
     std::vector<uint8_t> t = s;
@@ -328,7 +303,7 @@ std::vector<Crafted> crafted_streams() {
   }
   // header fields below their range
   for (int field : {6, 7, 9, 12, 11}) {
-    std::vector<uint8_t> s = header(small_header(1, 0, 0));
+    std::vector<uint8_t> s = header_bytes(small_header(1, 0, 0));
     s[static_cast<size_t>(field)] = field == 6 ? 3 : field == 11 ? 1 : 0;
     raw_section(s, [](BinEncoder& w) { imesh_positions(w, 1); });
     static const char* const names[] = {"grid_bits 3", "weight_bits 0", "segment_frames 0", "num_vertices 0",
