@@ -1,7 +1,8 @@
 // Differential fuzzing of the HLS model (plain C++ build, <cstdint> types) against the golden C model on
 // arbitrary bytes: both must end with the same status code, and on success with the same positions,
 // except where the HLS decoder's own limits refuse a stream the C model decodes (hw_limit; the
-// software-only configurations nary and coder1, refused with unsupported_version). A disagreement
+// software-only configurations nary and coder1, and the bitstream versions after 1, which only the C
+// model decodes, refused with unsupported_version). A disagreement
 // traps, so libFuzzer keeps the input.
 #include <cstddef>
 #include <cstdint>
@@ -42,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const famc_hls::DecodeReport report = hls_decoder().decode(data, size, sink, famc_hls::Depths::standard, 50000000);
   if (report.deadlock || report.watchdog) __builtin_trap();  // no input may hang the hardware model
   const uint32_t code = static_cast<uint32_t>(report.status.code);
-  const bool software_only = size >= 6 && data[5] < 2;
+  const bool software_only =
+      size >= 6 && (data[5] < 2 || (data[4] > famc::kBitstreamVersion && data[4] <= famc::kBitstreamVersionMax));
   if (code == famc_hls::to_word(famc::StatusCode::hw_limit) ||
       (software_only && code == famc_hls::to_word(famc::StatusCode::unsupported_version)))
     return 0;
