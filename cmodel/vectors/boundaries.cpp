@@ -580,6 +580,31 @@ void rounding_vectors(Builder& b) {
   }
 }
 
+// nary segments (C model only; the hardware tiers refuse entropy_coder 0 at the header): the range
+// decoder consumes exactly the declared bytes too. No valid nary vector joins the suite's valid ones,
+// which every tier decodes: the at side is a stream whose one nary segment passes the check and that
+// then fails the next one, an extra byte after it.
+void nary_vectors(Builder& b) {
+  Scene c = scene(2, 2, 2, 8, 4);
+  c.h.entropy_coder = EntropyCoder::nary;
+  size_rows(c);
+  c.segs[0].axis_rows[0][0].residual[0] = 5;  // a few symbols, escapes and repeats, in both model sets
+  c.segs[0].axis_rows[1][1].residual[1] = -5;
+  c.segs[0].motion_rows[9].residual[0] = 3;
+  c.segs[0].motion_rows[10].p = 1, c.segs[0].motion_rows[10].f = 2, c.segs[0].motion_rows[10].residual[1] = 3;
+  const std::vector<uint8_t> base = build(c);
+  const auto seg = sections(base).at(2);
+  std::vector<uint8_t> at = base;
+  at.push_back(0);
+  b.add("nary_segment_exact", "entropy_coder 0 (nary): the segment's declared bytes all consumed, then one zero byte after "
+        "the last segment", {"byte_count:at", "trailing_bytes:past"}, at);
+  std::vector<uint8_t> past = base;
+  put_u32(past, seg.first - 4, static_cast<uint32_t>(seg.second + 1));
+  past.push_back(0);
+  b.add("nary_segment_one_byte_more", "entropy_coder 0 (nary): the segment's byte count one larger (and a zero byte)",
+        {"byte_count:past"}, past);
+}
+
 }  // namespace
 
 std::vector<BoundaryVector> boundary_vectors() {
@@ -592,6 +617,7 @@ std::vector<BoundaryVector> boundary_vectors() {
   segment_vectors(b);
   row_vectors(b);
   rounding_vectors(b);
+  nary_vectors(b);
   return b.v;
 }
 
