@@ -57,12 +57,23 @@ std::vector<float> floats(const std::vector<uint8_t>& bytes) {
 struct Vector {
   std::string name;
   std::vector<uint8_t> stream;
+  std::string key_file;  // the key frame's VRML file (a whole mesh's: unpacked into the temp folder)
   KeyFrame key;
   std::vector<float> ref;  // the reference decoder's output
 };
 
-// Every stream of ref_streams/, with its key frame and the reference decoder's output (xz).
+// The unpacked key frames, removed when the program ends.
+struct TempFiles {
+  std::vector<std::string> paths;
+  ~TempFiles() {
+    for (const std::string& p : paths) fs::remove(p);
+  }
+};
+
+// Every stream of ref_streams/, with its key frame (NAME_key.wrl, or NAME_key.wrl.xz for a whole
+// mesh) and the reference decoder's output (xz).
 const std::vector<Vector>& vectors() {
+  static TempFiles unpacked;
   static const std::vector<Vector> all = [] {
     std::vector<Vector> v;
     std::vector<std::string> names;
@@ -73,8 +84,14 @@ const std::vector<Vector>& vectors() {
       Vector x;
       x.name = n;
       x.stream = read_file(kDir + "/" + n + ".mp4");
+      x.key_file = kDir + "/" + n + "_key.wrl";
+      if (!fs::exists(x.key_file)) {
+        x.key_file = temp_path(n + "_key.wrl");
+        unpacked.paths.push_back(x.key_file);
+        EXPECT_EQ(std::system(("xz -dc '" + kDir + "/" + n + "_key.wrl.xz' > '" + x.key_file + "'").c_str()), 0);
+      }
       std::string error;
-      EXPECT_TRUE(read_vrml_key_frame(kDir + "/" + n + "_key.wrl", x.key, error)) << error;
+      EXPECT_TRUE(read_vrml_key_frame(x.key_file, x.key, error)) << error;
       const std::string raw = temp_path(n + ".f32");
       EXPECT_EQ(std::system(("xz -dc '" + kDir + "/" + n + "_ref.f32.xz' > '" + raw + "'").c_str()), 0);
       x.ref = floats(read_file(raw));
@@ -108,17 +125,19 @@ std::string where(const Vector& v, size_t i) {
 
 TEST(MpegRef, TheCorpusIsThere) {
   ASSERT_GE(vectors().size(), 4u) << "ref_streams/ holds the reference streams";
-  size_t aus = 0, clustered = 0, lifting = 0;
+  size_t aus = 0, clustered = 0, lifting = 0, vertices = 0;
   for (const Vector& v : vectors()) {
     RefStream s;
     ASSERT_TRUE(decode_ref_stream(v.stream.data(), v.stream.size(), v.key.num_vertices(), s).ok()) << v.name;
     aus = std::max(aus, s.aus.size());
+    vertices = std::max(vertices, size_t{v.key.num_vertices()});
     clustered += s.aus[0].clusters > 1;
     lifting += s.aus[0].transform() == static_cast<uint8_t>(RefTransform::lifting);
   }
   EXPECT_GE(aus, 2u) << "no stream of several AUs";
   EXPECT_GE(clustered, 1u) << "no stream with a partition";
   EXPECT_GE(lifting, 1u) << "no stream of the lifting mode";
+  EXPECT_GE(vertices, 2000u) << "no stream of a whole mesh of the shared sequences";
 }
 
 // --reconstruction reference: within 1e-5 of the key frame's bounding-box diagonal on every frame,
@@ -215,8 +234,8 @@ TEST(MpegRef, TraceIsTheReferenceDecodersTrace) {
     const std::string want_file = temp_path(v.name + "_ref_trace.txt"), got_file = temp_path(v.name + "_trace.txt");
     ASSERT_EQ(std::system(("xz -dc '" + kDir + "/" + v.name + "_ref_trace.txt.xz' > '" + want_file + "'").c_str()), 0);
     std::string out;
-    ASSERT_EQ(run(std::string(FAMC_CLI) + " trace " + kDir + "/" + v.name + ".mp4 --key-frame " + kDir + "/" + v.name +
-                      "_key.wrl -o " + got_file, &out),
+    ASSERT_EQ(run(std::string(FAMC_CLI) + " trace " + kDir + "/" + v.name + ".mp4 --key-frame " + v.key_file + " -o " +
+                      got_file, &out),
               0)
         << out;
     const std::vector<uint8_t> w = read_file(want_file), g = read_file(got_file);
@@ -232,18 +251,18 @@ TEST(MpegRef, TraceIsTheReferenceDecodersTrace) {
   }
 }
 
-// Every cut of a stream (the whole AUs before it still decode) and random bit flips: a clean status
-// or a clean error, never a crash (the test runs under ASan in CI).
+// Cuts of every stream (the first 128 bytes one by one, then every 41st) and random bit flips: a
+// clean status or a clean error, never a crash (the test runs under ASan in CI).
 TEST(MpegRef, TruncatedStreamsFailCleanly) {
-  const Vector& v = vectors().front();
-  for (size_t n = 0; n < v.stream.size(); n += n < 128 ? 1 : 41) {
-    RefStream s;
-    const RefStatus st = decode_ref_stream(v.stream.data(), n, v.key.num_vertices(), s);
-    ASSERT_FALSE(st.ok()) << v.name << " cut at " << n << " bytes decoded";
-    EXPECT_TRUE(st.code == StatusCode::truncated || st.code == StatusCode::corrupt)
-        << "cut at " << n << ": " << st.message;
-    EXPECT_LE(st.offset, n) << "cut at " << n;
-  }
+  for (const Vector& v : vectors())
+    for (size_t n = 0; n < v.stream.size(); n += n < 128 ? 1 : 41) {
+      RefStream s;
+      const RefStatus st = decode_ref_stream(v.stream.data(), n, v.key.num_vertices(), s);
+      ASSERT_FALSE(st.ok()) << v.name << " cut at " << n << " bytes decoded";
+      EXPECT_TRUE(st.code == StatusCode::truncated || st.code == StatusCode::corrupt)
+          << v.name << " cut at " << n << ": " << st.message;
+      EXPECT_LE(st.offset, n) << v.name << " cut at " << n;
+    }
 }
 
 TEST(MpegRef, BitFlippedStreamsFailCleanly) {
@@ -339,7 +358,7 @@ TEST(MpegRef, KeyFrameReader) {
 // The command line: info, trace, decode in both modes, and the refusals.
 TEST(MpegRef, CommandLine) {
   const Vector& v = vectors().back();
-  const std::string famc = FAMC_CLI, stream = kDir + "/" + v.name + ".mp4", key = kDir + "/" + v.name + "_key.wrl";
+  const std::string famc = FAMC_CLI, stream = kDir + "/" + v.name + ".mp4", key = v.key_file;
   std::string out;
   EXPECT_EQ(run(famc + " info " + stream, &out), 0) << out;
   EXPECT_NE(out.find("transform DCT"), std::string::npos) << out;
