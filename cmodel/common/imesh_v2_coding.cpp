@@ -123,6 +123,52 @@ void ImeshV2Boundary::attach(uint32_t g, uint32_t v, bool v_is_new) {
   }
 }
 
+ImeshV2Unseen::ImeshV2Unseen(uint32_t n) : tree_(size_t{n} + 1), n_(n), left_(n) {
+  for (uint32_t j = 1; j <= n; ++j) tree_[j] = j & (0u - j);  // every index untaken: lowbit(j) of them
+  for (top_ = n ? 1 : 0; top_ != 0 && top_ <= (n >> 1); top_ <<= 1) {
+  }
+}
+
+uint32_t ImeshV2Unseen::rank(uint32_t i) const {
+  uint32_t s = 0;
+  for (uint32_t j = i; j > 0; j &= j - 1) s += tree_[j];
+  return s;
+}
+
+uint32_t ImeshV2Unseen::at(uint32_t r) const {
+  uint32_t pos = 0;
+  for (uint32_t step = top_; step > 0; step >>= 1)
+    if (pos + step <= n_ && tree_[pos + step] <= r) pos += step, r -= tree_[pos];
+  return pos;
+}
+
+void ImeshV2Unseen::take(uint32_t i) {
+  for (uint32_t j = i + 1; j <= n_; j += j & (0u - j)) --tree_[j];
+  --left_;
+}
+
+namespace {
+// The rank of the first untaken index above prev (size() when there is none: the cycle's start).
+uint32_t order_origin(const ImeshV2Unseen& unseen, int64_t prev) {
+  return unseen.rank(static_cast<uint32_t>(prev + 1));
+}
+}  // namespace
+
+int32_t order_delta(const ImeshV2Unseen& unseen, int64_t prev, uint32_t o) {
+  const int64_t n = unseen.size();
+  int64_t u = (int64_t{unseen.rank(o)} - order_origin(unseen, prev)) % n;
+  if (u < 0) u += n;
+  return static_cast<int32_t>(u <= (n - 1) / 2 ? u : u - n);
+}
+
+uint32_t order_index(const ImeshV2Unseen& unseen, int64_t prev, int32_t d) {
+  const int64_t n = unseen.size();
+  if (d < -(n >> 1) || d > (n - 1) >> 1) return UINT32_MAX;
+  int64_t t = (int64_t{order_origin(unseen, prev)} + d) % n;
+  if (t < 0) t += n;
+  return unseen.at(static_cast<uint32_t>(t));
+}
+
 std::array<int32_t, 3> parallelogram_prediction(const std::array<uint16_t, 3>& a, const std::array<uint16_t, 3>& b,
                                                 const std::array<uint16_t, 3>& o, unsigned grid_bits) {
   const int32_t hi = (int32_t{1} << grid_bits) - 1;

@@ -7,9 +7,10 @@
 //               bypass sign;
 //   Boundary    the traversal state: the boundary of the triangles decoded so far as circular lists
 //               of directed edges, and the stack of gates. Encoder and decoder run the same updates,
-//               so the coded gate symbols only say where the next triangle's third vertex is.
+//               so the coded gate symbols only say where the next triangle's third vertex is;
+//   Unseen      the original indices not yet taken by the vertex order, by rank (order_delta).
 //
-// Both are plain integer code; the decoders are templates on the bin decoder (common/binarization.h).
+// All are plain integer code; the decoders are templates on the bin decoder (common/binarization.h).
 #pragma once
 
 #include <array>
@@ -161,6 +162,33 @@ class ImeshV2Boundary {
   std::vector<uint32_t> last_into_;  // per vertex: the newest edge ending at it (kNone: none)
   std::vector<uint32_t> stack_;
 };
+
+// The original indices 0 .. n-1 not taken yet, by rank: order_delta codes a vertex's original index as
+// a distance in this list, so the indices already taken cost nothing. A Fenwick tree of counts:
+// n counters of at most bit length of n bits, 2 x bit length of n accesses per rank or lookup.
+class ImeshV2Unseen {
+ public:
+  explicit ImeshV2Unseen(uint32_t n);
+  uint32_t size() const { return left_; }
+  // The number of indices not taken below i (i <= n).
+  uint32_t rank(uint32_t i) const;
+  // The index of rank r. Precondition: r < size().
+  uint32_t at(uint32_t r) const;
+  // Precondition: i < n, not taken.
+  void take(uint32_t i);
+
+ private:
+  std::vector<uint32_t> tree_;  // tree_[j] (1-based): the untaken indices in (j - lowbit(j), j]
+  uint32_t n_, left_, top_;     // top_: the largest power of two <= n (0 for n = 0)
+};
+
+// order_delta of original index o after prev (-1 before the first): the distance, in the list of the
+// untaken indices taken as a cycle, from the first untaken index above prev, symmetrised to
+// -(n >> 1) .. (n - 1) >> 1 with n = unseen.size(). Precondition: o untaken.
+int32_t order_delta(const ImeshV2Unseen& unseen, int64_t prev, uint32_t o);
+// Its inverse: the original index, or UINT32_MAX when d is outside the symmetrised range.
+// Precondition: unseen.size() > 0.
+uint32_t order_index(const ImeshV2Unseen& unseen, int64_t prev, int32_t d);
 
 // The prediction of a new vertex's position: the parallelogram a + b - o clipped to the grid
 // (a new vertex at a gate), or the position `p` itself (a start triangle's or an isolated vertex:

@@ -131,7 +131,7 @@ Status decode_imesh_v2(const SectionBytes& b, const StreamHeader& h, ImeshOutput
 
   const int order_present = dec.ok() ? section.element(SyntaxId::vertex_order_present, -1, -1, [&] { return dec.decode_bypass(); }) : 0;
   if (order_present) {
-    std::vector<uint8_t> seen(V, 0);
+    ImeshV2Unseen unseen(V);
     const unsigned cmax = V >> 1 ? ac_class(V >> 1) : 1;
     AcState order_state;
     int64_t prev = -1;
@@ -139,14 +139,13 @@ Status decode_imesh_v2(const SectionBytes& b, const StreamHeader& h, ImeshOutput
       const int32_t d = section.element(SyntaxId::order_delta, static_cast<int32_t>(c), -1, [&] {
         return decode_ac(dec, AcContexts::order(ctx), order_state, cmax);
       });
-      int64_t o = (prev + 1 + d) % int64_t{V};
-      if (o < 0) o += V;
-      if (seen[static_cast<size_t>(o)]) {
+      const uint32_t o = order_index(unseen, prev, d);
+      if (o == UINT32_MAX) {
         dec.fail(ErrorId::vertex_order);
         break;
       }
-      seen[static_cast<size_t>(o)] = 1;
-      out.coded_to_original.push_back(static_cast<uint32_t>(o));
+      unseen.take(o);
+      out.coded_to_original.push_back(o);
       prev = o;
     }
   }

@@ -129,12 +129,11 @@ class WriterSink {
     if (!s_.vertex_order_present) return;
     const unsigned cmax = V >> 1 ? ac_class(V >> 1) : 1;
     AcState state;
+    ImeshV2Unseen unseen(V);
     int64_t prev = -1;
     for (uint32_t o : s_.coded_to_original) {
-      int64_t u = (int64_t{o} - prev - 1) % int64_t{V};
-      if (u < 0) u += V;
-      const int64_t d = u <= (int64_t{V} - 1) / 2 ? u : u - V;
-      encode_ac(w_, AcContexts::order(ctx_), state, static_cast<int32_t>(d), cmax);
+      encode_ac(w_, AcContexts::order(ctx_), state, order_delta(unseen, prev, o), cmax);
+      unseen.take(o);
       prev = o;
     }
   }

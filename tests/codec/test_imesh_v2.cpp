@@ -6,12 +6,14 @@
 // field: the positions in the user's order, the triangles as sets with windings (canonical_triangles).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
 
 #include "codec_util.h"
+#include "common/imesh_v2_coding.h"
 #include "enc/imesh_writer_v2.h"
 #include "io/mesh_io.h"
 #include "md5.h"
@@ -198,6 +200,34 @@ TEST(ImeshV2, TraversalOrderOfTheCodedMeshIsTheIdentity) {
     for (uint32_t& v : t) v = v == 1 ? 2 : v == 2 ? 1 : v;
   SectionBits bits;
   EXPECT_THROW(write_imesh_section_v2(v2_header(m), wrong, bits), std::invalid_argument);
+}
+
+// order_delta against a direct count: the untaken indices met walking the cycle from the first index
+// above prev to o, symmetrised; order_index inverts it and refuses a delta outside the range.
+TEST(ImeshV2, OrderDeltaCountsOnlyTheUntakenIndices) {
+  const uint64_t seed = test::test_seed();
+  std::mt19937 rng(static_cast<uint32_t>(seed));
+  for (int trial = 0; trial < 300; ++trial) {
+    const uint32_t V = 1 + rng() % 80;
+    std::vector<uint32_t> perm(V);
+    for (uint32_t i = 0; i < V; ++i) perm[i] = i;
+    std::shuffle(perm.begin(), perm.end(), rng);
+    ImeshV2Unseen unseen(V);
+    std::vector<uint8_t> taken(V, 0);
+    int64_t prev = -1;
+    for (uint32_t o : perm) {
+      int32_t n = 0, steps = 0;
+      for (uint32_t i = 0; i < V; ++i) n += !taken[i];
+      for (uint32_t i = static_cast<uint32_t>((prev + 1) % V); i != o; i = (i + 1) % V) steps += !taken[i];
+      const int32_t want = steps <= (n - 1) / 2 ? steps : steps - n;
+      ASSERT_EQ(unseen.size(), static_cast<uint32_t>(n));
+      ASSERT_EQ(order_delta(unseen, prev, o), want) << "seed " << seed << ", V " << V << ", index " << o;
+      ASSERT_EQ(order_index(unseen, prev, want), o) << "seed " << seed << ", V " << V;
+      EXPECT_EQ(order_index(unseen, prev, (n - 1) / 2 + 1), UINT32_MAX);
+      EXPECT_EQ(order_index(unseen, prev, -(n / 2) - 1), UINT32_MAX);
+      unseen.take(o), taken[o] = 1, prev = o;
+    }
+  }
 }
 
 AnimatedMesh excerpt(uint32_t frames) {
