@@ -14,6 +14,13 @@ add_library(famc_dec STATIC
   coder1_row_source.cpp
   nary_row_source.cpp
   row_transform.cpp
+  recon_kernel_c.cpp
 )
-target_link_libraries(famc_dec PUBLIC famc_common)
+target_link_libraries(famc_dec PUBLIC famc_common famc_dec_fast)
 target_compile_options(famc_dec PRIVATE ${FAMC_NO_FLOAT_FLAGS})
+
+# famc_dec_fast: the fast reconstruction kernels (dec/recon_kernel.h), integer arithmetic in the vector
+# registers, so built without famc_dec's flags; checked against the reference kernels by
+# tests/codec/test_recon_kernels.cpp.
+add_library(famc_dec_fast STATIC recon_kernel_fast.cpp)
+target_link_libraries(famc_dec_fast PUBLIC famc_common)

@@ -21,6 +21,7 @@
 #include "common/status.h"
 #include "common/stream_format.h"
 #include "dec/decoder_observer.h"
+#include "dec/recon_kernel.h"
 
 namespace famc {
 
@@ -108,9 +109,11 @@ class SegmentDecoder {
   Status decode(const SectionBytes& section, uint32_t index, SegmentOutput& out, DecoderObserver* observer = nullptr);
 
   // The motion of the current segment, [t * K + cluster], as decoded and as the prediction uses it.
+  // `tracks`: the same motion laid out for the fast reconstruction kernel (dec/recon_kernel.h).
   struct Buffers {
     std::vector<ClusterMotion> motion;
     std::vector<ClusterAffine> affine;
+    ClusterTracks tracks;
   };
 
  private:

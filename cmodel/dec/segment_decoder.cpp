@@ -1,10 +1,14 @@
 #include "dec/segment_decoder.h"
 
+#include <type_traits>
+
 #include "common/idct.h"
+#include "common/quantisation.h"
 #include "common/range_coder.h"
 #include "dec/coder1_row_source.h"
 #include "dec/coder2_row_source.h"
 #include "dec/nary_row_source.h"
+#include "dec/recon_kernel.h"
 #include "dec/row_transform.h"
 #include "dec/section_framer.h"
 #include "dec/trace.h"
@@ -19,7 +23,7 @@ class SegmentReconstruction {
  public:
   SegmentReconstruction(const StreamStart& start, SegmentDecoder::Buffers& buffers, T& trace)
       : h_(start.header), im_(start.imesh), sk_(start.skinning), motion_(buffers.motion), affine_(buffers.affine),
-        trace_(trace) {}
+        tracks_(buffers.tracks), trace_(trace) {}
 
   template <class R>
   void decode_rows(R& rows, uint32_t index, SegmentOutput& out) {
@@ -64,50 +68,67 @@ class SegmentReconstruction {
         }
       }
     }
+    // The plain decode runs the kernels selected (dec/recon_kernel.h); an observed one, or the reference
+    // selection, the code below alone (asked in every decode, so that with the reference selected the
+    // plain and the observed decode make the same calls: tests/dec/test_one_path.cpp).
+    const ReconKernels* selected = selected_fast_recon_kernels();
+    const ReconKernels* fast = std::is_same_v<T, NoTrace> ? selected : nullptr;
     if constexpr (T::kReconstructs) {
       affine_.resize(motion_.size());
       for (size_t i = 0; i < motion_.size(); ++i) affine_[i] = cluster_affine(motion_[i], sk_.centres[i % K].data());
+      if (fast) fast->prepare(affine_.data(), K, n, tracks_);
     }
 
     // Residuals: per coded vertex, rows x, y, z; then the skinned prediction and the reconstruction.
-    if constexpr (T::kReconstructs) out.positions.assign(size_t{n} * V, {0, 0, 0});
-    else out.positions.clear();
+    // Every position is written before the segment is delivered: the fast path does not clear a
+    // buffer it reuses.
+    if constexpr (T::kReconstructs) {
+      if (fast) out.positions.resize(size_t{n} * V);
+      else out.positions.assign(size_t{n} * V, {0, 0, 0});
+    } else {
+      out.positions.clear();
+    }
     int64_t residual[3][profile::kMaxDctLength];
+    int32_t fast_coeffs[profile::kMaxDctLength];
     for (uint32_t v = 0; v < V && rows.ok(); ++v) {
       for (int a = 0; a < 3 && rows.ok(); ++a) {
         rows.next_row(kArrayRx + a, levels, info);
-        const int32_t* coeffs = residual_transform[a].dequantise(levels, step[2]);
+        const int32_t* coeffs = !fast ? residual_transform[a].dequantise(levels, step[2])
+                                : dequantise_row(levels, len, step[2], fast_coeffs) ? fast_coeffs
+                                                                                     : nullptr;
         if (!coeffs) {
           rows.fail(ErrorId::coefficient);
           trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, nullptr, nullptr});
           break;
         }
         if constexpr (T::kReconstructs) {
-          residual_transform[a].transform(info.p, n, kMaxAbsResidualQ8, residual[a]);
+          if (fast) fast->inverse_dct(basis, coeffs, n, kMaxAbsResidualQ8, residual[a]);
+          else residual_transform[a].transform(info.p, n, kMaxAbsResidualQ8, residual[a]);
           trace_.row({index, kArrayRx + a, v, info.p, info.f, len, n, levels, coeffs, residual[a]});
         }
       }
       if (!rows.ok()) break;
-      if constexpr (T::kReconstructs) reconstruct_vertex(v, n, residual, out, first);
+      if constexpr (T::kReconstructs) reconstruct_vertex(v, n, residual, out, first, fast);
     }
   }
 
  private:
   void reconstruct_vertex(uint32_t v, uint32_t n, const int64_t (*residual)[profile::kMaxDctLength],
-                          SegmentOutput& out, uint32_t first) {
+                          SegmentOutput& out, uint32_t first, const ReconKernels* fast) {
     const uint32_t V = h_.num_vertices, K = sk_.num_clusters;
     const uint32_t own = sk_.cluster_of_vertex[v];
     const int32_t x0[3] = {im_.positions[v][0], im_.positions[v][1], im_.positions[v][2]};
     const VertexSkin skin = vertex_skin(own, sk_.eta[v], sk_.neighbours[own], sk_.neighbour_weights[v], h_.weight_bits);
-    for (uint32_t t = 0; t < n; ++t) {
-      int64_t p[3];
-      skinned_predict_q24(x0, skin, &affine_[size_t{t} * K], h_.weight_bits, p);
-      std::array<uint16_t, 3>& pos = out.positions[size_t{t} * V + v];
-      for (int a = 0; a < 3; ++a)
-        pos[a] = static_cast<uint16_t>(reconstruct_coordinate(p[a], residual[a][t], h_.grid_bits));
+    const VertexRecon r{x0, &skin, affine_.data(), &tracks_, K, n, h_.weight_bits, h_.grid_bits, residual,
+                        &out.positions[v], V};
+    if (fast) {
+      fast->reconstruct_vertex(r);
+      return;
+    }
+    reconstruct_vertex_c(r, [&](uint32_t t, const int64_t* p, const std::array<uint16_t, 3>& pos) {
       trace_.vertex({out.index, v, first + t, {p[0], p[1], p[2]}, {residual[0][t], residual[1][t], residual[2][t]},
                      {pos[0], pos[1], pos[2]}});
-    }
+    });
   }
 
   const StreamHeader& h_;
@@ -115,6 +136,7 @@ class SegmentReconstruction {
   const SkinningOutput& sk_;
   std::vector<ClusterMotion>& motion_;
   std::vector<ClusterAffine>& affine_;
+  ClusterTracks& tracks_;
   T& trace_;
 };
 

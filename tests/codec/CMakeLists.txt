@@ -44,3 +44,7 @@ famc_unpack_excerpt(v2_excerpt_frames)
 famc_add_test(test_imesh_v2 SOURCES test_imesh_v2.cpp LIBS famc_enc famc_codec LABELS codec)
 target_compile_definitions(test_imesh_v2 PRIVATE ${real_defs} FAMC_EXCERPT_FRAMES="${v2_excerpt_frames}"
                                                  FAMC_FROZEN_V2_DIR="${CMAKE_CURRENT_SOURCE_DIR}/frozen_v2")
+# The fast reconstruction kernels (dec/recon_kernel.h) against the reference kernels: random inputs and
+# every vector and frozen stream.
+famc_add_test(test_recon_kernels SOURCES test_recon_kernels.cpp LIBS famc_dec LABELS codec)
+target_compile_definitions(test_recon_kernels PRIVATE FAMC_FROZEN_V2_DIR="${CMAKE_CURRENT_SOURCE_DIR}/frozen_v2")

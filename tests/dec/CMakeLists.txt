@@ -30,7 +30,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   endforeach()
   add_library(famc_dec_probe STATIC ${probe_sources})
   target_include_directories(famc_dec_probe PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
-  target_link_libraries(famc_dec_probe PUBLIC famc_spec)
+  target_link_libraries(famc_dec_probe PUBLIC famc_spec famc_dec_fast)
   target_compile_options(famc_dec_probe PRIVATE -finstrument-functions
                          -finstrument-functions-exclude-file-list=/usr/include,dec/trace.h,dec/decoder_observer.h)
   famc_add_test(test_one_path SOURCES test_one_path.cpp LIBS famc_dec_probe ${CMAKE_DL_LIBS} LABELS codec)

@@ -178,6 +178,9 @@ std::string call_difference(const Counted& plain, const Counted& traced) {
 }
 
 TEST(OneDecodingPath, ThePlainAndTheObservedDecodeCallTheSameFunctionsAndGiveTheSameOutput) {
+  // The golden decoder's own path: the fast kernels of the plain decode (dec/recon_kernel.h) are checked
+  // against it by test_recon_kernels.
+  select_recon_kernels(ReconKernelChoice::c);
   const std::vector<fs::path> streams = test::suite_stream_paths();
   ASSERT_GT(streams.size(), 140u);
   decode_counted(test::read_file(streams.front()), false);  // builds the engine's tables, once per process
