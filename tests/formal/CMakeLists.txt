@@ -1,5 +1,5 @@
 # The formal proofs of the RTL's assertions (scripts/formal, docs/robustness.md "Formal proofs"),
-# label formal: each proof (a bounded check from the reset and an induction), and each deliberate bug
+# label formal: each proof (a bounded check from the reset, an induction and PDR), and each deliberate bug
 # (a mutant of the RTL) shown to make its proof fail. Skipped when yosys is absent (scripts/setup
 # installs it). Tier slow: about 3 minutes on 2 cores.
 find_program(FAMC_YOSYS yosys)
@@ -17,7 +17,7 @@ separate_arguments(formal_mutants UNIX_COMMAND "${CMAKE_MATCH_1}")
 foreach(proof ${formal_proofs})
   add_test(NAME formal_${proof}
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/formal --out ${CMAKE_CURRENT_BINARY_DIR}/${proof} ${proof})
-  set_tests_properties(formal_${proof} PROPERTIES LABELS formal_slow TIMEOUT 600)
+  set_tests_properties(formal_${proof} PROPERTIES LABELS formal_slow TIMEOUT 900)
 endforeach()
 
 foreach(mutant ${formal_mutants})
