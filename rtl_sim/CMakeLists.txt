@@ -18,6 +18,13 @@ set(FAMC_RTL_SOURCES
   famc_dec_top.sv famc_dec_fixed.sv)
 list(TRANSFORM FAMC_RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(FAMC_RTL_SOURCES ${FAMC_RTL_SOURCES} PARENT_SCOPE)
+# The testbench's probes (probes/, docs/rtl.md "Probes"): modules bound into the design's modules that
+# read their signals for the dumps, the counters and the phases; the phase probe first (they use it).
+set(FAMC_RTL_PROBE_SOURCES
+  famc_phase_probe.sv famc_fifo_probe.sv famc_parser_probe.sv famc_binarizer_probe.sv famc_delta_probe.sv
+  famc_dequant_idct_probe.sv famc_recon_probe.sv)
+list(TRANSFORM FAMC_RTL_PROBE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/probes/)
+set(FAMC_RTL_PROBE_SOURCES ${FAMC_RTL_PROBE_SOURCES} PARENT_SCOPE)
 
 # -Wall: the sources are lint-clean (tests/rtl checks it); --assert: the SystemVerilog assertions run.
 set(FAMC_VERILATOR_ARGS -Wall --assert -O3 --x-assign fast --x-initial fast)
@@ -100,7 +107,7 @@ foreach(build IN LISTS FAMC_RTL_BUILDS)
   set(FAMC_RTL_PREFIX famc_${build})
   set(FAMC_RTL_DESCRIPTION "${FAMC_RTL_${build}_DESCRIPTION}")
   set(FAMC_RTL_PROBES true)
-  set(build_sources ${FAMC_RTL_SOURCES})
+  set(build_sources ${FAMC_RTL_SOURCES} ${FAMC_RTL_PROBE_SOURCES})
   set(build_top famc_dec_top)
   set(build_args ${FAMC_VERILATOR_ARGS} ${FAMC_RTL_HW_PARAMS})
   set(FAMC_RTL_LEVEL famc::profile::decoder_level::rtl)  # famc_dec_top's default LEVEL

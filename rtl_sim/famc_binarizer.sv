@@ -184,21 +184,6 @@ module famc_binarizer #(
     else if (commit_i) state_q <= state_d;
   end
 
-  // ---- probes for the testbench's bin dumps (not part of the design): the slices' bins (slice 0,
-  // the engine's, is the parser's probe) ----
-  logic [S-1:0] probe_slice_valid /* verilator public_flat_rd */;
-  logic [S-1:0] probe_slice_bin /* verilator public_flat_rd */;
-  logic [S-1:0] probe_slice_fetched /* verilator public_flat_rd */;  // a slice up to s read a byte
-  logic [9*S-1:0] probe_slice_offset /* verilator public_flat_rd */;
-  logic [5*S-1:0] probe_slice_cache_bits /* verilator public_flat_rd */;
-  for (genvar s = 0; s < S; s++) begin : g_probe
-    assign probe_slice_valid[s] = commit_i && s != 0 && g_slice[s].run;
-    assign probe_slice_bin[s] = g_slice[s].bin;
-    assign probe_slice_fetched[s] = g_slice[s].end_pop;
-    assign probe_slice_offset[9 * s +: 9] = g_slice[s].offset;
-    assign probe_slice_cache_bits[5 * s +: 5] = g_slice[s].bits;
-  end
-
 `ifndef SYNTHESIS
   a_bypass_bins: assert property (@(posedge clk_i) disable iff (!rst_ni) 32'(bypass_bins_i) <= BYPASS_BINS)
     else $error("famc_binarizer: bypass_bins_i above BYPASS_BINS");

@@ -100,27 +100,8 @@ module famc_dec_top #(
   logic out_w_valid, out_w_ready;
   logic [famc_pkg::OUT_W-1:0] out_w_data, out_data;
 
-  // the configuration and the occupancy of each FIFO (the testbench's reports)
-  logic [31:0] probe_depth_bytes /* verilator public_flat_rd */;
-  logic [31:0] probe_depth_parse /* verilator public_flat_rd */;
-  logic [31:0] probe_depth_levels /* verilator public_flat_rd */;
-  logic [31:0] probe_depth_samples /* verilator public_flat_rd */;
-  logic [31:0] probe_depth_out /* verilator public_flat_rd */;
-  logic [31:0] probe_idct_lanes /* verilator public_flat_rd */;
-  logic [31:0] probe_bypass_bins /* verilator public_flat_rd */;
-  assign probe_depth_bytes = 32'(depth_bytes);
-  assign probe_depth_parse = 32'(depth_parse);
-  assign probe_depth_levels = 32'(depth_levels);
-  assign probe_depth_samples = 32'(depth_samples);
-  assign probe_depth_out = 32'(depth_out);
-  assign probe_idct_lanes = 32'd1 << idct_lanes_log2;
-  assign probe_bypass_bins = 32'(bypass_bins);
-  logic [$clog2(DEPTH_BYTES+1)-1:0] probe_count_in /* verilator public_flat_rd */;
-  logic [$clog2(DEPTH_PARSE+1)-1:0] probe_count_parse /* verilator public_flat_rd */;
-  logic [$clog2(DEPTH_LEVELS+1)-1:0] probe_count_levels /* verilator public_flat_rd */;
-  logic [$clog2(DEPTH_SAMPLES+1)-1:0] probe_count_samples /* verilator public_flat_rd */;
-  logic [$clog2(DEPTH_OUT+1)-1:0] probe_count_out /* verilator public_flat_rd */;
-
+  // count_o, a FIFO's occupancy, is for its proofs (rtl_sim/formal) and the testbench's probe
+  // (rtl_sim/probes/famc_fifo_probe.sv, bound into famc_fifo): nothing here reads it.
   famc_fifo #(.WIDTH(famc_pkg::IN_W), .DEPTH(DEPTH_BYTES)) u_fifo_in (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
@@ -131,7 +112,7 @@ module famc_dec_top #(
     .rvalid_o(in_q_valid),
     .rready_i(in_q_ready),
     .rdata_o (in_q_data),
-    .count_o (probe_count_in)
+    /* verilator lint_off PINCONNECTEMPTY */ .count_o () /* verilator lint_on PINCONNECTEMPTY */
   );
 
   famc_parser #(.BYPASS_BINS(BYPASS_BINS), .LEVEL(LEVEL)) u_parser (
@@ -156,7 +137,7 @@ module famc_dec_top #(
     .rvalid_o(parse_r_valid),
     .rready_i(parse_r_ready),
     .rdata_o (parse_r_data),
-    .count_o (probe_count_parse)
+    /* verilator lint_off PINCONNECTEMPTY */ .count_o () /* verilator lint_on PINCONNECTEMPTY */
   );
 
   famc_delta #(.LEVEL(LEVEL)) u_delta (
@@ -180,7 +161,7 @@ module famc_dec_top #(
     .rvalid_o(levels_r_valid),
     .rready_i(levels_r_ready),
     .rdata_o (levels_r_data),
-    .count_o (probe_count_levels)
+    /* verilator lint_off PINCONNECTEMPTY */ .count_o () /* verilator lint_on PINCONNECTEMPTY */
   );
 
   famc_dequant_idct #(.LANES(IDCT_LANES), .LEVEL(LEVEL)) u_dequant_idct (
@@ -205,7 +186,7 @@ module famc_dec_top #(
     .rvalid_o(samples_r_valid),
     .rready_i(samples_r_ready),
     .rdata_o (samples_r_data),
-    .count_o (probe_count_samples)
+    /* verilator lint_off PINCONNECTEMPTY */ .count_o () /* verilator lint_on PINCONNECTEMPTY */
   );
 
   famc_recon #(.LEVEL(LEVEL)) u_recon (
@@ -232,7 +213,7 @@ module famc_dec_top #(
     .rvalid_o(out_valid_o),
     .rready_i(out_ready_i),
     .rdata_o (out_data),
-    .count_o (probe_count_out)
+    /* verilator lint_off PINCONNECTEMPTY */ .count_o () /* verilator lint_on PINCONNECTEMPTY */
   );
 
   assign out_kind_o = out_data[famc_pkg::OUT_KIND_LSB +: famc_pkg::OUT_KIND_W];

@@ -249,36 +249,10 @@ module famc_delta #(
     end
   end
 
-  // ---- probes for the testbench's level dumps and counters (not part of the design) ----
-  logic probe_level_step /* verilator public_flat_rd */;   // a level is computed (it may overflow)
-  logic probe_level_valid /* verilator public_flat_rd */;  // a level of the current row goes out
-  logic [19:0] probe_level /* verilator public_flat_rd */;
-  logic [1:0] probe_array /* verilator public_flat_rd */;
-  logic [famc_pkg::vertex_count_w(LEVEL)-1:0] probe_row /* verilator public_flat_rd */;
-  logic [5:0] probe_p /* verilator public_flat_rd */;
-  logic [DW-1:0] probe_f /* verilator public_flat_rd */;
-  logic [DW-1:0] probe_length /* verilator public_flat_rd */;
-  logic probe_predicted /* verilator public_flat_rd */;   // the level adds the reference row's
-  logic probe_row_out /* verilator public_flat_rd */;
-  logic probe_token_out /* verilator public_flat_rd */;
-  logic probe_busy /* verilator public_flat_rd */;
-  assign probe_predicted = predicted;
-  assign probe_row_out = commit && state_q == DELTA_ROW_OUT;
-  assign probe_token_out = out_written;
-  assign probe_level_step = commit && state_q == DELTA_LEVELS;
-  assign probe_level_valid = probe_level_step && state_d != DELTA_DRAIN;
-  assign probe_level = level;
-  assign probe_array = array_q;
-  assign probe_row = rows;
-  assign probe_p = p_q;
-  assign probe_f = f_q;
-  assign probe_length = length_q;
-  assign probe_busy = out_held ? out_written : commit;
-
 `ifndef SYNTHESIS
   // docs/bitstream.md, "Inverse delta prediction": a level that goes out fits 17 bits and a sign.
   a_level_bound: assert property (@(posedge clk_i) disable iff (!rst_ni)
-      probe_level_valid |-> (level <= MAX_ABS_LEVEL && level >= -MAX_ABS_LEVEL))
+      (commit && state_q == DELTA_LEVELS && state_d != DELTA_DRAIN) |-> (level <= MAX_ABS_LEVEL && level >= -MAX_ABS_LEVEL))
     else $error("famc_delta: level beyond 17 bits sent");
   // p <= 32 rows back: the reference row is another row of the ring.
   a_ref_row: assert property (@(posedge clk_i) disable iff (!rst_ni)

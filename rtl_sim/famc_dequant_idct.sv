@@ -305,38 +305,6 @@ module famc_dequant_idct #(
     end
   end
 
-  // ---- probes for the testbench's coefficient and inverse DCT dumps (not part of the design) ----
-  logic probe_coeff_valid /* verilator public_flat_rd */;   // X[probe_coeff_index] of the row
-  logic [5:0] probe_coeff_index /* verilator public_flat_rd */;
-  logic [31:0] probe_coeff /* verilator public_flat_rd */;
-  logic probe_sample_valid /* verilator public_flat_rd */;  // y[t] of the row
-  logic [31:0] probe_sample /* verilator public_flat_rd */;
-  logic [DW-1:0] probe_num_frames /* verilator public_flat_rd */;  // n: outputs of a row
-  logic [7:0] probe_macs /* verilator public_flat_rd */;            // multiply-accumulates this cycle
-  logic [7:0] probe_macs_nonzero /* verilator public_flat_rd */;    // ... with a non-zero coefficient
-  logic probe_row_in /* verilator public_flat_rd */;
-  logic probe_token_out /* verilator public_flat_rd */;
-  logic probe_busy /* verilator public_flat_rd */;
-  assign probe_num_frames = num_frames_q;
-  always_comb begin
-    probe_macs = '0;
-    probe_macs_nonzero = '0;
-    if (commit && state_q == DQ_IDCT)
-      for (int l = 0; l < LANES; l++)
-        if (DW'(l) < lanes_in_use && first_k + DW'(l) < length_q) begin
-          probe_macs = probe_macs + 8'd1;
-          if (lane_coeffs[32 * l +: 32] != 32'd0) probe_macs_nonzero = probe_macs_nonzero + 8'd1;
-        end
-  end
-  assign probe_row_in = commit && state_q != DQ_IDCT && state_q != DQ_DRAIN && in_kind == famc_spec_pkg::TK_LROW &&
-                        !(state_q == DQ_LEVELS && in_kind == famc_spec_pkg::TK_LEVEL);
-  assign probe_token_out = out_written;
-  assign probe_coeff_valid = commit && coeff_we;
-  assign probe_coeff_index = in_a[5:0];
-  assign probe_coeff = overflow_d ? 32'd0 : dequant_coeff;
-  assign probe_sample_valid = commit && state_q == DQ_IDCT && word_valid;
-  assign probe_sample = sample;
-  assign probe_busy = out_held ? out_written : commit;
 `ifndef SYNTHESIS
   // The lanes in use are a power of two the datapath has.
   a_lanes: assert property (@(posedge clk_i) disable iff (!rst_ni) (32'd1 << lanes_log2_i) <= LANES)

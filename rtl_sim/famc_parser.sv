@@ -598,49 +598,6 @@ module famc_parser #(
     .start_elem_o   (row_start_elem)
   );
 
-  // ---- probes for the testbench's bin dumps and counters (not part of the design) ----
-  // A bin in this cycle: its kind (0 regular, 1 bypass, 2 terminate), its context in the global
-  // numbering, the context state before and after, the bin and the engine registers after it.
-  logic probe_bin_valid /* verilator public_flat_rd */;
-  logic [1:0] probe_bin_kind /* verilator public_flat_rd */;
-  logic [8:0] probe_bin_ctx /* verilator public_flat_rd */;
-  logic [6:0] probe_ctx_before /* verilator public_flat_rd */;
-  logic [6:0] probe_ctx_after /* verilator public_flat_rd */;
-  logic probe_bin /* verilator public_flat_rd */;
-  logic [8:0] probe_range /* verilator public_flat_rd */;
-  logic [8:0] probe_offset /* verilator public_flat_rd */;
-  logic [4:0] probe_cache_bits /* verilator public_flat_rd */;
-  logic probe_data_byte /* verilator public_flat_rd */;  // a data byte of the stream was read
-  logic probe_section_byte /* verilator public_flat_rd */;  // ... by the engine, in a section
-  logic probe_token_out /* verilator public_flat_rd */;
-  logic probe_busy /* verilator public_flat_rd */;       // the cycle did work (not a stall)
-  logic [5:0] probe_state /* verilator public_flat_rd */;  // the state of this step
-  always_comb begin
-    probe_bin_valid = commit && (engine_op == famc_pkg::ENGINE_DECISION || engine_op == famc_pkg::ENGINE_BYPASS ||
-                                 engine_op == famc_pkg::ENGINE_TERMINATE);
-    unique case (engine_op)
-      famc_pkg::ENGINE_BYPASS:    probe_bin_kind = 2'd1;
-      famc_pkg::ENGINE_TERMINATE: probe_bin_kind = 2'd2;
-      default:                    probe_bin_kind = 2'd0;
-    endcase
-    unique case (section)
-      famc_pkg::SECTION_IMESH:    probe_bin_ctx = 9'(famc_spec_pkg::CTX_SET_IMESH_BASE) + engine_ctx;
-      famc_pkg::SECTION_SKINNING: probe_bin_ctx = 9'(famc_spec_pkg::CTX_SET_SKINNING_BASE) + engine_ctx;
-      default:                    probe_bin_ctx = 9'(famc_spec_pkg::CTX_SET_MOTION_BASE) + engine_ctx;
-    endcase
-    probe_ctx_before = ctx_state;
-    probe_ctx_after = ctx_state_next;
-    probe_bin = engine_bin;
-    probe_range = engine_range;
-    probe_offset = engine_offset;
-    probe_cache_bits = engine_cache_bits;
-    probe_data_byte = in_valid_i && in_ready_o && !in_data_i[8];
-    probe_section_byte = commit && (engine_section_byte || bin_pop);
-    probe_token_out = out_written;
-    probe_busy = out_held ? out_written : commit;
-    probe_state = state_q;
-  end
-
 `ifndef SYNTHESIS
   // The parser never reads an input word and stalls in the same step.
   a_pop_commits: assert property (@(posedge clk_i) disable iff (!rst_ni) in_ready_o |-> commit)

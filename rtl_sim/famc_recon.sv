@@ -353,33 +353,6 @@ module famc_recon #(
   assign status_error_o = status_error_q;
   assign status_process_o = status_process_q;
 
-  // ---- probes for the testbench's prediction and reconstruction dumps (not part of the design) ----
-  logic probe_vertex_valid /* verilator public_flat_rd */;  // frame t of the vertex is reconstructed
-  logic [47:0] probe_pred_x /* verilator public_flat_rd */;
-  logic [47:0] probe_pred_y /* verilator public_flat_rd */;
-  logic [47:0] probe_pred_z /* verilator public_flat_rd */;
-  logic [VW-1:0] probe_vertex /* verilator public_flat_rd */;
-  logic [famc_pkg::FRAME_W-1:0] probe_frame /* verilator public_flat_rd */;
-  logic [15:0] probe_position_x /* verilator public_flat_rd */;
-  logic [15:0] probe_position_y /* verilator public_flat_rd */;
-  logic [15:0] probe_position_z /* verilator public_flat_rd */;
-  logic probe_pair_macs /* verilator public_flat_rd */;     // a pair with a non-zero weight: 12 MACs
-  logic probe_pair_step /* verilator public_flat_rd */;
-  logic probe_token_out /* verilator public_flat_rd */;
-  logic probe_busy /* verilator public_flat_rd */;
-  assign probe_pair_step = commit && state_q == RECON_PAIRS;
-  assign probe_token_out = out_written;
-  assign probe_pair_macs = commit && state_q == RECON_PAIRS && pair_weight != 13'd0;
-  assign probe_vertex_valid = commit && state_q == RECON_PAIRS && word_valid;
-  assign probe_vertex = vertex_q;
-  assign probe_frame = first_frame_q + famc_pkg::FRAME_W'(frame_q);
-  assign probe_position_x = position[0];
-  assign probe_position_y = position[1];
-  assign probe_position_z = position[2];
-  assign probe_pred_x = 48'(prediction[0]);
-  assign probe_pred_y = 48'(prediction[1]);
-  assign probe_pred_z = 48'(prediction[2]);
-  assign probe_busy = out_held ? out_written : commit;
 endmodule
 
 `default_nettype wire

@@ -13,8 +13,9 @@ set(famc_slow_cases
   "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles:CyclesLevel2.*"
   # every stream of the suite through the X-randomised RTL under 20 seeds
   "test_rtl_xrand=RtlXrand.Every*"
-  # every truncated prefix and the bit flips through the RTL: quick in the standard configuration
-  "test_rtl=Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/minimal:Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/fast:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/minimal:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/fast")
+  # every truncated prefix, the bit flips and every stream's phases through the RTL: quick in the
+  # standard configuration
+  "test_rtl=Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/minimal:Ci/RtlConfig.EveryTruncatedPrefixEndsLikeTheHlsModel/fast:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/minimal:Ci/RtlConfig.BitFlipsAndByteReplacementsEndLikeTheHlsModel/fast:Ci/RtlConfig.EveryPhaseAndFrameTakesFamcCyclesCycles/minimal:Ci/RtlConfig.EveryPhaseAndFrameTakesFamcCyclesCycles/fast")
 
 # famc_add_test(NAME SOURCES ... LIBS ... LABELS AREA): one GoogleTest executable, registered with ctest.
 function(famc_add_test name)

@@ -1,14 +1,19 @@
 // `famc info`: a stream's header fields and the bytes of each of its parts, from the section byte
-// counts alone (nothing is entropy decoded, so it is fast on any stream and says nothing about
-// whether the sections decode: `famc decode` does). A damaged stream gets its header and the
+// counts and each segment header's first bins (the quantisation steps) alone (nothing else is entropy
+// decoded, so it is fast on any stream and says nothing about whether the sections decode: `famc
+// decode` does). A damaged stream gets its header and the
 // sections before the damage, then where the byte counts stop adding up (exit 3).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.h"
+#include "common/binarization.h"
+#include "common/cabac_decoder.h"
 #include "console.h"
 #include "errors.h"
 #include "json_report.h"
@@ -71,22 +76,68 @@ Json header_json(const StreamHeader& h) {
           {"f_shift", h.f_shift}};
 }
 
-void print_segments(const StreamInfo& info) {
-  const StreamHeader& h = info.header;
-  report("segment   P frames          bytes (payload)      at byte\n");
-  for (uint32_t s = 0; s < info.segment_bytes.size(); ++s)
-    report("%7u   %7u..%-7u %12u %12llu\n", s, 1 + s * h.segment_frames, last_frame(h, s), info.segment_bytes[s],
-           static_cast<unsigned long long>(info.segment_offsets[s]));
+// A coder2/coder3 segment's quantisation: the three steps of its header (docs/bitstream.md,
+// "Segment": n_frames_minus1 FL(6), log2_dct_length FL(3), then step_d, step_b, step_residual FL(24),
+// all bypass bins, the section's first), and the quality q they stand for: the rate-distortion
+// encoder's residual step is nearbyint(2^(G + 3 - q) * sqrt(2 / n)) for a segment of n frames
+// (enc/rate_distortion.h), so q = G + 3 - log2(step_residual * sqrt(n / 2)), the q `famc encode`
+// reports (its "quality", whether Q gave it or a --kg / --rmse / --max-error search chose it), within
+// the step's rounding: about 0.72 / step_residual. Read from the section's first bytes only.
+struct SegmentQuant {
+  bool read = false;  // the header's bins decoded
+  uint32_t frames = 0, step[3] = {0, 0, 0};
+  double quality = 0;
+};
+
+SegmentQuant segment_quant(const std::string& path, const StreamInfo& info, uint32_t s) {
+  SegmentQuant q;
+  const EntropyCoder coder = info.header.entropy_coder;
+  if (coder != EntropyCoder::coder2 && coder != EntropyCoder::coder3) return q;  // their own segment syntax
+  uint8_t bytes[32] = {};  // 81 bins and the engine's start: at most 12 bytes
+  const size_t n = std::min<size_t>(sizeof bytes, info.segment_bytes[s]);
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw IoError("cannot open " + path);
+  const bool got = std::fseek(f, static_cast<long>(info.segment_offsets[s] + 4), SEEK_SET) == 0 &&
+                   std::fread(bytes, 1, n, f) == n;
+  std::fclose(f);
+  if (!got) throw IoError("cannot read " + path);
+  CabacDecoder dec(bytes, n);
+  q.frames = decode_fl(dec, BinContexts::bypass(), 6) + 1;
+  decode_fl(dec, BinContexts::bypass(), 3);  // log2_dct_length
+  for (uint32_t& step : q.step) step = decode_fl(dec, BinContexts::bypass(), 24);
+  q.read = dec.ok() && q.step[2] > 0;
+  if (q.read) q.quality = info.header.grid_bits + 3 - std::log2(q.step[2] * std::sqrt(q.frames / 2.0));
+  return q;
 }
 
-Json segments_json(const StreamInfo& info) {
+void print_segments(const StreamInfo& info, const std::vector<SegmentQuant>& quant) {
+  const StreamHeader& h = info.header;
+  report("segment   P frames          bytes (payload)      at byte     step_d     step_b  step_res        q\n");
+  for (uint32_t s = 0; s < info.segment_bytes.size(); ++s) {
+    report("%7u   %7u..%-7u %12u %12llu", s, 1 + s * h.segment_frames, last_frame(h, s), info.segment_bytes[s],
+           static_cast<unsigned long long>(info.segment_offsets[s]));
+    const SegmentQuant& q = quant[s];
+    if (q.read) report(" %10u %10u %9u %8.3f\n", q.step[0], q.step[1], q.step[2], q.quality);
+    else report(" %10s %10s %9s %8s\n", "-", "-", "-", "-");
+  }
+  // The stream's quality: the first segment's (every segment of the rate-distortion encoder has the same q).
+  if (!quant.empty() && quant[0].read)
+    report("quality   q %.3f (from segment 0's residual step; famc encode's \"quality\", Q + offset)\n",
+           quant[0].quality);
+}
+
+Json segments_json(const StreamInfo& info, const std::vector<SegmentQuant>& quant) {
   Json list = Json::array();
-  for (uint32_t s = 0; s < info.segment_bytes.size(); ++s)
+  for (uint32_t s = 0; s < info.segment_bytes.size(); ++s) {
+    const SegmentQuant& q = quant[s];
     list.push_back({{"index", s},
                     {"first_frame", 1 + s * info.header.segment_frames},
                     {"last_frame", last_frame(info.header, s)},
                     {"offset", info.segment_offsets[s]},
-                    {"payload_bytes", info.segment_bytes[s]}});
+                    {"payload_bytes", info.segment_bytes[s]},
+                    {"steps", q.read ? Json({{"d", q.step[0]}, {"b", q.step[1]}, {"residual", q.step[2]}}) : Json(nullptr)},
+                    {"quality", q.read ? Json(q.quality) : Json(nullptr)}});
+  }
   return list;
 }
 
@@ -100,11 +151,14 @@ int run_info(const InfoOptions& o, JsonReport& json) {
   json.body()["stream"] = {{"path", o.stream}, {"bytes", info.total_bytes}};
   json.body()["header"] = header_valid ? header_json(info.header) : Json(nullptr);
   if (header_valid) {
+    std::vector<SegmentQuant> quant;
+    for (uint32_t s = 0; s < info.segment_bytes.size(); ++s) quant.push_back(segment_quant(o.stream, info, s));
     print_header(info.header);
     print_stream_parts(info);
-    print_segments(info);
+    print_segments(info, quant);
     json.body()["parts"] = stream_parts_json(info);
-    json.body()["segments"] = segments_json(info);
+    json.body()["segments"] = segments_json(info, quant);
+    json.body()["quality"] = !quant.empty() && quant[0].read ? Json(quant[0].quality) : Json(nullptr);
   }
   json.body()["damage"] = damage_json(info.damage, info.header);
   if (!st.ok()) {

@@ -6,6 +6,7 @@
 add_library(famc_vectors STATIC
   boundaries.cpp
   content.cpp
+  dump_compression.cpp
   dumps.cpp
   efficiency.cpp
   error_site.cpp
@@ -17,3 +18,14 @@ add_library(famc_vectors STATIC
 )
 target_include_directories(famc_vectors PUBLIC ${PROJECT_SOURCE_DIR}/cmodel)
 target_link_libraries(famc_vectors PUBLIC famc_enc famc_dec famc_io nlohmann_json::nlohmann_json)
+# Zstandard for famc dump's compact form (dump_compression.h; Debian libzstd-dev, scripts/setup).
+find_package(zstd CONFIG QUIET)
+if(TARGET zstd::libzstd_shared)
+  target_link_libraries(famc_vectors PRIVATE zstd::libzstd_shared)
+elseif(TARGET zstd::libzstd_static)
+  target_link_libraries(famc_vectors PRIVATE zstd::libzstd_static)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(FAMC_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+  target_link_libraries(famc_vectors PRIVATE PkgConfig::FAMC_ZSTD)
+endif()

@@ -46,10 +46,12 @@ size_t data_lines(const std::string& dump) {
 
 // dumps.json: for each dump file its record or word count, and for the hex files the word width and
 // bit fields, so that a testbench can size its arrays and split its words without reading the dumps.
-std::string dump_manifest(const DecodeDump& d, const std::string* text, const std::string* hex) {
+std::string dump_manifest(const DecodeDump& d, const std::string* text, const std::string* hex,
+                          const DumpSelection& sel) {
   using Json = nlohmann::ordered_json;
   Json files = Json::array();
   for (Stage st : kStages) {
+    if (!sel.stage[static_cast<int>(st)]) continue;
     const std::string name = stage_name(st);
     const std::string& t = text[static_cast<int>(st)];
     files.push_back({{"file", name + ".txt"},
@@ -78,13 +80,14 @@ std::string dump_manifest(const DecodeDump& d, const std::string* text, const st
                    {"frames", V ? d.output.size() / (6 * V) : 0},
                    {"unit", "x, y, z of each coded vertex of each frame 0 .. F, u16 little-endian; coordinate a of "
                             "vertex c at frame f at byte ((f * V + c) * 3 + a) * 2"}});
-  const Json manifest = {{"format", "famc dumps manifest v1"}, {"layout", "docs/conformance.md"}, {"files", files}};
+  Json manifest = {{"format", "famc dumps manifest v1"}, {"layout", "docs/conformance.md"}, {"files", files}};
+  if (!sel.everything()) manifest["selection"] = Json::parse(sel.describe());
   return manifest.dump(1) + "\n";
 }
 
 class DumpObserver final : public DecoderObserver {
  public:
-  explicit DumpObserver(DecodeDump& d) : d_(d) {
+  explicit DumpObserver(DecodeDump& d, const DumpSelection& sel = {}) : d_(d), sel_(sel) {
     for (Stage st : kStages) {
       std::string& t = txt(st);
       std::string& h = hex(st);
@@ -109,6 +112,7 @@ class DumpObserver final : public DecoderObserver {
   void on_syntax(const SyntaxEvent& e) override {
     ++d_.num_elements;
     collect(e);
+    if (!wanted(Stage::syntax, e.section, e.segment)) return;
     appendf(txt(Stage::syntax), "%" PRIu64 " %s %s %" PRId64 "\n", e.bit_position,
             section_label(e.section, e.segment).c_str(), element_label(e).c_str(), e.value);
     // {id[71:64], bit_position[63:32], value[31:0]}
@@ -118,15 +122,16 @@ class DumpObserver final : public DecoderObserver {
 
   void on_bin(const BinEvent& b) override {
     ++d_.num_bins;
+    if (b.kind == BinKind::regular && b.ctx >= 0 && b.ctx < kNumGlobalContexts)
+      (b.bin ? d_.contexts.ones : d_.contexts.zeros)[static_cast<size_t>(b.ctx)]++;
+    if (!wanted(Stage::bins, b.section, b.segment)) return;
     std::string& t = txt(Stage::bins);
-    if (b.kind == BinKind::regular) {
+    if (b.kind == BinKind::regular)
       appendf(t, "%" PRIu64 " D %d %u>%u %u>%u %u %u %u\n", b.bit_position, b.ctx, b.state_before, b.state_after,
               b.mps_before, b.mps_after, b.bin, b.range, b.offset);
-      if (b.ctx >= 0 && b.ctx < kNumGlobalContexts) (b.bin ? d_.contexts.ones : d_.contexts.zeros)[static_cast<size_t>(b.ctx)]++;
-    } else {
+    else
       appendf(t, "%" PRIu64 " %c - - - %u %u %u\n", b.bit_position, b.kind == BinKind::bypass ? 'B' : 'T', b.bin,
               b.range, b.offset);
-    }
     // {kind[47:46], ctx[45:37], pStateIdx_before[36:31], valMPS_before[30], pStateIdx_after[29:24],
     //  valMPS_after[23], bin[22], codIRange[21:13], codIOffset[12:4], 0[3:0]}
     const uint64_t ctx = b.ctx < 0 ? 0x1ff : static_cast<uint64_t>(b.ctx);
@@ -137,9 +142,7 @@ class DumpObserver final : public DecoderObserver {
     append_hex(hex(Stage::bins), word, 48);
   }
 
-  void on_row(const RowEvent& r) override {
-    ++d_.num_rows;
-    const char* arr = array_label(r.array);
+  void levels(const RowEvent& r, const char* arr) {
     std::string& lt = txt(Stage::levels);
     appendf(lt, "s%u %s %u p=%u f=%u :", r.segment, arr, r.row, r.p, r.p > 0 ? r.f : 0);
     for (uint32_t k = 0; k < r.length; ++k) {
@@ -147,8 +150,19 @@ class DumpObserver final : public DecoderObserver {
       append_hex(hex(Stage::levels), static_cast<uint64_t>(int64_t{r.levels[k]}), 20);
     }
     lt += '\n';
+  }
+
+  void on_row(const RowEvent& r) override {
+    ++d_.num_rows;
     d_.row_levels.emplace_back(r.levels, r.levels + r.length);
+    const char* arr = array_label(r.array);
+    if (wanted(Stage::levels, SectionKind::segment, r.segment)) levels(r, arr);
     if (!r.coeffs) return;
+    if (wanted(Stage::coeffs, SectionKind::segment, r.segment)) coeffs(r, arr);
+    if (wanted(Stage::idct, SectionKind::segment, r.segment)) idct(r, arr);
+  }
+
+  void coeffs(const RowEvent& r, const char* arr) {
     std::string& ct = txt(Stage::coeffs);
     appendf(ct, "s%u %s %u :", r.segment, arr, r.row);
     for (uint32_t k = 0; k < r.length; ++k) {
@@ -156,6 +170,9 @@ class DumpObserver final : public DecoderObserver {
       append_hex(hex(Stage::coeffs), static_cast<uint64_t>(int64_t{r.coeffs[k]}), 32);
     }
     ct += '\n';
+  }
+
+  void idct(const RowEvent& r, const char* arr) {
     std::string& it = txt(Stage::idct);
     appendf(it, "s%u %s %u :", r.segment, arr, r.row);
     for (uint32_t t = 0; t < r.outputs; ++t) {
@@ -166,28 +183,40 @@ class DumpObserver final : public DecoderObserver {
   }
 
   void on_vertex(const VertexEvent& v) override {
+    if (!frame_wanted(v.segment, v.frame)) return;
+    if (sel_.stage[static_cast<int>(Stage::pred)]) pred(v);
+    if (sel_.stage[static_cast<int>(Stage::recon)]) recon(v);
+  }
+
+  void pred(const VertexEvent& v) {
     appendf(txt(Stage::pred), "s%u v%u t%u : %" PRId64 " %" PRId64 " %" PRId64 "\n", v.segment, v.vertex, v.frame,
             v.prediction[0], v.prediction[1], v.prediction[2]);
+    for (int a = 0; a < 3; ++a) append_hex(hex(Stage::pred), static_cast<uint64_t>(v.prediction[a]), 48);
+  }
+
+  void recon(const VertexEvent& v) {
     appendf(txt(Stage::recon), "s%u v%u t%u : %u %u %u\n", v.segment, v.vertex, v.frame, v.position[0], v.position[1],
             v.position[2]);
-    for (int a = 0; a < 3; ++a) {
-      append_hex(hex(Stage::pred), static_cast<uint64_t>(v.prediction[a]), 48);
-      append_hex(hex(Stage::recon), v.position[a], 16);
-    }
+    for (int a = 0; a < 3; ++a) append_hex(hex(Stage::recon), v.position[a], 16);
   }
+
+  // The stream header, which the decoder hands to its sink: the segments' frames.
+  void header(const StreamHeader& h) { header_ = h; }
 
   // The I mesh section's output, which the decoder hands to its sink, not to the observer.
   void imesh(const ImeshOutput& im) {
-    for (size_t c = 0; c < im.positions.size(); ++c) {
-      const auto& p = im.positions[c];
-      appendf(txt(Stage::imesh), "v%zu : %u %u %u\n", c, p[0], p[1], p[2]);
-      for (uint16_t x : p) append_hex(hex(Stage::imesh), x, 16);
-    }
-    for (size_t t = 0; t < im.triangles.size(); ++t) {
-      const auto& tri = im.triangles[t];
-      appendf(txt(Stage::triangles), "t%zu : %u %u %u\n", t, tri[0], tri[1], tri[2]);
-      for (uint32_t i : tri) append_hex(hex(Stage::triangles), i, 20);
-    }
+    if (wanted(Stage::imesh, SectionKind::imesh, 0))
+      for (size_t c = 0; c < im.positions.size(); ++c) {
+        const auto& p = im.positions[c];
+        appendf(txt(Stage::imesh), "v%zu : %u %u %u\n", c, p[0], p[1], p[2]);
+        for (uint16_t x : p) append_hex(hex(Stage::imesh), x, 16);
+      }
+    if (wanted(Stage::triangles, SectionKind::imesh, 0))
+      for (size_t t = 0; t < im.triangles.size(); ++t) {
+        const auto& tri = im.triangles[t];
+        appendf(txt(Stage::triangles), "t%zu : %u %u %u\n", t, tri[0], tri[1], tri[2]);
+        for (uint32_t i : tri) append_hex(hex(Stage::triangles), i, 20);
+      }
   }
 
   void collect(const SyntaxEvent& e) {
@@ -219,18 +248,38 @@ class DumpObserver final : public DecoderObserver {
   }
 
   void finish() {
-    d_.files["dumps.json"] = dump_manifest(d_, text_, hexs_);
+    d_.files["dumps.json"] = dump_manifest(d_, text_, hexs_, sel_);
     for (Stage st : kStages) {
+      if (!sel_.stage[static_cast<int>(st)]) continue;
       d_.files[std::string(stage_name(st)) + ".txt"] = std::move(txt(st));
       d_.files[std::string(stage_name(st)) + ".hex"] = std::move(hex(st));
     }
   }
 
  private:
+  // Whether the selection holds a record of the stage in the section (frame 0 but in segments).
+  bool wanted(Stage st, SectionKind section, uint32_t segment) const {
+    if (!sel_.stage[static_cast<int>(st)]) return false;
+    if (sel_.first_frame == 0 && sel_.last_frame == UINT32_MAX && sel_.segments.empty()) return true;
+    if (section != SectionKind::segment) return sel_.first_frame == 0 && sel_.segments.empty();
+    if (!segment_listed(segment)) return false;
+    const uint64_t first = 1 + uint64_t{segment} * header_.segment_frames;
+    const uint64_t last = std::min<uint64_t>(first + header_.segment_frames - 1, header_.num_p_frames);
+    return first <= sel_.last_frame && last >= sel_.first_frame;
+  }
+  bool frame_wanted(uint32_t segment, uint32_t frame) const {
+    return segment_listed(segment) && frame >= sel_.first_frame && frame <= sel_.last_frame;
+  }
+  bool segment_listed(uint32_t segment) const {
+    return sel_.segments.empty() || std::find(sel_.segments.begin(), sel_.segments.end(), segment) != sel_.segments.end();
+  }
+
   std::string& txt(Stage s) { return text_[static_cast<int>(s)]; }
   std::string& hex(Stage s) { return hexs_[static_cast<int>(s)]; }
 
   DecodeDump& d_;
+  DumpSelection sel_;
+  StreamHeader header_;
   std::string text_[std::size(kStages)], hexs_[std::size(kStages)];
   bool sign_pending_ = false, last_pending_ = false;
   uint32_t n_ = 1, k_ = 0;
@@ -242,7 +291,10 @@ class OutputSink final : public DecoderSink {
   OutputSink(std::vector<uint8_t>& out, StreamHeader& h, std::vector<uint32_t>* order = nullptr,
              DumpObserver* dumps = nullptr)
       : out_(out), h_(h), order_(order), dumps_(dumps) {}
-  void on_header(const StreamHeader& h) override { h_ = h; }
+  void on_header(const StreamHeader& h) override {
+    h_ = h;
+    if (dumps_) dumps_->header(h);
+  }
   void on_imesh(const ImeshOutput& im) override {
     if (order_) *order_ = im.coded_to_original;
     if (dumps_) dumps_->imesh(im);
@@ -378,6 +430,7 @@ std::string element_label(const SyntaxEvent& e) {
 DumpWriter::DumpWriter(DecodeDump& d) : impl_(std::make_unique<DumpObserver>(d)) {}
 DumpWriter::~DumpWriter() = default;
 DecoderObserver& DumpWriter::observer() { return *impl_; }
+void DumpWriter::imesh(const ImeshOutput& im) { static_cast<DumpObserver&>(*impl_).imesh(im); }
 void DumpWriter::finish() { static_cast<DumpObserver&>(*impl_).finish(); }
 
 Status decode_output(const std::vector<uint8_t>& stream, std::vector<uint8_t>& output, StreamHeader* header) {
@@ -390,13 +443,31 @@ Status decode_output(const std::vector<uint8_t>& stream, std::vector<uint8_t>& o
   return st;
 }
 
-DecodeDump decode_with_dumps(const std::vector<uint8_t>& stream, bool with_dumps) {
+bool DumpSelection::everything() const {
+  return std::all_of(std::begin(stage), std::end(stage), [](bool b) { return b; }) && first_frame == 0 &&
+         last_frame == UINT32_MAX && segments.empty();
+}
+
+std::string DumpSelection::describe() const {
+  if (everything()) return "";
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (Stage st : kStages)
+    if (stage[static_cast<int>(st)]) stages.push_back(stage_name(st));
+  const nlohmann::ordered_json j = {
+      {"stages", stages},
+      {"first_frame", first_frame},
+      {"last_frame", last_frame == UINT32_MAX ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(last_frame)},
+      {"segments", segments.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(segments)}};
+  return j.dump();
+}
+
+DecodeDump decode_with_dumps(const std::vector<uint8_t>& stream, bool with_dumps, const DumpSelection& selection) {
   DecodeDump d;
   if (!with_dumps) {
     d.status = decode_output(stream, d.output, &d.header);
     return d;
   }
-  DumpObserver obs(d);
+  DumpObserver obs(d, selection);
   OutputSink sink(d.output, d.header, &d.coded_to_original, &obs);
   MemoryByteSource src(stream.data(), stream.size());
   d.status = decode_stream(src, sink, &obs);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -74,6 +75,21 @@ struct DecodeDump {
   std::vector<std::vector<int32_t>> row_levels;
 };
 
+// What a dump writes (`famc dump --stages --frames --segments`, docs/cli.md): the stages listed, and
+// of them the records of frames first_frame .. last_frame and of the segments listed (empty: every
+// segment). Frame 0 is the I mesh: the header, I mesh and skinning sections' syntax and bins, imesh
+// and triangles, written when the frames include 0 and no segment is listed; a segment's syntax, bins
+// and DCT rows cover its frames (written when one of them is selected), pred and recon records are
+// of one frame. The default selects everything.
+struct DumpSelection {
+  bool stage[std::size(kStages)] = {true, true, true, true, true, true, true, true, true};
+  uint32_t first_frame = 0, last_frame = UINT32_MAX;
+  std::vector<uint32_t> segments;
+  bool everything() const;
+  // The selection as JSON text, or "" for everything (the dumps manifest records it).
+  std::string describe() const;
+};
+
 // Writes the stage dumps of the events it is told, exactly as decode_with_dumps writes the golden
 // decoder's: for the events of another decoder (the RTL testbench). finish() moves the files into the
 // DecodeDump's `files`.
@@ -82,6 +98,9 @@ class DumpWriter {
   explicit DumpWriter(DecodeDump& d);
   ~DumpWriter();
   DecoderObserver& observer();
+  // The I mesh section's output (the imesh and triangles dumps), which a decoder hands to its output,
+  // not to its observer: before finish().
+  void imesh(const ImeshOutput& im);
   void finish();
 
  private:
@@ -89,8 +108,10 @@ class DumpWriter {
 };
 
 // Decodes `stream` with the golden decoder and the dump observer. With `with_dumps` false only the
-// output (and the status) is produced, without an observer.
-DecodeDump decode_with_dumps(const std::vector<uint8_t>& stream, bool with_dumps = true);
+// output (and the status) is produced, without an observer. `selection`: the stages and records the
+// dumps hold (the output, the statistics and the counts are the whole stream's whatever it selects).
+DecodeDump decode_with_dumps(const std::vector<uint8_t>& stream, bool with_dumps = true,
+                             const DumpSelection& selection = {});
 
 // The output bytes of a decode without any observer (the plain golden decoder).
 Status decode_output(const std::vector<uint8_t>& stream, std::vector<uint8_t>& output, StreamHeader* header = nullptr);

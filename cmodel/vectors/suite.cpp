@@ -14,6 +14,7 @@
 #include "io/file_output.h"
 #include "vectors/boundaries.h"
 #include "vectors/content.h"
+#include "vectors/dump_compression.h"
 #include "vectors/error_site.h"
 #include "vectors/errors.h"
 #include "vectors/md5.h"
@@ -119,7 +120,25 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stream, const DecodeDump& d) {
+namespace {
+
+// The dumps manifest of the compact form: its entries of the hex dumps and output.bin (the text
+// dumps are not written).
+std::string hex_only_manifest(const std::string& manifest) {
+  nlohmann::ordered_json m = nlohmann::ordered_json::parse(manifest);
+  nlohmann::ordered_json files = nlohmann::ordered_json::array();
+  for (const auto& f : m.at("files")) {
+    const std::string name = f.at("file");
+    if (name.size() < 4 || name.compare(name.size() - 4, 4, ".txt") != 0) files.push_back(f);
+  }
+  m["files"] = files;
+  return m.dump(1) + "\n";
+}
+
+}  // namespace
+
+json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stream, const DecodeDump& d,
+                        bool compact) {
   fs::create_directories(dir);
   json files = json::object();
   auto put = [&](const std::string& file, const void* data, size_t size) {
@@ -136,7 +155,17 @@ json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stre
   put("output.bin", d.output.data(), d.output.size());
   const std::string md5_line = md5_hex(d.output) + "  output.bin\n";
   put("output.md5", md5_line.data(), md5_line.size());
-  for (const auto& [file, text] : d.files) put(file, text.data(), text.size());
+  for (const auto& [file, text] : d.files) {
+    if (!compact) {
+      put(file, text.data(), text.size());
+    } else if (file == "dumps.json") {
+      const std::string manifest = hex_only_manifest(text);
+      put(file, manifest.data(), manifest.size());
+    } else if (file.size() > 4 && file.compare(file.size() - 4, 4, ".hex") == 0) {
+      const std::string packed = compress_dump(text);
+      put(file + kCompressedSuffix, packed.data(), packed.size());
+    }
+  }
   return files;
 }
 

@@ -66,8 +66,11 @@ std::pair<int, int> context_coverage_count(const ContextCoverage& c);
 // Writes the files of one vector into `dir` (created if needed): for a stream that decodes,
 // stream.famc, output.bin, output.md5 and every dump of `d` (decode_with_dumps of `stream`); for one
 // that does not (an error vector), stream.famc and error.txt (the error code, then the golden
-// decoder's message). Returns {file: {"bytes", "md5"}} of what it wrote.
-nlohmann::json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stream, const DecodeDump& d);
+// decoder's message). With `compact`, the stage dumps are their hex words only, each X.hex as
+// X.hex.zst (dump_compression.h), and dumps.json lists those. Returns {file: {"bytes", "md5"}} of
+// what it wrote.
+nlohmann::json write_vector_files(const std::string& dir, const std::vector<uint8_t>& stream, const DecodeDump& d,
+                                  bool compact = false);
 
 // Files and folders as the suite writes them; each file is written atomically (io/file_output.h).
 std::vector<uint8_t> read_file_bytes(const std::string& path);

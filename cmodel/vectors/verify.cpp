@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "io/mesh_io.h"
+#include "vectors/dump_compression.h"
 #include "vectors/dumps.h"
 #include "vectors/error_site.h"
 #include "vectors/suite.h"
@@ -137,6 +138,11 @@ class Golden {
       const std::vector<uint8_t> b = read_file_bytes(dir_ + "/" + file);
       return files_[file] = std::string(b.begin(), b.end());
     }
+    const std::string packed = dir_ + "/" + file + kCompressedSuffix;  // famc dump's compact form
+    if (!dir_.empty() && fs::exists(packed)) {
+      const std::vector<uint8_t> b = read_file_bytes(packed);
+      return files_[file] = decompress_dump(std::string(b.begin(), b.end()), packed);
+    }
     if (!produced_) {  // the folder lacks it: the golden decoder's dumps of the stream
       produced_ = std::make_unique<DecodeDump>(decode_with_dumps(stream));
       files_["output.bin"].assign(produced_->output.begin(), produced_->output.end());
@@ -177,9 +183,10 @@ std::string lower(std::string s) {
   return s;
 }
 
-// The golden file a candidate file name stands for: the one its name ends with (case-insensitive).
+// The golden file a candidate file name stands for: the one its name ends with (case-insensitive),
+// the compact form's suffix aside.
 std::string golden_name_of(const std::string& candidate_file) {
-  const std::string name = fs::path(candidate_file).filename().string();
+  const std::string name = without_compressed_suffix(fs::path(candidate_file).filename().string());
   for (const std::string& g : golden_files())
     if (ends_with_ignoring_case(name, g)) return g;
   return {};
@@ -537,7 +544,8 @@ FileVerdict compare_file(const std::string& file, const std::string& cand_path, 
   v.file = file;
   v.candidate = cand_path;
   const std::vector<uint8_t> kb = read_file_bytes(cand_path);
-  const std::string k(kb.begin(), kb.end());
+  const std::string k = is_compressed_name(cand_path) ? decompress_dump(std::string(kb.begin(), kb.end()), cand_path)
+                                                      : std::string(kb.begin(), kb.end());
   if (file == kErrorFile) {
     const std::string code = first_line(k);
     if (g.expected_error.empty())
@@ -589,7 +597,7 @@ std::vector<std::pair<std::string, std::string>> candidate_files(const std::stri
       if (found.count(g)) pairs.emplace_back(g, found[g]);
     if (pairs.empty())
       throw VerifyUsageError("the candidate folder " + candidate + " holds none of the dump files (names ending with "
-                             "output.bin, error.txt, <stage>.txt or <stage>.hex)");
+                             "output.bin, error.txt, <stage>.txt or <stage>.hex, or those with .zst)");
   } else if (fs::exists(candidate, ec)) {
     const std::string which = stage_file.empty() ? golden_name_of(candidate) : lower(stage_file);
     if (std::find(golden_files().begin(), golden_files().end(), which) == golden_files().end())

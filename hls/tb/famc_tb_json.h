@@ -3,14 +3,16 @@
 // the estimate with a run field by field:
 //
 //   {"tool": "famc_rtl_run", "schema_version": 1,
-//    "stream": {"path", "bytes", "vertices", "p_frames"}, "config": {...} | null,
+//    "stream": {"path", "bytes", "vertices", "p_frames", "segments"}, "config": {...} | null,
 //    "status": {"code", "error", "process"}, "cycles", "bins": {"regular", "bypass", "terminate", "per_cycle"},
 //    "processes": [{"name", "busy", "stall_in", "stall_out"}], "fifos": [{"name", "depth", "words", "peak"}],
-//    "output_md5": "..." | null, ...the tool's own fields...,
+//    "phases": [...] | null, "frames": [...] | null, "output_md5": "..." | null, ...the tool's own fields...,
 //    "exit_code", "exit_status", "error": null | {"message"}}
 //
 // A process's busy cycles are famc cycles' "busy" (cycle-exact with the RTL); the stall counts are the
-// HLS model's own (null from the RTL, whose probes count busy cycles only).
+// HLS model's own (null from the RTL, whose probes count busy cycles only). The phases and frames
+// (famc cycles' per-phase and per-frame figures) are the RTL's (rtl_sim/tb/famc_rtl_phases.h): null
+// here, and from the HLS model, whose cycle model keeps no phases.
 #pragma once
 
 #include <cstdio>
@@ -50,7 +52,7 @@ inline Json report_json(const char* tool, const std::string& path, size_t bytes,
   fifo("out", r.fifo_out);
   return {{"tool", tool},
           {"schema_version", 1},
-          {"stream", {{"path", path}, {"bytes", bytes}, {"vertices", out.V}, {"p_frames", out.F}}},
+          {"stream", {{"path", path}, {"bytes", bytes}, {"vertices", out.V}, {"p_frames", out.F}, {"segments", nullptr}}},
           {"config", nullptr},
           {"status",
            {{"code", famc_hls::status_code_name(r.status.code)},
@@ -64,6 +66,8 @@ inline Json report_json(const char* tool, const std::string& path, size_t bytes,
             {"per_cycle", r.cycles == 0 ? 0.0 : static_cast<double>(bins) / static_cast<double>(r.cycles)}}},
           {"processes", processes},
           {"fifos", fifos},
+          {"phases", nullptr},
+          {"frames", nullptr},
           {"output_md5", r.ok() ? Json(out.position_md5()) : Json(nullptr)}};
 }
 

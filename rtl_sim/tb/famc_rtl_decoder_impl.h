@@ -3,6 +3,7 @@
 // includes the configuration's Verilated headers first.
 #pragma once
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -72,7 +73,7 @@ inline int64_t sign_extend(uint64_t v, int bits) {
 }
 
 // The decoder of one configuration (Top: a Verilated famc_dec_top). Probe names are Verilator's
-// flattened names of the signals marked public_flat_rd in rtl_sim/.
+// flattened names of the signals marked public_flat_rd in the probes bound into the design (rtl_sim/probes).
 // Top: the Verilated famc_dec_top of one build; kTrace: built with FST tracing; kProbes: the design
 // is the famc RTL, with its probes and configuration inputs (a user's decoder behind the same ports
 // has neither: then only the output, the status and the cycles are reported, in the standard
@@ -211,7 +212,7 @@ class VerilatedDecoder final : public Decoder {
       const bool out_fire = top_->out_valid_o && top_->out_ready_i;
       bool progress = in_fire || out_fire;
 
-      if constexpr (kProbes) read_probes(opt, events.get(), rep, abs_bytes, progress);
+      if constexpr (kProbes) read_probes(opt, events.get(), rep, abs_bytes, progress, cycle);
       refused = top_->in_valid_i && !top_->in_ready_o;
       if (in_fire) {
         ++rep.fifo_in.words;
@@ -237,11 +238,11 @@ class VerilatedDecoder final : public Decoder {
       tick();
       if constexpr (kProbes) {
         auto* r = top_->rootp;
-        peak(rep.fifo_in.peak, r->famc_dec_top__DOT__probe_count_in);
-        peak(rep.fifo_parse.peak, r->famc_dec_top__DOT__probe_count_parse);
-        peak(rep.fifo_levels.peak, r->famc_dec_top__DOT__probe_count_levels);
-        peak(rep.fifo_samples.peak, r->famc_dec_top__DOT__probe_count_samples);
-        peak(rep.fifo_out.peak, r->famc_dec_top__DOT__probe_count_out);
+        peak(rep.fifo_in.peak, r->famc_dec_top__DOT__u_fifo_in__DOT__u_probe__DOT__count);
+        peak(rep.fifo_parse.peak, r->famc_dec_top__DOT__u_fifo_parse__DOT__u_probe__DOT__count);
+        peak(rep.fifo_levels.peak, r->famc_dec_top__DOT__u_fifo_levels__DOT__u_probe__DOT__count);
+        peak(rep.fifo_samples.peak, r->famc_dec_top__DOT__u_fifo_samples__DOT__u_probe__DOT__count);
+        peak(rep.fifo_out.peak, r->famc_dec_top__DOT__u_fifo_out__DOT__u_probe__DOT__count);
       }
       idle = progress ? 0 : idle + 1;
       if (!done && idle > kDeadlockCycles) {
@@ -254,11 +255,11 @@ class VerilatedDecoder final : public Decoder {
     rep.assertion_failures = ctx_->errorCount() - errors_at_start_;
     if constexpr (kProbes) {
       auto* r = top_->rootp;
-      rep.fifo_in.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_bytes);
-      rep.fifo_parse.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_parse);
-      rep.fifo_levels.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_levels);
-      rep.fifo_samples.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_samples);
-      rep.fifo_out.depth = static_cast<int>(r->famc_dec_top__DOT__probe_depth_out);
+      rep.fifo_in.depth = static_cast<int>(r->famc_dec_top__DOT__u_fifo_in__DOT__u_probe__DOT__depth);
+      rep.fifo_parse.depth = static_cast<int>(r->famc_dec_top__DOT__u_fifo_parse__DOT__u_probe__DOT__depth);
+      rep.fifo_levels.depth = static_cast<int>(r->famc_dec_top__DOT__u_fifo_levels__DOT__u_probe__DOT__depth);
+      rep.fifo_samples.depth = static_cast<int>(r->famc_dec_top__DOT__u_fifo_samples__DOT__u_probe__DOT__depth);
+      rep.fifo_out.depth = static_cast<int>(r->famc_dec_top__DOT__u_fifo_out__DOT__u_probe__DOT__depth);
       rep.fifo_parse.words = rep.parser.tokens;
       rep.fifo_levels.words = rep.delta.tokens;
       rep.fifo_samples.words = rep.dequant_idct.tokens;
@@ -273,107 +274,123 @@ class VerilatedDecoder final : public Decoder {
 
   // The probes of this cycle (they describe what the coming edge does): counters, stage events and
   // coverage. Only the famc RTL has them (Verilator's flattened names of its public_flat_rd signals).
-  void read_probes(const RunOptions& opt, StageEvents* events, Report& rep, uint64_t& abs_bytes, bool& progress) {
+  void read_probes(const RunOptions& opt, StageEvents* events, Report& rep, uint64_t& abs_bytes, bool& progress,
+                   uint64_t cycle) {
     auto* r = top_->rootp;
+    // the phase each process works on in this cycle
+    const unsigned ph[4] = {r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__phase,
+                            r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__phase,
+                            r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__phase,
+                            r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__phase};
+    const unsigned most = std::max(std::max(ph[0], ph[1]), std::max(ph[2], ph[3]));
+    if (most >= rep.phases.size()) rep.phases.resize(most + 1);
+    Report::Phase& parser_phase = rep.phases[ph[0]];
     // A data byte read in this cycle: by the engine's bin, or by one of the bypass slices after it.
-    const bool byte_now = r->famc_dec_top__DOT__u_parser__DOT__probe_data_byte;
-    const uint64_t slice_read = r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_fetched;
+    const bool byte_now = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__data_byte;
+    const uint64_t slice_read = r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__u_probe__DOT__slice_fetched;
     const bool late_read = (slice_read >> (kSlices - 1)) & 1;
     const uint64_t bytes_before = abs_bytes;
     if (byte_now) ++abs_bytes;
-    if (opt.coverage && r->famc_dec_top__DOT__u_parser__DOT__probe_busy)
-      ++opt.coverage->state_steps[r->famc_dec_top__DOT__u_parser__DOT__probe_state];
-    if (r->famc_dec_top__DOT__u_parser__DOT__probe_bin_valid) {
-      const unsigned kind = r->famc_dec_top__DOT__u_parser__DOT__probe_bin_kind;
+    if (opt.coverage && r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__busy)
+      ++opt.coverage->state_steps[r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__state];
+    if (r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__bin_valid) {
+      const unsigned kind = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__bin_kind;
       if (opt.coverage && kind == 0)
-        ++(r->famc_dec_top__DOT__u_parser__DOT__probe_bin ? opt.coverage->ctx_ones
-                                                           : opt.coverage->ctx_zeros)[r->famc_dec_top__DOT__u_parser__DOT__probe_bin_ctx];
+        ++(r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__bin ? opt.coverage->ctx_ones
+                                                           : opt.coverage->ctx_zeros)[r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__bin_ctx];
       (kind == 0 ? rep.parser.bins_regular : kind == 1 ? rep.parser.bins_bypass : rep.parser.bins_terminate)++;
+      (kind == 0 ? parser_phase.bins_regular : kind == 1 ? parser_phase.bins_bypass : parser_phase.bins_terminate)++;
       if (events) {
         famc::BinEvent e{};
         e.kind = static_cast<famc::BinKind>(kind);
         e.ctx = -1;
         if (kind == 0) {
-          const unsigned before = r->famc_dec_top__DOT__u_parser__DOT__probe_ctx_before;
-          const unsigned after = r->famc_dec_top__DOT__u_parser__DOT__probe_ctx_after;
-          e.ctx = static_cast<int16_t>(r->famc_dec_top__DOT__u_parser__DOT__probe_bin_ctx);
+          const unsigned before = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__ctx_before;
+          const unsigned after = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__ctx_after;
+          e.ctx = static_cast<int16_t>(r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__bin_ctx);
           e.state_before = static_cast<uint8_t>(before >> 1);
           e.mps_before = static_cast<uint8_t>(before & 1);
           e.state_after = static_cast<uint8_t>(after >> 1);
           e.mps_after = static_cast<uint8_t>(after & 1);
         }
-        e.bin = r->famc_dec_top__DOT__u_parser__DOT__probe_bin;
-        e.range = r->famc_dec_top__DOT__u_parser__DOT__probe_range;
-        e.offset = r->famc_dec_top__DOT__u_parser__DOT__probe_offset;
-        e.bit_position = (bytes_before + (byte_now && !late_read)) * 8 - r->famc_dec_top__DOT__u_parser__DOT__probe_cache_bits;
+        e.bin = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__bin;
+        e.range = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__range;
+        e.offset = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__offset;
+        e.bit_position = (bytes_before + (byte_now && !late_read)) * 8 - r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__cache_bits;
         events->bin(e);
       }
       // the bypass bins the slices decoded after it in the same cycle
-      const uint64_t slices = r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_valid;
+      const uint64_t slices = r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__u_probe__DOT__slice_valid;
       for (int s = 1; s < kSlices && ((slices >> s) & 1); ++s) {
         ++rep.parser.bins_bypass;
+        ++parser_phase.bins_bypass;
         if (!events) continue;
         famc::BinEvent e{};
         e.kind = famc::BinKind::bypass;
         e.ctx = -1;
-        e.bin = (r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_bin >> s) & 1;
-        e.range = r->famc_dec_top__DOT__u_parser__DOT__probe_range;
-        e.offset = (r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_offset >> (9 * s)) & 0x1ff;
+        e.bin = (r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__u_probe__DOT__slice_bin >> s) & 1;
+        e.range = r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__range;
+        e.offset = (r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__u_probe__DOT__slice_offset >> (9 * s)) & 0x1ff;
         const bool read_by_now = byte_now && (!late_read || ((slice_read >> s) & 1));
         e.bit_position = (bytes_before + read_by_now) * 8 -
-                         ((r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__probe_slice_cache_bits >> (5 * s)) & 0x1f);
+                         ((r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__u_probe__DOT__slice_cache_bits >> (5 * s)) & 0x1f);
         events->bin(e);
       }
     }
-    if (r->famc_dec_top__DOT__u_delta__DOT__probe_level_step) {  // counted as the HLS model counts them
+    if (r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__level_step) {  // counted as the HLS model counts them
       ++rep.delta.levels;
-      if (r->famc_dec_top__DOT__u_delta__DOT__probe_predicted) ++rep.delta.adds;
+      if (r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__predicted) ++rep.delta.adds;
     }
-    if (r->famc_dec_top__DOT__u_delta__DOT__probe_level_valid) {
+    if (r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__level_valid) {
       if (events)
-        events->level(r->famc_dec_top__DOT__u_delta__DOT__probe_array, r->famc_dec_top__DOT__u_delta__DOT__probe_row,
-                      r->famc_dec_top__DOT__u_delta__DOT__probe_p, r->famc_dec_top__DOT__u_delta__DOT__probe_f,
-                      r->famc_dec_top__DOT__u_delta__DOT__probe_length,
-                      static_cast<int32_t>(sign_extend(r->famc_dec_top__DOT__u_delta__DOT__probe_level, 20)));
+        events->level(r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__array, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__row,
+                      r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__p, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__f,
+                      r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__length,
+                      static_cast<int32_t>(sign_extend(r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__level, 20)));
     }
-    if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff_valid) {
+    if (r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__coeff_valid) {
       ++rep.dequant_idct.dequant_mults;
-      if (events) events->coeff(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_coeff));
+      if (events) events->coeff(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__coeff));
     }
-    rep.dequant_idct.idct_macs += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs;
-    rep.dequant_idct.idct_macs_nonzero += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_macs_nonzero;
-    rep.dequant_idct.rows += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_row_in;
-    rep.delta.rows += r->famc_dec_top__DOT__u_delta__DOT__probe_row_out;
-    rep.recon.pair_steps += r->famc_dec_top__DOT__u_recon__DOT__probe_pair_step;
-    rep.parser.bytes += r->famc_dec_top__DOT__u_parser__DOT__probe_section_byte;
-    rep.parser.tokens += r->famc_dec_top__DOT__u_parser__DOT__probe_token_out;
-    rep.delta.tokens += r->famc_dec_top__DOT__u_delta__DOT__probe_token_out;
-    rep.dequant_idct.tokens += r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_token_out;
-    rep.recon.tokens += r->famc_dec_top__DOT__u_recon__DOT__probe_token_out;
-    if (r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample_valid) {
+    rep.dequant_idct.idct_macs += r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__macs;
+    rep.dequant_idct.idct_macs_nonzero += r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__macs_nonzero;
+    rep.dequant_idct.rows += r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__row_in;
+    rep.delta.rows += r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__row_out;
+    rep.recon.pair_steps += r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__pair_step;
+    rep.parser.bytes += r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__section_byte;
+    rep.parser.tokens += r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__token_out;
+    rep.delta.tokens += r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__token_out;
+    rep.dequant_idct.tokens += r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__token_out;
+    rep.recon.tokens += r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__token_out;
+    if (r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__sample_valid) {
       ++rep.dequant_idct.samples;
       if (events)
-        events->sample(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_sample),
-                       r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_num_frames);
+        events->sample(static_cast<int32_t>(r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__sample),
+                       r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__num_frames);
     }
-    if (r->famc_dec_top__DOT__u_recon__DOT__probe_pair_macs) rep.recon.macs += 12;
-    if (r->famc_dec_top__DOT__u_recon__DOT__probe_vertex_valid) {
+    if (r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__pair_macs) rep.recon.macs += 12;
+    if (r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__vertex_valid) {
       ++rep.recon.positions;
       if (events) {
-        const int64_t pred[3] = {sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_x, 48),
-                                 sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_y, 48),
-                                 sign_extend(r->famc_dec_top__DOT__u_recon__DOT__probe_pred_z, 48)};
-        const uint16_t pos[3] = {static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_x),
-                                 static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_y),
-                                 static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__probe_position_z)};
-        events->vertex(r->famc_dec_top__DOT__u_recon__DOT__probe_vertex, r->famc_dec_top__DOT__u_recon__DOT__probe_frame,
+        const int64_t pred[3] = {sign_extend(r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__pred_x, 48),
+                                 sign_extend(r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__pred_y, 48),
+                                 sign_extend(r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__pred_z, 48)};
+        const uint16_t pos[3] = {static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__position_x),
+                                 static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__position_y),
+                                 static_cast<uint16_t>(r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__position_z)};
+        events->vertex(r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__vertex, r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__frame,
                        pred, pos);
       }
     }
-    count_busy(rep.parser.steps, r->famc_dec_top__DOT__u_parser__DOT__probe_busy, progress);
-    count_busy(rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__probe_busy, progress);
-    count_busy(rep.dequant_idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__probe_busy, progress);
-    count_busy(rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__probe_busy, progress);
+    count_busy(rep.parser.steps, r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__busy, progress);
+    parser_phase.parser_steps += r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__step;
+    count_busy(rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy, progress);
+    count_busy(rep.dequant_idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy, progress);
+    count_busy(rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy, progress);
+    rep.phases[ph[1]].busy[0] += r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy;
+    rep.phases[ph[2]].busy[1] += r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy;
+    rep.phases[ph[3]].busy[2] += r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy;
+    if (r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy) rep.phases[ph[3]].end = cycle;
   }
 
   // The busy cycles of a process (docs/hls.md: iterations that did work), kept in `steps`.

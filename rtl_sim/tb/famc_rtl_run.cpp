@@ -1,8 +1,9 @@
 // famc_rtl_run: decodes famc streams with the RTL decoder (famc_dec_top, Verilated) and prints the
 // status, the cycles and the per-process counters as famc_hls_run does; --table prints the same
 // markdown rows (docs/hls_counts.md), --dump writes the output and the stage dumps in the vectors'
-// formats, so that `famc verify` checks them; --json prints one JSON document instead of the report,
-// with the fields of `famc cycles --json` (hls/tb/famc_tb_json.h).
+// formats (every stage but syntax: famc_rtl_dumps.h), so that `famc verify` checks them; --json
+// prints one JSON document instead of the report, with the fields of `famc cycles --json`
+// (hls/tb/famc_tb_json.h), its phases and frames included (famc_rtl_phases.h).
 //
 //   famc_rtl_run [CONFIG] [--build B | --level N] [--x-seed S] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
 //   famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
@@ -33,6 +34,8 @@
 
 #include "famc_hls_report.h"
 #include "famc_rtl_decoder.h"
+#include "famc_rtl_dumps.h"
+#include "famc_rtl_phases.h"
 #include "famc_tb_cli.h"
 #include "famc_tb_json.h"
 #include "spec/famc_profile.h"
@@ -189,6 +192,11 @@ int run(int argc, char** argv, bool& json) {
     outcome.add(in, misbehaved, r.ok(), why);
     if (json) {
       famc_tb::Json doc = famc_tb::report_json("famc_rtl_run", in, bytes.size(), out, r, false);
+      // the phases and frames as famc cycles lists them (the stream header's segment_frames: byte 9)
+      doc["phases"] = famc_rtl::phases_json(r, out.F, bytes.size() > 9 ? bytes[9] : 0);
+      doc["frames"] = famc_rtl::frames_json(doc["phases"]);
+      doc["stream"]["segments"] = doc["phases"].is_null() ? famc_tb::Json(nullptr)
+                                                          : famc_tb::Json(doc["phases"].size() - 4);
       doc["config"] = config_json(opt.arch, config_file);
       doc["build"] = build;
       doc["level"] = dec->level();
@@ -209,12 +217,13 @@ int run(int argc, char** argv, bool& json) {
                               out.position_md5().c_str());
     }
     if (writer) {
+      famc_rtl::write_imesh(*writer, out);
       writer->finish();
       const std::vector<uint8_t> pos = out.position_bytes();
       write_file(dump_dir + "/output.bin", std::string(pos.begin(), pos.end()));
-      for (const char* stage : {"bins", "levels", "coeffs", "idct", "pred", "recon"})
+      for (const famc::vectors::Stage stage : famc_rtl::kDumpedStages)
         for (const char* ext : {".txt", ".hex"}) {
-          const std::string name = std::string(stage) + ext;
+          const std::string name = std::string(famc::vectors::stage_name(stage)) + ext;
           write_file(dump_dir + "/" + name, dumps.files[name]);
         }
     }

@@ -906,6 +906,145 @@ TEST_F(Cli, QualityBeyondTheGridIsClampedAndTheChosenQualityIsReported) {
   EXPECT_TRUE(contains(out_, std::string("at q ") + q_text)) << out_;
 }
 
+// The lines of a text file after its one comment line.
+std::vector<std::string> records(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+// famc info reads each segment's quantisation steps from its header: the steps the full decoder
+// reports (the syntax dump's step_d, step_b, step_residual), and the quality they stand for, which is
+// the q famc encode reports in text and JSON (--bits or the --kg / --max-error search's choice) within
+// the residual step's rounding.
+TEST_F(Cli, InfoReportsTheQuantisationEncodeChose) {
+  for (const std::string& target : {"--bits 8", "--bits 11", "--kg 0.5", "--max-error 0.05"}) {
+    fs::remove(dir_ / "s.famc");
+    ASSERT_EQ(famc("encode in -o s.famc --segment 4 " + target + " --json"), 0) << target << ": " << err_;
+    const double q = parse_json(out_).at("coding").at("quality");
+    ASSERT_EQ(famc("info s.famc --json"), 0) << err_;
+    const nlohmann::json info = parse_json(out_);
+    fs::remove_all(dir_ / "d");
+    ASSERT_EQ(famc("dump s.famc -o d --format text --stages syntax"), 0) << err_;
+    const std::vector<std::string> syntax = records(read_text(dir_ / "d" / "syntax.txt"));
+    ASSERT_EQ(info.at("segments").size(), 2u);
+    for (size_t s = 0; s < 2; ++s) {
+      const nlohmann::json& seg = info.at("segments")[s];
+      for (const char* step : {"d", "b", "residual"}) {
+        const std::string element = " seg" + std::to_string(s) + " step_" + step + " ";
+        std::string value;
+        for (const std::string& line : syntax)
+          if (contains(line, element)) value = line.substr(line.rfind(' ') + 1);
+        EXPECT_EQ(std::to_string(seg.at("steps").at(step).get<uint32_t>()), value) << target << element;
+      }
+      const double residual = seg.at("steps").at("residual");
+      EXPECT_NEAR(seg.at("quality").get<double>(), q, 0.75 / (residual - 0.5)) << target << " segment " << s;
+    }
+    EXPECT_EQ(info.at("quality"), info.at("segments")[0].at("quality"));
+    ASSERT_EQ(famc("info s.famc"), 0) << err_;
+    char line[64];
+    std::snprintf(line, sizeof line, "quality   q %.3f", info.at("quality").get<double>());
+    EXPECT_TRUE(contains(out_, line)) << out_;
+  }
+}
+
+// famc dump: compact by default (the hex dumps, each X.hex as X.hex.zst, the same bytes once
+// decompressed, which famc verify reads on either side; the text dumps only with --format text), the
+// size of each stage printed, and --stages, --frames and --segments selecting records (checked
+// against the whole text dump: the syntax records name their section, pred and recon their frame).
+TEST_F(Cli, DumpIsCompactByDefaultAndSelectsStagesFramesAndSegments) {
+  ASSERT_EQ(famc("encode in -o s.famc --segment 4 --quiet"), 0) << err_;
+  ASSERT_EQ(famc("dump s.famc -o text --format text"), 0) << err_;
+  ASSERT_EQ(famc("dump s.famc -o compact"), 0) << err_;
+  const std::string report = out_;
+  uint64_t text_bytes = 0, compact_bytes = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "text")) {
+    const std::string name = e.path().filename().string(), ext = e.path().extension().string();
+    if (name == "dumps.json") continue;
+    if (ext != ".txt" && ext != ".hex") {
+      EXPECT_EQ(read_text(dir_ / "compact" / name), read_text(e.path())) << name;
+      continue;
+    }
+    text_bytes += fs::file_size(e.path());
+    EXPECT_FALSE(exists("compact/" + name)) << name;
+    if (ext == ".txt") {
+      EXPECT_FALSE(exists("compact/" + name + ".zst")) << name;
+      continue;
+    }
+    const std::string packed = read_text(dir_ / "compact" / (name + ".zst"));
+    ASSERT_FALSE(packed.empty()) << name;
+    EXPECT_EQ(packed.substr(0, 4), std::string("\x28\xb5\x2f\xfd", 4)) << name << ": not a Zstandard frame";
+    compact_bytes += packed.size();
+    EXPECT_TRUE(contains(report, "  " + name.substr(0, name.find('.')) + " ")) << report;
+  }
+  for (const auto& f : parse_json(read_text(dir_ / "compact" / "dumps.json")).at("files"))
+    EXPECT_FALSE(contains(f.at("file").get<std::string>(), ".txt")) << f;
+  EXPECT_LT(compact_bytes * 3, text_bytes) << compact_bytes << " of " << text_bytes;
+  std::printf("[ result   ] famc dump: stage dumps %llu bytes compact, %llu as text and hex\n",
+              static_cast<unsigned long long>(compact_bytes), static_cast<unsigned long long>(text_bytes));
+  // the compact hex files are the text form's: verify finds every word equal, either way round (a
+  // compact golden's text dumps are made from its stream)
+  EXPECT_EQ(famc("verify --golden text --candidate compact"), 0) << out_;
+  EXPECT_TRUE(contains(out_, "bins.hex")) << out_;
+  EXPECT_EQ(famc("verify --golden compact --candidate text"), 0) << out_;
+  {
+    std::ofstream(dir_ / "compact" / "recon.hex.zst", std::ios::binary) << "not zstd";
+  }
+  EXPECT_EQ(famc("verify --golden text --candidate compact"), 4);
+  EXPECT_TRUE(contains(err_, "recon.hex.zst is not a Zstandard frame")) << err_;
+
+  // --stages and --frames: segment 1 is frames 5..8, the last of the stream
+  ASSERT_EQ(famc("dump s.famc -o part --format text --stages syntax,pred,recon --frames 6..7"), 0) << err_;
+  for (const auto& e : fs::directory_iterator(dir_ / "part")) {
+    const std::string name = e.path().filename().string();
+    const std::string stage = name.substr(0, name.find('.'));
+    EXPECT_TRUE(stage == "syntax" || stage == "pred" || stage == "recon" || stage == "stream" || stage == "output" ||
+                stage == "dumps")
+        << name;
+  }
+  std::vector<std::string> want;
+  for (const std::string& r : records(read_text(dir_ / "text" / "recon.txt")))
+    if (contains(r, " t6 ") || contains(r, " t7 ")) want.push_back(r);
+  EXPECT_EQ(records(read_text(dir_ / "part" / "recon.txt")), want);
+  EXPECT_EQ(want.size(), 2u * 50u);
+  want.clear();
+  for (const std::string& r : records(read_text(dir_ / "text" / "syntax.txt")))
+    if (contains(r, " seg1 ")) want.push_back(r);
+  EXPECT_EQ(records(read_text(dir_ / "part" / "syntax.txt")), want);
+  EXPECT_FALSE(want.empty());
+  EXPECT_EQ(read_text(dir_ / "part" / "output.bin"), read_text(dir_ / "text" / "output.bin"));
+  const nlohmann::json manifest = parse_json(read_text(dir_ / "part" / "dumps.json"));
+  EXPECT_EQ(manifest.at("selection").at("first_frame"), 6);
+  EXPECT_EQ(manifest.at("selection").at("last_frame"), 7);
+  EXPECT_FALSE(parse_json(read_text(dir_ / "text" / "dumps.json")).contains("selection"));
+  // --segments 0: segment 0's records only; frame 0 (the I mesh) belongs to no segment
+  ASSERT_EQ(famc("dump s.famc -o seg0 --format text --segments 0"), 0) << err_;
+  want.clear();
+  for (const std::string& r : records(read_text(dir_ / "text" / "syntax.txt")))
+    if (contains(r, " seg0 ")) want.push_back(r);
+  EXPECT_EQ(records(read_text(dir_ / "seg0" / "syntax.txt")), want);
+  EXPECT_TRUE(records(read_text(dir_ / "seg0" / "imesh.txt")).empty());
+  for (const std::string& r : records(read_text(dir_ / "seg0" / "pred.txt"))) EXPECT_EQ(r.rfind("s0 ", 0), 0u) << r;
+  // frame 0 alone: the I mesh, the triangles and the sections before the segments, no DCT row
+  ASSERT_EQ(famc("dump s.famc -o f0 --format text --frames 0"), 0) << err_;
+  EXPECT_EQ(read_text(dir_ / "f0" / "imesh.hex"), read_text(dir_ / "text" / "imesh.hex"));
+  EXPECT_EQ(read_text(dir_ / "f0" / "triangles.txt"), read_text(dir_ / "text" / "triangles.txt"));
+  EXPECT_TRUE(records(read_text(dir_ / "f0" / "levels.txt")).empty());
+  EXPECT_TRUE(records(read_text(dir_ / "f0" / "recon.hex")).empty());
+  for (const std::string& r : records(read_text(dir_ / "f0" / "syntax.txt")))
+    EXPECT_FALSE(contains(r, " seg0 ") || contains(r, " seg1 ")) << r;
+
+  for (const char* bad : {"--stages nope", "--stages bins,", "--frames 5..2", "--frames x", "--frames -1",
+                          "--segments 1,a", "--format zip"}) {
+    EXPECT_EQ(famc(std::string("dump s.famc -o bad ") + bad), 2) << bad;
+    EXPECT_FALSE(exists("bad")) << bad;
+    EXPECT_TRUE(contains(err_, "famc: ")) << bad << ": " << err_;
+  }
+}
+
 // docs/cli.md documents every command famc --help lists and every option of each.
 TEST_F(Cli, DocsDescribeEveryCommandAndOption) {
   const std::string docs = read_text(FAMC_DOCS_CLI);

@@ -38,10 +38,10 @@ if(FAMC_RTL_XRAND)
     VERILATOR_ARGS -Wall ${FAMC_RTL_XRAND_ARGS})
 endif()
 
-# verilator --lint-only -Wall on every source, as the design's own check: no warning at all (the
-# waivers are in the sources, each with its reason; docs/rtl.md lists them).
+# verilator --lint-only -Wall on every source and the probes bound into them, as the design's own check:
+# no warning at all (the waivers are in the sources, each with its reason; docs/rtl.md lists them).
 add_test(NAME rtl_lint_clean
-         COMMAND ${CMAKE_COMMAND} -DVERILATOR=${VERILATOR_BIN} "-DSOURCES=${FAMC_RTL_SOURCES}"
+         COMMAND ${CMAKE_COMMAND} -DVERILATOR=${VERILATOR_BIN} "-DSOURCES=${FAMC_RTL_SOURCES};${FAMC_RTL_PROBE_SOURCES}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/lint.cmake)
 set_tests_properties(rtl_lint_clean PROPERTIES LABELS rtl_quick)
 

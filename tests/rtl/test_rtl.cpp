@@ -8,8 +8,11 @@
 //    standard FIFO depths, "minimal" against every FIFO of depth 1), with every process's busy count,
 //    the bins, levels, multiply-accumulates and FIFO peaks (field by field); in the others the bins,
 //    levels and MACs are the HLS model's (the cycles are checked against famc cycles, tests/cycles);
-//  - output and dumps: every vector's output md5 and output.bin, and its six stage dumps (bins,
-//    levels, coeffs, idct, pred, recon; text and hex) byte for byte, and `famc verify` on them;
+//  - output and dumps: every vector's output md5 and output.bin, and its eight stage dumps of the RTL
+//    (bins, imesh, triangles, levels, coeffs, idct, pred, recon; text and hex: every stage but syntax)
+//    byte for byte, and `famc verify` on them;
+//  - phases: every phase's end cycle, cycles, bins and busy cycles and every frame's cycles equal
+//    `famc cycles --json`'s;
 //  - errors: every error vector ends with the HLS model's code and message (the C model's, or this
 //    hardware's own refusal);
 //  - robustness: every truncated prefix, a seeded sample of bit flips and byte replacements, and
@@ -34,6 +37,8 @@
 #include "famc_hls_report.h"
 #include "famc_rtl_compare.h"
 #include "famc_rtl_decoder.h"
+#include "famc_rtl_dumps.h"
+#include "famc_rtl_phases.h"
 #include "hls_test_util.h"
 #include "io/mesh_io.h"
 #include "md5.h"
@@ -201,6 +206,7 @@ TEST_P(RtlConfig, EveryVectorReproducesItsOutputAndStageDumps) {
     famc_rtl::RunOptions opt;
     opt.observer = &writer.observer();
     const RtlRun r = decode_rtl(s, config, opt);
+    famc_rtl::write_imesh(writer, r.out);
     writer.finish();
     ASSERT_TRUE(r.report.ok()) << name << ": " << famc_hls::status_code_name(r.out.code) << " ("
                                << famc_hls::error_message(r.out.error) << ")";
@@ -214,9 +220,9 @@ TEST_P(RtlConfig, EveryVectorReproducesItsOutputAndStageDumps) {
       std::ofstream(cand / "output.bin", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
                                                                   static_cast<std::streamsize>(bytes.size()));
     }
-    for (const char* stage : {"bins", "levels", "coeffs", "idct", "pred", "recon"})
+    for (const famc::vectors::Stage stage : famc_rtl::kDumpedStages)
       for (const char* ext : {".txt", ".hex"}) {
-        const std::string file = std::string(stage) + ext;
+        const std::string file = std::string(famc::vectors::stage_name(stage)) + ext;
         const std::vector<uint8_t> golden = read_file(vdir + file);
         const std::string& mine = dumps.files[file];
         EXPECT_TRUE(std::string(golden.begin(), golden.end()) == mine) << name << "/" << file << " differs (" << config
@@ -559,10 +565,57 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   EXPECT_EQ(r.code, 0) << r.out << r.err;
 }
 
+// The phases: the probes' end cycle of every phase (the last cycle recon works on its words), its
+// cycles, bins and every process's busy cycles, and every frame's cycles, against `famc cycles --json
+// --per frame` (its phases are those of --per section and --per segment) on every frozen stream and
+// vector, in every CI configuration; a mismatch names the stream, the phase and the field.
+TEST_P(RtlConfig, EveryPhaseAndFrameTakesFamcCyclesCycles) {
+  namespace fs = std::filesystem;
+  const std::string config = GetParam();
+  const fs::path dir = fs::path(FAMC_RTL_WORK_DIR) / ("phases_" + config);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string log = (dir / "log").string();
+  size_t streams = 0, phases = 0, frames = 0;
+  for (const Named& s : count_streams()) {
+    const fs::path path = dir / "stream.famc";
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(s.bytes.data()), static_cast<std::streamsize>(s.bytes.size()));
+    const ToolRun est_run =
+        run_tool(std::string(FAMC_CLI) + " cycles --json --per frame --config " + config + " " + path.string(), log);
+    ASSERT_EQ(est_run.code, 0) << s.name << ": " << est_run.err;
+    const nlohmann::json est = nlohmann::json::parse(est_run.out);
+    const RtlRun r = decode_rtl(s.bytes, config);
+    ASSERT_TRUE(r.report.ok()) << s.name;
+    const famc_tb::Json run_phases = famc_rtl::phases_json(r.report, r.out.F, s.bytes.size() > 9 ? s.bytes[9] : 0);
+    const nlohmann::json got = nlohmann::json::parse(run_phases.dump());
+    const nlohmann::json got_frames = nlohmann::json::parse(famc_rtl::frames_json(run_phases).dump());
+    const nlohmann::json& want = est.at("phases");
+    ASSERT_EQ(got.size(), want.size()) << s.name << " (" << config << "): phases " << got << " against " << want;
+    for (size_t p = 0; p < want.size(); ++p) {
+      const std::string phase = want[p].at("name");
+      EXPECT_EQ(got[p].at("name"), phase) << s.name;
+      for (const char* field : {"end_cycle", "cycles", "bins", "busy", "parser_steps", "frames", "first_frame"})
+        EXPECT_EQ(got[p].at(field), want[p].at(field))
+            << s.name << " (" << config << "), phase " << phase << ": " << field << " differs";
+    }
+    EXPECT_EQ(got.back().at("end_cycle").get<uint64_t>() + 1, r.report.cycles) << s.name << ": the end word";
+    ASSERT_EQ(got_frames.size(), est.at("frames").size()) << s.name;
+    for (size_t f = 0; f < got_frames.size(); ++f)
+      EXPECT_EQ(got_frames[f], est.at("frames")[f]) << s.name << " (" << config << "), frame " << f;
+    ++streams;
+    phases += want.size();
+    frames += got_frames.size();
+  }
+  std::printf("[ result   ] %s: %zu streams, %zu phases and %zu frames: end cycle, cycles, bins and busy cycles equal "
+              "famc cycles'\n",
+              config.c_str(), streams, phases, frames);
+}
+
 // famc_rtl_run --json: the fields of `famc cycles --json` under the same names, with the estimate's
-// values (cycle-exact: cycles, bins, each process's busy cycles, the FIFO peaks) in two
-// configurations; the output md5 is the text report's; a stream that does not decode and a bad
-// option still give one document, with the exit status.
+// values (cycle-exact: cycles, bins, each process's busy cycles, the FIFO peaks, the phases and
+// frames) in two configurations; the output md5 is the text report's; a stream that does not decode
+// and a bad option still give one document, with the exit status.
 TEST(RtlTools, JsonHasTheFieldsAndValuesOfFamcCycles) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(FAMC_RTL_WORK_DIR) / "tools_json";
@@ -573,7 +626,7 @@ TEST(RtlTools, JsonHasTheFieldsAndValuesOfFamcCycles) {
     ToolRun r = run_tool(std::string(FAMC_RTL_RUN) + " --json --config " + config + " " + good, log);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json run = nlohmann::json::parse(r.out);
-    r = run_tool(std::string(FAMC_CLI) + " cycles --json --config " + config + " " + good, log);
+    r = run_tool(std::string(FAMC_CLI) + " cycles --json --per frame --config " + config + " " + good, log);
     ASSERT_EQ(r.code, 0) << r.err;
     const nlohmann::json est = nlohmann::json::parse(r.out);
     EXPECT_EQ(run.at("tool"), "famc_rtl_run");
@@ -600,6 +653,10 @@ TEST(RtlTools, JsonHasTheFieldsAndValuesOfFamcCycles) {
       EXPECT_EQ(a.at("peak"), b.at("peak")) << config << " " << a.at("name");
       EXPECT_EQ(a.at("words"), b.at("words")) << config << " " << a.at("name");
     }
+    // every phase and frame, each field (end_cycle, cycles, bins, busy, ...) as famc cycles has it
+    EXPECT_EQ(run.at("phases"), est.at("phases")) << config;
+    EXPECT_EQ(run.at("frames"), est.at("frames")) << config;
+    EXPECT_EQ(run.at("stream").at("segments"), est.at("stream").at("segments")) << config;
     r = run_tool(std::string(FAMC_RTL_RUN) + " --config " + config + " " + good, log);
     EXPECT_NE(r.out.find("output md5 " + run.at("output_md5").get<std::string>()), std::string::npos) << r.out;
   }
@@ -609,6 +666,7 @@ TEST(RtlTools, JsonHasTheFieldsAndValuesOfFamcCycles) {
   EXPECT_EQ(j.at("exit_status"), "decode_error");
   EXPECT_EQ(j.at("status").at("code"), "truncated");
   EXPECT_TRUE(j.at("output_md5").is_null());
+  EXPECT_TRUE(j.at("phases").is_null());  // as famc cycles has no phases for a stream that does not decode
   EXPECT_NE(j.at("error").at("message").get<std::string>().find("did not decode"), std::string::npos) << j;
   r = run_tool(std::string(FAMC_RTL_RUN) + " --json --stall abc " + good, log);
   EXPECT_EQ(r.code, 2);

@@ -444,14 +444,15 @@ TEST(Verify, TheSuiteModeVerifiesOnlyWhatTheCandidateSupplies) {
 
 // --- famc dump -----------------------------------------------------------------------------------
 
-// famc dump of a suite vector's stream writes exactly that vector's files (the suite's dumps, frozen
-// for bitstream v1, are the independent reference).
+// famc dump --format text of a suite vector's stream writes exactly that vector's files (the suite's
+// dumps, frozen for bitstream v1, are the independent reference).
 TEST(Dump, OfASuiteStreamIsThatVectorFileForFile) {
   for (const char* name : {"enc_chick_reorder_short", "stress_vertex_order", "stress_k64"}) {
     const fs::path out = temp_dir(std::string("dump_") + name);
     fs::remove_all(out);  // famc dump creates it
     std::string log;
-    ASSERT_EQ(run_famc("dump " + kDir + "/" + name + "/stream.famc -o " + out.string(), &log), 0) << log;
+    ASSERT_EQ(run_famc("dump " + kDir + "/" + name + "/stream.famc -o " + out.string() + " --format text", &log), 0)
+        << log;
     size_t files = 0;
     for (const auto& f : fs::directory_iterator(kDir + "/" + name)) {
       EXPECT_EQ(read_text(out / f.path().filename()), read_text(f.path())) << name << "/" << f.path().filename();
