@@ -108,6 +108,7 @@ bool parse_check_line(const std::string& text, ReportedCheck& out) {
       std::string value;
       if (!(w >> value)) return false;
       if (key == "at") out.section = value;
+      else if (key == "position" && value == "unknown") out.position_unknown = true;
       else if (key == "byte" || key == "bin") {
         const long long v = std::strtoll(value.c_str(), &end, 10);
         if (!end || *end != '\0' || v < 0) return false;

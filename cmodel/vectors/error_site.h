@@ -29,11 +29,14 @@ ErrorSite find_error_site(const std::vector<uint8_t>& stream);
 std::string error_site_line(const ErrorSite& s);
 
 // A check line parsed back (from a golden or a candidate error.txt). Fields a line leaves out stay
-// unset: `id` empty, `section` empty, `byte` / `bin` negative.
+// unset: `id` empty, `section` empty, `byte` / `bin` negative. "check ID position unknown" is the line
+// of a decoder that cannot report where its check fired (the HLS model's and the RTL's status holds the
+// code, the check's number and the process, no position): `position_unknown`.
 struct ReportedCheck {
   std::string id;  // the errors.def name, also accepted as its number
   std::string section;
   int64_t byte = -1, bin = -1;
+  bool position_unknown = false;
 };
 // Finds the line starting with "check " in `error_txt`; false when there is none or it is malformed.
 bool parse_check_line(const std::string& error_txt, ReportedCheck& out);

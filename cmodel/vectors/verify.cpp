@@ -518,13 +518,18 @@ std::string describe(const ReportedCheck& c) {
 
 // The candidate's check line against the golden one (docs/conformance.md, "What conformant means"): the
 // check id and the section always, the byte unless the code is `truncated`, the bin when the candidate
-// reports one. A different check at a later position is a later check than the first failing one.
+// reports one; the check id only when it says "position unknown". A different check at a later
+// position is a later check than the first failing one.
 std::string compare_check(const std::string& candidate, const Golden& g) {
   const ReportedCheck& want = g.site;
   ReportedCheck got;
   if (!parse_check_line(candidate, got))
     return "the candidate's error.txt has no line \"check ID at SECTION byte B [bin N]\"; the golden decoder's is "
            "\"check " + describe(want) + "\"";
+  if (got.position_unknown)  // a decoder that cannot say where: held to the check's identity only
+    return got.id == want.id ? ""
+                             : "the candidate fires check " + got.id + " (position unknown), not the first failing check, " +
+                                   describe(want) + " (" + g.check + ")";
   const bool truncated = g.expected_error == status_code_name(StatusCode::truncated);
   const bool same_place = got.section == want.section && (truncated || got.byte == want.byte) &&
                           (truncated || got.bin < 0 || got.bin == want.bin);

@@ -35,6 +35,11 @@ const char* process_name(uint64_t process) {
                                                         : "unknown";
 }
 
+std::string error_txt(const Decoded& d) {
+  const std::string id = d.error < famc::kNumErrorIds ? famc::error_name(static_cast<famc::ErrorId>(d.error)) : "unknown";
+  return std::string(status_code_name(d.code)) + "\n" + error_message(d.error) + "\ncheck " + id + " position unknown\n";
+}
+
 void peek_header(const uint8_t* data, size_t size, uint32_t& V, uint32_t& T, uint32_t& F) {
   auto u32 = [&](size_t at) {
     return size < at + 4 ? 0u

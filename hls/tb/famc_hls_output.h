@@ -55,6 +55,11 @@ const char* status_code_name(uint64_t code);
 const char* error_message(uint64_t error);
 const char* process_name(uint64_t process);
 
+// The error.txt of a stream the decoder rejected, in the suite's form (docs/conformance.md): the code,
+// the message, and "check ID position unknown" (the status names the check, not where it fired;
+// `famc verify` then compares the code and the check). Precondition: d.code is not ok.
+std::string error_txt(const Decoded& d);
+
 // Header fields V, T, F read from a stream's bytes (0 when the stream is shorter).
 void peek_header(const uint8_t* data, size_t size, uint32_t& V, uint32_t& T, uint32_t& F);
 

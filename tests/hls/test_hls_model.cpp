@@ -36,6 +36,7 @@
 #include "md5.h"
 #include "test_seed.h"
 #include "vectors/stress.h"
+#include "vectors/verify.h"
 
 // ---- heap allocation counter (the whole test binary) ------------------------------------------------
 namespace {
@@ -591,4 +592,51 @@ TEST(HLS_SUITE(Vectors), EveryErrorVectorEndsWithItsErrorAndMessage) {
   std::printf("[ result   ] %zu error vectors: each ends with its expected error code and message (%zu above this "
               "decoder's limits: hw_limit / unsupported_version), at most %llu cycles\n",
               n, adjusted, static_cast<unsigned long long>(max_cycles));
+}
+
+// The model's status as an error.txt (famc_hls::error_txt: the code, the message and "check ID position
+// unknown") passes `famc verify` on every error vector the model does not refuse by its own limits:
+// verify holds it to the code and the first failing check's id (docs/conformance.md). Control: the
+// same line naming another vector's check fails.
+TEST(HLS_SUITE(Vectors), EveryErrorVectorsErrorTxtPassesVerify) {
+  const std::string dir = FAMC_VECTORS_DIR;
+  const std::filesystem::path cand = std::filesystem::path(testing::TempDir()) / "famc_hls_error_txt";
+  const nlohmann::json m = famc::test::suite_manifest();
+  size_t passed = 0, controls = 0;
+  std::string other_id;  // the previous vector's check, when it differs
+  for (const auto& v : m.at("error_vectors")) {
+    const std::string golden = dir + "/" + v.at("folder").get<std::string>();
+    const std::vector<uint8_t> stream = read_file(golden + "/stream.famc");
+    const HlsRun run = decode_hls(stream, Depths::standard, nullptr, budget_for(50000));
+    const Reference ref = decode_reference(stream, false);
+    if (expected_code(stream, ref) != ref.out.code) continue;  // refused by this decoder's limits (the test above)
+    std::filesystem::remove_all(cand);
+    std::filesystem::create_directories(cand);
+    auto verdict = [&](const std::string& text) {
+      std::FILE* f = std::fopen((cand / "error.txt").c_str(), "wb");
+      std::fwrite(text.data(), 1, text.size(), f);
+      std::fclose(f);
+      return famc::vectors::verify_vector(golden, cand.string());
+    };
+    const std::string txt = famc_hls::error_txt(run.out);
+    const famc::vectors::VerifyResult r = verdict(txt);
+    EXPECT_TRUE(r.match()) << v.at("name") << ": " << txt << (r.first_divergence() ? r.first_divergence()->divergence : "");
+    passed += r.match();
+    const std::string id = v.at("check_id");
+    if (!other_id.empty() && other_id != id) {
+      const std::string wrong = txt.substr(0, txt.find("check ")) + "check " + other_id + " position unknown\n";
+      const famc::vectors::VerifyResult w = verdict(wrong);
+      EXPECT_FALSE(w.match()) << v.at("name") << ": " << wrong;
+      if (w.first_divergence()) {
+        EXPECT_NE(w.first_divergence()->divergence.find("not the first failing check"), std::string::npos)
+            << w.first_divergence()->divergence;
+      }
+      ++controls;
+    }
+    other_id = id;
+  }
+  std::filesystem::remove_all(cand);
+  EXPECT_GT(passed, 150u);
+  std::printf("[ result   ] %zu error vectors: the model's error.txt passes famc verify (code and check id); %zu "
+              "with another vector's check id fail\n", passed, controls);
 }

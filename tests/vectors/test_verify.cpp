@@ -383,6 +383,11 @@ TEST(Verify, HoldsTheCandidateToTheFirstFailingCheckAndItsPosition) {
   EXPECT_TRUE(contains(d, "not the first failing check")) << d;
   EXPECT_TRUE(contains(verdict("check delta_offset"), "without its section and byte"));
   EXPECT_TRUE(contains(verdict("my decoder's own words"), "has no line \"check ID"));
+  // a decoder that says it cannot report the position (the HLS model's and the RTL's error.txt) is
+  // held to the check's id: the relaxed p bound's later check still fails it
+  EXPECT_EQ(verdict("check delta_offset position unknown"), "");
+  d = verdict("check dimres_sign position unknown");
+  EXPECT_TRUE(contains(d, "fires check dimres_sign (position unknown), not the first failing check, delta_offset")) << d;
 
   // truncated: the check and the section, not the byte
   const nlohmann::json t = find("segment_truncated", "truncated");
