@@ -10,6 +10,7 @@
 #include "famc_hls_binarizer.h"
 #include "famc_hls_cabac_engine.h"
 #include "famc_hls_limits.h"
+#include "famc_hls_parser_states.h"
 #include "famc_hls_segment_header.h"
 #include "famc_hls_stream_header.h"
 #include "famc_hls_tokens.h"
@@ -19,20 +20,9 @@
 namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
-class DctRow {
+// Its states: parser_states::dct_row (spec/parser_states.def).
+class DctRow : parser_states::dct_row {
  public:
-  enum State : uint8_t {
-    ROW_SKIP_FLAG,
-    ROW_P,
-    ROW_ABS_DIM_RES,
-    ROW_DIM_RES_SIGN,
-    ROW_CODED_BLOCK_FLAG,
-    ROW_SIGNIFICANT_COEFF_FLAG,
-    ROW_LAST_SIGNIFICANT_COEFF_FLAG,
-    ROW_ABS_LEVEL_MINUS1,
-    ROW_COEFF_SIGN_FLAG,
-  };
-
   // The segment's first row; every array's state starts afresh (p_prev 0, f_pred f_max, r 0).
   void begin_segment(const SegmentParams& segment) {
   segment_array_reset:
@@ -49,7 +39,7 @@ class DctRow {
     start_row();
   }
   // The states that decode a multi-bin element: the parser runs its bins, then step() consumes its value.
-  bool decodes_element() const { return state == ROW_P || state == ROW_ABS_DIM_RES || state == ROW_ABS_LEVEL_MINUS1; }
+  bool decodes_element() const { return multi_bin(static_cast<unsigned>(state)); }
 
   // num_clusters: K of the skinning section. done: the segment's last row is complete.
   template <class In>

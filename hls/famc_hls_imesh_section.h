@@ -7,6 +7,7 @@
 
 #include "famc_hls_binarizer.h"
 #include "famc_hls_limits.h"
+#include "famc_hls_parser_states.h"
 #include "famc_hls_stream_header.h"
 #include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
@@ -15,50 +16,41 @@
 namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
-class ImeshSection {
+// Its states: parser_states::imesh_section (spec/parser_states.def).
+class ImeshSection : parser_states::imesh_section {
  public:
-  enum State : uint8_t {
-    VERTEX_ORDER_PRESENT,  // one bypass bin
-    CLEAR_ORDER_MAP,       // one vertex of the permutation check per iteration (when the order is coded)
-    CODED_TO_ORIGINAL,     // FL(index_bits(V)) bypass, one per vertex
-    POSITION_DELTA,        // sUEGk per axis, three per vertex
-    CORNER_DELTA,          // sUEGk per corner, three per triangle
-  };
-
-  void begin() { state = VERTEX_ORDER_PRESENT; }
+  void begin() { state = IM_VERTEX_ORDER_PRESENT; }
   // The states that decode a multi-bin element: the parser runs its bins, then step() consumes its value.
-  bool decodes_element() const {
-    return state == CODED_TO_ORIGINAL || state == POSITION_DELTA || state == CORNER_DELTA;
-  }
+  bool decodes_element() const { return multi_bin(static_cast<unsigned>(state)); }
 
   // done: the section's syntax is complete.
   template <class In>
   Step step(In& in, ParserDatapath& dp, const StreamParams& stream) {
     const int64_t value = dp.element.value();
     switch (static_cast<unsigned>(state)) {
-      case VERTEX_ORDER_PRESENT: {
+      case IM_VERTEX_ORDER_PRESENT: {
         unsigned b = 0;
         if (!dp.bypass(in, b)) return Step::stall;
         vertex_order_present = b;
         dp.emit(order_token(b));
         coded_index = 0;
         if (vertex_order_present)
-          state = CLEAR_ORDER_MAP;
+          state = IM_SEEN_CLEAR;
         else
           begin_positions(dp);
         return Step::busy;
       }
-      case CLEAR_ORDER_MAP: {
+      case IM_SEEN_CLEAR: {
         original_seen[to_u64(coded_index)] = false;
         coded_index = coded_index + 1;
         if (coded_index == stream.num_vertices) {
           coded_index = 0;
           dp.element.start_fl<famc::SyntaxId::coded_to_original>(static_cast<unsigned>(stream.vertex_index_bits));
-          state = CODED_TO_ORIGINAL;
+          state = IM_CODED_TO_ORIGINAL;
         }
         return Step::busy;
       }
-      case CODED_TO_ORIGINAL: {
+      case IM_CODED_TO_ORIGINAL: {
         const uint64_t original = static_cast<uint64_t>(value);
         if (original >= to_u64(stream.num_vertices) || original_seen[original]) {
           dp.fail(famc::ErrorId::vertex_order);
@@ -75,7 +67,7 @@ class ImeshSection {
         }
         return Step::busy;
       }
-      case POSITION_DELTA: {
+      case IM_POSITION_DELTA: {
         const unsigned a = static_cast<unsigned>(axis);
         const int_t<34> sum = static_cast<int64_t>(to_u64(prev_position[a])) + value;  // 33-bit signed before the check
         const int64_t position = static_cast<int64_t>(sum);
@@ -102,10 +94,10 @@ class ImeshSection {
         prev_corner0 = 0;
         corner = 0;
         start_corner_delta(dp, 0);
-        state = CORNER_DELTA;
+        state = IM_CORNER_DELTA;
         return Step::busy;
       }
-      default: {  // CORNER_DELTA
+      default: {  // IM_CORNER_DELTA
         const unsigned c = static_cast<unsigned>(corner);
         corner_delta[c] = value;
         if (c < 2) {
@@ -139,7 +131,7 @@ class ImeshSection {
     axis = 0;
     prev_position[0] = prev_position[1] = prev_position[2] = 0;
     start_position_delta(dp, 0);
-    state = POSITION_DELTA;
+    state = IM_POSITION_DELTA;
   }
   static void start_position_delta(ParserDatapath& dp, unsigned a) {
     dp.element.start_uegk<famc::SyntaxId::position_delta>(famc::ctx::imesh_position_prefix.at(a, 0),

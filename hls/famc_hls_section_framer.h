@@ -11,31 +11,23 @@
 
 #include "famc_hls_binarizer.h"
 #include "famc_hls_cabac_engine.h"
+#include "famc_hls_parser_states.h"
 #include "famc_hls_types.h"
 #include "spec/famc_spec.h"
 
 namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
-class SectionFramer {
+// Its states: parser_states::section_framer (spec/parser_states.def).
+class SectionFramer : parser_states::section_framer {
  public:
-  enum State : uint8_t {
-    SECTION_BYTES,     // the byte count, one byte per iteration
-    ENGINE_START,      // the first 9 bits of the data
-    CONTEXT_INIT,      // one context per iteration
-    END_OF_SECTION,    // the terminating bin
-    ALIGNMENT_BITS,    // the rest of its byte (no byte is read)
-    BYTE_COUNT_CHECK,  // the data ended at the byte count
-    TRAILING_BYTES,    // nothing after the last section
-  };
-
   void open(Section s, ParserDatapath& dp) {
     dp.engine.open_section(s);
     count_byte = 0;
-    state = SECTION_BYTES;
+    state = SEC_BYTE_COUNT;
   }
-  void close() { state = END_OF_SECTION; }
-  void check_trailing() { state = TRAILING_BYTES; }
+  void close() { state = SEC_END_OF_SECTION; }
+  void check_trailing() { state = STREAM_TRAILING_BYTES; }
 
   template <class In>
   Step step(In& in, ParserDatapath& dp) {
@@ -43,7 +35,7 @@ class SectionFramer {
     unsigned b = 0;
     bool end = false;
     switch (static_cast<unsigned>(state)) {
-      case SECTION_BYTES: {
+      case SEC_BYTE_COUNT: {
         if (!engine.read_byte(in, b, end)) return Step::stall;
         if (end) {
           dp.fail(section_truncated(engine.current_section()));
@@ -53,44 +45,44 @@ class SectionFramer {
         count_byte = count_byte + 1;
         if (count_byte == kByteCountBytes) {
           engine.begin_section_data();
-          state = ENGINE_START;
+          state = SEC_ENGINE_INIT;
         }
         return Step::busy;
       }
-      case ENGINE_START: {  // codIRange = 510, codIOffset = the first 9 bits
+      case SEC_ENGINE_INIT: {  // codIRange = 510, codIOffset = the first 9 bits
         if (engine.cached_bits() < 9) {
           if (!engine.refill(in, dp.status)) return Step::stall;
           if (engine.cached_bits() < 9) return Step::busy;
         }
         engine.start(dp.status);
         context = 0;
-        state = CONTEXT_INIT;
+        state = SEC_CTX_INIT;
         return Step::busy;
       }
-      case CONTEXT_INIT: {
+      case SEC_CTX_INIT: {
         engine.init_context(static_cast<unsigned>(context));
         context = context + 1;
         return context == section_contexts(engine.current_section()) ? Step::done : Step::busy;
       }
-      case END_OF_SECTION: {
+      case SEC_END_OF_SECTION: {
         if (!dp.terminate(in, b)) return Step::stall;
         if (b != 1) dp.fail(famc::ErrorId::terminate);
-        state = ALIGNMENT_BITS;
+        state = SEC_ALIGNMENT_ZERO_BITS;
         return Step::busy;
       }
-      case ALIGNMENT_BITS: {
+      case SEC_ALIGNMENT_ZERO_BITS: {
         if (engine.take(engine.cached_bits()) != 0) dp.fail(famc::ErrorId::alignment);
-        state = BYTE_COUNT_CHECK;
+        state = SEC_BYTE_COUNT_CHECK;
         return Step::busy;
       }
-      case BYTE_COUNT_CHECK: {
+      case SEC_BYTE_COUNT_CHECK: {
         if (!engine.byte_count_consumed()) {
           dp.fail(famc::ErrorId::byte_count);
           return Step::busy;
         }
         return Step::done;
       }
-      default: {  // TRAILING_BYTES
+      default: {  // STREAM_TRAILING_BYTES
         if (!engine.read_byte(in, b, end)) return Step::stall;
         if (!end) dp.fail(famc::ErrorId::trailing_bytes);
         return Step::done;

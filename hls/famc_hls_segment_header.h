@@ -7,6 +7,7 @@
 
 #include "famc_hls_binarizer.h"
 #include "famc_hls_limits.h"
+#include "famc_hls_parser_states.h"
 #include "famc_hls_stream_header.h"
 #include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
@@ -23,26 +24,15 @@ struct SegmentParams {
   bool level_two_prefix_ctx[4];    // per array: two prefix contexts for abs_level_minus1 (else one)
 };
 
-class SegmentHeader {
+// Its states: parser_states::segment_header (spec/parser_states.def).
+class SegmentHeader : parser_states::segment_header {
  public:
-  enum State : uint8_t {
-    SEG_N_FRAMES_MINUS1,
-    SEG_LOG2_DCT_LENGTH,
-    SEG_STEP,                  // step_d, step_b, step_residual
-    SEG_LEVEL_K_MINUS1,        // per array
-    SEG_LEVEL_TWO_PREFIX_CTX,  // per array, one bypass bin
-    SEG_HEADER_OUT,            // the seg_hdr token
-  };
-
   void begin(ParserDatapath& dp) {
     dp.element.start_fl<famc::SyntaxId::n_frames_minus1>();
     state = SEG_N_FRAMES_MINUS1;
   }
   // The states that decode a multi-bin element: the parser runs its bins, then step() consumes its value.
-  bool decodes_element() const {
-    return state == SEG_N_FRAMES_MINUS1 || state == SEG_LOG2_DCT_LENGTH || state == SEG_STEP ||
-           state == SEG_LEVEL_K_MINUS1;
-  }
+  bool decodes_element() const { return multi_bin(static_cast<unsigned>(state)); }
 
   // frames_decoded: the frames of the segments before this one. done: the header is complete.
   template <class In>

@@ -8,6 +8,7 @@
 
 #include "famc_hls_binarizer.h"
 #include "famc_hls_limits.h"
+#include "famc_hls_parser_states.h"
 #include "famc_hls_stream_header.h"
 #include "famc_hls_tokens.h"
 #include "famc_hls_types.h"
@@ -16,31 +17,15 @@
 namespace famc_hls {
 inline namespace FAMC_HLS_NS {
 
-class SkinningSection {
+// Its states: parser_states::skinning_section (spec/parser_states.def).
+class SkinningSection : parser_states::skinning_section {
  public:
-  enum State : uint8_t {
-    SKIN_NUM_CLUSTERS,     // num_clusters_minus1
-    SKIN_PARTITION_SYMBOL,
-    SKIN_PARTITION_RUN,    // partition_run_minus1; the pair is checked once both are decoded
-    SKIN_PARTITION_FILL,   // the run's vertices get the symbol, one per iteration
-    SKIN_CLUSTER_CENTRE,   // three per cluster
-    SKIN_NUM_NEIGHBOURS,
-    SKIN_NEIGHBOUR,
-    SKIN_SINGLE_CLUSTER,   // K = 1: one cluster without neighbours, no list is coded
-    SKIN_ETA,              // one vertex per iteration: a bin when its cluster has neighbours
-    SKIN_NEIGHBOUR_WEIGHT, // one bin of one bit plane per iteration
-    SKIN_WEIGHT_CHECK,     // per vertex: its weights, one per iteration, then the sum check and its own weight
-  };
-
   void begin(ParserDatapath& dp) {
     dp.element.start_fl<famc::SyntaxId::num_clusters_minus1>();
-    state = SKIN_NUM_CLUSTERS;
+    state = SK_NUM_CLUSTERS_MINUS1;
   }
   // The states that decode a multi-bin element: the parser runs its bins, then step() consumes its value.
-  bool decodes_element() const {
-    return state == SKIN_NUM_CLUSTERS || state == SKIN_PARTITION_SYMBOL || state == SKIN_PARTITION_RUN ||
-           state == SKIN_CLUSTER_CENTRE || state == SKIN_NUM_NEIGHBOURS || state == SKIN_NEIGHBOUR;
-  }
+  bool decodes_element() const { return multi_bin(static_cast<unsigned>(state)); }
   uint64_t clusters() const { return to_u64(num_clusters); }  // K, once the section is done
 
   // done: the section's syntax is complete.
@@ -49,7 +34,7 @@ class SkinningSection {
     const int64_t value = dp.element.value();
     const uint64_t K = to_u64(num_clusters);
     switch (static_cast<unsigned>(state)) {
-      case SKIN_NUM_CLUSTERS: {
+      case SK_NUM_CLUSTERS_MINUS1: {
         num_clusters = static_cast<uint64_t>(value) + 1;
         cluster_index_bits = index_bits(to_u64(num_clusters));
         dp.emit(skin_k_token(to_u64(num_clusters)));
@@ -61,14 +46,14 @@ class SkinningSection {
         }
         return Step::busy;
       }
-      case SKIN_PARTITION_SYMBOL: {
+      case SK_PARTITION_SYMBOL: {
         partition_symbol = static_cast<uint64_t>(value);
         dp.element.start_uegk<famc::SyntaxId::partition_run_minus1>(famc::ctx::skinning_partition_run.index,
                                                                     famc::ctx::skinning_partition_run.index);
-        state = SKIN_PARTITION_RUN;
+        state = SK_PARTITION_RUN_MINUS1;
         return Step::busy;
       }
-      case SKIN_PARTITION_RUN: {
+      case SK_PARTITION_RUN_MINUS1: {
         if (to_u64(partition_symbol) > K - 1) {
           dp.fail(famc::ErrorId::partition_symbol);
           return Step::busy;
@@ -78,10 +63,10 @@ class SkinningSection {
           return Step::busy;
         }
         run_left = static_cast<uint64_t>(value) + 1;
-        state = SKIN_PARTITION_FILL;
+        state = SK_PARTITION_FILL;
         return Step::busy;
       }
-      case SKIN_PARTITION_FILL: {
+      case SK_PARTITION_FILL: {
         vertex_cluster[to_u64(vertex)] = partition_symbol;
         vertex = vertex + 1;
         run_left = run_left - 1;
@@ -93,7 +78,7 @@ class SkinningSection {
         }
         return Step::busy;
       }
-      case SKIN_CLUSTER_CENTRE: {
+      case SK_CLUSTER_CENTRE: {
         const unsigned a = static_cast<unsigned>(axis);
         centre[a] = static_cast<uint64_t>(value);
         if (a < 2) {
@@ -111,11 +96,11 @@ class SkinningSection {
           if (num_clusters > 1)
             start_num_neighbours(dp);
           else
-            state = SKIN_SINGLE_CLUSTER;
+            state = SK_SINGLE_CLUSTER;
         }
         return Step::busy;
       }
-      case SKIN_NUM_NEIGHBOURS: {
+      case SK_NUM_NEIGHBOURS: {
         const uint64_t count = static_cast<uint64_t>(value);
         if (count > kMaxNeighbours || count >= K) {
           dp.fail(famc::ErrorId::num_neighbours);
@@ -132,7 +117,7 @@ class SkinningSection {
           next_cluster_list(dp);
         return Step::busy;
       }
-      case SKIN_NEIGHBOUR: {
+      case SK_NEIGHBOUR: {
         if (value >= static_cast<int64_t>(K) || value == static_cast<int64_t>(to_u64(cluster)) ||
             value <= static_cast<int64_t>(prev_neighbour)) {
           dp.fail(famc::ErrorId::neighbour_index);
@@ -147,13 +132,13 @@ class SkinningSection {
           start_neighbour(dp);
         return Step::busy;
       }
-      case SKIN_SINGLE_CLUSTER: {
+      case SK_SINGLE_CLUSTER: {
         neighbour_count[0] = 0;
         dp.emit(nb_count_token(0, 0));
         begin_eta();
         return Step::busy;
       }
-      case SKIN_ETA: {
+      case SK_ETA: {
         if (num_clusters == 1) {  // no cluster has neighbours: no eta is coded
           begin_weights(stream);
           return Step::busy;
@@ -172,7 +157,7 @@ class SkinningSection {
         if (vertex == stream.num_vertices) begin_weights(stream);
         return Step::busy;
       }
-      case SKIN_NEIGHBOUR_WEIGHT: {
+      case SK_NEIGHBOUR_WEIGHT: {
         unsigned b = 0;
         if (!dp.decision(in, famc::ctx::skinning_weight.index, b)) return Step::stall;
         const uint64_t i = to_u64(weight_index);
@@ -189,7 +174,7 @@ class SkinningSection {
         }
         return Step::busy;
       }
-      default: {  // SKIN_WEIGHT_CHECK
+      default: {  // SK_WEIGHT_CHECK
         const uint64_t v = to_u64(vertex);
         const uint64_t own_cluster = K > 1 ? to_u64(vertex_cluster[v]) : 0;
         const bool eta = K > 1 && vertex_eta[v];
@@ -220,23 +205,23 @@ class SkinningSection {
   void start_partition_symbol(ParserDatapath& dp) {
     dp.element.start_fl<famc::SyntaxId::partition_symbol>(static_cast<unsigned>(cluster_index_bits),
                                                           famc::ctx::skinning_partition_symbol.index);
-    state = SKIN_PARTITION_SYMBOL;
+    state = SK_PARTITION_SYMBOL;
   }
   void begin_centres(ParserDatapath& dp, const StreamParams& stream) {
     cluster = 0;
     axis = 0;
     dp.element.start_fl<famc::SyntaxId::cluster_centre>(static_cast<unsigned>(stream.grid_bits));
-    state = SKIN_CLUSTER_CENTRE;
+    state = SK_CLUSTER_CENTRE;
   }
   void start_num_neighbours(ParserDatapath& dp) {
     dp.element.start_uegk<famc::SyntaxId::num_neighbours>(famc::ctx::skinning_neighbour_count.index,
                                                           famc::ctx::skinning_neighbour_count.index);
-    state = SKIN_NUM_NEIGHBOURS;
+    state = SK_NUM_NEIGHBOURS;
   }
   void start_neighbour(ParserDatapath& dp) {
     dp.element.start_fl<famc::SyntaxId::neighbour>(static_cast<unsigned>(cluster_index_bits),
                                                    famc::ctx::skinning_neighbour_index.index);
-    state = SKIN_NEIGHBOUR;
+    state = SK_NEIGHBOUR;
   }
   void next_cluster_list(ParserDatapath& dp) {
     cluster = cluster + 1;
@@ -248,13 +233,13 @@ class SkinningSection {
   void begin_eta() {
     vertex = 0;
     num_weights = 0;
-    state = SKIN_ETA;
+    state = SK_ETA;
   }
   void begin_weights(const StreamParams& stream) {
     weight_index = 0;
     bit_plane = stream.weight_bits;  // Qw + 1 planes: Qw .. 0
     if (num_weights > 0)
-      state = SKIN_NEIGHBOUR_WEIGHT;
+      state = SK_NEIGHBOUR_WEIGHT;
     else
       begin_weight_check();
   }
@@ -263,7 +248,7 @@ class SkinningSection {
     vertex_weights_sent = 0;
     weight_index = 0;
     weight_sum = 0;
-    state = SKIN_WEIGHT_CHECK;
+    state = SK_WEIGHT_CHECK;
   }
 
   uint_t<4> state;

@@ -17,6 +17,7 @@
 #include <ostream>
 
 #include "famc_hls_limits.h"
+#include "famc_hls_token_layout.h"
 #include "famc_hls_types.h"
 #include "spec/famc_spec.h"
 
@@ -41,21 +42,10 @@ struct InByte {
   bool eos;  // end of stream (no data): sent once after the last byte
 };
 
-// ---- in-band command stream (spec/tokens.def, FAMC_TOKEN) ---------------------------------------
-struct Token {
-  uint_t<5> kind;  // famc::TokenKind
-  uint_t<8> a;
-  uint_t<kFrameBits> idx;
-  int_t<32> v0, v1, v2, v3;
-};
-
-// ---- decoder output (spec/tokens.def, FAMC_OUT) ----------------------------------------------------
-struct OutToken {
-  uint_t<3> kind;  // famc::OutKind
-  uint_t<kFrameBits> frame;
-  uint_t<kFrameBits> idx;
-  uint_t<kFrameBits> v0, v1, v2;
-};
+// ---- in-band command stream and decoder output: Token and OutToken (spec/tokens.def, FAMC_TOKEN_SLOT
+// and FAMC_OUT_SLOT; famc_hls_token_layout.h) ---------------------------------------------------------
+static_assert(token_bits::idx >= kFrameBits && out_bits::frame >= kFrameBits && out_bits::idx >= kFrameBits,
+              "the words' index fields no longer hold a frame number");
 
 // The status output of the decoder (also carried by the end word).
 struct StatusOut {
@@ -64,7 +54,8 @@ struct StatusOut {
   uint_t<kProcessIdBits> process;  // famc::ProcessId: the process that found the error
 };
 
-static_assert(to_word(famc::TokenKind::end) < 32 && to_word(famc::OutKind::end) < 8, "word kinds no longer fit");
+static_assert(to_word(famc::TokenKind::end) < (1u << token_bits::kind) && to_word(famc::OutKind::end) < (1u << out_bits::kind),
+              "word kinds no longer fit");
 
 inline famc::TokenKind kind_of(const Token& t) { return static_cast<famc::TokenKind>(static_cast<unsigned>(t.kind)); }
 inline famc::OutKind kind_of(const OutToken& t) { return static_cast<famc::OutKind>(static_cast<unsigned>(t.kind)); }
@@ -72,55 +63,9 @@ inline famc::OutKind kind_of(const OutToken& t) { return static_cast<famc::OutKi
 // ---- the fields of the words by their names in spec/tokens.def -----------------------------------
 // Which field of a word holds what depends on its kind; spec/tokens.def names them per kind, and the
 // model uses those names: token::<kind>::<name> and out::<kind>::<name> (famc_hls_token_fields.h,
-// generated from spec/tokens.def) say which slot of the word holds the field; get() and set() read
-// and write it, <kind>_token() and <kind>_word() (generated as well) build a word from its fields.
-enum class TokenSlot : uint8_t { a, idx, v0, v1, v2, v3 };
-enum class OutSlot : uint8_t { frame, idx, v0, v1, v2 };
-struct TokenField {
-  TokenSlot slot;
-};
-struct OutField {
-  OutSlot slot;
-};
-
-inline int64_t get(const Token& t, TokenField f) {
-  switch (f.slot) {
-    case TokenSlot::a: return to_i64(t.a);
-    case TokenSlot::idx: return to_i64(t.idx);
-    case TokenSlot::v0: return to_i64(t.v0);
-    case TokenSlot::v1: return to_i64(t.v1);
-    case TokenSlot::v2: return to_i64(t.v2);
-    default: return to_i64(t.v3);
-  }
-}
-inline void set(Token& t, TokenField f, int64_t v) {
-  switch (f.slot) {
-    case TokenSlot::a: t.a = v; break;
-    case TokenSlot::idx: t.idx = v; break;
-    case TokenSlot::v0: t.v0 = v; break;
-    case TokenSlot::v1: t.v1 = v; break;
-    case TokenSlot::v2: t.v2 = v; break;
-    default: t.v3 = v; break;
-  }
-}
-inline uint64_t get(const OutToken& t, OutField f) {
-  switch (f.slot) {
-    case OutSlot::frame: return to_u64(t.frame);
-    case OutSlot::idx: return to_u64(t.idx);
-    case OutSlot::v0: return to_u64(t.v0);
-    case OutSlot::v1: return to_u64(t.v1);
-    default: return to_u64(t.v2);
-  }
-}
-inline void set(OutToken& t, OutField f, uint64_t v) {
-  switch (f.slot) {
-    case OutSlot::frame: t.frame = v; break;
-    case OutSlot::idx: t.idx = v; break;
-    case OutSlot::v0: t.v0 = v; break;
-    case OutSlot::v1: t.v1 = v; break;
-    default: t.v2 = v; break;
-  }
-}
+// generated from spec/tokens.def) say which slot of the word holds the field; get() and set()
+// (famc_hls_token_layout.h) read and write it, <kind>_token() and <kind>_word() (generated as well)
+// build a word from its fields.
 
 // A word of `kind` with the given fields; the fields a kind does not use are 0.
 struct TokenValue {
@@ -131,21 +76,6 @@ struct OutValue {
   OutField field;
   uint64_t value;
 };
-inline void clear(Token& t) {
-  t.a = 0;
-  t.idx = 0;
-  t.v0 = 0;
-  t.v1 = 0;
-  t.v2 = 0;
-  t.v3 = 0;
-}
-inline void clear(OutToken& t) {
-  t.frame = 0;
-  t.idx = 0;
-  t.v0 = 0;
-  t.v1 = 0;
-  t.v2 = 0;
-}
 template <class Word, class Value, int N>
 inline Word make_word_of(unsigned kind, const Value (&values)[N]) {
   Word w;

@@ -1,6 +1,6 @@
 // The architecture knobs and the named configurations of spec/knobs.def as C++: famc::knobs::Values
 // (one int per knob, the standard configuration by default), kKnobs (each knob's range) and kPresets
-// (the named configurations, the standard one first). The RTL's copy, rtl_sim/famc_knobs.svh, is
+// (the named configurations, the standard one first). The RTL's copy, in rtl_sim/famc_pkg.sv, is
 // generated from the same file (spec/README.md).
 //
 // Numbers only: the HLS model takes its architecture from here.

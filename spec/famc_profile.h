@@ -1,7 +1,7 @@
 // The profile and the hardware levels of spec/profile.def as C++: famc::profile::k<Name> for every
 // limit of the v1 bitstream profile, famc::profile::level(n) for the limits of a hardware level,
 // famc::profile::decoder_level::hls / rtl for the level each hardware decoder is built for. The
-// RTL's copy, rtl_sim/famc_profile.svh, is generated from the same file (spec/README.md).
+// RTL's copy, in rtl_sim/famc_pkg.sv, is generated from the same file (spec/README.md).
 //
 // Numbers only: this header is part of the synthesizable HLS model and of the fixed-point decoder.
 #pragma once

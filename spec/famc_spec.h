@@ -149,4 +149,51 @@ enum class OutKind : uint8_t {
 #undef FAMC_OUT
 };
 
+// ---- the hardware parser's states (parser_states.def) --------------------------------------------
+enum class ParserState : uint8_t {
+#define FAMC_PARSER_STATE(name, owner, multi_bin, hls, meaning) name,
+#include "spec/parser_states.def"
+#undef FAMC_PARSER_STATE
+};
+constexpr int kNumParserStates = 0
+#define FAMC_PARSER_STATE(name, owner, multi_bin, hls, meaning) +1
+#include "spec/parser_states.def"
+#undef FAMC_PARSER_STATE
+    ;
+struct ParserStateSpec {
+  StageId owner;   // the stage whose module acts in the state
+  bool multi_bin;  // it decodes a multi-bin element (the binarizer runs its bins)
+  bool hls;        // the HLS model's FSM of the owner has it
+};
+inline constexpr ParserStateSpec kParserStates[kNumParserStates] = {
+#define FAMC_PARSER_STATE(name, owner, multi_bin, hls, meaning) {StageId::owner, multi_bin != 0, hls != 0},
+#include "spec/parser_states.def"
+#undef FAMC_PARSER_STATE
+};
+constexpr const ParserStateSpec& parser_state_spec(ParserState s) { return kParserStates[static_cast<int>(s)]; }
+
+namespace detail {
+// The state of each syntax element (kNoParserState: none, not decoded by the hardware).
+inline constexpr uint8_t kNoParserState = 0xff;
+struct ElementStates {
+  uint8_t state[kNumSyntaxIds];
+  constexpr ElementStates() : state() {
+    for (int i = 0; i < kNumSyntaxIds; ++i) state[i] = kNoParserState;
+#define FAMC_STATE_ELEMENT(st, element) state[static_cast<int>(SyntaxId::element)] = static_cast<uint8_t>(ParserState::st);
+#include "spec/parser_states.def"
+#undef FAMC_STATE_ELEMENT
+  }
+};
+inline constexpr ElementStates kElementStates{};
+}  // namespace detail
+
+// Whether the hardware decodes the element, and in which state (parser_state_of: precondition
+// has_parser_state(id)).
+constexpr bool has_parser_state(SyntaxId id) {
+  return detail::kElementStates.state[static_cast<int>(id)] != detail::kNoParserState;
+}
+constexpr ParserState parser_state_of(SyntaxId id) {
+  return static_cast<ParserState>(detail::kElementStates.state[static_cast<int>(id)]);
+}
+
 }  // namespace famc

@@ -62,6 +62,16 @@ constexpr const char* stage_name(StageId s) {
   return "unknown";
 }
 
+constexpr const char* parser_state_name(ParserState s) {
+  switch (s) {
+#define FAMC_PARSER_STATE(name, owner, multi_bin, hls, meaning) \
+  case ParserState::name: return #name;
+#include "spec/parser_states.def"
+#undef FAMC_PARSER_STATE
+  }
+  return "?";
+}
+
 // The name of global context g as the dumps and the trace print it ("motion.significant_coeff_flag[3]",
 // "imesh.position_prefix[1][0]"); "?" outside the numbering.
 std::string context_name(int g);

@@ -16,6 +16,7 @@
 // streams have no hardware decoder: status unsupported_coder.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -24,6 +25,7 @@
 #include "common/profile.h"
 #include "common/status.h"
 #include "cycles/arch_config.h"
+#include "spec/famc_spec.h"
 
 namespace famc::cycles {
 
@@ -81,6 +83,9 @@ struct Estimate {
   uint64_t cycles = 0;         // the RTL's cycle count (famc_rtl_run): the edge the end word leaves at
   uint64_t bins_regular = 0, bins_bypass = 0, bins_terminate = 0;
   ProcessCycles process[kProcesses];
+  // The parser's steps in each of its states (famc::ParserState, spec/parser_states.def): the RTL's
+  // busy cycles by the state of the step (famc_pkg::parser_state_e); they sum to process[parser].steps.
+  std::array<uint64_t, kNumParserStates> state_steps{};
   FifoStats parse, levels, samples, out;  // the links parser -> delta -> dequant_idct -> recon -> out
   std::vector<Phase> phases;
   Needs needs;

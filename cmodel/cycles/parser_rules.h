@@ -12,6 +12,7 @@
 #include "common/profile.h"
 #include "common/stream_format.h"
 #include "dec/decoder_observer.h"
+#include "spec/famc_spec.h"
 
 namespace famc::cycles::detail {
 
@@ -33,15 +34,11 @@ constexpr uint64_t sec_ctx_init_steps(SectionKind section) {
                                                                   : context_count(ContextSetId::motion) +
                                                                         context_count(ContextSetId::residual));
 }
-constexpr uint64_t section_start_steps(SectionKind section) {
-  return kSecByteCountSteps + kSecEngineInitSteps + sec_ctx_init_steps(section);
-}
 
 // After SEC_END_OF_SECTION's terminating bin: SEC_ALIGNMENT_ZERO_BITS (the rest of the byte, no byte
 // read) and SEC_BYTE_COUNT_CHECK, a step each.
 constexpr uint64_t kSecAlignmentZeroBitsSteps = 1;
 constexpr uint64_t kSecByteCountCheckSteps = 1;
-constexpr uint64_t kSectionEndSteps = kSecAlignmentZeroBitsSteps + kSecByteCountCheckSteps;
 
 // After the last section (famc_section_framer): STREAM_TRAILING_BYTES (it reads the end marker),
 // STREAM_END (the end word leaves in it), then STREAM_DRAIN, one step: the marker was read already.
@@ -84,40 +81,13 @@ constexpr uint32_t kResidualArrays = 3;
 
 // ---- steps of the bins ----
 
-// The syntax elements the RTL decodes in a multi-bin state (famc_parser's elem_state: famc_binarizer
+// The syntax elements the RTL decodes in a multi-bin state (spec/parser_states.def: famc_binarizer
 // runs the element's bins in consecutive steps, the bypass bins among them can share a step:
-// binarizer_element_steps), with the state of each. Every other element is decoded in a single-bin
-// state, one step per bin: IM_VERTEX_ORDER_PRESENT, SK_ETA, SK_NEIGHBOUR_WEIGHT,
-// SEG_LEVEL_TWO_PREFIX_CTX, ROW_SKIP_FLAG, ROW_DIM_RES_SIGN, ROW_CODED_BLOCK_FLAG,
-// ROW_SIGNIFICANT_COEFF_FLAG, ROW_LAST_SIGNIFICANT_COEFF_FLAG, ROW_COEFF_SIGN_FLAG, SEC_END_OF_SECTION.
+// binarizer_element_steps). Every other element is decoded in a single-bin state, one step per bin.
 // With bypass bins per step (B > 0), ROW_ABS_LEVEL_MINUS1 decodes abs_level_minus1 and its
 // coeff_sign_flag as one element (famc_pkg::elem_level): level_with_sign_element.
 constexpr bool binarizer_element(SyntaxId id) {
-  switch (id) {
-    case SyntaxId::coded_to_original:     // IM_CODED_TO_ORIGINAL
-    case SyntaxId::position_delta:        // IM_POSITION_DELTA
-    case SyntaxId::corner0_delta:         // IM_CORNER_DELTA
-    case SyntaxId::corner1_delta:         // IM_CORNER_DELTA
-    case SyntaxId::corner2_delta:         // IM_CORNER_DELTA
-    case SyntaxId::num_clusters_minus1:   // SK_NUM_CLUSTERS_MINUS1
-    case SyntaxId::partition_symbol:      // SK_PARTITION_SYMBOL
-    case SyntaxId::partition_run_minus1:  // SK_PARTITION_RUN_MINUS1
-    case SyntaxId::cluster_centre:        // SK_CLUSTER_CENTRE
-    case SyntaxId::num_neighbours:        // SK_NUM_NEIGHBOURS
-    case SyntaxId::neighbour:             // SK_NEIGHBOUR
-    case SyntaxId::n_frames_minus1:       // SEG_N_FRAMES_MINUS1
-    case SyntaxId::log2_dct_length:       // SEG_LOG2_DCT_LENGTH
-    case SyntaxId::step_d:                // SEG_STEP
-    case SyntaxId::step_b:                // SEG_STEP
-    case SyntaxId::step_residual:         // SEG_STEP
-    case SyntaxId::level_k_minus1:        // SEG_LEVEL_K_MINUS1
-    case SyntaxId::p:                     // ROW_P
-    case SyntaxId::abs_dim_res:           // ROW_ABS_DIM_RES
-    case SyntaxId::abs_level_minus1:      // ROW_ABS_LEVEL_MINUS1
-      return true;
-    default:
-      return false;
-  }
+  return has_parser_state(id) && parser_state_spec(parser_state_of(id)).multi_bin;
 }
 // The same as a table (a load where the switch would be an indirect jump per element).
 struct BinarizerTable {

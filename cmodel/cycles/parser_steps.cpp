@@ -29,6 +29,7 @@ void Scheduler::end_part(const Scheduler& recorder, const Estimate& recorded) {
   ph.bins_bypass = part.bins_bypass;
   ph.bins_terminate = part.bins_terminate;
   steps_ = part_base_ + recorder.steps_;
+  for (size_t i = 0; i < est_.state_steps.size(); ++i) est_.state_steps[i] += recorded.state_steps[i];
   max_log2_length_ = std::max(max_log2_length_, recorder.max_log2_length_);
   if (recorder.section_ == SectionKind::skinning) est_.needs.weights = recorded.needs.weights;
   flush_words();
@@ -38,7 +39,7 @@ void Scheduler::on_header(const StreamHeader& h) {
   header_ = h;
   new_phase("header", 0, 0, 0);
   pipeline_ = std::make_unique<Pipeline>(arch_, pairs_, phase_busy_, phase_end_);
-  steps_ += kHdrByteSteps;
+  take(ParserState::HDR_BYTE, kHdrByteSteps);
   emit(kStreamHdr);
 }
 
@@ -58,7 +59,9 @@ void Scheduler::on_section(const SectionEvent& e) {
   section_phase(e.section, e.segment);
   rows_ = 0;
   level_codings_ = 0;
-  steps_ += section_start_steps(e.section);
+  take(ParserState::SEC_BYTE_COUNT, kSecByteCountSteps);
+  take(ParserState::SEC_ENGINE_INIT, kSecEngineInitSteps);
+  take(ParserState::SEC_CTX_INIT, sec_ctx_init_steps(e.section));
   eta_bins_ = 0;
   weights_ = 0;
 }
@@ -69,9 +72,9 @@ void Scheduler::on_syntax(const SyntaxEvent& e) {
   if (id == SyntaxId::end_of_section && section_ == SectionKind::skinning) {
     // before the terminating bin: the rest of SK_ETA, then SK_WEIGHT_CHECK's words
     const uint32_t V = header_.num_vertices;
-    steps_ += sk_eta_steps_without_bin(V, num_clusters_, eta_bins_);
+    take(ParserState::SK_ETA, sk_eta_steps_without_bin(V, num_clusters_, eta_bins_));
     for (uint64_t i = 0; i < weights_ + V; ++i) {
-      steps_ += kSkWeightCheckStepsPerWord;
+      take(ParserState::SK_WEIGHT_CHECK, kSkWeightCheckStepsPerWord);
       emit(i < weights_ ? kWeight : kVtxSkin);
     }
     est_.needs.weights = weights_;
@@ -79,16 +82,18 @@ void Scheduler::on_syntax(const SyntaxEvent& e) {
   const bool level_with_sign = level_with_sign_element(arch_.bypass_per_cycle);
   if (id == SyntaxId::abs_level_minus1 && level_with_sign) return;  // its bins: with its sign's
   section_bins_ += log_.bins.size();
-  if (kBinarizer.element[static_cast<int>(id)] || (id == SyntaxId::coeff_sign_flag && level_with_sign))
-    element_steps();
+  if (id == SyntaxId::coeff_sign_flag && level_with_sign)
+    element_steps(ParserState::ROW_ABS_LEVEL_MINUS1);  // the level's element, its sign the last bin
+  else if (kBinarizer.element[static_cast<int>(id)])
+    element_steps(parser_state_of(id));
   else
-    steps_ += log_.bins.size();  // a single-bin state: one bin per step
+    take(parser_state_of(id), log_.bins.size());  // a single-bin state: one bin per step
   log_.bins.clear();
   bypass_taken_ = log_.bypass;
   switch (id) {
     case SyntaxId::vertex_order_present:  // IM_VERTEX_ORDER_PRESENT
       emit(kOrder);
-      if (e.value) steps_ += im_seen_clear_steps(header_.num_vertices);
+      if (e.value) take(ParserState::IM_SEEN_CLEAR, im_seen_clear_steps(header_.num_vertices));
       break;
     case SyntaxId::coded_to_original: emit(kPerm); break;
     case SyntaxId::position_delta:
@@ -102,12 +107,14 @@ void Scheduler::on_syntax(const SyntaxEvent& e) {
       num_clusters_ = static_cast<uint32_t>(e.value + 1);
       break;
     }
-    case SyntaxId::partition_run_minus1: steps_ += sk_partition_fill_steps(static_cast<uint64_t>(e.value)); break;
+    case SyntaxId::partition_run_minus1:
+      take(ParserState::SK_PARTITION_FILL, sk_partition_fill_steps(static_cast<uint64_t>(e.value)));
+      break;
     case SyntaxId::cluster_centre:  // SK_CLUSTER_CENTRE: the centre word with its z
       if (e.idx[1] == 2) {
         emit(kCentre);
         if (num_clusters_ == 1) {
-          steps_ += kSkSingleClusterSteps;
+          take(ParserState::SK_SINGLE_CLUSTER, kSkSingleClusterSteps);
           emit(kNbCount);
         }
       }
@@ -118,7 +125,7 @@ void Scheduler::on_syntax(const SyntaxEvent& e) {
     case SyntaxId::neighbour_weight: ++weights_; break;
     case SyntaxId::level_two_prefix_ctx:  // SEG_LEVEL_TWO_PREFIX_CTX
       if (++level_codings_ == kSegLevelCodings) {
-        steps_ += kSegHeaderOutSteps;
+        take(ParserState::SEG_HEADER_OUT, kSegHeaderOutSteps);
         Word w;
         w.flag = static_cast<uint8_t>(log2_length_);
         w.value = frames_;
@@ -144,7 +151,8 @@ void Scheduler::on_syntax(const SyntaxEvent& e) {
       break;
     case SyntaxId::coeff_sign_flag: emit(kCoef, row_); break;  // emit_level
     case SyntaxId::end_of_section:  // SEC_END_OF_SECTION, then the section's end
-      steps_ += kSectionEndSteps;
+      take(ParserState::SEC_ALIGNMENT_ZERO_BITS, kSecAlignmentZeroBitsSteps);
+      take(ParserState::SEC_BYTE_COUNT_CHECK, kSecByteCountCheckSteps);
       count_bins();
       flush_words();
       break;
@@ -154,9 +162,10 @@ void Scheduler::on_syntax(const SyntaxEvent& e) {
 
 void Scheduler::finish() {
   new_phase("end", 0, 0, 0);
-  steps_ += kStreamTrailingBytesSteps + kStreamEndSteps;
+  take(ParserState::STREAM_TRAILING_BYTES, kStreamTrailingBytesSteps);
+  take(ParserState::STREAM_END, kStreamEndSteps);
   emit(kEnd);
-  steps_ += kStreamDrainSteps;
+  take(ParserState::STREAM_DRAIN, kStreamDrainSteps);
   est_.phases.back().parser_steps = steps_ - phase_first_step_;
   pipeline_->set_parser_steps(steps_);
   flush_words();
@@ -190,9 +199,9 @@ inline void Scheduler::count_bins() {
 }
 
 // The steps of the logged element's bins (the log counts the bypass bins of every element so far).
-inline void Scheduler::element_steps() {
-  steps_ += binarizer_element_steps(log_.bins.data(), log_.bins.size(), log_.bypass - bypass_taken_,
-                                    arch_.bypass_per_cycle);
+inline void Scheduler::element_steps(ParserState state) {
+  take(state, binarizer_element_steps(log_.bins.data(), log_.bins.size(), log_.bypass - bypass_taken_,
+                                      arch_.bypass_per_cycle));
 }
 
 void Scheduler::section_phase(SectionKind section, uint32_t segment) {

@@ -54,8 +54,13 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   uint32_t max_log2_length() const { return max_log2_length_; }
 
  private:
+  // n steps of the parser in `state` (every step is counted here: steps_ and the state's count).
+  void take(ParserState state, uint64_t n) {
+    steps_ += n;
+    est_.state_steps[static_cast<size_t>(state)] += n;
+  }
   void count_bins();
-  void element_steps();
+  void element_steps(ParserState state);
   void section_phase(SectionKind section, uint32_t segment);
   void segment_phase(uint32_t s);
   void new_phase(const std::string& name, uint32_t segment, uint32_t first_frame, uint32_t frames);

@@ -3,8 +3,9 @@
 //
 //  - every frozen stream, every conformance vector, the corner cases of tests/hls and the demo stream,
 //    in each CI configuration
-//    (standard, minimal, fast): the cycles, every process's busy cycles, the bins and the peak of
-//    every FIFO equal the RTL's, field by field;
+//    (standard, minimal, fast): the cycles, every process's busy cycles, the parser's steps in each
+//    of its states (spec/parser_states.def, named on a mismatch), the bins and the peak of every
+//    FIFO equal the RTL's, field by field;
 //  - 20 random configurations within the RTL build's hardware (seed printed) on a subset of them:
 //    the same fields;
 //  - nary and coder1 streams are refused (hw_entropy_coder), streams that do not decode have no
@@ -34,6 +35,7 @@
 #include "hls_test_util.h"
 #include "io/mesh_io.h"
 #include "nlohmann/json.hpp"
+#include "spec/famc_spec_text.h"
 #include "synthetic.h"
 #include "test_seed.h"
 #include "tiling.h"
@@ -73,11 +75,13 @@ const std::vector<Named>& streams() {
   return v;
 }
 
-famc_rtl::Report decode_rtl(const std::vector<uint8_t>& s, const ArchConfig& a) {
+famc_rtl::Report decode_rtl(const std::vector<uint8_t>& s, const ArchConfig& a,
+                            famc_rtl::Coverage* coverage = nullptr) {
   Decoded out;
   famc_hls::Collector sink(out);
   famc_rtl::RunOptions opt;
   opt.arch = a;
+  opt.coverage = coverage;
   return rtl().decode(s.data(), s.size(), sink, opt);
 }
 
@@ -88,15 +92,17 @@ famc_rtl::Decoder* rtl_level2() {
   return d.get();
 }
 
-// A decode of `s` by decoder `d` in `a` with its output.
+// A decode of `s` by decoder `d` in `a` with its output and the parser's busy cycles by state.
 struct RtlRun {
   Decoded out;
   famc_rtl::Report report;
+  famc_rtl::Coverage coverage;
 };
 RtlRun run_rtl(famc_rtl::Decoder& d, const std::vector<uint8_t>& s, const ArchConfig& a, famc_rtl::RunOptions opt = {}) {
   RtlRun r;
   famc_hls::Collector sink(r.out);
   opt.arch = a;
+  opt.coverage = &r.coverage;
   r.report = d.decode(s.data(), s.size(), sink, opt);
   r.out.code = static_cast<uint32_t>(r.report.status.code);
   r.out.error = static_cast<uint32_t>(r.report.status.error);
@@ -118,8 +124,9 @@ const std::vector<uint8_t>& gallop_x5() {
   return s;
 }
 
-// Empty when the estimate equals the RTL's counts, else every field that differs.
-std::string difference(const Estimate& e, const famc_rtl::Report& r) {
+// Empty when the estimate equals the RTL's counts, else every field that differs; with the run's
+// coverage, also the parser's steps in each state (named).
+std::string difference(const Estimate& e, const famc_rtl::Report& r, const famc_rtl::Coverage* per_state = nullptr) {
   std::ostringstream o;
   auto field = [&](const char* name, uint64_t est, uint64_t rtl_value) {
     if (est != rtl_value) o << " " << name << " " << est << " (RTL " << rtl_value << ")";
@@ -139,6 +146,22 @@ std::string difference(const Estimate& e, const famc_rtl::Report& r) {
   field("samples FIFO peak", e.samples.peak, static_cast<uint64_t>(r.fifo_samples.peak));
   field("out FIFO peak", e.out.peak, static_cast<uint64_t>(r.fifo_out.peak));
   field("assertion failures", 0, static_cast<uint64_t>(r.assertion_failures));
+  if (per_state) {
+    // The RTL counts the parser's busy cycles by the state register's value (famc_pkg::parser_state_e,
+    // spec/parser_states.def), the estimate its steps by their state: equal when no word of the parser
+    // was held (busy = steps). A held word's write is a busy cycle of the state the parser steps in
+    // next, which the estimate does not place: then each state has at least the estimate's steps.
+    const bool held = e.process[0].busy != e.process[0].steps;
+    for (size_t st = 0; st < per_state->state_steps.size(); ++st) {
+      const uint64_t est = st < e.state_steps.size() ? e.state_steps[st] : 0;
+      const uint64_t rtl_value = per_state->state_steps[st];
+      const std::string name = st < e.state_steps.size()
+                                   ? famc::parser_state_name(static_cast<famc::ParserState>(st))
+                                   : "state " + std::to_string(st) + " (none of parser_states.def)";
+      if (held ? rtl_value < est : rtl_value != est)
+        o << " parser steps in " << name << " " << est << " (RTL busy " << rtl_value << ")";
+    }
+  }
   return o.str();
 }
 
@@ -157,7 +180,7 @@ void expect_level2_exact(const std::vector<uint8_t>& s, const std::string& name,
     EXPECT_TRUE(e.needs.above_profile.empty()) << e.needs.above_profile[0];
     EXPECT_EQ(e.needs.level, 2);
     const RtlRun r = run_rtl(*rtl_level2(), s, a);
-    EXPECT_EQ(difference(e, r.report), "") << name << " (" << config << ")";
+    EXPECT_EQ(difference(e, r.report, &r.coverage), "") << name << " (" << config << ")";
     EXPECT_EQ(first_divergence(ref.out, r.out), "") << name << " (" << config << ")";
     EXPECT_EQ(r.out.position_md5(), ref.out.position_md5()) << name << " (" << config << ")";
     std::printf("%s (%u vertices, 1 + %u frames), %s: %llu cycles, output md5 %s\n", name.c_str(), ref.out.V,
@@ -169,7 +192,9 @@ void expect_level2_exact(const std::vector<uint8_t>& s, const std::string& name,
 void expect_exact(const Named& s, const ArchConfig& a, const std::string& what) {
   const Estimate e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a);
   ASSERT_TRUE(e.status.ok()) << s.name << ": " << e.status.message;
-  EXPECT_EQ(difference(e, decode_rtl(s.bytes, a)), "") << s.name << " (" << what << ")";
+  famc_rtl::Coverage per_state;
+  const famc_rtl::Report r = decode_rtl(s.bytes, a, &per_state);
+  EXPECT_EQ(difference(e, r, &per_state), "") << s.name << " (" << what << ")";
 }
 
 // Empty when two estimates are the same in every field, else the fields that differ.
@@ -361,16 +386,18 @@ TEST(Cycles, ThePhasesAddUpToTheStream) {
   ASSERT_TRUE(famc::cycles::preset("fast", a));
   for (const Named& s : streams()) {
     const Estimate e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), a);
-    uint64_t cycles = 0, regular = 0, parser = 0;
+    uint64_t cycles = 0, regular = 0, parser = 0, by_state = 0;
     for (const famc::cycles::Phase& ph : e.phases) {
       cycles += ph.cycles;
       regular += ph.bins_regular;
       parser += ph.busy[0];
     }
+    for (const uint64_t n : e.state_steps) by_state += n;
     // the phases end at the end word's edge; the count is the edge after it
     EXPECT_EQ(cycles + 1, e.cycles) << s.name;
     EXPECT_EQ(regular, e.bins_regular) << s.name;
     EXPECT_EQ(parser, e.process[0].steps) << s.name;
+    EXPECT_EQ(by_state, e.process[0].steps) << s.name;
   }
 }
 

@@ -3,7 +3,8 @@
 // unique), the tables the docs quote by hand agree with them (docs/bitstream.md's context tables
 // and error messages), and every column of the stage table (stages.def) names what exists: the
 // section of the docs, the C model's symbols in their files, the HLS model's file and process class,
-// the RTL module and the vectors' dump.
+// the RTL module and the vectors' dump; the parser state table (parser_states.def) puts every
+// element the hardware decodes in one state of the right kind, in the modules of its owner.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -30,7 +31,7 @@ struct CtxRow {
 };
 struct SyntaxRow {
   int id;
-  std::string name, section, binarization, ctx;
+  std::string name, section, binarization, ctx, descriptor;
 };
 
 const std::vector<CtxSetRow> kSets = {
@@ -45,7 +46,7 @@ const std::vector<CtxRow> kCtx = {
 };
 const std::vector<SyntaxRow> kSyntax = {
 #define FAMC_SYNTAX(id, name, section, binarization, bits, k, ucoff, ctx, descriptor) \
-  {id, #name, #section, #binarization, #ctx},
+  {id, #name, #section, #binarization, #ctx, descriptor},
 #include "spec/syntax.def"
 #undef FAMC_SYNTAX
 };
@@ -356,6 +357,74 @@ TEST(SpecStages, ProcessColumnsNameTheHlsClassAndTheRtlModule) {
     ++hardware;
   }
   EXPECT_EQ(hardware, kProcesses.size() - 1);  // all but the testbench
+}
+
+// ---- parser states (parser_states.def) ----------------------------------------------------------
+struct ParserStateRow {
+  std::string name;
+  famc::StageId owner;  // a stage of the table: a misspelt one does not compile
+  bool multi_bin, hls;
+};
+struct StateElementRow {
+  famc::ParserState state;  // a state of the table
+  famc::SyntaxId element;   // an element of syntax.def
+};
+const std::vector<ParserStateRow> kParserStates = {
+#define FAMC_PARSER_STATE(name, owner, multi_bin, hls, meaning) {#name, famc::StageId::owner, multi_bin != 0, hls != 0},
+#include "spec/parser_states.def"
+#undef FAMC_PARSER_STATE
+};
+const std::vector<StateElementRow> kStateElements = {
+#define FAMC_STATE_ELEMENT(state, element) {famc::ParserState::state, famc::SyntaxId::element},
+#include "spec/parser_states.def"
+#undef FAMC_STATE_ELEMENT
+};
+
+// Every element of version 1 that the hardware decodes (all but the coder1-only ones; version 2's
+// I mesh begins at gate_symbol) is in exactly one state, and famc::parser_state_of finds it there.
+TEST(SpecParserStates, EveryHardwareElementIsDecodedInExactlyOneState) {
+  std::map<int, int> states_of;
+  for (const StateElementRow& r : kStateElements) ++states_of[static_cast<int>(r.element)];
+  for (const SyntaxRow& e : kSyntax) {
+    const bool hardware = e.id < static_cast<int>(famc::SyntaxId::gate_symbol) &&
+                          e.descriptor.find("coder1 only") == std::string::npos;
+    EXPECT_EQ(states_of[e.id], hardware ? 1 : 0) << e.name << " is decoded in " << states_of[e.id] << " states";
+    EXPECT_EQ(famc::has_parser_state(static_cast<famc::SyntaxId>(e.id)), hardware) << e.name;
+  }
+  for (const StateElementRow& r : kStateElements)
+    EXPECT_EQ(famc::parser_state_of(r.element), r.state) << famc::syntax_name(r.element);
+}
+
+// A multi-bin state decodes elements of several bins (FL, UEGk, sUEGk); a single-bin state takes its
+// elements a bin per step (one bypass, regular or terminating bin; a bit plane's bins; raw bytes).
+TEST(SpecParserStates, MultiBinStatesDecodeTheMultiBinBinarizations) {
+  const std::set<std::string> multi = {"fl_bypass", "fl_ctx", "uegk", "suegk"};
+  for (const StateElementRow& r : kStateElements) {
+    const SyntaxRow* e = nullptr;
+    for (const SyntaxRow& row : kSyntax)
+      if (row.id == static_cast<int>(r.element)) e = &row;
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(famc::parser_state_spec(r.state).multi_bin, multi.count(e->binarization) == 1)
+        << famc::parser_state_name(r.state) << " decodes " << e->name << " (" << e->binarization << ")";
+  }
+}
+
+// Each state's owner is a stage of the parser process whose RTL module acts in it (names it as
+// famc_pkg::<state>), and whose HLS file names it when the HLS model has it.
+TEST(SpecParserStates, OwnersAreParserStagesWhoseModulesNameTheirStates) {
+  std::set<std::string> names;
+  for (const ParserStateRow& r : kParserStates) {
+    EXPECT_TRUE(names.insert(r.name).second) << r.name << " twice";
+    const StageRow& stage = kStages[static_cast<size_t>(r.owner)];
+    ASSERT_EQ(stage.process, famc::ProcessId::parser) << r.name << ": owner " << stage.name << " is not the parser's";
+    const std::string rtl = read_file(FAMC_SOURCE_DIR "/rtl_sim/" + stage.rtl_module + ".sv");
+    EXPECT_TRUE(std::regex_search(rtl, std::regex("famc_pkg::" + r.name + "\\b")))
+        << r.name << ": rtl_sim/" << stage.rtl_module << ".sv does not name it";
+    const std::string hls = read_file(FAMC_SOURCE_DIR "/hls/" + stage.hls_file);
+    EXPECT_EQ(std::regex_search(hls, std::regex("[^\\w:]" + r.name + "\\b")), r.hls)
+        << r.name << ": hls/" << stage.hls_file << (r.hls ? " does not name it" : " names it");
+  }
+  EXPECT_EQ(names.size(), static_cast<size_t>(famc::kNumParserStates));
 }
 
 }  // namespace
