@@ -158,11 +158,24 @@ foreach(build IN LISTS FAMC_RTL_BUILDS)
   target_include_directories(famc_rtl_${build} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tb)
   target_link_libraries(famc_rtl_${build} PUBLIC famc_hls_fast famc_dec famc_cycles)
   target_compile_options(famc_rtl_${build} PRIVATE -Wno-conversion -Wno-shadow -Wno-unused-parameter)
+  # Verilator's list of what an earlier run read (its V<prefix>.cmake) can name a source that is gone, on
+  # which the configure step fails: the list is dropped then, and the build verilates afresh.
+  set(verilated_list ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/famc_rtl_${build}.dir/V${FAMC_RTL_PREFIX}.dir/V${FAMC_RTL_PREFIX}.cmake)
+  if(EXISTS ${verilated_list})
+    file(STRINGS ${verilated_list} verilated_deps REGEX "^set\\(V${FAMC_RTL_PREFIX}_DEPS ")
+    string(REGEX MATCHALL "\"[^\"]+\"" verilated_deps "${verilated_deps}")
+    foreach(dep IN LISTS verilated_deps)
+      string(REPLACE "\"" "" dep ${dep})
+      if(NOT EXISTS ${dep})
+        file(REMOVE ${verilated_list})
+        break()
+      endif()
+    endforeach()
+  endif()
   verilate(famc_rtl_${build}
     SOURCES ${build_sources}
     PREFIX V${FAMC_RTL_PREFIX}
     TOP_MODULE ${build_top}
-    INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}  # famc_profile.svh
     ${trace_arg} ${coverage_arg}
     VERILATOR_ARGS ${build_args}
     OPT_FAST -O2

@@ -31,19 +31,10 @@ module famc_parser #(
   localparam int unsigned CW = famc_pkg::CTX_IDX_W;
   localparam int unsigned EW = famc_spec_pkg::ERROR_W;
 
-  typedef enum logic [2:0] {
-    OWNER_HEADER,
-    OWNER_FRAMER,
-    OWNER_IMESH,
-    OWNER_SKINNING,
-    OWNER_SEGMENT_HEADER,
-    OWNER_DCT_ROW
-  } owner_e;
-
   famc_pkg::parser_state_e state_q, state_d;
   logic [EW-1:0] error_q, error_d, element_error, truncated_error;
   logic eos_seen_q, eos_seen_d;
-  owner_e owner;
+  famc_pkg::parser_owner_e owner;
   logic elem_state, step, stall, commit, run;
 
   // the output register
@@ -141,38 +132,11 @@ module famc_parser #(
   logic [EW-1:0] row_fail_error;
   logic [famc_pkg::ELEM_W-1:0] row_start_elem;
 
-  // ---- which module acts in the current state ----
-  always_comb begin
-    unique case (state_q)
-      famc_pkg::HDR_BYTE: owner = OWNER_HEADER;
-      famc_pkg::SEC_BYTE_COUNT, famc_pkg::SEC_ENGINE_INIT, famc_pkg::SEC_CTX_INIT, famc_pkg::SEC_END_OF_SECTION,
-      famc_pkg::SEC_ALIGNMENT_ZERO_BITS, famc_pkg::SEC_BYTE_COUNT_CHECK, famc_pkg::STREAM_TRAILING_BYTES,
-      famc_pkg::STREAM_END, famc_pkg::STREAM_DRAIN: owner = OWNER_FRAMER;
-      famc_pkg::IM_VERTEX_ORDER_PRESENT, famc_pkg::IM_SEEN_CLEAR, famc_pkg::IM_CODED_TO_ORIGINAL,
-      famc_pkg::IM_POSITION_DELTA, famc_pkg::IM_CORNER_DELTA: owner = OWNER_IMESH;
-      famc_pkg::SEG_N_FRAMES_MINUS1, famc_pkg::SEG_LOG2_DCT_LENGTH, famc_pkg::SEG_STEP, famc_pkg::SEG_LEVEL_K_MINUS1,
-      famc_pkg::SEG_LEVEL_TWO_PREFIX_CTX, famc_pkg::SEG_HEADER_OUT: owner = OWNER_SEGMENT_HEADER;
-      famc_pkg::ROW_SKIP_FLAG, famc_pkg::ROW_P, famc_pkg::ROW_ABS_DIM_RES, famc_pkg::ROW_DIM_RES_SIGN,
-      famc_pkg::ROW_CODED_BLOCK_FLAG, famc_pkg::ROW_SIGNIFICANT_COEFF_FLAG,
-      famc_pkg::ROW_LAST_SIGNIFICANT_COEFF_FLAG, famc_pkg::ROW_ABS_LEVEL_MINUS1,
-      famc_pkg::ROW_COEFF_SIGN_FLAG: owner = OWNER_DCT_ROW;
-      default: owner = OWNER_SKINNING;
-    endcase
-  end
-
-  // States that decode a multi-bin element run its bin first (famc_binarizer); the state's code
-  // consumes the value in the step of the element's last bin.
-  always_comb begin
-    unique case (state_q)
-      famc_pkg::IM_CODED_TO_ORIGINAL, famc_pkg::IM_POSITION_DELTA, famc_pkg::IM_CORNER_DELTA,
-      famc_pkg::SK_NUM_CLUSTERS_MINUS1, famc_pkg::SK_PARTITION_SYMBOL, famc_pkg::SK_PARTITION_RUN_MINUS1,
-      famc_pkg::SK_CLUSTER_CENTRE, famc_pkg::SK_NUM_NEIGHBOURS, famc_pkg::SK_NEIGHBOUR,
-      famc_pkg::SEG_N_FRAMES_MINUS1, famc_pkg::SEG_LOG2_DCT_LENGTH, famc_pkg::SEG_STEP,
-      famc_pkg::SEG_LEVEL_K_MINUS1, famc_pkg::ROW_P, famc_pkg::ROW_ABS_DIM_RES,
-      famc_pkg::ROW_ABS_LEVEL_MINUS1: elem_state = 1'b1;
-      default: elem_state = 1'b0;
-    endcase
-  end
+  // ---- which module acts in the current state, and whether it decodes a multi-bin element: then
+  // famc_binarizer runs the element's bins first and the state's code consumes the value in the step
+  // of its last bin (spec/parser_states.def) ----
+  assign owner = famc_pkg::state_owner(state_q);
+  assign elem_state = famc_pkg::state_multi_bin(state_q);
 
   // ---- the step ----
   assign step = !out_held;
@@ -182,17 +146,17 @@ module famc_parser #(
     module_ctx = '0;
     raw_request = 1'b0;
     unique case (owner)
-      OWNER_HEADER: raw_request = hdr_raw;
-      OWNER_FRAMER: begin
+      famc_pkg::OWNER_STREAM_HEADER: raw_request = hdr_raw;
+      famc_pkg::OWNER_SECTION_FRAMER: begin
         module_op = fr_op;
         raw_request = fr_raw;
       end
-      OWNER_IMESH: module_op = im_op;
-      OWNER_SKINNING: begin
+      famc_pkg::OWNER_IMESH_SECTION: module_op = im_op;
+      famc_pkg::OWNER_SKINNING_SECTION: begin
         module_op = sk_op;
         module_ctx = sk_ctx;
       end
-      OWNER_SEGMENT_HEADER: module_op = sg_op;
+      famc_pkg::OWNER_SEGMENT_HEADER: module_op = sg_op;
       default: begin
         module_op = row_op;
         module_ctx = row_ctx;
@@ -226,7 +190,7 @@ module famc_parser #(
     module_start = 1'b0;
     module_start_elem = '0;
     unique case (owner)
-      OWNER_HEADER: begin
+      famc_pkg::OWNER_STREAM_HEADER: begin
         module_state_valid = hdr_state_valid;
         module_state = hdr_state;
         module_emit = hdr_emit;
@@ -234,7 +198,7 @@ module famc_parser #(
         module_fail = hdr_fail;
         module_fail_error = hdr_fail_error;
       end
-      OWNER_FRAMER: begin
+      famc_pkg::OWNER_SECTION_FRAMER: begin
         module_state_valid = fr_state_valid;
         module_state = fr_state;
         module_emit = fr_emit;
@@ -244,7 +208,7 @@ module famc_parser #(
         module_start = fr_start;
         module_start_elem = fr_start_elem;
       end
-      OWNER_IMESH: begin
+      famc_pkg::OWNER_IMESH_SECTION: begin
         module_state_valid = im_state_valid;
         module_state = im_state;
         module_emit = im_emit;
@@ -254,7 +218,7 @@ module famc_parser #(
         module_start = im_start;
         module_start_elem = im_start_elem;
       end
-      OWNER_SKINNING: begin
+      famc_pkg::OWNER_SKINNING_SECTION: begin
         module_state_valid = sk_state_valid;
         module_state = sk_state;
         module_emit = sk_emit;
@@ -264,7 +228,7 @@ module famc_parser #(
         module_start = sk_start;
         module_start_elem = sk_start_elem;
       end
-      OWNER_SEGMENT_HEADER: begin
+      famc_pkg::OWNER_SEGMENT_HEADER: begin
         module_state_valid = sg_state_valid;
         module_state = sg_state;
         module_emit = sg_emit;

@@ -43,6 +43,7 @@
 #include "io/mesh_io.h"
 #include "md5.h"
 #include "nlohmann/json.hpp"
+#include "spec/famc_spec_text.h"
 #include "test_seed.h"
 #include "vectors/dumps.h"
 
@@ -462,13 +463,16 @@ TEST_P(RtlConfig, TheSuiteReachesEveryParserStateAndCodesEveryReachableContextBo
   for (const auto& v : m.at("error_vectors"))
     decode_rtl(read_file(std::string(FAMC_VECTORS_DIR) + "/" + v.at("folder").get<std::string>() + "/stream.famc"),
                config, opt);
-  // famc_pkg::parser_state_e has these 41 states, in this order (rtl_sim/famc_pkg.sv); with bypass bins
+  // famc_pkg::parser_state_e has the states of spec/parser_states.def, in its order; with bypass bins
   // after a regular one, ROW_COEFF_SIGN_FLAG (the last) is part of ROW_ABS_LEVEL_MINUS1's element.
-  constexpr int kParserStates = 41;
+  constexpr int kParserStates = famc::kNumParserStates;
+  static_assert(static_cast<int>(famc::ParserState::ROW_COEFF_SIGN_FLAG) == kParserStates - 1,
+                "the coefficient sign is no longer the last state");
   const int used_states = arch(config).bypass_per_cycle > 0 ? kParserStates - 1 : kParserStates;
   int reached = 0;
   for (int st = 0; st < used_states; ++st) {
-    EXPECT_GT(cov.state_steps[st], 0u) << "parser state " << st << " never did work (" << config << ")";
+    EXPECT_GT(cov.state_steps[st], 0u) << "parser state " << famc::parser_state_name(static_cast<famc::ParserState>(st))
+                                       << " never did work (" << config << ")";
     reached += cov.state_steps[st] > 0;
   }
   for (int st = used_states; st < 64; ++st) EXPECT_EQ(cov.state_steps[st], 0u) << "parser state " << st << " did work";
