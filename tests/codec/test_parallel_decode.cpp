@@ -91,7 +91,7 @@ std::string compare(const std::vector<uint8_t>& stream, unsigned threads) {
 
 TEST(ParallelDecode, EveryVectorAndFrozenStreamDecodesAsWithDecodeStream) {
   const std::vector<fs::path> streams = test::suite_stream_paths();
-  ASSERT_GT(streams.size(), 220u) << "the suite's 56 valid and 170 error vectors and the frozen streams";
+  ASSERT_GT(streams.size(), 220u) << "the suite's 56 valid and 172 error vectors and the frozen streams";
   size_t multi_segment = 0, failing = 0;
   for (const fs::path& p : streams) {
     const std::vector<uint8_t> s = test::read_file(p);
