@@ -12,7 +12,7 @@
 `define FAMC_ASSERT_SVH
 
 `ifdef FORMAL
-// yosys -formal (scripts/formal): an immediate assertion in a clocked block, proven by yosys-smtbmc.
+// yosys -formal (scripts/formal): an immediate assertion in a clocked block, proven by yosys' sat and ABC's PDR.
 `define ASSERT(name, prop) always @(posedge clk_i) if (rst_ni) name: assert (prop);
 // The proofs are two-valued: no X to look for.
 `define ASSERT_KNOWN(name, sig)

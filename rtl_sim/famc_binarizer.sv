@@ -77,7 +77,11 @@ module famc_binarizer #(
   // ran; then the step's result so far (end_*: the last slice
   // that ran, since a slice runs only after one that did not end the element).
   for (genvar s = 0; s < S; s++) begin : g_slice
-    logic run, bin, done, fail;
+    logic run, done, fail;
+    // the slice's bin: read only by the bound probe (rtl_sim/probes/), by hierarchical name
+    /* verilator lint_off UNUSEDSIGNAL */
+    logic bin;
+    /* verilator lint_on UNUSEDSIGNAL */
     logic [SW-1:0] state;
     logic signed [31:0] value;
     logic [EW-1:0] fail_error;

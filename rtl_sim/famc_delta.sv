@@ -55,7 +55,11 @@ module famc_delta #(
   logic [7:0] in_a;
   logic [31:0] in_v0, in_v1, in_v2;
   /* verilator lint_on UNUSEDSIGNAL */
-  logic word_valid, out_held, out_written, step, stall, commit;
+  logic word_valid, out_held, step, stall, commit;
+  // out_written: the cycle the output word is written, read only by the bound probe (rtl_sim/probes/)
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic out_written;
+  /* verilator lint_on UNUSEDSIGNAL */
   logic [famc_pkg::TOKEN_W-1:0] word;
   // memories: the row's residuals, the history of levels
   logic residual_we, hist_we;

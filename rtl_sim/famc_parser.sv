@@ -38,7 +38,11 @@ module famc_parser #(
   logic elem_state, step, stall, commit, run;
 
   // the output register
-  logic word_valid, out_held, out_written;
+  logic word_valid, out_held;
+  // out_written: the cycle the output word is written, read only by the bound probe (rtl_sim/probes/)
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic out_written;
+  /* verilator lint_on UNUSEDSIGNAL */
   logic [famc_pkg::TOKEN_W-1:0] word;
 
   // the engine, the contexts, the binarizer

@@ -65,7 +65,11 @@ module famc_recon #(
   logic [famc_pkg::TK_IDX_W-1:0] in_idx;
   logic [31:0] in_v0, in_v1, in_v2, in_v3;
   /* verilator lint_on UNUSEDSIGNAL */
-  logic word_valid, out_held, out_written, step, stall, commit;
+  logic word_valid, out_held, step, stall, commit;
+  // out_written: the cycle the output word is written, read only by the bound probe (rtl_sim/probes/)
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic out_written;
+  /* verilator lint_on UNUSEDSIGNAL */
   logic [famc_pkg::OUT_W-1:0] word;
   // memory ports
   logic x0_we, cluster_we, eta_we, own_weight_we, weights_we, centre_we, neighbour_we, list_length_we;

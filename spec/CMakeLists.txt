@@ -8,8 +8,10 @@ target_include_directories(famc_spec PUBLIC ${PROJECT_SOURCE_DIR})
 # when a committed copy differs from what the tables give.
 add_executable(famc_spec_gen famc_spec_gen.cpp)
 target_link_libraries(famc_spec_gen PRIVATE famc_spec famc_common)
-# famc_pkg.sv is written from its template (a part of the tables in place of each @@name@@ line).
-target_compile_definitions(famc_spec_gen PRIVATE FAMC_PKG_TEMPLATE="${PROJECT_SOURCE_DIR}/rtl_sim/famc_pkg.sv.in")
+# famc_pkg.sv is written from its template (a part of the tables in place of each @@name@@ line), with
+# the assertion macros of famc_assert.svh at its head.
+target_compile_definitions(famc_spec_gen PRIVATE FAMC_PKG_TEMPLATE="${PROJECT_SOURCE_DIR}/rtl_sim/famc_pkg.sv.in"
+                                                 FAMC_ASSERT_MACROS="${PROJECT_SOURCE_DIR}/rtl_sim/famc_assert.svh")
 set(famc_spec_sv ${PROJECT_SOURCE_DIR}/rtl_sim/famc_spec_pkg.sv)
 set(famc_spec_sv-tables ${PROJECT_SOURCE_DIR}/rtl_sim/famc_tables_pkg.sv)
 set(famc_spec_sv-pkg ${PROJECT_SOURCE_DIR}/rtl_sim/famc_pkg.sv)
