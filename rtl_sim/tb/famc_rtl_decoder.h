@@ -21,6 +21,7 @@
 #include "cycles/arch_config.h"
 #include "dec/decoder_observer.h"
 #include "famc_hls_output.h"
+#include "famc_rtl_random.h"
 
 namespace famc_rtl {
 
@@ -63,22 +64,6 @@ struct Report : famc_hls::DecodeReport {
   };
   std::vector<Phase> phases;
   bool ok() const { return famc_hls::DecodeReport::ok() && assertion_failures == 0; }
-};
-
-// Deterministic random numbers for the stall patterns (splitmix64).
-class Random {
- public:
-  explicit Random(uint64_t seed) : s_(seed) {}
-  uint64_t next() {
-    uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  bool chance(double p) { return p > 0 && static_cast<double>(next() >> 11) * 0x1.0p-53 < p; }
-
- private:
-  uint64_t s_;
 };
 
 // One build of the RTL decoder (rtl_sim/CMakeLists.txt verilates famc_dec_top with the parameters of

@@ -1,5 +1,10 @@
 # The RTL decoder (rtl_sim/) against the HLS model and the golden C model, and its sources' lint
-# (label rtl). Built when the RTL is (Verilator and SystemC found).
+# (label rtl). Built when the RTL is (Verilator and SystemC found); the memory model's test always.
+
+# The testbench's AXI4 memory model (rtl_sim/tb/famc_axi_mem.h, plain C++) against C++ masters.
+famc_add_test(test_axi_mem SOURCES test_axi_mem.cpp LABELS rtl)
+target_include_directories(test_axi_mem PRIVATE ${PROJECT_SOURCE_DIR}/rtl_sim/tb)
+
 if(NOT TARGET famc_rtl)
   return()
 endif()
