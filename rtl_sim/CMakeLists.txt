@@ -22,7 +22,7 @@ set(FAMC_RTL_SOURCES ${FAMC_RTL_SOURCES} PARENT_SCOPE)
 # read their signals for the dumps, the counters and the phases; the phase probe first (they use it).
 set(FAMC_RTL_PROBE_SOURCES
   famc_phase_probe.sv famc_fifo_probe.sv famc_parser_probe.sv famc_binarizer_probe.sv famc_delta_probe.sv
-  famc_dequant_idct_probe.sv famc_recon_probe.sv)
+  famc_dequant_idct_probe.sv famc_recon_probe.sv famc_syntax_probe.sv)
 list(TRANSFORM FAMC_RTL_PROBE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/probes/)
 set(FAMC_RTL_PROBE_SOURCES ${FAMC_RTL_PROBE_SOURCES} PARENT_SCOPE)
 

@@ -11,6 +11,7 @@
 #include <verilated_fst_c.h>
 
 #include "famc_rtl_decoder.h"
+#include "famc_rtl_syntax.h"
 #include "spec/famc_spec.h"
 
 namespace famc_rtl {
@@ -18,8 +19,13 @@ namespace famc_rtl {
 // Rebuilds the golden decoder's stage events from the probes, cycle by cycle.
 class StageEvents {
  public:
-  StageEvents(famc::DecoderObserver& obs, uint32_t segment_frames) : obs_(obs), segment_frames_(segment_frames) {}
-  void bin(const famc::BinEvent& e) { obs_.on_bin(e); }
+  StageEvents(famc::DecoderObserver& obs, uint32_t segment_frames)
+      : obs_(obs), segment_frames_(segment_frames), syntax_(obs) {}
+  void bin(const famc::BinEvent& e) {
+    obs_.on_bin(e);
+    syntax_.bin(e.bit_position);
+  }
+  SyntaxEvents& syntax() { return syntax_; }
   // A level of the current row of the delta prediction (rows arrive level by level, k = 0 .. N - 1).
   void level(int array, uint32_t row, uint32_t p, uint32_t f, uint32_t length, int32_t value) {
     if (level_row_.levels.empty()) {
@@ -59,6 +65,7 @@ class StageEvents {
   };
   famc::DecoderObserver& obs_;
   uint32_t segment_frames_;
+  SyntaxEvents syntax_;
   int segment_ = -1;
   LevelRow level_row_;
   std::deque<LevelRow> rows_;
@@ -290,6 +297,7 @@ class VerilatedDecoder final : public Decoder {
     const uint64_t slice_read = r->famc_dec_top__DOT__u_parser__DOT__u_binarizer__DOT__u_probe__DOT__slice_fetched;
     const bool late_read = (slice_read >> (kSlices - 1)) & 1;
     const uint64_t bytes_before = abs_bytes;
+    const uint64_t position_before = events ? events->syntax().position() : 0;
     if (byte_now) ++abs_bytes;
     if (opt.coverage && r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__busy)
       ++opt.coverage->state_steps[r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__state];
@@ -337,6 +345,7 @@ class VerilatedDecoder final : public Decoder {
         events->bin(e);
       }
     }
+    if (events) read_syntax_probe(r, events->syntax(), position_before, bytes_before, byte_now);
     if (r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__level_step) {  // counted as the HLS model counts them
       ++rep.delta.levels;
       if (r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__predicted) ++rep.delta.adds;

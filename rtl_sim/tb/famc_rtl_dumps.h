@@ -1,7 +1,7 @@
-// The RTL's stage dumps in the vectors' formats (cmodel/vectors/dumps.h): the probes report the
-// bins, DCT rows and vertex frames through the observer (famc_rtl_decoder.h); the I mesh section's
-// output (imesh, triangles) is the decoder's output words, handed to the writer here. The syntax
-// elements are not observed in the RTL: of the nine stages the RTL writes the eight below.
+// The RTL's stage dumps in the vectors' formats (cmodel/vectors/dumps.h), every stage the golden
+// decoder's: the probes report the syntax elements, bins, DCT rows and vertex frames through the
+// observer (famc_rtl_decoder.h, famc_rtl_syntax.h); the I mesh section's output (imesh, triangles) is
+// the decoder's output words, handed to the writer here.
 #pragma once
 
 #include <array>
@@ -13,10 +13,8 @@
 
 namespace famc_rtl {
 
-inline constexpr famc::vectors::Stage kDumpedStages[] = {
-    famc::vectors::Stage::bins,   famc::vectors::Stage::imesh, famc::vectors::Stage::triangles,
-    famc::vectors::Stage::levels, famc::vectors::Stage::coeffs, famc::vectors::Stage::idct,
-    famc::vectors::Stage::pred,   famc::vectors::Stage::recon};
+// The stages the RTL writes: all nine.
+inline constexpr auto& kDumpedStages = famc::vectors::kStages;
 
 // The I mesh of a decoded output: the vertex order, frame 0's positions and the triangles (coded
 // vertex indices).

@@ -1,7 +1,7 @@
 // famc_rtl_run: decodes famc streams with the RTL decoder (famc_dec_top, Verilated) and prints the
 // status, the cycles and the per-process counters as famc_hls_run does; --table prints the same
 // markdown rows (docs/hls_counts.md), --dump writes the output and the stage dumps in the vectors'
-// formats (every stage but syntax: famc_rtl_dumps.h), so that `famc verify` checks them; --json
+// formats (every stage: famc_rtl_dumps.h), so that `famc verify` checks them; --json
 // prints one JSON document instead of the report, with the fields of `famc cycles --json`
 // (hls/tb/famc_tb_json.h), its phases and frames included (famc_rtl_phases.h).
 //

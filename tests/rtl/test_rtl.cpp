@@ -8,9 +8,9 @@
 //    standard FIFO depths, "minimal" against every FIFO of depth 1), with every process's busy count,
 //    the bins, levels, multiply-accumulates and FIFO peaks (field by field); in the others the bins,
 //    levels and MACs are the HLS model's (the cycles are checked against famc cycles, tests/cycles);
-//  - output and dumps: every vector's output md5 and output.bin, and its eight stage dumps of the RTL
-//    (bins, imesh, triangles, levels, coeffs, idct, pred, recon; text and hex: every stage but syntax)
-//    byte for byte, and `famc verify` on them;
+//  - output and dumps: every vector's output md5 and output.bin, and its nine stage dumps of the RTL
+//    (syntax, bins, imesh, triangles, levels, coeffs, idct, pred, recon; text and hex) byte for byte,
+//    and `famc verify` on them;
 //  - phases: every phase's end cycle, cycles, bins and busy cycles and every frame's cycles equal
 //    `famc cycles --json`'s;
 //  - errors: every error vector ends with the HLS model's code and message (the C model's, or this
