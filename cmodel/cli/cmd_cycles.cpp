@@ -1,27 +1,32 @@
 // `famc cycles`: the cycles the famc hardware decoder (rtl_sim/famc_dec_top) takes for a stream in a
 // configuration, exactly as the RTL simulation counts them (cycles/cycle_model.h; docs/cycles.md), per
 // section, segment or frame, with each process's busy and stall cycles, the bottleneck of each phase,
-// the decode time and frame rate at a clock, the profile's worst case per frame, and what a decoder of
-// the stream has to hold.
+// the decode time and frame rate at a clock, the profile's worst case per frame, what a decoder of
+// the stream has to hold and, at a level with external vertex memory, the memory traffic and the DRAM
+// bandwidth (cycles/memory_traffic.h).
 //
 //   famc cycles STREAM [--config NAME|FILE] [--bypass-per-cycle N] [--idct-lanes N] [--depth-* N]
-//                      [--clock 250MHz] [--fps 30] [--per frame|segment|section] [--threads N] [--json]
+//                      [--clock 250MHz] [--fps 30] [--per frame|segment|section] [--level N]
+//                      [--mem-width 64|128] [--threads N] [--json]
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "common/byte_source.h"
 #include "common/stream_format.h"
 #include "console.h"
 #include "cycles/arch_config.h"
 #include "cycles/cycle_model.h"
+#include "cycles/memory_traffic.h"
 #include "errors.h"
 #include "json_report.h"
 
@@ -36,6 +41,7 @@ struct CyclesOptions {
   std::optional<double> fps;
   unsigned threads = 0;  // 0: every core
   int level = profile::decoder_level::rtl;  // the hardware level of the decoder estimated
+  int mem_width = 64;                       // the external memory's data width in bits (64 or 128)
   bool json = false;
 };
 
@@ -201,15 +207,165 @@ void print_phase_rows(const cycles::Estimate& e, bool segments_only) {
   }
 }
 
+// The memory figures of a stream (cycles/memory_traffic.h): V and the segments from its header, K and
+// W from the estimate's parse.
+cycles::MemoryStream memory_stream(const std::vector<uint8_t>& stream, const cycles::Estimate& e) {
+  StreamHeader h;
+  MemoryByteSource src(stream.data(), stream.size());
+  read_stream_header(src, h);  // the estimate decoded the stream, so its header is valid
+  cycles::MemoryStream m;
+  m.vertices = h.num_vertices;
+  m.clusters = e.needs.clusters;
+  m.weights = e.needs.weights;
+  m.weight_bits = h.weight_bits;
+  for (uint32_t s = 0; s < h.num_segments(); ++s) m.segment_frames.push_back(h.segment_num_frames(s));
+  return m;
+}
+
+// The bus bytes of a frame: frame 0 the I mesh and skinning sections', a P frame its segment's share.
+double frame_memory_bytes(const cycles::MemoryTraffic& m, const FrameCycles& f) {
+  if (f.frame == 0) return static_cast<double>(m.frame0_bus_bytes);
+  const cycles::SectionTraffic& sec = m.sections[2 + f.segment];
+  return ratio(sec.bus_bytes(), sec.frames);
+}
+
+// "812.3 MB/s", "3.42 GB/s" (decimal units, as DRAM bandwidth is quoted).
+std::string rate_text(double bytes_per_second) {
+  char b[64];
+  if (bytes_per_second >= 1e9)
+    std::snprintf(b, sizeof b, "%.3g GB/s", bytes_per_second / 1e9);
+  else
+    std::snprintf(b, sizeof b, "%.4g MB/s", bytes_per_second / 1e6);
+  return b;
+}
+
+Json bus_json(const cycles::BusTraffic& t) {
+  return {{"words", t.words}, {"beats", t.beats}, {"bursts", t.bursts}, {"bus_bytes", t.bus_bytes}, {"bytes", t.bytes}};
+}
+
+const char* memory_section_name(cycles::MemorySection s) {
+  switch (s) {
+    case cycles::MemorySection::imesh: return "imesh";
+    case cycles::MemorySection::skinning: return "skinning";
+    case cycles::MemorySection::segment: return "segment";
+  }
+  return "?";
+}
+
+// The memory table and the bandwidth (docs/cycles.md, "Memory traffic"): each section's bus bytes over
+// its cycles; per frame at --fps, the peak bytes per cycle at --clock.
+Json report_memory(const CyclesOptions& o, const cycles::Estimate& e, const cycles::MemoryTraffic& m, double clock_hz) {
+  report("memory      external (level %d), %d-bit bus: bus bytes (beats x %d); the cycles are the decoder's compute "
+         "alone (memory stalls are not modelled yet), so the bandwidth is an estimate\n",
+         o.level, m.data_width, m.data_width / 8);
+  report("%-12s %14s %14s %10s %10s %12s %11s\n", "section", "read bytes", "write bytes", "rd bursts", "wr bursts",
+         "cycles", "bytes/cycle");
+  double peak_per_cycle = 0;
+  std::string peak_section, bound;
+  // R and W each carry a beat per cycle at most: a section that needs more in either is memory-bound
+  const double channel = m.data_width / 8.0;
+  std::map<std::string, uint64_t> phase_cycles;
+  for (const cycles::Phase& ph : e.phases) phase_cycles[ph.name] = ph.cycles;
+  Json sections = Json::array(), segments = Json::array();
+  for (const cycles::SectionTraffic& sec : m.sections) {
+    const uint64_t cycles = phase_cycles[sec.name];
+    const double per_cycle = ratio(sec.bus_bytes(), cycles), read_per_cycle = ratio(sec.read.bus_bytes, cycles),
+                 write_per_cycle = ratio(sec.write.bus_bytes, cycles);
+    if (per_cycle > peak_per_cycle) {
+      peak_per_cycle = per_cycle;
+      peak_section = sec.name;
+    }
+    const bool memory_bound = read_per_cycle > channel || write_per_cycle > channel;
+    if (memory_bound) {
+      char b[96];
+      std::snprintf(b, sizeof b, "%s%s (%.3f read, %.3f written per cycle)", bound.empty() ? "" : ", ",
+                    sec.name.c_str(), read_per_cycle, write_per_cycle);
+      bound += b;
+    }
+    report("%-12s %14llu %14llu %10llu %10llu %12llu %11.3f\n", sec.name.c_str(), (ull)sec.read.bus_bytes,
+           (ull)sec.write.bus_bytes, (ull)sec.read.bursts, (ull)sec.write.bursts, (ull)cycles, per_cycle);
+    Json j = {{"name", sec.name},
+              {"read_bytes", sec.read.bus_bytes},
+              {"write_bytes", sec.write.bus_bytes},
+              {"read", bus_json(sec.read)},
+              {"write", bus_json(sec.write)},
+              {"cycles", cycles},
+              {"bytes_per_cycle", per_cycle},
+              {"memory_bound", memory_bound}};
+    if (sec.section == cycles::MemorySection::segment) {
+      j["segment"] = sec.segment;
+      j["first_frame"] = sec.first_frame;
+      j["frames"] = sec.frames;
+      j["bytes_per_frame"] = ratio(sec.bus_bytes(), sec.frames);
+      segments.push_back(j);
+    } else {
+      sections.push_back(j);
+    }
+  }
+  const double mean_per_cycle = ratio(m.read.bus_bytes + m.write.bus_bytes, e.cycles);
+  report("%-12s %14llu %14llu %10llu %10llu %12llu %11.3f\n", "total", (ull)m.read.bus_bytes, (ull)m.write.bus_bytes,
+         (ull)m.read.bursts, (ull)m.write.bursts, (ull)e.cycles, mean_per_cycle);
+  report("per frame   mean %.1f bytes, peak %.1f bytes (frame %u); bytes per cycle mean %.3f, peak %.3f (%s); "
+         "written bytes strobed %llu of %llu\n",
+         m.mean_frame_bus_bytes, m.peak_frame_bus_bytes, m.peak_frame, mean_per_cycle, peak_per_cycle,
+         peak_section.c_str(), (ull)m.write.bytes, (ull)m.write.bus_bytes);
+  if (!bound.empty())
+    report("bus         at most %.0f bytes per cycle each way; memory-bound, so longer than estimated: %s\n", channel,
+           bound.c_str());
+  Json at_clock = nullptr, at_fps = nullptr;
+  if (clock_hz > 0) {
+    at_clock = {{"hz", clock_hz},
+                {"mean_bytes_per_second", mean_per_cycle * clock_hz},
+                {"peak_bytes_per_second", peak_per_cycle * clock_hz}};
+    report("dram        at %.6g MHz: %s mean, %s peak (bytes per cycle x clock)\n", clock_hz / 1e6,
+           rate_text(mean_per_cycle * clock_hz).c_str(), rate_text(peak_per_cycle * clock_hz).c_str());
+  }
+  if (o.fps) {
+    at_fps = {{"fps", *o.fps},
+              {"mean_bytes_per_second", m.mean_frame_bus_bytes * *o.fps},
+              {"peak_bytes_per_second", m.peak_frame_bus_bytes * *o.fps}};
+    report("dram        at %.6g fps: %s mean, %s peak frame (bytes per frame x fps)\n", *o.fps,
+           rate_text(m.mean_frame_bus_bytes * *o.fps).c_str(), rate_text(m.peak_frame_bus_bytes * *o.fps).c_str());
+  }
+  Json passes = Json::array();
+  for (const cycles::MemoryPass& p : m.passes)
+    passes.push_back({{"name", p.name},
+                      {"section", memory_section_name(p.section)},
+                      {"segment", p.section == cycles::MemorySection::segment ? Json(p.segment) : Json(nullptr)},
+                      {"read", bus_json(p.read)},
+                      {"write", bus_json(p.write)}});
+  return {{"data_width", m.data_width},
+          {"stalls_modelled", false},
+          {"channel_bytes_per_cycle", channel},
+          {"read_bytes", m.read.bus_bytes},
+          {"write_bytes", m.write.bus_bytes},
+          {"read", bus_json(m.read)},
+          {"write", bus_json(m.write)},
+          {"sections", sections},
+          {"segments", segments},
+          {"passes", passes},
+          {"per_frame", {{"frame0_bytes", m.frame0_bus_bytes},
+                         {"mean_bytes", m.mean_frame_bus_bytes},
+                         {"peak_bytes", m.peak_frame_bus_bytes},
+                         {"peak_frame", m.peak_frame}}},
+          {"bytes_per_cycle", {{"mean", mean_per_cycle}, {"peak", peak_per_cycle}, {"peak_section", peak_section}}},
+          {"bandwidth", {{"at_clock", at_clock}, {"at_fps", at_fps}}}};
+}
+
 int run_cycles(const CyclesOptions& o, JsonReport& json) {
   if (o.per != "frame" && o.per != "segment" && o.per != "section")
     throw UsageError("--per " + o.per + ": frame, segment or section");
   if (o.fps && !(*o.fps > 0)) throw UsageError("--fps: a frame rate above 0");
   const double clock_hz = o.clock.empty() ? 0.0 : parse_clock(o.clock);
-  if (o.fps && clock_hz == 0) throw UsageError("--fps needs --clock (the frame rate is checked at a clock)");
   if (o.level < 1 || o.level > profile::kNumLevels)
     throw UsageError("--level " + std::to_string(o.level) + ": a hardware level of spec/profile.def, 1 .. " +
                      std::to_string(profile::kNumLevels));
+  if (o.mem_width != 64 && o.mem_width != 128)
+    throw UsageError("--mem-width " + std::to_string(o.mem_width) + ": the memory's data width in bits, 64 or 128");
+  // At a level with external vertex memory a frame rate alone gives the DRAM bandwidth.
+  const bool external = profile::level(o.level).vertex_memory == profile::VertexMemory::external;
+  if (o.fps && clock_hz == 0 && !external)
+    throw UsageError("--fps needs --clock (the frame rate is checked at a clock)");
   check_input(o.stream);
   std::string name;
   const cycles::ArchConfig arch = configuration(o, name);
@@ -229,6 +385,8 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
     throw UsageError(o.stream + ": an nary or coder1 stream; the hardware decoder, and so famc cycles, decodes "
                      "coder2 and coder3 streams only (famc encode --coder coder2|coder3)");
   if (!e.status.ok()) throw StreamError(e.status, o.stream + " does not decode, so it has no cycle count");
+  const cycles::MemoryTraffic traffic =
+      external ? cycles::memory_traffic(memory_stream(stream, e), o.mem_width) : cycles::MemoryTraffic{};
 
   const uint64_t bins = e.bins_regular + e.bins_bypass + e.bins_terminate;
   report("stream      %s: %u vertices, 1 + %u frames, %u segment%s\n", o.stream.c_str(), e.vertices, e.frames,
@@ -277,11 +435,18 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   json.body()["phases"] = phases;
   const std::vector<FrameCycles> frames = frame_cycles(e);
   if (o.per == "frame") {
-    report("frame      segment        cycles  (a segment's P frames share its cycles)\n");
+    report("frame      segment        cycles%s  (a segment's P frames share its cycles%s)\n",
+           external ? "    bus bytes" : "", external ? " and memory traffic" : "");
     Json list = Json::array();
     for (const FrameCycles& f : frames) {
-      report("%5u      %7s %13.1f\n", f.frame, f.frame == 0 ? "-" : std::to_string(f.segment).c_str(), f.cycles);
-      list.push_back({{"frame", f.frame}, {"segment", f.frame == 0 ? Json(nullptr) : Json(f.segment)}, {"cycles", f.cycles}});
+      report("%5u      %7s %13.1f", f.frame, f.frame == 0 ? "-" : std::to_string(f.segment).c_str(), f.cycles);
+      Json j = {{"frame", f.frame}, {"segment", f.frame == 0 ? Json(nullptr) : Json(f.segment)}, {"cycles", f.cycles}};
+      if (external) {
+        report(" %12.1f", frame_memory_bytes(traffic, f));
+        j["memory_bytes"] = frame_memory_bytes(traffic, f);
+      }
+      report("\n");
+      list.push_back(j);
     }
     json.body()["frames"] = list;
   } else {
@@ -313,6 +478,14 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
   json.body()["p_frame_cycles"] = {{"slowest_segment", rates.worst_cycles_per_frame},
                                    {"mean", rates.mean_cycles_per_frame}};
   json.body()["clock"] = clock;
+  if (external) {
+    json.body()["memory"] = report_memory(o, e, traffic, clock_hz);
+  } else {
+    report("memory      none external: at hardware level %d the vertex state is on chip (--level 2 for the "
+           "external-memory decoder's traffic)\n",
+           o.level);
+    json.body()["memory"] = nullptr;
+  }
 
   // The level's worst case bounds this stream only when the stream is within the level's limits.
   const cycles::Needs& n = e.needs;
@@ -380,10 +553,15 @@ void add_cycles_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--depth-samples", o->depth_samples, "Depth of the dequant_idct -> recon FIFO");
   cmd->add_option("--depth-out", o->depth_out, "Depth of the output FIFO");
   cmd->add_option("--clock", o->clock, "Clock frequency with its unit (250MHz, 1.2GHz, 800kHz): decode time and frame rate");
-  cmd->add_option("--fps", o->fps, "Frame rate to check the decoder keeps up with (needs --clock)");
+  cmd->add_option("--fps", o->fps,
+                  "Frame rate to check the decoder keeps up with (needs --clock), and at an external-memory "
+                  "level the DRAM bandwidth it needs");
   cmd->add_option("--level", o->level,
                   "The hardware level of the decoder (spec/profile.def; default " +
                       std::to_string(profile::decoder_level::rtl) + "): its limits and worst case");
+  cmd->add_option("--mem-width", o->mem_width,
+                  "Data width in bits of the external memory at a level that has one (64 or 128; default 64): "
+                  "its traffic and bandwidth");
   cmd->add_option("--per", o->per, "Rows of the table: section (default), segment or frame");
   cmd->add_option("--threads", o->threads,
                   "N > 1: parse the skinning section and the segments (on N - 1 threads) beside the I mesh and "

@@ -3,6 +3,7 @@
 add_library(famc_cycles STATIC
   arch_config.cpp
   cycle_model.cpp
+  memory_traffic.cpp
   needs.cpp
   parallel_estimate.cpp
   parser_steps.cpp

@@ -1,3 +1,8 @@
+# The external-memory traffic of famc cycles --level 2 against an enumeration of docs/memory.md.
+famc_add_test(test_memory_traffic SOURCES test_memory_traffic.cpp LIBS famc_cycles famc_dec LABELS cycles)
+target_compile_definitions(test_memory_traffic PRIVATE FAMC_CLI="$<TARGET_FILE:famc>")
+add_dependencies(test_memory_traffic famc)
+
 # famc cycles' estimator against the RTL decoder, cycle for cycle (label cycles). Built when the RTL
 # is (Verilator and SystemC found).
 if(NOT TARGET famc_rtl)
