@@ -301,8 +301,8 @@ TEST(MemoryTraffic, CyclesJsonMemoryIsTheEnumerationAndAddsUp) {
     ASSERT_GT(s.clusters, 1u) << name;  // the parser's passes are part of the check
     for (int width : {64, 128}) {
       const std::string what = std::string(name) + " " + std::to_string(width) + "-bit";
-      const nlohmann::json j =
-          run_json("cycles " + path + " --level 2 --mem-width " + std::to_string(width) + " --clock 250MHz --fps 30");
+      const nlohmann::json j = run_json("cycles " + path + " --level 2 --mem-width " + std::to_string(width) +
+                                        " --clock 250MHz --fps 30 --per frame");
       ASSERT_TRUE(j.is_object()) << what;
       const nlohmann::json& m = j.at("memory");
       ASSERT_TRUE(m.is_object()) << what;
@@ -364,6 +364,13 @@ TEST(MemoryTraffic, CyclesJsonMemoryIsTheEnumerationAndAddsUp) {
       EXPECT_DOUBLE_EQ(m.at("per_frame").at("peak_bytes").get<double>(),
                        std::max(peak_frame_bytes, static_cast<double>(frame0_bytes)))
           << what;
+      double frame_sum = 0, frame_peak = 0;  // the frames' shares add up to the stream's bytes
+      for (const auto& f : j.at("frames")) {
+        frame_sum += f.at("memory_bytes").get<double>();
+        frame_peak = std::max(frame_peak, f.at("memory_bytes").get<double>());
+      }
+      EXPECT_NEAR(frame_sum, total, 1e-9 * total) << what;
+      EXPECT_DOUBLE_EQ(frame_peak, m.at("per_frame").at("peak_bytes").get<double>()) << what;
       const nlohmann::json& bw = m.at("bandwidth");
       EXPECT_DOUBLE_EQ(bw.at("at_clock").at("peak_bytes_per_second").get<double>(), peak_per_cycle * 250e6) << what;
       EXPECT_DOUBLE_EQ(bw.at("at_fps").at("mean_bytes_per_second").get<double>(), total / frames * 30) << what;
