@@ -15,6 +15,7 @@ set(FAMC_RTL_SOURCES
   famc_delta.sv
   famc_dequant.sv famc_idct.sv famc_dequant_idct.sv
   famc_skin_pred.sv famc_recon.sv
+  famc_axi_rd_stream.sv famc_axi_wr_stream.sv famc_axi_port.sv
   famc_dec_top.sv famc_dec_fixed.sv)
 list(TRANSFORM FAMC_RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(FAMC_RTL_SOURCES ${FAMC_RTL_SOURCES} PARENT_SCOPE)
@@ -52,14 +53,16 @@ set(FAMC_RTL_famc_DESCRIPTION "${hw_description}")
 set(FAMC_RTL_famc_TRACE ON)
 
 # The same decoder at hardware level 2 of spec/profile.def (famc_dec_top's LEVEL; docs/rtl.md, "Levels"):
-# every per-vertex memory and counter sized for a million vertices (build "level2", no tracing; its
-# tests: tests/cycles, CyclesLevel2). scripts/test turns it on.
+# every counter sized for a million vertices and the per-vertex memories on chip, also sized so
+# (VERTICES_ON_CHIP; build "level2", no tracing; its tests: tests/cycles, CyclesLevel2, which
+# famc cycles --level 2 models cycle for cycle). scripts/test turns it on.
 option(FAMC_RTL_LEVEL2 "Also verilate the RTL at hardware level 2 (famc_rtl_run --level 2)" OFF)
 if(FAMC_RTL_LEVEL2)
   list(APPEND FAMC_RTL_BUILDS level2)
-  set(FAMC_RTL_level2_DESCRIPTION "${hw_description}")
+  set(FAMC_RTL_level2_DESCRIPTION "${hw_description}, per-vertex memories on chip")
   set(FAMC_RTL_level2_TRACE OFF)
   set(FAMC_RTL_level2_LEVEL 2)
+  set(FAMC_RTL_level2_PARAMS -GVERTICES_ON_CHIP=1'b1)
 endif()
 
 # scripts/rtl_coverage: the same decoder with line and toggle coverage (build "coverage").
@@ -115,6 +118,7 @@ foreach(build IN LISTS FAMC_RTL_BUILDS)
     list(APPEND build_args -GLEVEL=${FAMC_RTL_${build}_LEVEL})
     set(FAMC_RTL_LEVEL ${FAMC_RTL_${build}_LEVEL})
   endif()
+  list(APPEND build_args ${FAMC_RTL_${build}_PARAMS})
   if(DEFINED FAMC_RTL_${build}_PROBES AND NOT FAMC_RTL_${build}_PROBES)
     set(FAMC_RTL_PROBES false)
     set(build_sources ${FAMC_RTL_${build}_SOURCES})

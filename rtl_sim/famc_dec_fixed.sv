@@ -11,7 +11,10 @@ module famc_dec_fixed #(
   parameter int unsigned DEPTH_OUT = famc_pkg::DEPTH_OUT,
   parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES,
   parameter int unsigned BYPASS_BINS = famc_pkg::BYPASS_BINS,
-  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL,
+  parameter bit VERTICES_ON_CHIP = famc_pkg::level_vertices_on_chip(LEVEL),
+  parameter int unsigned MEM_DATA_W = 64,
+  parameter logic [31:0] MEM_BASE = 32'h0  // the memory window's byte address (4 KiB aligned)
 ) (
   input  wire logic                                  clk_i,
   input  wire logic                                  rst_ni,
@@ -29,7 +32,33 @@ module famc_dec_fixed #(
   output logic      [famc_pkg::OUT_F_W-1:0]          out_v2_o,
   output logic      [famc_spec_pkg::STATUS_W-1:0]    status_code_o,
   output logic      [famc_spec_pkg::ERROR_W-1:0]     status_error_o,
-  output logic      [famc_spec_pkg::PROCESS_W-1:0]   status_process_o
+  output logic      [famc_spec_pkg::PROCESS_W-1:0]   status_process_o,
+  output logic      [31:0]                           m_axi_araddr_o,
+  output logic      [7:0]                            m_axi_arlen_o,
+  output logic      [2:0]                            m_axi_arsize_o,
+  output logic      [1:0]                            m_axi_arburst_o,
+  output logic                                       m_axi_arvalid_o,
+  input  wire logic                                  m_axi_arready_i,
+  input  wire logic [MEM_DATA_W-1:0]                 m_axi_rdata_i,
+  input  wire logic [1:0]                            m_axi_rresp_i,
+  input  wire logic                                  m_axi_rlast_i,
+  input  wire logic                                  m_axi_rvalid_i,
+  output logic                                       m_axi_rready_o,
+  output logic      [31:0]                           m_axi_awaddr_o,
+  output logic      [7:0]                            m_axi_awlen_o,
+  output logic      [2:0]                            m_axi_awsize_o,
+  output logic      [1:0]                            m_axi_awburst_o,
+  output logic                                       m_axi_awvalid_o,
+  input  wire logic                                  m_axi_awready_i,
+  output logic      [MEM_DATA_W-1:0]                 m_axi_wdata_o,
+  output logic      [MEM_DATA_W/8-1:0]               m_axi_wstrb_o,
+  output logic                                       m_axi_wlast_o,
+  output logic                                       m_axi_wvalid_o,
+  input  wire logic                                  m_axi_wready_i,
+  input  wire logic [1:0]                            m_axi_bresp_i,
+  input  wire logic                                  m_axi_bvalid_i,
+  output logic                                       m_axi_bready_o,
+  output logic                                       mem_error_o
 );
   famc_dec_top #(
     .DEPTH_BYTES  (DEPTH_BYTES),
@@ -40,6 +69,8 @@ module famc_dec_fixed #(
     .IDCT_LANES   (IDCT_LANES),
     .BYPASS_BINS  (BYPASS_BINS),
     .LEVEL        (LEVEL),
+    .VERTICES_ON_CHIP(VERTICES_ON_CHIP),
+    .MEM_DATA_W   (MEM_DATA_W),
     .CFG_REGISTERED(1'b0)
   ) u_dec (
     .clk_i                (clk_i),
@@ -51,6 +82,7 @@ module famc_dec_fixed #(
     .cfg_depth_levels_i   ($clog2(DEPTH_LEVELS+1)'(DEPTH_LEVELS)),
     .cfg_depth_samples_i  ($clog2(DEPTH_SAMPLES+1)'(DEPTH_SAMPLES)),
     .cfg_depth_out_i      ($clog2(DEPTH_OUT+1)'(DEPTH_OUT)),
+    .cfg_mem_base_i       (MEM_BASE),
     .in_valid_i           (in_valid_i),
     .in_ready_o           (in_ready_o),
     .in_data_i            (in_data_i),
@@ -65,7 +97,33 @@ module famc_dec_fixed #(
     .out_v2_o             (out_v2_o),
     .status_code_o        (status_code_o),
     .status_error_o       (status_error_o),
-    .status_process_o     (status_process_o)
+    .status_process_o     (status_process_o),
+    .m_axi_araddr_o       (m_axi_araddr_o),
+    .m_axi_arlen_o        (m_axi_arlen_o),
+    .m_axi_arsize_o       (m_axi_arsize_o),
+    .m_axi_arburst_o      (m_axi_arburst_o),
+    .m_axi_arvalid_o      (m_axi_arvalid_o),
+    .m_axi_arready_i      (m_axi_arready_i),
+    .m_axi_rdata_i        (m_axi_rdata_i),
+    .m_axi_rresp_i        (m_axi_rresp_i),
+    .m_axi_rlast_i        (m_axi_rlast_i),
+    .m_axi_rvalid_i       (m_axi_rvalid_i),
+    .m_axi_rready_o       (m_axi_rready_o),
+    .m_axi_awaddr_o       (m_axi_awaddr_o),
+    .m_axi_awlen_o        (m_axi_awlen_o),
+    .m_axi_awsize_o       (m_axi_awsize_o),
+    .m_axi_awburst_o      (m_axi_awburst_o),
+    .m_axi_awvalid_o      (m_axi_awvalid_o),
+    .m_axi_awready_i      (m_axi_awready_i),
+    .m_axi_wdata_o        (m_axi_wdata_o),
+    .m_axi_wstrb_o        (m_axi_wstrb_o),
+    .m_axi_wlast_o        (m_axi_wlast_o),
+    .m_axi_wvalid_o       (m_axi_wvalid_o),
+    .m_axi_wready_i       (m_axi_wready_i),
+    .m_axi_bresp_i        (m_axi_bresp_i),
+    .m_axi_bvalid_i       (m_axi_bvalid_i),
+    .m_axi_bready_o       (m_axi_bready_o),
+    .mem_error_o          (mem_error_o)
   );
 endmodule
 

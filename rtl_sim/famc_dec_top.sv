@@ -28,6 +28,10 @@ module famc_dec_top #(
   parameter int unsigned IDCT_LANES = famc_pkg::IDCT_LANES,
   parameter int unsigned BYPASS_BINS = famc_pkg::BYPASS_BINS,
   parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL,
+  // Where the per-vertex state lives (spec/profile.def's vertex_memory of the level): on chip, or in
+  // the external memory behind the m_axi port (docs/memory.md), MEM_DATA_W (64 or 128) bits wide.
+  parameter bit VERTICES_ON_CHIP = famc_pkg::level_vertices_on_chip(LEVEL),
+  parameter int unsigned MEM_DATA_W = 64,
   parameter bit CFG_REGISTERED = 1'b1
 ) (
   input  wire logic                                  clk_i,
@@ -44,6 +48,7 @@ module famc_dec_top #(
   input  wire logic [$clog2(DEPTH_LEVELS+1)-1:0]     cfg_depth_levels_i,
   input  wire logic [$clog2(DEPTH_SAMPLES+1)-1:0]    cfg_depth_samples_i,
   input  wire logic [$clog2(DEPTH_OUT+1)-1:0]        cfg_depth_out_i,
+  input  wire logic [31:0]                           cfg_mem_base_i,  // the memory window (4 KiB aligned)
   // byte stream in
   input  wire logic                                  in_valid_i,
   output logic                                       in_ready_o,
@@ -61,11 +66,39 @@ module famc_dec_top #(
   // the status of the last stream (its end word carries it too)
   output logic      [famc_spec_pkg::STATUS_W-1:0]    status_code_o,
   output logic      [famc_spec_pkg::ERROR_W-1:0]     status_error_o,
-  output logic      [famc_spec_pkg::PROCESS_W-1:0]   status_process_o
+  output logic      [famc_spec_pkg::PROCESS_W-1:0]   status_process_o,
+  // AXI4 master: the external memory (docs/memory.md); idle when VERTICES_ON_CHIP
+  output logic      [31:0]                           m_axi_araddr_o,
+  output logic      [7:0]                            m_axi_arlen_o,
+  output logic      [2:0]                            m_axi_arsize_o,
+  output logic      [1:0]                            m_axi_arburst_o,
+  output logic                                       m_axi_arvalid_o,
+  input  wire logic                                  m_axi_arready_i,
+  input  wire logic [MEM_DATA_W-1:0]                 m_axi_rdata_i,
+  input  wire logic [1:0]                            m_axi_rresp_i,
+  input  wire logic                                  m_axi_rlast_i,
+  input  wire logic                                  m_axi_rvalid_i,
+  output logic                                       m_axi_rready_o,
+  output logic      [31:0]                           m_axi_awaddr_o,
+  output logic      [7:0]                            m_axi_awlen_o,
+  output logic      [2:0]                            m_axi_awsize_o,
+  output logic      [1:0]                            m_axi_awburst_o,
+  output logic                                       m_axi_awvalid_o,
+  input  wire logic                                  m_axi_awready_i,
+  output logic      [MEM_DATA_W-1:0]                 m_axi_wdata_o,
+  output logic      [MEM_DATA_W/8-1:0]               m_axi_wstrb_o,
+  output logic                                       m_axi_wlast_o,
+  output logic                                       m_axi_wvalid_o,
+  input  wire logic                                  m_axi_wready_i,
+  input  wire logic [1:0]                            m_axi_bresp_i,
+  input  wire logic                                  m_axi_bvalid_i,
+  output logic                                       m_axi_bready_o,
+  // a memory response other than OKAY since the reset (the decoded data may be wrong; sticky)
+  output logic                                       mem_error_o
 );
   localparam int unsigned TW = famc_pkg::TOKEN_W;
   localparam int unsigned CFG_W = 2 + 3 + $clog2(DEPTH_BYTES+1) + $clog2(DEPTH_PARSE+1) + $clog2(DEPTH_LEVELS+1) +
-                                  $clog2(DEPTH_SAMPLES+1) + $clog2(DEPTH_OUT+1);
+                                  $clog2(DEPTH_SAMPLES+1) + $clog2(DEPTH_OUT+1) + 32;
 
   // the configuration in use
   logic [CFG_W-1:0] cfg_in, cfg;
@@ -76,8 +109,9 @@ module famc_dec_top #(
   logic [$clog2(DEPTH_LEVELS+1)-1:0] depth_levels;
   logic [$clog2(DEPTH_SAMPLES+1)-1:0] depth_samples;
   logic [$clog2(DEPTH_OUT+1)-1:0] depth_out;
+  logic [31:0] mem_base;
   assign cfg_in = {cfg_bypass_bins_i, cfg_idct_lanes_log2_i, cfg_depth_bytes_i, cfg_depth_parse_i, cfg_depth_levels_i,
-                   cfg_depth_samples_i, cfg_depth_out_i};
+                   cfg_depth_samples_i, cfg_depth_out_i, cfg_mem_base_i};
   if (CFG_REGISTERED) begin : g_cfg_registers
     logic [CFG_W-1:0] cfg_q;
     always_ff @(posedge clk_i) begin
@@ -87,7 +121,7 @@ module famc_dec_top #(
   end else begin : g_cfg_inputs
     assign cfg = cfg_in;
   end
-  assign {bypass_bins, idct_lanes_log2, depth_bytes, depth_parse, depth_levels, depth_samples, depth_out} = cfg;
+  assign {bypass_bins, idct_lanes_log2, depth_bytes, depth_parse, depth_levels, depth_samples, depth_out, mem_base} = cfg;
 
   logic in_q_valid, in_q_ready;
   logic [famc_pkg::IN_W-1:0] in_q_data;
@@ -115,7 +149,19 @@ module famc_dec_top #(
     /* verilator lint_off PINCONNECTEMPTY */ .count_o () /* verilator lint_on PINCONNECTEMPTY */
   );
 
-  famc_parser #(.BYPASS_BINS(BYPASS_BINS), .LEVEL(LEVEL)) u_parser (
+  // the processes' external memory requests: read streams 0, 1 (parser), 2 (recon); write streams 0
+  // (parser), 1 (recon)
+  logic [2:0] mem_ar_valid, mem_ar_ready, mem_r_valid;
+  logic [3*32-1:0] mem_ar_addr;
+  logic [3*8-1:0] mem_ar_len;
+  logic [MEM_DATA_W-1:0] mem_r_data;
+  logic [1:0] mem_aw_valid, mem_aw_ready, mem_w_valid, mem_w_ready, mem_w_last, mem_b_valid;
+  logic [2*32-1:0] mem_aw_addr;
+  logic [2*8-1:0] mem_aw_len;
+  logic [2*MEM_DATA_W-1:0] mem_w_data;
+  logic [2*MEM_DATA_W/8-1:0] mem_w_strb;
+
+  famc_parser #(.BYPASS_BINS(BYPASS_BINS), .LEVEL(LEVEL), .VERTICES_ON_CHIP(VERTICES_ON_CHIP), .MEM_DATA_W(MEM_DATA_W)) u_parser (
     .clk_i        (clk_i),
     .rst_ni       (rst_ni),
     .bypass_bins_i(bypass_bins),
@@ -124,7 +170,23 @@ module famc_dec_top #(
     .in_data_i    (in_q_data),
     .out_valid_o  (parse_w_valid),
     .out_ready_i  (parse_w_ready),
-    .out_data_o   (parse_w_data)
+    .out_data_o   (parse_w_data),
+    .mem_ar_valid_o(mem_ar_valid[1:0]),
+    .mem_ar_ready_i(mem_ar_ready[1:0]),
+    .mem_ar_addr_o (mem_ar_addr[63:0]),
+    .mem_ar_len_o  (mem_ar_len[15:0]),
+    .mem_r_valid_i (mem_r_valid[1:0]),
+    .mem_r_data_i  (mem_r_data),
+    .mem_aw_valid_o(mem_aw_valid[0]),
+    .mem_aw_ready_i(mem_aw_ready[0]),
+    .mem_aw_addr_o (mem_aw_addr[31:0]),
+    .mem_aw_len_o  (mem_aw_len[7:0]),
+    .mem_w_valid_o (mem_w_valid[0]),
+    .mem_w_ready_i (mem_w_ready[0]),
+    .mem_w_data_o  (mem_w_data[MEM_DATA_W-1:0]),
+    .mem_w_strb_o  (mem_w_strb[MEM_DATA_W/8-1:0]),
+    .mem_w_last_o  (mem_w_last[0]),
+    .mem_b_valid_i (mem_b_valid[0])
   );
 
   famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_PARSE)) u_fifo_parse (
@@ -189,7 +251,7 @@ module famc_dec_top #(
     /* verilator lint_off PINCONNECTEMPTY */ .count_o () /* verilator lint_on PINCONNECTEMPTY */
   );
 
-  famc_recon #(.LEVEL(LEVEL)) u_recon (
+  famc_recon #(.LEVEL(LEVEL), .VERTICES_ON_CHIP(VERTICES_ON_CHIP), .MEM_DATA_W(MEM_DATA_W)) u_recon (
     .clk_i           (clk_i),
     .rst_ni          (rst_ni),
     .in_valid_i      (samples_r_valid),
@@ -200,8 +262,106 @@ module famc_dec_top #(
     .out_data_o      (out_w_data),
     .status_code_o   (status_code_o),
     .status_error_o  (status_error_o),
-    .status_process_o(status_process_o)
+    .status_process_o(status_process_o),
+    .mem_ar_valid_o  (mem_ar_valid[2]),
+    .mem_ar_ready_i  (mem_ar_ready[2]),
+    .mem_ar_addr_o   (mem_ar_addr[95:64]),
+    .mem_ar_len_o    (mem_ar_len[23:16]),
+    .mem_r_valid_i   (mem_r_valid[2]),
+    .mem_r_data_i    (mem_r_data),
+    .mem_aw_valid_o  (mem_aw_valid[1]),
+    .mem_aw_ready_i  (mem_aw_ready[1]),
+    .mem_aw_addr_o   (mem_aw_addr[63:32]),
+    .mem_aw_len_o    (mem_aw_len[15:8]),
+    .mem_w_valid_o   (mem_w_valid[1]),
+    .mem_w_ready_i   (mem_w_ready[1]),
+    .mem_w_data_o    (mem_w_data[2*MEM_DATA_W-1:MEM_DATA_W]),
+    .mem_w_strb_o    (mem_w_strb[2*MEM_DATA_W/8-1:MEM_DATA_W/8]),
+    .mem_w_last_o    (mem_w_last[1]),
+    .mem_b_valid_i   (mem_b_valid[1])
   );
+
+  if (VERTICES_ON_CHIP) begin : g_no_memory
+    // The processes make no request; the port stays idle. Its inputs and the streams' request
+    // fields are read by nothing at this level.
+    /* verilator lint_off UNUSEDSIGNAL */
+    logic unused_memory;
+    assign unused_memory = ^{mem_ar_valid, mem_ar_addr, mem_ar_len, mem_aw_valid, mem_aw_addr, mem_aw_len, mem_w_valid,
+                             mem_w_data, mem_w_strb, mem_w_last, mem_base, m_axi_arready_i, m_axi_rdata_i, m_axi_rresp_i,
+                             m_axi_rlast_i, m_axi_rvalid_i, m_axi_awready_i, m_axi_wready_i, m_axi_bresp_i, m_axi_bvalid_i};
+    /* verilator lint_on UNUSEDSIGNAL */
+    assign mem_ar_ready = '0;
+    assign mem_r_valid = '0;
+    assign mem_r_data = '0;
+    assign mem_aw_ready = '0;
+    assign mem_w_ready = '0;
+    assign mem_b_valid = '0;
+    assign m_axi_araddr_o = '0;
+    assign m_axi_arlen_o = '0;
+    assign m_axi_arsize_o = '0;
+    assign m_axi_arburst_o = '0;
+    assign m_axi_arvalid_o = 1'b0;
+    assign m_axi_rready_o = 1'b1;
+    assign m_axi_awaddr_o = '0;
+    assign m_axi_awlen_o = '0;
+    assign m_axi_awsize_o = '0;
+    assign m_axi_awburst_o = '0;
+    assign m_axi_awvalid_o = 1'b0;
+    assign m_axi_wdata_o = '0;
+    assign m_axi_wstrb_o = '0;
+    assign m_axi_wlast_o = 1'b0;
+    assign m_axi_wvalid_o = 1'b0;
+    assign m_axi_bready_o = 1'b1;
+    assign mem_error_o = 1'b0;
+  end else begin : g_memory
+    famc_axi_port #(.DATA_W(MEM_DATA_W), .NR(3), .NW(2), .OUTSTANDING(8)) u_axi_port (
+      .clk_i          (clk_i),
+      .rst_ni         (rst_ni),
+      .base_i         (mem_base),
+      .ar_valid_i     (mem_ar_valid),
+      .ar_ready_o     (mem_ar_ready),
+      .ar_addr_i      (mem_ar_addr),
+      .ar_len_i       (mem_ar_len),
+      .r_valid_o      (mem_r_valid),
+      .r_data_o       (mem_r_data),
+      .aw_valid_i     (mem_aw_valid),
+      .aw_ready_o     (mem_aw_ready),
+      .aw_addr_i      (mem_aw_addr),
+      .aw_len_i       (mem_aw_len),
+      .w_valid_i      (mem_w_valid),
+      .w_ready_o      (mem_w_ready),
+      .w_data_i       (mem_w_data),
+      .w_strb_i       (mem_w_strb),
+      .w_last_i       (mem_w_last),
+      .b_valid_o      (mem_b_valid),
+      .resp_error_o   (mem_error_o),
+      .m_axi_araddr_o (m_axi_araddr_o),
+      .m_axi_arlen_o  (m_axi_arlen_o),
+      .m_axi_arsize_o (m_axi_arsize_o),
+      .m_axi_arburst_o(m_axi_arburst_o),
+      .m_axi_arvalid_o(m_axi_arvalid_o),
+      .m_axi_arready_i(m_axi_arready_i),
+      .m_axi_rdata_i  (m_axi_rdata_i),
+      .m_axi_rresp_i  (m_axi_rresp_i),
+      .m_axi_rlast_i  (m_axi_rlast_i),
+      .m_axi_rvalid_i (m_axi_rvalid_i),
+      .m_axi_rready_o (m_axi_rready_o),
+      .m_axi_awaddr_o (m_axi_awaddr_o),
+      .m_axi_awlen_o  (m_axi_awlen_o),
+      .m_axi_awsize_o (m_axi_awsize_o),
+      .m_axi_awburst_o(m_axi_awburst_o),
+      .m_axi_awvalid_o(m_axi_awvalid_o),
+      .m_axi_awready_i(m_axi_awready_i),
+      .m_axi_wdata_o  (m_axi_wdata_o),
+      .m_axi_wstrb_o  (m_axi_wstrb_o),
+      .m_axi_wlast_o  (m_axi_wlast_o),
+      .m_axi_wvalid_o (m_axi_wvalid_o),
+      .m_axi_wready_i (m_axi_wready_i),
+      .m_axi_bresp_i  (m_axi_bresp_i),
+      .m_axi_bvalid_i (m_axi_bvalid_i),
+      .m_axi_bready_o (m_axi_bready_o)
+    );
+  end
 
   famc_fifo #(.WIDTH(famc_pkg::OUT_W), .DEPTH(DEPTH_OUT)) u_fifo_out (
     .clk_i   (clk_i),

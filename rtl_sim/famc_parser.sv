@@ -14,7 +14,9 @@
 
 module famc_parser #(
   parameter int unsigned BYPASS_BINS = 0,  // the most bypass bins per step (famc_binarizer)
-  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V, T and W
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL,  // the hardware level (spec/profile.def): V, T and W
+  parameter bit VERTICES_ON_CHIP = famc_pkg::level_vertices_on_chip(LEVEL),  // famc_skinning_section
+  parameter int unsigned MEM_DATA_W = 64
 ) (
   input  wire logic                         clk_i,
   input  wire logic                         rst_ni,
@@ -26,7 +28,24 @@ module famc_parser #(
   // tokens out
   output logic                              out_valid_o,
   input  wire logic                         out_ready_i,
-  output logic      [famc_pkg::TOKEN_W-1:0] out_data_o
+  output logic      [famc_pkg::TOKEN_W-1:0] out_data_o,
+  // the skinning section's external memory streams (famc_skinning_section; idle when VERTICES_ON_CHIP)
+  output logic      [1:0]                   mem_ar_valid_o,
+  input  wire logic [1:0]                   mem_ar_ready_i,
+  output logic      [63:0]                  mem_ar_addr_o,
+  output logic      [15:0]                  mem_ar_len_o,
+  input  wire logic [1:0]                   mem_r_valid_i,
+  input  wire logic [MEM_DATA_W-1:0]        mem_r_data_i,
+  output logic                              mem_aw_valid_o,
+  input  wire logic                         mem_aw_ready_i,
+  output logic      [31:0]                  mem_aw_addr_o,
+  output logic      [7:0]                   mem_aw_len_o,
+  output logic                              mem_w_valid_o,
+  input  wire logic                         mem_w_ready_i,
+  output logic      [MEM_DATA_W-1:0]        mem_w_data_o,
+  output logic      [MEM_DATA_W/8-1:0]      mem_w_strb_o,
+  output logic                              mem_w_last_o,
+  input  wire logic                         mem_b_valid_i
 );
   localparam int unsigned CW = famc_pkg::CTX_IDX_W;
   localparam int unsigned EW = famc_spec_pkg::ERROR_W;
@@ -111,7 +130,7 @@ module famc_parser #(
   // skinning
   famc_pkg::engine_op_e sk_op;
   logic [CW-1:0] sk_ctx;
-  logic sk_state_valid, sk_emit, sk_fail, sk_start;
+  logic sk_state_valid, sk_emit, sk_fail, sk_start, sk_mem_stall;
   famc_pkg::parser_state_e sk_state;
   logic [famc_pkg::TOKEN_W-1:0] sk_token;
   logic [EW-1:0] sk_fail_error;
@@ -143,7 +162,9 @@ module famc_parser #(
   assign elem_state = famc_pkg::state_multi_bin(state_q);
 
   // ---- the step ----
-  assign step = !out_held;
+  // No step while the output register holds a token, or while the skinning section waits for the
+  // external memory (a function of the state and the memory only).
+  assign step = !out_held && !sk_mem_stall;
 
   always_comb begin
     module_op = famc_pkg::ENGINE_IDLE;
@@ -485,7 +506,7 @@ module famc_parser #(
     .start_elem_o   (im_start_elem)
   );
 
-  famc_skinning_section #(.LEVEL(LEVEL)) u_skinning_section (
+  famc_skinning_section #(.LEVEL(LEVEL), .VERTICES_ON_CHIP(VERTICES_ON_CHIP), .MEM_DATA_W(MEM_DATA_W)) u_skinning_section (
     .clk_i         (clk_i),
     .rst_ni        (rst_ni),
     .state_i       (state_q),
@@ -506,7 +527,24 @@ module famc_parser #(
     .fail_error_o  (sk_fail_error),
     .start_o       (sk_start),
     .start_elem_o  (sk_start_elem),
-    .num_clusters_o(num_clusters)
+    .num_clusters_o(num_clusters),
+    .mem_stall_o   (sk_mem_stall),
+    .mem_ar_valid_o(mem_ar_valid_o),
+    .mem_ar_ready_i(mem_ar_ready_i),
+    .mem_ar_addr_o (mem_ar_addr_o),
+    .mem_ar_len_o  (mem_ar_len_o),
+    .mem_r_valid_i (mem_r_valid_i),
+    .mem_r_data_i  (mem_r_data_i),
+    .mem_aw_valid_o(mem_aw_valid_o),
+    .mem_aw_ready_i(mem_aw_ready_i),
+    .mem_aw_addr_o (mem_aw_addr_o),
+    .mem_aw_len_o  (mem_aw_len_o),
+    .mem_w_valid_o (mem_w_valid_o),
+    .mem_w_ready_i (mem_w_ready_i),
+    .mem_w_data_o  (mem_w_data_o),
+    .mem_w_strb_o  (mem_w_strb_o),
+    .mem_w_last_o  (mem_w_last_o),
+    .mem_b_valid_i (mem_b_valid_i)
   );
 
   famc_segment_header u_segment_header (

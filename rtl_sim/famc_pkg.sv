@@ -161,6 +161,18 @@ package famc_pkg;
     weight_count_w = $clog2(level_max_weights(level) + 1);
   endfunction
 
+  // The external memory's regions at a level whose vertices are not on chip (docs/memory.md, "Memory
+  // map"): byte offsets in the decoder's window; SLOT is at 0.
+  function automatic int unsigned mem_pcluster_base(input int unsigned level);
+    mem_pcluster_base = 32 * level_max_vertices(level);
+  endfunction
+  function automatic int unsigned mem_pweight_base(input int unsigned level);
+    mem_pweight_base = 33 * level_max_vertices(level);
+  endfunction
+  function automatic int unsigned mem_window_bytes(input int unsigned level);
+    mem_window_bytes = 33 * level_max_vertices(level) + 2 * level_max_weights(level);
+  endfunction
+
   localparam int unsigned CLUSTER_W = $clog2(MAX_CLUSTERS);
   localparam int unsigned CLUSTER_COUNT_W = $clog2(MAX_CLUSTERS + 1);
   localparam int unsigned FRAME_W = $clog2(V1_MAX_FRAMES + 1);  // frame numbers 0 .. V1_MAX_FRAMES

@@ -14,7 +14,11 @@
 `default_nettype none
 
 module famc_recon #(
-  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V and W
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL,  // the hardware level (spec/profile.def): V and W
+  // where the per-vertex state lives: on chip (famc_ram), or in the external memory's SLOT region
+  // (docs/memory.md), read through famc_axi_rd_stream and written through famc_axi_wr_stream
+  parameter bit VERTICES_ON_CHIP = famc_pkg::level_vertices_on_chip(LEVEL),
+  parameter int unsigned MEM_DATA_W = 64
 ) (
   input  wire logic                              clk_i,
   input  wire logic                              rst_ni,
@@ -27,7 +31,24 @@ module famc_recon #(
   // the status of the last stream (valid once its end word is out)
   output logic      [famc_spec_pkg::STATUS_W-1:0]  status_code_o,
   output logic      [famc_spec_pkg::ERROR_W-1:0]   status_error_o,
-  output logic      [famc_spec_pkg::PROCESS_W-1:0] status_process_o
+  output logic      [famc_spec_pkg::PROCESS_W-1:0] status_process_o,
+  // the external memory (famc_axi_port; idle when VERTICES_ON_CHIP)
+  output logic                                   mem_ar_valid_o,
+  input  wire logic                              mem_ar_ready_i,
+  output logic      [31:0]                       mem_ar_addr_o,
+  output logic      [7:0]                        mem_ar_len_o,
+  input  wire logic                              mem_r_valid_i,
+  input  wire logic [MEM_DATA_W-1:0]             mem_r_data_i,
+  output logic                                   mem_aw_valid_o,
+  input  wire logic                              mem_aw_ready_i,
+  output logic      [31:0]                       mem_aw_addr_o,
+  output logic      [7:0]                        mem_aw_len_o,
+  output logic                                   mem_w_valid_o,
+  input  wire logic                              mem_w_ready_i,
+  output logic      [MEM_DATA_W-1:0]             mem_w_data_o,
+  output logic      [MEM_DATA_W/8-1:0]           mem_w_strb_o,
+  output logic                                   mem_w_last_o,
+  input  wire logic                              mem_b_valid_i
 );
   localparam int unsigned VW = famc_pkg::vertex_w(LEVEL);
   localparam int unsigned KW = famc_pkg::CLUSTER_W;
@@ -66,15 +87,22 @@ module famc_recon #(
   logic [31:0] in_v0, in_v1, in_v2, in_v3;
   /* verilator lint_on UNUSEDSIGNAL */
   logic word_valid, out_held, step, stall, commit;
+  logic mem_stall;   // a token that waits for the external memory (never when VERTICES_ON_CHIP)
+  logic last_row;    // a residual token with the last sample of the vertex's last row
   // out_written: the cycle the output word is written, read only by the bound probe (rtl_sim/probes/)
   /* verilator lint_off UNUSEDSIGNAL */
   logic out_written;
   /* verilator lint_on UNUSEDSIGNAL */
   logic [famc_pkg::OUT_W-1:0] word;
   // memory ports
-  logic x0_we, cluster_we, eta_we, own_weight_we, weights_we, centre_we, neighbour_we, list_length_we;
-  logic [3:0] motion_we;                   // decoded below: D param or b param
+  logic centre_we, neighbour_we, list_length_we;
+  // the on-chip per-vertex memories' ports: read by nothing when the vertices are external
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic x0_we, cluster_we, eta_we, own_weight_we, weights_we;
   logic [VW-1:0] vertex_raddr;
+  logic [WIW-1:0] weights_raddr;
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [3:0] motion_we;                   // decoded below: D param or b param
   logic [47:0] x0_rdata, centre_rdata;
   logic [KW-1:0] cluster_rdata, neighbour_rdata, pair_cluster;
   logic eta_rdata;
@@ -83,7 +111,6 @@ module famc_recon #(
   logic [9*28-1:0] d_rdata;
   logic [3*32-1:0] b_rdata;
   logic [3*27-1:0] residual_rdata;
-  logic [WIW-1:0] weights_raddr;
   logic [NW-1:0] neighbour_raddr;
   logic [3*58-1:0] wq;
   // the reconstruction of frame t
@@ -106,21 +133,156 @@ module famc_recon #(
   // The vertex of a residual token (to count its pairs), then the vertex being reconstructed.
   assign vertex_raddr = state_q == RECON_WAIT ? in_idx[VW-1:0] : vertex_q;
 
-  famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_x0 (
-    .clk_i(clk_i), .we_i(x0_we && commit), .waddr_i(in_idx[VW-1:0]),
-    .wdata_i({in_v2[15:0], in_v1[15:0], in_v0[15:0]}), .raddr_i(vertex_q), .rdata_o(x0_rdata));
-  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_cluster (
-    .clk_i(clk_i), .we_i(cluster_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_a[KW-1:0]),
-    .raddr_i(vertex_raddr), .rdata_o(cluster_rdata));
-  famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_eta (
-    .clk_i(clk_i), .we_i(eta_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v0 != 32'd0),
-    .raddr_i(vertex_raddr), .rdata_o(eta_rdata));
-  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_own_weight (
-    .clk_i(clk_i), .we_i(own_weight_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v1[12:0]),
-    .raddr_i(vertex_q), .rdata_o(own_weight_rdata));
-  famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::level_max_weights(LEVEL))) u_weights (
-    .clk_i(clk_i), .we_i(weights_we && commit), .waddr_i(weight_count_q[WIW-1:0]), .wdata_i(in_v0[12:0]),
-    .raddr_i(weights_raddr), .rdata_o(weights_rdata));
+  if (VERTICES_ON_CHIP) begin : g_on_chip
+    famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_x0 (
+      .clk_i(clk_i), .we_i(x0_we && commit), .waddr_i(in_idx[VW-1:0]),
+      .wdata_i({in_v2[15:0], in_v1[15:0], in_v0[15:0]}), .raddr_i(vertex_q), .rdata_o(x0_rdata));
+    famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_cluster (
+      .clk_i(clk_i), .we_i(cluster_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_a[KW-1:0]),
+      .raddr_i(vertex_raddr), .rdata_o(cluster_rdata));
+    famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_eta (
+      .clk_i(clk_i), .we_i(eta_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v0 != 32'd0),
+      .raddr_i(vertex_raddr), .rdata_o(eta_rdata));
+    famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_own_weight (
+      .clk_i(clk_i), .we_i(own_weight_we && commit), .waddr_i(in_idx[VW-1:0]), .wdata_i(in_v1[12:0]),
+      .raddr_i(vertex_q), .rdata_o(own_weight_rdata));
+    famc_ram #(.WIDTH(13), .DEPTH(famc_pkg::level_max_weights(LEVEL))) u_weights (
+      .clk_i(clk_i), .we_i(weights_we && commit), .waddr_i(weight_count_q[WIW-1:0]), .wdata_i(in_v0[12:0]),
+      .raddr_i(weights_raddr), .rdata_o(weights_rdata));
+    // the memory's inputs: read by nothing at this level
+    /* verilator lint_off UNUSEDSIGNAL */
+    logic unused_memory;
+    assign unused_memory = ^{mem_ar_ready_i, mem_r_valid_i, mem_r_data_i, mem_aw_ready_i, mem_w_ready_i, mem_b_valid_i};
+    /* verilator lint_on UNUSEDSIGNAL */
+    assign mem_stall = 1'b0;
+    assign mem_ar_valid_o = 1'b0;
+    assign mem_ar_addr_o = '0;
+    assign mem_ar_len_o = '0;
+    assign mem_aw_valid_o = 1'b0;
+    assign mem_aw_addr_o = '0;
+    assign mem_aw_len_o = '0;
+    assign mem_w_valid_o = 1'b0;
+    assign mem_w_data_o = '0;
+    assign mem_w_strb_o = '0;
+    assign mem_w_last_o = 1'b0;
+  end else begin : g_external
+    // The vertex's SLOT (docs/memory.md): x0 written at TK_X0, the skinning words at TK_VTX_SKIN
+    // (its neighbour weights collected from the TK_WEIGHT tokens before it); every segment reads the
+    // slots in vertex order, and a vertex's slot stays at the head of the read buffer until its last
+    // frame is out.
+    localparam int unsigned SLOT_BYTES = 32;
+    logic [4 * 64 - 1:0] slot;
+    logic [$clog2(64 + 1) - 1:0] slot_words;
+    logic [12:0] vertex_weights_q [famc_pkg::MAX_NEIGHBOURS];
+    logic [3:0] vertex_weight_count_q;
+    logic [3 * 64 - 1:0] skin_words;
+    logic push_valid, push_ready, write_idle, read_start, vertex_done;
+    logic [1:0] push_words;
+    logic [31:0] push_addr;
+    logic [3 * 64 - 1:0] push_data;
+    logic [famc_pkg::vertex_count_w(LEVEL)-1:0] num_vertices_q;
+
+    assign x0_rdata = slot[47:0];
+    assign cluster_rdata = slot[64 +: KW];
+    assign eta_rdata = slot[72];
+    assign own_weight_rdata = slot[80 +: 13];
+    assign weights_rdata = slot[96 + 16 * (32'(pair_q) - 1) +: 13];
+    always_comb begin
+      skin_words = '0;
+      skin_words[0 +: 8] = 8'(in_a[KW-1:0]);
+      skin_words[8 +: 8] = {7'd0, in_v0 != 32'd0};
+      skin_words[16 +: 16] = {3'd0, in_v1[12:0]};
+      for (int i = 0; i < famc_pkg::MAX_NEIGHBOURS; i++)
+        if (4'(i) < vertex_weight_count_q) skin_words[32 + 16 * i +: 16] = {3'd0, vertex_weights_q[i]};
+    end
+    always_comb begin
+      push_valid = 1'b0;
+      push_words = 2'd1;
+      push_addr = 32'(in_idx[VW-1:0]) * SLOT_BYTES;
+      push_data = skin_words;
+      if (state_q == RECON_WAIT && in_valid_i && !out_held) begin
+        if (in_kind == famc_spec_pkg::TK_X0) begin
+          push_valid = 1'b1;
+          push_data = {128'd0, 16'd0, in_v2[15:0], in_v1[15:0], in_v0[15:0]};
+        end
+        if (in_kind == famc_spec_pkg::TK_VTX_SKIN) begin
+          push_valid = 1'b1;
+          push_words = 2'd3;
+          push_addr = push_addr + 32'd8;
+        end
+      end
+    end
+    // a token that needs the memory waits for it: a slot write for room, a segment for every write's
+    // response, the vertex's last residual row for its slot
+    always_comb begin
+      mem_stall = 1'b0;
+      if (state_q == RECON_WAIT && in_valid_i) begin
+        unique case (in_kind)
+          famc_spec_pkg::TK_X0, famc_spec_pkg::TK_VTX_SKIN: mem_stall = !push_ready;
+          famc_spec_pkg::TK_SEG_HDR: mem_stall = !write_idle;
+          famc_spec_pkg::TK_RSAMPLE: mem_stall = last_row && 32'(slot_words) < 32'd4;
+          default: ;
+        endcase
+      end
+    end
+    assign read_start = commit && state_q == RECON_WAIT && in_kind == famc_spec_pkg::TK_SEG_HDR;
+    assign vertex_done = commit && state_q == RECON_PAIRS && pair_q + 4'd1 >= num_pairs_q && frame_q + 1'b1 == num_frames_q;
+
+    famc_axi_rd_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(64), .PEEK(4), .COUNT_W(VW + 3)) u_slots_rd (
+      .clk_i        (clk_i),
+      .rst_ni       (rst_ni),
+      .start_i      (read_start),
+      .start_addr_i (32'd0),
+      .start_words_i((VW + 3)'(num_vertices_q) * (VW + 3)'(4)),
+      .avail_o      (slot_words),
+      .peek_o       (slot),
+      .pop_i        (vertex_done ? 3'd4 : 3'd0),
+      /* verilator lint_off PINCONNECTEMPTY */ .idle_o(), /* verilator lint_on PINCONNECTEMPTY */
+      .ar_valid_o   (mem_ar_valid_o),
+      .ar_ready_i   (mem_ar_ready_i),
+      .ar_addr_o    (mem_ar_addr_o),
+      .ar_len_o     (mem_ar_len_o),
+      .r_valid_i    (mem_r_valid_i),
+      .r_data_i     (mem_r_data_i)
+    );
+    famc_axi_wr_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(32), .PUSH(3)) u_slots_wr (
+      .clk_i       (clk_i),
+      .rst_ni      (rst_ni),
+      .push_valid_i(push_valid && commit),
+      .push_ready_o(push_ready),
+      .push_addr_i (push_addr),
+      .push_words_i(push_words),
+      .push_data_i (push_data),
+      .flush_i     (1'b1),  // every slot write is a burst of its own (docs/memory.md)
+      .idle_o      (write_idle),
+      .aw_valid_o  (mem_aw_valid_o),
+      .aw_ready_i  (mem_aw_ready_i),
+      .aw_addr_o   (mem_aw_addr_o),
+      .aw_len_o    (mem_aw_len_o),
+      .w_valid_o   (mem_w_valid_o),
+      .w_ready_i   (mem_w_ready_i),
+      .w_data_o    (mem_w_data_o),
+      .w_strb_o    (mem_w_strb_o),
+      .w_last_o    (mem_w_last_o),
+      .b_valid_i   (mem_b_valid_i)
+    );
+
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        num_vertices_q <= '0;
+        vertex_weight_count_q <= '0;
+      end else if (commit && state_q == RECON_WAIT) begin
+        if (in_kind == famc_spec_pkg::TK_STREAM_HDR) num_vertices_q <= famc_pkg::vertex_count_w(LEVEL)'(in_idx);
+        if (in_kind == famc_spec_pkg::TK_WEIGHT) vertex_weight_count_q <= vertex_weight_count_q + 4'd1;
+        if (in_kind == famc_spec_pkg::TK_VTX_SKIN || in_kind == famc_spec_pkg::TK_SKIN_K) vertex_weight_count_q <= '0;
+      end
+    end
+    always_ff @(posedge clk_i) begin
+      if (commit && state_q == RECON_WAIT && in_kind == famc_spec_pkg::TK_WEIGHT)
+        vertex_weights_q[vertex_weight_count_q[2:0]] <= in_v0[12:0];
+    end
+  end
+
   famc_ram #(.WIDTH(48), .DEPTH(famc_pkg::MAX_CLUSTERS)) u_centre (
     .clk_i(clk_i), .we_i(centre_we && commit), .waddr_i(in_idx[KW-1:0]),
     .wdata_i({in_v2[15:0], in_v1[15:0], in_v0[15:0]}), .raddr_i(pair_cluster), .rdata_o(centre_rdata));
@@ -148,6 +310,8 @@ module famc_recon #(
       .clk_i(clk_i), .we_i(commit && state_q == RECON_WAIT && in_kind == famc_spec_pkg::TK_RSAMPLE && in_a[1:0] == 2'(a)),
       .waddr_i(in_v0[5:0]), .wdata_i(in_v1[26:0]), .raddr_i(frame_q[5:0]), .rdata_o(residual_rdata[27 * a +: 27]));
   end
+
+  assign last_row = in_kind == famc_spec_pkg::TK_RSAMPLE && in_a[1:0] == 2'd2 && 32'(in_v0) + 32'd1 == 32'(num_frames_q);
 
   // ---- the pair of this cycle: the own cluster first (own weight), then its neighbours ----
   always_comb begin
@@ -186,7 +350,7 @@ module famc_recon #(
   end
 
   assign step = !out_held;
-  assign stall = state_q == RECON_WAIT && !in_valid_i;
+  assign stall = (state_q == RECON_WAIT && !in_valid_i) || mem_stall;
   assign commit = step && !stall;
   assign in_ready_o = commit && state_q == RECON_WAIT;
 
@@ -263,7 +427,7 @@ module famc_recon #(
         end
         famc_spec_pkg::TK_MSAMPLE: motion_we = in_a[3:0];
         famc_spec_pkg::TK_RSAMPLE: begin
-          if (in_a[1:0] == 2'd2 && 32'(in_v0) + 32'd1 == 32'(num_frames_q)) begin  // the vertex's rows are in
+          if (last_row) begin  // the vertex's rows are in
             vertex_d = in_idx[VW-1:0];
             frame_d = '0;
             pair_d = '0;

@@ -7,7 +7,11 @@
 `default_nettype none
 
 module famc_skinning_section #(
-  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL  // the hardware level (spec/profile.def): V and W
+  parameter int unsigned LEVEL = famc_pkg::RTL_LEVEL,  // the hardware level (spec/profile.def): V and W
+  // where the cluster, eta and weight list live: on chip (famc_ram), or in the external memory's
+  // PCLUSTER and PWEIGHT regions (docs/memory.md)
+  parameter bit VERTICES_ON_CHIP = famc_pkg::level_vertices_on_chip(LEVEL),
+  parameter int unsigned MEM_DATA_W = 64
 ) (
   input  wire logic                                  clk_i,
   input  wire logic                                  rst_ni,
@@ -33,7 +37,26 @@ module famc_skinning_section #(
   output logic                                       start_o,
   output logic      [famc_pkg::ELEM_W-1:0]           start_elem_o,
   // K, for the segments
-  output logic      [famc_pkg::CLUSTER_COUNT_W-1:0]  num_clusters_o
+  output logic      [famc_pkg::CLUSTER_COUNT_W-1:0]  num_clusters_o,
+  // the external memory: this step waits for it (the parser makes no step), and the streams
+  // (famc_axi_port: read stream 0 PCLUSTER, 1 PWEIGHT; idle when VERTICES_ON_CHIP)
+  output logic                                       mem_stall_o,
+  output logic      [1:0]                            mem_ar_valid_o,
+  input  wire logic [1:0]                            mem_ar_ready_i,
+  output logic      [63:0]                           mem_ar_addr_o,
+  output logic      [15:0]                           mem_ar_len_o,
+  input  wire logic [1:0]                            mem_r_valid_i,
+  input  wire logic [MEM_DATA_W-1:0]                 mem_r_data_i,
+  output logic                                       mem_aw_valid_o,
+  input  wire logic                                  mem_aw_ready_i,
+  output logic      [31:0]                           mem_aw_addr_o,
+  output logic      [7:0]                            mem_aw_len_o,
+  output logic                                       mem_w_valid_o,
+  input  wire logic                                  mem_w_ready_i,
+  output logic      [MEM_DATA_W-1:0]                 mem_w_data_o,
+  output logic      [MEM_DATA_W/8-1:0]               mem_w_strb_o,
+  output logic                                       mem_w_last_o,
+  input  wire logic                                  mem_b_valid_i
 );
   localparam int unsigned VW = famc_pkg::vertex_w(LEVEL);
   localparam int unsigned VCW = famc_pkg::vertex_count_w(LEVEL);
@@ -80,30 +103,231 @@ module famc_skinning_section #(
   logic [15:0] own_weight;    // 2^Qw minus the neighbour weights
   logic [31:0] value_u;
 
-  famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_cluster (
-    .clk_i  (clk_i),
-    .we_i   (cluster_we && commit_i),
-    .waddr_i(vertex_q[VW-1:0]),
-    .wdata_i(symbol_q),
-    .raddr_i(vertex_q[VW-1:0]),
-    .rdata_o(cluster_rdata)
-  );
-  famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_eta (
-    .clk_i  (clk_i),
-    .we_i   (eta_we && commit_i),
-    .waddr_i(vertex_q[VW-1:0]),
-    .wdata_i(eta_wdata),
-    .raddr_i(vertex_q[VW-1:0]),
-    .rdata_o(eta_rdata)
-  );
-  famc_ram #(.WIDTH(famc_pkg::WEIGHT_W), .DEPTH(famc_pkg::level_max_weights(LEVEL))) u_weights (
-    .clk_i  (clk_i),
-    .we_i   (weights_we && commit_i),
-    .waddr_i(weight_index_q[WIW-1:0]),
-    .wdata_i(weights_wdata),
-    .raddr_i(weight_index_q[WIW-1:0]),
-    .rdata_o(weights_rdata)
-  );
+  if (VERTICES_ON_CHIP) begin : g_on_chip
+    famc_ram #(.WIDTH(KW), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_cluster (
+      .clk_i  (clk_i),
+      .we_i   (cluster_we && commit_i),
+      .waddr_i(vertex_q[VW-1:0]),
+      .wdata_i(symbol_q),
+      .raddr_i(vertex_q[VW-1:0]),
+      .rdata_o(cluster_rdata)
+    );
+    famc_ram #(.WIDTH(1), .DEPTH(famc_pkg::level_max_vertices(LEVEL))) u_eta (
+      .clk_i  (clk_i),
+      .we_i   (eta_we && commit_i),
+      .waddr_i(vertex_q[VW-1:0]),
+      .wdata_i(eta_wdata),
+      .raddr_i(vertex_q[VW-1:0]),
+      .rdata_o(eta_rdata)
+    );
+    famc_ram #(.WIDTH(famc_pkg::WEIGHT_W), .DEPTH(famc_pkg::level_max_weights(LEVEL))) u_weights (
+      .clk_i  (clk_i),
+      .we_i   (weights_we && commit_i),
+      .waddr_i(weight_index_q[WIW-1:0]),
+      .wdata_i(weights_wdata),
+      .raddr_i(weight_index_q[WIW-1:0]),
+      .rdata_o(weights_rdata)
+    );
+    // the memory's inputs: read by nothing at this level
+    /* verilator lint_off UNUSEDSIGNAL */
+    logic unused_memory;
+    assign unused_memory = ^{mem_ar_ready_i, mem_r_valid_i, mem_r_data_i, mem_aw_ready_i, mem_w_ready_i, mem_b_valid_i};
+    /* verilator lint_on UNUSEDSIGNAL */
+    assign mem_stall_o = 1'b0;
+    assign mem_ar_valid_o = '0;
+    assign mem_ar_addr_o = '0;
+    assign mem_ar_len_o = '0;
+    assign mem_aw_valid_o = 1'b0;
+    assign mem_aw_addr_o = '0;
+    assign mem_aw_len_o = '0;
+    assign mem_w_valid_o = 1'b0;
+    assign mem_w_data_o = '0;
+    assign mem_w_strb_o = '0;
+    assign mem_w_last_o = 1'b0;
+  end else begin : g_external
+    // PCLUSTER: a byte per vertex (cluster, eta in bit 6), 8 per word; PWEIGHT: 16 bits per weight,
+    // 4 per word. A pass writes a word once its last vertex or weight is done; a pass that reads
+    // starts its read stream once every write before it has its response (docs/memory.md, "The
+    // accesses"), and a step waits for the word it reads or for room to write one.
+    localparam int unsigned PCLUSTER = famc_pkg::mem_pcluster_base(LEVEL);
+    localparam int unsigned PWEIGHT = famc_pkg::mem_pweight_base(LEVEL);
+    // the pass a read stream was started for
+    localparam logic [1:0] READ_NONE = 2'd0;   // none since the section began
+    localparam logic [1:0] READ_ETA = 2'd1;    // PCLUSTER for the eta flags
+    localparam logic [1:0] READ_PLANE = 2'd2;  // PWEIGHT for plane read_plane_q
+    localparam logic [1:0] READ_CHECK = 2'd3;  // PCLUSTER and PWEIGHT for the weight check
+    logic [1:0] cluster_pass_q, cluster_pass_d, weight_pass_q, weight_pass_d, cluster_want, weight_want;
+    logic [3:0] read_plane_q, read_plane_d;
+    logic [63:0] word_q, word_d;                 // the word being written
+    logic [63:0] cluster_word, weight_word;      // the read streams' next words
+    logic [6:0] cluster_avail, weight_avail;
+    logic cluster_start, weight_start, cluster_pop, weight_pop;
+    logic [23:0] cluster_words, weight_words;
+    logic push_valid, push_ready, write_idle, writing, pass_pending;
+    logic [31:0] push_addr;
+    logic [63:0] push_data;
+    logic [2:0] vertex_lane;
+    logic [1:0] weight_lane;
+    logic vertex_word_end, weight_word_end, need_cluster, need_weight, is_check_weight;
+
+    assign vertex_lane = 3'(vertex_q);
+    assign weight_lane = 2'(weight_index_q);
+    assign vertex_word_end = vertex_lane == 3'd7 || 32'(vertex_q) + 32'd1 == 32'(num_vertices_i);
+    assign weight_word_end = weight_lane == 2'd3 || 32'(weight_index_q) + 32'd1 == 32'(num_weights_q);
+    assign cluster_words = 24'((32'(num_vertices_i) + 32'd7) / 32'd8);
+    assign weight_words = 24'((32'(num_weights_q) + 32'd3) / 32'd4);
+    assign cluster_rdata = cluster_word[8 * 32'(vertex_lane) +: KW];
+    assign eta_rdata = cluster_word[8 * 32'(vertex_lane) + 6];
+    assign weights_rdata = famc_pkg::WEIGHT_W'(weight_word[16 * 32'(weight_lane) +: 16]);
+    assign is_check_weight = list_index_q < (vertex_eta ? vertex_list_length : 4'd0);
+
+    // The streams each state reads (K = 1 reads nothing: no cluster, eta or weight is coded).
+    always_comb begin
+      cluster_want = READ_NONE;
+      weight_want = READ_NONE;
+      need_cluster = 1'b0;
+      need_weight = 1'b0;
+      unique case (state_i)
+        famc_pkg::SK_ETA: if (num_clusters_q != KCW'(1)) begin
+          cluster_want = READ_ETA;
+          need_cluster = 1'b1;
+        end
+        famc_pkg::SK_NEIGHBOUR_WEIGHT: if (plane_q != weight_bits_i) begin
+          weight_want = READ_PLANE;
+          need_weight = 1'b1;
+        end
+        famc_pkg::SK_WEIGHT_CHECK: if (num_clusters_q != KCW'(1)) begin
+          cluster_want = READ_CHECK;
+          need_cluster = 1'b1;
+          if (num_weights_q != '0) weight_want = READ_CHECK;
+          need_weight = is_check_weight;
+        end
+        default: ;
+      endcase
+    end
+    // A stream starts at its pass's first step, once every write before it has its response.
+    assign pass_pending = (cluster_want != READ_NONE && cluster_pass_q != cluster_want) ||
+                          (weight_want != READ_NONE && (weight_pass_q != weight_want ||
+                                                        (weight_want == READ_PLANE && read_plane_q != plane_q)));
+    assign cluster_start = write_idle && cluster_want != READ_NONE && cluster_pass_q != cluster_want;
+    assign weight_start = write_idle && weight_want != READ_NONE &&
+                          (weight_pass_q != weight_want || (weight_want == READ_PLANE && read_plane_q != plane_q));
+    always_comb begin
+      cluster_pass_d = cluster_start ? cluster_want : cluster_pass_q;
+      weight_pass_d = weight_start ? weight_want : weight_pass_q;
+      read_plane_d = weight_start ? plane_q : read_plane_q;
+      if (state_i == famc_pkg::SK_NUM_CLUSTERS_MINUS1) begin  // a new section: no stream started
+        cluster_pass_d = READ_NONE;
+        weight_pass_d = READ_NONE;
+      end
+    end
+
+    // the word this step writes, if it completes one
+    always_comb begin
+      word_d = word_q;
+      push_valid = 1'b0;
+      push_addr = '0;
+      push_data = word_q;
+      if (cluster_we) begin
+        push_data[8 * 32'(vertex_lane) +: 8] = {2'd0, symbol_q};
+        push_valid = vertex_word_end;
+        push_addr = PCLUSTER + 32'(vertex_q) / 32'd8 * 32'd8;
+      end
+      if (eta_we) begin
+        push_data[8 * 32'(vertex_lane) +: 8] = {1'b0, eta_wdata, cluster_rdata};
+        push_valid = vertex_word_end;
+        push_addr = PCLUSTER + 32'(vertex_q) / 32'd8 * 32'd8;
+      end
+      if (weights_we) begin
+        push_data[16 * 32'(weight_lane) +: 16] = 16'(weights_wdata);
+        push_valid = weight_word_end;
+        push_addr = PWEIGHT + 32'(weight_index_q) / 32'd4 * 32'd8;
+      end
+      if (cluster_we || eta_we || weights_we) word_d = push_valid ? '0 : push_data;
+      if (state_i == famc_pkg::SK_NUM_CLUSTERS_MINUS1) word_d = '0;
+    end
+    assign writing = state_i == famc_pkg::SK_PARTITION_FILL || state_i == famc_pkg::SK_NEIGHBOUR_WEIGHT ||
+                     (state_i == famc_pkg::SK_ETA && num_clusters_q != KCW'(1));
+
+    // The step waits for its pass's streams, the word it reads, room for the word it writes: a
+    // function of the state and the memory only, never of the step itself.
+    assign mem_stall_o = pass_pending || (need_cluster && cluster_avail == '0) || (need_weight && weight_avail == '0) ||
+                         (writing && !push_ready);
+    assign cluster_pop = commit_i && need_cluster && vertex_word_end &&
+                         (state_i == famc_pkg::SK_ETA || !is_check_weight);
+    assign weight_pop = commit_i && need_weight && weight_word_end;
+
+    famc_axi_rd_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(64), .PEEK(1), .COUNT_W(24)) u_cluster_rd (
+      .clk_i        (clk_i),
+      .rst_ni       (rst_ni),
+      .start_i      (cluster_start),
+      .start_addr_i (PCLUSTER),
+      .start_words_i(cluster_words),
+      .avail_o      (cluster_avail),
+      .peek_o       (cluster_word),
+      .pop_i        (cluster_pop),
+      /* verilator lint_off PINCONNECTEMPTY */ .idle_o(), /* verilator lint_on PINCONNECTEMPTY */
+      .ar_valid_o   (mem_ar_valid_o[0]),
+      .ar_ready_i   (mem_ar_ready_i[0]),
+      .ar_addr_o    (mem_ar_addr_o[31:0]),
+      .ar_len_o     (mem_ar_len_o[7:0]),
+      .r_valid_i    (mem_r_valid_i[0]),
+      .r_data_i     (mem_r_data_i)
+    );
+    famc_axi_rd_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(64), .PEEK(1), .COUNT_W(24)) u_weight_rd (
+      .clk_i        (clk_i),
+      .rst_ni       (rst_ni),
+      .start_i      (weight_start),
+      .start_addr_i (PWEIGHT),
+      .start_words_i(weight_words),
+      .avail_o      (weight_avail),
+      .peek_o       (weight_word),
+      .pop_i        (weight_pop),
+      /* verilator lint_off PINCONNECTEMPTY */ .idle_o(), /* verilator lint_on PINCONNECTEMPTY */
+      .ar_valid_o   (mem_ar_valid_o[1]),
+      .ar_ready_i   (mem_ar_ready_i[1]),
+      .ar_addr_o    (mem_ar_addr_o[63:32]),
+      .ar_len_o     (mem_ar_len_o[15:8]),
+      .r_valid_i    (mem_r_valid_i[1]),
+      .r_data_i     (mem_r_data_i)
+    );
+    famc_axi_wr_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(32), .PUSH(1)) u_wr (
+      .clk_i       (clk_i),
+      .rst_ni      (rst_ni),
+      .push_valid_i(push_valid && commit_i),
+      .push_ready_o(push_ready),
+      .push_addr_i (push_addr),
+      .push_words_i(1'b1),
+      .push_data_i (push_data),
+      .flush_i     (!writing || pass_pending),  // a pass's last burst goes out at its end
+      .idle_o      (write_idle),
+      .aw_valid_o  (mem_aw_valid_o),
+      .aw_ready_i  (mem_aw_ready_i),
+      .aw_addr_o   (mem_aw_addr_o),
+      .aw_len_o    (mem_aw_len_o),
+      .w_valid_o   (mem_w_valid_o),
+      .w_ready_i   (mem_w_ready_i),
+      .w_data_o    (mem_w_data_o),
+      .w_strb_o    (mem_w_strb_o),
+      .w_last_o    (mem_w_last_o),
+      .b_valid_i   (mem_b_valid_i)
+    );
+
+    always_ff @(posedge clk_i or negedge rst_ni) begin
+      if (!rst_ni) begin
+        cluster_pass_q <= READ_NONE;
+        weight_pass_q <= READ_NONE;
+        read_plane_q <= '0;
+        word_q <= '0;
+      end else begin
+        // the streams' passes move on as the streams start (stalled or not); the word with the step
+        cluster_pass_q <= cluster_pass_d;
+        weight_pass_q <= weight_pass_d;
+        read_plane_q <= read_plane_d;
+        if (commit_i) word_q <= word_d;
+      end
+    end
+  end
 
   assign value_u = value_i;
   assign total_weight = 16'd1 << weight_bits_i;
