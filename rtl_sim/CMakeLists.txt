@@ -63,6 +63,15 @@ if(FAMC_RTL_LEVEL2)
   set(FAMC_RTL_level2_TRACE OFF)
   set(FAMC_RTL_level2_LEVEL 2)
   set(FAMC_RTL_level2_PARAMS -GVERTICES_ON_CHIP=1'b1)
+  # The level-2 decoder with its per-vertex state in the external memory behind the AXI4 port
+  # (docs/memory.md; build "level2_axi", 64-bit port; the testbench's memory model is
+  # tb/famc_axi_mem.h).
+  list(APPEND FAMC_RTL_BUILDS level2_axi)
+  set(FAMC_RTL_level2_axi_DESCRIPTION "${hw_description}, per-vertex state in external memory (AXI4, 64 bits)")
+  set(FAMC_RTL_level2_axi_TRACE OFF)
+  set(FAMC_RTL_level2_axi_LEVEL 2)
+  set(FAMC_RTL_level2_axi_MEM_DATA_W 64)
+  set(FAMC_RTL_level2_axi_PARAMS -GVERTICES_ON_CHIP=1'b0 -GMEM_DATA_W=64)
 endif()
 
 # scripts/rtl_coverage: the same decoder with line and toggle coverage (build "coverage").
