@@ -207,21 +207,6 @@ void print_phase_rows(const cycles::Estimate& e, bool segments_only) {
   }
 }
 
-// The memory figures of a stream (cycles/memory_traffic.h): V and the segments from its header, K and
-// W from the estimate's parse.
-cycles::MemoryStream memory_stream(const std::vector<uint8_t>& stream, const cycles::Estimate& e) {
-  StreamHeader h;
-  MemoryByteSource src(stream.data(), stream.size());
-  read_stream_header(src, h);  // the estimate decoded the stream, so its header is valid
-  cycles::MemoryStream m;
-  m.vertices = h.num_vertices;
-  m.clusters = e.needs.clusters;
-  m.weights = e.needs.weights;
-  m.weight_bits = h.weight_bits;
-  for (uint32_t s = 0; s < h.num_segments(); ++s) m.segment_frames.push_back(h.segment_num_frames(s));
-  return m;
-}
-
 // The bus bytes of a frame: frame 0 the I mesh and skinning sections', a P frame its segment's share.
 double frame_memory_bytes(const cycles::MemoryTraffic& m, const FrameCycles& f) {
   if (f.frame == 0) return static_cast<double>(m.frame0_bus_bytes);
@@ -386,7 +371,7 @@ int run_cycles(const CyclesOptions& o, JsonReport& json) {
                      "coder2 and coder3 streams only (famc encode --coder coder2|coder3)");
   if (!e.status.ok()) throw StreamError(e.status, o.stream + " does not decode, so it has no cycle count");
   const cycles::MemoryTraffic traffic =
-      external ? cycles::memory_traffic(memory_stream(stream, e), o.mem_width) : cycles::MemoryTraffic{};
+      external ? cycles::memory_traffic(cycles::memory_stream(stream.data(), stream.size(), e), o.mem_width) : cycles::MemoryTraffic{};
 
   const uint64_t bins = e.bins_regular + e.bins_bypass + e.bins_terminate;
   report("stream      %s: %u vertices, 1 + %u frames, %u segment%s\n", o.stream.c_str(), e.vertices, e.frames,

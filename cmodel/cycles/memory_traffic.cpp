@@ -1,6 +1,23 @@
 #include "cycles/memory_traffic.h"
 
+#include "common/byte_source.h"
+#include "common/stream_format.h"
+#include "cycles/cycle_model.h"
+
 namespace famc::cycles {
+
+MemoryStream memory_stream(const uint8_t* stream, size_t size, const Estimate& e) {
+  StreamHeader h;
+  MemoryByteSource src(stream, size);
+  read_stream_header(src, h);  // the estimate decoded the stream, so its header is valid
+  MemoryStream m;
+  m.vertices = h.num_vertices;
+  m.clusters = e.needs.clusters;
+  m.weights = e.needs.weights;
+  m.weight_bits = h.weight_bits;
+  for (uint32_t s = 0; s < h.num_segments(); ++s) m.segment_frames.push_back(h.segment_num_frames(s));
+  return m;
+}
 
 BusTraffic& BusTraffic::operator+=(const BusTraffic& o) {
   words += o.words;

@@ -12,6 +12,7 @@
 // 0 starts at a 16-beat-aligned address at both widths.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,6 +27,12 @@ struct MemoryStream {
   int weight_bits = 8;                   // Qw: the bit planes Qw .. 0 of the weights
   std::vector<uint32_t> segment_frames;  // P frames of each segment, in stream order
 };
+
+struct Estimate;
+
+// The figures of `stream` that its traffic depends on: V, Qw and the segments from its header, K and W
+// from the estimate's parse. Precondition: `e` is the estimate of this stream and decoded it.
+MemoryStream memory_stream(const uint8_t* stream, size_t size, const Estimate& e);
 
 // One direction's traffic (reads: the AR / R channels; writes: AW / W).
 struct BusTraffic {
