@@ -73,6 +73,9 @@ class Parser : public Process<Parser, Token, ParserStats> {
 
   // True once this stream's end token has been written and the input drained to its end marker.
   bool finished() const { return drained; }
+#ifndef __SYNTHESIS__
+  Phase current_phase() const { return static_cast<Phase>(static_cast<unsigned>(phase)); }  // instrumentation
+#endif
 
   // The process's work in one iteration (Process::step): false = stalled on the input.
   template <class In>

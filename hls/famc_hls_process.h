@@ -65,6 +65,7 @@ class Process {
 #ifndef __SYNTHESIS__
   Stats stats;
   Probe* probe = nullptr;
+  bool holds_word() const { return held_; }  // the next iteration only writes the held word
   unsigned probe_segments = 0;  // segment headers seen in this stream (the probe's segment numbers)
 #endif
 

@@ -60,9 +60,11 @@ class Stream {
   }
 
 #ifndef __SYNTHESIS__
-  // Instrumentation (not part of the hardware): the largest occupancy seen and the tokens passed.
+  // Instrumentation (not part of the hardware): the largest occupancy seen, the tokens passed and the
+  // next word.
   int peak() const { return peak_; }
   uint64_t writes() const { return writes_; }
+  const T& front() const { return buf_[rd_]; }  // the word the next read returns (when not empty)
 #endif
 
  private:

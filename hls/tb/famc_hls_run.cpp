@@ -1,7 +1,8 @@
 // famc_hls_run: decodes famc streams with the plain C++ model of the HLS decoder (cycle by cycle) and
 // prints the status, the cycle count and the per-process counters; --dump writes the decoded output
 // (one stream), --table prints one markdown row of operation counts per stream (docs/hls.md), --json
-// one JSON document instead of the report, with the fields of `famc cycles --json` (famc_tb_json.h).
+// one JSON document instead of the report, with the fields of `famc cycles --json` (famc_tb_json.h),
+// its phases and frames included (the cycle model's: Decoder::count_phases).
 //
 //   famc_hls_run [--depths standard|minimal|deep] [--dump OUT.hlsdump] [--json] STREAM.famc
 //   famc_hls_run --table [--depths ...] STREAM.famc [STREAM.famc ...]
@@ -65,6 +66,7 @@ int run(int argc, char** argv, bool& json) {
   if (!dump.empty()) famc_tb::check_output_file(dump, "dump");
 
   auto dec = std::make_unique<Decoder>();
+  dec->count_phases(json);
   if (table) print_table_header();
   famc_tb::Outcome outcome;
   famc_tb::Json doc;  // --json: the stream's
@@ -81,6 +83,8 @@ int run(int argc, char** argv, bool& json) {
     outcome.add(in, r.deadlock || r.watchdog || !out.protocol_error.empty(), r.ok(), why);
     if (json) {
       doc = famc_tb::report_json("famc_hls_run", in, bytes.size(), out, r, true);
+      // the phases and frames as famc cycles lists them (the stream header's segment_frames: byte 9)
+      famc_tb::add_phases(doc, r.phases, r.ok(), out.F, bytes.size() > 9 ? bytes[9] : 0);
       // the HLS model's architecture is the standard one; --depths sets its FIFO depths
       doc["config"] = {{"name", depths == Depths::deep ? famc_tb::Json(nullptr) : famc_tb::Json(depths_name(depths))},
                        {"depths", depths_name(depths)},

@@ -52,17 +52,8 @@ struct RunOptions {
 // SystemVerilog assertions that failed during the run.
 struct Report : famc_hls::DecodeReport {
   int assertion_failures = 0;
-  // The phases of the stream as `famc cycles` numbers them (0 the header, 1 the I mesh, 2 the
-  // skinning section, 3 + s segment s, then the end; rtl_sim/probes/famc_phase_probe.sv): what the
-  // probes attribute to each. A process's cycle belongs to the phase of the word it works on; the
-  // parser's to the section it parses.
-  struct Phase {
-    uint64_t end = 0;  // the last cycle in which recon worked on the phase (famc cycles' end_cycle)
-    uint64_t bins_regular = 0, bins_bypass = 0, bins_terminate = 0;
-    uint64_t parser_steps = 0;        // the parser's completed steps on the phase's sections
-    uint64_t busy[3] = {0, 0, 0};     // the busy cycles of delta, dequant_idct and recon
-  };
-  std::vector<Phase> phases;
+  // DecodeReport::phases: what the probes attribute to each phase (rtl_sim/probes/famc_phase_probe.sv).
+  using Phase = famc_hls::PhaseReport;
   bool ok() const { return famc_hls::DecodeReport::ok() && assertion_failures == 0; }
 };
 

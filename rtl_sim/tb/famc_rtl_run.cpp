@@ -3,7 +3,7 @@
 // markdown rows (docs/hls_counts.md), --dump writes the output and the stage dumps in the vectors'
 // formats (every stage: famc_rtl_dumps.h), so that `famc verify` checks them; --json
 // prints one JSON document instead of the report, with the fields of `famc cycles --json`
-// (hls/tb/famc_tb_json.h), its phases and frames included (famc_rtl_phases.h).
+// (hls/tb/famc_tb_json.h), its phases and frames included (from the probes: Report::phases).
 //
 //   famc_rtl_run [CONFIG] [--build B | --level N] [--x-seed S] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
 //   famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
@@ -35,7 +35,6 @@
 #include "famc_hls_report.h"
 #include "famc_rtl_decoder.h"
 #include "famc_rtl_dumps.h"
-#include "famc_rtl_phases.h"
 #include "famc_tb_cli.h"
 #include "famc_tb_json.h"
 #include "spec/famc_profile.h"
@@ -193,10 +192,7 @@ int run(int argc, char** argv, bool& json) {
     if (json) {
       famc_tb::Json doc = famc_tb::report_json("famc_rtl_run", in, bytes.size(), out, r, false);
       // the phases and frames as famc cycles lists them (the stream header's segment_frames: byte 9)
-      doc["phases"] = famc_rtl::phases_json(r, out.F, bytes.size() > 9 ? bytes[9] : 0);
-      doc["frames"] = famc_rtl::frames_json(doc["phases"]);
-      doc["stream"]["segments"] = doc["phases"].is_null() ? famc_tb::Json(nullptr)
-                                                          : famc_tb::Json(doc["phases"].size() - 4);
+      famc_tb::add_phases(doc, r.phases, r.ok(), out.F, bytes.size() > 9 ? bytes[9] : 0);
       doc["config"] = config_json(opt.arch, config_file);
       doc["build"] = build;
       doc["level"] = dec->level();

@@ -30,6 +30,7 @@ target_compile_definitions(test_hls_systemc PRIVATE
   FAMC_VECTORS_DIR="${PROJECT_SOURCE_DIR}/vectors"
   FAMC_HLS_SC="$<TARGET_FILE:famc_hls_sc>"
   FAMC_HLS_RUN="$<TARGET_FILE:famc_hls_run>"
+  FAMC_CLI="$<TARGET_FILE:famc>"
   FAMC_HLS_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/systemc_work")
 target_link_libraries(test_hls_systemc PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(test_hls_systemc famc_hls_sc famc_hls_run)
+add_dependencies(test_hls_systemc famc_hls_sc famc_hls_run famc)

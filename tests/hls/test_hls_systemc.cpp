@@ -306,3 +306,69 @@ TEST(HlsTools, JsonDocumentsHoldTheModelsFigures) {
   EXPECT_TRUE(j.at("streams")[1].at("output_md5").is_null());
   EXPECT_GT(j.at("busy").at("parser").get<uint64_t>(), 0u);
 }
+
+// famc_hls_run --json's phases and frames (the HLS cycle model's per-phase figures): every phase's end
+// cycle, cycles, bins, parser steps and busy cycles of each process, and every frame's cycles, equal
+// `famc cycles --json --per frame`'s (whose phases are those of --per section and --per segment) on
+// every frozen stream and vector, with the standard FIFOs and every FIFO of depth 1 (the two
+// configurations the model has); each process's busy cycles over the phases sum to its total, the
+// last phase ends at the end word's cycle. A mismatch names the stream, the depths, the phase and the field.
+TEST(HlsTools, JsonPhasesAndFramesAreFamcCycles) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(FAMC_HLS_WORK_DIR) / "phases";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string log = (dir / "log").string();
+  std::vector<std::pair<std::string, std::string>> streams;  // name, path
+  for (const FrozenStream& f : frozen_streams()) {
+    const fs::path p = dir / (f.name + ".famc");
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(f.bytes.data()), static_cast<std::streamsize>(f.bytes.size()));
+    streams.push_back({f.name, p.string()});
+  }
+  const nlohmann::json m = famc::test::suite_manifest();  // a local: a range-for over a temporary's member dangles
+  for (const auto& v : m.at("vectors")) {
+    const int coder = v.at("header").at("entropy_coder");
+    if (coder == 2 || coder == 3) streams.push_back({v.at("name"), std::string(FAMC_VECTORS_DIR) + "/" +
+                                                                        v.at("name").get<std::string>() + "/stream.famc"});
+  }
+  ASSERT_GT(streams.size(), 3u);
+  static const char* const kProcess[4] = {"parser", "delta", "dequant_idct", "recon"};
+  size_t runs = 0, phases = 0, frames = 0;
+  for (const auto& [name, path] : streams)
+    for (const char* depths : {"standard", "minimal"}) {
+      const std::string what = name + " (" + depths + ")";
+      famc_hls_test::ToolRun r =
+          famc_hls_test::run_tool(std::string(FAMC_HLS_RUN) + " --json --depths " + depths + " " + path, log);
+      ASSERT_EQ(r.code, 0) << what << ": " << r.err;
+      const nlohmann::json run = nlohmann::json::parse(r.out);
+      r = famc_hls_test::run_tool(std::string(FAMC_CLI) + " cycles --json --per frame --config " + depths + " " + path, log);
+      ASSERT_EQ(r.code, 0) << what << ": " << r.err;
+      const nlohmann::json est = nlohmann::json::parse(r.out);
+      ASSERT_EQ(run.at("cycles"), est.at("cycles")) << what;
+      const nlohmann::json &got = run.at("phases"), &want = est.at("phases");
+      ASSERT_TRUE(got.is_array()) << what << ": phases " << got;
+      ASSERT_EQ(got.size(), want.size()) << what << ": phases " << got << " against " << want;
+      for (size_t p = 0; p < want.size(); ++p) {
+        const std::string phase = want[p].at("name");
+        EXPECT_EQ(got[p].at("name"), phase) << what;
+        for (const char* field : {"segment", "first_frame", "frames", "bins", "parser_steps", "end_cycle", "cycles",
+                                  "bins_per_cycle", "busy", "bottleneck"})
+          EXPECT_EQ(got[p].at(field), want[p].at(field)) << what << ", phase " << phase << ": " << field << " differs";
+      }
+      EXPECT_EQ(got.back().at("end_cycle").get<uint64_t>() + 1, run.at("cycles").get<uint64_t>()) << what << ": the end word";
+      for (int k = 1; k < 4; ++k) {
+        uint64_t sum = 0;
+        for (const nlohmann::json& ph : got) sum += ph.at("busy").at(kProcess[k]).get<uint64_t>();
+        EXPECT_EQ(sum, run.at("processes")[k].at("busy").get<uint64_t>()) << what << ": " << kProcess[k] << "'s busy cycles";
+      }
+      EXPECT_EQ(run.at("frames"), est.at("frames")) << what;
+      EXPECT_EQ(run.at("stream").at("segments"), est.at("stream").at("segments")) << what;
+      ++runs;
+      phases += want.size();
+      frames += est.at("frames").size();
+    }
+  std::printf("[ result   ] %zu runs (%zu streams, standard and minimal FIFOs), %zu phases and %zu frames: equal to "
+              "famc cycles'\n",
+              runs, streams.size(), phases, frames);
+}

@@ -38,7 +38,7 @@
 #include "famc_rtl_compare.h"
 #include "famc_rtl_decoder.h"
 #include "famc_rtl_dumps.h"
-#include "famc_rtl_phases.h"
+#include "famc_tb_json.h"
 #include "hls_test_util.h"
 #include "io/mesh_io.h"
 #include "md5.h"
@@ -591,9 +591,9 @@ TEST_P(RtlConfig, EveryPhaseAndFrameTakesFamcCyclesCycles) {
     const nlohmann::json est = nlohmann::json::parse(est_run.out);
     const RtlRun r = decode_rtl(s.bytes, config);
     ASSERT_TRUE(r.report.ok()) << s.name;
-    const famc_tb::Json run_phases = famc_rtl::phases_json(r.report, r.out.F, s.bytes.size() > 9 ? s.bytes[9] : 0);
+    const famc_tb::Json run_phases = famc_tb::phases_json(r.report.phases, r.out.F, s.bytes.size() > 9 ? s.bytes[9] : 0);
     const nlohmann::json got = nlohmann::json::parse(run_phases.dump());
-    const nlohmann::json got_frames = nlohmann::json::parse(famc_rtl::frames_json(run_phases).dump());
+    const nlohmann::json got_frames = nlohmann::json::parse(famc_tb::frames_json(run_phases).dump());
     const nlohmann::json& want = est.at("phases");
     ASSERT_EQ(got.size(), want.size()) << s.name << " (" << config << "): phases " << got << " against " << want;
     for (size_t p = 0; p < want.size(); ++p) {
