@@ -128,6 +128,16 @@ foreach(build IN LISTS FAMC_RTL_BUILDS)
     set(FAMC_RTL_LEVEL ${FAMC_RTL_${build}_LEVEL})
   endif()
   list(APPEND build_args ${FAMC_RTL_${build}_PARAMS})
+  # VERTICES_ON_CHIP as the build has it (its PARAMS, else the level's vertex_memory): the testbench
+  # checks that an on-chip build leaves the m_axi_* port idle
+  set(FAMC_RTL_VERTICES_ON_CHIP
+      "famc::profile::level(${FAMC_RTL_LEVEL}).vertex_memory == famc::profile::VertexMemory::on_chip")
+  if("${FAMC_RTL_${build}_PARAMS}" MATCHES "VERTICES_ON_CHIP=1'b([01])")
+    set(FAMC_RTL_VERTICES_ON_CHIP false)
+    if(CMAKE_MATCH_1)
+      set(FAMC_RTL_VERTICES_ON_CHIP true)
+    endif()
+  endif()
   if(DEFINED FAMC_RTL_${build}_PROBES AND NOT FAMC_RTL_${build}_PROBES)
     set(FAMC_RTL_PROBES false)
     set(build_sources ${FAMC_RTL_${build}_SOURCES})

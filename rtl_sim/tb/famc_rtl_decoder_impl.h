@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
+#include <type_traits>
 
 #include <verilated.h>
 #include <verilated_fst_c.h>
@@ -73,6 +75,37 @@ class StageEvents {
   std::vector<int64_t> samples_;
 };
 
+// Whether a Verilated top has the m_axi_* port (famc_dec_top has; a user's decoder may not) and the
+// cfg_mem_base_i input (famc_dec_top has; famc_dec_fixed's base is its own).
+template <class T, class = void>
+struct HasAxiPort : std::false_type {};
+template <class T>
+struct HasAxiPort<T, std::void_t<decltype(std::declval<T&>().m_axi_arvalid_o)>> : std::true_type {};
+template <class T, class = void>
+struct HasMemBase : std::false_type {};
+template <class T>
+struct HasMemBase<T, std::void_t<decltype(std::declval<T&>().cfg_mem_base_i)>> : std::true_type {};
+
+// A data bus to or from Verilator: 64 bits are a QData, 128 bits a VlWide<4> (32-bit words, low first).
+template <class S>
+void put_data(S& s, const uint64_t d[2]) {
+  if constexpr (std::is_integral_v<S>) {
+    s = d[0];
+  } else {
+    for (size_t k = 0; k < 4; ++k) s.at(k) = static_cast<uint32_t>(d[k / 2] >> (32 * (k % 2)));
+  }
+}
+template <class S>
+void get_data(const S& s, uint64_t d[2]) {
+  if constexpr (std::is_integral_v<S>) {
+    d[0] = s;
+    d[1] = 0;
+  } else {
+    d[0] = s.at(0) | uint64_t{s.at(1)} << 32;
+    d[1] = s.at(2) | uint64_t{s.at(3)} << 32;
+  }
+}
+
 inline int64_t sign_extend(uint64_t v, int bits) {
   const uint64_t m = uint64_t{1} << (bits - 1);
   v &= (bits == 64 ? ~uint64_t{0} : (uint64_t{1} << bits) - 1);
@@ -88,8 +121,9 @@ inline int64_t sign_extend(uint64_t v, int bits) {
 template <class Top, bool kTrace, bool kProbes, int kSlices>
 class VerilatedDecoder final : public Decoder {
  public:
-  VerilatedDecoder(const char* name, const char* description, const famc::cycles::ArchConfig& hardware, int level)
-      : name_(name), description_(description), hardware_(hardware), level_(level),
+  VerilatedDecoder(const char* name, const char* description, const famc::cycles::ArchConfig& hardware, int level,
+                   bool vertices_on_chip)
+      : name_(name), description_(description), hardware_(hardware), level_(level), vertices_on_chip_(vertices_on_chip),
         ctx_(std::make_unique<VerilatedContext>()) {
     ctx_->traceEverOn(kTrace);
     // A failing assertion is counted (Report::assertion_failures), not fatal: the test names the stream.
@@ -110,14 +144,14 @@ class VerilatedDecoder final : public Decoder {
 
   Report decode(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) override {
     errors_at_start_ = ctx_->errorCount();  // an assertion failing during the reset counts too
-    configure(opt.arch);
+    configure(opt.arch, opt.memory.base);
     reset();
     return run(data, size, sink, opt);
   }
   Report decode_next(const uint8_t* data, size_t size, famc_hls::OutputSink& sink, const RunOptions& opt) override {
     errors_at_start_ = ctx_->errorCount();
-    if (edges_ == 0 || opt.arch != arch_) {
-      configure(opt.arch);
+    if (edges_ == 0 || opt.arch != arch_ || opt.memory.base != mem_base_) {
+      configure(opt.arch, opt.memory.base);
       reset();
     }
     return run(data, size, sink, opt);
@@ -137,12 +171,15 @@ class VerilatedDecoder final : public Decoder {
   bool has_probes() const override { return kProbes; }
   const famc::cycles::ArchConfig& hardware() const override { return hardware_; }
   int level() const override { return level_; }
+  bool vertices_on_chip() const override { return vertices_on_chip_; }
 
  private:
   // The configuration inputs, held from the reset on (famc_dec_top's a_cfg_stable).
-  void configure(const famc::cycles::ArchConfig& arch) {
+  void configure(const famc::cycles::ArchConfig& arch, uint32_t mem_base) {
     const std::string e = famc::cycles::check_within(arch, hardware_);
     if (!e.empty()) throw std::invalid_argument(std::string("RTL build ") + name_ + ": " + e);
+    if constexpr (HasMemBase<Top>::value) top_->cfg_mem_base_i = mem_base;
+    mem_base_ = mem_base;
     if constexpr (kProbes) {
       int lanes_log2 = 0;
       while ((1 << lanes_log2) < arch.idct_lanes) ++lanes_log2;
@@ -169,6 +206,7 @@ class VerilatedDecoder final : public Decoder {
     top_->clk_i = 0;
     top_->in_valid_i = 0;
     top_->out_ready_i = 0;
+    if constexpr (kAxi) drive_memory(AxiSlaveOut{});
     // A falling edge of rst_ni, so that the asynchronous reset acts before the first clock edge as it
     // does in hardware (reset held low at power-on): Verilator runs an always_ff block on an edge, and
     // in the xrand build rst_ni itself starts random, so a model that starts with rst_ni 0 would keep
@@ -196,6 +234,8 @@ class VerilatedDecoder final : public Decoder {
     if (opt.observer) events = std::make_unique<StageEvents>(*opt.observer, segment_frames);
     Random rng(opt.seed);
     Report rep;
+    std::optional<AxiMem> mem;
+    if constexpr (kAxi) mem.emplace(memory_config(opt));
     size_t src = 0;
     bool eos_sent = false, done = false, refused = false;
     uint64_t cycle = 0, idle = 0, abs_bytes = 0;
@@ -213,6 +253,7 @@ class VerilatedDecoder final : public Decoder {
       top_->in_data_i = src < size ? data[src] : 0;
       if (opt.break_input_protocol && refused) top_->in_data_i = static_cast<uint8_t>(top_->in_data_i ^ 0x5a);
       top_->out_ready_i = !rng.chance(opt.stall);
+      if constexpr (kAxi) drive_memory(mem->outputs());
       top_->eval();
       ++cycle;
       const bool in_fire = top_->in_valid_i && top_->in_ready_o;
@@ -242,6 +283,7 @@ class VerilatedDecoder final : public Decoder {
           done = true;
         }
       }
+      if constexpr (kAxi) progress |= clock_memory(*mem);
       tick();
       if constexpr (kProbes) {
         auto* r = top_->rootp;
@@ -260,6 +302,10 @@ class VerilatedDecoder final : public Decoder {
     }
     rep.cycles = cycle;
     rep.assertion_failures = ctx_->errorCount() - errors_at_start_;
+    if constexpr (kAxi) {
+      if (done) mem->check_drained();
+      report_memory(*mem, rep.memory);
+    }
     if constexpr (kProbes) {
       auto* r = top_->rootp;
       rep.fifo_in.depth = static_cast<int>(r->famc_dec_top__DOT__u_fifo_in__DOT__u_probe__DOT__depth);
@@ -396,15 +442,96 @@ class VerilatedDecoder final : public Decoder {
     count_busy(rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy, progress);
     count_busy(rep.dequant_idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy, progress);
     count_busy(rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy, progress);
+    count_stalls(rep.stalls[0], rep.parser.steps, r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__stall_out, cycle);
+    count_stalls(rep.stalls[1], rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__stall_out, cycle);
+    count_stalls(rep.stalls[2], rep.dequant_idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__stall_out, cycle);
+    count_stalls(rep.stalls[3], rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__stall_out, cycle);
     rep.phases[ph[1]].busy[0] += r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy;
     rep.phases[ph[2]].busy[1] += r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy;
     rep.phases[ph[3]].busy[2] += r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy;
     if (r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy) rep.phases[ph[3]].end = cycle;
   }
 
+  // The memory model: docs/memory.md's window at the build's level, seeded apart from the stalls.
+  AxiMemConfig memory_config(const RunOptions& opt) const {
+    const std::string e = check_memory(opt.memory, level_);
+    if (!e.empty()) throw std::invalid_argument(std::string("RTL build ") + name_ + ": " + e);
+    AxiMemConfig c;
+    c.base = opt.memory.base;
+    c.size = memory_window_bytes(level_);
+    c.regions = memory_map(level_);
+    c.data_w = kMemDataW;
+    c.read_latency = c.write_latency = opt.memory.latency;
+    c.max_reads = c.max_writes = opt.memory.outstanding;
+    c.jitter = opt.memory.jitter;
+    c.gap = opt.memory.ready_gap;
+    c.seed = opt.seed ^ 0x6d656d6f7279ull;  // "memory"
+    c.expect_idle = vertices_on_chip_;
+    return c;
+  }
+  void drive_memory(const AxiSlaveOut& s) {
+    top_->m_axi_arready_i = s.arready;
+    top_->m_axi_rvalid_i = s.rvalid;
+    put_data(top_->m_axi_rdata_i, s.rdata);
+    top_->m_axi_rresp_i = s.rresp;
+    top_->m_axi_rlast_i = s.rlast;
+    top_->m_axi_awready_i = s.awready;
+    top_->m_axi_wready_i = s.wready;
+    top_->m_axi_bvalid_i = s.bvalid;
+    top_->m_axi_bresp_i = s.bresp;
+  }
+  // The edge's handshakes into the model; true if a channel moved.
+  bool clock_memory(AxiMem& mem) {
+    AxiMasterOut m;
+    m.arvalid = top_->m_axi_arvalid_o;
+    m.araddr = top_->m_axi_araddr_o;
+    m.arlen = top_->m_axi_arlen_o;
+    m.arsize = top_->m_axi_arsize_o;
+    m.arburst = top_->m_axi_arburst_o;
+    m.rready = top_->m_axi_rready_o;
+    m.awvalid = top_->m_axi_awvalid_o;
+    m.awaddr = top_->m_axi_awaddr_o;
+    m.awlen = top_->m_axi_awlen_o;
+    m.awsize = top_->m_axi_awsize_o;
+    m.awburst = top_->m_axi_awburst_o;
+    m.wvalid = top_->m_axi_wvalid_o;
+    get_data(top_->m_axi_wdata_o, m.wdata);
+    m.wstrb = top_->m_axi_wstrb_o;
+    m.wlast = top_->m_axi_wlast_o;
+    m.bready = top_->m_axi_bready_o;
+    const AxiSlaveOut& s = mem.outputs();
+    const bool moved = (m.arvalid && s.arready) || (s.rvalid && m.rready) || (m.awvalid && s.awready) ||
+                       (m.wvalid && s.wready) || (s.bvalid && m.bready);
+    mem.clock(m);
+    return moved;
+  }
+  static void report_memory(const AxiMem& mem, MemoryReport& r) {
+    r.port = true;
+    r.data_w = mem.config().data_w;
+    r.base = mem.config().base;
+    r.size = mem.config().size;
+    r.regions = mem.config().regions;
+    r.total = mem.total();
+    r.per_region = mem.per_region();
+    r.peak_reads = mem.peak_reads();
+    r.peak_writes = mem.peak_writes();
+    r.failures = mem.failures();
+    r.messages = mem.messages();
+  }
+
   // The busy cycles of a process (docs/hls.md: iterations that did work), kept in `steps`.
   static void count_busy(uint64_t& busy, bool b, bool& progress) {
     if (b) ++busy, progress = true;
+  }
+  // A process's stalls after this cycle, given its busy cycles so far (`busy`, this one counted):
+  // every cycle up to a busy one is busy, a held word's stall out, or a stall in.
+  static void count_stalls(Report::Stalls& s, uint64_t busy, bool busy_now, bool stall_out, uint64_t cycle) {
+    s.out += stall_out;
+    if (busy_now) s.in = cycle - busy - s.out;
   }
   static void peak(int& p, unsigned count) {
     if (static_cast<int>(count) > p) p = static_cast<int>(count);
@@ -415,6 +542,12 @@ class VerilatedDecoder final : public Decoder {
     rep.status.process = static_cast<unsigned>(famc::ProcessId::testbench);
   }
 
+  static constexpr bool kAxi = HasAxiPort<Top>::value;
+  // The build's MEM_DATA_W: the width of the Verilated m_axi_rdata_i (a QData or a VlWide<4>).
+  static constexpr int kMemDataW = [] {
+    if constexpr (kAxi) return static_cast<int>(8 * sizeof(std::remove_reference_t<decltype(std::declval<Top&>().m_axi_rdata_i)>));
+    return 0;
+  }();
   // No word moved and no process worked for this long while the environment was ready: deadlock.
   static constexpr uint64_t kDeadlockCycles = 100000;
 
@@ -422,8 +555,10 @@ class VerilatedDecoder final : public Decoder {
   const char* description_;
   famc::cycles::ArchConfig hardware_, arch_;
   int level_;
+  bool vertices_on_chip_;
   std::unique_ptr<VerilatedContext> ctx_;
   int errors_at_start_ = 0;  // the context's error count when the decode began
+  uint32_t mem_base_ = 0;    // cfg_mem_base_i since the reset
   std::unique_ptr<Top> top_;
   std::unique_ptr<VerilatedFstC> trace_;
   uint64_t edges_ = 0;

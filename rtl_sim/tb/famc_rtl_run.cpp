@@ -5,8 +5,8 @@
 // prints one JSON document instead of the report, with the fields of `famc cycles --json`
 // (hls/tb/famc_tb_json.h), its phases and frames included (from the probes: Report::phases).
 //
-//   famc_rtl_run [CONFIG] [--build B | --level N] [--x-seed S] [--seed S] [--stall P] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
-//   famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] STREAM.famc [STREAM.famc ...]
+//   famc_rtl_run [CONFIG] [--build B | --level N] [--x-seed S] [--seed S] [--stall P] [MEMORY] [--trace out.fst] [--dump DIR] [--json] STREAM.famc
+//   famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] [MEMORY] STREAM.famc [STREAM.famc ...]
 //   famc_rtl_run --configs      the named configurations and the builds
 //
 // --level N: the first build of hardware level N of spec/profile.def (famc_dec_top's LEVEL: "famc" is
@@ -18,13 +18,20 @@
 // --stall P: in every cycle the input has a gap and the output is not ready, each with probability P
 // (the output must not change; the cycles do); at most 0.99 (famc_tb_cli.h: at 1 the testbench would
 // never offer input).
+// MEMORY: the testbench's memory behind the m_axi_* port (famc_axi_mem.h, docs/memory.md):
+// --mem-latency N (cycles from an AR handshake to the first R beat and from a last W beat to B,
+// default 20), --mem-jitter MAX (random extra latency 0 .. MAX per burst), --mem-ready P (probability
+// per cycle of arready/awready/wready low and of an R beat or B withheld, 0 .. 0.99), --mem-outstanding N
+// (read and write bursts outstanding at most, default 16), --mem-base ADDR (the window's address,
+// cfg_mem_base_i, a multiple of 4096, default 0x80000000); the random timing is drawn from --seed.
+// A protocol failure or an access outside the window fails the run as an assertion does.
 // --x-seed S: every register, memory and X assignment of the model drawn from seed S before the
 // decode (Decoder::randomise_initial_state); only the xrand build (-DFAMC_RTL_XRAND=ON) draws
 // anything, so it needs --build xrand.
 //
 // Every option, input and output (the --trace file's folder, the --dump folder, created first) is
 // checked before the first cycle. Exit codes, the famc CLI's (docs/rtl.md): 0 every stream decoded;
-// 1 the design misbehaved (an assertion failed, an output protocol error, a deadlock); 2 bad usage;
+// 1 the design misbehaved (an assertion failed, a memory or output protocol error, a deadlock); 2 bad usage;
 // 3 a stream did not decode (the decoder ended it with another status than ok); 4 a file could not be
 // read, created or written.
 #include <cstdio>
@@ -48,12 +55,14 @@ using famc_tb::UsageError;
 constexpr const char* kUsage =
     "usage: famc_rtl_run [CONFIG] [--build B | --level N] [--x-seed S] [--seed S] [--stall P] [--trace OUT.fst] "
     "[--dump DIR] [--json] STREAM.famc\n"
-    "       famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] STREAM.famc...\n"
+    "       famc_rtl_run --table [CONFIG] [--build B | --level N] [--seed S] [--stall P] [MEMORY] STREAM.famc...\n"
     "       famc_rtl_run --configs\n"
     "CONFIG: --config NAME|FILE, --bypass-per-cycle N, --idct-lanes N, --depth-bytes N, --depth-parse N,\n"
     "        --depth-levels N, --depth-samples N, --depth-out N\n"
-    "--stall P: 0 .. 0.99. Exit codes: 0 every stream decoded; 1 an assertion, output protocol error or\n"
-    "deadlock; 2 bad usage; 3 a stream did not decode; 4 a file could not be read or written.\n";
+    "MEMORY: --mem-latency N (20), --mem-jitter MAX (0), --mem-ready P (0), --mem-outstanding N (16),\n"
+    "        --mem-base ADDR (0x80000000); random memory timing from --seed\n"
+    "--stall P: 0 .. 0.99. Exit codes: 0 every stream decoded; 1 an assertion, memory or output protocol\n"
+    "error or deadlock; 2 bad usage; 3 a stream did not decode; 4 a file could not be read or written.\n";
 
 void write_file(const std::string& path, const std::string& data) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
@@ -71,6 +80,61 @@ famc_tb::Json config_json(const famc::cycles::ArchConfig& a, const std::string& 
     if (p == a) name = n;
   }
   return famc::cycles::arch_config_json(a, name);
+}
+
+famc_tb::Json traffic_json(const famc_rtl::AxiCounts& c) {
+  return {{"read", {{"bursts", c.read.bursts}, {"beats", c.read.beats}, {"bus_bytes", c.read.bytes}}},
+          {"write",
+           {{"bursts", c.write.bursts}, {"beats", c.write.beats}, {"bus_bytes", c.write.bytes}, {"bytes", c.written_bytes}}}};
+}
+
+// The memory model's options, traffic (total and per region of docs/memory.md) and failures; null
+// for a build without the m_axi_* port.
+famc_tb::Json memory_json(const famc_rtl::MemoryReport& m, const famc_rtl::MemoryOptions& o, uint64_t seed) {
+  if (!m.port) return nullptr;
+  famc_tb::Json doc = traffic_json(m.total);
+  doc["data_width"] = m.data_w;
+  doc["base"] = m.base;
+  doc["window_bytes"] = m.size;
+  doc["latency"] = o.latency;
+  doc["jitter"] = o.jitter;
+  doc["ready_gap"] = o.ready_gap;
+  doc["outstanding"] = o.outstanding;
+  doc["seed"] = seed;
+  doc["regions"] = famc_tb::Json::array();
+  for (size_t i = 0; i < m.regions.size(); ++i) {
+    famc_tb::Json region = traffic_json(m.per_region[i]);
+    region["name"] = m.regions[i].name;
+    region["offset"] = m.regions[i].offset;
+    region["size"] = m.regions[i].size;
+    doc["regions"].push_back(std::move(region));
+  }
+  doc["peak_outstanding"] = {{"read", m.peak_reads}, {"write", m.peak_writes}};
+  doc["protocol_failures"] = m.failures;
+  doc["messages"] = m.messages;
+  return doc;
+}
+
+void print_memory(const famc_rtl::MemoryReport& m, const famc_rtl::MemoryOptions& o) {
+  if (!m.port) return;
+  const bool accessed = m.total.read.bursts + m.total.write.bursts > 0;
+  std::printf("  memory: AXI4 %d-bit at 0x%llx (%llu bytes), latency %u, jitter %u, ready gaps %g, outstanding %u%s\n",
+              m.data_w, static_cast<unsigned long long>(m.base), static_cast<unsigned long long>(m.size), o.latency,
+              o.jitter, o.ready_gap, o.outstanding, accessed ? "" : ": no access");
+  auto line = [](const char* name, const famc_rtl::AxiCounts& c) {
+    std::printf("    %-9s read %llu bursts %llu beats %llu bytes, written %llu bursts %llu beats %llu bytes (%llu strobed)\n",
+                name, static_cast<unsigned long long>(c.read.bursts), static_cast<unsigned long long>(c.read.beats),
+                static_cast<unsigned long long>(c.read.bytes), static_cast<unsigned long long>(c.write.bursts),
+                static_cast<unsigned long long>(c.write.beats), static_cast<unsigned long long>(c.write.bytes),
+                static_cast<unsigned long long>(c.written_bytes));
+  };
+  if (accessed) {
+    line("total", m.total);
+    for (size_t i = 0; i < m.regions.size(); ++i) line(m.regions[i].name.c_str(), m.per_region[i]);
+    std::printf("    peak outstanding %u reads, %u writes\n", m.peak_reads, m.peak_writes);
+  }
+  if (m.failures) std::printf("  %llu memory failures:\n", static_cast<unsigned long long>(m.failures));
+  for (const std::string& s : m.messages) std::printf("    %s\n", s.c_str());
 }
 
 int run(int argc, char** argv, bool& json) {
@@ -101,6 +165,21 @@ int run(int argc, char** argv, bool& json) {
       x_seeded = true;
     } else if (a == "--stall") {
       opt.stall = famc_tb::parse_stall(a, args.value(a));
+    } else if (a == "--mem-latency") {
+      opt.memory.latency = static_cast<uint32_t>(
+          famc_tb::parse_count(a, args.value(a), 1, 100000, "cycles from an AR handshake to its first R beat"));
+    } else if (a == "--mem-jitter") {
+      opt.memory.jitter = static_cast<uint32_t>(
+          famc_tb::parse_count(a, args.value(a), 0, 100000, "the most random extra latency of a burst"));
+    } else if (a == "--mem-ready") {
+      opt.memory.ready_gap = famc_tb::parse_number(a, args.value(a), 0, famc_tb::kMaxStall,
+                                                   "the probability per cycle of a memory ready low or a response withheld");
+    } else if (a == "--mem-outstanding") {
+      opt.memory.outstanding = static_cast<uint32_t>(
+          famc_tb::parse_count(a, args.value(a), 1, 256, "the most read or write bursts outstanding"));
+    } else if (a == "--mem-base") {
+      opt.memory.base = static_cast<uint32_t>(
+          famc_tb::parse_count(a, args.value(a), 0, 0xffffffffu, "the memory window's byte address"));
     } else if (a == "--trace") {
       opt.trace_path = args.value(a);
     } else if (a == "--config") {
@@ -162,6 +241,8 @@ int run(int argc, char** argv, bool& json) {
   const std::string fits = famc::cycles::check_within(opt.arch, dec->hardware());
   if (!fits.empty())
     throw UsageError("the configuration does not fit build " + build + " (" + dec->description() + "): " + fits);
+  const std::string memory_fits = famc_rtl::check_memory(opt.memory, dec->level());
+  if (!memory_fits.empty()) throw UsageError("--mem-base: " + memory_fits);
   // Every input and output is checked before the first cycle is simulated.
   std::vector<std::vector<uint8_t>> streams;
   for (const std::string& in : inputs) streams.push_back(famc_tb::read_stream_input(in));
@@ -183,10 +264,12 @@ int run(int argc, char** argv, bool& json) {
       opt.observer = &writer->observer();
     }
     const famc_rtl::Report r = dec->decode(bytes.data(), bytes.size(), sink, opt);
-    const bool misbehaved = r.deadlock || r.watchdog || r.assertion_failures > 0 || !out.protocol_error.empty();
+    const bool misbehaved = r.deadlock || r.watchdog || r.assertion_failures > 0 || r.memory.failures > 0 ||
+                            !out.protocol_error.empty();
     std::string why = std::string(famc_hls::status_code_name(r.status.code)) + " (" +
                       famc_hls::error_message(r.status.error) + ", from " + famc_hls::process_name(r.status.process) + ")";
     if (r.assertion_failures) why += ", " + std::to_string(r.assertion_failures) + " assertion failures";
+    if (r.memory.failures) why += ", " + std::to_string(r.memory.failures) + " memory failures (" + r.memory.messages.front() + ")";
     if (!out.protocol_error.empty()) why += ", output protocol error: " + out.protocol_error;
     outcome.add(in, misbehaved, r.ok(), why);
     if (json) {
@@ -201,6 +284,7 @@ int run(int argc, char** argv, bool& json) {
       doc["deadlock"] = r.deadlock;
       doc["watchdog"] = r.watchdog;
       doc["assertion_failures"] = r.assertion_failures;
+      doc["memory"] = memory_json(r.memory, opt.memory, opt.seed);
       doc["protocol_error"] = out.protocol_error.empty() ? famc_tb::Json(nullptr) : famc_tb::Json(out.protocol_error);
       documents.push_back(std::move(doc));
     } else if (table) {
@@ -209,6 +293,7 @@ int run(int argc, char** argv, bool& json) {
       famc_hls::print_report(in, r, std::string("RTL ") + famc::cycles::describe(opt.arch));
       if (!out.protocol_error.empty()) std::printf("  output protocol error: %s\n", out.protocol_error.c_str());
       if (r.assertion_failures) std::printf("  %d assertion failures\n", r.assertion_failures);
+      print_memory(r.memory, opt.memory);
       if (r.ok()) std::printf("  output md5 %s (positions, frame-major, coded vertex order, u16 little-endian)\n",
                               out.position_md5().c_str());
     }

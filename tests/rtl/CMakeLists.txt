@@ -27,6 +27,14 @@ target_compile_definitions(test_rtl PRIVATE
   FAMC_RTL_FUZZ="$<TARGET_FILE:famc_rtl_fuzz>")
 add_dependencies(test_rtl famc famc_rtl_run famc_rtl_fuzz)
 
+# The RTL with the memory model on its m_axi_* port, and famc_rtl_run's --mem-* options.
+famc_add_test(test_rtl_memory SOURCES test_rtl_memory.cpp LIBS famc_rtl famc_hls_fast famc_enc famc_dec LABELS rtl)
+target_include_directories(test_rtl_memory PRIVATE ${PROJECT_SOURCE_DIR}/tests/hls)
+target_compile_options(test_rtl_memory PRIVATE -Wno-conversion)
+target_compile_definitions(test_rtl_memory PRIVATE FAMC_RTL_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work"
+                                                   FAMC_RTL_RUN="$<TARGET_FILE:famc_rtl_run>")
+add_dependencies(test_rtl_memory famc_rtl_run)
+
 # The X-randomised build against the one started from zeros (rtl_sim/CMakeLists.txt, FAMC_RTL_XRAND;
 # scripts/test turns it on), with its control: a never-reset register verilated with the same flags.
 if(FAMC_RTL_XRAND)
