@@ -241,7 +241,7 @@ class DctRow : parser_states::dct_row {
   uint_t<12> f_delta;                  // abs_dim_res << b
   uint_t<7> sig_k, num_sig;            // the significance map's next k; the significant coefficients so far
   uint_t<6> level_j;                   // the level being decoded (reverse scan order)
-  uint_t<18> abs_level;                // abs_level_minus1 + 1
+  uint_t<kResidualBits - 1> abs_level;  // abs_level_minus1 + 1
   uint_t<6> sig_pos[kMaxDct];          // the significant coefficients' indices
 };
 

@@ -101,10 +101,10 @@ class Delta : public ChainProcess<Delta, DeltaStats> {
 #pragma HLS DEPENDENCE variable = history inter false
         const unsigned a = static_cast<unsigned>(array);
         const unsigned k = static_cast<unsigned>(coeff_index);
-        const int_t<19> r = ((to_u64(residual_present) >> k) & 1) ? static_cast<int64_t>(residual[k]) : 0;
+        const int_t<kResidualBits> r = ((to_u64(residual_present) >> k) & 1) ? static_cast<int64_t>(residual[k]) : 0;
         const bool predicted = row_p > 0 && k < static_cast<unsigned>(row_f);
-        const int_t<18> ref_level = predicted ? static_cast<int64_t>(history[a][to_u64(ref_slot)][k]) : 0;
-        const int_t<20> level_w = static_cast<int64_t>(r) + static_cast<int64_t>(ref_level);
+        const int_t<kLevelBits> ref_level = predicted ? static_cast<int64_t>(history[a][to_u64(ref_slot)][k]) : 0;
+        const int_t<kLevelSumBits> level_w = static_cast<int64_t>(r) + static_cast<int64_t>(ref_level);
         const int64_t level = static_cast<int64_t>(level_w);
 #ifndef __SYNTHESIS__
         ++stats.levels;
@@ -153,8 +153,8 @@ class Delta : public ChainProcess<Delta, DeltaStats> {
   uint_t<6> ref_slot;                               // ring slot of row r - p
   uint_t<6> next_slot[4];                           // ring slot of the next row, per array
   uint_t<kVertexCountBits> rows_decoded[4];         // r: rows of each array in this segment
-  int_t<19> residual[kMaxDct];                      // residuals of the current row (valid where present)
-  int_t<18> history[4][kHistoryRows][kMaxDct];      // levels of the last 33 rows, per array
+  int_t<kResidualBits> residual[kMaxDct];                  // residuals of the current row (valid where present)
+  int_t<kLevelBits> history[4][kHistoryRows][kMaxDct];    // levels of the last 33 rows, per array
 };
 
 }  // namespace FAMC_HLS_NS

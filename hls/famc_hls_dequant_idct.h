@@ -189,7 +189,7 @@ class DequantIdct : public ChainProcess<DequantIdct, DequantIdctStats> {
   }
 
  private:
-  static constexpr int64_t kMaxAbsCoef = (int64_t{1} << 31) - 1;
+  static constexpr int64_t kMaxAbsCoef = v1::kMaxAbsCoefficient;
   static constexpr int64_t kClipD = int64_t{1} << 26, kClipB = int64_t{1} << 30, kClipResidual = int64_t{1} << 25;
 
   uint_t<2> state;
@@ -198,7 +198,7 @@ class DequantIdct : public ChainProcess<DequantIdct, DequantIdctStats> {
   uint_t<3> log2_dct_length;
   uint_t<7> dct_length, num_frames, frame;        // N, n of the segment; t of the next output sample
   uint_t<4> lane_block;                           // the kIdctLanes coefficients of this iteration
-  uint_t<24> quant_step[3], row_step;             // step_d, step_b, step_residual; the current row's
+  uint_t<kStepBits> quant_step[3], row_step;            // step_d, step_b, step_residual; the current row's
   int_t<32> clip_limit;                           // L of the current row
   uint_t<2> array;                                // of the current row: 0 motion, 1..3 residual x, y, z
   uint_t<4> motion_param;                         // of the current motion row: 0..8 D, 9..11 b

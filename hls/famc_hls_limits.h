@@ -48,6 +48,17 @@ constexpr int kWeightCountBits = bits_below(kMaxWeights + 1);
 constexpr uint32_t kMaxDeltaOffset = v1::kMaxDeltaOffset;
 constexpr uint32_t kHistoryRows = kMaxDeltaOffset + 1;    // delta prediction: p rows back, plus the current row
 constexpr int kFrameBits = bits_below(v1::kMaxFrames + 1);  // frame numbers 0 .. kMaxFrames
+// P frames of the segments so far: a segment's S frames are added before the sum is checked against F.
+constexpr int kFramesDoneBits = kFrameBits + 1;
+
+// Coefficient levels (docs/fixed_point.md, "Delta prediction"), signed: a quantised level after the
+// inverse delta prediction (|level| <= MaxAbsLevel), a coded residual (|residual| <= 2 MaxAbsLevel:
+// abs_level_minus1's profile check) and their sum before the level's check. A dequantisation step,
+// 1 .. MaxStep, unsigned.
+constexpr int kLevelBits = bits_below(uint64_t{v1::kMaxAbsLevel} + 1) + 1;
+constexpr int kResidualBits = bits_below(2 * uint64_t{v1::kMaxAbsLevel} + 1) + 1;
+constexpr int kLevelSumBits = bits_below(3 * uint64_t{v1::kMaxAbsLevel} + 1) + 1;
+constexpr int kStepBits = bits_below(uint64_t{v1::kMaxStep} + 1);
 
 // ---- Architecture: the standard configuration of spec/knobs.def -----------------------------------
 constexpr famc::knobs::Values kArch{};

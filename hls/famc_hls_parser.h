@@ -195,7 +195,7 @@ class Parser : public Process<Parser, Token, ParserStats> {
 
   uint_t<4> phase;
   bool drained;                   // the end marker has been read after the end token
-  uint_t<22> frames_decoded;      // P frames of the segments so far
+  uint_t<kFramesDoneBits> frames_decoded;    // P frames of the segments so far
   ParserDatapath dp;
   StreamHeader header;
   SectionFramer framer;

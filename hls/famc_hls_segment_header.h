@@ -114,7 +114,7 @@ class SegmentHeader : parser_states::segment_header {
   uint_t<7> num_frames;       // n
   uint_t<3> log2_dct_length;
   uint_t<2> step_index;       // of the next step: 0 step_d, 1 step_b, 2 step_residual
-  uint_t<24> quant_step[3];
+  uint_t<kStepBits> quant_step[3];
   uint_t<2> array;            // whose level coding is decoded: 0 motion, 1..3 residual x, y, z
 };
 

@@ -23,7 +23,7 @@ struct StreamParams {
   uint_t<7> segment_frames;                     // S
   uint_t<kVertexCountBits> num_vertices;        // V
   uint_t<kTriangleCountBits> num_triangles;     // T
-  uint_t<21> num_p_frames;                      // F
+  uint_t<kFrameBits> num_p_frames;                  // F
   uint_t<5> vertex_index_bits;                  // index_bits(V)
 };
 

@@ -42,6 +42,8 @@ module famc_dct_row #(
 );
   localparam int unsigned DW = famc_pkg::DCT_W;
   localparam int unsigned CW = famc_pkg::CTX_IDX_W;
+  localparam int unsigned RW = famc_pkg::RESIDUAL_W;  // a coded level (a residual), signed
+  localparam int unsigned MW = RW - 1;                // its magnitude
   // The segment's contexts: MotionCtx at 0, ResidualCtx after it (famc_ctx_ram).
   localparam logic [CW-1:0] RESIDUAL_CTX_BASE = CW'(famc_spec_pkg::CTX_SET_MOTION_COUNT);
   localparam logic [CW-1:0] CTX_SKIP_FLAG = CW'(famc_spec_pkg::CTX_DCT_SKIP_FLAG);
@@ -70,7 +72,7 @@ module famc_dct_row #(
   logic [DW-1:0] coeff_q, coeff_d;                            // k of the significance map
   logic [DW-1:0] num_sig_q, num_sig_d;
   logic [5:0] level_index_q, level_index_d;                   // j: levels in reverse scan order
-  logic [17:0] level_magnitude_q, level_magnitude_d;
+  logic [MW-1:0] level_magnitude_q, level_magnitude_d;  // abs_level_minus1 + 1
   logic [5:0] sig_pos_q [famc_pkg::MAX_DCT];                  // the significant positions
   logic sig_pos_we;
   logic [5:0] sig_pos_waddr, sig_pos_wdata;
@@ -81,7 +83,7 @@ module famc_dct_row #(
   logic level_two_ctx;
   logic dim_pos_ok, dim_neg_ok;
   logic [31:0] value_u;
-  logic signed [18:0] level;  // +-(abs_level_minus1 + 1), up to 2^18 - 2
+  logic signed [RW-1:0] level;  // +-(abs_level_minus1 + 1), up to 2 MaxAbsLevel
 
   assign value_u = value_i;
 
@@ -263,12 +265,12 @@ module famc_dct_row #(
       end
       famc_pkg::ROW_ABS_LEVEL_MINUS1: if (run_i) begin
         if (level_sign_i) begin  // the signed level, its bound checked before the sign (elem_level)
-          emit_level(19'(value_i));
+          emit_level(RW'(value_i));
         end else if (value_u >= famc_pkg::MAX_ABS_LEVEL_MINUS1) begin
           fail_o = 1'b1;
           fail_error_o = famc_spec_pkg::ERR_LEVEL_RESIDUAL;
         end else begin
-          level_magnitude_d = 18'(value_u) + 18'd1;
+          level_magnitude_d = MW'(value_u) + 1'b1;
           state_valid_o = 1'b1;
           state_o = famc_pkg::ROW_COEFF_SIGN_FLAG;
         end
@@ -315,7 +317,7 @@ module famc_dct_row #(
   endtask
 
   // A level goes out as a coef token; then the next level, or the row is complete.
-  task automatic emit_level(input logic signed [18:0] value);
+  task automatic emit_level(input logic signed [RW-1:0] value);
     level = value;
     emit_o = 1'b1;
     token_o = famc_pkg::token(famc_spec_pkg::TK_COEF, 8'(sig_pos_q[level_index_q]), '0, 32'(level), '0, '0, '0);

@@ -4,10 +4,10 @@
 //
 // Per DCT row it collects the parser's row token (array, p, f, number of coefficients) and the sparse
 // coef residuals, then produces the row's N quantised levels, one per cycle:
-//   level[k] = residual[k] + ((p > 0 && k < f) ? level_{r-p}[k] : 0),  |level| <= 2^17 - 1
+//   level[k] = residual[k] + ((p > 0 && k < f) ? level_{r-p}[k] : 0),  |level| <= MaxAbsLevel
 // from a history of the last 33 rows of each of the four arrays (motion, x, y, z), and sends them as
-// lrow + N level tokens. Every other token goes on unchanged. A level beyond 17 bits is a profile
-// violation: the process sends its own end token and discards its input up to the parser's.
+// lrow + N level tokens. Every other token goes on unchanged. A level beyond MaxAbsLevel (spec/profile.def) is
+// a profile violation: the process sends its own end token and discards its input up to the parser's.
 `default_nettype none
 
 module famc_delta #(
@@ -26,7 +26,10 @@ module famc_delta #(
   localparam int unsigned HW = famc_pkg::HIST_IDX_W;
   localparam int unsigned HIST_DEPTH = 4 * famc_pkg::HISTORY_ROWS * famc_pkg::MAX_DCT;
   localparam int unsigned HIST_ADDR_W = $clog2(HIST_DEPTH);
-  localparam logic signed [19:0] MAX_ABS_LEVEL = 20'(famc_pkg::V1_MAX_ABS_LEVEL);
+  localparam int unsigned LW = famc_pkg::LEVEL_W;      // a level in the history and out
+  localparam int unsigned RW = famc_pkg::RESIDUAL_W;   // a residual
+  localparam int unsigned SW = famc_pkg::LEVEL_SUM_W;  // their sum, before the check
+  localparam logic signed [SW-1:0] MAX_ABS_LEVEL = SW'(famc_pkg::V1_MAX_ABS_LEVEL);
 
   typedef enum logic [2:0] {
     DELTA_WAIT,      // a row token, or a token to pass on
@@ -64,12 +67,12 @@ module famc_delta #(
   // memories: the row's residuals, the history of levels
   logic residual_we, hist_we;
   logic [5:0] residual_waddr;
-  logic [18:0] residual_wdata, residual_rdata;
+  logic [RW-1:0] residual_wdata, residual_rdata;
   logic [HIST_ADDR_W-1:0] hist_waddr, hist_raddr;
-  logic [17:0] hist_rdata;
-  logic signed [18:0] residual;
-  logic signed [17:0] ref_level;
-  logic signed [19:0] level;
+  logic [LW-1:0] hist_rdata;
+  logic signed [RW-1:0] residual;
+  logic signed [LW-1:0] ref_level;
+  logic signed [SW-1:0] level;
   logic predicted;
 
   assign in_kind = in_data_i[famc_pkg::TK_KIND_LSB +: famc_pkg::TK_KIND_W];
@@ -78,7 +81,7 @@ module famc_delta #(
   assign in_v1 = in_data_i[famc_pkg::TK_V1_LSB +: famc_pkg::TK_V_W];
   assign in_v2 = in_data_i[famc_pkg::TK_V2_LSB +: famc_pkg::TK_V_W];
 
-  famc_ram #(.WIDTH(19), .DEPTH(famc_pkg::MAX_DCT)) u_residuals (
+  famc_ram #(.WIDTH(RW), .DEPTH(famc_pkg::MAX_DCT)) u_residuals (
     .clk_i  (clk_i),
     .we_i   (residual_we && commit),
     .waddr_i(residual_waddr),
@@ -86,11 +89,11 @@ module famc_delta #(
     .raddr_i(coeff_q[5:0]),
     .rdata_o(residual_rdata)
   );
-  famc_ram #(.WIDTH(18), .DEPTH(HIST_DEPTH)) u_history (
+  famc_ram #(.WIDTH(LW), .DEPTH(HIST_DEPTH)) u_history (
     .clk_i  (clk_i),
     .we_i   (hist_we && commit),
     .waddr_i(hist_waddr),
-    .wdata_i(level[17:0]),
+    .wdata_i(level[LW-1:0]),
     .raddr_i(hist_raddr),
     .rdata_o(hist_rdata)
   );
@@ -113,10 +116,10 @@ module famc_delta #(
                               32'(coeff_q));
     hist_waddr = HIST_ADDR_W'((32'(array_q) * famc_pkg::HISTORY_ROWS + 32'(write_row)) * famc_pkg::MAX_DCT +
                               32'(coeff_q));
-    residual = mask_q[coeff_q[5:0]] ? $signed(residual_rdata) : 19'sd0;
+    residual = mask_q[coeff_q[5:0]] ? $signed(residual_rdata) : '0;
     predicted = p_q != 6'd0 && coeff_q < f_q;
-    ref_level = predicted ? $signed(hist_rdata) : 18'sd0;
-    level = 20'(residual) + 20'(ref_level);
+    ref_level = predicted ? $signed(hist_rdata) : '0;
+    level = SW'(residual) + SW'(ref_level);
   end
 
   assign step = !out_held;
@@ -142,7 +145,7 @@ module famc_delta #(
     word = '0;
     residual_we = 1'b0;
     residual_waddr = in_a[5:0];
-    residual_wdata = in_v0[18:0];
+    residual_wdata = in_v0[RW-1:0];
     hist_we = 1'b0;
 
     unique case (state_q)
@@ -179,7 +182,7 @@ module famc_delta #(
       end
       DELTA_ROW_OUT: begin
         word_valid = 1'b1;
-        word = famc_pkg::token(famc_spec_pkg::TK_LROW, 8'(array_q), 21'(rows), '0, '0, '0, '0);
+        word = famc_pkg::token(famc_spec_pkg::TK_LROW, 8'(array_q), famc_pkg::TK_IDX_W'(rows), '0, '0, '0, '0);
         ref_row_d = write_row >= HW'(p_q) ? write_row - HW'(p_q) : write_row + HW'(famc_pkg::HISTORY_ROWS) - HW'(p_q);
         coeff_d = '0;
         state_d = DELTA_LEVELS;
@@ -254,10 +257,10 @@ module famc_delta #(
   end
 
 `ifndef SYNTHESIS
-  // docs/bitstream.md, "Inverse delta prediction": a level that goes out fits 17 bits and a sign.
+  // docs/bitstream.md, "Inverse delta prediction": a level that goes out is within MaxAbsLevel.
   a_level_bound: assert property (@(posedge clk_i) disable iff (!rst_ni)
       (commit && state_q == DELTA_LEVELS && state_d != DELTA_DRAIN) |-> (level <= MAX_ABS_LEVEL && level >= -MAX_ABS_LEVEL))
-    else $error("famc_delta: level beyond 17 bits sent");
+    else $error("famc_delta: level beyond MaxAbsLevel sent");
   // p <= 32 rows back: the reference row is another row of the ring.
   a_ref_row: assert property (@(posedge clk_i) disable iff (!rst_ni)
       (state_q == DELTA_LEVELS && predicted) |-> ref_row_q != write_row)

@@ -42,9 +42,9 @@ module famc_dequant_idct #(
   logic [DW-1:0] length_q, length_d, num_frames_q, num_frames_d, frame_q, frame_d;  // N, n, t
   logic [BW-1:0] block_q, block_d;                                     // blocks of lanes done of output t
   logic [DW-1:0] first_k, lanes_in_use;                                 // the block's first coefficient
-  logic [23:0] step_q [3];
-  logic [23:0] step_d [3];
-  logic [23:0] row_step_q, row_step_d;
+  logic [famc_pkg::STEP_W-1:0] step_q [3];
+  logic [famc_pkg::STEP_W-1:0] step_d [3];
+  logic [famc_pkg::STEP_W-1:0] row_step_q, row_step_d;
   logic [31:0] limit_q, limit_d;
   logic [1:0] array_q, array_d;
   logic [3:0] param_q, param_d;
@@ -87,7 +87,7 @@ module famc_dequant_idct #(
   assign in_v3 = in_data_i[famc_pkg::TK_V3_LSB +: famc_pkg::TK_V_W];
 
   famc_dequant u_dequant (
-    .level_i   (in_v0[17:0]),
+    .level_i   (in_v0[famc_pkg::LEVEL_W-1:0]),
     .step_i    (row_step_q),
     .coeff_o   (dequant_coeff),
     .overflow_o(dequant_overflow)
@@ -216,9 +216,9 @@ module famc_dequant_idct #(
             log2_length_d = in_a[2:0];
             length_d = DW'(1) << in_a[2:0];
             num_frames_d = in_v0[DW-1:0];
-            step_d[0] = in_v1[23:0];
-            step_d[1] = in_v2[23:0];
-            step_d[2] = in_v3[23:0];
+            step_d[0] = in_v1[famc_pkg::STEP_W-1:0];
+            step_d[1] = in_v2[famc_pkg::STEP_W-1:0];
+            step_d[2] = in_v3[famc_pkg::STEP_W-1:0];
             param_d = '0;
             cluster_d = '0;
           end
@@ -232,9 +232,9 @@ module famc_dequant_idct #(
         if ((32'(block_d) << lanes_log2_i) >= 32'(length_q)) begin  // output t is complete
           word_valid = 1'b1;
           if (array_q == 2'd0)
-            word = famc_pkg::token(famc_spec_pkg::TK_MSAMPLE, 8'(param_q), 21'(cluster_q), 32'(frame_q), sample, '0, '0);
+            word = famc_pkg::token(famc_spec_pkg::TK_MSAMPLE, 8'(param_q), famc_pkg::TK_IDX_W'(cluster_q), 32'(frame_q), sample, '0, '0);
           else
-            word = famc_pkg::token(famc_spec_pkg::TK_RSAMPLE, 8'(axis), 21'(vertex_q), 32'(frame_q), sample, '0, '0);
+            word = famc_pkg::token(famc_spec_pkg::TK_RSAMPLE, 8'(axis), famc_pkg::TK_IDX_W'(vertex_q), 32'(frame_q), sample, '0, '0);
           acc_d = '0;
           block_d = '0;
           frame_d = frame_q + 1'b1;

@@ -16,7 +16,7 @@ module famc_imesh_section #(
   input  wire logic [4:0]                            grid_bits_i,
   input  wire logic [famc_pkg::vertex_count_w(LEVEL)-1:0]   num_vertices_i,
   input  wire logic [famc_pkg::triangle_count_w(LEVEL)-1:0] num_triangles_i,
-  input  wire logic [4:0]                            vertex_bits_i,
+  input  wire logic [famc_pkg::INDEX_BITS_W-1:0]    vertex_bits_i,
   // the element decoded in this step, and this state's own bin
   input  wire logic signed [31:0]                    value_i,
   output famc_pkg::engine_op_e                       op_o,
@@ -146,7 +146,7 @@ module famc_imesh_section #(
           seen_waddr = value_i[VW-1:0];
           seen_wdata = 1'b1;
           emit_o = 1'b1;
-          token_o = famc_pkg::token(famc_spec_pkg::TK_PERM, '0, 21'(vertex_q), value_i, '0, '0, '0);
+          token_o = famc_pkg::token(famc_spec_pkg::TK_PERM, '0, famc_pkg::TK_IDX_W'(vertex_q), value_i, '0, '0, '0);
           vertex_d = vertex_q + 1'b1;
           start_o = 1'b1;
           if (vertex_d == num_vertices_i) begin
@@ -181,7 +181,7 @@ module famc_imesh_section #(
           endcase
           if (axis_q == 2'd2) begin
             emit_o = 1'b1;
-            token_o = famc_pkg::token(famc_spec_pkg::TK_X0, '0, 21'(vertex_q), 32'(position_x_d), 32'(position_y_d),
+            token_o = famc_pkg::token(famc_spec_pkg::TK_X0, '0, famc_pkg::TK_IDX_W'(vertex_q), 32'(position_x_d), 32'(position_y_d),
                                       32'(position_z_d), '0);
             axis_d = '0;
             vertex_d = vertex_q + 1'b1;
@@ -225,7 +225,7 @@ module famc_imesh_section #(
             fail_error_o = famc_spec_pkg::ERR_TRIANGLE_INDEX;
           end else begin
             emit_o = 1'b1;
-            token_o = famc_pkg::token(famc_spec_pkg::TK_TRI, '0, 21'(triangle_q), 32'(corner0), 32'(corner1),
+            token_o = famc_pkg::token(famc_spec_pkg::TK_TRI, '0, famc_pkg::TK_IDX_W'(triangle_q), 32'(corner0), 32'(corner1),
                                       32'(corner2), '0);
             prev_corner0_d = corner0[VW-1:0];
             axis_d = '0;

@@ -179,9 +179,22 @@ package famc_pkg;
   localparam int unsigned DCT_W = MAX_LOG2_DCT + 1;  // 0 .. MAX_DCT
   localparam int unsigned HIST_IDX_W = $clog2(HISTORY_ROWS);
 
+  // P frames of the segments so far: a segment's S frames are added before the sum is checked
+  // against F.
+  localparam int unsigned FRAMES_DONE_W = FRAME_W + 1;
+
   // Grid positions (G bits) and skinning weights (Qw + 1 bits).
   localparam int unsigned POS_W = V1_MAX_GRID_BITS;
   localparam int unsigned WEIGHT_W = V1_MAX_WEIGHT_BITS + 1;
+
+  // Coefficient levels (docs/fixed_point.md, "Delta prediction"), signed: a quantised level after the
+  // inverse delta prediction, |level| <= V1_MAX_ABS_LEVEL; a coded residual, |residual| <=
+  // 2 V1_MAX_ABS_LEVEL (abs_level_minus1's profile check, MAX_ABS_LEVEL_MINUS1 below); their sum
+  // before the level's check. A dequantisation step, 1 .. V1_MAX_STEP, unsigned.
+  localparam int unsigned LEVEL_W = $clog2(V1_MAX_ABS_LEVEL + 1) + 1;
+  localparam int unsigned RESIDUAL_W = $clog2(2 * V1_MAX_ABS_LEVEL + 1) + 1;
+  localparam int unsigned LEVEL_SUM_W = $clog2(3 * V1_MAX_ABS_LEVEL + 1) + 1;
+  localparam int unsigned STEP_W = $clog2(V1_MAX_STEP + 1);
 
   // ---- contexts: one memory for the sets of the current section (spec/contexts.def: a segment has
   // the largest, MotionCtx and ResidualCtx) ----
@@ -311,11 +324,14 @@ package famc_pkg;
                         6'd0, 6'd0, 32'd0, 31'd0, 31'd0};
   endfunction
 
-  // ceil(log2(x)) for 1 <= x <= 2^20 (V1_MAX_VERTICES): the FL length of an index below x.
-  function automatic logic [4:0] index_bits(input logic [20:0] x);
-    index_bits = 5'd0;
-    for (int i = 0; i < 20; i++) begin
-      if ((21'd1 << i) < x) index_bits = 5'(i + 1);
+  // ceil(log2(x)) for 1 <= x <= V1_MAX_VERTICES: the FL length of an index below x (a vertex, a
+  // cluster), in INDEX_BITS_W bits.
+  localparam int unsigned INDEX_ARG_W = $clog2(V1_MAX_VERTICES + 1);
+  localparam int unsigned INDEX_BITS_W = $clog2($clog2(V1_MAX_VERTICES) + 1);
+  function automatic logic [INDEX_BITS_W-1:0] index_bits(input logic [INDEX_ARG_W-1:0] x);
+    index_bits = '0;
+    for (int i = 0; i < $clog2(V1_MAX_VERTICES); i++) begin
+      if ((INDEX_ARG_W'(1) << i) < x) index_bits = INDEX_BITS_W'(i + 1);
     end
   endfunction
 

@@ -46,13 +46,19 @@ module famc_section_framer (
   output logic                                    finished_o,       // the stream is over
   // where the stream is
   output famc_pkg::section_e                      section_o,
-  output logic      [21:0]                        frames_done_o     // P frames of the segments before this one
+  output logic      [famc_pkg::FRAMES_DONE_W-1:0] frames_done_o     // P frames of the segments before this one
 );
+  // A section's byte count (spec/syntax.def: imesh_section_bytes, skinning_section_bytes and
+  // segment_bytes are alike), read one raw byte per step, the least significant first.
+  localparam int unsigned COUNT_W = famc_spec_pkg::SYN_SEGMENT_BYTES_BITS;
+  localparam int unsigned COUNT_BYTES = COUNT_W / 8;
+  localparam int unsigned BYTE_IDX_W = $clog2(COUNT_BYTES);
+  localparam int unsigned FW = famc_pkg::FRAMES_DONE_W;
   famc_pkg::section_e section_q, section_d;
-  logic [1:0] count_byte_q, count_byte_d;
-  logic [31:0] byte_count_q, byte_count_d, bytes_read_q, bytes_read_d;
+  logic [BYTE_IDX_W-1:0] count_byte_q, count_byte_d;
+  logic [COUNT_W-1:0] byte_count_q, byte_count_d, bytes_read_q, bytes_read_d;
   logic [famc_pkg::CTX_IDX_W-1:0] ctx_index_q, ctx_index_d, ctx_count_q, ctx_count_d;
-  logic [21:0] frames_done_q, frames_done_d;
+  logic [FW-1:0] frames_done_q, frames_done_d;
   logic [famc_spec_pkg::ERROR_W-1:0] truncated_error;
 
   always_comb begin
@@ -83,22 +89,17 @@ module famc_section_framer (
     start_elem_o = '0;
 
     // Every byte the engine takes in a section's syntax counts against its byte count.
-    if (section_byte_i) bytes_read_d = bytes_read_q + 32'd1;
+    if (section_byte_i) bytes_read_d = bytes_read_q + 1'b1;
 
     unique case (state_i)
-      famc_pkg::SEC_BYTE_COUNT: begin  // u32le, least significant byte first
+      famc_pkg::SEC_BYTE_COUNT: begin  // little-endian, least significant byte first
         if (raw_eos_i) begin
           fail_o = 1'b1;
           fail_error_o = truncated_error;
         end else begin
-          unique case (count_byte_q)
-            2'd0: byte_count_d[7:0] = raw_byte_i;
-            2'd1: byte_count_d[15:8] = raw_byte_i;
-            2'd2: byte_count_d[23:16] = raw_byte_i;
-            default: byte_count_d[31:24] = raw_byte_i;
-          endcase
-          count_byte_d = count_byte_q + 2'd1;
-          if (count_byte_q == 2'd3) begin
+          byte_count_d[8 * count_byte_q +: 8] = raw_byte_i;
+          count_byte_d = count_byte_q + 1'b1;
+          if (count_byte_q == BYTE_IDX_W'(COUNT_BYTES - 1)) begin
             bytes_read_d = '0;
             state_valid_o = 1'b1;
             state_o = famc_pkg::SEC_ENGINE_INIT;
@@ -168,8 +169,8 @@ module famc_section_framer (
             section_d = famc_pkg::SECTION_SKINNING;
             state_o = famc_pkg::SEC_BYTE_COUNT;
           end else begin
-            if (section_q == famc_pkg::SECTION_SEGMENT) frames_done_d = frames_done_q + 22'(segment_frames_i);
-            if (frames_done_d < 22'(num_p_frames_i)) begin
+            if (section_q == famc_pkg::SECTION_SEGMENT) frames_done_d = frames_done_q + FW'(segment_frames_i);
+            if (frames_done_d < FW'(num_p_frames_i)) begin
               section_d = famc_pkg::SECTION_SEGMENT;
               state_o = famc_pkg::SEC_BYTE_COUNT;
             end else begin
@@ -210,7 +211,7 @@ module famc_section_framer (
   // results). The bit cache is emptied when a byte count has been read and when the stream ends.
   always_comb begin
     unique case (state_i)
-      famc_pkg::SEC_BYTE_COUNT:          op_o = count_byte_q == 2'd3 ? famc_pkg::ENGINE_CLEAR : famc_pkg::ENGINE_IDLE;
+      famc_pkg::SEC_BYTE_COUNT:          op_o = count_byte_q == BYTE_IDX_W'(COUNT_BYTES - 1) ? famc_pkg::ENGINE_CLEAR : famc_pkg::ENGINE_IDLE;
       famc_pkg::SEC_ENGINE_INIT:         op_o = famc_pkg::ENGINE_START;
       famc_pkg::SEC_END_OF_SECTION:      op_o = famc_pkg::ENGINE_TERMINATE;
       famc_pkg::SEC_ALIGNMENT_ZERO_BITS: op_o = famc_pkg::ENGINE_ALIGN;

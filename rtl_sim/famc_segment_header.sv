@@ -14,7 +14,7 @@ module famc_segment_header (
   input  wire logic [2:0]                            f_shift_i,       // b
   input  wire logic [6:0]                            segment_frames_i,  // S
   input  wire logic [famc_pkg::FRAME_W-1:0]          num_p_frames_i,    // F
-  input  wire logic [21:0]                           frames_done_i,
+  input  wire logic [famc_pkg::FRAMES_DONE_W-1:0]   frames_done_i,
   // the element decoded in this step, and this state's own bin
   input  wire logic signed [31:0]                    value_i,
   output famc_pkg::engine_op_e                       op_o,
@@ -36,22 +36,23 @@ module famc_segment_header (
   output logic      [3:0]                            level_two_ctx_o   // two prefix contexts, per coding
 );
   localparam int unsigned DW = famc_pkg::DCT_W;
+  localparam int unsigned FW = famc_pkg::FRAMES_DONE_W;
 
   logic [DW-1:0] num_frames_q, num_frames_d;  // n
   logic [2:0] log2_length_q, log2_length_d;
   logic [DW-1:0] length_q, length_d, f_max_q, f_max_d;
   logic [1:0] step_index_q, step_index_d, coding_q, coding_d;
-  logic [23:0] step_d_q, step_d_d, step_b_q, step_b_d, step_residual_q, step_residual_d;
+  logic [famc_pkg::STEP_W-1:0] step_d_q, step_d_d, step_b_q, step_b_d, step_residual_q, step_residual_d;
   logic [15:0] level_k_q, level_k_d;
   logic [3:0] two_ctx_q, two_ctx_d;
-  logic [21:0] frames_left, expected_frames;
+  logic [FW-1:0] frames_left, expected_frames;
   logic [31:0] value_u;
 
   assign value_u = value_i;
-  assign frames_left = 22'(num_p_frames_i) - frames_done_i;
+  assign frames_left = FW'(num_p_frames_i) - frames_done_i;
   // The state's own bin (a separate block: it must not depend on the bin it asks for).
   assign op_o = state_i == famc_pkg::SEG_LEVEL_TWO_PREFIX_CTX ? famc_pkg::ENGINE_BYPASS : famc_pkg::ENGINE_IDLE;
-  assign expected_frames = frames_left < 22'(segment_frames_i) ? frames_left : 22'(segment_frames_i);
+  assign expected_frames = frames_left < FW'(segment_frames_i) ? frames_left : FW'(segment_frames_i);
 
   always_comb begin
     num_frames_d = num_frames_q;
@@ -85,7 +86,7 @@ module famc_segment_header (
       end
       famc_pkg::SEG_LOG2_DCT_LENGTH: if (run_i) begin  // checked together with n
         log2_length_d = 3'(value_u);
-        if (22'(num_frames_q) != expected_frames || value_u > 32'(famc_pkg::MAX_LOG2_DCT) ||
+        if (FW'(num_frames_q) != expected_frames || value_u > 32'(famc_pkg::MAX_LOG2_DCT) ||
             (32'd1 << value_u) < 32'(num_frames_q)) begin
           fail_o = 1'b1;
           fail_error_o = famc_spec_pkg::ERR_SEGMENT_FRAME_COUNT;
@@ -101,9 +102,9 @@ module famc_segment_header (
       end
       famc_pkg::SEG_STEP: if (run_i) begin  // step_d, step_b, step_residual
         unique case (step_index_q)
-          2'd0: step_d_d = 24'(value_u);
-          2'd1: step_b_d = 24'(value_u);
-          default: step_residual_d = 24'(value_u);
+          2'd0: step_d_d = famc_pkg::STEP_W'(value_u);
+          2'd1: step_b_d = famc_pkg::STEP_W'(value_u);
+          default: step_residual_d = famc_pkg::STEP_W'(value_u);
         endcase
         if (value_u == 32'd0) begin
           fail_o = 1'b1;
@@ -143,7 +144,7 @@ module famc_segment_header (
       end
       famc_pkg::SEG_HEADER_OUT: begin
         emit_o = 1'b1;
-        token_o = famc_pkg::token(famc_spec_pkg::TK_SEG_HDR, 8'(log2_length_q), 21'(frames_done_i + 22'd1),
+        token_o = famc_pkg::token(famc_spec_pkg::TK_SEG_HDR, 8'(log2_length_q), famc_pkg::TK_IDX_W'(frames_done_i + 1'b1),
                                   32'(num_frames_q), 32'(step_d_q), 32'(step_b_q), 32'(step_residual_q));
         segment_start_o = 1'b1;
         state_valid_o = 1'b1;

@@ -34,14 +34,14 @@ module famc_stream_header #(
   output logic      [famc_pkg::vertex_count_w(LEVEL)-1:0] num_vertices_o,    // V
   output logic      [famc_pkg::triangle_count_w(LEVEL)-1:0] num_triangles_o,  // T
   output logic      [famc_pkg::FRAME_W-1:0]         num_p_frames_o,    // F
-  output logic      [4:0]                           vertex_bits_o      // index_bits(V)
+  output logic      [famc_pkg::INDEX_BITS_W-1:0]    vertex_bits_o      // index_bits(V)
 );
   logic [5:0] byte_index_q, byte_index_d;
   logic [7:0] version_q, version_d, coder_q, coder_d, reserved_q, reserved_d;
   logic [7:0] grid_bits_q, grid_bits_d, weight_bits_q, weight_bits_d, f_shift_q, f_shift_d;
   logic [7:0] segment_frames_q, segment_frames_d;
   logic [31:0] num_vertices_q, num_vertices_d, num_triangles_q, num_triangles_d, num_p_frames_q, num_p_frames_d;
-  logic [4:0] vertex_bits_q, vertex_bits_d;
+  logic [famc_pkg::INDEX_BITS_W-1:0] vertex_bits_q, vertex_bits_d;
   logic [7:0] magic;
   logic header_ok;
   logic [famc_spec_pkg::ERROR_W-1:0] check_error;
@@ -171,9 +171,9 @@ module famc_stream_header #(
             fail_o = 1'b1;
             fail_error_o = check_error;
           end else begin
-            vertex_bits_d = famc_pkg::index_bits(21'(num_vertices_d));
+            vertex_bits_d = famc_pkg::index_bits(famc_pkg::INDEX_ARG_W'(num_vertices_d));
             emit_o = 1'b1;
-            token_o = famc_pkg::token(famc_spec_pkg::TK_STREAM_HDR, grid_bits_d, 21'(num_vertices_d), 32'(weight_bits_d),
+            token_o = famc_pkg::token(famc_spec_pkg::TK_STREAM_HDR, grid_bits_d, famc_pkg::TK_IDX_W'(num_vertices_d), 32'(weight_bits_d),
                             32'(f_shift_d), num_p_frames_d, num_triangles_d);
             open_imesh_o = 1'b1;
             state_valid_o = 1'b1;

@@ -80,8 +80,10 @@ std::string set_field(ArchConfig& c, const std::string& key, const std::string& 
     errno = 0;
     char* end = nullptr;
     const long v = std::strtol(value.c_str(), &end, 10);
-    if (value.empty() || *end != '\0' || errno != 0 || v < 0 || v > 1 << 20)
+    if (value.empty() || *end != '\0' || errno != 0 || v < 0)
       return "`" + key + "`: not a whole number: '" + value + "'";
+    // the knob's range of spec/knobs.def (before the value is narrowed to an int; check() adds the rest)
+    if (v < f.min || v > f.max) return "`" + key + "` must be " + std::to_string(f.min) + " .. " + std::to_string(f.max);
     c.*f.member = static_cast<int>(v);
     return "";
   }

@@ -23,10 +23,14 @@ namespace famc::cycles::detail {
 constexpr uint64_t kHdrByteSteps = kStreamHeaderBytes;
 
 // The framing before each section's first element (famc_section_framer): SEC_BYTE_COUNT takes the
-// u32le byte count one raw byte per step, SEC_ENGINE_INIT the engine start (ENGINE_START: the 9 bits
-// of codIOffset, one byte per step), SEC_CTX_INIT initialises the section's contexts one per step
-// (a segment: MotionCtx, then ResidualCtx).
-constexpr uint64_t kSecByteCountSteps = 4;
+// section's byte count (spec/syntax.def: a raw field, the same for every section) one raw byte per
+// step, SEC_ENGINE_INIT the engine start (ENGINE_START: the 9 bits of codIOffset, one byte per step),
+// SEC_CTX_INIT initialises the section's contexts one per step (a segment: MotionCtx, then
+// ResidualCtx).
+constexpr uint64_t kSecByteCountSteps = syntax_spec(SyntaxId::segment_bytes).bits / 8;
+static_assert(syntax_spec(SyntaxId::imesh_section_bytes).bits == syntax_spec(SyntaxId::segment_bytes).bits &&
+                  syntax_spec(SyntaxId::skinning_section_bytes).bits == syntax_spec(SyntaxId::segment_bytes).bits,
+              "famc_section_framer reads every section's byte count alike");
 constexpr uint64_t kSecEngineInitSteps = 2;
 constexpr uint64_t sec_ctx_init_steps(SectionKind section) {
   return static_cast<uint64_t>(section == SectionKind::imesh      ? context_count(ContextSetId::imesh)
