@@ -25,6 +25,7 @@ foreach(kind sv sv-tables sv-pkg hls-tables hls-tokens hls-token-layout hls-stat
   set(file ${famc_spec_${kind}})
   get_filename_component(name ${file} NAME)
   list(APPEND spec_regen_commands COMMAND famc_spec_gen --${kind} ${file})
+  set_property(GLOBAL APPEND PROPERTY FAMC_SPEC_GENERATED_FILES ${file})  # tests/spec: their numbers are not by hand
   add_test(NAME spec_generated_file_current.${name}
            COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:famc_spec_gen> -DFLAG=--${kind} -DCOMMITTED=${file}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)

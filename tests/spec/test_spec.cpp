@@ -7,6 +7,8 @@
 // element the hardware decodes in one state of the right kind, in the modules of its owner.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "spec/famc_profile.h"
 #include "spec/famc_spec.h"
 #include "spec/famc_spec_text.h"
 
@@ -428,3 +431,141 @@ TEST(SpecParserStates, OwnersAreParserStagesWhoseModulesNameTheirStates) {
 }
 
 }  // namespace
+
+namespace {
+
+// The numbers of spec/profile.def that a tier could copy by hand, those of 1000 or more (a smaller
+// one, 64 or 12, has too many other meanings in the code to be told from a limit by its value):
+// `shifted`, the limits of the v1 profile (profile.def writes them as shifts); `decimal`, those and
+// the level columns profile.def writes as numbers (level 1's). A level column written as an
+// expression of the limits (level 2's, W = 8 V: 2^23, also a rounding of the Q24 fixed point) is
+// left out: its value alone does not tell it from other numbers.
+struct ProfileNumbers {
+  std::set<uint64_t> decimal, shifted;
+};
+ProfileNumbers profile_numbers() {
+  ProfileNumbers n;
+  for (uint64_t x : {
+#define FAMC_LIMIT(type, name, value, meaning) static_cast<uint64_t>(famc::profile::k##name),
+#include "spec/profile.def"
+#undef FAMC_LIMIT
+       })
+    if (x >= 1000) n.decimal.insert(x), n.shifted.insert(x);
+  for (const std::string& column : {
+#define FAMC_LEVEL(level, max_vertices, max_triangles, max_weights, vertex_memory, meaning) \
+  std::string(#max_vertices), std::string(#max_triangles), std::string(#max_weights),
+#include "spec/profile.def"
+#undef FAMC_LEVEL
+       })
+    if (std::all_of(column.begin(), column.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }) &&
+        std::stoull(column) >= 1000)
+      n.decimal.insert(std::stoull(column));
+  return n;
+}
+
+// The text without its comments (// to the end of the line, /* ... */).
+std::string without_comments(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 2, "//") == 0) {
+      i = text.find('\n', i);
+      if (i == std::string::npos) break;
+      out += '\n';
+    } else if (text.compare(i, 2, "/*") == 0) {
+      const size_t end = text.find("*/", i + 2);
+      for (size_t j = i; j < std::min(end, text.size()); ++j)
+        if (text[j] == '\n') out += '\n';  // keep the line numbers
+      if (end == std::string::npos) break;
+      i = end + 1;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+// Where `code` writes one of `numbers` by hand, one "line N: text" each: as a decimal number (also a
+// SystemVerilog sized decimal, 20'sd131071) of numbers.decimal, or as a shift of one (1 << 20,
+// 1u << 21, uint64_t{1} << 20, 21'd1 << 20) that is one of numbers.shifted, or is one of them plus
+// one and less one follows ((1 << 17) - 1).
+std::vector<std::string> hand_written_numbers(const std::string& code, const ProfileNumbers& numbers) {
+  std::vector<std::string> hits;
+  const std::vector<std::string> lines = [&] {
+    std::vector<std::string> l;
+    std::istringstream in(code);
+    for (std::string s; std::getline(in, s);) l.push_back(s);
+    return l;
+  }();
+  static const std::regex shift(R"((?:\b1[uUlL]*|\{1\}|'s?[dD]1)\s*<<\s*(\d+)\b(\s*\)\s*-\s*1\b)?)");
+  for (size_t n = 0; n < lines.size(); ++n) {
+    const std::string& s = lines[n];
+    auto hit = [&](const std::string& what) { hits.push_back("line " + std::to_string(n + 1) + ": " + what + " in `" + s + "`"); };
+    for (size_t i = 0; i < s.size();) {
+      if (!std::isdigit(static_cast<unsigned char>(s[i]))) {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+      // a number of its own, or the digits of a sized decimal ('d, 'sd); not a part of a name or a hex literal
+      const bool sized = i >= 2 && (s[i - 1] == 'd' || s[i - 1] == 'D') &&
+                         (s[i - 2] == '\'' || (i >= 3 && (s[i - 2] == 's' || s[i - 2] == 'S') && s[i - 3] == '\''));
+      const bool in_word = i > 0 && (std::isalnum(static_cast<unsigned char>(s[i - 1])) || s[i - 1] == '_');
+      if ((sized || !in_word) && j - i <= 19 && numbers.decimal.count(std::stoull(s.substr(i, j - i)))) hit(s.substr(i, j - i));
+      i = j;
+    }
+    for (std::sregex_iterator m(s.begin(), s.end(), shift), end; m != end; ++m) {
+      const int e = std::stoi((*m)[1].str());
+      if (e >= 64) continue;
+      const uint64_t p = uint64_t{1} << e;
+      if (numbers.shifted.count(p) || ((*m)[2].matched && numbers.shifted.count(p - 1))) hit(m->str());
+    }
+  }
+  return hits;
+}
+
+}  // namespace
+
+// The search below finds what it must, and only that.
+TEST(SpecLiterals, TheSearchFindsAHandWrittenLimitAndNothingElse) {
+  const ProfileNumbers n = profile_numbers();
+  ASSERT_TRUE(n.shifted.count(famc::profile::kMaxVertices) && n.shifted.count(famc::profile::kMaxAbsLevel) &&
+              n.decimal.count(famc::profile::level(1).max_vertices));
+  const std::string v = std::to_string(famc::profile::level(1).max_vertices);
+  const std::string level = std::to_string(famc::profile::kMaxAbsLevel);
+  for (const std::string& code : std::vector<std::string>{"x < " + v + ";", "localparam logic signed [19:0] M = 20'sd" + level + ";", "n = 1u << 20;",
+        "if ((21'd1 << 20) < x)", "k = (int64_t{1} << 31) - 1;", "m = (1 << 17) - 1;", "t = 2 * " + v + ";"})
+    EXPECT_EQ(hand_written_numbers(without_comments(code), n).size(), 1u) << code;
+  for (const std::string& code : std::vector<std::string>{"x = int64_t{1} << 24;", "k" + v + " = 0;", "x = 'h" + v + ";", "y = 1 << 23;", "// at most " + v,
+        "z = 3; /* " + v + " */", "w = 64;", "q = (1 << 24) - 2;"})
+    EXPECT_EQ(hand_written_numbers(without_comments(code), n), std::vector<std::string>{}) << code;
+}
+
+// The hardware models (hls/, rtl_sim/ with its probes and proofs) and the cycle estimator
+// (cmodel/cycles/) take every limit of spec/profile.def from its generated name (famc::profile,
+// hls/famc_hls_limits.h, famc_pkg's V1_* and level_*()), never from a number written by hand. The
+// generated files hold the numbers; the testbenches (hls/tb/, rtl_sim/tb/) size their own buffers.
+TEST(SpecLiterals, NoTierWritesAProfileLimitByHand) {
+  const ProfileNumbers numbers = profile_numbers();
+  std::set<std::string> generated;
+  {
+    std::istringstream in(FAMC_SPEC_GENERATED);
+    for (std::string f; std::getline(in, f, '|');) generated.insert(std::filesystem::path(f).lexically_normal().string());
+  }
+  ASSERT_FALSE(generated.empty());
+  const std::set<std::string> kinds = {".h", ".cpp", ".sv", ".svh", ".in"};
+  size_t files = 0;
+  for (const char* folder : {"hls", "rtl_sim", "cmodel/cycles"}) {
+    const std::filesystem::path root = std::filesystem::path(FAMC_SOURCE_DIR) / folder;
+    for (const auto& f : std::filesystem::recursive_directory_iterator(root)) {
+      const std::filesystem::path rel = f.path().lexically_relative(root);
+      if (!f.is_regular_file() || !kinds.count(f.path().extension().string()) || *rel.begin() == "tb") continue;
+      const std::string path = f.path().lexically_normal().string();
+      if (generated.count(path)) continue;
+      ++files;
+      for (const std::string& h : hand_written_numbers(without_comments(read_file(path)), numbers))
+        ADD_FAILURE() << std::string(folder) + "/" + rel.string() << " " << h;
+    }
+  }
+  EXPECT_GT(files, 50u);  // the folders were found
+}
