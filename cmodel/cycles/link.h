@@ -122,6 +122,11 @@ struct Timing {
     account(phase, 1, edge);
     next = edge + 1;
   }
+  // The next step waits for an input word until edge `edge` (>= next): the cycles between are stalls.
+  void step_from(uint64_t edge) {
+    c.stall_in += edge - next;
+    next = edge;
+  }
   // Steps without a link word in between: `n` steps from next on.
   void steps(uint64_t n, uint16_t phase) {
     if (n == 0) return;

@@ -37,8 +37,9 @@ void Pipeline::run_block(std::vector<RecordedWord>& block, uint64_t base, uint16
   Timing& p = t_[0];
   while (next_pending_ < pending_.size() && parse_.slot_known()) {
     const auto [w, step] = pending_[next_pending_];
-    // the steps since the previous word, one per cycle (the first at edge 2)
-    if (steps_done_ == 0) p.next = 2;
+    // the steps since the previous word, one per cycle; the first at edge 2, after a stall in: the
+    // first byte enters the input FIFO at edge 1
+    if (steps_done_ == 0) p.step_from(2);
     p.steps(step - steps_done_, w.phase);
     const uint64_t edge = p.next;
     p.step(edge, w.phase);

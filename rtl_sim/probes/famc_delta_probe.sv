@@ -11,7 +11,7 @@ module famc_delta_probe #(
   input wire logic [famc_pkg::TK_KIND_W-1:0]                   in_kind_i,
   input wire logic                                             level_step_i,   // a level is computed (it may overflow)
   input wire logic                                             level_valid_i,  // a level of the current row goes out
-  input wire logic signed [19:0]                               level_i,
+  input wire logic signed [famc_pkg::LEVEL_SUM_W-1:0]         level_i,
   input wire logic [1:0]                                       array_i,
   input wire logic [famc_pkg::vertex_count_w(LEVEL)-1:0]       row_i,
   input wire logic [5:0]                                       p_i,
@@ -25,7 +25,7 @@ module famc_delta_probe #(
 );
   logic level_step /* verilator public_flat_rd */;
   logic level_valid /* verilator public_flat_rd */;
-  logic [19:0] level /* verilator public_flat_rd */;
+  logic [famc_pkg::LEVEL_SUM_W-1:0] level /* verilator public_flat_rd */;
   logic [1:0] array /* verilator public_flat_rd */;
   logic [famc_pkg::vertex_count_w(LEVEL)-1:0] row /* verilator public_flat_rd */;
   logic [5:0] p /* verilator public_flat_rd */;
@@ -35,6 +35,7 @@ module famc_delta_probe #(
   logic row_out /* verilator public_flat_rd */;
   logic token_out /* verilator public_flat_rd */;
   logic busy /* verilator public_flat_rd */;
+  logic stall_out /* verilator public_flat_rd */;  // a held word waits for a slot (famc cycles' stall out)
   logic [15:0] phase /* verilator public_flat_rd */;
   assign level_step = level_step_i;
   assign level_valid = level_valid_i;
@@ -48,6 +49,7 @@ module famc_delta_probe #(
   assign row_out = row_out_i;
   assign token_out = out_written_i;
   assign busy = out_held_i ? out_written_i : commit_i;
+  assign stall_out = out_held_i && !out_written_i;
   famc_phase_probe u_phase (
     .clk_i  (clk_i),
     .rst_ni (rst_ni),

@@ -37,6 +37,7 @@ module famc_dequant_idct_probe #(
   logic row_in /* verilator public_flat_rd */;
   logic token_out /* verilator public_flat_rd */;
   logic busy /* verilator public_flat_rd */;
+  logic stall_out /* verilator public_flat_rd */;  // a held word waits for a slot (famc cycles' stall out)
   logic [15:0] phase /* verilator public_flat_rd */;
   assign coeff_valid = coeff_valid_i;
   assign coeff_index = coeff_index_i;
@@ -57,6 +58,7 @@ module famc_dequant_idct_probe #(
   assign row_in = row_in_i;
   assign token_out = out_written_i;
   assign busy = out_held_i ? out_written_i : commit_i;
+  assign stall_out = out_held_i && !out_written_i;
   famc_phase_probe u_phase (
     .clk_i  (clk_i),
     .rst_ni (rst_ni),

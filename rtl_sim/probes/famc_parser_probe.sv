@@ -39,6 +39,7 @@ module famc_parser_probe #(
   logic section_byte /* verilator public_flat_rd */;
   logic token_out /* verilator public_flat_rd */;
   logic busy /* verilator public_flat_rd */;       // the cycle did work (not a stall)
+  logic stall_out /* verilator public_flat_rd */;  // a held word waits for a slot (famc cycles' stall out)
   logic step /* verilator public_flat_rd */;       // a step completed (famc cycles' parser steps)
   logic [5:0] state /* verilator public_flat_rd */;  // the state of this step
   logic [15:0] phase /* verilator public_flat_rd */;
@@ -66,6 +67,7 @@ module famc_parser_probe #(
     section_byte = section_byte_i;
     token_out = out_written_i;
     busy = out_held_i ? out_written_i : commit_i;
+    stall_out = out_held_i && !out_written_i;
     step = commit_i;
     state = 6'(state_i);
   end

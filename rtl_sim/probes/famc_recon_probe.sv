@@ -38,6 +38,7 @@ module famc_recon_probe #(
   logic pair_step /* verilator public_flat_rd */;
   logic token_out /* verilator public_flat_rd */;
   logic busy /* verilator public_flat_rd */;
+  logic stall_out /* verilator public_flat_rd */;  // a held word waits for a slot (famc cycles' stall out)
   logic [15:0] phase /* verilator public_flat_rd */;
   assign vertex_valid = vertex_valid_i;
   assign pred_x = 48'(pred_x_i);
@@ -52,6 +53,7 @@ module famc_recon_probe #(
   assign pair_step = pair_step_i;
   assign token_out = out_written_i;
   assign busy = out_held_i ? out_written_i : commit_i;
+  assign stall_out = out_held_i && !out_written_i;
   famc_phase_probe u_phase (
     .clk_i  (clk_i),
     .rst_ni (rst_ni),

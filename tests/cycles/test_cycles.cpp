@@ -141,6 +141,12 @@ std::string difference(const Estimate& e, const famc_rtl::Report& r, const famc_
   field("delta busy", e.process[1].busy, r.delta.steps);
   field("dequant_idct busy", e.process[2].busy, r.dequant_idct.steps);
   field("recon busy", e.process[3].busy, r.recon.steps);
+  // the stalls as famc cycles' process table counts them (the RTL's probes: famc_rtl::Report::stalls)
+  for (int p = 0; p < famc::cycles::kProcesses; ++p) {
+    const std::string n = famc::cycles::process_name(static_cast<famc::cycles::Process>(p));
+    field((n + " stall in").c_str(), e.process[p].stall_in, r.stalls[p].in);
+    field((n + " stall out").c_str(), e.process[p].stall_out, r.stalls[p].out);
+  }
   field("parse FIFO peak", e.parse.peak, static_cast<uint64_t>(r.fifo_parse.peak));
   field("levels FIFO peak", e.levels.peak, static_cast<uint64_t>(r.fifo_levels.peak));
   field("samples FIFO peak", e.samples.peak, static_cast<uint64_t>(r.fifo_samples.peak));
