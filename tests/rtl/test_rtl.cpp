@@ -554,7 +554,8 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
 
   auto fuzz = [&](const std::string& args) { return run_tool(std::string(FAMC_RTL_FUZZ) + " " + args, log); };
   for (const char* bad : {"--stall-share 2", "--seed abc", "--seconds -1", "--iterations x", "--configs nowhere",
-                          "--stall 1 --replay x.famc", "--stall 0.2", "--bogus"}) {
+                          "--stall 1 --replay x.famc", "--stall 0.2", "--bogus", "--build nowhere", "--mem-latency 5",
+                          "--mem-latency 5 --replay x.famc --build famc", "--mem-ready 1 --replay x.famc"}) {
     r = fuzz(bad);
     EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
     EXPECT_EQ(r.err.rfind("famc_rtl_fuzz: ", 0), 0u) << bad << ": " << r.err;
@@ -567,6 +568,13 @@ TEST(RtlTools, CheckTheirCommandLineAndExitWithTheCliCodes) {
   EXPECT_EQ(r.code, 4) << r.err;
   r = fuzz("--replay " + good + " --configs standard");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
+  // the build with the external memory replays a case with the memory timing it is given
+  if (famc_rtl::make_decoder("level2_axi")) {
+    const std::string timing = "--mem-latency 120 --mem-jitter 30 --mem-ready 0.2 --mem-outstanding 2";
+    r = fuzz("--replay " + good + " --build level2_axi --configs standard " + timing + " --stall-seed 9");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("level2_axi standard " + timing), std::string::npos) << r.out;
+  }
 }
 
 // The phases: the probes' end cycle of every phase (the last cycle recon works on its words), its
