@@ -56,6 +56,9 @@ struct Phase {
   uint64_t end = 0;            // the clock edge of the decoder's last step on the phase
   uint64_t cycles = 0;         // end - the previous phase's end
   uint64_t busy[kProcesses] = {0, 0, 0, 0};  // each process's busy cycles on the phase's words
+  // each process's stalls (ProcessCycles) while the phase's word is the last it took (the parser: while
+  // it parses the phase's section)
+  uint64_t stall_in[kProcesses] = {0, 0, 0, 0}, stall_out[kProcesses] = {0, 0, 0, 0};
   Process bottleneck = Process::parser;       // the process with the most busy cycles in the phase
 };
 

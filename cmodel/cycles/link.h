@@ -106,17 +106,21 @@ class OutputFifo {
 };
 
 // The timing of one process: the earliest edge of its next step, and its counters. A process works
-// on the phases in stream order, so the current phase's busy cycles and last edge are kept here and
-// stored when the next phase begins.
+// on the phases in stream order, so the current phase's busy cycles, stalls and last edge are kept
+// here and stored when the next phase begins. A wait for an input word belongs to the phase of the
+// word before it, a held word's to the phase of the step that wrote it.
 struct Timing {
   uint64_t next = 1;
   ProcessCycles c;
   std::vector<uint64_t>* phase_busy = nullptr;  // per phase
   std::vector<uint64_t>* phase_end = nullptr;
+  std::vector<uint64_t>* phase_stall_in = nullptr;
+  std::vector<uint64_t>* phase_stall_out = nullptr;
 
   // A step at `edge` (>= next) on a word of `phase` (a word it wrote: write(), after it).
   void step(uint64_t edge, uint16_t phase) {
     c.stall_in += edge - next;
+    stall_in_ += edge - next;
     ++c.steps;
     ++c.busy;
     account(phase, 1, edge);
@@ -125,6 +129,7 @@ struct Timing {
   // The next step waits for an input word until edge `edge` (>= next): the cycles between are stalls.
   void step_from(uint64_t edge) {
     c.stall_in += edge - next;
+    stall_in_ += edge - next;
     next = edge;
   }
   // Steps without a link word in between: `n` steps from next on.
@@ -141,6 +146,7 @@ struct Timing {
     out.write(w, at);
     if (at > edge) {  // held: the cycles between are stalls, the write's cycle is busy
       c.stall_out += at - edge - 1;
+      stall_out_ += at - edge - 1;
       ++c.busy;
       account(w.phase, 1, at);
     }
@@ -157,13 +163,16 @@ struct Timing {
     c.stall_out += stall_out;
     next = next_edge;
     account(phase, n + held, next_edge - 1);
+    stall_in_ += stall_in;
+    stall_out_ += stall_out;
   }
   // Stores the current phase's figures (at the end, and when a later phase begins).
   void store() {
     (*phase_busy)[phase_] += busy_;
     (*phase_end)[phase_] = std::max((*phase_end)[phase_], end_);
-    busy_ = 0;
-    end_ = 0;
+    (*phase_stall_in)[phase_] += stall_in_;
+    (*phase_stall_out)[phase_] += stall_out_;
+    busy_ = end_ = stall_in_ = stall_out_ = 0;
   }
 
  private:
@@ -176,7 +185,7 @@ struct Timing {
     end_ = std::max(end_, end);
   }
   uint16_t phase_ = 0;
-  uint64_t busy_ = 0, end_ = 0;
+  uint64_t busy_ = 0, end_ = 0, stall_in_ = 0, stall_out_ = 0;
 };
 
 }  // namespace famc::cycles::detail

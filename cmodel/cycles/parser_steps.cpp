@@ -38,7 +38,7 @@ void Scheduler::end_part(const Scheduler& recorder, const Estimate& recorded) {
 void Scheduler::on_header(const StreamHeader& h) {
   header_ = h;
   new_phase("header", 0, 0, 0);
-  pipeline_ = std::make_unique<Pipeline>(arch_, pairs_, phase_busy_, phase_end_);
+  pipeline_ = std::make_unique<Pipeline>(arch_, pairs_, phase_busy_, phase_end_, phase_stall_in_, phase_stall_out_);
   take(ParserState::HDR_BYTE, kHdrByteSteps);
   emit(kStreamHdr);
 }
@@ -173,7 +173,11 @@ void Scheduler::finish() {
   est_.cycles = pipeline_->cycles();
   for (size_t i = 0; i < est_.phases.size(); ++i) {
     Phase& ph = est_.phases[i];
-    for (int p = 0; p < kProcesses; ++p) ph.busy[p] = phase_busy_[p][i];
+    for (int p = 0; p < kProcesses; ++p) {
+      ph.busy[p] = phase_busy_[p][i];
+      ph.stall_in[p] = phase_stall_in_[p][i];
+      ph.stall_out[p] = phase_stall_out_[p][i];
+    }
     ph.busy[0] = ph.parser_steps;  // the parser's steps by the section they parse
     ph.end = phase_end_[kProcesses - 1][i];
     ph.cycles = ph.end - (i == 0 ? 0 : est_.phases[i - 1].end);
@@ -228,6 +232,8 @@ void Scheduler::new_phase(const std::string& name, uint32_t segment, uint32_t fi
   phase_first_step_ = steps_;
   for (auto& b : phase_busy_) b.push_back(0);
   for (auto& e : phase_end_) e.push_back(0);
+  for (auto& s : phase_stall_in_) s.push_back(0);
+  for (auto& s : phase_stall_out_) s.push_back(0);
   if (frames > max_frames_) max_frames_ = frames;
 }
 

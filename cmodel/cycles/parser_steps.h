@@ -75,7 +75,8 @@ class Scheduler final : public DecoderObserver, public DecoderSink {
   WordQueue* queue_ = nullptr;           // a recorder's words go there
   uint64_t part_base_ = 0;               // the first parser step of the section being appended
   std::vector<uint8_t> pairs_;
-  std::vector<uint64_t> phase_busy_[kProcesses], phase_end_[kProcesses];
+  std::vector<uint64_t> phase_busy_[kProcesses], phase_end_[kProcesses], phase_stall_in_[kProcesses],
+      phase_stall_out_[kProcesses];
   BinLog log_;
   uint32_t unrun_ = 0;
   SectionKind section_ = SectionKind::header;

@@ -5,13 +5,15 @@
 namespace famc::cycles::detail {
 
 Pipeline::Pipeline(const ArchConfig& a, const std::vector<uint8_t>& pairs, std::vector<uint64_t>* busy,
-                   std::vector<uint64_t>* end)
+                   std::vector<uint64_t>* end, std::vector<uint64_t>* stall_in, std::vector<uint64_t>* stall_out)
     : parse_(a.depth_parse), levels_(a.depth_levels), samples_(a.depth_samples), out_(a.depth_out),
       delta_(parse_, levels_, t_[1]), idct_(levels_, samples_, t_[2], a.idct_lanes),
       recon_(samples_, out_, t_[3], pairs) {
   for (int p = 0; p < kProcesses; ++p) {
     t_[p].phase_busy = &busy[p];
     t_[p].phase_end = &end[p];
+    t_[p].phase_stall_in = &stall_in[p];
+    t_[p].phase_stall_out = &stall_out[p];
   }
   t_[0].next = 1;
 }

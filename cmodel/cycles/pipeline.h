@@ -17,11 +17,11 @@ namespace famc::cycles::detail {
 
 class Pipeline {
  public:
-  // `pairs`: the cluster pairs of each vertex's prediction (recon); `busy` and `end`: per process
-  // (kProcesses of each), its busy cycles and last edge per phase, extended by the caller as phases
-  // begin.
+  // `pairs`: the cluster pairs of each vertex's prediction (recon); `busy`, `end`, `stall_in` and
+  // `stall_out`: per process (kProcesses of each), its busy cycles, last edge and stalls per phase,
+  // extended by the caller as phases begin.
   Pipeline(const ArchConfig& a, const std::vector<uint8_t>& pairs, std::vector<uint64_t>* busy,
-           std::vector<uint64_t>* end);
+           std::vector<uint64_t>* end, std::vector<uint64_t>* stall_in, std::vector<uint64_t>* stall_out);
   // The parser emits w at its step `step` (0 = its first step, at edge 2: the first byte is readable
   // the cycle after it entered the input FIFO).
   void emit(const Word& w, uint64_t step) { pending_.push_back({w, step}); }

@@ -15,6 +15,7 @@
 // run as an assertion does, and at a level with on-chip vertex memory any request at all does.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <deque>
@@ -109,6 +110,9 @@ struct Report : famc_hls::DecodeReport {
     uint64_t in = 0, out = 0;
   };
   Stalls stalls[4];
+  // The same per phase (DecodeReport::phases' numbering): a cycle's stall belongs to the phase the
+  // process's probe is in (famc_phase_probe.sv).
+  std::vector<std::array<Stalls, 4>> phase_stalls;
   MemoryReport memory;
   // DecodeReport::phases: what the probes attribute to each phase (rtl_sim/probes/famc_phase_probe.sv).
   using Phase = famc_hls::PhaseReport;

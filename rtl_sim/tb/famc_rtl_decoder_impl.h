@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
@@ -239,6 +240,7 @@ class VerilatedDecoder final : public Decoder {
     size_t src = 0;
     bool eos_sent = false, done = false, refused = false;
     uint64_t cycle = 0, idle = 0, abs_bytes = 0;
+    std::fill(std::begin(waits_), std::end(waits_), 0);
     while (!done) {
       if (opt.max_cycles != 0 && cycle >= opt.max_cycles) {
         rep.watchdog = true;
@@ -442,14 +444,15 @@ class VerilatedDecoder final : public Decoder {
     count_busy(rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy, progress);
     count_busy(rep.dequant_idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy, progress);
     count_busy(rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy, progress);
-    count_stalls(rep.stalls[0], rep.parser.steps, r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__busy,
-                 r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__stall_out, cycle);
-    count_stalls(rep.stalls[1], rep.delta.steps, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy,
-                 r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__stall_out, cycle);
-    count_stalls(rep.stalls[2], rep.dequant_idct.steps, r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy,
-                 r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__stall_out, cycle);
-    count_stalls(rep.stalls[3], rep.recon.steps, r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy,
-                 r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__stall_out, cycle);
+    rep.phase_stalls.resize(rep.phases.size());
+    count_stalls(rep, 0, r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_parser__DOT__u_probe__DOT__stall_out, ph[0]);
+    count_stalls(rep, 1, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__stall_out, ph[1]);
+    count_stalls(rep, 2, r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__stall_out, ph[2]);
+    count_stalls(rep, 3, r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy,
+                 r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__stall_out, ph[3]);
     rep.phases[ph[1]].busy[0] += r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__busy;
     rep.phases[ph[2]].busy[1] += r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__busy;
     rep.phases[ph[3]].busy[2] += r->famc_dec_top__DOT__u_recon__DOT__u_probe__DOT__busy;
@@ -527,11 +530,20 @@ class VerilatedDecoder final : public Decoder {
   static void count_busy(uint64_t& busy, bool b, bool& progress) {
     if (b) ++busy, progress = true;
   }
-  // A process's stalls after this cycle, given its busy cycles so far (`busy`, this one counted):
-  // every cycle up to a busy one is busy, a held word's stall out, or a stall in.
-  static void count_stalls(Report::Stalls& s, uint64_t busy, bool busy_now, bool stall_out, uint64_t cycle) {
-    s.out += stall_out;
-    if (busy_now) s.in = cycle - busy - s.out;
+  // Process p's stalls in this cycle, of phase `phase` (famc cycles' rule): a held word waiting for its
+  // slot is a stall out; a cycle neither busy nor holding waits for an input word, a stall in once a
+  // busy cycle follows (the waits after its last busy cycle are none). The phase changes only in a
+  // busy cycle (a word taken), so the waits before one are of one phase.
+  void count_stalls(Report& rep, int p, bool busy, bool stall_out, unsigned phase) {
+    if (stall_out) ++rep.stalls[p].out, ++rep.phase_stalls[phase][p].out;
+    if (busy) {
+      rep.stalls[p].in += waits_[p];
+      rep.phase_stalls[wait_phase_[p]][p].in += waits_[p];
+      waits_[p] = 0;
+    } else if (!stall_out) {
+      ++waits_[p];
+      wait_phase_[p] = phase;
+    }
   }
   static void peak(int& p, unsigned count) {
     if (static_cast<int>(count) > p) p = static_cast<int>(count);
@@ -552,6 +564,8 @@ class VerilatedDecoder final : public Decoder {
   static constexpr uint64_t kDeadlockCycles = 100000;
 
   const char* name_;
+  uint64_t waits_[4] = {};       // per process: the cycles it has waited for input since its last busy one
+  unsigned wait_phase_[4] = {};  // their phase
   const char* description_;
   famc::cycles::ArchConfig hardware_, arch_;
   int level_;

@@ -141,11 +141,17 @@ std::string difference(const Estimate& e, const famc_rtl::Report& r, const famc_
   field("delta busy", e.process[1].busy, r.delta.steps);
   field("dequant_idct busy", e.process[2].busy, r.dequant_idct.steps);
   field("recon busy", e.process[3].busy, r.recon.steps);
-  // the stalls as famc cycles' process table counts them (the RTL's probes: famc_rtl::Report::stalls)
+  // the stalls as famc cycles' process table counts them (the RTL's probes: famc_rtl::Report::stalls),
+  // in all and in each phase
   for (int p = 0; p < famc::cycles::kProcesses; ++p) {
     const std::string n = famc::cycles::process_name(static_cast<famc::cycles::Process>(p));
     field((n + " stall in").c_str(), e.process[p].stall_in, r.stalls[p].in);
     field((n + " stall out").c_str(), e.process[p].stall_out, r.stalls[p].out);
+    for (size_t i = 0; i < std::min(e.phases.size(), r.phase_stalls.size()); ++i) {
+      const std::string in_phase = " in phase " + e.phases[i].name;
+      field((n + " stall in" + in_phase).c_str(), e.phases[i].stall_in[p], r.phase_stalls[i][p].in);
+      field((n + " stall out" + in_phase).c_str(), e.phases[i].stall_out[p], r.phase_stalls[i][p].out);
+    }
   }
   field("parse FIFO peak", e.parse.peak, static_cast<uint64_t>(r.fifo_parse.peak));
   field("levels FIFO peak", e.levels.peak, static_cast<uint64_t>(r.fifo_levels.peak));
