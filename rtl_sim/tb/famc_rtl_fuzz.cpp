@@ -433,9 +433,6 @@ Outcome check(famc_rtl::Decoder& rtl, const std::vector<uint8_t>& s, const CaseO
     f << "RTL deadlock after " << r.cycles << " cycles";
   } else if (r.assertion_failures) {
     f << r.assertion_failures << " SystemVerilog assertion failures";
-  } else if (r.memory.failures) {
-    f << r.memory.failures << " memory failures (famc_axi_mem.h's checks), the first: " << r.memory.messages.front();
-    for (size_t i = 1; i < r.memory.messages.size(); ++i) f << "\n    " << r.memory.messages[i];
   } else if (h.watchdog || h.deadlock) {
     f << "the HLS model " << (h.watchdog ? "ran past its cap of " : "deadlocked within ") << kHlsCap << " cycles";
   } else if (!o.beyond_hls && !(d = famc_rtl::counter_difference(h, r, timing)).empty()) {
@@ -451,6 +448,9 @@ Outcome check(famc_rtl::Decoder& rtl, const std::vector<uint8_t>& s, const CaseO
       << " (" << ref.status.message << "), expected " << famc_hls::status_code_name(want);
   } else if (rtl_out.code == 0 && !(d = famc_hls_test::first_divergence(ref.out, rtl_out)).empty()) {
     f << "output differs from the C model's: " << d;
+  } else if (r.memory.failures) {  // last: the output checks hold whatever the memory saw
+    f << r.memory.failures << " memory failures (famc_axi_mem.h's checks), the first: " << r.memory.messages.front();
+    for (size_t i = 1; i < r.memory.messages.size(); ++i) f << "\n    " << r.memory.messages[i];
   }
   o.failure = f.str();
   return o;
@@ -767,7 +767,8 @@ int run(int argc, char** argv) {
                 s.stalled, s.other_messages,
                 s.max_cycles, static_cast<double>(s.cycles) / std::max(s.t_rtl, 1e-9));
   }
-  std::printf("\nstatus codes (RTL = HLS model = expected):\n\n| configuration |");
+  std::printf("\nstatus codes (the RTL's, equal to the HLS model's and the expected one%s):\n\n| configuration |",
+              failures.empty() ? "" : " but in the failures above");
   std::map<std::string, bool> all_codes;
   for (const ConfigStats& s : stats)
     for (const auto& kv : s.codes) all_codes[kv.first] = true;

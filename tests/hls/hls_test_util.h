@@ -240,15 +240,16 @@ inline HlsRun decode_hls(const std::vector<uint8_t>& stream, famc_hls::Depths de
 }
 
 // The status the HLS model must give for a (possibly corrupted) stream: the C model's, except where
-// this decoder's limits differ from the C model's (coders other than 2 and 3, the hardware profile).
-// The header's fields are checked once all its bytes are there (hls/famc_hls_stream_header.h), so a
-// header cut short is truncated whatever its entropy_coder says.
+// this decoder's limits differ from the C model's (bitstream versions other than kBitstreamVersion,
+// coders other than 2 and 3, the hardware profile). The header's fields are checked once all its bytes
+// are there, the version first (hls/famc_hls_stream_header.h), so a header cut short is truncated
+// whatever its version and entropy_coder say.
 inline uint32_t expected_code(const std::vector<uint8_t>& s, const Reference& ref) {
   famc::MemoryByteSource src(s.data(), s.size());
   famc::StreamHeader h;
-  if (s.size() >= famc::kStreamHeaderBytes && s[0] == 'F' && s[1] == 'A' && s[2] == 'M' && s[3] == 'C' && s[4] == 1 &&
-      s[5] < 2)
-    return famc_hls::to_word(famc::StatusCode::unsupported_version);  // nary and coder1: C model only
+  if (s.size() >= famc::kStreamHeaderBytes && s[0] == 'F' && s[1] == 'A' && s[2] == 'M' && s[3] == 'C' &&
+      (s[4] != famc::kBitstreamVersion || s[5] < 2))
+    return famc_hls::to_word(famc::StatusCode::unsupported_version);  // version 2, nary and coder1: C model only
   if (famc::read_stream_header(src, h).ok() &&
       (h.num_vertices > famc_hls::kMaxVertices || h.num_triangles > famc_hls::kMaxTriangles))
     return famc_hls::to_word(famc::StatusCode::hw_limit);
