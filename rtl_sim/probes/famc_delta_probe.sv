@@ -25,7 +25,7 @@ module famc_delta_probe #(
 );
   logic level_step /* verilator public_flat_rd */;
   logic level_valid /* verilator public_flat_rd */;
-  logic [famc_pkg::LEVEL_SUM_W-1:0] level /* verilator public_flat_rd */;
+  logic [31:0] level /* verilator public_flat_rd */;  // sign-extended: the testbench needs no width
   logic [1:0] array /* verilator public_flat_rd */;
   logic [famc_pkg::vertex_count_w(LEVEL)-1:0] row /* verilator public_flat_rd */;
   logic [5:0] p /* verilator public_flat_rd */;
@@ -39,7 +39,7 @@ module famc_delta_probe #(
   logic [15:0] phase /* verilator public_flat_rd */;
   assign level_step = level_step_i;
   assign level_valid = level_valid_i;
-  assign level = level_i;
+  assign level = 32'(level_i);
   assign array = array_i;
   assign row = row_i;
   assign p = p_i;

@@ -403,7 +403,7 @@ class VerilatedDecoder final : public Decoder {
         events->level(r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__array, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__row,
                       r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__p, r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__f,
                       r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__length,
-                      static_cast<int32_t>(sign_extend(r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__level, 20)));
+                      static_cast<int32_t>(r->famc_dec_top__DOT__u_delta__DOT__u_probe__DOT__level));
     }
     if (r->famc_dec_top__DOT__u_dequant_idct__DOT__u_probe__DOT__coeff_valid) {
       ++rep.dequant_idct.dequant_mults;
