@@ -50,6 +50,13 @@ constexpr uint32_t kHistoryRows = kMaxDeltaOffset + 1;    // delta prediction: p
 constexpr int kFrameBits = bits_below(v1::kMaxFrames + 1);  // frame numbers 0 .. kMaxFrames
 // P frames of the segments so far: a segment's S frames are added before the sum is checked against F.
 constexpr int kFramesDoneBits = kFrameBits + 1;
+// The stream header's parameters once checked: G, Qw, b, S, and index_bits(V) (at most
+// ceil(log2(MaxVertices))).
+constexpr int kGBits = bits_below(uint64_t{v1::kMaxGridBits} + 1);
+constexpr int kQwBits = bits_below(uint64_t{v1::kMaxWeightBits} + 1);
+constexpr int kFShiftBits = bits_below(uint64_t{v1::kMaxFShift} + 1);
+constexpr int kSegmentFramesBits = bits_below(uint64_t{v1::kMaxSegmentFrames} + 1);
+constexpr int kIndexBitsBits = bits_below(static_cast<uint64_t>(bits_below(v1::kMaxVertices)) + 1);
 
 // Coefficient levels (docs/fixed_point.md, "Delta prediction"), signed: a quantised level after the
 // inverse delta prediction (|level| <= MaxAbsLevel), a coded residual (|residual| <= 2 MaxAbsLevel:

@@ -17,14 +17,14 @@ inline namespace FAMC_HLS_NS {
 
 // The header fields the sections use (valid once the header is done).
 struct StreamParams {
-  uint_t<5> grid_bits;                          // G
-  uint_t<4> weight_bits;                        // Qw
-  uint_t<3> f_shift;                            // b
-  uint_t<7> segment_frames;                     // S
+  uint_t<kGBits> grid_bits;                     // G
+  uint_t<kQwBits> weight_bits;                  // Qw
+  uint_t<kFShiftBits> f_shift;                  // b
+  uint_t<kSegmentFramesBits> segment_frames;    // S
   uint_t<kVertexCountBits> num_vertices;        // V
   uint_t<kTriangleCountBits> num_triangles;     // T
   uint_t<kFrameBits> num_p_frames;                  // F
-  uint_t<5> vertex_index_bits;                  // index_bits(V)
+  uint_t<kIndexBitsBits> vertex_index_bits;     // index_bits(V)
 };
 
 // The layout of the stream header: its raw fields in the order and with the sizes of spec/syntax.def

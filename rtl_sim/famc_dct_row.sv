@@ -15,7 +15,7 @@ module famc_dct_row #(
   input  wire logic                                  commit_i,
   input  wire logic                                  run_i,
   // the stream and the segment
-  input  wire logic [2:0]                            f_shift_i,          // b
+  input  wire logic [famc_pkg::F_SHIFT_W-1:0]        f_shift_i,          // b
   input  wire logic [famc_pkg::vertex_count_w(LEVEL)-1:0]   num_vertices_i,     // V
   input  wire logic [famc_pkg::CLUSTER_COUNT_W-1:0]  num_clusters_i,     // K
   input  wire logic                                  segment_start_i,

@@ -183,6 +183,13 @@ package famc_pkg;
   // against F.
   localparam int unsigned FRAMES_DONE_W = FRAME_W + 1;
 
+  // The stream header's parameters as the decoder keeps them once checked: G (up to
+  // V1_MAX_GRID_BITS), Qw (V1_MAX_WEIGHT_BITS), b (V1_MAX_F_SHIFT), S (V1_MAX_SEGMENT_FRAMES).
+  localparam int unsigned GRID_BITS_W = $clog2(V1_MAX_GRID_BITS + 1);
+  localparam int unsigned WEIGHT_BITS_W = $clog2(V1_MAX_WEIGHT_BITS + 1);
+  localparam int unsigned F_SHIFT_W = $clog2(V1_MAX_F_SHIFT + 1);
+  localparam int unsigned SEGMENT_FRAMES_W = $clog2(V1_MAX_SEGMENT_FRAMES + 1);
+
   // Grid positions (G bits) and skinning weights (Qw + 1 bits).
   localparam int unsigned POS_W = V1_MAX_GRID_BITS;
   localparam int unsigned WEIGHT_W = V1_MAX_WEIGHT_BITS + 1;

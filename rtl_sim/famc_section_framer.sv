@@ -14,7 +14,7 @@ module famc_section_framer (
   // from the stream header
   input  wire logic                               stream_start_i,
   input  wire logic                               open_imesh_i,
-  input  wire logic [6:0]                         segment_frames_i,  // S
+  input  wire logic [famc_pkg::SEGMENT_FRAMES_W-1:0] segment_frames_i,  // S
   input  wire logic [famc_pkg::FRAME_W-1:0]       num_p_frames_i,    // F
   // the status so far (the end token carries it)
   input  wire logic [famc_spec_pkg::ERROR_W-1:0]  error_i,

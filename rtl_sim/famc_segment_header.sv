@@ -11,8 +11,8 @@ module famc_segment_header (
   input  wire logic                                  commit_i,
   input  wire logic                                  run_i,
   // the stream and where it is
-  input  wire logic [2:0]                            f_shift_i,       // b
-  input  wire logic [6:0]                            segment_frames_i,  // S
+  input  wire logic [famc_pkg::F_SHIFT_W-1:0]        f_shift_i,       // b
+  input  wire logic [famc_pkg::SEGMENT_FRAMES_W-1:0] segment_frames_i,  // S
   input  wire logic [famc_pkg::FRAME_W-1:0]          num_p_frames_i,    // F
   input  wire logic [famc_pkg::FRAMES_DONE_W-1:0]   frames_done_i,
   // the element decoded in this step, and this state's own bin

@@ -27,10 +27,10 @@ module famc_stream_header #(
   output logic                                      stream_start_o,  // the first byte: a new stream
   output logic                                      open_imesh_o,    // the header is valid
   // the header's fields
-  output logic      [4:0]                           grid_bits_o,     // G
-  output logic      [3:0]                           weight_bits_o,   // Qw
-  output logic      [2:0]                           f_shift_o,       // b
-  output logic      [6:0]                           segment_frames_o,  // S
+  output logic      [famc_pkg::GRID_BITS_W-1:0]     grid_bits_o,     // G
+  output logic      [famc_pkg::WEIGHT_BITS_W-1:0]   weight_bits_o,   // Qw
+  output logic      [famc_pkg::F_SHIFT_W-1:0]       f_shift_o,       // b
+  output logic      [famc_pkg::SEGMENT_FRAMES_W-1:0] segment_frames_o,  // S
   output logic      [famc_pkg::vertex_count_w(LEVEL)-1:0] num_vertices_o,    // V
   output logic      [famc_pkg::triangle_count_w(LEVEL)-1:0] num_triangles_o,  // T
   output logic      [famc_pkg::FRAME_W-1:0]         num_p_frames_o,    // F
@@ -187,10 +187,10 @@ module famc_stream_header #(
 
   // (a separate assignment: the raw read must not depend on its own result)
   assign raw_o = state_i == famc_pkg::HDR_BYTE;
-  assign grid_bits_o = grid_bits_q[4:0];
-  assign weight_bits_o = weight_bits_q[3:0];
-  assign f_shift_o = f_shift_q[2:0];
-  assign segment_frames_o = segment_frames_q[6:0];
+  assign grid_bits_o = grid_bits_q[famc_pkg::GRID_BITS_W-1:0];
+  assign weight_bits_o = weight_bits_q[famc_pkg::WEIGHT_BITS_W-1:0];
+  assign f_shift_o = f_shift_q[famc_pkg::F_SHIFT_W-1:0];
+  assign segment_frames_o = segment_frames_q[famc_pkg::SEGMENT_FRAMES_W-1:0];
   assign num_vertices_o = num_vertices_q[famc_pkg::vertex_count_w(LEVEL)-1:0];
   assign num_triangles_o = num_triangles_q[famc_pkg::triangle_count_w(LEVEL)-1:0];
   assign num_p_frames_o = num_p_frames_q[famc_pkg::FRAME_W-1:0];
