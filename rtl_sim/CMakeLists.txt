@@ -56,22 +56,31 @@ set(FAMC_RTL_famc_TRACE ON)
 # every counter sized for a million vertices and the per-vertex memories on chip, also sized so
 # (VERTICES_ON_CHIP; build "level2", no tracing; its tests: tests/cycles, CyclesLevel2, which
 # famc cycles --level 2 models cycle for cycle). scripts/test turns it on.
-option(FAMC_RTL_LEVEL2 "Also verilate the RTL at hardware level 2 (famc_rtl_run --level 2)" OFF)
+option(FAMC_RTL_LEVEL2 "Also verilate the RTL at hardware level 2 (level2, level2_axi, level2_axi128)" OFF)
+# The level-2 decoder with its per-vertex state in the external memory behind the AXI4 port
+# (docs/memory.md; build "level2_axi", 64-bit port, answered by the testbench's memory model
+# tb/famc_axi_mem.h): alone for the demo, with the others under FAMC_RTL_LEVEL2.
+option(FAMC_RTL_LEVEL2_AXI "Also verilate the level-2 decoder with external memory (level2_axi)" OFF)
 if(FAMC_RTL_LEVEL2)
   list(APPEND FAMC_RTL_BUILDS level2)
   set(FAMC_RTL_level2_DESCRIPTION "${hw_description}, per-vertex memories on chip")
   set(FAMC_RTL_level2_TRACE OFF)
   set(FAMC_RTL_level2_LEVEL 2)
   set(FAMC_RTL_level2_PARAMS -GVERTICES_ON_CHIP=1'b1)
-  # The level-2 decoder with its per-vertex state in the external memory behind the AXI4 port
-  # (docs/memory.md; build "level2_axi", 64-bit port; the testbench's memory model is
-  # tb/famc_axi_mem.h).
+endif()
+if(FAMC_RTL_LEVEL2 OR FAMC_RTL_LEVEL2_AXI)
   list(APPEND FAMC_RTL_BUILDS level2_axi)
   set(FAMC_RTL_level2_axi_DESCRIPTION "${hw_description}, per-vertex state in external memory (AXI4, 64 bits)")
   set(FAMC_RTL_level2_axi_TRACE OFF)
   set(FAMC_RTL_level2_axi_LEVEL 2)
-  set(FAMC_RTL_level2_axi_MEM_DATA_W 64)
   set(FAMC_RTL_level2_axi_PARAMS -GVERTICES_ON_CHIP=1'b0 -GMEM_DATA_W=64)
+endif()
+if(FAMC_RTL_LEVEL2)  # the same with a 128-bit port
+  list(APPEND FAMC_RTL_BUILDS level2_axi128)
+  set(FAMC_RTL_level2_axi128_DESCRIPTION "${hw_description}, per-vertex state in external memory (AXI4, 128 bits)")
+  set(FAMC_RTL_level2_axi128_TRACE OFF)
+  set(FAMC_RTL_level2_axi128_LEVEL 2)
+  set(FAMC_RTL_level2_axi128_PARAMS -GVERTICES_ON_CHIP=1'b0 -GMEM_DATA_W=128)
 endif()
 
 # scripts/rtl_coverage: the same decoder with line and toggle coverage (build "coverage").

@@ -33,6 +33,7 @@ module famc_axi_port #(
   input  wire logic [NW-1:0]            w_last_i,
   output logic      [NW-1:0]            b_valid_o,
   output logic                          resp_error_o,  // a response other than OKAY (sticky until reset)
+  output logic                          idle_o,        // no request held, no burst in flight
   // AXI4 master
   output logic      [31:0]              m_axi_araddr_o,
   output logic      [7:0]               m_axi_arlen_o,
@@ -149,6 +150,8 @@ module famc_axi_port #(
     b_valid_o = '0;
     if (m_axi_bvalid_i) b_valid_o[bid_q[bid_rd_q]] = 1'b1;
   end
+
+  assign idle_o = !ar_q_valid && !aw_q_valid && rid_count_q == '0 && wid_count_q == '0 && bid_count_q == '0;
 
   assign m_axi_arvalid_o = ar_q_valid;
   assign m_axi_araddr_o = base_i + ar_q_addr;

@@ -113,8 +113,9 @@ module famc_axi_rd_stream #(
   end
 
   always_ff @(posedge clk_i) begin
-    if (take_beat) begin
-      for (int i = 0; i < WPB; i++) buf_q[wr_ptr_q + PW'(i)] <= r_data_i[64 * i +: 64];
+    if (take_beat) begin  // the beat's words only: past them may be the head of a full buffer
+      for (int i = 0; i < WPB; i++)
+        if (2'(i) < beat_words) buf_q[wr_ptr_q + PW'(i)] <= r_data_i[64 * i +: 64];
     end
   end
 

@@ -8,7 +8,7 @@
 
 module famc_axi_wr_stream #(
   parameter int unsigned DATA_W = 64,      // the bus: 64 or 128 bits
-  parameter int unsigned FIFO_WORDS = 32,  // the word buffer (a power of two, at least 2 bursts)
+  parameter int unsigned FIFO_WORDS = 32 * (DATA_W / 64),  // the word buffer: two full bursts (a power of two)
   parameter int unsigned PUSH = 1          // words per push (1 .. 4)
 ) (
   input  wire logic                         clk_i,
@@ -68,7 +68,9 @@ module famc_axi_wr_stream #(
   assign continues = open_q && push_addr_i == end_addr && push_addr_i / BLOCK_BYTES == open_addr_q / BLOCK_BYTES;
   assign push_ready_o = 32'(count_q) + 32'(PUSH) <= 32'(FIFO_WORDS) && desc_count_q != 3'(DESC);
   assign push = push_valid_i && push_ready_o;
-  assign close = open_q && desc_count_q != 3'(DESC) && ((push_valid_i && push_ready_o && !continues) || (flush_i && !push_valid_i));
+  // a burst closes when it fills its block, when a push does not continue it, or at a flush
+  assign close = open_q && desc_count_q != 3'(DESC) &&
+                 (end_addr % BLOCK_BYTES == 0 || (push_valid_i && push_ready_o && !continues) || (flush_i && !push_valid_i));
 
   assign head_addr = desc_addr_q[desc_rd_q];
   assign head_words = desc_words_q[desc_rd_q];
@@ -200,6 +202,9 @@ module famc_axi_wr_stream #(
       push_valid_i |-> push_words_i != '0 && 32'(push_words_i) <= 32'(PUSH) && push_addr_i % 8 == 0 &&
                        push_addr_i / BLOCK_BYTES == (push_addr_i + 32'(push_words_i) * 32'd8 - 32'd1) / BLOCK_BYTES)
     else $error("famc_axi_wr_stream: a push of no word, of more than PUSH, unaligned or across a block");
+  initial begin
+    if (FIFO_WORDS < 2 * 16 * WPB) $fatal(1, "famc_axi_wr_stream: FIFO_WORDS must hold two full bursts");
+  end
   a_b_expected: assert property (@(posedge clk_i) disable iff (!rst_ni) b_valid_i |-> outstanding_q != '0)
     else $error("famc_axi_wr_stream: a write response without a write");
 `endif

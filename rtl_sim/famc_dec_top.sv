@@ -160,6 +160,7 @@ module famc_dec_top #(
   logic [2*8-1:0] mem_aw_len;
   logic [2*MEM_DATA_W-1:0] mem_w_data;
   logic [2*MEM_DATA_W/8-1:0] mem_w_strb;
+  logic parser_write_idle, port_idle;
 
   famc_parser #(.BYPASS_BINS(BYPASS_BINS), .LEVEL(LEVEL), .VERTICES_ON_CHIP(VERTICES_ON_CHIP), .MEM_DATA_W(MEM_DATA_W)) u_parser (
     .clk_i        (clk_i),
@@ -186,7 +187,8 @@ module famc_dec_top #(
     .mem_w_data_o  (mem_w_data[MEM_DATA_W-1:0]),
     .mem_w_strb_o  (mem_w_strb[MEM_DATA_W/8-1:0]),
     .mem_w_last_o  (mem_w_last[0]),
-    .mem_b_valid_i (mem_b_valid[0])
+    .mem_b_valid_i (mem_b_valid[0]),
+    .mem_write_idle_o(parser_write_idle)
   );
 
   famc_fifo #(.WIDTH(TW), .DEPTH(DEPTH_PARSE)) u_fifo_parse (
@@ -278,7 +280,8 @@ module famc_dec_top #(
     .mem_w_data_o    (mem_w_data[2*MEM_DATA_W-1:MEM_DATA_W]),
     .mem_w_strb_o    (mem_w_strb[2*MEM_DATA_W/8-1:MEM_DATA_W/8]),
     .mem_w_last_o    (mem_w_last[1]),
-    .mem_b_valid_i   (mem_b_valid[1])
+    .mem_b_valid_i   (mem_b_valid[1]),
+    .mem_others_idle_i(port_idle && parser_write_idle)
   );
 
   if (VERTICES_ON_CHIP) begin : g_no_memory
@@ -288,7 +291,8 @@ module famc_dec_top #(
     logic unused_memory;
     assign unused_memory = ^{mem_ar_valid, mem_ar_addr, mem_ar_len, mem_aw_valid, mem_aw_addr, mem_aw_len, mem_w_valid,
                              mem_w_data, mem_w_strb, mem_w_last, mem_base, m_axi_arready_i, m_axi_rdata_i, m_axi_rresp_i,
-                             m_axi_rlast_i, m_axi_rvalid_i, m_axi_awready_i, m_axi_wready_i, m_axi_bresp_i, m_axi_bvalid_i};
+                             m_axi_rlast_i, m_axi_rvalid_i, m_axi_awready_i, m_axi_wready_i, m_axi_bresp_i, m_axi_bvalid_i,
+                             parser_write_idle, port_idle};
     /* verilator lint_on UNUSEDSIGNAL */
     assign mem_ar_ready = '0;
     assign mem_r_valid = '0;
@@ -296,6 +300,7 @@ module famc_dec_top #(
     assign mem_aw_ready = '0;
     assign mem_w_ready = '0;
     assign mem_b_valid = '0;
+    assign port_idle = 1'b1;
     assign m_axi_araddr_o = '0;
     assign m_axi_arlen_o = '0;
     assign m_axi_arsize_o = '0;
@@ -335,6 +340,7 @@ module famc_dec_top #(
       .w_last_i       (mem_w_last),
       .b_valid_o      (mem_b_valid),
       .resp_error_o   (mem_error_o),
+      .idle_o         (port_idle),
       .m_axi_araddr_o (m_axi_araddr_o),
       .m_axi_arlen_o  (m_axi_arlen_o),
       .m_axi_arsize_o (m_axi_arsize_o),

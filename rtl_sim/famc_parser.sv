@@ -45,7 +45,8 @@ module famc_parser #(
   output logic      [MEM_DATA_W-1:0]        mem_w_data_o,
   output logic      [MEM_DATA_W/8-1:0]      mem_w_strb_o,
   output logic                              mem_w_last_o,
-  input  wire logic                         mem_b_valid_i
+  input  wire logic                         mem_b_valid_i,
+  output logic                              mem_write_idle_o   // every write has its response
 );
   localparam int unsigned CW = famc_pkg::CTX_IDX_W;
   localparam int unsigned EW = famc_spec_pkg::ERROR_W;
@@ -529,6 +530,7 @@ module famc_parser #(
     .start_elem_o  (sk_start_elem),
     .num_clusters_o(num_clusters),
     .mem_stall_o   (sk_mem_stall),
+    .mem_write_idle_o(mem_write_idle_o),
     .mem_ar_valid_o(mem_ar_valid_o),
     .mem_ar_ready_i(mem_ar_ready_i),
     .mem_ar_addr_o (mem_ar_addr_o),

@@ -48,7 +48,9 @@ module famc_recon #(
   output logic      [MEM_DATA_W-1:0]             mem_w_data_o,
   output logic      [MEM_DATA_W/8-1:0]           mem_w_strb_o,
   output logic                                   mem_w_last_o,
-  input  wire logic                              mem_b_valid_i
+  input  wire logic                              mem_b_valid_i,
+  // the rest of the decoder's memory traffic is over (the port and the parser's writes)
+  input  wire logic                              mem_others_idle_i
 );
   localparam int unsigned VW = famc_pkg::vertex_w(LEVEL);
   localparam int unsigned KW = famc_pkg::CLUSTER_W;
@@ -152,7 +154,8 @@ module famc_recon #(
     // the memory's inputs: read by nothing at this level
     /* verilator lint_off UNUSEDSIGNAL */
     logic unused_memory;
-    assign unused_memory = ^{mem_ar_ready_i, mem_r_valid_i, mem_r_data_i, mem_aw_ready_i, mem_w_ready_i, mem_b_valid_i};
+    assign unused_memory = ^{mem_ar_ready_i, mem_r_valid_i, mem_r_data_i, mem_aw_ready_i, mem_w_ready_i, mem_b_valid_i,
+                             mem_others_idle_i};
     /* verilator lint_on UNUSEDSIGNAL */
     assign mem_stall = 1'b0;
     assign mem_ar_valid_o = 1'b0;
@@ -176,7 +179,7 @@ module famc_recon #(
     logic [12:0] vertex_weights_q [famc_pkg::MAX_NEIGHBOURS];
     logic [3:0] vertex_weight_count_q;
     logic [3 * 64 - 1:0] skin_words;
-    logic push_valid, push_ready, write_idle, read_start, vertex_done;
+    logic push_valid, push_ready, write_idle, read_idle, read_start, read_abort, vertex_done;
     logic [1:0] push_words;
     logic [31:0] push_addr;
     logic [3 * 64 - 1:0] push_data;
@@ -220,24 +223,28 @@ module famc_recon #(
         unique case (in_kind)
           famc_spec_pkg::TK_X0, famc_spec_pkg::TK_VTX_SKIN: mem_stall = !push_ready;
           famc_spec_pkg::TK_SEG_HDR: mem_stall = !write_idle;
+          // the end word once no access of the stream is left (its output is then the last word)
+          famc_spec_pkg::TK_END: mem_stall = !(write_idle && read_idle && mem_others_idle_i);
           famc_spec_pkg::TK_RSAMPLE: mem_stall = last_row && 32'(slot_words) < 32'd4;
           default: ;
         endcase
       end
     end
     assign read_start = commit && state_q == RECON_WAIT && in_kind == famc_spec_pkg::TK_SEG_HDR;
+    // a stream that ends inside a segment: its slot stream stops (a start of no words)
+    assign read_abort = state_q == RECON_WAIT && in_valid_i && in_kind == famc_spec_pkg::TK_END;
     assign vertex_done = commit && state_q == RECON_PAIRS && pair_q + 4'd1 >= num_pairs_q && frame_q + 1'b1 == num_frames_q;
 
     famc_axi_rd_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(64), .PEEK(4), .COUNT_W(VW + 3)) u_slots_rd (
       .clk_i        (clk_i),
       .rst_ni       (rst_ni),
-      .start_i      (read_start),
+      .start_i      (read_start || read_abort),
       .start_addr_i (32'd0),
-      .start_words_i((VW + 3)'(num_vertices_q) * (VW + 3)'(4)),
+      .start_words_i(read_abort ? '0 : (VW + 3)'(num_vertices_q) * (VW + 3)'(4)),
       .avail_o      (slot_words),
       .peek_o       (slot),
       .pop_i        (vertex_done ? 3'd4 : 3'd0),
-      /* verilator lint_off PINCONNECTEMPTY */ .idle_o(), /* verilator lint_on PINCONNECTEMPTY */
+      .idle_o       (read_idle),
       .ar_valid_o   (mem_ar_valid_o),
       .ar_ready_i   (mem_ar_ready_i),
       .ar_addr_o    (mem_ar_addr_o),
@@ -245,7 +252,7 @@ module famc_recon #(
       .r_valid_i    (mem_r_valid_i),
       .r_data_i     (mem_r_data_i)
     );
-    famc_axi_wr_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(32), .PUSH(3)) u_slots_wr (
+    famc_axi_wr_stream #(.DATA_W(MEM_DATA_W), .PUSH(3)) u_slots_wr (
       .clk_i       (clk_i),
       .rst_ni      (rst_ni),
       .push_valid_i(push_valid && commit),

@@ -41,6 +41,7 @@ module famc_skinning_section #(
   // the external memory: this step waits for it (the parser makes no step), and the streams
   // (famc_axi_port: read stream 0 PCLUSTER, 1 PWEIGHT; idle when VERTICES_ON_CHIP)
   output logic                                       mem_stall_o,
+  output logic                                       mem_write_idle_o,  // every write has its response
   output logic      [1:0]                            mem_ar_valid_o,
   input  wire logic [1:0]                            mem_ar_ready_i,
   output logic      [63:0]                           mem_ar_addr_o,
@@ -134,6 +135,7 @@ module famc_skinning_section #(
     assign unused_memory = ^{mem_ar_ready_i, mem_r_valid_i, mem_r_data_i, mem_aw_ready_i, mem_w_ready_i, mem_b_valid_i};
     /* verilator lint_on UNUSEDSIGNAL */
     assign mem_stall_o = 1'b0;
+    assign mem_write_idle_o = 1'b1;
     assign mem_ar_valid_o = '0;
     assign mem_ar_addr_o = '0;
     assign mem_ar_len_o = '0;
@@ -161,9 +163,9 @@ module famc_skinning_section #(
     logic [63:0] word_q, word_d;                 // the word being written
     logic [63:0] cluster_word, weight_word;      // the read streams' next words
     logic [6:0] cluster_avail, weight_avail;
-    logic cluster_start, weight_start, cluster_pop, weight_pop;
+    logic cluster_start, weight_start, read_abort, cluster_pop, weight_pop;
     logic [23:0] cluster_words, weight_words;
-    logic push_valid, push_ready, write_idle, writing, pass_pending;
+    logic push_valid, push_ready, write_idle, writing, in_pass, pass_pending;
     logic [31:0] push_addr;
     logic [63:0] push_data;
     logic [2:0] vertex_lane;
@@ -212,6 +214,9 @@ module famc_skinning_section #(
     assign cluster_start = write_idle && cluster_want != READ_NONE && cluster_pass_q != cluster_want;
     assign weight_start = write_idle && weight_want != READ_NONE &&
                           (weight_pass_q != weight_want || (weight_want == READ_PLANE && read_plane_q != plane_q));
+    // At the stream's end (an error mid-pass among them) both read streams stop: a start of no words
+    // drops what they hold and what is still in flight.
+    assign read_abort = state_i == famc_pkg::STREAM_END;
     always_comb begin
       cluster_pass_d = cluster_start ? cluster_want : cluster_pass_q;
       weight_pass_d = weight_start ? weight_want : weight_pass_q;
@@ -248,6 +253,8 @@ module famc_skinning_section #(
     end
     assign writing = state_i == famc_pkg::SK_PARTITION_FILL || state_i == famc_pkg::SK_NEIGHBOUR_WEIGHT ||
                      (state_i == famc_pkg::SK_ETA && num_clusters_q != KCW'(1));
+    // the partition is one pass over its (symbol, run) pairs: its bursts stay open between the runs
+    assign in_pass = writing || state_i == famc_pkg::SK_PARTITION_SYMBOL || state_i == famc_pkg::SK_PARTITION_RUN_MINUS1;
 
     // The step waits for its pass's streams, the word it reads, room for the word it writes: a
     // function of the state and the memory only, never of the step itself.
@@ -260,9 +267,9 @@ module famc_skinning_section #(
     famc_axi_rd_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(64), .PEEK(1), .COUNT_W(24)) u_cluster_rd (
       .clk_i        (clk_i),
       .rst_ni       (rst_ni),
-      .start_i      (cluster_start),
+      .start_i      (cluster_start || read_abort),
       .start_addr_i (PCLUSTER),
-      .start_words_i(cluster_words),
+      .start_words_i(read_abort ? '0 : cluster_words),
       .avail_o      (cluster_avail),
       .peek_o       (cluster_word),
       .pop_i        (cluster_pop),
@@ -277,9 +284,9 @@ module famc_skinning_section #(
     famc_axi_rd_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(64), .PEEK(1), .COUNT_W(24)) u_weight_rd (
       .clk_i        (clk_i),
       .rst_ni       (rst_ni),
-      .start_i      (weight_start),
+      .start_i      (weight_start || read_abort),
       .start_addr_i (PWEIGHT),
-      .start_words_i(weight_words),
+      .start_words_i(read_abort ? '0 : weight_words),
       .avail_o      (weight_avail),
       .peek_o       (weight_word),
       .pop_i        (weight_pop),
@@ -291,7 +298,7 @@ module famc_skinning_section #(
       .r_valid_i    (mem_r_valid_i[1]),
       .r_data_i     (mem_r_data_i)
     );
-    famc_axi_wr_stream #(.DATA_W(MEM_DATA_W), .FIFO_WORDS(32), .PUSH(1)) u_wr (
+    famc_axi_wr_stream #(.DATA_W(MEM_DATA_W), .PUSH(1)) u_wr (
       .clk_i       (clk_i),
       .rst_ni      (rst_ni),
       .push_valid_i(push_valid && commit_i),
@@ -299,7 +306,7 @@ module famc_skinning_section #(
       .push_addr_i (push_addr),
       .push_words_i(1'b1),
       .push_data_i (push_data),
-      .flush_i     (!writing || pass_pending),  // a pass's last burst goes out at its end
+      .flush_i     (!in_pass || pass_pending),  // a pass's last burst goes out at its end
       .idle_o      (write_idle),
       .aw_valid_o  (mem_aw_valid_o),
       .aw_ready_i  (mem_aw_ready_i),
@@ -312,6 +319,8 @@ module famc_skinning_section #(
       .w_last_o    (mem_w_last_o),
       .b_valid_i   (mem_b_valid_i)
     );
+
+    assign mem_write_idle_o = write_idle;
 
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin

@@ -10,7 +10,7 @@ set(famc_slow_cases
   # the real sequences of ../shared/data, whole (minutes of encoding each)
   "test_codec_real=*"
   "test_imesh_v2=Shared/ImeshV2Real.*"
-  "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles:CyclesLevel2.*"
+  "test_cycles=Cycles.TwentyRandomConfigurationsTakeTheRtlsCycles:CyclesLevel2.*:CyclesLevel2Axi.*:CyclesMemory.EveryStream*:CyclesMemory.Random*"
   # every stream of the suite through the X-randomised RTL under 20 seeds
   "test_rtl_xrand=RtlXrand.Every*"
   # every truncated prefix, the bit flips and every stream's phases through the RTL: quick in the

@@ -18,18 +18,27 @@
 //    40 000 vertices takes famc cycles --level 2's counts on the RTL built for level 2 (the build
 //    "level2") in each CI configuration and decodes as the C model (its md5 too), also under random
 //    input gaps and output back-pressure, and the level-1 RTL refuses it (hw_num_vertices); one
-//    tiled to more than 100 000 vertices the same in standard and fast.
+//    tiled to more than 100 000 vertices the same in standard and fast;
+//  - the level-2 decoder with its per-vertex state in the external memory (the build "level2_axi",
+//    docs/memory.md): every stream decodes as the C model with the memory traffic famc cycles counts
+//    (bursts, beats, bus bytes, strobed bytes, both directions), also under seeded random memory
+//    timing (latency jitter, ready and response gaps, outstanding bursts); every error vector ends
+//    with the C model's code; the tiled meshes above 40 000 and 100 000 vertices (slow tier) the same
+//    in memory configurations from latency 1 to a DRAM-like 120 cycles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cycles/arch_config.h"
 #include "cycles/cycle_model.h"
+#include "cycles/memory_traffic.h"
 #include "enc/encoder.h"
 #include "famc_rtl_decoder.h"
 #include "hls_test_util.h"
@@ -448,4 +457,190 @@ TEST(CyclesLevel2, RandomGapsAndBackPressureChangeNoOutput) {
     EXPECT_EQ(r.report.assertion_failures, 0) << famc::test::seed_note(opt.seed);
     EXPECT_EQ(first_divergence(plain.out, r.out), "") << "stall " << opt.stall << " " << famc::test::seed_note(opt.seed);
   }
+}
+
+// ---- the level-2 decoder with its vertex state in the external memory (docs/memory.md) ----------
+
+namespace {
+
+// The builds level2_axi (64-bit port) and level2_axi128 (rtl_sim/CMakeLists.txt, with FAMC_RTL_LEVEL2),
+// or null when this tree has none.
+famc_rtl::Decoder* rtl_level2_axi(int width = 64) {
+  static const std::unique_ptr<famc_rtl::Decoder> narrow = famc_rtl::make_decoder("level2_axi");
+  static const std::unique_ptr<famc_rtl::Decoder> wide = famc_rtl::make_decoder("level2_axi128");
+  return width == 128 ? wide.get() : narrow.get();
+}
+
+// Empty when the memory model saw the traffic famc cycles --level 2 counts for stream `s` (the whole
+// stream: both directions' bursts, beats and bus bytes, and the bytes written under strobes), else
+// every figure that differs.
+std::string traffic_difference(const std::vector<uint8_t>& s, const famc_rtl::MemoryReport& m) {
+  const Estimate e = famc::cycles::estimate(s.data(), s.size(), ArchConfig{}, 0, 2);
+  if (!e.status.ok()) return std::string("no estimate: ") + e.status.message;
+  const famc::cycles::MemoryTraffic t =
+      famc::cycles::memory_traffic(famc::cycles::memory_stream(s.data(), s.size(), e), m.data_w);
+  std::ostringstream o;
+  auto field = [&](const char* name, uint64_t estimate, uint64_t rtl) {
+    if (estimate != rtl) o << " " << name << " " << rtl << " (famc cycles: " << estimate << ")";
+  };
+  field("read bursts", t.read.bursts, m.total.read.bursts);
+  field("read beats", t.read.beats, m.total.read.beats);
+  field("read bus bytes", t.read.bus_bytes, m.total.read.bytes);
+  field("write bursts", t.write.bursts, m.total.write.bursts);
+  field("write beats", t.write.beats, m.total.write.beats);
+  field("write bus bytes", t.write.bus_bytes, m.total.write.bytes);
+  field("strobed bytes", t.write.bytes, m.total.written_bytes);
+  return o.str();
+}
+
+// A decode by level2_axi: the C model's output and the estimate's traffic, no assertion or memory
+// failure; returns the run.
+RtlRun expect_axi_decode(const std::vector<uint8_t>& s, const std::string& what, const famc_rtl::RunOptions& opt,
+                         const Reference& ref, int width = 64) {
+  RtlRun r = run_rtl(*rtl_level2_axi(width), s, ArchConfig{}, opt);
+  EXPECT_EQ(r.report.memory.data_w, width) << what;
+  EXPECT_TRUE(r.report.memory.port) << what;
+  EXPECT_EQ(r.report.assertion_failures, 0) << what;
+  EXPECT_EQ(r.report.memory.failures, 0u) << what << ": " << (r.report.memory.messages.empty() ? "" : r.report.memory.messages[0]);
+  EXPECT_FALSE(r.report.deadlock || r.report.watchdog) << what;
+  EXPECT_EQ(first_divergence(ref.out, r.out), "") << what;
+  if (ref.status.ok()) {
+    EXPECT_EQ(traffic_difference(s, r.report.memory), "") << what;
+  }
+  return r;
+}
+
+famc_rtl::RunOptions memory_options(uint32_t latency, uint32_t outstanding) {
+  famc_rtl::RunOptions opt;
+  opt.memory.latency = latency;
+  opt.memory.outstanding = outstanding;
+  return opt;
+}
+
+}  // namespace
+
+TEST(CyclesMemory, EveryStreamDecodesThroughTheExternalMemoryWithTheEstimatesTraffic) {
+  if (!rtl_level2_axi()) GTEST_SKIP() << "no level2_axi RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
+  for (const int width : {64, 128}) {
+    if (!rtl_level2_axi(width)) continue;
+    uint64_t onchip = 0, external = 0, bytes = 0;
+    for (const Named& s : streams()) {
+      const Reference ref = decode_reference(s.bytes, false);
+      ASSERT_TRUE(ref.status.ok()) << s.name;
+      const RtlRun r = expect_axi_decode(s.bytes, s.name + " (" + std::to_string(width) + " bits)",
+                                         memory_options(20, 8), ref, width);
+      const Estimate e = famc::cycles::estimate(s.bytes.data(), s.bytes.size(), ArchConfig{}, 0, 2);
+      onchip += e.cycles;
+      external += r.report.cycles;
+      bytes += r.report.memory.total.read.bytes + r.report.memory.total.write.bytes;
+      // the memory adds stalls, never removes a step
+      EXPECT_GE(r.report.cycles, e.cycles) << s.name;
+    }
+    std::printf("[ result   ] %zu streams through the external memory (%d bits, latency 20): the C model's output and "
+                "famc cycles' traffic (%llu bus bytes); %llu cycles against %llu with the vertex state on chip "
+                "(%.3fx)\n",
+                streams().size(), width, static_cast<unsigned long long>(bytes),
+                static_cast<unsigned long long>(external), static_cast<unsigned long long>(onchip),
+                static_cast<double>(external) / static_cast<double>(onchip));
+  }
+}
+
+TEST(CyclesMemory, RandomMemoryTimingChangesNeitherTheOutputNorTheTraffic) {
+  if (!rtl_level2_axi()) GTEST_SKIP() << "no level2_axi RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
+  const uint64_t base = famc::test::test_seed();
+  std::mt19937_64 rng(base);
+  const std::vector<FrozenStream> frozen = frozen_streams();
+  for (uint64_t k = 0; k < 20; ++k) {
+    const FrozenStream& f = frozen[k % frozen.size()];
+    const Reference ref = decode_reference(f.bytes, false);
+    famc_rtl::RunOptions opt;
+    opt.seed = base + k;
+    opt.memory.latency = 1 + static_cast<uint32_t>(rng() % 150);
+    opt.memory.jitter = static_cast<uint32_t>(rng() % 64);
+    opt.memory.ready_gap = 0.05 * static_cast<double>(1 + rng() % 10);
+    opt.memory.outstanding = 1 + static_cast<uint32_t>(rng() % 16);
+    opt.stall = 0.1 * static_cast<double>(rng() % 4);
+    const int width = k % 2 == 1 && rtl_level2_axi(128) ? 128 : 64;
+    std::ostringstream what;
+    what << f.name << ", " << width << " bits, latency " << opt.memory.latency << " + 0.." << opt.memory.jitter << ", gap "
+         << opt.memory.ready_gap << ", outstanding " << opt.memory.outstanding << ", stall " << opt.stall << " ("
+         << famc::test::seed_note(opt.seed) << ")";
+    expect_axi_decode(f.bytes, what.str(), opt, ref, width);
+  }
+}
+
+TEST(CyclesMemory, EveryErrorVectorEndsWithTheCModelsCode) {
+  if (!rtl_level2_axi()) GTEST_SKIP() << "no level2_axi RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
+  size_t n = 0, refused = 0;
+  for (const famc::test::NamedStream& v : famc::test::error_vector_streams()) {
+    const Reference ref = decode_reference(v.bytes, false);
+    famc_rtl::RunOptions opt = memory_options(30, 4);
+    opt.max_cycles = 200'000'000;
+    const RtlRun r = run_rtl(*rtl_level2_axi(), v.bytes, ArchConfig{}, opt);
+    EXPECT_EQ(r.report.assertion_failures, 0) << v.name;
+    EXPECT_EQ(r.report.memory.failures, 0u) << v.name;
+    EXPECT_FALSE(r.report.deadlock || r.report.watchdog) << v.name;
+    // level 2 has the v1 profile's limits: the C model's code and error, but for the entropy coders
+    // no hardware decodes (nary, coder1: unsupported_version)
+    const uint32_t unsupported = famc_hls::to_word(famc::StatusCode::unsupported_version);
+    if (expected_code(v.bytes, ref) == unsupported) {
+      EXPECT_EQ(r.out.code, unsupported) << v.name;
+      ++refused;
+    } else {
+      EXPECT_EQ(r.out.code, ref.out.code) << v.name;
+      EXPECT_EQ(r.out.error, static_cast<uint32_t>(ref.status.error)) << v.name;
+    }
+    ++n;
+  }
+  std::printf("[ result   ] %zu error vectors through the external memory: the C model's code and error (%zu in an "
+              "entropy coder no hardware decodes: unsupported_version)\n",
+              n, refused);
+}
+
+// Slow tier: the tiled meshes, at latency 1, a DRAM-like 120 cycles and one outstanding burst.
+TEST(CyclesLevel2Axi, ATiledMeshDecodesAsTheCModelInEveryMemoryConfiguration) {
+  const std::vector<uint8_t>& s = gallop_x5();
+  if (s.empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
+  if (!rtl_level2_axi()) GTEST_SKIP() << "no level2_axi RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
+  const Reference ref = decode_reference(s, false);
+  ASSERT_TRUE(ref.status.ok());
+  const Estimate e = famc::cycles::estimate(s.data(), s.size(), ArchConfig{}, 0, 2);
+  struct Memory {
+    uint32_t latency, outstanding;
+    int width;
+  };
+  for (const Memory& m : std::vector<Memory>{{1, 16, 64}, {120, 16, 64}, {120, 2, 64}, {40, 1, 64}, {120, 16, 128}}) {
+    if (!rtl_level2_axi(m.width)) continue;
+    const std::string what = "horse-gallop x 5, " + std::to_string(m.width) + " bits, latency " +
+                             std::to_string(m.latency) + ", " + std::to_string(m.outstanding) + " outstanding";
+    const RtlRun r = expect_axi_decode(s, what, memory_options(m.latency, m.outstanding), ref, m.width);
+    EXPECT_EQ(r.out.position_md5(), ref.out.position_md5()) << what;
+    std::printf("%s: %llu cycles (%.3fx the on-chip %llu), %llu bytes read, %llu written, output md5 %s\n", what.c_str(),
+                static_cast<unsigned long long>(r.report.cycles),
+                static_cast<double>(r.report.cycles) / static_cast<double>(e.cycles),
+                static_cast<unsigned long long>(e.cycles),
+                static_cast<unsigned long long>(r.report.memory.total.read.bytes),
+                static_cast<unsigned long long>(r.report.memory.total.write.bytes), r.out.position_md5().c_str());
+  }
+  const uint64_t base = famc::test::test_seed();
+  for (uint64_t k = 0; k < 3; ++k) {
+    famc_rtl::RunOptions opt = memory_options(100, 8);
+    opt.seed = base + k;
+    opt.memory.jitter = 100;
+    opt.memory.ready_gap = 0.2 + 0.1 * static_cast<double>(k);
+    opt.stall = 0.2;
+    expect_axi_decode(s, "horse-gallop x 5, random memory timing (" + famc::test::seed_note(opt.seed) + ")", opt, ref);
+  }
+}
+
+TEST(CyclesLevel2Axi, AMeshOfMoreThan100000VerticesDecodesAsTheCModel) {
+  if (std::string(FAMC_GALLOP_FRAMES).empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
+  if (!rtl_level2_axi()) GTEST_SKIP() << "no level2_axi RTL build (-DFAMC_RTL_LEVEL2=ON builds it; scripts/test does)";
+  const std::vector<uint8_t> s = tiled_gallop(12, 3);
+  const Reference ref = decode_reference(s, false);
+  ASSERT_TRUE(ref.status.ok());
+  const RtlRun r = expect_axi_decode(s, "horse-gallop x 12, latency 100", memory_options(100, 8), ref);
+  EXPECT_EQ(r.out.position_md5(), ref.out.position_md5());
+  std::printf("horse-gallop x 12 (%u vertices), latency 100: %llu cycles, output md5 %s\n", ref.out.V,
+              static_cast<unsigned long long>(r.report.cycles), r.out.position_md5().c_str());
 }
