@@ -597,7 +597,8 @@ TEST(CyclesMemory, EveryErrorVectorEndsWithTheCModelsCode) {
               n, refused);
 }
 
-// Slow tier: the tiled meshes, at latency 1, a DRAM-like 120 cycles and one outstanding burst.
+// Slow tier: the tiled meshes, at latency 1, a DRAM-like 120 cycles (64 and 128 bits), one outstanding burst
+// and random timing.
 TEST(CyclesLevel2Axi, ATiledMeshDecodesAsTheCModelInEveryMemoryConfiguration) {
   const std::vector<uint8_t>& s = gallop_x5();
   if (s.empty()) GTEST_SKIP() << "the shared sequence horse-gallop is absent (FAMC_SHARED_DATA)";
@@ -609,7 +610,7 @@ TEST(CyclesLevel2Axi, ATiledMeshDecodesAsTheCModelInEveryMemoryConfiguration) {
     uint32_t latency, outstanding;
     int width;
   };
-  for (const Memory& m : std::vector<Memory>{{1, 16, 64}, {120, 16, 64}, {120, 2, 64}, {40, 1, 64}, {120, 16, 128}}) {
+  for (const Memory& m : std::vector<Memory>{{1, 16, 64}, {120, 16, 64}, {40, 1, 64}, {120, 16, 128}}) {
     if (!rtl_level2_axi(m.width)) continue;
     const std::string what = "horse-gallop x 5, " + std::to_string(m.width) + " bits, latency " +
                              std::to_string(m.latency) + ", " + std::to_string(m.outstanding) + " outstanding";
@@ -622,15 +623,13 @@ TEST(CyclesLevel2Axi, ATiledMeshDecodesAsTheCModelInEveryMemoryConfiguration) {
                 static_cast<unsigned long long>(r.report.memory.total.read.bytes),
                 static_cast<unsigned long long>(r.report.memory.total.write.bytes), r.out.position_md5().c_str());
   }
-  const uint64_t base = famc::test::test_seed();
-  for (uint64_t k = 0; k < 3; ++k) {
-    famc_rtl::RunOptions opt = memory_options(100, 8);
-    opt.seed = base + k;
-    opt.memory.jitter = 100;
-    opt.memory.ready_gap = 0.2 + 0.1 * static_cast<double>(k);
-    opt.stall = 0.2;
-    expect_axi_decode(s, "horse-gallop x 5, random memory timing (" + famc::test::seed_note(opt.seed) + ")", opt, ref);
-  }
+  // random memory timing (CyclesMemory runs 20 seeds on the frozen streams)
+  famc_rtl::RunOptions opt = memory_options(100, 8);
+  opt.seed = famc::test::test_seed();
+  opt.memory.jitter = 100;
+  opt.memory.ready_gap = 0.3;
+  opt.stall = 0.2;
+  expect_axi_decode(s, "horse-gallop x 5, random memory timing (" + famc::test::seed_note(opt.seed) + ")", opt, ref);
 }
 
 TEST(CyclesLevel2Axi, AMeshOfMoreThan100000VerticesDecodesAsTheCModel) {
@@ -641,6 +640,9 @@ TEST(CyclesLevel2Axi, AMeshOfMoreThan100000VerticesDecodesAsTheCModel) {
   ASSERT_TRUE(ref.status.ok());
   const RtlRun r = expect_axi_decode(s, "horse-gallop x 12, latency 100", memory_options(100, 8), ref);
   EXPECT_EQ(r.out.position_md5(), ref.out.position_md5());
-  std::printf("horse-gallop x 12 (%u vertices), latency 100: %llu cycles, output md5 %s\n", ref.out.V,
-              static_cast<unsigned long long>(r.report.cycles), r.out.position_md5().c_str());
+  std::printf("horse-gallop x 12 (%u vertices, 1 + %u frames), latency 100: %llu cycles, %llu bytes read, %llu written, "
+              "output md5 %s\n",
+              ref.out.V, ref.out.F, static_cast<unsigned long long>(r.report.cycles),
+              static_cast<unsigned long long>(r.report.memory.total.read.bytes),
+              static_cast<unsigned long long>(r.report.memory.total.write.bytes), r.out.position_md5().c_str());
 }

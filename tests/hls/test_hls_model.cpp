@@ -600,7 +600,10 @@ TEST(HLS_SUITE(Vectors), EveryErrorVectorEndsWithItsErrorAndMessage) {
 // same line naming another vector's check fails.
 TEST(HLS_SUITE(Vectors), EveryErrorVectorsErrorTxtPassesVerify) {
   const std::string dir = FAMC_VECTORS_DIR;
-  const std::filesystem::path cand = std::filesystem::path(testing::TempDir()) / "famc_hls_error_txt";
+  // a folder of this test suite's own: both variants (HlsStdint, HlsScdt) run at once under ctest -j
+  const std::filesystem::path cand =
+      std::filesystem::path(testing::TempDir()) /
+      (std::string("famc_hls_error_txt_") + testing::UnitTest::GetInstance()->current_test_info()->test_suite_name());
   const nlohmann::json m = famc::test::suite_manifest();
   size_t passed = 0, controls = 0;
   std::string other_id;  // the previous vector's check, when it differs
