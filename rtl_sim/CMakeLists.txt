@@ -15,7 +15,7 @@ set(FAMC_RTL_SOURCES
   famc_delta.sv
   famc_dequant.sv famc_idct.sv famc_dequant_idct.sv
   famc_skin_pred.sv famc_recon.sv
-  famc_axi_rd_stream.sv famc_axi_wr_stream.sv famc_axi_port.sv
+  famc_axi_rd_stream.sv famc_axi_wr_stream.sv famc_rr_pick.sv famc_axi_port.sv
   famc_dec_top.sv famc_dec_fixed.sv)
 list(TRANSFORM FAMC_RTL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(FAMC_RTL_SOURCES ${FAMC_RTL_SOURCES} PARENT_SCOPE)

@@ -77,16 +77,12 @@ module famc_axi_port #(
   logic [OCW-1:0] rid_count_q;
   logic r_pop;
 
-  always_comb begin  // the first requesting stream after the last one served
-    ar_any = 1'b0;
-    ar_pick = '0;
-    for (int k = NR; k >= 1; k--) begin
-      if (ar_valid_i[(32'(ar_last_q) + 32'(k)) % NR]) begin
-        ar_any = 1'b1;
-        ar_pick = RIW'((32'(ar_last_q) + 32'(k)) % NR);
-      end
-    end
-  end
+  famc_rr_pick #(.N(NR), .IW(RIW)) u_ar_pick (
+    .valid_i(ar_valid_i),
+    .last_i (ar_last_q),
+    .any_o  (ar_any),
+    .pick_o (ar_pick)
+  );
   assign ar_load = ar_any && (!ar_q_valid || m_axi_arready_i) && 32'(rid_count_q) < 32'(OUTSTANDING);
   always_comb begin
     ar_ready_o = '0;
@@ -114,16 +110,12 @@ module famc_axi_port #(
   logic [WIW-1:0] w_id;
   logic w_fire_last;
 
-  always_comb begin
-    aw_any = 1'b0;
-    aw_pick = '0;
-    for (int k = NW; k >= 1; k--) begin
-      if (aw_valid_i[(32'(aw_last_q) + 32'(k)) % NW]) begin
-        aw_any = 1'b1;
-        aw_pick = WIW'((32'(aw_last_q) + 32'(k)) % NW);
-      end
-    end
-  end
+  famc_rr_pick #(.N(NW), .IW(WIW)) u_aw_pick (
+    .valid_i(aw_valid_i),
+    .last_i (aw_last_q),
+    .any_o  (aw_any),
+    .pick_o (aw_pick)
+  );
   assign aw_load = aw_any && (!aw_q_valid || m_axi_awready_i) && 32'(bid_count_q) < 32'(OUTSTANDING);
   always_comb begin
     aw_ready_o = '0;
